@@ -12,10 +12,10 @@ use crate::formation::{
     confinement_margin_m, formation_step,
 };
 use crate::gvf::{
-    DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics, Normalized, normalize,
-    track_with_velocity,
+    Degenerate, DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics, normalize, track,
+    track_circle,
 };
-use crate::level_set::{Circle, Ellipse, LevelSet, MIN_AXIS_M};
+use crate::level_set::{Ellipse, MIN_AXIS_M};
 use crate::math::{all_finite, atan2, checked_div, clamp};
 
 /// Largest nominal radius accepted `[m]`.
@@ -109,26 +109,28 @@ impl Config {
     }
 
     /// The part of [`Config::validate`] that bounds the command itself: the direction is `+-1` and
-    /// the roll limit in `(0, 1.5]` (NaN fails both comparisons).
+    /// the roll limit in `(0, 1.5]` (NaN fails both).
     #[inline]
     fn check_command_limits(&self) -> Result<(), Error> {
-        let valid = Direction::from_sign(self.direction).is_some()
-            && self.roll_max_rad > 0.0
-            && self.roll_max_rad <= MAX_ROLL_RAD;
-        if valid {
-            Ok(())
-        } else {
-            Err(Error::InvalidConfig)
-        }
+        self.command_gains().map(|_| ())
     }
 
-    fn gvf_gains(&self) -> GvfGains {
-        GvfGains {
+    /// The tracker's gains, after [`Config::check_command_limits`].
+    #[inline]
+    fn command_gains(&self) -> Result<GvfGains, Error> {
+        let direction = Direction::from_sign(self.direction).ok_or(Error::InvalidConfig)?;
+        // (0, 1.5] as bit patterns: from the smallest positive float up to 1.5's; zero, negative
+        // values and NaN fall outside.
+        let roll_bits = self.roll_max_rad.to_bits().wrapping_sub(1);
+        if roll_bits >= MAX_ROLL_RAD.to_bits() {
+            return Err(Error::InvalidConfig);
+        }
+        Ok(GvfGains {
             ke: self.gain_ke,
             kn_per_s: self.gain_kn,
-            direction: Direction::from_sign(self.direction).unwrap_or(Direction::Clockwise),
+            direction,
             roll_max_rad: self.roll_max_rad,
-        }
+        })
     }
 }
 
@@ -306,14 +308,11 @@ pub struct Tracked<T> {
     pub degenerate: Option<DegenerateKind>,
 }
 
+/// The tracker's result as a [`Tracked`] output: the command, or the degenerate case's safe command.
+/// A non-finite output (only a state overwritten by hand can give one) is refused.
 #[inline(always)]
-fn run_tracker<L: LevelSet>(
-    set: &L,
-    gains: &GvfGains,
-    kinematics: &Kinematics,
-    velocity: Option<Normalized>,
-) -> Result<Tracked<GvfOutput>, Error> {
-    let tracked = match track_with_velocity(set, gains, kinematics, velocity) {
+fn tracked_output(command: Result<GvfCommand, Degenerate>) -> Result<Tracked<GvfOutput>, Error> {
+    let tracked = match command {
         Ok(command) => Tracked {
             output: GvfOutput::from(command),
             degenerate: None,
@@ -327,6 +326,20 @@ fn run_tracker<L: LevelSet>(
         Ok(tracked)
     } else {
         Err(Error::OutOfRange)
+    }
+}
+
+/// `1 / r^2` for a radius `r` in `[1, inf)` (`r^2 >= 1`: nothing to guard); `None` for anything
+/// else, NaN included.
+#[inline(always)]
+fn inverse_square(radius_m: f32) -> Option<f32> {
+    // Bit patterns of floats >= 1 are those from 1.0's up to infinity's (excluded), and negative
+    // values and NaN fall outside: one unsigned comparison.
+    let above_one = radius_m.to_bits().wrapping_sub(MIN_AXIS_M.to_bits());
+    if above_one < f32::INFINITY.to_bits() - MIN_AXIS_M.to_bits() {
+        Some(1.0 / (radius_m * radius_m))
+    } else {
+        None
     }
 }
 
@@ -357,8 +370,15 @@ pub fn gvf_circle(
         return Err(Error::InvalidConfig);
     }
     let kinematics = vehicle.validate()?;
-    let circle = Circle::new(center, radius_m).ok_or(Error::InvalidConfig)?;
-    run_tracker(&circle, &gains, &kinematics, normalize(kinematics.velocity))
+    let inv_radius_sq = inverse_square(radius_m).ok_or(Error::InvalidConfig)?;
+    let velocity = normalize(kinematics.velocity);
+    tracked_output(track_circle(
+        kinematics.position - center,
+        inv_radius_sq,
+        &gains,
+        &kinematics,
+        velocity,
+    ))
 }
 
 /// A plain GVF ellipse.
@@ -380,7 +400,7 @@ pub fn gvf_ellipse(
     let kinematics = vehicle.validate()?;
     let set = Ellipse::new(center, ellipse.a_m, ellipse.b_m, ellipse.alpha_rad)
         .ok_or(Error::InvalidConfig)?;
-    run_tracker(&set, &gains, &kinematics, normalize(kinematics.velocity))
+    tracked_output(track(&set, &gains, &kinematics))
 }
 
 /// Input of one navigation tick.
@@ -578,10 +598,9 @@ impl State {
     ) -> Result<Option<DegenerateKind>, Error> {
         self.check_initialized()?;
         let config = &self.config;
-        config.check_command_limits()?;
+        let gains = config.command_gains()?;
         let kinematics = input.vehicle.validate()?;
         let center = center_of(input.center_east_m, input.center_north_m)?;
-        let gains = config.gvf_gains();
         let s = gains.direction.sign();
 
         let offset = kinematics.position - center;
@@ -608,9 +627,16 @@ impl State {
             config.radius_m - margin_m,
             config.radius_m + margin_m,
         );
-        // A non-finite radius (only a state overwritten by hand can give one) is refused here.
-        let circle = Circle::new(center, radius_command_m).ok_or(Error::OutOfRange)?;
-        let tracked = run_tracker(&circle, &gains, &kinematics, velocity)?;
+        // A radius below 1 m or not finite (only a state overwritten by hand can give one) is
+        // refused here.
+        let inv_radius_sq = inverse_square(radius_command_m).ok_or(Error::OutOfRange)?;
+        let tracked = tracked_output(track_circle(
+            offset,
+            inv_radius_sq,
+            &gains,
+            &kinematics,
+            velocity,
+        ))?;
         // Field by field: each piece is small enough to be copied inline (no memcpy call).
         output.gvf = tracked.output;
         output.radius_command_m = radius_command_m;

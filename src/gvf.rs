@@ -18,7 +18,7 @@
 use nalgebra::{Matrix2, Vector2};
 
 use crate::level_set::{LevelSet, LevelValue};
-use crate::math::{GRAVITY_MPS2, atan, checked_div, clamp, cos, sqrt};
+use crate::math::{GRAVITY_MPS2, abs_cos, atan2, checked_div, clamp, sqrt};
 
 /// Which way the level set is flown.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -195,8 +195,9 @@ pub fn field_rate(level: &LevelValue, s: f32, ke: f32, velocity: Vector2<f32>) -
 /// The coordinated-turn roll set point for turn rate `omega_rad_s` at ground speed `speed_mps` and
 /// pitch `pitch_rad`: `-atan(omega v / (g cos(pitch)))`, clamped to `+-roll_max_rad` `[rad]`.
 ///
-/// Nothing divides by a vanishing `cos(pitch)`: at a vertical pitch the result is the roll limit in
-/// the direction of the turn (0 without a turn), never a division by zero.
+/// Computed as `-atan2(omega v, g |cos(pitch)|)`, which is the same where the lift term is positive
+/// and never divides by a vanishing `cos(pitch)`: at a vertical pitch the result is a quarter-turn
+/// towards the turn (so the roll limit), and 0 without a turn.
 #[inline(always)]
 pub fn roll_from_turn_rate(
     omega_rad_s: f32,
@@ -204,23 +205,9 @@ pub fn roll_from_turn_rate(
     pitch_rad: f32,
     roll_max_rad: f32,
 ) -> f32 {
-    let lift = GRAVITY_MPS2 * cos(pitch_rad).abs();
-    let turn = omega_rad_s * speed_mps;
-    let roll = -checked_div(turn, lift).map_or_else(|| vertical_roll(turn), atan);
+    let lift = GRAVITY_MPS2 * abs_cos(pitch_rad);
+    let roll = -atan2(omega_rad_s * speed_mps, lift);
     clamp(roll, -roll_max_rad, roll_max_rad)
-}
-
-/// The roll of a turn at a vertical pitch, where `g cos(pitch)` vanishes: a quarter-turn towards the
-/// turn (clamped to the limit by the caller), 0 without a turn.
-#[cold]
-fn vertical_roll(turn: f32) -> f32 {
-    if turn > 0.0 {
-        core::f32::consts::FRAC_PI_2
-    } else if turn < 0.0 {
-        -core::f32::consts::FRAC_PI_2
-    } else {
-        0.0
-    }
 }
 
 /// The tracking law on any level set: the command that makes the aircraft converge to `phi = 0`.
@@ -264,6 +251,73 @@ pub fn track_with_velocity<L: LevelSet>(
     let omega_rad_s = omega_d_rad_s + gains.kn_per_s * heading_error;
     Ok(GvfCommand {
         error: level.phi,
+        omega_rad_s,
+        omega_d_rad_s,
+        heading_error,
+        n_norm,
+        t_norm,
+        roll_setpoint_rad: roll_from_turn_rate(
+            omega_rad_s,
+            velocity.norm,
+            kinematics.pitch_rad,
+            gains.roll_max_rad,
+        ),
+    })
+}
+
+/// The tracking law on a circle of radius `R` in closed form: [`track`] on a [`Circle`], with the
+/// circle's gradient `n = 2 o / R^2` and Hessian `2 I / R^2` put in by hand.
+///
+/// With `o` the offset from the centre, `d = |o|^2`, `e = d / R^2 - 1`, `a = ke e` and
+/// `h = sqrt(1 + a^2)`: `|n| = 2 sqrt(d) / R^2`, `|pd| = |n| h` (`E o` is orthogonal to `o`),
+/// `m x md = (a (o x v) - s (o . v)) / (sqrt(d) h |v|)` and
+/// `omega_d = (o x v) / d - 2 s ke (o . v) / (R^2 h^2)`: the rate at which the offset turns plus the
+/// rate at which the field's angle to the offset changes with `e`. One guarded division (by `|pd|`)
+/// gives every reciprocal.
+///
+/// [`Circle`]: crate::level_set::Circle
+#[inline(always)]
+pub fn track_circle(
+    offset: Vector2<f32>,
+    inv_radius_sq: f32,
+    gains: &GvfGains,
+    kinematics: &Kinematics,
+    velocity: Option<Normalized>,
+) -> Result<GvfCommand, Degenerate> {
+    let s = gains.direction.sign();
+    let d = offset.norm_squared();
+    let error = d * inv_radius_sq - 1.0;
+    let rho = sqrt(d);
+    let two_q = 2.0 * inv_radius_sq;
+    let t_norm = two_q * rho;
+    let a = gains.ke * error;
+    let n_norm = a.abs() * t_norm;
+    let h = sqrt(1.0 + a * a);
+    let safe = |kind| Degenerate {
+        kind,
+        safe_command: GvfCommand {
+            error,
+            n_norm,
+            t_norm,
+            ..GvfCommand::default()
+        },
+    };
+    let inv_pd =
+        checked_div(1.0, t_norm * h).ok_or_else(|| safe(DegenerateKind::VanishingField))?;
+    let velocity = velocity.ok_or_else(|| safe(DegenerateKind::NoGroundSpeed))?;
+    let v = kinematics.velocity;
+    let o_cross_v = cross(offset, v);
+    let o_dot_v = offset.dot(&v);
+    // 1 / (sqrt(d) h), then 1 / sqrt(d) and 1 / h from it.
+    let scale = two_q * inv_pd;
+    let inv_rho = scale * h;
+    let inv_h = scale * rho;
+    let heading_error = (a * o_cross_v - s * o_dot_v) * scale * velocity.inverse_norm;
+    let omega_d_rad_s =
+        o_cross_v * (inv_rho * inv_rho) - s * gains.ke * two_q * o_dot_v * (inv_h * inv_h);
+    let omega_rad_s = omega_d_rad_s + gains.kn_per_s * heading_error;
+    Ok(GvfCommand {
+        error,
         omega_rad_s,
         omega_d_rad_s,
         heading_error,
@@ -467,5 +521,63 @@ mod tests {
         assert_close(command.heading_error, 0.0, "aligned with the tangent");
         // The curvature radius at the end of the long axis is b^2/a = 30 m.
         assert_close(command.omega_rad_s, -V / 30.0, "omega at the long axis tip");
+    }
+
+    #[test]
+    fn the_closed_form_on_a_circle_is_the_general_law() {
+        // Given circles, positions (inside, on, outside, near the centre), velocities and gains,
+        // when tracking with the closed form and with the general law on the level set,
+        // then every term agrees (and so do the degenerate cases).
+        let center = Vector2::new(12.0, -7.0);
+        let mut compared = 0;
+        for &radius in &[1.0f32, 35.0, 80.0, 2_000.0] {
+            let circle = Circle::new(center, radius).expect("valid circle");
+            let inv_radius_sq = 1.0 / (radius * radius);
+            for i in 0..48 {
+                let angle = i as f32 * 0.37;
+                let distance = radius * [0.0, 1.0e-9, 0.01, 0.5, 1.0, 1.3, 4.0][i % 7];
+                let position = center + Vector2::new(angle.cos(), angle.sin()) * distance;
+                let heading = angle * 2.3 + 0.1;
+                let speed = [0.0f32, 13.0, 25.0][i % 3];
+                let kinematics = Kinematics {
+                    position,
+                    velocity: Vector2::new(heading.sin(), heading.cos()) * speed,
+                    pitch_rad: 0.05 * (i % 5) as f32,
+                };
+                for direction in [Direction::Clockwise, Direction::CounterClockwise] {
+                    let gains = GvfGains {
+                        ke: [0.0, 1.0, 3.5][i % 3],
+                        kn_per_s: [1.0, 0.2][i % 2],
+                        direction,
+                        roll_max_rad: 0.7,
+                    };
+                    let velocity = normalize(kinematics.velocity);
+                    let general = track(&circle, &gains, &kinematics);
+                    let closed = track_circle(
+                        position - center,
+                        inv_radius_sq,
+                        &gains,
+                        &kinematics,
+                        velocity,
+                    );
+                    match (general, closed) {
+                        (Ok(g), Ok(c)) => {
+                            let what = |term: &str| format!("{term} at case {i}, r = {radius}");
+                            assert_close(c.error, g.error, &what("error"));
+                            assert_close(c.t_norm, g.t_norm, &what("t_norm"));
+                            assert_close(c.n_norm, g.n_norm, &what("n_norm"));
+                            assert_close(c.heading_error, g.heading_error, &what("heading"));
+                            assert_close(c.omega_d_rad_s, g.omega_d_rad_s, &what("omega_d"));
+                            assert_close(c.omega_rad_s, g.omega_rad_s, &what("omega"));
+                            assert_close(c.roll_setpoint_rad, g.roll_setpoint_rad, &what("roll"));
+                            compared += 1;
+                        }
+                        (Err(g), Err(c)) => assert_eq!(c.kind, g.kind, "case {i}, r = {radius}"),
+                        (g, c) => panic!("case {i}, r = {radius}: general {g:?}, closed {c:?}"),
+                    }
+                }
+            }
+        }
+        assert!(compared > 150, "only {compared} regular cases compared");
     }
 }

@@ -53,24 +53,50 @@ pub fn wrap_pi(angle_rad: f32) -> f32 {
 const THREE_PI: f32 = 9.424_777;
 
 /// The slow path of [`wrap_pi`], for angles more than a turn outside `(-pi, pi]` `[rad]`.
+///
+/// Subtracts the nearest whole number of turns, with `2 pi` split in two parts (Cody and Waite) so
+/// that the product is exact up to about 65,000 turns. Beyond [`FAR_LIMIT_RAD`] (2^24 rad) the
+/// spacing of `f32` values exceeds two radians, so such a value carries no phase: it maps to 0. A
+/// non-finite angle comes back NaN.
 #[cold]
 #[inline(never)]
 fn wrap_pi_far(angle_rad: f32) -> f32 {
-    // remainderf is exact: the result lies in [-pi, pi] with nothing lost to rounding.
-    let wrapped = libm::remainderf(angle_rad, TAU);
-    if wrapped <= -PI {
-        wrapped + TAU
+    if !(angle_rad.abs() < FAR_LIMIT_RAD) {
+        return if angle_rad.is_finite() { 0.0 } else { f32::NAN };
+    }
+    // Round to the nearest integer: below 2^22 turns, adding and subtracting 1.5 * 2^23 does it.
+    let turns = (angle_rad * FRAC_1_TAU + ROUNDING_SHIFT) - ROUNDING_SHIFT;
+    let reduced = (angle_rad - turns * TAU_HI) - turns * TAU_LO;
+    // Within a few ulps of (-pi, pi]: one add or subtract finishes it.
+    if reduced > PI {
+        reduced - TAU
+    } else if reduced <= -PI {
+        reduced + TAU
     } else {
-        wrapped
+        reduced
     }
 }
 
-/// Four-quadrant arctangent of `y / x` `[rad]`, in `(-pi, pi]`, within 3e-7 rad (about an ulp of pi); `f32`
-/// arithmetic only, so it gives the same bits on every IEEE target.
+/// Largest angle magnitude [`wrap_pi`] reduces `[rad]` (2^24).
+const FAR_LIMIT_RAD: f32 = 16_777_216.0;
+/// 1 / (2 pi) `[1/rad]`.
+const FRAC_1_TAU: f32 = 0.159_154_94;
+/// 1.5 * 2^23: adding it rounds a float below 2^22 in magnitude to an integer.
+const ROUNDING_SHIFT: f32 = 12_582_912.0;
+/// The leading bits of 2 pi (6.28125, eight significant bits: a product with up to 2^16 turns is
+/// exact) `[rad]`.
+const TAU_HI: f32 = 6.281_25;
+/// 2 pi - [`TAU_HI`] `[rad]`.
+const TAU_LO: f32 = 1.935_307_2e-3;
+
+/// Four-quadrant arctangent of `y / x` `[rad]`, in `(-pi, pi]`, within 4e-7 rad (about an ulp and a
+/// half of pi); `f32` arithmetic only, so it gives the same bits on every IEEE target.
 ///
 /// A vector shorter than [`EPSILON`] in both components has angle 0 (like `atan2(0, 0) = 0`): its
-/// direction is noise. The ratio is folded onto `[0, tan(pi/8)]`, where a short odd series is exact to
-/// a few 1e-9.
+/// direction is noise. With `x >= 0` this is `atan(y / x)`, and a quarter-turn towards `y` where `x`
+/// vanishes. The ratio of the smaller to the larger component, in `[0, 1]`, goes through one
+/// polynomial ([`atan_unit`]); the octant is restored by reflections, without a branch on the data
+/// for the polynomial itself.
 #[inline]
 pub fn atan2(y: f32, x: f32) -> f32 {
     let (ax, ay) = (x.abs(), y.abs());
@@ -89,97 +115,58 @@ pub fn atan2(y: f32, x: f32) -> f32 {
     if y < 0.0 { -angle } else { angle }
 }
 
-/// Arctangent `[rad]`, in `[-pi/2, pi/2]`, within 3e-7 rad; `f32` arithmetic only. Cheaper than
-/// [`atan2`] where the denominator is known to be positive.
+/// atan(t) for t in `[0, 1]`, within 1.1e-7 rad (2e-8 of it the polynomial's own error): `t + t^3
+/// P(t^2)`, with `P` the degree-7 minimax polynomial of `(atan(t) - t) / t^3` on `[0, 1]` (fitted by
+/// the Remez exchange algorithm for this library; 7.4e-9 rad in exact arithmetic).
 #[inline]
-pub fn atan(x: f32) -> f32 {
-    let magnitude = x.abs();
-    // atan(x) = pi/2 - atan(1/x) folds |x| > 1 onto (0, 1).
-    let angle = match checked_div(1.0, magnitude) {
-        Some(inverse) if magnitude > 1.0 => FRAC_PI_2 - atan_unit(inverse),
-        _ => atan_unit(magnitude),
-    };
-    if x < 0.0 { -angle } else { angle }
-}
-
-/// atan(t) for t in `[0, 1]`.
-#[inline]
-fn atan_unit(ratio: f32) -> f32 {
-    // atan(t) = pi/4 + atan((t - 1) / (t + 1)) brings (tan(pi/8), 1] to (-tan(pi/8), 0]; t + 1 >= 1.
-    let (base, t) = if ratio > TAN_PI_8 {
-        (
-            FRAC_PI_4,
-            checked_div(ratio - 1.0, ratio + 1.0).unwrap_or(0.0),
-        )
-    } else {
-        (0.0, ratio)
-    };
-    base + atan_kernel(t)
-}
-
-/// tan(pi / 8).
-const TAN_PI_8: f32 = 0.414_213_57;
-
-/// atan(t) for |t| <= 7/16 (here |t| <= tan(pi/8)): the odd minimax polynomial of FreeBSD's and
-/// musl's `atanf`, as the `libm` crate carries it (MIT), within about an ulp.
-#[inline]
-fn atan_kernel(t: f32) -> f32 {
-    const A: [f32; 5] = [
-        3.333_332_8e-1,
-        -1.999_915_8e-1,
-        1.425_363_5e-1,
-        -1.064_801_7e-1,
-        6.168_760_7e-2,
+fn atan_unit(t: f32) -> f32 {
+    const P: [f32; 8] = [
+        -3.333_298_6e-1,
+        1.999_039_6e-1,
+        -1.418_597_5e-1,
+        1.057_393_3e-1,
+        -7.366_706e-2,
+        4.112_186_3e-2,
+        -1.513_253_7e-2,
+        2.622_244_9e-3,
     ];
     let z = t * t;
-    let w = z * z;
-    let odd = z * (A[0] + w * (A[2] + w * A[4]));
-    let even = w * (A[1] + w * A[3]);
-    t - t * (odd + even)
+    let p = P[0]
+        + z * (P[1] + z * (P[2] + z * (P[3] + z * (P[4] + z * (P[5] + z * (P[6] + z * P[7]))))));
+    t + (t * z) * p
 }
 
-/// Cosine `[rad -> 1]`, in `f32` arithmetic only (within about 1e-7 of the true value).
+/// `|cos(angle)|` `[rad -> 1]`, in `f32` arithmetic only, within 2.5e-7 of the true value for angles in
+/// `[-pi, pi]` (the same bits on every IEEE `f32` target).
 ///
 /// The `libm` crate's `cosf` evaluates in `f64`, which the Cortex-M4F emulates in software (about 820
-/// instructions a call); this takes a few dozen, and gives the same bits on every IEEE `f32` target.
+/// instructions a call); this takes about twenty. `|cos|` folds `[pi/2, pi]` onto `[0, pi/2]`
+/// (`|cos(x)| = cos(pi - x)`), where one polynomial holds; angles beyond a half-turn are wrapped
+/// first.
 #[inline]
-pub fn cos(angle_rad: f32) -> f32 {
-    // The usual case (a pitch angle) needs neither the wrap nor the fold.
-    if angle_rad.abs() <= FRAC_PI_4 {
-        return cos_kernel(angle_rad);
+pub fn abs_cos(angle_rad: f32) -> f32 {
+    let mut x = angle_rad.abs();
+    if !(x <= PI) {
+        // Rare (a pitch angle lies within a half-turn): NaN stays NaN.
+        x = wrap_pi_far(angle_rad).abs();
     }
-    let x = wrap_pi(angle_rad).abs();
-    // cos(x) = -cos(pi - x) folds [pi/2, pi] onto [0, pi/2].
-    let (y, sign) = if x > FRAC_PI_2 {
-        (PI - x, -1.0)
-    } else {
-        (x, 1.0)
-    };
-    let value = if y <= FRAC_PI_4 {
-        cos_kernel(y)
-    } else {
-        sin_kernel(FRAC_PI_2 - y)
-    };
-    sign * value
+    if x > FRAC_PI_2 {
+        x = PI - x;
+    }
+    cos_unit(x).abs()
 }
 
 /// pi / 2 `[rad]`.
 const FRAC_PI_2: f32 = core::f32::consts::FRAC_PI_2;
-/// pi / 4 `[rad]`.
-const FRAC_PI_4: f32 = core::f32::consts::FRAC_PI_4;
 
-/// cos(y) for |y| <= pi/4: its Taylor series to y^8 (truncation below 3e-8).
+/// cos(x) for x in `[0, pi/2]`: `1 + x^2 Q(x^2)`, with `Q` the cubic minimax polynomial of
+/// `(cos(x) - 1) / x^2` there (Remez, fitted for this library; 5.3e-8 in exact arithmetic, 1.6e-7
+/// in `f32`). `cos(0)` is exactly 1.
 #[inline]
-fn cos_kernel(y: f32) -> f32 {
-    let z = y * y;
-    1.0 + z * (-1.0 / 2.0 + z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40_320.0))))
-}
-
-/// sin(y) for |y| <= pi/4: its Taylor series to y^9 (truncation below 2e-9).
-#[inline]
-fn sin_kernel(y: f32) -> f32 {
-    let z = y * y;
-    y * (1.0 + z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5_040.0 + z * (1.0 / 362_880.0)))))
+fn cos_unit(x: f32) -> f32 {
+    const Q: [f32; 4] = [-4.999_993e-1, 4.166_399e-2, -1.385_592_7e-3, 2.319_438_7e-5];
+    let z = x * x;
+    1.0 + z * (Q[0] + z * (Q[1] + z * (Q[2] + z * Q[3])))
 }
 
 /// Sine and cosine of any angle, correctly rounded in almost every case (`libm`'s `sincosf`, which
@@ -282,11 +269,22 @@ mod tests {
                 "wrap_pi({angle}) = {wrapped}"
             );
         }
-        let wrapped = wrap_pi(7.0 * PI + 0.25);
-        assert!(
-            (wrapped - (-PI + 0.25)).abs() < 1e-5,
-            "wrap_pi(7pi + 0.25) = {wrapped}"
-        );
+        let tau = core::f64::consts::TAU;
+        for &(angle, turns) in &[
+            (7.0 * PI + 0.25, 4.0),
+            (-9.0 * PI - 0.25, -5.0),
+            (1000.0f32, 159.0),
+            (-123_456.7f32, -19_649.0),
+        ] {
+            let expected = f64::from(angle) - turns * tau;
+            let wrapped = f64::from(wrap_pi(angle));
+            let error = (wrapped - expected).abs();
+            assert!(
+                error < 2e-5,
+                "wrap_pi({angle}) = {wrapped}, expected {expected}"
+            );
+        }
+        assert_eq!(wrap_pi(3.0e38), 0.0, "no phase left beyond 2^24 rad");
     }
 
     #[test]
@@ -304,24 +302,29 @@ mod tests {
     }
 
     #[test]
-    fn cos_matches_f64_everywhere() {
+    fn abs_cos_matches_f64_within_a_half_turn() {
         let mut worst = 0.0f64;
         for i in -31_415..=31_415 {
             let x = i as f32 * 1.0e-4;
-            worst = worst.max((f64::from(cos(x)) - f64::from(x).cos()).abs());
+            worst = worst.max((f64::from(abs_cos(x)) - f64::from(x).cos().abs()).abs());
         }
-        assert!(worst < 2.0e-7, "largest error on [-pi, pi]: {worst:e}");
-        // Beyond a turn, the f32 value of 2 pi (1.7e-7 short) limits the reduction: the error grows by
-        // about that much per turn.
+        assert!(worst < 2.5e-7, "largest error on [-pi, pi]: {worst:e}");
+        // Beyond a half-turn the angle is wrapped first; the f32 value of 2 pi is 1.7e-7 short of
+        // the true one, so the error grows by about that much per turn.
         for i in -1_000..=1_000 {
             let x = i as f32 * 0.1;
-            let error = (f64::from(cos(x)) - f64::from(x).cos()).abs();
-            let bound = 2.0e-7 * (1.0 + f64::from(x.abs() / TAU));
-            assert!(error < bound, "cos({x}) off by {error:e}, bound {bound:e}");
+            let error = (f64::from(abs_cos(x)) - f64::from(x).cos().abs()).abs();
+            let bound = 2.5e-7 * (1.0 + f64::from(x.abs() / TAU));
+            assert!(
+                error < bound,
+                "abs_cos({x}) off by {error:e}, bound {bound:e}"
+            );
         }
-        assert_eq!(cos(0.0), 1.0);
-        assert!((cos(PI) + 1.0).abs() < 1e-7 && cos(FRAC_PI_2).abs() < 1e-7);
-        assert!(cos(f32::NAN).is_nan());
+        assert_eq!(abs_cos(0.0), 1.0, "exactly 1 level");
+        assert!(abs_cos(FRAC_PI_2) >= 0.0 && abs_cos(FRAC_PI_2) < 1e-7);
+        assert!((abs_cos(PI) - 1.0).abs() < 1e-7 && (abs_cos(-PI) - 1.0).abs() < 1e-7);
+        assert!(abs_cos(f32::NAN).is_nan());
+        assert!(abs_cos(f32::INFINITY).is_nan());
     }
 
     #[test]
@@ -344,7 +347,7 @@ mod tests {
                 worst = worst.max((got - exact).abs());
             }
         }
-        assert!(worst < 3.0e-7, "largest error {worst:e}");
+        assert!(worst < 4.0e-7, "largest error {worst:e}");
         assert_eq!(atan2(0.0, -1.0), PI, "the negative x axis is +pi");
         assert_eq!(atan2(-0.0, -1.0), PI, "even from below");
         assert_eq!(atan2(-1.0, 0.0), -FRAC_PI_2);
@@ -353,18 +356,23 @@ mod tests {
     }
 
     #[test]
-    fn atan_matches_f64() {
+    fn atan2_with_positive_x_is_atan_and_turns_a_quarter_at_zero() {
         let mut worst = 0.0f64;
         for i in -40_000..=40_000 {
-            let x = i as f32 * 2.5e-3;
-            worst = worst.max((f64::from(atan(x)) - f64::from(x).atan()).abs());
+            let y = i as f32 * 2.5e-3;
+            worst = worst.max((f64::from(atan2(y, 1.0)) - f64::from(y).atan()).abs());
         }
-        for &x in &[1.0e6f32, -3.0e30, f32::MAX, 1.0e-30] {
-            worst = worst.max((f64::from(atan(x)) - f64::from(x).atan()).abs());
+        for &y in &[1.0e6f32, -3.0e30, f32::MAX, 1.0e-30] {
+            worst = worst.max((f64::from(atan2(y, 1.0)) - f64::from(y).atan()).abs());
         }
-        assert!(worst < 3.0e-7, "largest error {worst:e}");
-        assert_eq!(atan(0.0), 0.0);
-        assert!(atan(f32::NAN).is_nan());
+        assert!(worst < 4.0e-7, "largest error {worst:e}");
+        assert_eq!(atan2(5.0, 0.0), FRAC_PI_2);
+        assert_eq!(atan2(-5.0, 0.0), -FRAC_PI_2);
+        assert_eq!(
+            atan2(1.0e-5, 1.0),
+            1.0e-5,
+            "small angles are exact to the bit"
+        );
     }
 
     #[test]
