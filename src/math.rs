@@ -61,8 +61,11 @@ const THREE_PI: f32 = 9.424_777;
 #[cold]
 #[inline(never)]
 fn wrap_pi_far(angle_rad: f32) -> f32 {
-    if !(angle_rad.abs() < FAR_LIMIT_RAD) {
-        return if angle_rad.is_finite() { 0.0 } else { f32::NAN };
+    if !angle_rad.is_finite() {
+        return f32::NAN;
+    }
+    if angle_rad.abs() >= FAR_LIMIT_RAD {
+        return 0.0;
     }
     // Round to the nearest integer: below 2^22 turns, adding and subtracting 1.5 * 2^23 does it.
     let turns = (angle_rad * FRAC_1_TAU + ROUNDING_SHIFT) - ROUNDING_SHIFT;
@@ -146,7 +149,7 @@ fn atan_unit(t: f32) -> f32 {
 #[inline]
 pub fn abs_cos(angle_rad: f32) -> f32 {
     let mut x = angle_rad.abs();
-    if !(x <= PI) {
+    if x > PI || x.is_nan() {
         // Rare (a pitch angle lies within a half-turn): NaN stays NaN.
         x = wrap_pi_far(angle_rad).abs();
     }
