@@ -8,8 +8,8 @@ use nalgebra::Vector2;
 
 use crate::error::Error;
 use crate::formation::{
-    FormationParams, MAX_NEIGHBORS, NeighborInfo, NeighborTable, confinement_holds,
-    confinement_margin_m, formation_step,
+    FormationParams, FormationStep, MAX_NEIGHBORS, NeighborInfo, NeighborTable, confinement_holds,
+    confinement_margin_m, formation_step_into,
 };
 use crate::gvf::{
     Degenerate, DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics, normalize, track,
@@ -150,18 +150,14 @@ pub struct Vehicle {
     pub pitch_rad: f32,
 }
 
-/// `|value|` as its IEEE bit pattern. For non-negative floats the bit patterns are ordered like the
-/// values, and NaN and the infinities lie above every finite value, so one integer comparison checks
-/// "finite and within the limit".
-#[inline]
-fn magnitude_bits(value: f32) -> u32 {
-    value.to_bits() & 0x7fff_ffff
-}
-
-/// `true` when `value` is finite and `|value| <= limit`.
+/// `true` when `value` is finite and `|value| <= limit` (`limit` finite and non-negative).
+///
+/// For non-negative floats the bit patterns are ordered like the values, and NaN and the
+/// infinities lie above every finite value; shifting the sign bit out compares magnitudes, so one
+/// integer comparison checks "finite and within the limit".
 #[inline]
 fn finite_within(value: f32, limit: f32) -> bool {
-    magnitude_bits(value) <= magnitude_bits(limit)
+    value.to_bits() << 1 <= limit.to_bits() << 1
 }
 
 impl Vehicle {
@@ -618,7 +614,14 @@ impl State {
             timeout_ms: config.timeout_ms,
             phase_rate_rad_per_ms,
         };
-        let formation = formation_step(&self.table, theta_rad, &params, input.now_ms);
+        let mut formation = FormationStep::empty();
+        formation_step_into(
+            &self.table,
+            theta_rad,
+            &params,
+            input.now_ms,
+            &mut formation,
+        );
 
         // |e_ij| <= pi keeps r + u inside this interval; the clamp only absorbs f32 rounding.
         let margin_m = confinement_margin_m(config.gain_k, usize::from(formation.fresh_count));

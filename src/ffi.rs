@@ -92,17 +92,43 @@ fn run(body: impl FnOnce() -> Result<gvf_dcf_status, Refused>) -> gvf_dcf_status
     }
 }
 
-/// The one pointer check: `Some` when `ptr` is non-NULL and aligned for `T`.
+/// A pointer's address and the alignment its type needs, for [`check_pointers`].
+#[derive(Clone, Copy)]
+struct Pointer {
+    address: usize,
+    align_mask: usize,
+}
+
+impl Pointer {
+    #[inline(always)]
+    fn of<T>(ptr: *const T) -> Self {
+        Pointer {
+            address: ptr.addr(),
+            align_mask: core::mem::align_of::<T>() - 1,
+        }
+    }
+}
+
+/// The one pointer check: `Ok` when every pointer is non-NULL and aligned for its type
+/// (`align_of` is a power of two). The alignment bits of all of them are tested at once.
 #[inline(always)]
-fn checked<T>(ptr: *const T) -> Result<*const T, Refused> {
-    // Two integer tests, each a compare and a branch (`align_of` is a power of two).
-    let mask = core::mem::align_of::<T>() - 1;
-    let address = ptr.addr();
-    if address == 0 || address & mask != 0 {
+fn check_pointers<const N: usize>(pointers: [Pointer; N]) -> Result<(), Refused> {
+    let misaligned = pointers.iter().fold(0, |bits, pointer| {
+        bits | (pointer.address & pointer.align_mask)
+    });
+    let null = pointers.iter().any(|pointer| pointer.address == 0);
+    if null || misaligned != 0 {
         Err(Refused(GVF_DCF_STATUS_NULL_POINTER))
     } else {
-        Ok(ptr)
+        Ok(())
     }
+}
+
+/// [`check_pointers`] on one pointer.
+#[inline(always)]
+fn checked<T>(ptr: *const T) -> Result<*const T, Refused> {
+    check_pointers([Pointer::of(ptr)])?;
+    Ok(ptr)
 }
 
 /// Reads `*ptr` after the pointer check.
@@ -377,15 +403,17 @@ pub unsafe extern "C" fn gvf_dcf_step(
     output_out: *mut TickOutput,
 ) -> gvf_dcf_status {
     run(|| {
-        // SAFETY: writable per the contract, not accessed elsewhere during the call; every bit
-        // pattern is a valid `TickOutput` (plain data). Written only on success (step_into).
-        let out = unsafe { borrow_mut(output_out) }?;
-        // SAFETY: readable per the contract.
-        let state = unsafe { borrow(state) }?;
-        // SAFETY: readable per the contract.
-        let input = unsafe { read(input) }?;
-        // Written in place, field by field: no copy of the whole output.
-        let degenerate = state.step_into(&input, out)?;
+        check_pointers([
+            Pointer::of(state),
+            Pointer::of(input),
+            Pointer::of(output_out.cast_const()),
+        ])?;
+        // SAFETY: checked non-NULL and aligned; readable, and writable for the output, per the
+        // contract, and the output is not accessed elsewhere during the call. Every bit pattern
+        // is a valid value of these plain-data types. The output is written only on success
+        // (step_into), in place, field by field: no copy of the whole output.
+        let (state, input, out) = unsafe { (&*state, &*input, &mut *output_out) };
+        let degenerate = state.step_into(input, out)?;
         Ok(if degenerate.is_some() {
             GVF_DCF_STATUS_DEGENERATE
         } else {

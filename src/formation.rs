@@ -231,6 +231,17 @@ pub fn is_fresh(received_ms: u32, now_ms: u32, timeout_ms: u32) -> bool {
     now_ms.wrapping_sub(received_ms) <= timeout_ms
 }
 
+impl FormationStep {
+    /// No neighbour: no correction, no error, no phase received.
+    #[inline(always)]
+    pub fn empty() -> Self {
+        FormationStep {
+            ages_ms: [u32::MAX; MAX_NEIGHBORS],
+            ..FormationStep::default()
+        }
+    }
+}
+
 /// The formation law for an aircraft at phase `theta_i_rad` at `now_ms`.
 #[inline]
 pub fn formation_step(
@@ -239,10 +250,20 @@ pub fn formation_step(
     params: &FormationParams,
     now_ms: u32,
 ) -> FormationStep {
-    let mut step = FormationStep {
-        ages_ms: [u32::MAX; MAX_NEIGHBORS],
-        ..FormationStep::default()
-    };
+    let mut step = FormationStep::empty();
+    formation_step_into(table, theta_i_rad, params, now_ms, &mut step);
+    step
+}
+
+/// [`formation_step`] writing into `step`, which must be [`FormationStep::empty`].
+#[inline(always)]
+pub fn formation_step_into(
+    table: &NeighborTable,
+    theta_i_rad: f32,
+    params: &FormationParams,
+    now_ms: u32,
+    step: &mut FormationStep,
+) {
     let mut error_sum = 0.0;
     let mut neighbor_count = 0u8;
     let mut fresh_count = 0u8;
@@ -277,7 +298,6 @@ pub fn formation_step(
     step.neighbor_count = neighbor_count;
     step.fresh_count = fresh_count;
     step.u_m = -params.s * params.gain_k * error_sum;
-    step
 }
 
 #[cfg(test)]

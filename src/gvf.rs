@@ -142,7 +142,7 @@ pub struct Normalized {
 #[inline]
 pub fn normalize(v: Vector2<f32>) -> Option<Normalized> {
     let norm_sq = v.norm_squared();
-    if !norm_sq.is_normal() {
+    if !is_positive_normal(norm_sq) {
         return normalize_scaled(v);
     }
     let norm = sqrt(norm_sq);
@@ -152,6 +152,15 @@ pub fn normalize(v: Vector2<f32>) -> Option<Normalized> {
         norm,
         inverse_norm,
     })
+}
+
+/// `true` for a positive normal float (not zero, subnormal, infinite, NaN or negative): its bit
+/// pattern lies between the smallest positive normal's and the largest finite's, one unsigned
+/// comparison.
+#[inline]
+fn is_positive_normal(value: f32) -> bool {
+    let above_smallest = value.to_bits().wrapping_sub(f32::MIN_POSITIVE.to_bits());
+    above_smallest <= f32::MAX.to_bits() - f32::MIN_POSITIVE.to_bits()
 }
 
 /// [`normalize`] for vectors whose squared length is not a normal float.

@@ -27,56 +27,60 @@ pub fn checked_div(numerator: f32, denominator: f32) -> Option<f32> {
     }
 }
 
-/// Wraps an angle into `(-pi, pi]` `[rad]`.
+/// Wraps an angle into `(-pi, pi]` `[rad]`, without a branch in the usual case.
 ///
-/// Angles below `3 pi` in magnitude (a wrapped angle minus two others, as in a phase error) take one
-/// compare and at most one add or subtract, exactly; anything else takes an exact floating-point
-/// remainder. A non-finite input comes back non-finite.
+/// Subtracts the nearest whole number of turns: exactly for angles below `3 pi` in magnitude (a
+/// wrapped angle minus two others, as in a phase error: one turn at most, and `x - 2 pi` is exact
+/// there), within an ulp of the angle itself beyond. Ties at an odd multiple of `pi`, non-finite
+/// and huge angles take [`wrap_pi_far`]: a non-finite input comes back NaN.
 #[inline]
 pub fn wrap_pi(angle_rad: f32) -> f32 {
-    // Below three half-turns, one add or subtract lands in (-pi, pi] exactly (Sterbenz: the
-    // difference of two floats within a factor of two of each other is exact).
-    if angle_rad.abs() < THREE_PI {
-        if angle_rad > PI {
-            angle_rad - TAU
-        } else if angle_rad <= -PI {
-            angle_rad + TAU
-        } else {
-            angle_rad
-        }
+    let reduced = angle_rad - TAU * round_small(angle_rad * FRAC_1_TAU);
+    if reduced.abs() < PI {
+        reduced
     } else {
         wrap_pi_far(angle_rad)
     }
 }
 
-/// 3 pi `[rad]`, rounded down so that every angle below it takes the fast path of [`wrap_pi`] safely.
+/// `value` rounded to the nearest integer (ties to even) for `|value| < 2^22`: adding and subtracting
+/// 1.5 * 2^23 leaves no fraction bits. NaN stays NaN.
+#[inline]
+fn round_small(value: f32) -> f32 {
+    (value + ROUNDING_SHIFT) - ROUNDING_SHIFT
+}
+
+/// 3 pi `[rad]`, rounded down.
 const THREE_PI: f32 = 9.424_777;
 
-/// The slow path of [`wrap_pi`], for angles more than a turn outside `(-pi, pi]` `[rad]`.
+/// The slow path of [`wrap_pi`]: an angle at an odd multiple of `pi`, a non-finite or a huge one.
 ///
-/// Subtracts the nearest whole number of turns, with `2 pi` split in two parts (Cody and Waite) so
-/// that the product is exact up to about 65,000 turns. Beyond [`FAR_LIMIT_RAD`] (2^24 rad) the
-/// spacing of `f32` values exceeds two radians, so such a value carries no phase: it maps to 0. A
-/// non-finite angle comes back NaN.
+/// Below `3 pi` one add or subtract lands in `(-pi, pi]` exactly (Sterbenz: the difference of two
+/// floats within a factor of two of each other is exact). Beyond, the nearest whole number of turns
+/// is subtracted with `2 pi` split in two parts (Cody and Waite), the product exact up to about
+/// 65,000 turns. Beyond [`FAR_LIMIT_RAD`] (2^24 rad) the spacing of `f32` values exceeds two
+/// radians, so such a value carries no phase: it maps to 0. A non-finite angle comes back NaN.
 #[cold]
 #[inline(never)]
 fn wrap_pi_far(angle_rad: f32) -> f32 {
     if !angle_rad.is_finite() {
         return f32::NAN;
     }
-    if angle_rad.abs() >= FAR_LIMIT_RAD {
-        return 0.0;
-    }
-    // Round to the nearest integer: below 2^22 turns, adding and subtracting 1.5 * 2^23 does it.
-    let turns = (angle_rad * FRAC_1_TAU + ROUNDING_SHIFT) - ROUNDING_SHIFT;
-    let reduced = (angle_rad - turns * TAU_HI) - turns * TAU_LO;
-    // Within a few ulps of (-pi, pi]: one add or subtract finishes it.
-    if reduced > PI {
-        reduced - TAU
-    } else if reduced <= -PI {
-        reduced + TAU
+    let magnitude = angle_rad.abs();
+    let near = if magnitude < THREE_PI {
+        angle_rad
+    } else if magnitude < FAR_LIMIT_RAD {
+        let turns = round_small(angle_rad * FRAC_1_TAU);
+        (angle_rad - turns * TAU_HI) - turns * TAU_LO
     } else {
-        reduced
+        return 0.0;
+    };
+    if near > PI {
+        near - TAU
+    } else if near <= -PI {
+        near + TAU
+    } else {
+        near
     }
 }
 
@@ -281,9 +285,11 @@ mod tests {
         ] {
             let expected = f64::from(angle) - turns * tau;
             let wrapped = f64::from(wrap_pi(angle));
+            // Within an ulp of the angle itself (which is all an f32 angle of 1000 rad holds).
             let error = (wrapped - expected).abs();
+            let ulp = f64::from(angle.abs()) * f64::from(f32::EPSILON);
             assert!(
-                error < 2e-5,
+                error <= 1e-6 + ulp,
                 "wrap_pi({angle}) = {wrapped}, expected {expected}"
             );
         }
