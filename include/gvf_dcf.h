@@ -110,6 +110,9 @@ typedef struct gvf_dcf_state {
   uint8_t reserved[3];
   // Current configuration (always valid).
   struct gvf_dcf_config config;
+  // Derived from `config`: the rate at which neighbours' phases are predicted per metre per
+  // second of ground speed, `-s / (1000 r)` with prediction on, 0 with it off `[rad/ms / (m/s)]`.
+  float phase_rate_per_mps;
   // The neighbour table.
   struct gvf_dcf_neighbor_table table;
 } gvf_dcf_state;

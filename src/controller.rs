@@ -115,6 +115,17 @@ impl Config {
         self.command_gains().map(|_| ())
     }
 
+    /// The phase rate per unit ground speed, `-s / (1000 r)` `[rad/ms / (m/s)]` (a neighbour on the
+    /// nominal circle at speed `v` moves by `-s v / r` rad/s), or 0 with prediction off.
+    fn phase_rate_per_mps(&self) -> f32 {
+        let s = Direction::from_sign(self.direction).map_or(0.0, Direction::sign);
+        if self.predict_phase == 0 {
+            0.0
+        } else {
+            checked_div(-s, self.radius_m * 1000.0).unwrap_or(0.0)
+        }
+    }
+
     /// The tracker's gains, after [`Config::check_command_limits`].
     #[inline]
     fn command_gains(&self) -> Result<GvfGains, Error> {
@@ -451,6 +462,9 @@ pub struct State {
     reserved: [u8; 3],
     /// Current configuration (always valid).
     config: Config,
+    /// Derived from `config`: the rate at which neighbours' phases are predicted per metre per
+    /// second of ground speed, `-s / (1000 r)` with prediction on, 0 with it off `[rad/ms / (m/s)]`.
+    phase_rate_per_mps: f32,
     /// The neighbour table.
     table: NeighborTable,
 }
@@ -467,6 +481,7 @@ impl State {
             own_id,
             reserved: [0; 3],
             config: *config,
+            phase_rate_per_mps: config.phase_rate_per_mps(),
             table: NeighborTable::default(),
         })
     }
@@ -508,6 +523,7 @@ impl State {
             return Err(Error::Confinement);
         }
         self.config = *config;
+        self.phase_rate_per_mps = config.phase_rate_per_mps();
         Ok(())
     }
 
@@ -602,12 +618,8 @@ impl State {
         let offset = kinematics.position - center;
         let theta_rad = atan2(offset.y, offset.x);
         let velocity = normalize(kinematics.velocity);
-        let phase_rate_rad_per_ms = match velocity {
-            Some(velocity) if config.predict_phase != 0 => {
-                checked_div(-s * velocity.norm, config.radius_m * 1000.0).unwrap_or(0.0)
-            }
-            _ => 0.0,
-        };
+        let speed_mps = velocity.map_or(0.0, |velocity| velocity.norm);
+        let phase_rate_rad_per_ms = speed_mps * self.phase_rate_per_mps;
         let params = FormationParams {
             s,
             gain_k: config.gain_k,

@@ -17,7 +17,7 @@ int check_failures = 0;
 _Static_assert(sizeof(gvf_dcf_status) == 4, "status is an int32_t");
 _Static_assert(sizeof(gvf_dcf_config) == 36, "config layout");
 _Static_assert(sizeof(gvf_dcf_neighbor) == 16, "neighbour slot layout");
-_Static_assert(sizeof(gvf_dcf_state) == 44 + 16 * GVF_DCF_MAX_NEIGHBORS, "state layout");
+_Static_assert(sizeof(gvf_dcf_state) == 48 + 16 * GVF_DCF_MAX_NEIGHBORS, "state layout");
 _Static_assert(sizeof(gvf_dcf_vehicle) == 20, "vehicle layout");
 _Static_assert(sizeof(gvf_dcf_tick_input) == 32, "tick input layout");
 _Static_assert(sizeof(gvf_dcf_gvf_output) == 28, "gvf output layout");
