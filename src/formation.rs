@@ -265,21 +265,23 @@ pub fn formation_step_into(
     step: &mut FormationStep,
 ) {
     let mut error_sum = 0.0;
-    let mut neighbor_count = 0u8;
     let mut fresh_count = 0u8;
-    let rows = table
-        .slots
-        .iter()
-        .zip(step.errors_rad.iter_mut())
-        .zip(step.ages_ms.iter_mut())
-        .zip(step.fresh.iter_mut());
-    for (((slot, error), age_out), fresh) in rows {
+    let mut neighbor_count = MAX_NEIGHBORS as u8;
+    for i in 0..MAX_NEIGHBORS {
+        let (Some(slot), Some(error_out), Some(age_out), Some(fresh_out)) = (
+            table.slots.get(i),
+            step.errors_rad.get_mut(i),
+            step.ages_ms.get_mut(i),
+            step.fresh.get_mut(i),
+        ) else {
+            break;
+        };
         if slot.id == 0 {
             // Registered neighbours occupy the first slots (`register` fills the first free one and
             // only `clear` frees slots): the rest of the table is empty.
+            neighbor_count = i as u8;
             break;
         }
-        neighbor_count += 1;
         if slot.has_phase == 0 {
             continue;
         }
@@ -290,8 +292,8 @@ pub fn formation_step_into(
         }
         let predicted = slot.theta_rad + params.phase_rate_rad_per_ms * age_ms as f32;
         let e = phase_error(theta_i_rad, predicted, params.s, slot.sigma_rad);
-        *error = e;
-        *fresh = 1;
+        *error_out = e;
+        *fresh_out = 1;
         fresh_count += 1;
         error_sum += e;
     }
