@@ -150,11 +150,23 @@ fn atan_unit(t: f32) -> f32 {
 /// instructions a call); this takes about twenty. `|cos|` folds `[pi/2, pi]` onto `[0, pi/2]`
 /// (`|cos(x)| = cos(pi - x)`), where one polynomial holds; angles beyond a half-turn are wrapped
 /// first.
-#[inline]
+#[inline(always)]
 pub fn abs_cos(angle_rad: f32) -> f32 {
+    let x = angle_rad.abs();
+    // The usual case (a pitch angle) lies within a quarter-turn: no fold, no wrap.
+    if x <= FRAC_PI_2 {
+        cos_unit(x).abs()
+    } else {
+        abs_cos_far(angle_rad)
+    }
+}
+
+/// [`abs_cos`] beyond a quarter-turn (NaN stays NaN).
+#[cold]
+#[inline(never)]
+fn abs_cos_far(angle_rad: f32) -> f32 {
     let mut x = angle_rad.abs();
     if x > PI || x.is_nan() {
-        // Rare (a pitch angle lies within a half-turn): NaN stays NaN.
         x = wrap_pi_far(angle_rad).abs();
     }
     if x > FRAC_PI_2 {
@@ -186,45 +198,26 @@ pub fn sin_cos(angle_rad: f32) -> (f32, f32) {
     libm::sincosf(angle_rad)
 }
 
-/// Square root, correctly rounded: the FPU's `vsqrt.f32` on the Cortex-M4F, the `libm` crate's
-/// (correctly rounded, software) routine elsewhere, so both give the same bits.
+/// Square root, correctly rounded (IEEE 754 requires it of every implementation, so every target
+/// gives the same bits): the platform C library's `sqrtf`.
+///
+/// LLVM knows `sqrtf` and emits the FPU's instruction inline (`vsqrt.f32` on the Cortex-M4F,
+/// `sqrtss` on x86-64), calling the library only for a negative or NaN argument (to set `errno`);
+/// the `libm` crate's `sqrtf` would run a software loop on the Cortex-M4F instead. Host builds get
+/// `sqrtf` from the C library that `std` links; a flight image links the toolchain's `libm`
+/// (Paparazzi's do).
 #[inline]
 pub fn sqrt(value: f32) -> f32 {
-    #[cfg(all(target_arch = "arm", target_abi = "eabihf"))]
-    {
-        hardware_sqrt(value)
-    }
-    #[cfg(not(all(target_arch = "arm", target_abi = "eabihf")))]
-    {
-        libm::sqrtf(value)
-    }
+    platform::sqrtf(value)
 }
 
-/// `vsqrt.f32`: every hard-float Arm FPU has it; the `libm` crate would run a software loop instead.
-///
-/// Operands go through core registers and `s15` is saved and restored around the instruction, because
-/// Rust offers the FPU register class only with the `vfp2` feature (double precision), which the
-/// Cortex-M4F lacks.
-#[cfg(all(target_arch = "arm", target_abi = "eabihf"))]
 #[allow(unsafe_code)]
-#[inline]
-fn hardware_sqrt(value: f32) -> f32 {
-    let bits: u32;
-    // SAFETY: the instructions touch only the two named core registers and s15, which they restore;
-    // no memory, no stack.
-    unsafe {
-        core::arch::asm!(
-            "vmov {saved}, s15",
-            "vmov s15, {x}",
-            "vsqrt.f32 s15, s15",
-            "vmov {x}, s15",
-            "vmov s15, {saved}",
-            x = inout(reg) value.to_bits() => bits,
-            saved = out(reg) _,
-            options(pure, nomem, nostack)
-        );
+mod platform {
+    // SAFETY: `sqrtf` is the C standard library's, with this signature on every target; it reads
+    // and writes no memory of ours (only `errno`, for a negative or NaN argument).
+    unsafe extern "C" {
+        pub safe fn sqrtf(value: f32) -> f32;
     }
-    f32::from_bits(bits)
 }
 
 /// `value` limited to `[low, high]`; a NaN `value` stays NaN (for the caller's finiteness check).
