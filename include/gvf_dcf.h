@@ -143,7 +143,7 @@ typedef struct gvf_dcf_vehicle {
   float velocity_east_mps;
   // Ground velocity north `[m/s]` (`stateGetSpeedEnu_f()->y`, or `v cos(course)`).
   float velocity_north_mps;
-  // Pitch `[rad]`.
+  // Pitch, in `[-pi/2, pi/2]` (Paparazzi's Euler pitch) `[rad]`.
   float pitch_rad;
 } gvf_dcf_vehicle;
 

@@ -12,11 +12,11 @@ use crate::formation::{
     confinement_margin_m, formation_step_into,
 };
 use crate::gvf::{
-    Degenerate, DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics, normalize, track,
-    track_circle,
+    Degenerate, DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics, normalize_bounded,
+    track_circle, track_with_velocity,
 };
 use crate::level_set::{Ellipse, MIN_AXIS_M};
-use crate::math::{all_finite, atan2, checked_div, clamp};
+use crate::math::{all_finite, atan2, checked_div};
 
 /// Largest nominal radius accepted `[m]`.
 pub const MAX_RADIUS_M: f32 = 10_000.0;
@@ -32,6 +32,9 @@ pub const MAX_TIMEOUT_MS: u32 = 600_000;
 pub const MAX_POSITION_M: f32 = 100_000.0;
 /// Largest magnitude of a ground-velocity component accepted `[m/s]`.
 pub const MAX_SPEED_MPS: f32 = 1_000.0;
+/// Largest magnitude of the pitch accepted: a quarter-turn, the range of the Euler pitch angle that
+/// Paparazzi's state interface gives (`stateGetNedToBodyEulers_f()->theta`) `[rad]`.
+pub const MAX_PITCH_RAD: f32 = core::f32::consts::FRAC_PI_2;
 
 /// Marks an initialised [`State`] (`"GVFD"`).
 const STATE_MAGIC: u32 = 0x4756_4644;
@@ -157,7 +160,7 @@ pub struct Vehicle {
     pub velocity_east_mps: f32,
     /// Ground velocity north `[m/s]` (`stateGetSpeedEnu_f()->y`, or `v cos(course)`).
     pub velocity_north_mps: f32,
-    /// Pitch `[rad]`.
+    /// Pitch, in `[-pi/2, pi/2]` (Paparazzi's Euler pitch) `[rad]`.
     pub pitch_rad: f32,
 }
 
@@ -177,7 +180,9 @@ impl Vehicle {
             & finite_within(self.position_north_m, MAX_POSITION_M)
             & finite_within(self.velocity_east_mps, MAX_SPEED_MPS)
             & finite_within(self.velocity_north_mps, MAX_SPEED_MPS)
-            & finite_within(self.pitch_rad, f32::MAX);
+            // A float comparison (NaN fails it), the one the roll's cosine makes again: the
+            // compiler merges the two.
+            & (self.pitch_rad.abs() <= MAX_PITCH_RAD);
         if !in_limits {
             return Err(self.refusal());
         }
@@ -378,7 +383,7 @@ pub fn gvf_circle(
     }
     let kinematics = vehicle.validate()?;
     let inv_radius_sq = inverse_square(radius_m).ok_or(Error::InvalidConfig)?;
-    let velocity = normalize(kinematics.velocity);
+    let velocity = normalize_bounded(kinematics.velocity);
     tracked_output(track_circle(
         kinematics.position - center,
         inv_radius_sq,
@@ -407,7 +412,8 @@ pub fn gvf_ellipse(
     let kinematics = vehicle.validate()?;
     let set = Ellipse::new(center, ellipse.a_m, ellipse.b_m, ellipse.alpha_rad)
         .ok_or(Error::InvalidConfig)?;
-    tracked_output(track(&set, &gains, &kinematics))
+    let velocity = normalize_bounded(kinematics.velocity);
+    tracked_output(track_with_velocity(&set, &gains, &kinematics, velocity))
 }
 
 /// Input of one navigation tick.
@@ -617,7 +623,7 @@ impl State {
 
         let offset = kinematics.position - center;
         let theta_rad = atan2(offset.y, offset.x);
-        let velocity = normalize(kinematics.velocity);
+        let velocity = normalize_bounded(kinematics.velocity);
         let speed_mps = velocity.map_or(0.0, |velocity| velocity.norm);
         let phase_rate_rad_per_ms = speed_mps * self.phase_rate_per_mps;
         let params = FormationParams {
@@ -635,13 +641,14 @@ impl State {
             &mut formation,
         );
 
-        // |e_ij| <= pi keeps r + u inside this interval; the clamp only absorbs f32 rounding.
-        let margin_m = confinement_margin_m(config.gain_k, usize::from(formation.fresh_count));
-        let radius_command_m = clamp(
-            config.radius_m + formation.u_m,
-            config.radius_m - margin_m,
-            config.radius_m + margin_m,
-        );
+        // |e_ij| <= pi keeps |u| <= pi k N, so r + u stays in [r - pi k N, r + pi k N]; the clamp
+        // only absorbs f32 rounding (a NaN u passes and is refused below).
+        let mut u_m = formation.u_m;
+        if u_m.abs() > confinement_margin_m(config.gain_k, usize::from(formation.fresh_count)) {
+            u_m = confinement_margin_m(config.gain_k, usize::from(formation.fresh_count))
+                .copysign(u_m);
+        }
+        let radius_command_m = config.radius_m + u_m;
         // A radius below 1 m or not finite (only a state overwritten by hand can give one) is
         // refused here.
         let inv_radius_sq = inverse_square(radius_command_m).ok_or(Error::OutOfRange)?;
@@ -655,7 +662,7 @@ impl State {
         // Field by field: each piece is small enough to be copied inline (no memcpy call).
         output.gvf = tracked.output;
         output.radius_command_m = radius_command_m;
-        output.formation_u_m = formation.u_m;
+        output.formation_u_m = u_m;
         output.theta_rad = theta_rad;
         output.neighbor_error_rad = formation.errors_rad;
         output.neighbor_age_ms = formation.ages_ms;

@@ -154,6 +154,20 @@ pub fn normalize(v: Vector2<f32>) -> Option<Normalized> {
     })
 }
 
+/// [`normalize`] for a vector short enough that its squared length cannot overflow (components
+/// below 1e18 in magnitude, as every validated input is): no rescaling. A vector whose squared
+/// length underflows is far below the epsilon either way, so the result is the same.
+#[inline]
+pub fn normalize_bounded(v: Vector2<f32>) -> Option<Normalized> {
+    let norm = sqrt(v.norm_squared());
+    let inverse_norm = checked_div(1.0, norm)?;
+    Some(Normalized {
+        unit: v * inverse_norm,
+        norm,
+        inverse_norm,
+    })
+}
+
 /// `true` for a positive normal float (not zero, subnormal, infinite, NaN or negative): its bit
 /// pattern lies between the smallest positive normal's and the largest finite's, one unsigned
 /// comparison.

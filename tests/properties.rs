@@ -13,6 +13,8 @@ use proptest::prelude::*;
 
 const MAX_POSITION_M: f32 = 100_000.0;
 const MAX_SPEED_MPS: f32 = 1_000.0;
+/// Largest pitch accepted (the Euler pitch range) [rad].
+const MAX_PITCH_RAD: f32 = std::f32::consts::FRAC_PI_2;
 
 /// A valid configuration together with a neighbour count it can hold.
 fn config_and_count() -> impl Strategy<Value = (Config, usize)> {
@@ -68,7 +70,7 @@ fn tick_input() -> impl Strategy<Value = TickInput> {
         -MAX_POSITION_M..=MAX_POSITION_M,
         speed_component(),
         speed_component(),
-        -1.0e6f32..1.0e6,
+        -MAX_PITCH_RAD..=MAX_PITCH_RAD,
         -MAX_POSITION_M..=MAX_POSITION_M,
         -MAX_POSITION_M..=MAX_POSITION_M,
         any::<u32>(),

@@ -39,7 +39,7 @@ const MIN_AXIS_M: f32 = 1.0;
 // ------------------------------------------------------------------------------------------------
 
 /// Interesting floats: non-finite, signed zeros, subnormals, extremes and the documented limits.
-pub const SPECIAL_FLOATS: [f32; 32] = [
+pub const SPECIAL_FLOATS: [f32; 34] = [
     f32::NAN,
     f32::INFINITY,
     f32::NEG_INFINITY,
@@ -58,6 +58,8 @@ pub const SPECIAL_FLOATS: [f32; 32] = [
     1.0e-6,
     9.9999994e-7,
     PI,
+    std::f32::consts::FRAC_PI_2,
+    1.570_796_5,
     -PI,
     std::f32::consts::TAU,
     1.5,
@@ -407,13 +409,15 @@ impl VehicleIn {
         ]
     }
 
-    /// Finite, positions within 100 km and velocities within 1000 m/s.
+    /// Finite, positions within 100 km, velocities within 1000 m/s and the pitch within a
+    /// quarter-turn.
     fn in_range(&self) -> bool {
         self.floats().iter().all(|x| x.is_finite())
             && self.east.0.abs() <= 100_000.0
             && self.north.0.abs() <= 100_000.0
             && self.v_east.0.abs() <= 1000.0
             && self.v_north.0.abs() <= 1000.0
+            && self.pitch.0.abs() <= std::f32::consts::FRAC_PI_2
     }
 }
 

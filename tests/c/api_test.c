@@ -259,6 +259,15 @@ static void test_step(void) {
   bad = input;
   bad.vehicle.velocity_east_mps = 5000.0f;
   CHECK_STATUS(gvf_dcf_step(&state, &bad, &untouched), GVF_DCF_STATUS_OUT_OF_RANGE);
+  bad = input;
+  bad.vehicle.pitch_rad = 1.6f; /* beyond the Euler pitch range [-pi/2, pi/2] */
+  CHECK_STATUS(gvf_dcf_step(&state, &bad, &untouched), GVF_DCF_STATUS_OUT_OF_RANGE);
+  bad.vehicle.pitch_rad = -1.5707964f; /* the range's own end is accepted */
+  CHECK_STATUS(gvf_dcf_step(&state, &bad, &output), GVF_DCF_STATUS_OK);
+  CHECK(output.gvf.roll_setpoint_rad == 0.7f || output.gvf.roll_setpoint_rad == -0.7f ||
+            output.gvf.roll_setpoint_rad == 0.0f,
+        "at a vertical pitch the roll is the limit towards the turn (or level), got %g",
+        (double)output.gvf.roll_setpoint_rad);
   CHECK_STATUS(gvf_dcf_step(NULL, &input, &untouched), GVF_DCF_STATUS_NULL_POINTER);
   CHECK_STATUS(gvf_dcf_step(&state, NULL, &untouched), GVF_DCF_STATUS_NULL_POINTER);
   CHECK_STATUS(gvf_dcf_step(&state, &input, NULL), GVF_DCF_STATUS_NULL_POINTER);
