@@ -189,16 +189,15 @@ typedef struct gvf_dcf_tick_output {
   float theta_rad;
   // Error to each neighbour, slot by slot; 0 where the neighbour is not fresh `[rad]`.
   float neighbor_error_rad[GVF_DCF_MAX_NEIGHBORS];
-  // Age of each neighbour's last phase; `UINT32_MAX` where none arrived yet `[ms]`.
-  uint32_t neighbor_age_ms[GVF_DCF_MAX_NEIGHBORS];
-  // 1 where the neighbour's phase was fresh and used, else 0.
-  uint8_t neighbor_fresh[GVF_DCF_MAX_NEIGHBORS];
+  // Bit `i` (`1 << i`) set where the neighbour in table slot `i` was fresh and used. Ages and
+  // phases are in `gvf_dcf_get_neighbor`.
+  uint8_t neighbor_fresh_mask;
   // Number of fresh neighbours used this tick.
   uint8_t fresh_count;
   // Number of registered neighbours.
   uint8_t neighbor_count;
   // Padding, always zero.
-  uint8_t reserved[2];
+  uint8_t reserved;
 } gvf_dcf_tick_output;
 
 // Gains of a plain GVF orbit (no formation).

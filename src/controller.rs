@@ -8,7 +8,7 @@ use nalgebra::Vector2;
 
 use crate::error::Error;
 use crate::formation::{
-    FormationParams, FormationStep, MAX_NEIGHBORS, NeighborInfo, NeighborTable, confinement_holds,
+    FormationParams, MAX_NEIGHBORS, NeighborInfo, NeighborTable, confinement_holds,
     confinement_margin_m, formation_step_into,
 };
 use crate::gvf::{
@@ -444,16 +444,15 @@ pub struct TickOutput {
     pub theta_rad: f32,
     /// Error to each neighbour, slot by slot; 0 where the neighbour is not fresh `[rad]`.
     pub neighbor_error_rad: [f32; MAX_NEIGHBORS],
-    /// Age of each neighbour's last phase; `UINT32_MAX` where none arrived yet `[ms]`.
-    pub neighbor_age_ms: [u32; MAX_NEIGHBORS],
-    /// 1 where the neighbour's phase was fresh and used, else 0.
-    pub neighbor_fresh: [u8; MAX_NEIGHBORS],
+    /// Bit `i` (`1 << i`) set where the neighbour in table slot `i` was fresh and used. Ages and
+    /// phases are in `gvf_dcf_get_neighbor`.
+    pub neighbor_fresh_mask: u8,
     /// Number of fresh neighbours used this tick.
     pub fresh_count: u8,
     /// Number of registered neighbours.
     pub neighbor_count: u8,
     /// Padding, always zero.
-    pub reserved: [u8; 2],
+    pub reserved: u8,
 }
 
 /// The formation controller's state, owned by the caller (one per aircraft).
@@ -632,13 +631,13 @@ impl State {
             timeout_ms: config.timeout_ms,
             phase_rate_rad_per_ms,
         };
-        let mut formation = FormationStep::empty();
-        formation_step_into(
+        let mut errors_rad = [0.0; MAX_NEIGHBORS];
+        let formation = formation_step_into(
             &self.table,
             theta_rad,
             &params,
             input.now_ms,
-            &mut formation,
+            &mut errors_rad,
         );
 
         // |e_ij| <= pi keeps |u| <= pi k N, so r + u stays in [r - pi k N, r + pi k N]; the clamp
@@ -664,12 +663,11 @@ impl State {
         output.radius_command_m = radius_command_m;
         output.formation_u_m = u_m;
         output.theta_rad = theta_rad;
-        output.neighbor_error_rad = formation.errors_rad;
-        output.neighbor_age_ms = formation.ages_ms;
-        output.neighbor_fresh = formation.fresh;
+        output.neighbor_error_rad = errors_rad;
+        output.neighbor_fresh_mask = formation.fresh_mask;
         output.fresh_count = formation.fresh_count;
         output.neighbor_count = formation.neighbor_count;
-        output.reserved = [0; 2];
+        output.reserved = 0;
         Ok(tracked.degenerate)
     }
 }

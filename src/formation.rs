@@ -206,10 +206,8 @@ pub struct FormationStep {
     pub u_m: f32,
     /// Error `e_ij` to each fresh neighbour, 0 for the others `[rad]`.
     pub errors_rad: [f32; MAX_NEIGHBORS],
-    /// Age of each neighbour's last phase, `u32::MAX` before the first `[ms]`.
-    pub ages_ms: [u32; MAX_NEIGHBORS],
-    /// 1 where the neighbour's phase is fresh (used), else 0.
-    pub fresh: [u8; MAX_NEIGHBORS],
+    /// Bit `i` set where the neighbour in slot `i` is fresh (used).
+    pub fresh_mask: u8,
     /// Number of fresh neighbours.
     pub fresh_count: u8,
     /// Number of registered neighbours.
@@ -231,15 +229,17 @@ pub fn is_fresh(received_ms: u32, now_ms: u32, timeout_ms: u32) -> bool {
     now_ms.wrapping_sub(received_ms) <= timeout_ms
 }
 
-impl FormationStep {
-    /// No neighbour: no correction, no error, no phase received.
-    #[inline(always)]
-    pub fn empty() -> Self {
-        FormationStep {
-            ages_ms: [u32::MAX; MAX_NEIGHBORS],
-            ..FormationStep::default()
-        }
-    }
+/// The sums of one formation step (the part of [`FormationStep`] that is not slot by slot).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FormationTotals {
+    /// Radius correction `u = -s k sum(e_ij)` over the fresh neighbours `[m]`.
+    pub u_m: f32,
+    /// Bit `i` set where the neighbour in slot `i` is fresh (used).
+    pub fresh_mask: u8,
+    /// Number of fresh neighbours.
+    pub fresh_count: u8,
+    /// Number of registered neighbours.
+    pub neighbor_count: u8,
 }
 
 /// The formation law for an aircraft at phase `theta_i_rad` at `now_ms`.
@@ -250,30 +250,33 @@ pub fn formation_step(
     params: &FormationParams,
     now_ms: u32,
 ) -> FormationStep {
-    let mut step = FormationStep::empty();
-    formation_step_into(table, theta_i_rad, params, now_ms, &mut step);
-    step
+    let mut errors_rad = [0.0; MAX_NEIGHBORS];
+    let totals = formation_step_into(table, theta_i_rad, params, now_ms, &mut errors_rad);
+    FormationStep {
+        u_m: totals.u_m,
+        errors_rad,
+        fresh_mask: totals.fresh_mask,
+        fresh_count: totals.fresh_count,
+        neighbor_count: totals.neighbor_count,
+    }
 }
 
-/// [`formation_step`] writing into `step`, which must be [`FormationStep::empty`].
+/// [`formation_step`] writing the error of each fresh neighbour into `errors_rad` (slot by slot;
+/// the other entries are left as they are: pass zeros) and returning the sums.
 #[inline(always)]
 pub fn formation_step_into(
     table: &NeighborTable,
     theta_i_rad: f32,
     params: &FormationParams,
     now_ms: u32,
-    step: &mut FormationStep,
-) {
+    errors_rad: &mut [f32; MAX_NEIGHBORS],
+) -> FormationTotals {
     let mut error_sum = 0.0;
     let mut fresh_count = 0u8;
     let mut neighbor_count = MAX_NEIGHBORS as u8;
+    let mut fresh_mask = 0u8;
     for i in 0..MAX_NEIGHBORS {
-        let (Some(slot), Some(error_out), Some(age_out), Some(fresh_out)) = (
-            table.slots.get(i),
-            step.errors_rad.get_mut(i),
-            step.ages_ms.get_mut(i),
-            step.fresh.get_mut(i),
-        ) else {
+        let (Some(slot), Some(error_out)) = (table.slots.get(i), errors_rad.get_mut(i)) else {
             break;
         };
         if slot.id == 0 {
@@ -286,20 +289,22 @@ pub fn formation_step_into(
             continue;
         }
         let age_ms = now_ms.wrapping_sub(slot.received_ms);
-        *age_out = age_ms;
         if age_ms > params.timeout_ms {
             continue;
         }
         let predicted = slot.theta_rad + params.phase_rate_rad_per_ms * age_ms as f32;
         let e = phase_error(theta_i_rad, predicted, params.s, slot.sigma_rad);
         *error_out = e;
-        *fresh_out = 1;
+        fresh_mask |= 1 << i;
         fresh_count += 1;
         error_sum += e;
     }
-    step.neighbor_count = neighbor_count;
-    step.fresh_count = fresh_count;
-    step.u_m = -params.s * params.gain_k * error_sum;
+    FormationTotals {
+        u_m: -params.s * params.gain_k * error_sum,
+        fresh_mask,
+        fresh_count,
+        neighbor_count,
+    }
 }
 
 #[cfg(test)]
@@ -346,7 +351,7 @@ mod tests {
             step.errors_rad[0]
         );
         assert!((step.u_m - 2.0).abs() < 1e-5, "u {}", step.u_m);
-        assert_eq!(step.ages_ms[0], 200);
+        assert_eq!(step.fresh_mask, 0b1);
     }
 
     #[test]
@@ -383,8 +388,8 @@ mod tests {
         table.receive_phase(2, 0.0, 0).expect("known");
         table.receive_phase(3, 0.0, 2000).expect("known");
         let step = formation_step(&table, 0.3, &params(-1.0), 2000);
-        assert_eq!(step.fresh, [0, 1, 0, 0, 0, 0, 0, 0]);
-        assert_eq!(step.ages_ms[0], 2000);
+        assert_eq!(step.fresh_mask, 0b10);
+        assert_eq!(table.info(0, 2000).expect("registered").age_ms, 2000);
         assert_eq!(step.errors_rad[0], 0.0);
         assert!((step.u_m - 3.0).abs() < 1e-5);
     }
@@ -393,10 +398,8 @@ mod tests {
     fn given_a_neighbour_never_heard_when_stepping_then_its_age_is_max() {
         let table = table_with(&[(2, 0.0)]);
         let step = formation_step(&table, 0.3, &params(-1.0), 5);
-        assert_eq!(
-            (step.ages_ms[0], step.fresh[0], step.neighbor_count),
-            (u32::MAX, 0, 1)
-        );
+        assert_eq!((step.fresh_mask, step.neighbor_count), (0, 1));
+        assert_eq!(table.info(0, 5).expect("registered").age_ms, u32::MAX);
     }
 
     #[test]
@@ -404,8 +407,12 @@ mod tests {
         let mut table = table_with(&[(2, 0.0)]);
         table.receive_phase(2, 0.0, u32::MAX - 99).expect("known");
         let step = formation_step(&table, 0.1, &params(-1.0), 100);
-        assert_eq!(step.ages_ms[0], 200, "age across the wrap");
-        assert_eq!(step.fresh[0], 1);
+        assert_eq!(
+            table.info(0, 100).expect("registered").age_ms,
+            200,
+            "age across the wrap"
+        );
+        assert_eq!(step.fresh_mask, 0b1, "fresh across the wrap");
         assert!(is_fresh(u32::MAX, 5, 10) && !is_fresh(u32::MAX - 20, 5, 10));
     }
 

@@ -259,7 +259,8 @@ fn formation_tick_matches_the_f64_reference() {
         for (slot, &(sigma, theta_j, age)) in table.iter().enumerate() {
             if age > config.timeout_ms {
                 assert_eq!(
-                    out.neighbor_fresh[slot], 0,
+                    out.neighbor_fresh_mask & (1 << slot),
+                    0,
                     "case {case}: slot {slot} is stale"
                 );
                 continue;
@@ -272,7 +273,11 @@ fn formation_tick_matches_the_f64_reference() {
                 "neighbour error",
                 case,
             );
-            assert_eq!(out.neighbor_age_ms[slot], age, "case {case}: age");
+            assert_ne!(
+                out.neighbor_fresh_mask & (1 << slot),
+                0,
+                "case {case}: slot {slot} is fresh"
+            );
             error_sum += e;
         }
         let u = -s * f64::from(config.gain_k) * error_sum;

@@ -2083,21 +2083,34 @@ impl Harness {
             o.fresh_count,
             o.neighbor_count
         );
-        ensure!(op, o.reserved == [0; 2], "reserved {:?}", o.reserved);
+        ensure!(op, o.reserved == 0, "reserved {:?}", o.reserved);
+        ensure!(
+            op,
+            usize::from(o.neighbor_fresh_mask) < 1 << usize::from(o.neighbor_count),
+            "fresh mask {:#x} beyond {} neighbours",
+            o.neighbor_fresh_mask,
+            o.neighbor_count
+        );
         let mut fresh = 0;
         let mut sum = 0.0f64;
         for i in 0..MAX_NEIGHBORS {
-            let (e, f) = (o.neighbor_error_rad[i], o.neighbor_fresh[i]);
-            ensure!(op, f <= 1, "fresh flag {f}");
+            let (e, f) = (
+                o.neighbor_error_rad[i],
+                o.neighbor_fresh_mask & (1 << i) != 0,
+            );
             ensure!(op, angle_ok(e), "error {e} outside (-pi, pi]");
-            if f == 1 {
+            if f {
                 fresh += 1;
                 sum += f64::from(e);
+                let mut info: NeighborInfo = sentinel();
+                // SAFETY: valid pointers to live values.
+                let st =
+                    unsafe { gvf_dcf_get_neighbor(&self.state, i as u32, input.now_ms, &mut info) };
                 ensure!(
                     op,
-                    o.neighbor_age_ms[i] <= config.timeout_ms,
-                    "fresh neighbour {i} aged {} ms",
-                    o.neighbor_age_ms[i]
+                    st == GVF_DCF_STATUS_OK && info.age_ms <= config.timeout_ms,
+                    "fresh neighbour {i}: status {st}, aged {} ms",
+                    info.age_ms
                 );
             } else {
                 ensure!(op, e == 0.0, "error {e} for a neighbour not used");
@@ -2113,22 +2126,16 @@ impl Harness {
             o.formation_u_m
         );
         if let Some(m) = &self.model {
-            // Ages and freshness slot by slot; the commanded radius r + u, clamped.
+            // Freshness slot by slot; the commanded radius r + u, clamped.
             for i in 0..MAX_NEIGHBORS {
                 let received = m.neighbors.get(i).and_then(|&(_, r)| r);
                 let age = received.map_or(u32::MAX, |r| input.now_ms.wrapping_sub(r));
-                ensure!(
-                    op,
-                    o.neighbor_age_ms[i] == age,
-                    "slot {i} age {} expected {age}",
-                    o.neighbor_age_ms[i]
-                );
                 let expect_fresh = received.is_some() && age <= config.timeout_ms;
+                let fresh = o.neighbor_fresh_mask & (1 << i) != 0;
                 ensure!(
                     op,
-                    (o.neighbor_fresh[i] == 1) == expect_fresh,
-                    "slot {i} fresh {} expected {expect_fresh}",
-                    o.neighbor_fresh[i]
+                    fresh == expect_fresh,
+                    "slot {i} fresh {fresh} expected {expect_fresh}"
                 );
             }
             let fresh_margin =

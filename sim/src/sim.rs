@@ -673,7 +673,7 @@ impl Sim {
                     ac.theta_rad = tracked.output.theta_rad;
                     let out = &tracked.output;
                     for (slot, e) in ac.onboard_errors_rad.iter_mut().enumerate() {
-                        *e = if out.neighbor_fresh[slot] != 0 {
+                        *e = if out.neighbor_fresh_mask & (1 << slot) != 0 {
                             out.neighbor_error_rad[slot]
                         } else {
                             f32::NAN

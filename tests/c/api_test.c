@@ -21,7 +21,7 @@ _Static_assert(sizeof(gvf_dcf_state) == 48 + 16 * GVF_DCF_MAX_NEIGHBORS, "state 
 _Static_assert(sizeof(gvf_dcf_vehicle) == 20, "vehicle layout");
 _Static_assert(sizeof(gvf_dcf_tick_input) == 32, "tick input layout");
 _Static_assert(sizeof(gvf_dcf_gvf_output) == 28, "gvf output layout");
-_Static_assert(sizeof(gvf_dcf_tick_output) == 44 + 9 * GVF_DCF_MAX_NEIGHBORS, "tick output layout");
+_Static_assert(sizeof(gvf_dcf_tick_output) == 44 + 4 * GVF_DCF_MAX_NEIGHBORS, "tick output layout");
 _Static_assert(sizeof(gvf_dcf_neighbor_info) == 16, "neighbour info layout");
 _Static_assert(sizeof(gvf_dcf_gvf_params) == 16, "gvf params layout");
 _Static_assert(sizeof(gvf_dcf_ellipse) == 20, "ellipse layout");
@@ -233,12 +233,15 @@ static void test_step(void) {
   CHECK_STATUS(gvf_dcf_step(&state, &input, &output), GVF_DCF_STATUS_OK);
   CHECK_CLOSE(output.neighbor_error_rad[0], -0.3, 1e-6, 0.0);
   CHECK_CLOSE(output.radius_command_m, 83.0, 1e-4, 0.0);
-  CHECK(output.fresh_count == 1 && output.neighbor_fresh[0] == 1 && output.neighbor_age_ms[0] == 0, "fresh");
+  CHECK(output.fresh_count == 1 && output.neighbor_fresh_mask == 0x01, "fresh");
 
   /* Stale after the timeout: left out. */
   input.now_ms = 1000 + 1501;
   CHECK_STATUS(gvf_dcf_step(&state, &input, &output), GVF_DCF_STATUS_OK);
-  CHECK(output.fresh_count == 0 && output.neighbor_age_ms[0] == 1501, "stale, age %u", (unsigned)output.neighbor_age_ms[0]);
+  CHECK(output.fresh_count == 0 && output.neighbor_fresh_mask == 0, "stale");
+  gvf_dcf_neighbor_info info;
+  CHECK_STATUS(gvf_dcf_get_neighbor(&state, 0, input.now_ms, &info), GVF_DCF_STATUS_OK);
+  CHECK(info.age_ms == 1501, "stale, age %u", (unsigned)info.age_ms);
   CHECK_CLOSE(output.radius_command_m, 80.0, 0.0, 0.0);
 
   /* Bad inputs: nothing written. */

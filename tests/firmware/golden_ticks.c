@@ -112,11 +112,8 @@ int main(void)
             for (int j = 0; j < GVF_DCF_MAX_NEIGHBORS; j++) {
                 snprintf(name, sizeof name, "e%d", j);
                 put_f(c, t, name, out.neighbor_error_rad[j]);
-                snprintf(name, sizeof name, "age%d", j);
-                put_u(c, t, name, out.neighbor_age_ms[j]);
-                snprintf(name, sizeof name, "fresh%d", j);
-                put_u(c, t, name, out.neighbor_fresh[j]);
             }
+            put_u(c, t, "fresh_mask", out.neighbor_fresh_mask);
             put_u(c, t, "counts", (uint32_t)out.fresh_count | ((uint32_t)out.neighbor_count << 8));
         }
     }
