@@ -79,9 +79,25 @@ pub fn confinement_margin_m(gain_k: f32, neighbors: usize) -> f32 {
 }
 
 impl NeighborTable {
+    /// The slots for the configuration calls (register, receive, count), behind a length the
+    /// compiler cannot see: the scans stay loops instead of being unrolled eight times (they run
+    /// when a message arrives, not per tick; the tick's loop is `formation_step_into`).
+    #[inline(always)]
+    fn scan(&self) -> &[Neighbor] {
+        let len = core::hint::black_box(MAX_NEIGHBORS);
+        self.slots.get(..len).unwrap_or(&[])
+    }
+
+    /// [`NeighborTable::scan`], mutable.
+    #[inline(always)]
+    fn scan_mut(&mut self) -> &mut [Neighbor] {
+        let len = core::hint::black_box(MAX_NEIGHBORS);
+        self.slots.get_mut(..len).unwrap_or(&mut [])
+    }
+
     /// Number of registered neighbours.
     pub fn len(&self) -> usize {
-        self.slots.iter().filter(|slot| slot.id != 0).count()
+        self.scan().iter().filter(|slot| slot.id != 0).count()
     }
 
     /// `true` when no neighbour is registered.
@@ -116,22 +132,27 @@ impl NeighborTable {
             return Err(Error::NotFinite);
         }
         let sigma_rad = wrap_pi(sigma_rad);
-        if let Some(slot) = self.slots.iter_mut().find(|slot| slot.id == id) {
-            slot.sigma_rad = sigma_rad;
-            return Ok(());
+        // One pass: the neighbour's own slot, or the count and the first free slot.
+        let mut count = 0;
+        let mut free = None;
+        for slot in self.scan_mut() {
+            if slot.id == id {
+                slot.sigma_rad = sigma_rad;
+                return Ok(());
+            }
+            if slot.id != 0 {
+                count += 1;
+            } else if free.is_none() {
+                free = Some(slot);
+            }
         }
-        let count = self.len();
         if count >= max_neighbors.min(MAX_NEIGHBORS) {
             return Err(Error::TableFull);
         }
         if !confinement_holds(radius_m, gain_k, count + 1) {
             return Err(Error::Confinement);
         }
-        let slot = self
-            .slots
-            .iter_mut()
-            .find(|slot| slot.id == 0)
-            .ok_or(Error::TableFull)?;
+        let slot = free.ok_or(Error::TableFull)?;
         *slot = Neighbor {
             id,
             sigma_rad,
@@ -146,7 +167,7 @@ impl NeighborTable {
             return Err(Error::NotFinite);
         }
         let slot = self
-            .slots
+            .scan_mut()
             .iter_mut()
             .find(|slot| id != 0 && slot.id == id)
             .ok_or(Error::UnknownNeighbor)?;
