@@ -16,7 +16,7 @@ use crate::gvf::{
     track_circle, track_with_velocity,
 };
 use crate::level_set::{Ellipse, MIN_AXIS_M};
-use crate::math::{all_finite, atan2, checked_div};
+use crate::math::{all_finite, atan2, checked_div, sqrt};
 
 /// Largest nominal radius accepted `[m]`.
 pub const MAX_RADIUS_M: f32 = 10_000.0;
@@ -383,13 +383,12 @@ pub fn gvf_circle(
     }
     let kinematics = vehicle.validate()?;
     let inv_radius_sq = inverse_square(radius_m).ok_or(Error::InvalidConfig)?;
-    let velocity = normalize_bounded(kinematics.velocity);
     tracked_output(track_circle(
         kinematics.position - center,
         inv_radius_sq,
         &gains,
         &kinematics,
-        velocity,
+        sqrt(kinematics.velocity.norm_squared()),
     ))
 }
 
@@ -622,8 +621,7 @@ impl State {
 
         let offset = kinematics.position - center;
         let theta_rad = atan2(offset.y, offset.x);
-        let velocity = normalize_bounded(kinematics.velocity);
-        let speed_mps = velocity.map_or(0.0, |velocity| velocity.norm);
+        let speed_mps = sqrt(kinematics.velocity.norm_squared());
         let phase_rate_rad_per_ms = speed_mps * self.phase_rate_per_mps;
         let params = FormationParams {
             s,
@@ -656,7 +654,7 @@ impl State {
             inv_radius_sq,
             &gains,
             &kinematics,
-            velocity,
+            speed_mps,
         ))?;
         // Field by field: each piece is small enough to be copied inline (no memcpy call).
         output.gvf = tracked.output;

@@ -18,7 +18,7 @@
 use nalgebra::{Matrix2, Vector2};
 
 use crate::level_set::{LevelSet, LevelValue};
-use crate::math::{GRAVITY_MPS2, abs_cos, atan2, checked_div, clamp, sqrt};
+use crate::math::{EPSILON, GRAVITY_MPS2, abs_cos, atan2, checked_div, clamp, sqrt};
 
 /// Which way the level set is flown.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -305,7 +305,7 @@ pub fn track_circle(
     inv_radius_sq: f32,
     gains: &GvfGains,
     kinematics: &Kinematics,
-    velocity: Option<Normalized>,
+    speed_mps: f32,
 ) -> Result<GvfCommand, Degenerate> {
     let s = gains.direction.sign();
     let d = offset.norm_squared();
@@ -316,26 +316,34 @@ pub fn track_circle(
     let a = gains.ke * error;
     let n_norm = a.abs() * t_norm;
     let h = sqrt(1.0 + a * a);
-    let safe = |kind| Degenerate {
-        kind,
-        safe_command: GvfCommand {
-            error,
-            n_norm,
-            t_norm,
-            ..GvfCommand::default()
-        },
-    };
-    let inv_pd =
-        checked_div(1.0, t_norm * h).ok_or_else(|| safe(DegenerateKind::VanishingField))?;
-    let velocity = velocity.ok_or_else(|| safe(DegenerateKind::NoGroundSpeed))?;
+    let pd_norm = t_norm * h;
+    if pd_norm < EPSILON || speed_mps < EPSILON {
+        let kind = if pd_norm < EPSILON {
+            DegenerateKind::VanishingField
+        } else {
+            DegenerateKind::NoGroundSpeed
+        };
+        return Err(Degenerate {
+            kind,
+            safe_command: GvfCommand {
+                error,
+                n_norm,
+                t_norm,
+                ..GvfCommand::default()
+            },
+        });
+    }
+    // Both factors are at least EPSILON (checked just above): the one division of the law.
+    let inv_pd_speed = 1.0 / (pd_norm * speed_mps);
     let v = kinematics.velocity;
     let o_cross_v = cross(offset, v);
     let o_dot_v = offset.dot(&v);
-    // 1 / (sqrt(d) h), then 1 / sqrt(d) and 1 / h from it.
-    let scale = two_q * inv_pd;
+    // 1 / (sqrt(d) h |v|), then 1 / (sqrt(d) h), 1 / sqrt(d) and 1 / h from it.
+    let scale_per_speed = two_q * inv_pd_speed;
+    let scale = scale_per_speed * speed_mps;
     let inv_rho = scale * h;
     let inv_h = scale * rho;
-    let heading_error = (a * o_cross_v - s * o_dot_v) * scale * velocity.inverse_norm;
+    let heading_error = (a * o_cross_v - s * o_dot_v) * scale_per_speed;
     let omega_d_rad_s =
         o_cross_v * (inv_rho * inv_rho) - s * gains.ke * two_q * o_dot_v * (inv_h * inv_h);
     let omega_rad_s = omega_d_rad_s + gains.kn_per_s * heading_error;
@@ -348,7 +356,7 @@ pub fn track_circle(
         t_norm,
         roll_setpoint_rad: roll_from_turn_rate(
             omega_rad_s,
-            velocity.norm,
+            speed_mps,
             kinematics.pitch_rad,
             gains.roll_max_rad,
         ),
@@ -574,14 +582,14 @@ mod tests {
                         direction,
                         roll_max_rad: 0.7,
                     };
-                    let velocity = normalize(kinematics.velocity);
+                    let speed = sqrt(kinematics.velocity.norm_squared());
                     let general = track(&circle, &gains, &kinematics);
                     let closed = track_circle(
                         position - center,
                         inv_radius_sq,
                         &gains,
                         &kinematics,
-                        velocity,
+                        speed,
                     );
                     match (general, closed) {
                         (Ok(g), Ok(c)) => {
