@@ -35,7 +35,8 @@ pub fn checked_div(numerator: f32, denominator: f32) -> Option<f32> {
 /// and huge angles take [`wrap_pi_far`]: a non-finite input comes back NaN.
 #[inline]
 pub fn wrap_pi(angle_rad: f32) -> f32 {
-    let reduced = angle_rad - TAU * round_small(angle_rad * FRAC_1_TAU);
+    let turns = round_small(angle_rad * FRAC_1_TAU);
+    let reduced = angle_rad - turns * TAU;
     if reduced.abs() < PI {
         reduced
     } else {
@@ -104,7 +105,7 @@ const TAU_LO: f32 = 1.935_307_2e-3;
 /// vanishes. The ratio of the smaller to the larger component, in `[0, 1]`, goes through one
 /// polynomial ([`atan_unit`]); the octant is restored by reflections, without a branch on the data
 /// for the polynomial itself.
-#[inline]
+#[inline(always)]
 pub fn atan2(y: f32, x: f32) -> f32 {
     let (ax, ay) = (x.abs(), y.abs());
     let steep = ay > ax;
