@@ -203,7 +203,7 @@ impl Vehicle {
             self.velocity_north_mps,
             self.pitch_rad,
         ];
-        if values.iter().all(|value| value.is_finite()) {
+        if all_finite(&values) {
             Error::OutOfRange
         } else {
             Error::NotFinite
@@ -339,6 +339,13 @@ fn tracked_output(command: Result<GvfCommand, Degenerate>) -> Result<Tracked<Gvf
     } else {
         Err(Error::OutOfRange)
     }
+}
+
+/// `u` brought back to `+-margin_m` (only f32 rounding can take it beyond) `[m]`.
+#[cold]
+#[inline(never)]
+fn to_margin(u_m: f32, margin_m: f32) -> f32 {
+    margin_m.copysign(u_m)
 }
 
 /// `1 / r^2` for a radius `r` in `[1, inf)` (`r^2 >= 1`: nothing to guard); `None` for anything
@@ -641,9 +648,9 @@ impl State {
         // |e_ij| <= pi keeps |u| <= pi k N, so r + u stays in [r - pi k N, r + pi k N]; the clamp
         // only absorbs f32 rounding (a NaN u passes and is refused below).
         let mut u_m = formation.u_m;
-        if u_m.abs() > confinement_margin_m(config.gain_k, usize::from(formation.fresh_count)) {
-            u_m = confinement_margin_m(config.gain_k, usize::from(formation.fresh_count))
-                .copysign(u_m);
+        let margin_m = confinement_margin_m(config.gain_k, usize::from(formation.fresh_count));
+        if u_m.abs() > margin_m {
+            u_m = to_margin(u_m, margin_m);
         }
         let radius_command_m = config.radius_m + u_m;
         // A radius below 1 m or not finite (only a state overwritten by hand can give one) is

@@ -1,26 +1,30 @@
 //! The library's error type. The C ABI maps each variant to a fixed status value (see `ffi`).
 
 /// Why a call was refused. Nothing is changed and no output is written when a call returns an error.
+///
+/// Each discriminant is the variant's C status value, so that the mapping in `ffi` compiles to
+/// nothing (no lookup table).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
 pub enum Error {
     /// A float input is NaN or infinite.
-    NotFinite,
+    NotFinite = 2,
     /// A finite input lies outside its documented range, or the result would not be finite.
-    OutOfRange,
+    OutOfRange = 3,
     /// A configuration value is outside its documented range.
-    InvalidConfig,
+    InvalidConfig = 4,
     /// The state was never initialised (or has been overwritten).
-    NotInitialized,
+    NotInitialized = 5,
     /// A neighbour id is 0 or this aircraft's own id.
-    InvalidId,
+    InvalidId = 6,
     /// The neighbour table already holds `max_neighbors` aircraft.
-    TableFull,
+    TableFull = 7,
     /// The change would break the confinement condition `r - pi k N > 0`.
-    Confinement,
+    Confinement = 8,
     /// A phase arrived from an aircraft that is not in the neighbour table.
-    UnknownNeighbor,
+    UnknownNeighbor = 9,
     /// A `DCF_REG_TABLE` message addressed to another aircraft: ignored.
-    NotAddressed,
+    NotAddressed = 10,
     /// A neighbour slot index names no registered neighbour.
-    EmptySlot,
+    EmptySlot = 12,
 }

@@ -550,3 +550,31 @@ pub extern "C" fn gvf_dcf_status_name(status: gvf_dcf_status) -> *const c_char {
     };
     name.as_ptr()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_error_discriminant_is_its_status() {
+        let all = [
+            Error::NotFinite,
+            Error::OutOfRange,
+            Error::InvalidConfig,
+            Error::NotInitialized,
+            Error::InvalidId,
+            Error::TableFull,
+            Error::Confinement,
+            Error::UnknownNeighbor,
+            Error::NotAddressed,
+            Error::EmptySlot,
+        ];
+        for error in all {
+            assert_eq!(
+                gvf_dcf_status::from(error as u8),
+                status_of(error),
+                "{error:?}"
+            );
+        }
+    }
+}

@@ -167,7 +167,7 @@ impl NeighborTable {
             return Err(Error::NotFinite);
         }
         let slot = self
-            .scan_mut()
+            .slots
             .iter_mut()
             .find(|slot| id != 0 && slot.id == id)
             .ok_or(Error::UnknownNeighbor)?;

@@ -584,13 +584,8 @@ mod tests {
                     };
                     let speed = sqrt(kinematics.velocity.norm_squared());
                     let general = track(&circle, &gains, &kinematics);
-                    let closed = track_circle(
-                        position - center,
-                        inv_radius_sq,
-                        &gains,
-                        &kinematics,
-                        speed,
-                    );
+                    let closed =
+                        track_circle(position - center, inv_radius_sq, &gains, &kinematics, speed);
                     match (general, closed) {
                         (Ok(g), Ok(c)) => {
                             let what = |term: &str| format!("{term} at case {i}, r = {radius}");

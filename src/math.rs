@@ -51,31 +51,23 @@ fn round_small(value: f32) -> f32 {
     (value + ROUNDING_SHIFT) - ROUNDING_SHIFT
 }
 
-/// 3 pi `[rad]`, rounded down.
-const THREE_PI: f32 = 9.424_777;
-
 /// The slow path of [`wrap_pi`]: an angle at an odd multiple of `pi`, a non-finite or a huge one.
 ///
-/// Below `3 pi` one add or subtract lands in `(-pi, pi]` exactly (Sterbenz: the difference of two
-/// floats within a factor of two of each other is exact). Beyond, the nearest whole number of turns
-/// is subtracted with `2 pi` split in two parts (Cody and Waite), the product exact up to about
-/// 65,000 turns. Beyond [`FAR_LIMIT_RAD`] (2^24 rad) the spacing of `f32` values exceeds two
-/// radians, so such a value carries no phase: it maps to 0. A non-finite angle comes back NaN.
+/// The nearest whole number of turns is subtracted as in the fast path (exactly below `3 pi`, where
+/// `x - 2 pi` is exact by Sterbenz's lemma; within an ulp of the angle beyond), then one add or
+/// subtract lands a tie in `(-pi, pi]`. Beyond [`FAR_LIMIT_RAD`] (2^24 rad) the spacing of `f32`
+/// values exceeds two radians, so such a value carries no phase: it maps to 0. A non-finite angle
+/// comes back NaN.
 #[cold]
 #[inline(never)]
 fn wrap_pi_far(angle_rad: f32) -> f32 {
     if !angle_rad.is_finite() {
         return f32::NAN;
     }
-    let magnitude = angle_rad.abs();
-    let near = if magnitude < THREE_PI {
-        angle_rad
-    } else if magnitude < FAR_LIMIT_RAD {
-        let turns = round_small(angle_rad * FRAC_1_TAU);
-        (angle_rad - turns * TAU_HI) - turns * TAU_LO
-    } else {
+    if angle_rad.abs() >= FAR_LIMIT_RAD {
         return 0.0;
-    };
+    }
+    let near = angle_rad - TAU * round_small(angle_rad * FRAC_1_TAU);
     if near > PI {
         near - TAU
     } else if near <= -PI {
@@ -91,11 +83,6 @@ const FAR_LIMIT_RAD: f32 = 16_777_216.0;
 const FRAC_1_TAU: f32 = 0.159_154_94;
 /// 1.5 * 2^23: adding it rounds a float below 2^22 in magnitude to an integer.
 const ROUNDING_SHIFT: f32 = 12_582_912.0;
-/// The leading bits of 2 pi (6.28125, eight significant bits: a product with up to 2^16 turns is
-/// exact) `[rad]`.
-const TAU_HI: f32 = 6.281_25;
-/// 2 pi - [`TAU_HI`] `[rad]`.
-const TAU_LO: f32 = 1.935_307_2e-3;
 
 /// Four-quadrant arctangent of `y / x` `[rad]`, in `(-pi, pi]`, within 4e-7 rad (about an ulp and a
 /// half of pi); `f32` arithmetic only, so it gives the same bits on every IEEE target.
@@ -312,12 +299,11 @@ mod tests {
             worst = worst.max((f64::from(abs_cos(x)) - f64::from(x).cos().abs()).abs());
         }
         assert!(worst < 2.5e-7, "largest error on [-pi, pi]: {worst:e}");
-        // Beyond a half-turn the angle is wrapped first; the f32 value of 2 pi is 1.7e-7 short of
-        // the true one, so the error grows by about that much per turn.
+        // Beyond a half-turn the angle is wrapped first, within an ulp of the angle itself.
         for i in -1_000..=1_000 {
             let x = i as f32 * 0.1;
             let error = (f64::from(abs_cos(x)) - f64::from(x).cos().abs()).abs();
-            let bound = 2.5e-7 * (1.0 + f64::from(x.abs() / TAU));
+            let bound = 2.5e-7 + f64::from(x.abs() * f32::EPSILON);
             assert!(
                 error < bound,
                 "abs_cos({x}) off by {error:e}, bound {bound:e}"
