@@ -78,10 +78,10 @@ cargo rustc --release --lib --crate-type staticlib --target x86_64-unknown-linux
   <makefile target="ap" firmware="fixedwing" cond="ifeq ($(ARCH), chibios)">
     <raw>
 # Paparazzi's Rust staticlib support: Makefile.chibios links $(RUST_LIBS) from $(RUST_DIRS);
-# ChibiOS boards set RUST_ARCH = thumbv7em-none-eabihf.
+# ChibiOS boards set RUST_ARCH = thumbv7em-none-eabihf. -lm after the library: it calls sqrtf.
 RUST_MODULES += $(GVF_DCF_CRATE_DIR)
 RUST_DIRS += $(GVF_DCF_CRATE_DIR)/target/$(RUST_ARCH)/release
-RUST_LIBS += -lgvf_dcf
+RUST_LIBS += -lgvf_dcf -lm
     </raw>
   </makefile>
   <makefile target="ap" firmware="fixedwing" cond="ifneq ($(ARCH), chibios)">
@@ -95,7 +95,7 @@ $(error gvf_dcf: the Rust library is only linked on ChibiOS boards (RUST_ARCH), 
 RUST_ARCH ?= x86_64-unknown-linux-gnu
 RUST_MODULES += $(GVF_DCF_CRATE_DIR)
 RUST_DIRS += $(GVF_DCF_CRATE_DIR)/target/$(RUST_ARCH)/release
-RUST_LIBS += -lgvf_dcf
+RUST_LIBS += -lgvf_dcf -lm
     </raw>
   </makefile>
 </module>
