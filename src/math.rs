@@ -32,7 +32,7 @@ pub fn checked_div(numerator: f32, denominator: f32) -> Option<f32> {
 /// Subtracts the nearest whole number of turns: exactly for angles below `3 pi` in magnitude (a
 /// wrapped angle minus two others, as in a phase error: one turn at most, and `x - 2 pi` is exact
 /// there), within an ulp of the angle itself beyond. Ties at an odd multiple of `pi`, non-finite
-/// and huge angles take [`wrap_pi_far`]: a non-finite input comes back NaN.
+/// and huge angles take a cold path (`wrap_pi_far`): a non-finite input comes back NaN.
 #[inline]
 pub fn wrap_pi(angle_rad: f32) -> f32 {
     let turns = round_small(angle_rad * FRAC_1_TAU);
