@@ -90,7 +90,7 @@ const ROUNDING_SHIFT: f32 = 12_582_912.0;
 /// A vector shorter than [`EPSILON`] in both components has angle 0 (like `atan2(0, 0) = 0`): its
 /// direction is noise. With `x >= 0` this is `atan(y / x)`, and a quarter-turn towards `y` where `x`
 /// vanishes. The ratio of the smaller to the larger component, in `[0, 1]`, goes through one
-/// polynomial ([`atan_unit`]); the octant is restored by reflections, without a branch on the data
+/// polynomial (`atan_unit`); the octant is restored by reflections, without a branch on the data
 /// for the polynomial itself.
 #[inline(always)]
 pub fn atan2(y: f32, x: f32) -> f32 {
