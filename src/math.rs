@@ -180,7 +180,7 @@ fn cos_unit(x: f32) -> f32 {
 /// reduces the argument in extended precision) `[rad -> 1, 1]`.
 ///
 /// For rotations set up once per call (an ellipse's axes, a course into a velocity), where accuracy
-/// near a quarter-turn matters more than speed; the per-tick cosine of the pitch uses [`cos`].
+/// near a quarter-turn matters more than speed; the per-tick cosine of the pitch uses [`abs_cos`].
 #[inline]
 pub fn sin_cos(angle_rad: f32) -> (f32, f32) {
     libm::sincosf(angle_rad)
