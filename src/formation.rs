@@ -237,8 +237,8 @@ pub struct FormationStep {
 
 /// The paper's error `e_ij = wrap(wrap(theta_i - theta_j) - s sigma_ij)` `[rad]`, with no
 /// trigonometry. One wrap of the whole difference is the same element of the circle group as the two
-/// wraps, and for angles already in `(-pi, pi]` (and a phase predicted a little forward) it takes one
-/// compare and at most one add or subtract.
+/// wraps; [`wrap_pi`] subtracts the nearest whole turn without a branch (exactly, for angles already
+/// in `(-pi, pi]` and a phase predicted a little forward).
 #[inline]
 pub fn phase_error(theta_i_rad: f32, theta_j_rad: f32, s: f32, sigma_rad: f32) -> f32 {
     wrap_pi(theta_i_rad - theta_j_rad - s * sigma_rad)
