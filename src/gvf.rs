@@ -141,17 +141,11 @@ pub struct Normalized {
 /// underflows.
 #[inline]
 pub fn normalize(v: Vector2<f32>) -> Option<Normalized> {
-    let norm_sq = v.norm_squared();
-    if !is_positive_normal(norm_sq) {
-        return normalize_scaled(v);
+    if is_positive_normal(v.norm_squared()) {
+        normalize_bounded(v)
+    } else {
+        normalize_scaled(v)
     }
-    let norm = sqrt(norm_sq);
-    let inverse_norm = checked_div(1.0, norm)?;
-    Some(Normalized {
-        unit: v * inverse_norm,
-        norm,
-        inverse_norm,
-    })
 }
 
 /// [`normalize`] for a vector short enough that its squared length cannot overflow (components
