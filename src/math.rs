@@ -110,7 +110,7 @@ pub fn atan2(y: f32, x: f32) -> f32 {
     if y < 0.0 { -angle } else { angle }
 }
 
-/// atan(t) for t in `[0, 1]`, within 1.1e-7 rad (2e-8 of it the polynomial's own error): `t + t^3
+/// atan(t) for t in `[0, 1]`, within 8.4e-8 rad in `f32` (an ulp of pi/4 is 6e-8): `t + t^3
 /// P(t^2)`, with `P` the degree-7 minimax polynomial of `(atan(t) - t) / t^3` on `[0, 1]` (fitted by
 /// the Remez exchange algorithm for this library; 7.4e-9 rad in exact arithmetic).
 #[inline]
@@ -135,7 +135,7 @@ fn atan_unit(t: f32) -> f32 {
 /// `[-pi, pi]` (the same bits on every IEEE `f32` target).
 ///
 /// The `libm` crate's `cosf` evaluates in `f64`, which the Cortex-M4F emulates in software (about 820
-/// instructions a call); this takes about twenty. `|cos|` folds `[pi/2, pi]` onto `[0, pi/2]`
+/// instructions a call); this takes about a dozen. `|cos|` folds `[pi/2, pi]` onto `[0, pi/2]`
 /// (`|cos(x)| = cos(pi - x)`), where one polynomial holds; angles beyond a half-turn are wrapped
 /// first.
 #[inline(always)]
