@@ -289,8 +289,9 @@ pub fn track_with_velocity<L: LevelSet>(
 /// `h = sqrt(1 + a^2)`: `|n| = 2 sqrt(d) / R^2`, `|pd| = |n| h` (`E o` is orthogonal to `o`),
 /// `m x md = (a (o x v) - s (o . v)) / (sqrt(d) h |v|)` and
 /// `omega_d = (o x v) / d - 2 s ke (o . v) / (R^2 h^2)`: the rate at which the offset turns plus the
-/// rate at which the field's angle to the offset changes with `e`. One guarded division (by `|pd|`)
-/// gives every reciprocal.
+/// rate at which the field's angle to the offset changes with `e`. One division, by `|pd| |v|` after
+/// testing both factors against the epsilon, gives every reciprocal. Below it, `VanishingField` (at
+/// the centre) or `NoGroundSpeed`, and the safe command.
 ///
 /// [`Circle`]: crate::level_set::Circle
 #[inline(always)]
