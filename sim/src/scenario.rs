@@ -788,16 +788,24 @@ impl Scenario {
                 }
             }
         }
-        for (i, g) in f.gps_glitches.iter().enumerate() {
-            let key = format!("faults.gps_glitches[{i}]");
-            known(&format!("{key}.id"), g.id)?;
+        // A fault on one aircraft for a number of ticks from a time: the checks both kinds share.
+        let timed = |key: &str, id: u8, t_s: f64, ticks: u32| -> Result<()> {
+            known(&format!("{key}.id"), id)?;
             within(
                 &format!("{key}.t_s"),
-                g.t_s,
+                t_s,
                 0.0,
                 duration,
                 "s (within duration_s)",
             )?;
+            if ticks == 0 {
+                bail!("`{key}.ticks`: expected at least 1 navigation tick, found 0");
+            }
+            Ok(())
+        };
+        for (i, g) in f.gps_glitches.iter().enumerate() {
+            let key = format!("faults.gps_glitches[{i}]");
+            timed(&key, g.id, g.t_s, g.ticks)?;
             for (k, o) in g.offset_m.iter().enumerate() {
                 within(
                     &format!("{key}.offset_m[{k}]"),
@@ -807,23 +815,9 @@ impl Scenario {
                     "m",
                 )?;
             }
-            if g.ticks == 0 {
-                bail!("`{key}.ticks`: expected at least 1 navigation tick, found 0");
-            }
         }
         for (i, g) in f.nan_positions.iter().enumerate() {
-            let key = format!("faults.nan_positions[{i}]");
-            known(&format!("{key}.id"), g.id)?;
-            within(
-                &format!("{key}.t_s"),
-                g.t_s,
-                0.0,
-                duration,
-                "s (within duration_s)",
-            )?;
-            if g.ticks == 0 {
-                bail!("`{key}.ticks`: expected at least 1 navigation tick, found 0");
-            }
+            timed(&format!("faults.nan_positions[{i}]"), g.id, g.t_s, g.ticks)?;
         }
         Ok(())
     }
