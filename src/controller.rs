@@ -16,7 +16,7 @@ use crate::gvf::{
     track_circle, track_with_velocity,
 };
 use crate::level_set::{Ellipse, MIN_AXIS_M};
-use crate::math::{all_finite, atan2, checked_div, sqrt};
+use crate::math::{all_finite, atan2, checked_div};
 
 /// Largest nominal radius accepted `[m]`.
 pub const MAX_RADIUS_M: f32 = 10_000.0;
@@ -108,13 +108,6 @@ impl Config {
         if !valid {
             return Err(Error::InvalidConfig);
         }
-        self.check_command_limits()
-    }
-
-    /// The part of [`Config::validate`] that bounds the command itself: the direction is `+-1` and
-    /// the roll limit in `(0, 1.5]` (NaN fails both).
-    #[inline]
-    fn check_command_limits(&self) -> Result<(), Error> {
         self.command_gains().map(|_| ())
     }
 
@@ -129,7 +122,9 @@ impl Config {
         }
     }
 
-    /// The tracker's gains, after [`Config::check_command_limits`].
+    /// The tracker's gains, after checking the part of [`Config::validate`] that bounds the command
+    /// itself: the direction is `+-1` and the roll limit in `(0, 1.5]` (NaN fails both). The tick
+    /// checks these again (a state overwritten by hand must not shape the command).
     #[inline]
     fn command_gains(&self) -> Result<GvfGains, Error> {
         let direction = Direction::from_sign(self.direction).ok_or(Error::InvalidConfig)?;
@@ -395,7 +390,7 @@ pub fn gvf_circle(
         inv_radius_sq,
         &gains,
         &kinematics,
-        sqrt(kinematics.velocity.norm_squared()),
+        kinematics.speed_mps(),
     ))
 }
 
@@ -459,6 +454,15 @@ pub struct TickOutput {
     pub neighbor_count: u8,
     /// Padding, always zero.
     pub reserved: u8,
+}
+
+impl TickOutput {
+    /// `true` when every float of the output is finite, as every accepted tick writes it.
+    pub fn is_finite(&self) -> bool {
+        self.gvf.is_finite()
+            && all_finite(&[self.radius_command_m, self.formation_u_m, self.theta_rad])
+            && all_finite(&self.neighbor_error_rad)
+    }
 }
 
 /// The formation controller's state, owned by the caller (one per aircraft).
@@ -628,7 +632,7 @@ impl State {
 
         let offset = kinematics.position - center;
         let theta_rad = atan2(offset.y, offset.x);
-        let speed_mps = sqrt(kinematics.velocity.norm_squared());
+        let speed_mps = kinematics.speed_mps();
         let phase_rate_rad_per_ms = speed_mps * self.phase_rate_per_mps;
         let params = FormationParams {
             s,
@@ -674,5 +678,27 @@ impl State {
         output.neighbor_count = formation.neighbor_count;
         output.reserved = 0;
         Ok(tracked.degenerate)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_tick_output_is_finite_only_when_every_float_is() {
+        let finite = TickOutput::default();
+        assert!(finite.is_finite());
+        let poisoned: [fn(&mut TickOutput); 4] = [
+            |o| o.gvf.t_norm = f32::NAN,
+            |o| o.radius_command_m = f32::INFINITY,
+            |o| o.theta_rad = f32::NEG_INFINITY,
+            |o| o.neighbor_error_rad[7] = f32::NAN,
+        ];
+        for (i, poison) in poisoned.iter().enumerate() {
+            let mut output = finite;
+            poison(&mut output);
+            assert!(!output.is_finite(), "case {i}: {output:?}");
+        }
     }
 }

@@ -220,19 +220,14 @@ pub struct FormationParams {
     pub phase_rate_rad_per_ms: f32,
 }
 
-/// The result of one formation step, slot by slot in table order.
+/// The result of one formation step: the sums, and the error to each neighbour slot by slot in table
+/// order.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FormationStep {
-    /// Radius correction `u = -s k sum(e_ij)` over the fresh neighbours `[m]`.
-    pub u_m: f32,
+    /// The correction, the fresh mask and the counts.
+    pub totals: FormationTotals,
     /// Error `e_ij` to each fresh neighbour, 0 for the others `[rad]`.
     pub errors_rad: [f32; MAX_NEIGHBORS],
-    /// Bit `i` set where the neighbour in slot `i` is fresh (used).
-    pub fresh_mask: u8,
-    /// Number of fresh neighbours.
-    pub fresh_count: u8,
-    /// Number of registered neighbours.
-    pub neighbor_count: u8,
 }
 
 /// The paper's error `e_ij = wrap(wrap(theta_i - theta_j) - s sigma_ij)` `[rad]`, with no
@@ -273,13 +268,7 @@ pub fn formation_step(
 ) -> FormationStep {
     let mut errors_rad = [0.0; MAX_NEIGHBORS];
     let totals = formation_step_into(table, theta_i_rad, params, now_ms, &mut errors_rad);
-    FormationStep {
-        u_m: totals.u_m,
-        errors_rad,
-        fresh_mask: totals.fresh_mask,
-        fresh_count: totals.fresh_count,
-        neighbor_count: totals.neighbor_count,
-    }
+    FormationStep { totals, errors_rad }
 }
 
 /// [`formation_step`] writing the error of each fresh neighbour into `errors_rad` (slot by slot;
@@ -306,13 +295,10 @@ pub fn formation_step_into(
             neighbor_count = i as u8;
             break;
         }
-        if slot.has_phase == 0 {
+        if slot.has_phase == 0 || !is_fresh(slot.received_ms, now_ms, params.timeout_ms) {
             continue;
         }
         let age_ms = now_ms.wrapping_sub(slot.received_ms);
-        if age_ms > params.timeout_ms {
-            continue;
-        }
         let predicted = slot.theta_rad + params.phase_rate_rad_per_ms * age_ms as f32;
         let e = phase_error(theta_i_rad, predicted, params.s, slot.sigma_rad);
         *error_out = e;
@@ -356,8 +342,11 @@ mod tests {
     #[test]
     fn given_no_neighbour_when_stepping_then_the_radius_is_unchanged() {
         let step = formation_step(&NeighborTable::default(), 1.0, &params(1.0), 0);
-        assert_eq!(step.u_m, 0.0);
-        assert_eq!((step.fresh_count, step.neighbor_count), (0, 0));
+        assert_eq!(step.totals.u_m, 0.0);
+        assert_eq!(
+            (step.totals.fresh_count, step.totals.neighbor_count),
+            (0, 0)
+        );
     }
 
     #[test]
@@ -371,8 +360,12 @@ mod tests {
             "error {}",
             step.errors_rad[0]
         );
-        assert!((step.u_m - 2.0).abs() < 1e-5, "u {}", step.u_m);
-        assert_eq!(step.fresh_mask, 0b1);
+        assert!(
+            (step.totals.u_m - 2.0).abs() < 1e-5,
+            "u {}",
+            step.totals.u_m
+        );
+        assert_eq!(step.totals.fresh_mask, 0b1);
     }
 
     #[test]
@@ -381,7 +374,11 @@ mod tests {
         let mut table = table_with(&[(2, 0.0)]);
         table.receive_phase(2, 1.0, 0).expect("known");
         let step = formation_step(&table, 0.8, &params(1.0), 0);
-        assert!((step.u_m - 2.0).abs() < 1e-5, "u {}", step.u_m);
+        assert!(
+            (step.totals.u_m - 2.0).abs() < 1e-5,
+            "u {}",
+            step.totals.u_m
+        );
     }
 
     #[test]
@@ -399,8 +396,12 @@ mod tests {
                 step.errors_rad[slot]
             );
         }
-        assert!((step.u_m - 10.0 * 1.5).abs() < 1e-4, "u {}", step.u_m);
-        assert_eq!(step.fresh_count, 3);
+        assert!(
+            (step.totals.u_m - 10.0 * 1.5).abs() < 1e-4,
+            "u {}",
+            step.totals.u_m
+        );
+        assert_eq!(step.totals.fresh_count, 3);
     }
 
     #[test]
@@ -409,17 +410,17 @@ mod tests {
         table.receive_phase(2, 0.0, 0).expect("known");
         table.receive_phase(3, 0.0, 2000).expect("known");
         let step = formation_step(&table, 0.3, &params(-1.0), 2000);
-        assert_eq!(step.fresh_mask, 0b10);
+        assert_eq!(step.totals.fresh_mask, 0b10);
         assert_eq!(table.info(0, 2000).expect("registered").age_ms, 2000);
         assert_eq!(step.errors_rad[0], 0.0);
-        assert!((step.u_m - 3.0).abs() < 1e-5);
+        assert!((step.totals.u_m - 3.0).abs() < 1e-5);
     }
 
     #[test]
     fn given_a_neighbour_never_heard_when_stepping_then_its_age_is_max() {
         let table = table_with(&[(2, 0.0)]);
         let step = formation_step(&table, 0.3, &params(-1.0), 5);
-        assert_eq!((step.fresh_mask, step.neighbor_count), (0, 1));
+        assert_eq!((step.totals.fresh_mask, step.totals.neighbor_count), (0, 1));
         assert_eq!(table.info(0, 5).expect("registered").age_ms, u32::MAX);
     }
 
@@ -433,7 +434,7 @@ mod tests {
             200,
             "age across the wrap"
         );
-        assert_eq!(step.fresh_mask, 0b1, "fresh across the wrap");
+        assert_eq!(step.totals.fresh_mask, 0b1, "fresh across the wrap");
         assert!(is_fresh(u32::MAX, 5, 10) && !is_fresh(u32::MAX - 20, 5, 10));
     }
 

@@ -73,6 +73,14 @@ pub struct Kinematics {
     pub pitch_rad: f32,
 }
 
+impl Kinematics {
+    /// The ground speed `|v|` `[m/s]`.
+    #[inline]
+    pub fn speed_mps(&self) -> f32 {
+        sqrt(self.velocity.norm_squared())
+    }
+}
+
 /// The tracker's command and the terms it is made of (what Paparazzi's GVF telemetry shows).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct GvfCommand {
@@ -577,7 +585,7 @@ mod tests {
                         direction,
                         roll_max_rad: 0.7,
                     };
-                    let speed = sqrt(kinematics.velocity.norm_squared());
+                    let speed = kinematics.speed_mps();
                     let general = track(&circle, &gains, &kinematics);
                     let closed =
                         track_circle(position - center, inv_radius_sq, &gains, &kinematics, speed);

@@ -35,13 +35,19 @@ pub fn checked_div(numerator: f32, denominator: f32) -> Option<f32> {
 /// and huge angles take a cold path (`wrap_pi_far`): a non-finite input comes back NaN.
 #[inline]
 pub fn wrap_pi(angle_rad: f32) -> f32 {
-    let turns = round_small(angle_rad * FRAC_1_TAU);
-    let reduced = angle_rad - turns * TAU;
+    let reduced = minus_nearest_turn(angle_rad);
     if reduced.abs() < PI {
         reduced
     } else {
         wrap_pi_far(angle_rad)
     }
+}
+
+/// `angle - 2 pi n` for the whole number of turns `n` nearest to `angle / 2 pi` (for `|angle|` below
+/// 2^24 rad) `[rad]`.
+#[inline]
+fn minus_nearest_turn(angle_rad: f32) -> f32 {
+    angle_rad - TAU * round_small(angle_rad * FRAC_1_TAU)
 }
 
 /// `value` rounded to the nearest integer (ties to even) for `|value| < 2^22`: adding and subtracting
@@ -67,7 +73,7 @@ fn wrap_pi_far(angle_rad: f32) -> f32 {
     if angle_rad.abs() >= FAR_LIMIT_RAD {
         return 0.0;
     }
-    let near = angle_rad - TAU * round_small(angle_rad * FRAC_1_TAU);
+    let near = minus_nearest_turn(angle_rad);
     if near > PI {
         near - TAU
     } else if near <= -PI {

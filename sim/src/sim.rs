@@ -9,7 +9,7 @@
 //! as the Paparazzi glue does.
 
 use anyhow::{Context, Result, anyhow};
-use gvf_dcf::{Config, Error, State, TickInput, TickOutput, Vehicle};
+use gvf_dcf::{Config, Error, State, TickInput, Vehicle};
 
 use crate::graph::Formation;
 use crate::rng::Rng;
@@ -193,26 +193,6 @@ enum Event {
     Clear,
     /// The ground script's registrations of this formation.
     Register(Formation),
-}
-
-/// `true` when every float of an accepted tick output is finite.
-pub fn output_is_finite(out: &TickOutput) -> bool {
-    let g = &out.gvf;
-    [
-        g.roll_setpoint_rad,
-        g.error,
-        g.omega_rad_s,
-        g.omega_d_rad_s,
-        g.heading_error,
-        g.n_norm,
-        g.t_norm,
-        out.radius_command_m,
-        out.formation_u_m,
-        out.theta_rad,
-    ]
-    .iter()
-    .chain(out.neighbor_error_rad.iter())
-    .all(|v| v.is_finite())
 }
 
 /// For each edge of `formation`, the slot of the head in the tail's table (0 if absent).
@@ -658,9 +638,9 @@ impl Sim {
                 now_ms,
             };
             let accepted = ac.state.step(&input);
-            ac.last_step_ok = matches!(accepted, Ok(ref t) if output_is_finite(&t.output));
+            ac.last_step_ok = matches!(accepted, Ok(ref t) if t.output.is_finite());
             match accepted {
-                Ok(tracked) if !output_is_finite(&tracked.output) => {
+                Ok(tracked) if !tracked.output.is_finite() => {
                     // Never flown: counted, and the previous command is kept.
                     result.nonfinite_outputs += 1;
                 }
