@@ -15,7 +15,7 @@ use crate::gvf::{
     Degenerate, DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics, normalize_bounded,
     track_circle, track_with_velocity,
 };
-use crate::level_set::{Ellipse, MIN_AXIS_M};
+use crate::level_set::{Ellipse, MIN_AXIS_M, inverse_square};
 use crate::math::{all_finite, atan2, checked_div};
 
 /// Largest nominal radius accepted `[m]`.
@@ -341,20 +341,6 @@ fn tracked_output(command: Result<GvfCommand, Degenerate>) -> Result<Tracked<Gvf
 #[inline(never)]
 fn to_margin(u_m: f32, margin_m: f32) -> f32 {
     margin_m.copysign(u_m)
-}
-
-/// `1 / r^2` for a radius `r` in `[1, inf)` (`r^2 >= 1`: nothing to guard); `None` for anything
-/// else, NaN included.
-#[inline(always)]
-fn inverse_square(radius_m: f32) -> Option<f32> {
-    // Bit patterns of floats >= 1 are those from 1.0's up to infinity's (excluded), and negative
-    // values and NaN fall outside: one unsigned comparison.
-    let above_one = radius_m.to_bits().wrapping_sub(MIN_AXIS_M.to_bits());
-    if above_one < f32::INFINITY.to_bits() - MIN_AXIS_M.to_bits() {
-        Some(1.0 / (radius_m * radius_m))
-    } else {
-        None
-    }
 }
 
 fn center_of(east_m: f32, north_m: f32) -> Result<Vector2<f32>, Error> {

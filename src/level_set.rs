@@ -9,13 +9,27 @@
 
 use nalgebra::{Matrix2, Vector2};
 
-use crate::math::{checked_div, sin_cos};
+use crate::math::sin_cos;
 
 /// Smallest semi-axis or radius a level set accepts `[m]`.
 ///
 /// Below it the field's gradient is too steep to fly; upstream silently swaps in 60 m, this library
 /// refuses the shape instead.
 pub const MIN_AXIS_M: f32 = 1.0;
+
+/// `1 / r^2` for a radius or semi-axis `r` in `[1, inf)` (at least [`MIN_AXIS_M`]) (`r^2 >= 1`: nothing to guard); `None` for anything
+/// else, NaN included.
+#[inline(always)]
+pub fn inverse_square(radius_m: f32) -> Option<f32> {
+    // The bit patterns of the floats from MIN_AXIS_M up to infinity (excluded) are one contiguous
+    // range; negative values and NaN fall outside it: one unsigned comparison.
+    let above_one = radius_m.to_bits().wrapping_sub(MIN_AXIS_M.to_bits());
+    if above_one < f32::INFINITY.to_bits() - MIN_AXIS_M.to_bits() {
+        Some(1.0 / (radius_m * radius_m))
+    } else {
+        None
+    }
+}
 
 /// The implicit function of a level set evaluated at one point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -45,15 +59,12 @@ impl Circle {
     /// The circle of `radius_m` around `center` `[m]`; `None` unless the radius is finite and at least
     /// [`MIN_AXIS_M`], and the centre finite.
     pub fn new(center: Vector2<f32>, radius_m: f32) -> Option<Self> {
-        if !(center.x.is_finite() && center.y.is_finite() && radius_m.is_finite()) {
-            return None;
-        }
-        if radius_m < MIN_AXIS_M {
+        if !(center.x.is_finite() && center.y.is_finite()) {
             return None;
         }
         Some(Circle {
             center,
-            inv_radius_sq: checked_div(1.0, radius_m * radius_m)?,
+            inv_radius_sq: inverse_square(radius_m)?,
         })
     }
 }
@@ -88,14 +99,12 @@ impl Ellipse {
         if !crate::math::all_finite(&[center.x, center.y, a_m, b_m, alpha_rad]) {
             return None;
         }
-        if a_m < MIN_AXIS_M || b_m < MIN_AXIS_M {
-            return None;
-        }
+        let inv_axes_sq = Vector2::new(inverse_square(a_m)?, inverse_square(b_m)?);
         let (s, c) = sin_cos(alpha_rad);
         Some(Ellipse {
             center,
             rotation: Matrix2::new(c, -s, s, c),
-            inv_axes_sq: Vector2::new(checked_div(1.0, a_m * a_m)?, checked_div(1.0, b_m * b_m)?),
+            inv_axes_sq,
         })
     }
 }
