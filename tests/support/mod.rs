@@ -45,9 +45,8 @@ pub fn scratch_dir(name: &str) -> PathBuf {
 }
 
 /// The real release staticlib, `libgvf_dcf.a`, exactly as it ships (no `std` feature, release
-/// profile, fat LTO), built once per test process into its own target folder with the command the
-/// README gives: `cargo rustc --release --lib --crate-type staticlib`. (Cargo skips LTO for a library
-/// that is an rlib too, and without LTO the host archive keeps core's unwinding references.)
+/// profile, fat LTO), built once per test process into its own target folder from the staticlib
+/// crate (`staticlib/`), as Paparazzi's cargo step builds it.
 pub fn staticlib() -> &'static Path {
     static LIB: OnceLock<PathBuf> = OnceLock::new();
     LIB.get_or_init(|| {
@@ -56,11 +55,10 @@ pub fn staticlib() -> &'static Path {
         let status = Command::new(cargo)
             .current_dir(repo_path(""))
             .args([
-                "rustc",
+                "build",
                 "--release",
-                "--lib",
-                "--crate-type",
-                "staticlib",
+                "-p",
+                "gvf_dcf_staticlib",
                 "--quiet",
                 "--target-dir",
             ])
