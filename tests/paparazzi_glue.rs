@@ -1,4 +1,4 @@
-//! The Paparazzi glue (`paparazzi_module/sw/airborne/modules/multi/gvf_dcf/gvf_dcf_pprz.c`) without a
+//! The Paparazzi glue (`paparazzi_module/modules/gvf_dcf/gvf_dcf_pprz.c`) without a
 //! Paparazzi checkout: compiled with the host C compiler (C99, `-Wall -Wextra -Wpedantic -Werror`)
 //! against the stubs in `tests/paparazzi/include` (Paparazzi's API with its real signatures) and the
 //! real header, linked with the release staticlib and run. The C programs check the handlers, the
@@ -9,7 +9,7 @@ mod support;
 
 use std::collections::BTreeMap;
 
-const GLUE: &str = "paparazzi_module/sw/airborne/modules/multi/gvf_dcf/gvf_dcf_pprz.c";
+const GLUE: &str = "paparazzi_module/modules/gvf_dcf/gvf_dcf_pprz.c";
 const STUBS: &str = "tests/paparazzi/pprz_stub.c";
 const STX: u8 = 0x99;
 const CLASS_TELEMETRY: u8 = 1;
@@ -94,8 +94,7 @@ fn include_flags() -> Vec<String> {
     [
         "tests/paparazzi/include",
         "tests/paparazzi",
-        "paparazzi_module/sw/airborne",
-        "paparazzi_module/sw/airborne/modules/multi/gvf_dcf",
+        "paparazzi_module/modules/gvf_dcf",
     ]
     .iter()
     .map(|dir| format!("-I{}", support::repo_path(dir).display()))

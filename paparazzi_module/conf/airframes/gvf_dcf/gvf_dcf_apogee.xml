@@ -2,36 +2,41 @@
 <!--
   Example fixed-wing airframe flying the gvf_dcf module with the settings of the paper's flight
   (Garcia de Marina et al.): r = 80 m, k = 10, ke = 1, kn = 1. Apogee (STM32F4, ChibiOS) for the real
-  aircraft, NPS for simulation. Give each aircraft of the formation its own entry (and AC_ID) in
-  conf/conf.xml with this airframe. SPDX-License-Identifier: MIT OR Apache-2.0
+  aircraft (softfp float ABI: the module builds the library for thumbv7em-none-eabi), NPS with Paparazzi's
+  fdm_fixedwing_sim for simulation (no JSBSim needed). Give each aircraft of the formation its own entry
+  (and AC_ID) in conf/conf.xml with this airframe: paparazzi_module/conf/conf_gvf_dcf.xml has three.
+  SPDX-License-Identifier: MIT OR Apache-2.0
 -->
 <airframe name="gvf_dcf_apogee">
   <description>Fixed-wing with the gvf_dcf distributed circular formation (Rust library)</description>
 
   <firmware name="fixedwing">
     <target name="ap" board="apogee_1.0_chibios">
-      <configure name="PERIODIC_FREQUENCY" value="100"/>
       <module name="radio_control" type="sbus"/>
     </target>
     <target name="nps" board="pc">
-      <module name="fdm" type="jsbsim"/>
+      <module name="fdm" type="fixedwing_sim"/>
       <module name="radio_control" type="ppm"/>
     </target>
 
     <configure name="NAVIGATION_FREQUENCY" value="20"/>
 
     <module name="telemetry" type="xbee_api"/>
-    <module name="imu" type="apogee"/>
+    <module name="imu" type="apogee">
+      <!-- the Apogee's sensor axes as mounted in this example -->
+      <define name="IMU_APOGEE_CHAN_X" value="1"/>
+      <define name="IMU_APOGEE_CHAN_Y" value="0"/>
+    </module>
     <module name="ahrs" type="float_dcm"/>
     <module name="ins" type="alt_float"/>
     <module name="gps" type="ublox"/>
     <module name="control" type="new"/>
     <module name="navigation"/>
+    <module name="tlsf"/>
 
-    <module name="gvf_dcf">
-      <!-- where the gvf_dcf crate is (include/ and target/<arch>/release/libgvf_dcf.a) -->
-      <configure name="GVF_DCF_CRATE_DIR" value="$(PAPARAZZI_HOME)/sw/ext/gvf_dcf"/>
-    </module>
+    <!-- the crate is looked for at $(PAPARAZZI_HOME)/sw/ext/gvf_dcf; elsewhere, add
+         <configure name="GVF_DCF_CRATE_DIR" value="/path/to/gvf_dcf"/> here or pass it to make -->
+    <module name="gvf_dcf"/>
   </firmware>
 
   <servos>
@@ -78,7 +83,7 @@
   </section>
 
   <section name="MISC">
-    <define name="NOMINAL_AIRSPEED" value="15." unit="m/s"/>
+    <define name="NOMINAL_AIRSPEED" value="13." unit="m/s"/>
     <define name="CARROT" value="5." unit="s"/>
     <define name="DEFAULT_CIRCLE_RADIUS" value="80."/>
   </section>
@@ -86,6 +91,23 @@
   <section name="AUTO1" prefix="AUTO1_">
     <define name="MAX_ROLL" value="45" unit="deg"/>
     <define name="MAX_PITCH" value="30" unit="deg"/>
+  </section>
+
+  <section name="IMU" prefix="IMU_">
+    <!-- NPS simulates an ideal magnetometer -->
+    <define name="MAG_X_NEUTRAL" value="0"/>
+    <define name="MAG_Y_NEUTRAL" value="0"/>
+    <define name="MAG_Z_NEUTRAL" value="0"/>
+    <define name="BODY_TO_IMU_PHI" value="0" unit="deg"/>
+    <define name="BODY_TO_IMU_THETA" value="-2" unit="deg"/>
+    <define name="BODY_TO_IMU_PSI" value="0" unit="deg"/>
+  </section>
+
+  <section name="INS" prefix="INS_">
+    <!-- local magnetic field, unit vector (north, east, down) -->
+    <define name="H_X" value="0.51"/>
+    <define name="H_Y" value="0.0"/>
+    <define name="H_Z" value="0.86"/>
   </section>
 
   <section name="BAT">
@@ -100,21 +122,38 @@
     <define name="ROLL_MAX_SETPOINT" value="35" unit="deg"/>
     <define name="ROLL_ATTITUDE_GAIN" value="7500."/>
     <define name="ROLL_RATE_GAIN" value="300."/>
-    <define name="COURSE_PGAIN" value="1.0"/>
-    <define name="PITCH_PGAIN" value="12000."/>
-    <define name="PITCH_DGAIN" value="1.5"/>
+    <define name="ROLL_IGAIN" value="100."/>
+    <define name="COURSE_PGAIN" value="0.8"/>
+    <define name="PITCH_MAX_SETPOINT" value="25." unit="deg"/>
+    <define name="PITCH_MIN_SETPOINT" value="-25." unit="deg"/>
+    <define name="PITCH_PGAIN" value="15000."/>
+    <define name="PITCH_DGAIN" value="400."/>
+    <define name="PITCH_IGAIN" value="300."/>
+    <define name="PITCH_OF_ROLL" value="1." unit="deg"/>
+    <define name="AILERON_OF_THROTTLE" value="0."/>
+    <define name="ELEVATOR_OF_ROLL" value="0."/>
   </section>
 
   <section name="VERTICAL CONTROL" prefix="V_CTL_">
     <define name="POWER_CTL_BAT_NOMINAL" value="11.1" unit="volt"/>
-    <define name="ALTITUDE_PGAIN" value="0.1"/>
-    <define name="ALTITUDE_MAX_CLIMB" value="2."/>
+    <define name="ALTITUDE_PGAIN" value="0.12"/>
+    <define name="ALTITUDE_MAX_CLIMB" value="3."/>
+    <define name="AUTO_CLIMB_LIMIT" value="2*V_CTL_ALTITUDE_MAX_CLIMB"/>
     <define name="AUTO_THROTTLE_NOMINAL_CRUISE_THROTTLE" value="0.45"/>
     <define name="AUTO_THROTTLE_MIN_CRUISE_THROTTLE" value="0.25"/>
     <define name="AUTO_THROTTLE_MAX_CRUISE_THROTTLE" value="0.85"/>
     <define name="AUTO_THROTTLE_CLIMB_THROTTLE_INCREMENT" value="0.15" unit="%/(m/s)"/>
-    <define name="AUTO_THROTTLE_PGAIN" value="0.01"/>
+    <define name="AUTO_THROTTLE_PGAIN" value="0.012"/>
+    <define name="AUTO_THROTTLE_DGAIN" value="0.002"/>
+    <define name="AUTO_THROTTLE_IGAIN" value="0.01"/>
     <define name="AUTO_THROTTLE_PITCH_OF_VZ_PGAIN" value="0.1"/>
+    <define name="AUTO_PITCH_PGAIN" value="0.03"/>
+    <define name="AUTO_PITCH_DGAIN" value="0.01"/>
+    <define name="AUTO_PITCH_IGAIN" value="0."/>
+    <define name="AUTO_PITCH_MAX_PITCH" value="20" unit="deg"/>
+    <define name="AUTO_PITCH_MIN_PITCH" value="-20" unit="deg"/>
+    <define name="PITCH_TRIM" value="0." unit="deg"/>
+    <define name="THROTTLE_SLEW" value="0.1"/>
   </section>
 
   <section name="FAILSAFE" prefix="FAILSAFE_">
@@ -125,7 +164,7 @@
     <define name="HOME_RADIUS" value="100" unit="m"/>
   </section>
 
-  <section name="SIMU">
-    <define name="JSBSIM_MODEL" value="easystar" type="string"/>
+  <section name="SIMULATOR" prefix="NPS_">
+    <define name="SENSORS_PARAMS" value="nps_sensors_params_default.h" type="string"/>
   </section>
 </airframe>

@@ -14,9 +14,6 @@
     <waypoint name="AF" x="-200." y="-50." alt="215."/>
     <waypoint name="TD" x="-20." y="-50." alt="185."/>
   </waypoints>
-  <exceptions>
-    <exception cond="datalink_time > 30" deroute="Standby"/>
-  </exceptions>
   <blocks>
     <block name="Wait GPS">
       <set var="autopilot.kill_throttle" value="1"/>
@@ -33,6 +30,9 @@
     <block name="Takeoff" strip_button="Takeoff (wp CLIMB)" strip_icon="takeoff.png">
       <exception cond="GetPosAlt() > GetAltRef() + 25" deroute="Standby"/>
       <set var="autopilot.kill_throttle" value="0"/>
+      <set var="autopilot.flight_time" value="0"/>
+      <!-- the static autopilot keeps the throttle at 0 until launch (in NPS nothing else sets it) -->
+      <set var="autopilot.launch" value="1"/>
       <go wp="CLIMB" vmode="throttle" throttle="1.0" pitch="15"/>
     </block>
     <block name="Standby" strip_button="Standby" strip_icon="home.png">
@@ -47,6 +47,9 @@
     </block>
     <!-- the formation: same call as with the upstream distributed_circular_formation module -->
     <block name="DCF formation" strip_button="DCF" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_CIRCLE), 0.)">
+      <!-- the formation lives on the ground link (DCF_REG_TABLE) and the air-to-air phases: without any
+           datalink for 30 s, leave it for the standby orbit -->
+      <exception cond="datalink_time > 30" deroute="GVF standby circle"/>
       <call fun="distributed_circular(WP_CIRCLE)"/>
     </block>
     <block name="Land" strip_button="Land (AF-TD)" strip_icon="land-right.png">

@@ -7,7 +7,7 @@
  */
 
 /**
- * @file modules/multi/gvf_dcf/gvf_dcf_pprz.h
+ * @file modules/gvf_dcf/gvf_dcf_pprz.h
  *
  * Paparazzi glue of the gvf_dcf Rust library: guidance-vector-field circle tracking and the
  * distributed circular formation (DCF) of Garcia de Marina et al., "Circular formation control of
@@ -21,20 +21,26 @@
 #include "std.h"
 #include "gvf_dcf.h"
 
-/** Tunables (GCS settings) and counters of the module. The tunables always mirror the library's
- *  configuration: a change the library refuses leaves them at the previous value. */
-struct GvfDcfPprz {
-  /* GCS settings */
+/** The module's GCS settings, under upstream's variable name `dcf_control` and field names (k, radius,
+ *  timeout, theta, broadtime), so that saved settings and control panels made for upstream keep working.
+ *  They always mirror the library's configuration: a change the library refuses leaves the previous
+ *  value. When the GVF module is loaded, ke, kn and s follow its ellipse gains and direction
+ *  (gvf_ellipse_par.ke, gvf_ellipse_par.kn, gvf_control.s), as upstream's DCF does. */
+struct GvfDcfControl {
   float k;                  ///< formation gain [m/rad]
   float radius;             ///< nominal radius [m]
-  uint32_t timeout;         ///< neighbour phase timeout [ms]
-  uint32_t broadtime;       ///< DCF_THETA broadcast period [ms]
+  uint16_t timeout;         ///< neighbour phase timeout [ms]
+  float theta;              ///< own phase about the centre at the last tick [rad] (read only)
+  uint16_t broadtime;       ///< DCF_THETA broadcast period [ms]
   float ke;                 ///< GVF gain ke
   float kn;                 ///< GVF gain kn [1/s]
   int8_t s;                 ///< direction: +1 clockwise, -1 counter-clockwise
+};
 
-  /* read-only diagnostics */
-  float theta;              ///< own phase about the centre at the last tick [rad]
+extern struct GvfDcfControl dcf_control;
+
+/** Diagnostics of the module (not settings: nothing here can be written from the GCS). */
+struct GvfDcfPprz {
   float radius_cmd;         ///< radius tracked at the last tick [m]
   gvf_dcf_status step_status;   ///< status of the last navigation tick
   gvf_dcf_status last_refusal;  ///< status of the last refused setting or registration
@@ -42,6 +48,7 @@ struct GvfDcfPprz {
   uint16_t refused_registrations; ///< DCF_REG_TABLE registrations refused (table full, confinement...)
   uint16_t unknown_thetas;      ///< DCF_THETA received from aircraft not in the table
   uint16_t step_failures;       ///< ticks whose status was neither OK nor DEGENERATE (command kept)
+  uint32_t last_flown_ms;       ///< when a flight-plan function of the module last ran [ms]
 };
 
 extern struct GvfDcfPprz gvf_dcf_pprz;
@@ -70,7 +77,7 @@ extern bool gvf_dcf_ellipse_wp(uint8_t wp, float a, float b, float alpha);
 extern void gvf_dcf_pprz_parse_reg_table(uint8_t *buf);
 extern void gvf_dcf_pprz_parse_theta(uint8_t *buf);
 
-/** GCS settings handlers (`module="multi/gvf_dcf/gvf_dcf_pprz" handler="SetX"`). */
+/** GCS settings handlers (`header="gvf_dcf/gvf_dcf_pprz" handler="SetX"` in the module XML). */
 extern void gvf_dcf_pprz_SetK(float k);
 extern void gvf_dcf_pprz_SetRadius(float radius);
 extern void gvf_dcf_pprz_SetTimeout(float timeout);

@@ -7,7 +7,7 @@
  */
 
 /**
- * @file modules/multi/gvf_dcf/gvf_dcf_pprz.c
+ * @file modules/gvf_dcf/gvf_dcf_pprz.c
  *
  * Fixed-wing glue of the gvf_dcf Rust library. Every navigation tick `distributed_circular()` reads
  * the state estimate, hands plain values to `gvf_dcf_step()` and, in AUTO2 only, flies the roll set
@@ -15,7 +15,9 @@
  * Paparazzi and the library.
  */
 
-#include "modules/multi/gvf_dcf/gvf_dcf_pprz.h"
+/* the header beside this file: found both in a Paparazzi tree (sw/airborne/modules/gvf_dcf/) and out of
+ * tree (PAPARAZZI_MODULES_PATH/modules/gvf_dcf/) */
+#include "gvf_dcf_pprz.h"
 
 #include <string.h>
 
@@ -27,6 +29,8 @@
 #include "modules/nav/common_nav.h"
 #include "mcu_periph/sys_time.h"
 #include "modules/datalink/downlink.h"
+#include "pprzlink/dl_protocol.h"
+#include "modules/guidance/gvf/trajectories/gvf_ellipse.h"
 
 /* Airframe defines (section prefix DCF_), upstream names and defaults. */
 #ifndef DCF_MAX_NEIGHBORS
@@ -79,25 +83,27 @@
 #define DCF_PREDICT_PHASE 1
 #endif
 
-/* Send the GVF telemetry message (set FALSE when gvf_classic already sends it) */
+/* Send the GVF telemetry message while one of the module's flight-plan functions flies (as the GVF
+ * module does for its own trajectories: both stay silent when the other one flies). */
 #ifndef DCF_SEND_GVF_TELEMETRY
 #define DCF_SEND_GVF_TELEMETRY TRUE
 #endif
 
-/* pprzlink v2 frame seen from `buf` (which points at SENDER): SENDER, RECEIVER, CLASS/COMPONENT,
- * MSG_ID, then the payload, little endian. */
-#define GVF_DCF_BUF_SENDER 0
-#define GVF_DCF_BUF_PAYLOAD 4
-#define GVF_DCF_REG_AC_ID (GVF_DCF_BUF_PAYLOAD + 0)
-#define GVF_DCF_REG_NEI_ID (GVF_DCF_BUF_PAYLOAD + 1)
-#define GVF_DCF_REG_SIGMA (GVF_DCF_BUF_PAYLOAD + 2)
-#define GVF_DCF_THETA_THETA (GVF_DCF_BUF_PAYLOAD + 0)
+/* GVF telemetry is sent only this long after a flight-plan function of the module ran [ms] */
+#define GVF_DCF_GVF_TELEMETRY_WINDOW_MS 200
 
 /* GVF telemetry: trajectory kind of an ellipse (upstream GVF numbering) */
 #define GVF_DCF_TRAJ_ELLIPSE 1
 
+/* The GVF module (gvf_module) is optional. When it is loaded, its direction and ellipse gains are
+ * the ones the formation flies, as with upstream's DCF (which tracks its circle through the GVF
+ * module's ellipse). Weak references: their address is NULL when the GVF module is not linked. */
+extern gvf_con gvf_control __attribute__((weak));
+extern gvf_ell_par gvf_ellipse_par __attribute__((weak));
+
 #define GVF_DCF_DECIDEG_PER_RAD (1800.f / 3.14159265358979f)
 
+struct GvfDcfControl dcf_control;
 struct GvfDcfPprz gvf_dcf_pprz;
 struct gvf_dcf_state gvf_dcf_pprz_state;
 struct gvf_dcf_tick_output gvf_dcf_pprz_last;
@@ -110,28 +116,6 @@ static uint32_t last_broadcast_ms;
 static bool broadcast_started;
 
 /* ---------------------------------------------------------------- helpers */
-
-static uint16_t read_u16_le(const uint8_t *p)
-{
-  return (uint16_t)((uint16_t)p[0] | ((uint16_t)p[1] << 8));
-}
-
-static int16_t read_i16_le(const uint8_t *p)
-{
-  int32_t v = (int32_t)read_u16_le(p);
-  if (v > INT16_MAX) {
-    v -= 65536;
-  }
-  return (int16_t)v;
-}
-
-static float read_float_le(const uint8_t *p)
-{
-  uint32_t bits = (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
-  float f;
-  memcpy(&f, &bits, sizeof(f));
-  return f;
-}
 
 static size_t append(char *dst, size_t len, size_t cap, const char *src)
 {
@@ -163,12 +147,13 @@ static void settings_from_config(void)
   if (gvf_dcf_get_config(&gvf_dcf_pprz_state, &config) != GVF_DCF_STATUS_OK) {
     return;
   }
-  gvf_dcf_pprz.k = config.gain_k;
-  gvf_dcf_pprz.radius = config.radius_m;
-  gvf_dcf_pprz.timeout = config.timeout_ms;
-  gvf_dcf_pprz.ke = config.gain_ke;
-  gvf_dcf_pprz.kn = config.gain_kn;
-  gvf_dcf_pprz.s = (int8_t)config.direction;
+  dcf_control.k = config.gain_k;
+  dcf_control.radius = config.radius_m;
+  /* the library keeps timeouts of at most GVF_DCF_MAX_TIMEOUT_MS; the setting's range is 0..5000 */
+  dcf_control.timeout = config.timeout_ms > UINT16_MAX ? UINT16_MAX : (uint16_t)config.timeout_ms;
+  dcf_control.ke = config.gain_ke;
+  dcf_control.kn = config.gain_kn;
+  dcf_control.s = (int8_t)config.direction;
 }
 
 static void current_config(struct gvf_dcf_config *config)
@@ -185,6 +170,43 @@ static void apply_config(const struct gvf_dcf_config *config, const char *what)
   if (status != GVF_DCF_STATUS_OK) {
     gvf_dcf_pprz.refused_settings++;
     report_refusal(what, status);
+  }
+  settings_from_config();
+}
+
+/* With the GVF module loaded, fly its direction and ellipse gains. A set the library refuses is
+ * reported once (not every tick) and the previous configuration stays. */
+static void follow_gvf_module(void)
+{
+  static float refused_ke, refused_kn;
+  static int8_t refused_s;
+  static bool refused;
+  struct gvf_dcf_config config;
+  gvf_dcf_status status;
+
+  if (&gvf_control == NULL || &gvf_ellipse_par == NULL) {
+    return;
+  }
+  current_config(&config);
+  if (config.gain_ke == gvf_ellipse_par.ke && config.gain_kn == gvf_ellipse_par.kn &&
+      config.direction == gvf_control.s) {
+    return;
+  }
+  if (refused && refused_ke == gvf_ellipse_par.ke && refused_kn == gvf_ellipse_par.kn &&
+      refused_s == gvf_control.s) {
+    return;
+  }
+  config.gain_ke = gvf_ellipse_par.ke;
+  config.gain_kn = gvf_ellipse_par.kn;
+  config.direction = gvf_control.s;
+  status = gvf_dcf_set_config(&gvf_dcf_pprz_state, &config);
+  refused = status != GVF_DCF_STATUS_OK;
+  if (refused) {
+    refused_ke = gvf_ellipse_par.ke;
+    refused_kn = gvf_ellipse_par.kn;
+    refused_s = gvf_control.s;
+    gvf_dcf_pprz.refused_settings++;
+    report_refusal("GVF module gains", status);
   }
   settings_from_config();
 }
@@ -227,6 +249,7 @@ static void remember_ellipse(const struct gvf_dcf_gvf_output *out, float xc, flo
                              float b, float alpha)
 {
   gvf_last = *out;
+  gvf_dcf_pprz.last_flown_ms = get_sys_time_msec();
   gvf_last_p[0] = xc;
   gvf_last_p[1] = yc;
   gvf_last_p[2] = a;
@@ -312,18 +335,28 @@ static void send_dcf(struct transport_tx *trans, struct link_device *dev)
 }
 
 #if DCF_SEND_GVF_TELEMETRY
+/* pprzlink's GVF message has 5 fields up to pprzlink 2025-05 and 10 since (error_n, n_norm,
+ * t_norm, omega_d, omega added); the generated header of the newer one has the DL_GVF_omega_d
+ * getter. */
 static void send_gvf(struct transport_tx *trans, struct link_device *dev)
 {
   struct gvf_dcf_config config;
   uint8_t traj = GVF_DCF_TRAJ_ELLIPSE;
   int8_t s;
   float ke;
+  if ((uint32_t)(get_sys_time_msec() - gvf_dcf_pprz.last_flown_ms) > GVF_DCF_GVF_TELEMETRY_WINDOW_MS) {
+    return;
+  }
   current_config(&config);
   s = (int8_t)config.direction;
   ke = config.gain_ke;
+#ifdef DL_GVF_omega_d
   pprz_msg_send_GVF(trans, dev, AC_ID, &gvf_last.error, &traj, &s, &ke, 5, gvf_last_p,
                     &gvf_last.heading_error, &gvf_last.n_norm, &gvf_last.t_norm,
                     &gvf_last.omega_d_rad_s, &gvf_last.omega_rad_s);
+#else
+  pprz_msg_send_GVF(trans, dev, AC_ID, &gvf_last.error, &traj, &s, &ke, 5, gvf_last_p);
+#endif
 }
 #endif
 #endif /* PERIODIC_TELEMETRY */
@@ -336,6 +369,7 @@ void gvf_dcf_pprz_init(void)
   gvf_dcf_status status;
 
   memset(&gvf_dcf_pprz, 0, sizeof(gvf_dcf_pprz));
+  memset(&dcf_control, 0, sizeof(dcf_control));
   memset(&gvf_dcf_pprz_last, 0, sizeof(gvf_dcf_pprz_last));
   memset(&gvf_last, 0, sizeof(gvf_last));
   memset(gvf_last_p, 0, sizeof(gvf_last_p));
@@ -361,7 +395,7 @@ void gvf_dcf_pprz_init(void)
     gvf_dcf_config_default(&config);
     gvf_dcf_init(&gvf_dcf_pprz_state, AC_ID, &config);
   }
-  gvf_dcf_pprz.broadtime = DCF_BROADTIME;
+  dcf_control.broadtime = DCF_BROADTIME;
   gvf_dcf_pprz.step_status = GVF_DCF_STATUS_OK;
   gvf_dcf_pprz.radius_cmd = config.radius_m;
   settings_from_config();
@@ -382,6 +416,8 @@ bool distributed_circular(uint8_t wp)
   struct gvf_dcf_tick_output output;
   gvf_dcf_status status;
 
+  memset(&input, 0, sizeof(input));
+  follow_gvf_module();
   read_vehicle(&input.vehicle);
   input.center_east_m = waypoints[wp].x;
   input.center_north_m = waypoints[wp].y;
@@ -396,13 +432,13 @@ bool distributed_circular(uint8_t wp)
   }
 
   gvf_dcf_pprz_last = output;
-  gvf_dcf_pprz.theta = output.theta_rad;
+  dcf_control.theta = output.theta_rad;
   gvf_dcf_pprz.radius_cmd = output.radius_command_m;
   remember_ellipse(&output.gvf, input.center_east_m, input.center_north_m, output.radius_command_m,
                    output.radius_command_m, 0.f);
 
   if (fly(output.gvf.roll_setpoint_rad)) {
-    if (!broadcast_started || (uint32_t)(input.now_ms - last_broadcast_ms) >= gvf_dcf_pprz.broadtime) {
+    if (!broadcast_started || (uint32_t)(input.now_ms - last_broadcast_ms) >= dcf_control.broadtime) {
       broadcast_started = true;
       last_broadcast_ms = input.now_ms;
       broadcast_theta(output.theta_rad, input.now_ms);
@@ -420,6 +456,7 @@ bool gvf_dcf_circle_wp(uint8_t wp, float radius)
   float yc = waypoints[wp].y;
   gvf_dcf_status status;
 
+  follow_gvf_module();
   gvf_params(&params);
   read_vehicle(&vehicle);
   status = gvf_dcf_gvf_circle(&params, xc, yc, radius, &vehicle, &output);
@@ -441,6 +478,7 @@ bool gvf_dcf_ellipse_wp(uint8_t wp, float a, float b, float alpha)
   struct gvf_dcf_ellipse ellipse;
   gvf_dcf_status status;
 
+  follow_gvf_module();
   gvf_params(&params);
   read_vehicle(&vehicle);
   ellipse.center_east_m = waypoints[wp].x;
@@ -463,9 +501,9 @@ bool gvf_dcf_ellipse_wp(uint8_t wp, float a, float b, float alpha)
 
 void gvf_dcf_pprz_parse_reg_table(uint8_t *buf)
 {
-  uint8_t ac_id = buf[GVF_DCF_REG_AC_ID];
-  uint8_t nei_id = buf[GVF_DCF_REG_NEI_ID];
-  int16_t sigma = read_i16_le(&buf[GVF_DCF_REG_SIGMA]);
+  uint8_t ac_id = DL_DCF_REG_TABLE_ac_id(buf);
+  uint8_t nei_id = DL_DCF_REG_TABLE_nei_id(buf);
+  int16_t sigma = DL_DCF_REG_TABLE_desired_sigma(buf);
   gvf_dcf_status status = gvf_dcf_handle_reg_table(&gvf_dcf_pprz_state, ac_id, nei_id, sigma);
 
   if (status == GVF_DCF_STATUS_NOT_ADDRESSED) {
@@ -484,8 +522,8 @@ void gvf_dcf_pprz_parse_reg_table(uint8_t *buf)
 
 void gvf_dcf_pprz_parse_theta(uint8_t *buf)
 {
-  uint8_t sender = buf[GVF_DCF_BUF_SENDER];
-  float theta = read_float_le(&buf[GVF_DCF_THETA_THETA]);
+  uint8_t sender = SenderIdOfPprzMsg(buf);
+  float theta = DL_DCF_THETA_theta(buf);
   gvf_dcf_status status = gvf_dcf_receive_phase(&gvf_dcf_pprz_state, sender, theta, get_sys_time_msec());
   if (status == GVF_DCF_STATUS_UNKNOWN_NEIGHBOR) {
     gvf_dcf_pprz.unknown_thetas++;
@@ -521,8 +559,8 @@ void gvf_dcf_pprz_SetTimeout(float timeout)
 
 void gvf_dcf_pprz_SetBroadtime(float broadtime)
 {
-  if (broadtime >= 0.f && broadtime <= (float)GVF_DCF_MAX_TIMEOUT_MS) {
-    gvf_dcf_pprz.broadtime = (uint32_t)(broadtime + 0.5f);
+  if (broadtime >= 0.f && broadtime <= (float)UINT16_MAX) {
+    dcf_control.broadtime = (uint16_t)(broadtime + 0.5f);
   } else {
     gvf_dcf_pprz.refused_settings++;
     report_refusal("setting broadtime", GVF_DCF_STATUS_INVALID_CONFIG);

@@ -1,0 +1,127 @@
+# shellcheck shell=bash
+# Shared by scripts/paparazzi-check and scripts/paparazzi-flight: find a Paparazzi tree, install what
+# its generators and NPS need, make a scratch copy and build its generators there. Source it; it
+# defines functions and sets no options of its own.
+#
+# Environment:
+#   PAPARAZZI_HOME     a Paparazzi tree of your own (read only: work happens in a copy). Without it,
+#                      the fixture beside the clone (../shared/paparazzi-src/paparazzi) is used when
+#                      it is there.
+#   PAPARAZZI_FIXTURE  the folder holding ivy-c/, ivy-ocaml/, patches/ and pprzlink-master/ (default
+#                      ../shared/paparazzi-src when it exists). Ivy is built from there only when it
+#                      is not installed already (pkg-config ivy-glib, ocamlfind ivy).
+
+pprz_repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+
+pprz_log() { echo "$pprz_tool: $*" >&2; }
+pprz_die() { pprz_log "error: $*"; exit 1; }
+
+# Sets PPRZ_SRC_TREE (the tree to copy) and PPRZ_FIXTURE (may be empty). Returns 1 when there is no
+# tree at all (the caller decides whether that is a skip or an error).
+pprz_find_tree() {
+    local shared="$pprz_repo/../shared/paparazzi-src"
+    PPRZ_FIXTURE="${PAPARAZZI_FIXTURE:-}"
+    if [ -z "$PPRZ_FIXTURE" ] && [ -d "$shared" ]; then PPRZ_FIXTURE=$(cd "$shared" && pwd); fi
+    if [ -n "${PAPARAZZI_HOME:-}" ]; then
+        PPRZ_SRC_TREE=$(cd "$PAPARAZZI_HOME" && pwd)
+    elif [ -n "$PPRZ_FIXTURE" ] && [ -d "$PPRZ_FIXTURE/paparazzi" ]; then
+        PPRZ_SRC_TREE="$PPRZ_FIXTURE/paparazzi"
+    else
+        return 1
+    fi
+    [ -f "$PPRZ_SRC_TREE/Makefile.ac" ] && [ -d "$PPRZ_SRC_TREE/sw/airborne" ] ||
+        pprz_die "$PPRZ_SRC_TREE is not a Paparazzi tree (no Makefile.ac or sw/airborne)"
+}
+
+# Debian packages of Paparazzi's generators, NPS and the ChibiOS ap build.
+pprz_apt() {
+    local want=(ocaml ocaml-findlib ocamlbuild libxml-light-ocaml-dev libocamlnet-ocaml-dev
+        libocamlnet-ssl-ocaml-dev pkg-config libglib2.0-dev libpcre3-dev libgsl-dev libsdl1.2-dev
+        python3-lxml libxml2-utils bzip2 gcc-arm-none-eabi libnewlib-arm-none-eabi
+        libstdc++-arm-none-eabi-newlib "$@")
+    local missing=() p
+    for p in "${want[@]}"; do
+        [ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)" = "install ok installed" ] || missing+=("$p")
+    done
+    [ "${#missing[@]}" -eq 0 ] && return 0
+    [ "$(id -u)" -eq 0 ] || pprz_die "missing Debian packages (run as root, or apt-get install them): ${missing[*]}"
+    apt-get update -qq >/dev/null
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# Ivy (C library and OCaml bindings): installed already, or built from the fixture into $1.
+pprz_ivy() { # prefix
+    local prefix=$1
+    export PATH="$prefix/bin:$PATH"
+    export PKG_CONFIG_PATH="$prefix/lib/pkgconfig${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
+    export LIBRARY_PATH="$prefix/lib${LIBRARY_PATH:+:$LIBRARY_PATH}"
+    export LD_LIBRARY_PATH="$prefix/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+    export OCAMLPATH="$prefix/lib/ocaml${OCAMLPATH:+:$OCAMLPATH}"
+    export CAML_LD_LIBRARY_PATH="$prefix/lib/ocaml/ivy:$prefix/lib/ocaml/glibivy${CAML_LD_LIBRARY_PATH:+:$CAML_LD_LIBRARY_PATH}"
+    if pkg-config --exists ivy-glib 2>/dev/null && ocamlfind query ivy glibivy >/dev/null 2>&1; then
+        return 0
+    fi
+    [ -n "$PPRZ_FIXTURE" ] && [ -d "$PPRZ_FIXTURE/ivy-c" ] && [ -d "$PPRZ_FIXTURE/ivy-ocaml" ] ||
+        pprz_die "Ivy is not installed (pkg-config ivy-glib, ocamlfind ivy) and no ivy-c/ivy-ocaml sources were found; set PAPARAZZI_FIXTURE"
+    local b="$prefix.build"
+    rm -rf "$b" "$prefix"; mkdir -p "$b" "$prefix/lib/ocaml" "$prefix/bin"
+    cp -a "$PPRZ_FIXTURE/ivy-c" "$PPRZ_FIXTURE/ivy-ocaml" "$b/"
+    (
+        cd "$b/ivy-c/src"
+        make PREFIX="$prefix" libivy.a libglibivy.a libivy.so.3.15 libglibivy.so.3.15 pkgconf
+        make -C ../tools ivyprobe
+        make PREFIX="$prefix" includes installpkgconf
+        cp -a libivy.a libglibivy.a libivy.so.3.15 libglibivy.so.3.15 "$prefix/lib/"
+        cp ../tools/ivyprobe "$prefix/bin/"
+        cd "$prefix/lib"
+        for l in ivy glibivy; do ln -sf "lib$l.so.3.15" "lib$l.so.3"; ln -sf "lib$l.so.3.15" "lib$l.so"; done
+    )
+    (
+        cd "$b/ivy-ocaml"
+        # ivy-ocaml 1.3.1 predates OCaml's safe strings; the fixture carries the fix
+        patch -p1 <"$PPRZ_FIXTURE/patches/ivy-ocaml-1.3.1-safe-string.patch"
+        make ivy glibivy
+        mkdir -p _i/ivy _i/glibivy
+        cp ivy.mli ivyLoop.mli ivy.cmi ivyLoop.cmi ivy.cmx ivyLoop.cmx ivy-ocaml.cma ivy-ocaml.cmxa \
+            libivy-ocaml.a ivy-ocaml.a dllivy-ocaml.so _i/ivy/
+        cp META.ivy _i/ivy/META
+        cp ivy.mli glibIvy.mli ivy.cmi glibIvy.cmi ivy.cmx glibIvy.cmx glibivy-ocaml.cma \
+            glibivy-ocaml.cmxa libglibivy-ocaml.a glibivy-ocaml.a dllglibivy-ocaml.so _i/glibivy/
+        cp META.glibivy _i/glibivy/META
+        # ocamlfind refuses to install while a META.<pkg> sits in the current folder
+        (cd _i/ivy && ocamlfind install -destdir "$prefix/lib/ocaml" -ldconf ignore ivy ./*)
+        (cd _i/glibivy && ocamlfind install -destdir "$prefix/lib/ocaml" -ldconf ignore glibivy ./*)
+    )
+    rm -rf "$b"
+}
+
+# A copy that went through a tool that does not keep symbolic links (the fixture as laid on CI
+# machines) has each link as a small file holding the link's target; Paparazzi's build needs them
+# as links again (pprzlink's OCaml `common`, NPS's arch/sim/mcu_periph sources). Turns every file
+# whose whole content is a relative path to an existing file or folder beside it back into a link.
+pprz_restore_symlinks() { # dir
+    local f c
+    while IFS= read -r -d '' f; do
+        c=$(cat "$f")
+        if [[ "$c" =~ ^[A-Za-z0-9_.][A-Za-z0-9_./-]*$ ]] && [ -e "$(dirname "$f")/$c" ]; then
+            rm -f "$f" && ln -s "$c" "$f"
+        fi
+    done < <(find "$1" -type f -size -200c -print0)
+}
+
+# A scratch copy of the tree at $1 (without its var/ and .git), with Paparazzi's OCaml libraries,
+# generators and static headers built. $2: optional messages.xml to install as conf/messages.xml.
+pprz_scratch_tree() { # dest [messages.xml]
+    local dest=$1 messages=${2:-}
+    rm -rf "$dest"; mkdir -p "$dest"
+    tar -C "$PPRZ_SRC_TREE" --exclude=./var --exclude=./.git -cf - . | tar -C "$dest" -xf -
+    chmod -R u+w "$dest"
+    pprz_restore_symlinks "$dest"
+    [ -n "$messages" ] && cp "$messages" "$dest/conf/messages.xml"
+    (
+        cd "$dest"
+        export PAPARAZZI_SRC="$dest" PAPARAZZI_HOME="$dest"
+        unset PREFIX   # conf/Makefile.arm-embedded-toolchain reads PREFIX as the cross-compiler prefix
+        make -s libpprz && make -s generators && make -s static_h
+    )
+}
