@@ -29,7 +29,11 @@ EXTRA_LDFLAGS ?=
 
 CROSS   ?= arm-none-eabi-
 CC      := $(CROSS)gcc
-ARCH    := -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16
+# hard: floats passed in FPU registers (RUST_LIB for thumbv7em-none-eabihf); softfp: in core
+# registers, the FPU used inside functions (RUST_LIB for thumbv7em-none-eabi), as Paparazzi's
+# USE_FPU=softfp boards (Apogee) build
+FLOAT_ABI ?= hard
+ARCH    := -mcpu=cortex-m4 -mthumb -mfloat-abi=$(FLOAT_ABI) -mfpu=fpv4-sp-d16
 CFLAGS  := $(ARCH) -O2 -g -std=gnu11 -ffunction-sections -fdata-sections \
            -Wall -Wextra -Wno-unused-parameter -MMD -MP \
            -Icommon $(addprefix -I,$(INCLUDE)) $(EXTRA_CFLAGS)

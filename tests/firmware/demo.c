@@ -97,20 +97,22 @@ int main(void)
     /* --- newlib math (results go to a volatile sink so no call is dropped) */
 
     volatile float x = 0.7f;
-    float y;
-    fw_icount_begin();
-    y = call_sinf(x);
-    n = fw_icount_end();
-    sink = y;
+    float y = 0.f;
+    uint32_t counts[3];
+    /* the same call site three times: from the second call on the count must repeat exactly (the
+       first may differ by one while QEMU translates the code; two different call sites may
+       differ by the moves around the call, which depend on the float ABI) */
+    for (int i = 0; i < 3; i++) {
+        fw_icount_begin();
+        y = call_sinf(x);
+        counts[i] = fw_icount_end();
+        sink = y;
+    }
+    n = counts[1];
     fw_result("call_newlib_sinf_0.7", n);
     FW_CHECK_NEAR("sinf(0.7)", y, 0.644217687, 1e-6);
     FW_CHECK_RANGE("newlib sinf(0.7) instructions", n, 15, 250);
-    uint32_t n_again;
-    fw_icount_begin();
-    y = call_sinf(x);
-    n_again = fw_icount_end();
-    sink = y;
-    FW_CHECK_EQ("instruction count is deterministic", n_again, n);
+    FW_CHECK_EQ("instruction count is deterministic", counts[2], counts[1]);
 
     x = 2.5f; /* needs range reduction */
     fw_icount_begin();
