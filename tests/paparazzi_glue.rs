@@ -3,7 +3,9 @@
 //! against the stubs in `tests/paparazzi/include` (Paparazzi's API with its real signatures) and the
 //! real header, linked with the release staticlib and run. The C programs check the handlers, the
 //! settings and the flown formation themselves; this file also decodes, independently, every
-//! pprzlink v2 frame the glue sent.
+//! pprzlink v2 frame the glue sent. The programs are built in variants: against the GVF message of
+//! pprzlink 2025 (10 fields) and of older pprzlink (5 fields), and with or without Paparazzi's GVF
+//! module linked (its `gvf_control` and `gvf_ellipse_par`, which the glue references weakly).
 
 mod support;
 
@@ -11,9 +13,12 @@ use std::collections::BTreeMap;
 
 const GLUE: &str = "paparazzi_module/modules/gvf_dcf/gvf_dcf_pprz.c";
 const STUBS: &str = "tests/paparazzi/pprz_stub.c";
+/// Strong definitions of the GVF module's globals: linked only into the "GVF module loaded" variant.
+const GVF_MODULE: &str = "tests/paparazzi/gvf_module_stub.c";
 const STX: u8 = 0x99;
 const CLASS_TELEMETRY: u8 = 1;
 const MSG_DCF_THETA: u8 = 254;
+const MSG_GVF: u8 = 71;
 
 /// A pprzlink v2 frame: STX, LEN (whole frame), SENDER, RECEIVER, CLASS | COMPONENT << 4, MSG_ID,
 /// payload, CK_A, CK_B (sums over LEN .. last payload byte).
@@ -101,14 +106,27 @@ fn include_flags() -> Vec<String> {
     .collect()
 }
 
-fn build_and_run(name: &str, test_source: &str, defines: &[&str]) -> String {
+/// Builds `sources` with the stubs and the glue, runs the program and returns what it printed.
+fn build_and_run(name: &str, sources: &[&str], defines: &[&str]) -> String {
     let mut flags = include_flags();
     flags.extend(defines.iter().map(|d| d.to_string()));
     let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
-    let exe =
-        support::build_c_program_linked(name, &[test_source, STUBS, GLUE], &flags, &["-lm", "-lc"]);
+    let mut all = sources.to_vec();
+    all.extend([STUBS, GLUE]);
+    let exe = support::build_c_program_linked(name, &all, &flags, &["-lm", "-lc"]);
     let output = support::run_program(&exe, &[]);
     String::from_utf8(output.stdout).expect("UTF-8 output")
+}
+
+fn f32_at(payload: &[u8], at: usize) -> f32 {
+    f32::from_le_bytes(payload[at..at + 4].try_into().expect("4 bytes"))
+}
+
+fn info_msgs(stdout: &str) -> Vec<&str> {
+    stdout
+        .lines()
+        .filter(|l| l.starts_with("INFO_MSG "))
+        .collect()
 }
 
 #[test]
@@ -150,33 +168,39 @@ fn datalink_handlers_telemetry_and_settings_with_real_frames() {
     // Own id 2, k = 1 so that four neighbours fit the confinement bound and the fifth hits the table.
     let stdout = build_and_run(
         "pprz_glue_datalink",
-        "tests/paparazzi/test_datalink.c",
+        &["tests/paparazzi/test_datalink.c"],
         &["-DAC_ID=2", "-DDCF_GAIN_K=1.f", "-DPERIODIC_TELEMETRY=1"],
     );
     assert!(
         stdout.contains("test_datalink: all checks passed"),
         "{stdout}"
     );
-    // Every refusal reached the ground: 2 registrations and 6 settings.
-    let infos: Vec<&str> = stdout
-        .lines()
-        .filter(|l| l.starts_with("INFO_MSG "))
-        .collect();
-    assert_eq!(infos.len(), 8, "INFO_MSG lines: {infos:#?}");
+    // Every refusal reached the ground: 2 registrations and 7 settings.
+    let infos = info_msgs(&stdout);
+    assert_eq!(infos.len(), 9, "INFO_MSG lines: {infos:#?}");
     assert!(infos[0].contains("DCF_REG_TABLE refused: GVF_DCF_STATUS_TABLE_FULL"));
     assert!(infos[1].contains("GVF_DCF_STATUS_INVALID_ID"));
     assert!(infos[3].contains("setting k refused: GVF_DCF_STATUS_CONFINEMENT"));
+    assert!(infos[8].contains("setting broadtime refused: GVF_DCF_STATUS_INVALID_CONFIG"));
+    // The module never flew: no GVF message (the program checks the count, this the frames).
+    assert!(!stdout.lines().any(|l| l.starts_with("GVF ")), "{stdout}");
 }
 
-#[test]
-fn flight_plan_function_flies_the_formation_and_broadcasts_every_broadtime() {
+/// Runs tests/paparazzi/test_flight.c built against the GVF message of `gvf_fields` fields and checks
+/// the DCF_THETA and GVF frames it printed.
+fn flight_with_gvf_message(gvf_fields: usize) {
+    let fields_define = format!("-DSTUB_PPRZLINK_GVF_FIELDS={gvf_fields}");
     let stdout = build_and_run(
-        "pprz_glue_flight",
-        "tests/paparazzi/test_flight.c",
-        &["-DAC_ID=2", "-DPERIODIC_TELEMETRY=1"],
+        &format!("pprz_glue_flight_gvf{gvf_fields}"),
+        &["tests/paparazzi/test_flight.c"],
+        &["-DAC_ID=2", "-DPERIODIC_TELEMETRY=1", &fields_define],
     );
     assert!(
         stdout.contains("test_flight: all checks passed"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains(&format!("gvf telemetry: {gvf_fields} fields")),
         "{stdout}"
     );
 
@@ -241,24 +265,172 @@ fn flight_plan_function_flies_the_formation_and_broadcasts_every_broadtime() {
             pair[1].0
         );
     }
+
+    check_gvf_frames(&stdout, gvf_fields);
+}
+
+/// The GVF frames test_flight.c prints: the standby ellipse (a 100 m, b 60 m, alpha 30 degrees around
+/// (-150, 120)), sent at the tick it was flown and 100 and 200 ms later, with s = DCF_S = 1 and
+/// ke = DCF_KE = 1; the 5-field message (error, traj, s, ke, p) or the 10-field one (error_n, n_norm,
+/// t_norm, omega_d, omega after p).
+fn check_gvf_frames(stdout: &str, gvf_fields: usize) {
+    let mut times = Vec::new();
+    let mut payloads = Vec::new();
+    for line in stdout.lines().filter_map(|l| l.strip_prefix("GVF ")) {
+        let (time, frame) = line.split_once(' ').expect("GVF <ms> <hex>");
+        let time: u32 = time.parse().expect("time");
+        let frame = decode(&hex(frame)).unwrap_or_else(|e| panic!("GVF frame at {time} ms: {e}"));
+        assert_eq!(frame.sender, 2, "sender is this aircraft");
+        assert_eq!((frame.class, frame.msg_id), (CLASS_TELEMETRY, MSG_GVF));
+        times.push(time);
+        payloads.push(frame.payload);
+    }
+    assert_eq!(times.len(), 3, "GVF frames: {times:?}");
+    assert_eq!(
+        times.windows(2).map(|w| w[1] - w[0]).collect::<Vec<_>>(),
+        [100, 100],
+        "sent at the tick and 100, 200 ms later"
+    );
+    // error (4), traj (1), s (1), ke (4), p (1 + 5 x 4), then 5 floats in the newer message
+    let expected_len = if gvf_fields == 10 { 51 } else { 31 };
+    let payload = &payloads[0];
+    assert_eq!(
+        payload.len(),
+        expected_len,
+        "{gvf_fields}-field GVF payload"
+    );
+    assert!(
+        payloads.iter().all(|p| p == payload),
+        "the same orbit in all three"
+    );
+    let error = f32_at(payload, 0);
+    assert!(error.is_finite() && error.abs() < 0.1, "GVF error {error}");
+    assert_eq!(payload[4], 1, "traj: ellipse");
+    assert_eq!(payload[5] as i8, 1, "s");
+    assert_eq!(f32_at(payload, 6), 1.0, "ke");
+    assert_eq!(payload[10], 5, "p length");
+    let p: Vec<f32> = (0..5).map(|i| f32_at(payload, 11 + 4 * i)).collect();
+    assert_eq!(
+        p,
+        [-150.0, 120.0, 100.0, 60.0, 30.0],
+        "p: xc, yc, a, b, alpha"
+    );
+    if gvf_fields == 10 {
+        let extra: Vec<f32> = (0..5).map(|i| f32_at(payload, 31 + 4 * i)).collect();
+        assert!(extra.iter().all(|v| v.is_finite()), "{extra:?}");
+        // t_norm = |n| of the ellipse's level set, never 0 off the centre
+        assert!(extra[2] > 0.0, "t_norm {}", extra[2]);
+    }
+}
+
+#[test]
+fn flight_plan_function_flies_the_formation_and_broadcasts_every_broadtime() {
+    flight_with_gvf_message(10);
+}
+
+#[test]
+fn flight_and_gvf_telemetry_with_the_5_field_gvf_message_of_older_pprzlink() {
+    flight_with_gvf_message(5);
+}
+
+/// tests/paparazzi/test_gvf_module.c with the airframe's DCF_KE = 2, DCF_KN = 3, DCF_S = -1.
+fn gvf_module_program(linked: bool) -> String {
+    let mut sources = vec!["tests/paparazzi/test_gvf_module.c"];
+    if linked {
+        sources.push(GVF_MODULE);
+    }
+    let variant = if linked {
+        "-DSTUB_GVF_MODULE=1"
+    } else {
+        "-DSTUB_GVF_MODULE=0"
+    };
+    let stdout = build_and_run(
+        if linked {
+            "pprz_glue_gvf_module"
+        } else {
+            "pprz_glue_no_gvf_module"
+        },
+        &sources,
+        &[
+            "-DAC_ID=2",
+            "-DDCF_KE=2.f",
+            "-DDCF_KN=3.f",
+            "-DDCF_S=-1",
+            "-DPERIODIC_TELEMETRY=1",
+            variant,
+        ],
+    );
+    assert!(
+        stdout.contains("test_gvf_module: all checks passed"),
+        "{stdout}"
+    );
+    stdout
+}
+
+#[test]
+fn with_the_gvf_module_its_gains_and_direction_fly_and_a_refusal_is_reported_once() {
+    let stdout = gvf_module_program(true);
+    assert!(stdout.contains("GVF module: linked"), "{stdout}");
+    // Six refused sets (s = 0 twice, ke -1, ke 101 twice, kn NaN) over hundreds of calls: six
+    // reports, the last one for the NaN.
+    let infos = info_msgs(&stdout);
+    assert_eq!(infos.len(), 6, "INFO_MSG lines: {infos:#?}");
+    assert!(
+        infos[..5].iter().all(
+            |l| l.ends_with("gvf_dcf: GVF module gains refused: GVF_DCF_STATUS_INVALID_CONFIG")
+        ),
+        "{infos:#?}"
+    );
+    assert!(
+        infos[5].ends_with("gvf_dcf: GVF module gains refused: GVF_DCF_STATUS_NOT_FINITE"),
+        "{infos:#?}"
+    );
+}
+
+#[test]
+fn without_the_gvf_module_the_airframe_gains_and_the_settings_fly() {
+    let stdout = gvf_module_program(false);
+    assert!(stdout.contains("GVF module: not linked"), "{stdout}");
+    assert!(info_msgs(&stdout).is_empty(), "{stdout}");
 }
 
 #[test]
 fn glue_compiles_without_periodic_telemetry_and_with_upstream_broad_time() {
-    let out = support::scratch_dir("c-programs").join("gvf_dcf_pprz_notelemetry.o");
-    let mut command = support::c_compiler().to_command();
-    command
-        .args(support::C_FLAGS)
-        .args(include_flags())
-        .arg(format!("-I{}", support::repo_path("include").display()))
-        .args(["-DPERIODIC_TELEMETRY=0", "-DDCF_BROAD_TIME=300", "-c"])
-        .arg(support::repo_path(GLUE))
-        .arg("-o")
-        .arg(&out);
-    let output = command.output().expect("run the C compiler");
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
+    let configurations: [(&str, &[&str]); 3] = [
+        (
+            "notelemetry",
+            &["-DPERIODIC_TELEMETRY=0", "-DDCF_BROAD_TIME=300"],
+        ),
+        (
+            "nogvf_telemetry",
+            &["-DPERIODIC_TELEMETRY=1", "-DDCF_SEND_GVF_TELEMETRY=FALSE"],
+        ),
+        (
+            "gvf5_nogvf_telemetry",
+            &[
+                "-DPERIODIC_TELEMETRY=1",
+                "-DDCF_SEND_GVF_TELEMETRY=FALSE",
+                "-DSTUB_PPRZLINK_GVF_FIELDS=5",
+            ],
+        ),
+    ];
+    for (name, defines) in configurations {
+        let out = support::scratch_dir("c-programs").join(format!("gvf_dcf_pprz_{name}.o"));
+        let mut command = support::c_compiler().to_command();
+        command
+            .args(support::C_FLAGS)
+            .args(include_flags())
+            .arg(format!("-I{}", support::repo_path("include").display()))
+            .args(defines)
+            .arg("-c")
+            .arg(support::repo_path(GLUE))
+            .arg("-o")
+            .arg(&out);
+        let output = command.output().expect("run the C compiler");
+        assert!(
+            output.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+    }
 }

@@ -47,7 +47,7 @@ pub fn run(scale: f64) -> Result<BenchReport> {
     big.formation = Formation::from_edges(
         &ids,
         &[(0, 1), (0, 2), (1, 3), (1, 4), (2, 5), (2, 6), (6, 7)],
-        45.0,
+        450,
     )?;
     big.spec.aircraft.ids = Some(ids);
     big.spec.gains.k = 5.0;

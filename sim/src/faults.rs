@@ -29,8 +29,8 @@ pub struct Timeline {
     pub reconfigure_s: [f64; 2],
     /// Time from each clear to the new registrations `[s]`.
     pub reconfigure_gap_s: f64,
-    /// New desired angle of every edge `[deg]`.
-    pub reconfigure_angle_deg: f64,
+    /// New desired angle of every edge, in tenths of a degree as the ground script sends it `[ddeg]`.
+    pub reconfigure_angle_ddeg: i16,
     /// The GPS glitch and the NaN position start here `[s]`.
     pub glitch_s: f64,
 }
@@ -44,7 +44,7 @@ impl Timeline {
             blackout_s: [200.0, 260.0],
             reconfigure_s: [250.0, 400.0],
             reconfigure_gap_s: 5.0,
-            reconfigure_angle_deg: 30.0,
+            reconfigure_angle_ddeg: 300,
             glitch_s: 300.0,
         }
     }
@@ -177,7 +177,7 @@ pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
 
     let [r1, r2] = timeline.reconfigure_s;
     let gap = timeline.reconfigure_gap_s;
-    let angle = timeline.reconfigure_angle_deg;
+    let angle = crate::graph::ddeg_to_deg(timeline.reconfigure_angle_ddeg);
     let mut c = case(
         "reconfigure",
         format!(
@@ -201,11 +201,13 @@ pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
         ReconfigureSpec {
             t_s: r1,
             gap_s: gap,
-            desired_angles_deg: Some(vec![angle; edges]),
+            desired_angles_ddeg: Some(vec![timeline.reconfigure_angle_ddeg; edges]),
+            desired_angles_deg: None,
         },
         ReconfigureSpec {
             t_s: r2,
             gap_s: gap,
+            desired_angles_ddeg: None,
             desired_angles_deg: None,
         },
     ];
@@ -261,7 +263,8 @@ pub struct Outcome {
     pub summary: Summary,
     /// Index of the aircraft that came closest to (or furthest past) its own disc plus the margin.
     pub worst_aircraft: usize,
-    /// Its largest distance from the centre after first entering its own disc `[m]`.
+    /// Its largest distance from the centre after first entering its own disc, once its inbound leg
+    /// ended `[m]`.
     pub worst_distance_m: f64,
     /// Its own disc `r + pi k |N_i|` `[m]`.
     pub worst_disc_m: f64,
@@ -371,7 +374,7 @@ pub fn run_all(cases: &[FaultCase]) -> Result<Vec<Outcome>> {
 pub fn table(outcomes: &[Outcome]) -> String {
     let mut out = String::new();
     out.push_str(
-        "| fault | worst aircraft: max distance after entering its disc / disc + margin | non-finite outputs | refused ticks | re-settled within +-10 deg after the fault ended | final errors (deg) | on-board minus true error, max (deg) |\n",
+        "| fault | worst aircraft: max distance after entering its disc (inbound leg left out) / disc + margin | non-finite outputs | refused ticks | re-settled within +-10 deg after the fault ended | final errors (deg) | on-board minus true error, max (deg) |\n",
     );
     out.push_str("|---|---|---|---|---|---|---|\n");
     for o in outcomes {
@@ -427,7 +430,7 @@ pub fn notes(outcomes: &[Outcome], start: &str) -> String {
     };
     let spec = &first.case.scenario.spec;
     out.push_str(&format!(
-        "- Tracking margin: {TRACKING_MARGIN_M} m beyond each aircraft's own disc r + pi k |N_i| ({} m + pi {} |N_i|), checked from the aircraft's first entry into it (the approach from the start is outside).\n",
+        "- Tracking margin: {TRACKING_MARGIN_M} m beyond each aircraft's own disc r + pi k |N_i| ({} m + pi {} |N_i|), checked from the aircraft's first entry into it, once the inbound leg that brought it in has ended (on that leg the distance only falls from the disc's edge).\n",
         spec.circle.radius_m, spec.gains.k
     ));
     out.push_str(&format!(

@@ -4,11 +4,39 @@
 //!
 //! Reads the upstream ground script's JSON (`dcfInitTables.py`):
 //! `{"ids": [..], "topology": [[..], ..], "desired_intervehicle_angles": [..]}` with the angles in
-//! degrees, one per edge.
+//! tenths of a degree (deci-degrees, 900 = 90 degrees), one per edge: the script sends
+//! `B[end][edge] * int(angle)` unchanged as the `int16` `desired_sigma` of `DCF_REG_TABLE`, which the
+//! aircraft reads in tenths of a degree. The simulator reads the same numbers the same way, so a file
+//! means one formation in the simulator and in the air.
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::{Deserialize, Serialize};
+
+/// Largest desired angle accepted, in tenths of a degree (180 degrees; the library wraps the angle
+/// into `(-pi, pi]`, so larger values add nothing but confusion) `[ddeg]`.
+pub const MAX_ANGLE_DDEG: i16 = 1800;
+
+/// Tenths of a degree to radians, as the aircraft converts `desired_sigma` (in `f64`).
+pub fn ddeg_to_rad(ddeg: i16) -> f64 {
+    f64::from(ddeg) * (core::f64::consts::PI / 1800.0)
+}
+
+/// Tenths of a degree to degrees.
+pub fn ddeg_to_deg(ddeg: i16) -> f64 {
+    f64::from(ddeg) / 10.0
+}
+
+/// Checks one desired angle given as a number of tenths of a degree (JSON numbers may be written
+/// `720.0`): a whole number within `+-MAX_ANGLE_DDEG`. `what` names it in the error.
+pub fn angle_ddeg(what: &str, value: f64) -> Result<i16> {
+    if !value.is_finite() || value.fract() != 0.0 || value.abs() > f64::from(MAX_ANGLE_DDEG) {
+        bail!(
+            "{what}: expected a whole number of tenths of a degree from -{MAX_ANGLE_DDEG} to {MAX_ANGLE_DDEG} (900 = 90 degrees; the ground script sends int(angle) as the int16 desired_sigma), found {value}"
+        );
+    }
+    Ok(value as i16)
+}
 
 /// A formation: aircraft ids, incidence matrix and desired angles.
 #[derive(Clone, Debug, PartialEq)]
@@ -17,8 +45,9 @@ pub struct Formation {
     pub ids: Vec<u8>,
     /// Incidence matrix, `ids.len()` rows by one column per edge.
     pub b: DMatrix<f64>,
-    /// Desired angle of each edge `z_k^*` `[deg]`.
-    pub angles_deg: Vec<f64>,
+    /// Desired angle of each edge `z_k^*`, as the ground script sends it `[ddeg]` (tenths of a
+    /// degree).
+    pub angles_ddeg: Vec<i16>,
 }
 
 /// One edge: tail and head rows of `B`, and the desired angle.
@@ -28,18 +57,32 @@ pub struct Edge {
     pub tail: usize,
     /// Row of the `-1` end.
     pub head: usize,
-    /// Desired angle `[deg]`.
-    pub angle_deg: f64,
+    /// Desired angle `[ddeg]`.
+    pub angle_ddeg: i16,
 }
 
-/// What one aircraft is told by the ground script: register `neighbor_id` with `sigma_rad`.
+impl Edge {
+    /// Desired angle `[deg]`.
+    pub fn angle_deg(&self) -> f64 {
+        ddeg_to_deg(self.angle_ddeg)
+    }
+
+    /// Desired angle `[rad]`.
+    pub fn angle_rad(&self) -> f64 {
+        ddeg_to_rad(self.angle_ddeg)
+    }
+}
+
+/// What one aircraft is told by the ground script: register `neighbor_id` with `desired_sigma`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Registration {
     /// Row (aircraft index) that receives the message.
     pub aircraft: usize,
     /// The other end of the edge.
     pub neighbor_id: u8,
-    /// `B[aircraft][edge] * angle` `[rad]`.
+    /// `desired_sigma = B[aircraft][edge] * angle`, as sent in `DCF_REG_TABLE` `[ddeg]`.
+    pub sigma_ddeg: i16,
+    /// The same in radians, as the aircraft reads it `[rad]`.
     pub sigma_rad: f64,
 }
 
@@ -135,17 +178,35 @@ enum Angles {
     Many(Vec<f64>),
 }
 
+impl Angles {
+    fn into_vec(self) -> Vec<f64> {
+        match self {
+            Angles::One(a) => vec![a],
+            Angles::Many(v) => v,
+        }
+    }
+}
+
+/// The keys of the formation JSON; any other key is refused by name.
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct UpstreamJson {
     ids: Vec<u8>,
     topology: Vec<Vec<f64>>,
-    #[serde(alias = "desired_intervehicle_angles_degrees")]
-    desired_intervehicle_angles: Angles,
+    /// What `dcfInitTables.py` sends, in tenths of a degree (one number for two aircraft, as the
+    /// script allows).
+    desired_intervehicle_angles: Option<Angles>,
+    /// Read in degrees by upstream's ground-side formation tools (not by `dcfInitTables.py`);
+    /// accepted beside `desired_intervehicle_angles` when the two agree.
+    desired_intervehicle_angles_degrees: Option<Angles>,
     /// Used by other upstream tools; taken as the default gain by `check`.
     gain: Option<f64>,
     /// Used by other upstream tools; taken as the default radius by `check`.
     desired_stationary_radius_meters: Option<f64>,
 }
+
+/// The keys a formation JSON may hold, for the error message.
+pub const JSON_KEYS: &str = "ids, topology, desired_intervehicle_angles (tenths of a degree), desired_intervehicle_angles_degrees, gain, desired_stationary_radius_meters";
 
 /// A formation read from the upstream JSON, with the gain and radius it may carry.
 #[derive(Clone, Debug)]
@@ -159,8 +220,9 @@ pub struct FormationFile {
 }
 
 impl Formation {
-    /// Builds and checks a formation. `topology` has one row per aircraft and one column per edge.
-    pub fn new(ids: Vec<u8>, topology: &[Vec<f64>], angles_deg: Vec<f64>) -> Result<Self> {
+    /// Builds and checks a formation. `topology` has one row per aircraft and one column per edge;
+    /// `angles_ddeg` one desired angle per edge, in tenths of a degree.
+    pub fn new(ids: Vec<u8>, topology: &[Vec<f64>], angles_ddeg: Vec<i16>) -> Result<Self> {
         let n = ids.len();
         if n < 2 {
             bail!("`ids`: expected at least 2 aircraft, found {n}");
@@ -195,14 +257,21 @@ impl Formation {
                 );
             }
         }
-        if angles_deg.len() != m {
+        if angles_ddeg.len() != m {
             bail!(
                 "desired angles: expected one per edge ({m}), found {}",
-                angles_deg.len()
+                angles_ddeg.len()
             );
         }
-        if let Some(bad) = angles_deg.iter().position(|a| !a.is_finite()) {
-            bail!("desired angles: edge {} has a non-finite angle", bad + 1);
+        if let Some(bad) = angles_ddeg
+            .iter()
+            .position(|a| a.unsigned_abs() > MAX_ANGLE_DDEG.unsigned_abs())
+        {
+            bail!(
+                "desired angles: edge {} has {} tenths of a degree; expected -{MAX_ANGLE_DDEG} to {MAX_ANGLE_DDEG}",
+                bad + 1,
+                angles_ddeg[bad]
+            );
         }
         let b = DMatrix::from_fn(n, m, |i, k| topology[i][k]);
         for k in 0..m {
@@ -222,7 +291,11 @@ impl Formation {
                 );
             }
         }
-        let formation = Formation { ids, b, angles_deg };
+        let formation = Formation {
+            ids,
+            b,
+            angles_ddeg,
+        };
         let edges = formation.edges();
         for (k, e) in edges.iter().enumerate() {
             let (a, c) = (e.tail.min(e.head), e.tail.max(e.head));
@@ -241,16 +314,58 @@ impl Formation {
         Ok(formation)
     }
 
-    /// Reads the upstream ground script's JSON text.
+    /// Reads the upstream ground script's JSON text. `desired_intervehicle_angles` is in tenths of
+    /// a degree, as `dcfInitTables.py` sends it; unknown keys are refused.
     pub fn from_upstream_json(text: &str) -> Result<FormationFile> {
-        let raw: UpstreamJson = serde_json::from_str(text).context(
-            "formation JSON: expected {\"ids\": [..], \"topology\": [[..], ..], \"desired_intervehicle_angles\": [..]}",
-        )?;
-        let angles = match raw.desired_intervehicle_angles {
-            Angles::One(a) => vec![a],
-            Angles::Many(v) => v,
+        let raw: UpstreamJson = serde_json::from_str(text).map_err(|e| {
+            anyhow::anyhow!(
+                "formation JSON: {e}; expected {{\"ids\": [..], \"topology\": [[..], ..], \"desired_intervehicle_angles\": [..]}} (keys: {JSON_KEYS})"
+            )
+        })?;
+        let degrees = raw
+            .desired_intervehicle_angles_degrees
+            .map(Angles::into_vec);
+        let Some(angles) = raw.desired_intervehicle_angles.map(Angles::into_vec) else {
+            bail!(
+                "formation JSON: expected `desired_intervehicle_angles` (tenths of a degree, what dcfInitTables.py sends to the aircraft){}",
+                if degrees.is_some() {
+                    "; `desired_intervehicle_angles_degrees` alone is read by upstream's ground-side tools only, the aircraft would get no angles from it"
+                } else {
+                    ""
+                }
+            );
         };
-        let formation = Formation::new(raw.ids, &raw.topology, angles)?;
+        let angles_ddeg = angles
+            .iter()
+            .enumerate()
+            .map(|(k, a)| angle_ddeg(&format!("`desired_intervehicle_angles[{k}]`"), *a))
+            .collect::<Result<Vec<i16>>>()?;
+        if let Some(deg) = degrees {
+            let same = deg.len() == angles_ddeg.len()
+                && deg
+                    .iter()
+                    .zip(&angles_ddeg)
+                    .all(|(d, a)| (d * 10.0 - f64::from(*a)).abs() < 1e-6);
+            if !same {
+                bail!(
+                    "formation JSON: `desired_intervehicle_angles_degrees` {deg:?} (degrees) and `desired_intervehicle_angles` {angles_ddeg:?} (tenths of a degree) disagree; expected degrees x 10 = tenths"
+                );
+            }
+        }
+        for (key, value) in [
+            ("gain", raw.gain),
+            (
+                "desired_stationary_radius_meters",
+                raw.desired_stationary_radius_meters,
+            ),
+        ] {
+            if let Some(v) = value
+                && !(v.is_finite() && v >= 0.0)
+            {
+                bail!("formation JSON: `{key}`: expected a finite number >= 0, found {v}");
+            }
+        }
+        let formation = Formation::new(raw.ids, &raw.topology, angles_ddeg)?;
         Ok(FormationFile {
             formation,
             gain: raw.gain,
@@ -266,25 +381,26 @@ impl Formation {
         serde_json::to_string_pretty(&serde_json::json!({
             "ids": self.ids,
             "topology": topology,
-            "desired_intervehicle_angles": self.angles_deg,
+            "desired_intervehicle_angles": self.angles_ddeg,
         }))
         .unwrap_or_default()
     }
 
-    /// A path `1 - 2 - ... - n` (edge `k` from aircraft `k` to `k + 1`), all desired angles `angle_deg`.
-    pub fn path(ids: &[u8], angle_deg: f64) -> Result<Self> {
+    /// A path `1 - 2 - ... - n` (edge `k` from aircraft `k` to `k + 1`), all desired angles
+    /// `angle_ddeg` (tenths of a degree).
+    pub fn path(ids: &[u8], angle_ddeg: i16) -> Result<Self> {
         let edges: Vec<(usize, usize)> = (1..ids.len()).map(|k| (k - 1, k)).collect();
-        Formation::from_edges(ids, &edges, angle_deg)
+        Formation::from_edges(ids, &edges, angle_ddeg)
     }
 
     /// A star with the first aircraft at the centre.
-    pub fn star(ids: &[u8], angle_deg: f64) -> Result<Self> {
+    pub fn star(ids: &[u8], angle_ddeg: i16) -> Result<Self> {
         let edges: Vec<(usize, usize)> = (1..ids.len()).map(|k| (0, k)).collect();
-        Formation::from_edges(ids, &edges, angle_deg)
+        Formation::from_edges(ids, &edges, angle_ddeg)
     }
 
-    /// A formation from `(tail, head)` row pairs, all with the same desired angle.
-    pub fn from_edges(ids: &[u8], edges: &[(usize, usize)], angle_deg: f64) -> Result<Self> {
+    /// A formation from `(tail, head)` row pairs, all with the same desired angle `[ddeg]`.
+    pub fn from_edges(ids: &[u8], edges: &[(usize, usize)], angle_ddeg: i16) -> Result<Self> {
         let mut topology = vec![vec![0.0; edges.len()]; ids.len()];
         for (k, &(tail, head)) in edges.iter().enumerate() {
             if tail >= ids.len() || head >= ids.len() {
@@ -293,7 +409,7 @@ impl Formation {
             topology[tail][k] = 1.0;
             topology[head][k] = -1.0;
         }
-        Formation::new(ids.to_vec(), &topology, vec![angle_deg; edges.len()])
+        Formation::new(ids.to_vec(), &topology, vec![angle_ddeg; edges.len()])
     }
 
     /// The edges, column by column.
@@ -306,22 +422,29 @@ impl Formation {
                 Edge {
                     tail,
                     head,
-                    angle_deg: self.angles_deg[k],
+                    angle_ddeg: self.angles_ddeg[k],
                 }
             })
             .collect()
     }
 
     /// The ground script's `DCF_REG_TABLE` messages: for each edge, each end registers the other end
-    /// with `B[end][edge] * angle`.
+    /// with `desired_sigma = B[end][edge] * angle` (tenths of a degree).
     pub fn registrations(&self) -> Vec<Registration> {
         let mut out = Vec::new();
         for (k, edge) in self.edges().iter().enumerate() {
             for (end, other) in [(edge.tail, edge.head), (edge.head, edge.tail)] {
+                // B is +-1 here and |angle| <= 1800, so the product fits an i16.
+                let sigma_ddeg = if self.b[(end, k)] > 0.0 {
+                    edge.angle_ddeg
+                } else {
+                    -edge.angle_ddeg
+                };
                 out.push(Registration {
                     aircraft: end,
                     neighbor_id: self.ids[other],
-                    sigma_rad: self.b[(end, k)] * edge.angle_deg.to_radians(),
+                    sigma_ddeg,
+                    sigma_rad: ddeg_to_rad(sigma_ddeg),
                 });
             }
         }
@@ -424,19 +547,21 @@ mod tests {
 
     #[test]
     fn registrations_follow_the_ground_script() {
-        let f = Formation::from_edges(&[4, 5, 6], &[(0, 1), (2, 1)], 30.0).unwrap();
+        let f = Formation::from_edges(&[4, 5, 6], &[(0, 1), (2, 1)], 300).unwrap();
         let regs = f.registrations();
         assert_eq!(regs.len(), 4);
         assert_eq!((regs[0].aircraft, regs[0].neighbor_id), (0, 5));
+        assert_eq!(regs[0].sigma_ddeg, 300);
         assert!((regs[0].sigma_rad - 30f64.to_radians()).abs() < 1e-12);
         assert_eq!((regs[1].aircraft, regs[1].neighbor_id), (1, 4));
+        assert_eq!(regs[1].sigma_ddeg, -300);
         assert!((regs[1].sigma_rad + 30f64.to_radians()).abs() < 1e-12);
         assert_eq!((regs[2].aircraft, regs[2].neighbor_id), (2, 5));
     }
 
     #[test]
     fn a_triangle_has_one_cycle() {
-        let f = Formation::from_edges(&[1, 2, 3], &[(0, 1), (1, 2), (2, 0)], 0.0).unwrap();
+        let f = Formation::from_edges(&[1, 2, 3], &[(0, 1), (1, 2), (2, 0)], 0).unwrap();
         let a = f.analyse(80.0, 5.0, 13.0);
         assert_eq!((a.cycles, a.cycle_edges.clone()), (1, vec![2]));
         assert_eq!(a.lambda_min, 0.0);
@@ -445,11 +570,13 @@ mod tests {
 
     #[test]
     fn bad_topologies_are_explained() {
-        let err = Formation::new(vec![1, 2], &[vec![1.0], vec![1.0]], vec![0.0]).unwrap_err();
+        let err = Formation::new(vec![1, 2], &[vec![1.0], vec![1.0]], vec![0]).unwrap_err();
         assert!(err.to_string().contains("exactly one +1"), "{err}");
-        let err = Formation::new(vec![1, 2, 3], &[vec![1.0], vec![-1.0]], vec![0.0]).unwrap_err();
+        let err = Formation::new(vec![1, 2, 3], &[vec![1.0], vec![-1.0]], vec![0]).unwrap_err();
         assert!(err.to_string().contains("one row per aircraft"), "{err}");
-        let err = Formation::new(vec![1, 1], &[vec![1.0], vec![-1.0]], vec![0.0]).unwrap_err();
+        let err = Formation::new(vec![1, 2], &[vec![1.0], vec![-1.0]], vec![1801]).unwrap_err();
+        assert!(err.to_string().contains("-1800 to 1800"), "{err}");
+        let err = Formation::new(vec![1, 1], &[vec![1.0], vec![-1.0]], vec![0]).unwrap_err();
         assert!(err.to_string().contains("twice"), "{err}");
         let err = Formation::new(vec![1, 2], &[vec![1.0], vec![-1.0]], vec![]).unwrap_err();
         assert!(err.to_string().contains("one per edge"), "{err}");
@@ -457,8 +584,57 @@ mod tests {
 
     #[test]
     fn json_round_trip() {
-        let f = Formation::star(&[1, 2, 3, 4], 45.0).unwrap();
+        let f = Formation::star(&[1, 2, 3, 4], 450).unwrap();
         let back = Formation::from_upstream_json(&f.to_upstream_json()).unwrap();
         assert_eq!(back.formation, f);
+    }
+
+    #[test]
+    fn json_angles_are_tenths_of_a_degree() {
+        let f = Formation::from_upstream_json(
+            r#"{"ids": [1, 2], "topology": [[1], [-1]], "desired_intervehicle_angles": 900}"#,
+        )
+        .unwrap()
+        .formation;
+        assert_eq!(f.angles_ddeg, vec![900]);
+        assert!((f.edges()[0].angle_rad() - core::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        // Both keys, agreeing (degrees x 10 = tenths), are fine; disagreeing ones are refused.
+        let both = r#"{"ids": [1, 2], "topology": [[1], [-1]], "desired_intervehicle_angles": [900],
+            "desired_intervehicle_angles_degrees": [90]}"#;
+        assert!(Formation::from_upstream_json(both).is_ok());
+        let bad = both.replace("[90]", "[900]");
+        let err = format!("{:#}", Formation::from_upstream_json(&bad).unwrap_err());
+        assert!(err.contains("disagree"), "{err}");
+    }
+
+    #[test]
+    fn bad_json_is_refused_by_name() {
+        let cases: &[(&str, &[&str])] = &[
+            (
+                r#"{"ids": [1, 2], "topology": [[1], [-1]], "desired_intervehicle_angles": [0], "radius": -80}"#,
+                &["unknown field `radius`", "desired_stationary_radius_meters"],
+            ),
+            (
+                r#"{"ids": [1, 2], "topology": [[1], [-1]], "desired_intervehicle_angles": [72.5]}"#,
+                &["`desired_intervehicle_angles[0]`", "whole number of tenths"],
+            ),
+            (
+                r#"{"ids": [1, 2], "topology": [[1], [-1]], "desired_intervehicle_angles_degrees": [90]}"#,
+                &[
+                    "expected `desired_intervehicle_angles`",
+                    "ground-side tools only",
+                ],
+            ),
+            (
+                r#"{"ids": [1, 2], "topology": [[1], [-1]], "desired_intervehicle_angles": [0], "gain": -3}"#,
+                &["`gain`", "found -3"],
+            ),
+        ];
+        for (text, wanted) in cases {
+            let err = format!("{:#}", Formation::from_upstream_json(text).unwrap_err());
+            for w in *wanted {
+                assert!(err.contains(w), "{text}: {err} lacks {w:?}");
+            }
+        }
     }
 }

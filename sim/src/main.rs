@@ -1,108 +1,130 @@
-//! `dcf-sim`: the command line. See `dcf-sim help`.
+//! `dcf-sim`: the command line. See `dcf-sim --help` and `dcf-sim <command> --help`.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
+use clap::{Args, Parser, Subcommand};
 use dcf_sim::analysis::summarize;
 use dcf_sim::graph::Formation;
-use dcf_sim::scenario::Scenario;
+use dcf_sim::scenario::{Scenario, limits, within};
 use dcf_sim::{bench, faults, output, sim, sweep};
 
-const USAGE: &str = "\
-dcf-sim: the GVF distributed circular formation in simulation (gvf_dcf in the loop)
-
-USAGE:
-  dcf-sim paper [--out DIR] [--seed N]
-      the built-in scenario of the paper's flight (3 aircraft, 600 s)
-  dcf-sim run SCENARIO.toml [--out DIR] [--seed N]
-      any scenario (see sim/scenarios/README.md for the keys)
-  dcf-sim check FORMATION.json|SCENARIO.toml [--radius M] [--gain K] [--airspeed V]
-      analyse a formation: cycles, eigenvalues of B^T B, predicted rate, confinement disc
-      (exit status 1 when the graph has a cycle or r - pi k max|N_i| <= 0)
-  dcf-sim sweep SCENARIO.toml|paper --runs N [--out DIR] [--seed N]
-      N seeded variations in parallel on all cores
-  dcf-sim faults [--out DIR] [--seed N]
-      the paper's flight (500 s) under each fault of issue 6, and a table of faults vs outcomes
-      (exit status 1 when a fault breaks confinement, outputs a non-finite value or never re-settles)
-  dcf-sim bench
-      simulated aircraft-ticks per second on one core
-
-Outputs go to --out DIR (default out/<scenario>): timeseries.csv, summary.json,
-trajectories.svg, errors.svg, decay.svg, radius.svg (sweep: sweep_summary.json,
-settle_histogram.svg).
-";
-
-struct Args {
-    positional: Vec<String>,
-    out: Option<PathBuf>,
-    seed: Option<u64>,
-    runs: Option<usize>,
-    radius: Option<f64>,
-    gain: Option<f64>,
-    airspeed: Option<f64>,
+/// The GVF distributed circular formation in simulation (the gvf_dcf library in the loop).
+///
+/// Desired inter-vehicle angles are in tenths of a degree everywhere (900 = 90 degrees): in the
+/// formation JSON (`desired_intervehicle_angles`, as dcfInitTables.py sends it to the aircraft) and
+/// in scenario files (`desired_angles_ddeg`).
+#[derive(Parser, Debug)]
+#[command(
+    name = "dcf-sim",
+    version,
+    subcommand_required = true,
+    arg_required_else_help = true,
+    after_help = "Outputs go to --out DIR (default out/<scenario>): timeseries.csv, summary.json, and \
+                  trajectories, errors, decay and radius plots as SVG and PNG (sweep: \
+                  sweep_summary.json and settle_histogram.svg/.png). Scenario keys: \
+                  sim/scenarios/README.md."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
 }
 
-fn parse_args(raw: &[String]) -> Result<Args> {
-    let mut args = Args {
-        positional: Vec::new(),
-        out: None,
-        seed: None,
-        runs: None,
-        radius: None,
-        gain: None,
-        airspeed: None,
-    };
-    let mut it = raw.iter();
-    while let Some(a) = it.next() {
-        let mut value = |name: &str| {
-            it.next()
-                .cloned()
-                .with_context(|| format!("{name} needs a value"))
-        };
-        match a.as_str() {
-            "--out" | "-o" => args.out = Some(PathBuf::from(value("--out")?)),
-            "--seed" => {
-                args.seed = Some(
-                    value("--seed")?
-                        .parse()
-                        .context("--seed: expected an integer")?,
-                )
-            }
-            "--runs" | "-n" => {
-                args.runs = Some(
-                    value("--runs")?
-                        .parse()
-                        .context("--runs: expected a count")?,
-                )
-            }
-            "--radius" => {
-                args.radius = Some(
-                    value("--radius")?
-                        .parse()
-                        .context("--radius: expected metres")?,
-                )
-            }
-            "--gain" => {
-                args.gain = Some(
-                    value("--gain")?
-                        .parse()
-                        .context("--gain: expected a number")?,
-                )
-            }
-            "--airspeed" => {
-                args.airspeed = Some(
-                    value("--airspeed")?
-                        .parse()
-                        .context("--airspeed: expected m/s")?,
-                )
-            }
-            s if s.starts_with('-') => bail!("unknown option {s}\n\n{USAGE}"),
-            s => args.positional.push(s.to_string()),
-        }
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Fly the paper's flight (the built-in scenario: 3 aircraft, 600 s) and plot it.
+    Paper(RunOptions),
+    /// Fly any scenario file (TOML; see sim/scenarios/README.md for its keys) and plot it.
+    Run {
+        /// The scenario file (TOML). A formation JSON goes into a scenario's
+        /// `[formation] file = ".."`, or to `dcf-sim check`.
+        #[arg(value_name = "SCENARIO.toml")]
+        scenario: PathBuf,
+        #[command(flatten)]
+        options: RunOptions,
+    },
+    /// Analyse a formation: cycles, eigenvalues of B^T B, predicted rate, confinement disc (exit
+    /// status 1 when the graph has a cycle or r - pi k max|N_i| <= 0).
+    Check {
+        /// A formation JSON (the ground script's file), a scenario TOML, or `paper`.
+        #[arg(value_name = "FORMATION.json|SCENARIO.toml|paper")]
+        file: String,
+        /// Circle radius r [m] (default: the file's, else 80).
+        #[arg(long, value_name = "M", value_parser = radius_m, allow_negative_numbers = true)]
+        radius: Option<f64>,
+        /// Formation gain k [m/rad], >= 0 (default: the file's, else 10).
+        #[arg(long, value_name = "K", value_parser = gain_k, allow_negative_numbers = true)]
+        gain: Option<f64>,
+        /// Airspeed v [m/s] (default: the scenario's, else 13).
+        #[arg(long, value_name = "V", value_parser = airspeed_mps, allow_negative_numbers = true)]
+        airspeed: Option<f64>,
+    },
+    /// Run N seeded variations of a scenario in parallel on all cores, and count how many settle.
+    Sweep {
+        /// The scenario file (TOML), or `paper` for the built-in one.
+        #[arg(value_name = "SCENARIO.toml|paper")]
+        scenario: String,
+        /// Number of runs (seeds SEED, SEED + 1, ..), at least 1.
+        #[arg(short = 'n', long, value_name = "N", default_value_t = 100, value_parser = runs, allow_negative_numbers = true)]
+        runs: usize,
+        #[command(flatten)]
+        options: RunOptions,
+    },
+    /// Fly the paper's flight (500 s) under each radio and sensor fault, and print a table of
+    /// faults against outcomes (exit status 1 when a fault breaks confinement, outputs a
+    /// non-finite value or never re-settles).
+    Faults(RunOptions),
+    /// Measure simulated aircraft-ticks per second on one core.
+    Bench,
+}
+
+/// Where the results go and which seed flies.
+#[derive(Args, Debug)]
+struct RunOptions {
+    /// Output folder [default: out/<scenario>].
+    #[arg(short, long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Seed of every random draw (the scenario's by default; a sweep's first seed).
+    #[arg(long, value_name = "N")]
+    seed: Option<u64>,
+}
+
+fn number(s: &str) -> Result<f64, String> {
+    s.trim()
+        .parse::<f64>()
+        .map_err(|_| format!("expected a number, found `{s}`"))
+}
+
+fn ranged(s: &str, key: &str, (low, high): (f64, f64), unit: &str) -> Result<f64, String> {
+    let v = number(s)?;
+    within(key, v, low, high, unit).map_err(|e| e.to_string())?;
+    Ok(v)
+}
+
+fn radius_m(s: &str) -> Result<f64, String> {
+    ranged(s, "--radius", limits::RADIUS_M, "m")
+}
+
+fn gain_k(s: &str) -> Result<f64, String> {
+    ranged(s, "--gain", limits::GAIN_K, "m/rad")
+}
+
+fn airspeed_mps(s: &str) -> Result<f64, String> {
+    ranged(s, "--airspeed", limits::AIRSPEED_MPS, "m/s")
+}
+
+/// Largest sweep.
+const MAX_RUNS: usize = 1_000_000;
+
+fn runs(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(n) if (1..=MAX_RUNS).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "expected a whole number of runs from 1 to {MAX_RUNS}, found `{s}`"
+        )),
     }
-    Ok(args)
 }
 
 fn load(arg: &str) -> Result<Scenario> {
@@ -113,8 +135,8 @@ fn load(arg: &str) -> Result<Scenario> {
     }
 }
 
-fn run_one(mut scenario: Scenario, args: &Args) -> Result<()> {
-    if let Some(seed) = args.seed {
+fn run_one(mut scenario: Scenario, options: &RunOptions) -> Result<()> {
+    if let Some(seed) = options.seed {
         scenario.spec.seed = seed;
     }
     let spec = &scenario.spec;
@@ -143,7 +165,7 @@ fn run_one(mut scenario: Scenario, args: &Args) -> Result<()> {
     let result = sim::simulate(&scenario, true)?;
     let sim_s = t0.elapsed().as_secs_f64();
     let summary = summarize(&scenario, &result);
-    let out = args
+    let out = options
         .out
         .clone()
         .unwrap_or_else(|| Path::new("out").join(&scenario.name));
@@ -160,35 +182,65 @@ fn run_one(mut scenario: Scenario, args: &Args) -> Result<()> {
     for f in files {
         println!("  {}", f.display());
     }
+    println!("\n{}", summary.verdict);
     Ok(())
 }
 
-fn check(args: &Args) -> Result<bool> {
-    let Some(path) = args.positional.get(1) else {
-        bail!("check needs a formation JSON or a scenario TOML\n\n{USAGE}");
-    };
-    let (formation, r, k, v) = if path.ends_with(".json") {
-        let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {path}"))?;
-        let file = Formation::from_upstream_json(&text).with_context(|| path.clone())?;
-        (
-            file.formation,
-            args.radius.or(file.radius_m).unwrap_or(80.0),
-            args.gain.or(file.gain).unwrap_or(10.0),
-            args.airspeed.unwrap_or(13.0),
+fn check(
+    file: &str,
+    radius: Option<f64>,
+    gain: Option<f64>,
+    airspeed: Option<f64>,
+) -> Result<bool> {
+    let is_json = Path::new(file)
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    let (formation, r, k, v) = if is_json {
+        let text = std::fs::read_to_string(file).with_context(|| format!("cannot read {file}"))?;
+        let parsed = Formation::from_upstream_json(&text).with_context(|| file.to_string())?;
+        let r = radius.or(parsed.radius_m).unwrap_or(80.0);
+        let k = gain.or(parsed.gain).unwrap_or(10.0);
+        within(
+            "desired_stationary_radius_meters",
+            r,
+            limits::RADIUS_M.0,
+            limits::RADIUS_M.1,
+            "m",
         )
+        .with_context(|| file.to_string())?;
+        within("gain", k, limits::GAIN_K.0, limits::GAIN_K.1, "m/rad")
+            .with_context(|| file.to_string())?;
+        (parsed.formation, r, k, airspeed.unwrap_or(13.0))
     } else {
-        let s = load(path)?;
+        let s = load(file)?;
         let (r, k, v) = (
-            args.radius.unwrap_or(s.spec.circle.radius_m),
-            args.gain.unwrap_or(s.spec.gains.k),
-            args.airspeed.unwrap_or(s.spec.aircraft.airspeed_mps),
+            radius.unwrap_or(s.spec.circle.radius_m),
+            gain.unwrap_or(s.spec.gains.k),
+            airspeed.unwrap_or(s.spec.aircraft.airspeed_mps),
         );
         (s.formation, r, k, v)
     };
     let analysis = formation.analyse(r, k, v);
     println!(
-        "formation {path} (ids {:?}), r = {r} m, k = {k}, v = {v} m/s",
+        "formation {file} (ids {:?}), r = {r} m, k = {k}, v = {v} m/s",
         formation.ids
+    );
+    let angles: Vec<String> = formation
+        .edges()
+        .iter()
+        .map(|e| {
+            format!(
+                "{}-{}: {} ddeg = {} deg",
+                formation.ids[e.tail],
+                formation.ids[e.head],
+                e.angle_ddeg,
+                e.angle_deg()
+            )
+        })
+        .collect();
+    println!(
+        "  desired angles (tenths of a degree, as sent): {}",
+        angles.join(", ")
     );
     for line in analysis.report(r, k, v).lines() {
         println!("  {line}");
@@ -198,9 +250,36 @@ fn check(args: &Args) -> Result<bool> {
     Ok(ok)
 }
 
-fn run_faults(args: &Args) -> Result<bool> {
+fn run_sweep(scenario: &str, runs: usize, options: &RunOptions) -> Result<()> {
+    let scenario = load(scenario)?;
+    let first = options.seed.unwrap_or(scenario.spec.seed);
+    println!(
+        "sweeping {} over {runs} seeds on {} threads",
+        scenario.name,
+        rayon::current_num_threads()
+    );
+    let t0 = Instant::now();
+    let summary = sweep::sweep(&scenario, runs, first, true)?;
+    println!(
+        "done in {:.1} s\n{}",
+        t0.elapsed().as_secs_f64(),
+        summary.table()
+    );
+    let out = options
+        .out
+        .clone()
+        .unwrap_or_else(|| Path::new("out").join(format!("{}-sweep", scenario.name)));
+    summary.write(&out)?;
+    println!(
+        "wrote {}/sweep_summary.json and settle_histogram.svg/.png",
+        out.display()
+    );
+    Ok(())
+}
+
+fn run_faults(options: &RunOptions) -> Result<bool> {
     let mut base = Scenario::paper();
-    if let Some(seed) = args.seed {
+    if let Some(seed) = options.seed {
         base.spec.seed = seed;
     }
     let timeline = faults::Timeline::paper();
@@ -220,7 +299,7 @@ fn run_faults(args: &Args) -> Result<bool> {
         "{}",
         faults::notes(&outcomes, "from random starts 150 m to 400 m out")
     );
-    let out = args
+    let out = options
         .out
         .clone()
         .unwrap_or_else(|| Path::new("out").join("faults"));
@@ -247,86 +326,70 @@ fn run_faults(args: &Args) -> Result<bool> {
     Ok(ok)
 }
 
-fn main_inner() -> Result<ExitCode> {
-    let raw: Vec<String> = std::env::args().skip(1).collect();
-    let args = parse_args(&raw)?;
-    let Some(command) = args.positional.first().map(String::as_str) else {
-        print!("{USAGE}");
-        return Ok(ExitCode::from(2));
-    };
-    match command {
-        "paper" => run_one(Scenario::paper(), &args)?,
-        "run" => {
-            let Some(path) = args.positional.get(1) else {
-                bail!("run needs a scenario file\n\n{USAGE}");
-            };
-            run_one(load(path)?, &args)?
-        }
-        "check" => {
-            if !check(&args)? {
+fn run_bench() -> Result<()> {
+    let report = bench::run(1.0)?;
+    println!("one core, release build:");
+    println!(
+        "  throughput (8 aircraft, 3000 s, no recording): {:.2} million aircraft-ticks/s",
+        report.ticks_per_s / 1e6
+    );
+    println!(
+        "  paper scenario (3 aircraft, 600 s at 20 Hz): {:.4} s simulation ({:.2} million aircraft-ticks/s), {:.4} s with recording and analysis",
+        report.paper_sim_s,
+        report.paper_ticks_per_s / 1e6,
+        report.paper_total_s
+    );
+    Ok(())
+}
+
+fn main_inner(cli: Cli) -> Result<ExitCode> {
+    match cli.command {
+        Command::Paper(options) => run_one(Scenario::paper(), &options)?,
+        Command::Run { scenario, options } => run_one(Scenario::load(&scenario)?, &options)?,
+        Command::Check {
+            file,
+            radius,
+            gain,
+            airspeed,
+        } => {
+            if !check(&file, radius, gain, airspeed)? {
                 return Ok(ExitCode::from(1));
             }
         }
-        "sweep" => {
-            let Some(path) = args.positional.get(1) else {
-                bail!("sweep needs a scenario file (or `paper`)\n\n{USAGE}");
-            };
-            let scenario = load(path)?;
-            let runs = args.runs.unwrap_or(100);
-            let first = args.seed.unwrap_or(scenario.spec.seed);
-            println!(
-                "sweeping {} over {runs} seeds on {} threads",
-                scenario.name,
-                rayon::current_num_threads()
-            );
-            let t0 = Instant::now();
-            let summary = sweep::sweep(&scenario, runs, first, true)?;
-            println!(
-                "done in {:.1} s\n{}",
-                t0.elapsed().as_secs_f64(),
-                summary.table()
-            );
-            let out = args
-                .out
-                .clone()
-                .unwrap_or_else(|| Path::new("out").join(format!("{}-sweep", scenario.name)));
-            summary.write(&out)?;
-            println!(
-                "wrote {}/sweep_summary.json and settle_histogram.svg",
-                out.display()
-            );
-        }
-        "faults" => {
-            if !run_faults(&args)? {
+        Command::Sweep {
+            scenario,
+            runs,
+            options,
+        } => run_sweep(&scenario, runs, &options)?,
+        Command::Faults(options) => {
+            if !run_faults(&options)? {
                 return Ok(ExitCode::from(1));
             }
         }
-        "bench" => {
-            let report = bench::run(1.0)?;
-            println!("one core, release build:");
-            println!(
-                "  throughput (8 aircraft, 3000 s, no recording): {:.2} million aircraft-ticks/s",
-                report.ticks_per_s / 1e6
-            );
-            println!(
-                "  paper scenario (3 aircraft, 600 s at 20 Hz): {:.4} s simulation ({:.2} million aircraft-ticks/s), {:.4} s with recording and analysis",
-                report.paper_sim_s,
-                report.paper_ticks_per_s / 1e6,
-                report.paper_total_s
-            );
-        }
-        "help" | "--help" | "-h" => print!("{USAGE}"),
-        other => bail!("unknown command {other}\n\n{USAGE}"),
+        Command::Bench => run_bench()?,
     }
     Ok(ExitCode::SUCCESS)
 }
 
 fn main() -> ExitCode {
-    match main_inner() {
+    // Bad arguments: clap prints the error and a usage line and exits with status 2.
+    let cli = Cli::parse();
+    match main_inner(cli) {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::from(1)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        Cli::command().debug_assert();
     }
 }

@@ -1,4 +1,4 @@
-//! The output folder: `timeseries.csv`, `summary.json` and the SVG plots.
+//! The output folder: `timeseries.csv`, `summary.json` and the plots (SVG, and PNG beside each).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -85,18 +85,9 @@ pub fn write_all(
     std::fs::write(&json_path, json + "\n")
         .with_context(|| format!("cannot write {}", json_path.display()))?;
     files.push(json_path);
-    type PlotFn = fn(&Path, &Scenario, &Trace, &Summary) -> Result<()>;
-    let plots: [(&str, PlotFn); 4] = [
-        ("trajectories.svg", plot::trajectories),
-        ("errors.svg", plot::errors),
-        ("decay.svg", plot::decay),
-        ("radius.svg", plot::radius),
-    ];
-    for (name, draw) in plots {
-        let path = dir.join(name);
-        draw(&path, scenario, trace, summary)
-            .with_context(|| format!("cannot draw {}", path.display()))?;
-        files.push(path);
-    }
+    files.extend(
+        plot::write_run_plots(dir, scenario, trace, summary)
+            .with_context(|| format!("cannot draw the plots in {}", dir.display()))?,
+    );
     Ok(files)
 }

@@ -1,47 +1,271 @@
-//! SVG plots (plotters, SVG backend only): trajectories from above, edge errors with the +-band,
-//! error norm on a log scale with the predicted and fitted decay, radius commands, and the sweep's
-//! histogram of settle times.
+//! The plots, each written twice: SVG and, beside it, PNG (plotters' SVG and bitmap backends; the
+//! PNG's text is drawn with the DejaVu Sans subset in `sim/assets/`). Trajectories from above, edge
+//! errors with the +-band (full range and zoomed), error norm on a log scale with the predicted and
+//! fitted decay, radius commands, and the sweep's histogram of settle times.
+//!
+//! Every figure keeps its legend in a panel of its own beside the data, draws legend samples in the
+//! style of their series (dashed where the series is dashed), and uses the Okabe-Ito palette, which
+//! stays distinct for colour-blind readers.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Once;
 
 use anyhow::{Result, anyhow};
+use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use crate::analysis::Summary;
 use crate::scenario::Scenario;
 use crate::sim::Trace;
 
-/// Colours of the aircraft (blue, pink, red as in the paper's ground-station screenshots, then more).
+/// The Okabe-Ito colours, in the order the aircraft (and edges) take them: blue, vermillion, bluish
+/// green, reddish purple, orange, sky blue, black, yellow (last: it is faint on white).
 pub const PALETTE: [RGBColor; 8] = [
-    RGBColor(31, 90, 200),
-    RGBColor(220, 60, 170),
-    RGBColor(210, 30, 30),
-    RGBColor(20, 150, 60),
-    RGBColor(240, 140, 0),
-    RGBColor(120, 60, 180),
-    RGBColor(0, 160, 170),
-    RGBColor(110, 110, 110),
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(0, 0, 0),
+    RGBColor(240, 228, 66),
 ];
 
-fn colour(i: usize) -> RGBColor {
+/// The colour of aircraft (or edge) `i`.
+pub fn colour(i: usize) -> RGBColor {
     PALETTE[i % PALETTE.len()]
 }
+
+/// The font the PNGs' text is drawn with (DejaVu Sans, cut down to Latin-1, Greek and a few
+/// symbols; licence in `sim/assets/LICENSE-DejaVu.txt`).
+const FONT: &[u8] = include_bytes!("../assets/DejaVuSans-subset.ttf");
+const FAMILY: &str = "sans-serif";
+/// Grey of the confinement disc.
+const DISC: RGBColor = RGBColor(90, 90, 90);
+/// Green of the settling band.
+const BAND: RGBColor = RGBColor(0, 158, 115);
+/// Legend panel width `[px]`.
+const LEGEND_W: u32 = 330;
 
 fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow!("plotting: {e}")
 }
 
-/// The series legend every plot carries, in its upper right corner.
-fn draw_legend<'a, DB, CT>(chart: &mut ChartContext<'a, DB, CT>) -> Result<()>
-where
-    DB: DrawingBackend + 'a,
-    CT: CoordTranslate,
-{
+fn register_font() -> Result<()> {
+    static ONCE: Once = Once::new();
+    let mut result = Ok(());
+    ONCE.call_once(|| {
+        result = plotters::style::register_font(FAMILY, FontStyle::Normal, FONT)
+            .map_err(|_| anyhow!("plotting: the bundled font does not load"));
+    });
+    result
+}
+
+/// A figure that can be drawn on any backend.
+trait Figure {
+    /// Size `[px]`.
+    fn size(&self) -> (u32, u32);
+    /// Draws everything on `root`.
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>;
+}
+
+/// Writes `fig` to `svg` and to the same path with `.png`; returns both paths.
+fn save(fig: &impl Figure, svg: &Path) -> Result<Vec<PathBuf>> {
+    register_font()?;
+    {
+        let root = SVGBackend::new(svg, fig.size()).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        fig.draw(&root)?;
+        root.present().map_err(err)?;
+    }
+    let png = svg.with_extension("png");
+    {
+        let root = BitMapBackend::new(&png, fig.size()).into_drawing_area();
+        root.fill(&WHITE).map_err(err)?;
+        fig.draw(&root)?;
+        root.present().map_err(err)?;
+    }
+    Ok(vec![svg.to_path_buf(), png])
+}
+
+/// How a legend entry shows its series.
+#[derive(Clone, Copy, Debug)]
+enum Mark {
+    /// A line of this colour and width, dashed `(dash, gap)` `[px]` or solid.
+    Line(RGBAColor, u32, Option<(i32, i32)>),
+    /// A filled box.
+    Fill(RGBAColor),
+    /// A hollow circle.
+    Ring(RGBColor),
+    /// A filled circle with a black rim.
+    Dot(RGBColor),
+    /// A cross.
+    Cross(RGBColor),
+}
+
+struct Entry {
+    label: String,
+    marks: Vec<Mark>,
+}
+
+fn entry(label: impl Into<String>, marks: &[Mark]) -> Entry {
+    Entry {
+        label: label.into(),
+        marks: marks.to_vec(),
+    }
+}
+
+fn solid(c: RGBColor, width: u32) -> Mark {
+    Mark::Line(c.to_rgba(), width, None)
+}
+
+fn dashed(c: RGBColor, width: u32, dash: i32, gap: i32) -> Mark {
+    Mark::Line(c.to_rgba(), width, Some((dash, gap)))
+}
+
+/// Draws the legend into its own panel, one entry a line (long labels wrap), after `heading`.
+fn legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    heading: &str,
+    entries: &[Entry],
+) -> Result<()> {
+    let font = (FAMILY, 15).into_font();
+    let mut y = 60;
+    area.draw(&Text::new(heading.to_string(), (12, 20), (FAMILY, 16)))
+        .map_err(err)?;
+    let (x0, x1) = (12, 48);
+    for e in entries {
+        for m in &e.marks {
+            match *m {
+                Mark::Line(c, w, None) => area
+                    .draw(&PathElement::new(vec![(x0, y), (x1, y)], c.stroke_width(w)))
+                    .map_err(err)?,
+                Mark::Line(c, w, Some((dash, gap))) => {
+                    let mut x = x0;
+                    while x < x1 {
+                        let end = (x + dash).min(x1);
+                        area.draw(&PathElement::new(vec![(x, y), (end, y)], c.stroke_width(w)))
+                            .map_err(err)?;
+                        x += dash + gap;
+                    }
+                }
+                Mark::Fill(c) => area
+                    .draw(&Rectangle::new([(x0, y - 7), (x1, y + 7)], c.filled()))
+                    .map_err(err)?,
+                Mark::Ring(c) => area
+                    .draw(&Circle::new(((x0 + x1) / 2, y), 6, c.stroke_width(2)))
+                    .map_err(err)?,
+                Mark::Dot(c) => {
+                    area.draw(&Circle::new(((x0 + x1) / 2, y), 7, c.filled()))
+                        .map_err(err)?;
+                    area.draw(&Circle::new(((x0 + x1) / 2, y), 7, BLACK.stroke_width(1)))
+                        .map_err(err)?;
+                }
+                Mark::Cross(c) => area
+                    .draw(&Cross::new(((x0 + x1) / 2, y), 5, c.stroke_width(2)))
+                    .map_err(err)?,
+            }
+        }
+        let lines = wrap(&e.label, 34);
+        for (k, line) in lines.iter().enumerate() {
+            area.draw(&Text::new(
+                line.clone(),
+                (x1 + 10, y - 8 + 18 * k as i32),
+                font.clone(),
+            ))
+            .map_err(err)?;
+        }
+        y += 18 * lines.len() as i32 + 10;
+    }
+    Ok(())
+}
+
+/// Breaks `text` into lines of at most about `width` characters, at spaces.
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split(' ') {
+        if !line.is_empty() && line.len() + 1 + word.len() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    if !line.is_empty() || lines.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// Splits a series into the pieces within `lo..=hi` (with the crossing points added at the
+/// bounds), broken where it jumps by more than `jump` (an angle wrapping at +-180 degrees) or holds
+/// a NaN, so that nothing is drawn outside the panel or across it.
+fn clip(points: &[(f64, f64)], lo: f64, hi: f64, jump: f64) -> Vec<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    let mut seg: Vec<(f64, f64)> = Vec::new();
+    let inside = |y: f64| y >= lo && y <= hi;
+    let mut flush = |seg: &mut Vec<(f64, f64)>| {
+        if seg.len() > 1 {
+            out.push(std::mem::take(seg));
+        } else {
+            seg.clear();
+        }
+    };
+    for w in points.windows(2) {
+        let ((t0, y0), (t1, y1)) = (w[0], w[1]);
+        if !(y0.is_finite() && y1.is_finite()) || (y1 - y0).abs() > jump {
+            flush(&mut seg);
+            continue;
+        }
+        let at = |y: f64| t0 + (t1 - t0) * (y - y0) / (y1 - y0);
+        match (inside(y0), inside(y1)) {
+            (true, true) => {
+                if seg.is_empty() {
+                    seg.push((t0, y0));
+                }
+                seg.push((t1, y1));
+            }
+            (true, false) => {
+                if seg.is_empty() {
+                    seg.push((t0, y0));
+                }
+                let b = if y1 > hi { hi } else { lo };
+                seg.push((at(b), b));
+                flush(&mut seg);
+            }
+            (false, true) => {
+                let b = if y0 > hi { hi } else { lo };
+                seg.push((at(b), b));
+                seg.push((t1, y1));
+            }
+            (false, false) => {
+                // Crossing the whole panel between two samples.
+                if (y0 > hi && y1 < lo) || (y0 < lo && y1 > hi) {
+                    let (a, b) = if y0 > hi { (hi, lo) } else { (lo, hi) };
+                    seg.push((at(a), a));
+                    seg.push((at(b), b));
+                }
+                flush(&mut seg);
+            }
+        }
+    }
+    flush(&mut seg);
+    out
+}
+
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+fn mesh<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, x: &str, y: &str) -> Result<()> {
     chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
+        .configure_mesh()
+        .x_desc(x)
+        .y_desc(y)
+        .label_style((FAMILY, 14))
+        .axis_desc_style((FAMILY, 15))
+        .light_line_style(RGBColor(235, 235, 235))
         .draw()
         .map_err(err)
 }
@@ -55,445 +279,717 @@ fn circle_points(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Trajectories seen from above, with the target circle and the confinement disc.
-pub fn trajectories(
-    path: &Path,
-    scenario: &Scenario,
-    trace: &Trace,
-    summary: &Summary,
-) -> Result<()> {
-    let root = SVGBackend::new(path, (900, 900)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let c = scenario.spec.circle.center_m;
-    let n = trace.aircraft;
-    let disc = summary.confinement_radius_m;
-    let mut half = disc * 1.1;
-    for i in 0..trace.len() * n {
-        half = half
-            .max((trace.east[i] - c[0]).abs() * 1.05)
-            .max((trace.north[i] - c[1]).abs() * 1.05);
-    }
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!("{}: trajectories seen from above (north up)", scenario.name),
-            ("sans-serif", 22),
-        )
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(c[0] - half..c[0] + half, c[1] - half..c[1] + half)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("east [m]")
-        .y_desc("north [m]")
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)?;
-    chart
-        .draw_series(std::iter::once(Polygon::new(
-            circle_points(c, disc),
-            RGBColor(255, 200, 120).mix(0.18),
-        )))
-        .map_err(err)?;
-    chart
-        .draw_series(LineSeries::new(
-            circle_points(c, disc),
-            RGBColor(230, 120, 0).stroke_width(2),
-        ))
-        .map_err(err)?
-        .label(format!("confinement disc r + pi k N = {disc:.1} m"))
-        .legend(|(x, y)| {
-            PathElement::new(
-                vec![(x, y), (x + 20, y)],
-                RGBColor(230, 120, 0).stroke_width(2),
-            )
-        });
-    let r = scenario.spec.circle.radius_m;
-    chart
-        .draw_series(DashedLineSeries::new(
-            circle_points(c, r),
-            8,
-            5,
-            BLACK.stroke_width(2),
-        ))
-        .map_err(err)?
-        .label(format!("target circle r = {r} m"))
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(2)));
-    for a in 0..n {
-        let col = colour(a);
-        let pts: Vec<(f64, f64)> = (0..trace.len())
-            .map(|i| (trace.east[i * n + a], trace.north[i * n + a]))
-            .collect();
-        chart
-            .draw_series(LineSeries::new(
-                pts.iter().copied(),
-                col.mix(0.8).stroke_width(1),
-            ))
-            .map_err(err)?
-            .label(format!("aircraft {}", scenario.formation.ids[a]))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(3)));
-        if let (Some(first), Some(last)) = (pts.first(), pts.last()) {
-            chart
-                .draw_series([
-                    Circle::new(*first, 5, col.filled()).into_dyn(),
-                    TriangleMarker::new(*last, 8, col.filled()).into_dyn(),
-                ])
-                .map_err(err)?;
-        }
-    }
-    chart
-        .draw_series(std::iter::once(Cross::new(
-            (c[0], c[1]),
-            6,
-            BLACK.stroke_width(2),
-        )))
-        .map_err(err)?;
-    draw_legend(&mut chart)?;
-    root.draw(&Text::new(
-        "dot: start, triangle: end, cross: centre",
-        (80, 880),
-        ("sans-serif", 14),
-    ))
-    .map_err(err)?;
-    root.present().map_err(err)?;
-    Ok(())
-}
-
-fn edge_label(scenario: &Scenario, k: usize) -> String {
-    let e = scenario.formation.edges()[k];
-    let ids = &scenario.formation.ids;
-    format!(
-        "e{} ({}-{}, desired {} deg)",
-        k + 1,
-        ids[e.tail],
-        ids[e.head],
-        e.angle_deg
-    )
-}
-
 fn shade_blackouts<DB: DrawingBackend>(
-    chart: &mut ChartContext<
-        '_,
-        DB,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
+    chart: &mut Chart<'_, DB>,
     scenario: &Scenario,
     y0: f64,
     y1: f64,
 ) -> Result<()> {
-    let blackouts = &scenario.spec.link.blackouts_s;
-    if blackouts.is_empty() {
-        return Ok(());
-    }
     chart
-        .draw_series(blackouts.iter().map(|[t1, t2]| {
+        .draw_series(scenario.spec.link.blackouts_s.iter().map(|[t1, t2]| {
             Rectangle::new(
                 [(*t1, y0), (*t2, y1)],
                 RGBColor(120, 120, 120).mix(0.2).filled(),
             )
         }))
-        .map_err(err)?
-        .label("radio blackout")
-        .legend(|(x, y)| {
-            Rectangle::new(
-                [(x, y - 5), (x + 20, y + 5)],
-                RGBColor(120, 120, 120).mix(0.3).filled(),
-            )
-        });
+        .map_err(err)?;
     Ok(())
 }
 
-/// Inter-vehicle errors over time with the +-band (the paper's error figure).
-pub fn errors(path: &Path, scenario: &Scenario, trace: &Trace, summary: &Summary) -> Result<()> {
-    let root = SVGBackend::new(path, (1100, 500)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let t_end = trace.t.last().copied().unwrap_or(1.0).max(1.0);
-    let band = summary.band_deg;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "{}: inter-vehicle errors e = z - z* (true, and as computed on board)",
-                scenario.name
-            ),
-            ("sans-serif", 22),
+fn blackout_entry(scenario: &Scenario) -> Option<Entry> {
+    (!scenario.spec.link.blackouts_s.is_empty()).then(|| {
+        entry(
+            "radio blackout",
+            &[Mark::Fill(RGBColor(120, 120, 120).mix(0.3))],
         )
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_end, -180.0..180.0)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("time [s]")
-        .y_desc("error [deg]")
-        .y_labels(13)
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)?;
-    chart
-        .draw_series(std::iter::once(Rectangle::new(
-            [(0.0, -band), (t_end, band)],
-            RGBColor(60, 180, 75).mix(0.18).filled(),
-        )))
-        .map_err(err)?
-        .label(format!("+-{band} deg band"))
-        .legend(|(x, y)| {
-            Rectangle::new(
-                [(x, y - 5), (x + 20, y + 5)],
-                RGBColor(60, 180, 75).mix(0.4).filled(),
+    })
+}
+
+/// Writes the four plots of a run into `dir`; returns the files written (SVG and PNG each).
+pub fn write_run_plots(
+    dir: &Path,
+    scenario: &Scenario,
+    trace: &Trace,
+    summary: &Summary,
+) -> Result<Vec<PathBuf>> {
+    let run = Run {
+        scenario,
+        trace,
+        summary,
+    };
+    let mut files = Vec::new();
+    files.extend(save(&Trajectories(&run), &dir.join("trajectories.svg"))?);
+    files.extend(save(&Errors(&run), &dir.join("errors.svg"))?);
+    files.extend(save(&Decay(&run), &dir.join("decay.svg"))?);
+    files.extend(save(&Radius(&run), &dir.join("radius.svg"))?);
+    Ok(files)
+}
+
+struct Run<'a> {
+    scenario: &'a Scenario,
+    trace: &'a Trace,
+    summary: &'a Summary,
+}
+
+impl Run<'_> {
+    fn t_end(&self) -> f64 {
+        self.trace.t.last().copied().unwrap_or(1.0).max(1.0)
+    }
+
+    fn id(&self, a: usize) -> u8 {
+        self.scenario.formation.ids[a]
+    }
+
+    fn edge_label(&self, k: usize) -> String {
+        let e = self.scenario.formation.edges()[k];
+        format!(
+            "e{} = z - z* ({}-{}, z* = {} deg)",
+            k + 1,
+            self.id(e.tail),
+            self.id(e.head),
+            e.angle_deg()
+        )
+    }
+}
+
+/// Trajectories seen from above, with the target circle and the confinement disc.
+struct Trajectories<'a>(&'a Run<'a>);
+
+impl Figure for Trajectories<'_> {
+    fn size(&self) -> (u32, u32) {
+        (900 + LEGEND_W, 900)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
+        let Run {
+            scenario,
+            trace,
+            summary,
+        } = self.0;
+        let (area, side) = root.split_horizontally(900);
+        let c = scenario.spec.circle.center_m;
+        let n = trace.aircraft;
+        let disc = summary.confinement_radius_m;
+        let r = scenario.spec.circle.radius_m;
+        let mut half = disc * 1.08;
+        for i in 0..trace.len() * n {
+            half = half
+                .max((trace.east[i] - c[0]).abs() * 1.04)
+                .max((trace.north[i] - c[1]).abs() * 1.04);
+        }
+        let mut chart = ChartBuilder::on(&area)
+            .caption(
+                format!("{}: trajectories seen from above (north up)", scenario.name),
+                (FAMILY, 22),
             )
-        });
-    shade_blackouts(&mut chart, scenario, -180.0, 180.0)?;
-    for k in 0..trace.edges {
-        let col = colour(k + 3);
-        // The tail's on-board view, faint, broken where the head's phase was stale.
-        let mut segment: Vec<(f64, f64)> = Vec::new();
-        let mut segments = Vec::new();
-        for i in 0..trace.len() {
-            let e = trace.onboard_errors(i)[k];
-            if e.is_finite() {
-                segment.push((trace.t[i], e));
-            } else if !segment.is_empty() {
-                segments.push(std::mem::take(&mut segment));
-            }
-        }
-        segments.push(segment);
-        for (j, seg) in segments.into_iter().enumerate() {
-            let series = chart
-                .draw_series(LineSeries::new(seg, col.mix(0.35).stroke_width(1)))
-                .map_err(err)?;
-            if j == 0 {
-                series
-                    .label(format!(
-                        "e{} on board (aircraft {})",
-                        k + 1,
-                        scenario.formation.ids[scenario.formation.edges()[k].tail]
-                    ))
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], col.mix(0.35).stroke_width(2))
-                    });
-            }
-        }
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(c[0] - half..c[0] + half, c[1] - half..c[1] + half)
+            .map_err(err)?;
+        mesh(&mut chart, "east [m]", "north [m]")?;
+        // Below the tracks: the disc, filled, with its edge.
+        chart
+            .draw_series(std::iter::once(Polygon::new(
+                circle_points(c, disc),
+                DISC.mix(0.08),
+            )))
+            .map_err(err)?;
         chart
             .draw_series(LineSeries::new(
-                (0..trace.len()).map(|i| (trace.t[i], trace.errors(i)[k])),
-                col.stroke_width(2),
+                circle_points(c, disc),
+                DISC.stroke_width(2),
             ))
-            .map_err(err)?
-            .label(format!("{} true", edge_label(scenario, k)))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(3)));
-    }
-    if let Some(ts) = summary.settle_time_s {
+            .map_err(err)?;
+        for a in 0..n {
+            let pts: Vec<(f64, f64)> = (0..trace.len())
+                .map(|i| (trace.east[i * n + a], trace.north[i * n + a]))
+                .collect();
+            chart
+                .draw_series(LineSeries::new(pts, colour(a).mix(0.75).stroke_width(1)))
+                .map_err(err)?;
+        }
+        // Above the tracks: the target circle, dashed, so the tracks show through its gaps.
         chart
             .draw_series(DashedLineSeries::new(
-                [(ts, -180.0), (ts, 180.0)],
+                circle_points(c, r),
+                10,
                 6,
-                4,
-                BLACK.stroke_width(1),
+                BLACK.stroke_width(3),
             ))
-            .map_err(err)?
-            .label(format!("settled at {ts:.1} s"))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(Cross::new(
+                (c[0], c[1]),
+                7,
+                BLACK.stroke_width(2),
+            )))
+            .map_err(err)?;
+        // Starts: rings with the id beside; ends: filled dots with a black rim, each smaller than
+        // the one before, so aircraft that end together show as concentric dots.
+        for a in 0..n {
+            if trace.is_empty() {
+                break;
+            }
+            let start = (trace.east[a], trace.north[a]);
+            let col = colour(a);
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at(start)
+                        + Circle::new((0, 0), 7, col.stroke_width(3))
+                        + Text::new(format!("{}", self.0.id(a)), (10, -22), (FAMILY, 17)),
+                ))
+                .map_err(err)?;
+        }
+        let last = trace.len().saturating_sub(1);
+        for a in 0..n {
+            if trace.is_empty() {
+                break;
+            }
+            let end = (trace.east[last * n + a], trace.north[last * n + a]);
+            let size = 12u32.saturating_sub(2 * a as u32).max(5);
+            chart
+                .draw_series([
+                    Circle::new(end, size, colour(a).filled()),
+                    Circle::new(end, size, BLACK.stroke_width(1)),
+                ])
+                .map_err(err)?;
+        }
+        let mut entries = vec![
+            entry(
+                format!("target circle r = {r} m"),
+                &[dashed(BLACK, 3, 10, 6)],
+            ),
+            entry(
+                format!("confinement disc r + pi k N = {disc:.1} m"),
+                &[Mark::Fill(DISC.mix(0.15)), solid(DISC, 2)],
+            ),
+        ];
+        for a in 0..n {
+            let own = summary.confinement_per_aircraft_m[a];
+            let max = summary.max_distance_per_aircraft_m[a];
+            entries.push(entry(
+                format!(
+                    "aircraft {}: max {} m after entering, own disc {own:.1} m",
+                    self.0.id(a),
+                    if max.is_finite() {
+                        format!("{max:.1}")
+                    } else {
+                        "n.a.".into()
+                    }
+                ),
+                &[solid(colour(a), 3)],
+            ));
+        }
+        entries.push(entry("start (id beside)", &[Mark::Ring(BLACK)]));
+        entries.push(entry(
+            "end (smaller dot for each later aircraft: concentric when together)",
+            &[Mark::Dot(RGBColor(160, 160, 160))],
+        ));
+        entries.push(entry("circle centre", &[Mark::Cross(BLACK)]));
+        entries.push(entry(
+            match (summary.max_distance_aircraft, summary.max_distance_time_s) {
+                (Some(id), Some(t)) => format!(
+                    "farthest after entering the disc: {:.1} m (aircraft {id}, t = {t:.1} s)",
+                    summary.max_distance_m
+                ),
+                _ => "an aircraft never entered the disc".to_string(),
+            },
+            &[],
+        ));
+        legend(&side, "legend", &entries)
     }
-    draw_legend(&mut chart)?;
-    root.present().map_err(err)?;
-    Ok(())
+}
+
+/// Inter-vehicle errors over time with the +-band: the full +-180 degree range above, +-20 degrees
+/// below.
+struct Errors<'a>(&'a Run<'a>);
+
+const ZOOM_DEG: f64 = 20.0;
+
+impl Errors<'_> {
+    fn panel<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        caption: &str,
+        lim: f64,
+    ) -> Result<()> {
+        let Run {
+            scenario,
+            trace,
+            summary,
+        } = self.0;
+        let t_end = self.0.t_end();
+        let band = summary.band_deg;
+        let mut chart = ChartBuilder::on(area)
+            .caption(caption, (FAMILY, 20))
+            .margin(12)
+            .x_label_area_size(42)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..t_end, -lim..lim)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("time [s]")
+            .y_desc("error [deg]")
+            .y_labels(if lim > 100.0 { 13 } else { 9 })
+            .label_style((FAMILY, 14))
+            .axis_desc_style((FAMILY, 15))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(0.0, -band), (t_end, band)],
+                BAND.mix(0.15).filled(),
+            )))
+            .map_err(err)?;
+        for y in [-band, band] {
+            chart
+                .draw_series(LineSeries::new(
+                    [(0.0, y), (t_end, y)],
+                    BAND.stroke_width(1),
+                ))
+                .map_err(err)?;
+        }
+        shade_blackouts(&mut chart, scenario, -lim, lim)?;
+        for k in 0..trace.edges {
+            let col = colour(k);
+            let truth: Vec<(f64, f64)> = (0..trace.len())
+                .map(|i| (trace.t[i], trace.errors(i)[k]))
+                .collect();
+            for seg in clip(&truth, -lim, lim, 180.0) {
+                chart
+                    .draw_series(LineSeries::new(seg, col.mix(0.45).stroke_width(5)))
+                    .map_err(err)?;
+            }
+        }
+        // The on-board view on top, thin, so it stays visible over the true error.
+        for k in 0..trace.edges {
+            let col = colour(k);
+            let onboard: Vec<(f64, f64)> = (0..trace.len())
+                .map(|i| (trace.t[i], trace.onboard_errors(i)[k]))
+                .collect();
+            for seg in clip(&onboard, -lim, lim, 180.0) {
+                chart
+                    .draw_series(LineSeries::new(seg, col.stroke_width(1)))
+                    .map_err(err)?;
+            }
+        }
+        if let Some(ts) = summary.settle_time_s {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(ts, -lim), (ts, lim)],
+                    8,
+                    5,
+                    BLACK.stroke_width(2),
+                ))
+                .map_err(err)?;
+        }
+        Ok(())
+    }
+}
+
+impl Figure for Errors<'_> {
+    fn size(&self) -> (u32, u32) {
+        (1150 + LEGEND_W, 900)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
+        let Run {
+            scenario,
+            trace,
+            summary,
+        } = self.0;
+        let (area, side) = root.split_horizontally(1150);
+        let (top, bottom) = area.split_vertically(380);
+        self.panel(
+            &top,
+            &format!(
+                "{}: inter-vehicle errors e = z - z*, true and as computed on board",
+                scenario.name
+            ),
+            180.0,
+        )?;
+        self.panel(&bottom, &format!("zoomed to +-{ZOOM_DEG} deg"), ZOOM_DEG)?;
+        let band = summary.band_deg;
+        let mut entries = vec![entry(
+            format!("+-{band} deg settling band"),
+            &[Mark::Fill(BAND.mix(0.3))],
+        )];
+        for k in 0..trace.edges {
+            let tail = self.0.id(scenario.formation.edges()[k].tail);
+            entries.push(entry(
+                format!("{} true", self.0.edge_label(k)),
+                &[Mark::Line(colour(k).mix(0.45), 5, None)],
+            ));
+            entries.push(entry(
+                format!(
+                    "e{} on board (aircraft {tail}'s view; gaps: phase stale)",
+                    k + 1
+                ),
+                &[solid(colour(k), 1)],
+            ));
+        }
+        entries.push(entry(
+            match (summary.settle_status, summary.settle_time_s) {
+                (crate::analysis::SettleStatus::Settled, Some(ts)) => format!(
+                    "settled at {ts:.1} s (in the band to the end, >= {} s)",
+                    summary.settle_dwell_s
+                ),
+                (crate::analysis::SettleStatus::InBandFromStart, _) => {
+                    "in the band before every aircraft reached the disc (nothing settled)"
+                        .to_string()
+                }
+                _ => format!(
+                    "not settled (needs {} s in the band to the end)",
+                    summary.settle_dwell_s
+                ),
+            },
+            &if summary.settle_time_s.is_some() {
+                vec![dashed(BLACK, 2, 8, 5)]
+            } else {
+                vec![]
+            },
+        ));
+        entries.extend(blackout_entry(scenario));
+        legend(&side, "legend", &entries)
+    }
 }
 
 /// The error norm on a log scale, with the fitted decay and the predicted slope.
-pub fn decay(path: &Path, scenario: &Scenario, trace: &Trace, summary: &Summary) -> Result<()> {
-    let root = SVGBackend::new(path, (1100, 500)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let t_end = trace.t.last().copied().unwrap_or(1.0).max(1.0);
-    let norms: Vec<f64> = (0..trace.len())
-        .map(|i| trace.error_norm(i).max(1e-3))
-        .collect();
-    let top = norms.iter().copied().fold(1.0, f64::max) * 1.5;
-    let bottom = norms.iter().copied().fold(top, f64::min).max(1e-3) * 0.7;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "{}: error norm |e| (log scale), fitted vs predicted decay",
-                scenario.name
-            ),
-            ("sans-serif", 22),
-        )
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_end, (bottom..top).log_scale())
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("time [s]")
-        .y_desc("|e| [deg]")
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)?;
-    chart
-        .draw_series(LineSeries::new(
-            trace.t.iter().copied().zip(norms.iter().copied()),
-            RGBColor(31, 90, 200).stroke_width(2),
-        ))
-        .map_err(err)?
-        .label("|e|")
-        .legend(|(x, y)| {
-            PathElement::new(
-                vec![(x, y), (x + 20, y)],
-                RGBColor(31, 90, 200).stroke_width(3),
+struct Decay<'a>(&'a Run<'a>);
+
+impl Figure for Decay<'_> {
+    fn size(&self) -> (u32, u32) {
+        (1150 + LEGEND_W, 500)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
+        let Run {
+            scenario,
+            trace,
+            summary,
+        } = self.0;
+        let (area, side) = root.split_horizontally(1150);
+        let t_end = self.0.t_end();
+        let norms: Vec<f64> = (0..trace.len())
+            .map(|i| trace.error_norm(i).max(1e-3))
+            .collect();
+        let top = norms.iter().copied().fold(1.0, f64::max) * 1.5;
+        let bottom = norms.iter().copied().fold(top, f64::min).max(1e-3) * 0.7;
+        let mut chart = ChartBuilder::on(&area)
+            .caption(
+                format!(
+                    "{}: error norm |e| (log scale), fitted vs predicted decay",
+                    scenario.name
+                ),
+                (FAMILY, 22),
             )
-        });
-    if let Some(fit) = summary.rate_fit {
-        let i0 = trace.t.iter().position(|t| *t >= fit.start_s).unwrap_or(0);
-        let y0 = norms[i0];
-        let pred = summary.predicted_rate_per_s;
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..t_end, (bottom..top).log_scale())
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("time [s]")
+            .y_desc("|e| [deg]")
+            .label_style((FAMILY, 14))
+            .axis_desc_style((FAMILY, 15))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(err)?;
+        let line = colour(0);
         chart
             .draw_series(LineSeries::new(
-                [fit.start_s, fit.end_s]
-                    .map(|t| (t, y0 * (-fit.rate_per_s * (t - fit.start_s)).exp())),
-                RGBColor(210, 30, 30).stroke_width(3),
+                trace.t.iter().copied().zip(norms.iter().copied()),
+                line.stroke_width(2),
             ))
-            .map_err(err)?
-            .label(format!("fitted rate {:.5} 1/s", fit.rate_per_s))
-            .legend(|(x, y)| {
-                PathElement::new(
-                    vec![(x, y), (x + 20, y)],
-                    RGBColor(210, 30, 30).stroke_width(3),
-                )
-            });
-        chart
-            .draw_series(DashedLineSeries::new(
-                [fit.start_s, fit.end_s].map(|t| (t, y0 * (-pred * (t - fit.start_s)).exp())),
-                8,
-                5,
-                BLACK.stroke_width(2),
-            ))
-            .map_err(err)?
-            .label(format!("predicted k v lambda_min / r^2 = {pred:.5} 1/s"))
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(2)));
+            .map_err(err)?;
+        let mut entries = vec![entry("|e|, norm of the edge errors", &[solid(line, 2)])];
+        if let Some(fit) = summary.rate_fit {
+            let i0 = trace.t.iter().position(|t| *t >= fit.start_s).unwrap_or(0);
+            let y0 = norms[i0];
+            let pred = summary.predicted_rate_per_s;
+            let fitted = colour(1);
+            chart
+                .draw_series(LineSeries::new(
+                    [fit.start_s, fit.end_s]
+                        .map(|t| (t, y0 * (-fit.rate_per_s * (t - fit.start_s)).exp())),
+                    fitted.stroke_width(3),
+                ))
+                .map_err(err)?;
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [fit.start_s, fit.end_s].map(|t| (t, y0 * (-pred * (t - fit.start_s)).exp())),
+                    10,
+                    6,
+                    BLACK.stroke_width(2),
+                ))
+                .map_err(err)?;
+            entries.push(entry(
+                format!(
+                    "fitted rate {:.5} 1/s ({:.1} s to {:.1} s, R^2 {:.3})",
+                    fit.rate_per_s, fit.start_s, fit.end_s, fit.r_squared
+                ),
+                &[solid(fitted, 3)],
+            ));
+            entries.push(entry(
+                format!("predicted k v lambda_min / r^2 = {pred:.5} 1/s"),
+                &[dashed(BLACK, 2, 10, 6)],
+            ));
+        } else {
+            entries.push(entry("no fit window (see the summary)", &[]));
+        }
+        legend(&side, "legend", &entries)
     }
-    draw_legend(&mut chart)?;
-    root.present().map_err(err)?;
-    Ok(())
 }
 
-/// Radius commands `r + u` over time, with `r` and the confinement bounds.
-pub fn radius(path: &Path, scenario: &Scenario, trace: &Trace, summary: &Summary) -> Result<()> {
-    let root = SVGBackend::new(path, (1100, 500)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let t_end = trace.t.last().copied().unwrap_or(1.0).max(1.0);
-    let r = scenario.spec.circle.radius_m;
-    let hi = summary.confinement_radius_m;
-    let lo = summary.formation.inner_radius_m;
-    let n = trace.aircraft;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!("{}: radius commands r + u", scenario.name),
-            ("sans-serif", 22),
-        )
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_end, (lo - 5.0).min(0.0).max(lo - 5.0)..hi + 5.0)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("time [s]")
-        .y_desc("radius command [m]")
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)?;
-    shade_blackouts(&mut chart, scenario, lo - 5.0, hi + 5.0)?;
-    for (y, label) in [(hi, "r + pi k N"), (lo, "r - pi k N")] {
+/// Radius commands `r + u` over time, with `r`, the confinement bounds, and the moments an
+/// aircraft had no fresh neighbour (it then flies `r`).
+struct Radius<'a>(&'a Run<'a>);
+
+impl Figure for Radius<'_> {
+    fn size(&self) -> (u32, u32) {
+        (1150 + LEGEND_W, 520)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
+        let Run {
+            scenario,
+            trace,
+            summary,
+        } = self.0;
+        let (area, side) = root.split_horizontally(1150);
+        let t_end = self.0.t_end();
+        let r = scenario.spec.circle.radius_m;
+        let hi = summary.confinement_radius_m;
+        let lo = summary.formation.inner_radius_m;
+        let n = trace.aircraft;
+        let (y0, y1) = (lo - 5.0, hi + 5.0);
+        let mut chart = ChartBuilder::on(&area)
+            .caption(
+                format!("{}: radius commands r + u", scenario.name),
+                (FAMILY, 22),
+            )
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..t_end, y0..y1)
+            .map_err(err)?;
+        mesh(&mut chart, "time [s]", "radius command [m]")?;
+        shade_blackouts(&mut chart, scenario, y0, y1)?;
+        for y in [hi, lo] {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(0.0, y), (t_end, y)],
+                    10,
+                    6,
+                    DISC.stroke_width(2),
+                ))
+                .map_err(err)?;
+        }
         chart
             .draw_series(DashedLineSeries::new(
-                [(0.0, y), (t_end, y)],
-                8,
-                5,
-                RGBColor(230, 120, 0).stroke_width(2),
+                [(0.0, r), (t_end, r)],
+                4,
+                4,
+                BLACK.stroke_width(1),
             ))
-            .map_err(err)?
-            .label(format!("{label} = {y:.1} m"))
-            .legend(|(x, y)| {
-                PathElement::new(
-                    vec![(x, y), (x + 20, y)],
-                    RGBColor(230, 120, 0).stroke_width(2),
+            .map_err(err)?;
+        let mut timeouts = 0usize;
+        for a in 0..n {
+            let col = colour(a);
+            chart
+                .draw_series(LineSeries::new(
+                    (0..trace.len()).map(|i| (trace.t[i], trace.radius_command[i * n + a])),
+                    col.stroke_width(1),
+                ))
+                .map_err(err)?;
+            // Where every neighbour's phase was stale (after the first one arrived): u = 0.
+            let mut heard = false;
+            let mut marks = Vec::new();
+            for i in 0..trace.len() {
+                let fresh = trace.fresh_neighbors.get(i * n + a).copied().unwrap_or(0);
+                if fresh == 0 && heard {
+                    marks.push((trace.t[i], trace.radius_command[i * n + a]));
+                }
+                heard |= fresh > 0;
+            }
+            timeouts += marks.len();
+            chart
+                .draw_series(
+                    marks
+                        .into_iter()
+                        .map(|p| Cross::new(p, 5, col.stroke_width(2))),
                 )
-            });
+                .map_err(err)?;
+        }
+        let mut entries = vec![
+            entry(
+                format!("r + pi k N = {hi:.1} m, r - pi k N = {lo:.1} m (bounds of r + u)"),
+                &[dashed(DISC, 2, 10, 6)],
+            ),
+            entry(format!("r = {r} m"), &[dashed(BLACK, 1, 4, 4)]),
+        ];
+        for a in 0..n {
+            entries.push(entry(
+                format!(
+                    "aircraft {} ({} neighbour(s))",
+                    self.0.id(a),
+                    summary.formation.neighbor_counts[a]
+                ),
+                &[solid(colour(a), 2)],
+            ));
+        }
+        entries.push(entry(
+            format!(
+                "every neighbour's phase older than the {} ms timeout (lost messages, a blackout): u = 0, the aircraft flies r until the next phase ({} samples)",
+                scenario.spec.gains.timeout_ms, timeouts
+            ),
+            &[Mark::Cross(BLACK)],
+        ));
+        entries.extend(blackout_entry(scenario));
+        legend(&side, "legend", &entries)
     }
-    chart
-        .draw_series(DashedLineSeries::new(
-            [(0.0, r), (t_end, r)],
-            8,
-            5,
-            BLACK.stroke_width(1),
-        ))
-        .map_err(err)?
-        .label(format!("r = {r} m"))
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK));
-    for a in 0..n {
-        let col = colour(a);
-        chart
-            .draw_series(LineSeries::new(
-                (0..trace.len()).map(|i| (trace.t[i], trace.radius_command[i * n + a])),
-                col.stroke_width(1),
-            ))
-            .map_err(err)?
-            .label(format!("aircraft {}", scenario.formation.ids[a]))
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col.stroke_width(3)));
-    }
-    draw_legend(&mut chart)?;
-    root.present().map_err(err)?;
-    Ok(())
 }
 
-/// Histogram of settle times (runs that never settled are counted in the caption).
+/// Histogram of the settle times of the runs that settled, with their percentiles; the runs that
+/// did not settle (and those in the band from the start) are counted in the legend.
+struct Histogram<'a> {
+    title: &'a str,
+    settle_times: &'a [f64],
+    not_settled: usize,
+    in_band_from_start: usize,
+}
+
+impl Figure for Histogram<'_> {
+    fn size(&self) -> (u32, u32) {
+        (900 + LEGEND_W, 500)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
+        let (area, side) = root.split_horizontally(900);
+        let times = self.settle_times;
+        let max_t = times.iter().copied().fold(1.0, f64::max);
+        let bins = 30usize;
+        let width = max_t / bins as f64;
+        let mut counts = vec![0u32; bins];
+        for t in times {
+            counts[((t / width) as usize).min(bins - 1)] += 1;
+        }
+        let top = f64::from(counts.iter().copied().max().unwrap_or(1).max(1));
+        let mut chart = ChartBuilder::on(&area)
+            .caption(format!("{}: settle times", self.title), (FAMILY, 22))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(55)
+            // One empty bin of room at the right: the last bar ends inside the frame.
+            .build_cartesian_2d(0.0..width * (bins + 1) as f64, 0.0..top * 1.1)
+            .map_err(err)?;
+        mesh(&mut chart, "settle time [s]", "runs")?;
+        let bar = colour(0);
+        chart
+            .draw_series(counts.iter().enumerate().map(|(b, c)| {
+                let x0 = b as f64 * width;
+                Rectangle::new(
+                    [(x0, 0.0), (x0 + width, f64::from(*c))],
+                    bar.mix(0.75).filled(),
+                )
+            }))
+            .map_err(err)?;
+        let mut entries = vec![entry(
+            format!("{} runs settled", times.len()),
+            &[Mark::Fill(bar.mix(0.75))],
+        )];
+        if let Some(d) = crate::sweep::Distribution::of(times) {
+            for (q, v, mark) in [
+                ("p50", d.p50, dashed(BLACK, 2, 8, 5)),
+                ("p90", d.p90, dashed(colour(1), 2, 8, 5)),
+                ("p99", d.p99, dashed(colour(3), 2, 3, 3)),
+            ] {
+                let Mark::Line(c, w, Some((dash, gap))) = mark else {
+                    continue;
+                };
+                chart
+                    .draw_series(DashedLineSeries::new(
+                        [(v, 0.0), (v, top * 1.1)],
+                        dash as u32,
+                        gap as u32,
+                        c.stroke_width(w),
+                    ))
+                    .map_err(err)?;
+                entries.push(entry(format!("{q} = {v:.1} s"), &[mark]));
+            }
+            entries.push(entry(format!("max = {:.1} s", d.max), &[]));
+        }
+        entries.push(entry(format!("{} runs not settled", self.not_settled), &[]));
+        entries.push(entry(
+            format!(
+                "{} runs in the band before every aircraft reached the disc",
+                self.in_band_from_start
+            ),
+            &[],
+        ));
+        legend(&side, "legend", &entries)
+    }
+}
+
+/// Writes the histogram of settle times to `path` (SVG) and beside it as PNG.
 pub fn settle_histogram(
     path: &Path,
     title: &str,
     settle_times: &[f64],
-    unsettled: usize,
-) -> Result<()> {
-    let root = SVGBackend::new(path, (900, 500)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    let max_t = settle_times.iter().copied().fold(1.0, f64::max);
-    let bins = 30usize;
-    let width = (max_t / bins as f64).max(1e-6) * 1.0001;
-    let mut counts = vec![0u32; bins];
-    for t in settle_times {
-        counts[((t / width) as usize).min(bins - 1)] += 1;
+    not_settled: usize,
+    in_band_from_start: usize,
+) -> Result<Vec<PathBuf>> {
+    save(
+        &Histogram {
+            title,
+            settle_times,
+            not_settled,
+            in_band_from_start,
+        },
+        path,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clipping_keeps_series_inside_and_breaks_wraps() {
+        let pts = [
+            (0.0, 0.0),
+            (1.0, 30.0),
+            (2.0, 10.0),
+            (3.0, 179.0),
+            (4.0, -179.0),
+        ];
+        let segs = clip(&pts, -20.0, 20.0, 180.0);
+        assert!(
+            segs.iter()
+                .flatten()
+                .all(|(_, y)| (-20.0..=20.0).contains(y)),
+            "{segs:?}"
+        );
+        // Out at 20 between samples 0 and 1, back in between 1 and 2, out again towards 179.
+        assert_eq!(segs.len(), 2, "{segs:?}");
+        assert_eq!(segs[1][0], (1.5, 20.0));
+        assert!((segs[0][1].0 - 2.0 / 3.0).abs() < 1e-12);
+        // The +-180 wrap between samples 3 and 4 draws nothing across the full panel.
+        let full = clip(&pts, -180.0, 180.0, 180.0);
+        assert!(
+            full.iter().all(|s| s.iter().all(|p| p.0 <= 3.0)),
+            "{full:?}"
+        );
     }
-    let top = counts.iter().copied().max().unwrap_or(1).max(1);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            format!(
-                "{title}: settle times ({} settled, {unsettled} never)",
-                settle_times.len()
-            ),
-            ("sans-serif", 22),
-        )
-        .margin(15)
-        .x_label_area_size(45)
-        .y_label_area_size(50)
-        .build_cartesian_2d(0.0..width * bins as f64, 0u32..top + 1)
-        .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("settle time [s]")
-        .y_desc("runs")
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)?;
-    chart
-        .draw_series(counts.iter().enumerate().map(|(b, c)| {
-            let x0 = b as f64 * width;
-            Rectangle::new(
-                [(x0, 0), (x0 + width, *c)],
-                RGBColor(31, 90, 200).mix(0.7).filled(),
-            )
-        }))
-        .map_err(err)?;
-    root.present().map_err(err)?;
-    Ok(())
+
+    #[test]
+    fn labels_wrap_at_spaces() {
+        assert_eq!(wrap("a bb ccc", 4), vec!["a bb", "ccc"]);
+        assert_eq!(wrap("", 4), vec![""]);
+    }
 }

@@ -3,15 +3,17 @@
 //!
 //! Every key is documented in `sim/scenarios/README.md`; unknown keys are refused so that a typo is
 //! an error, not a silently ignored setting. The formation is either inline (`topology`,
-//! `desired_angles_deg`) or the upstream ground-script JSON (`formation.file`, relative to the
-//! scenario file).
+//! `desired_angles_ddeg`) or the upstream ground-script JSON (`formation.file`, relative to the
+//! scenario file). Desired angles are in tenths of a degree everywhere (900 = 90 degrees), as the
+//! ground script sends them to the aircraft.
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use serde::Deserialize;
+use serde::de::IgnoredAny;
 
-use crate::graph::Formation;
+use crate::graph::{Formation, MAX_ANGLE_DDEG};
 
 /// The built-in scenario of the paper's flight.
 pub const PAPER_TOML: &str = include_str!("../scenarios/paper.toml");
@@ -135,6 +137,28 @@ mod defaults {
     pub fn one_tick() -> u32 {
         1
     }
+    pub fn settle_dwell_s() -> f64 {
+        60.0
+    }
+}
+
+/// The ranges every value is checked against, shared by scenario files and the command line.
+pub mod limits {
+    /// `circle.radius_m`, `check --radius` `[m]`.
+    pub const RADIUS_M: (f64, f64) = (1.0, 10_000.0);
+    /// `gains.k`, `check --gain` `[m/rad]`.
+    pub const GAIN_K: (f64, f64) = (0.0, 1000.0);
+    /// `aircraft.airspeed_mps`, `check --airspeed` `[m/s]`.
+    pub const AIRSPEED_MPS: (f64, f64) = (1.0, 100.0);
+}
+
+/// Checks that `value` is finite and within `low..=high`; `key` names it and `unit` follows the
+/// bounds in the error.
+pub fn within(key: &str, value: f64, low: f64, high: f64, unit: &str) -> Result<()> {
+    if !(value.is_finite() && value >= low && value <= high) {
+        bail!("`{key}`: expected a value from {low} to {high} {unit}, found {value}");
+    }
+    Ok(())
 }
 
 /// `[aircraft]`.
@@ -284,7 +308,7 @@ impl Default for GainsSpec {
     }
 }
 
-/// `[formation]`: `file = "x.json"` (upstream format), or inline `topology` + `desired_angles_deg`.
+/// `[formation]`: `file = "x.json"` (upstream format), or inline `topology` + `desired_angles_ddeg`.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FormationSpec {
@@ -292,8 +316,11 @@ pub struct FormationSpec {
     pub file: Option<PathBuf>,
     /// Incidence matrix, one row per aircraft (in `aircraft.ids` order), one column per edge.
     pub topology: Option<Vec<Vec<f64>>>,
-    /// Desired angle of each edge `[deg]`.
-    pub desired_angles_deg: Option<Vec<f64>>,
+    /// Desired angle of each edge, in tenths of a degree as the ground script sends it `[ddeg]`.
+    pub desired_angles_ddeg: Option<Vec<i16>>,
+    /// The old key (degrees): refused with a pointer to `desired_angles_ddeg`.
+    #[serde(default)]
+    pub desired_angles_deg: Option<IgnoredAny>,
 }
 
 /// `[link]`.
@@ -382,6 +409,10 @@ pub struct AnalysisSpec {
     /// The fit starts only after every aircraft is this close to its commanded circle `[m]`.
     #[serde(default = "defaults::on_circle_tolerance_m")]
     pub on_circle_tolerance_m: f64,
+    /// Settled means the errors stay within the band from the settle time to the end of the run,
+    /// and that this final stretch lasts at least this long `[s]`.
+    #[serde(default = "defaults::settle_dwell_s")]
+    pub settle_dwell_s: f64,
 }
 
 impl Default for AnalysisSpec {
@@ -391,6 +422,7 @@ impl Default for AnalysisSpec {
             fit_upper_deg: defaults::fit_upper_deg(),
             fit_lower_deg: defaults::fit_lower_deg(),
             on_circle_tolerance_m: defaults::on_circle_tolerance_m(),
+            settle_dwell_s: defaults::settle_dwell_s(),
         }
     }
 }
@@ -452,7 +484,7 @@ pub struct LateSpec {
 
 /// `[[faults.reconfigure]]`: at `t_s` every aircraft's table is cleared (`DCF_REG_TABLE` with
 /// `nei_id = 0`); `gap_s` later the formation is registered again as `dcfInitTables.py` does, with
-/// `desired_angles_deg` (one per edge) if given, else the formation's.
+/// `desired_angles_ddeg` (one per edge) if given, else the formation's.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ReconfigureSpec {
@@ -461,8 +493,11 @@ pub struct ReconfigureSpec {
     /// Time from the clear to the new registrations `[s]`.
     #[serde(default)]
     pub gap_s: f64,
-    /// New desired angle of each edge `[deg]`, sent in tenths of a degree.
-    pub desired_angles_deg: Option<Vec<f64>>,
+    /// New desired angle of each edge, in tenths of a degree as sent `[ddeg]`.
+    pub desired_angles_ddeg: Option<Vec<i16>>,
+    /// The old key (degrees): refused with a pointer to `desired_angles_ddeg`.
+    #[serde(default)]
+    pub desired_angles_deg: Option<IgnoredAny>,
 }
 
 /// `[[faults.gps_glitches]]`: aircraft `id`'s position as the library sees it is offset by
@@ -522,6 +557,19 @@ impl Scenario {
     pub fn load(path: &Path) -> Result<Scenario> {
         let text = std::fs::read_to_string(path)
             .with_context(|| format!("cannot read scenario file {}", path.display()))?;
+        let is_json = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("json"))
+            || text.trim_start().starts_with('{');
+        if is_json {
+            bail!(
+                "{}: expected a scenario file (TOML, see sim/scenarios/README.md), found a formation JSON (the ground script's file); name it in a scenario with `[formation] file = \"{}\"`, or analyse it with `dcf-sim check {}`",
+                path.display(),
+                path.file_name()
+                    .map_or_else(String::new, |f| f.to_string_lossy().into_owned()),
+                path.display()
+            );
+        }
         let origin = path.display().to_string();
         let base = path.parent().map(Path::to_path_buf);
         let mut scenario = Scenario::from_toml_str(&text, &origin, base.as_deref())?;
@@ -569,8 +617,8 @@ impl Scenario {
         within(
             "aircraft.airspeed_mps",
             s.aircraft.airspeed_mps,
-            1.0,
-            100.0,
+            limits::AIRSPEED_MPS.0,
+            limits::AIRSPEED_MPS.1,
             "m/s",
         )?;
         within(
@@ -616,7 +664,13 @@ impl Scenario {
                 }
             }
         }
-        within("circle.radius_m", s.circle.radius_m, 1.0, 10_000.0, "m")?;
+        within(
+            "circle.radius_m",
+            s.circle.radius_m,
+            limits::RADIUS_M.0,
+            limits::RADIUS_M.1,
+            "m",
+        )?;
         for (i, c) in s.circle.center_m.iter().enumerate() {
             within(
                 &format!("circle.center_m[{i}]"),
@@ -626,7 +680,13 @@ impl Scenario {
                 "m",
             )?;
         }
-        within("gains.k", s.gains.k, 0.0, 1000.0, "m/rad")?;
+        within(
+            "gains.k",
+            s.gains.k,
+            limits::GAIN_K.0,
+            limits::GAIN_K.1,
+            "m/rad",
+        )?;
         within("gains.ke", s.gains.ke, 0.0, 100.0, "")?;
         within("gains.kn", s.gains.kn, 0.0, 100.0, "1/s")?;
         within("gains.roll_max_rad", s.gains.roll_max_rad, 0.01, 1.5, "rad")?;
@@ -717,6 +777,13 @@ impl Scenario {
             s.analysis.on_circle_tolerance_m,
             "a positive distance in m",
         )?;
+        within(
+            "analysis.settle_dwell_s",
+            s.analysis.settle_dwell_s,
+            0.0,
+            s.duration_s,
+            "s (at most duration_s)",
+        )?;
         self.validate_faults()
     }
 
@@ -770,20 +837,23 @@ impl Scenario {
                 );
             }
             previous_end = r.t_s + r.gap_s;
-            if let Some(angles) = &r.desired_angles_deg {
+            if r.desired_angles_deg.is_some() {
+                bail!("{}", renamed_angles(&format!("{key}.desired_angles_deg")));
+            }
+            if let Some(angles) = &r.desired_angles_ddeg {
                 if angles.len() != edges {
                     bail!(
-                        "`{key}.desired_angles_deg`: expected one angle per edge ({edges}), found {}",
+                        "`{key}.desired_angles_ddeg`: expected one angle per edge ({edges}), found {}",
                         angles.len()
                     );
                 }
                 for (k, a) in angles.iter().enumerate() {
                     within(
-                        &format!("{key}.desired_angles_deg[{k}]"),
-                        *a,
-                        -180.0,
-                        180.0,
-                        "deg",
+                        &format!("{key}.desired_angles_ddeg[{k}]"),
+                        f64::from(*a),
+                        -f64::from(MAX_ANGLE_DDEG),
+                        f64::from(MAX_ANGLE_DDEG),
+                        "tenths of a degree",
                     )?;
                 }
             }
@@ -830,11 +900,12 @@ fn positive(key: &str, value: f64, expected: &str) -> Result<()> {
     Ok(())
 }
 
-fn within(key: &str, value: f64, low: f64, high: f64, unit: &str) -> Result<()> {
-    if !(value.is_finite() && value >= low && value <= high) {
-        bail!("`{key}`: expected a value from {low} to {high} {unit}, found {value}");
-    }
-    Ok(())
+/// The error for the old degree keys of desired angles.
+fn renamed_angles(key: &str) -> String {
+    format!(
+        "`{key}`: desired angles are given in tenths of a degree (900 = 90 degrees), as the ground script sends them to the aircraft: write `{}` with every angle times 10",
+        key.replace("desired_angles_deg", "desired_angles_ddeg")
+    )
 }
 
 fn count(key: &str, found: usize, expected: usize) -> Result<()> {
@@ -846,17 +917,20 @@ fn count(key: &str, found: usize, expected: usize) -> Result<()> {
 
 fn resolve_formation(spec: &ScenarioFile, base: Option<&Path>) -> Result<Formation> {
     let f = &spec.formation;
+    if f.desired_angles_deg.is_some() {
+        bail!("{}", renamed_angles("formation.desired_angles_deg"));
+    }
     let formation = match (&f.file, &f.topology) {
         (Some(_), Some(_)) => {
             bail!("`formation`: expected either `file` or `topology`, found both")
         }
         (None, None) => bail!(
-            "`formation`: expected `file = \"formation.json\"` (the ground script's JSON) or an inline `topology` with `desired_angles_deg`"
+            "`formation`: expected `file = \"formation.json\"` (the ground script's JSON) or an inline `topology` with `desired_angles_ddeg`"
         ),
         (Some(file), None) => {
-            if f.desired_angles_deg.is_some() {
+            if f.desired_angles_ddeg.is_some() {
                 bail!(
-                    "`formation.desired_angles_deg`: not allowed with `formation.file` (the file holds the angles)"
+                    "`formation.desired_angles_ddeg`: not allowed with `formation.file` (the file holds the angles)"
                 );
             }
             let path = match base {
@@ -890,7 +964,7 @@ fn resolve_formation(spec: &ScenarioFile, base: Option<&Path>) -> Result<Formati
                 formation = Formation {
                     ids: ids.clone(),
                     b,
-                    angles_deg: formation.angles_deg,
+                    angles_ddeg: formation.angles_ddeg,
                 };
             }
             formation
@@ -901,9 +975,9 @@ fn resolve_formation(spec: &ScenarioFile, base: Option<&Path>) -> Result<Formati
                     "`aircraft.ids`: expected the aircraft ids (needed with an inline `formation.topology`)"
                 );
             };
-            let Some(angles) = &f.desired_angles_deg else {
+            let Some(angles) = &f.desired_angles_ddeg else {
                 bail!(
-                    "`formation.desired_angles_deg`: expected one desired angle per edge (column of `topology`), in degrees"
+                    "`formation.desired_angles_ddeg`: expected one desired angle per edge (column of `topology`), in tenths of a degree (900 = 90 degrees)"
                 );
             };
             Formation::new(ids.clone(), topology, angles.clone()).map_err(|e| {
@@ -912,7 +986,7 @@ fn resolve_formation(spec: &ScenarioFile, base: Option<&Path>) -> Result<Formati
                     e.to_string()
                         .replace("`topology`", "`formation.topology`")
                         .replace("`ids`", "`aircraft.ids`")
-                        .replace("desired angles", "`formation.desired_angles_deg`")
+                        .replace("desired angles", "`formation.desired_angles_ddeg`")
                 )
             })?
         }

@@ -62,6 +62,8 @@ pub struct Aircraft {
     pub theta_rad: f32,
     /// Errors to the neighbours of the last tick, slot by slot (NaN where not fresh) `[rad]`.
     pub onboard_errors_rad: [f32; gvf_dcf::MAX_NEIGHBORS],
+    /// Neighbours whose phase was fresh (younger than the timeout) at the last accepted tick.
+    pub fresh_neighbors: u8,
     /// GPS position error east, north `[m]`.
     gps_error: [f64; 2],
     /// The last tick was accepted (the glue broadcasts only after an accepted tick).
@@ -136,6 +138,9 @@ pub struct Trace {
     /// The same error as the edge's tail computes it on board (GPS positions, received phases); NaN
     /// while the head's phase is stale `[deg]`.
     pub onboard_error_deg: Vec<f64>,
+    /// Neighbours with a fresh phase at the last accepted tick, `aircraft` per sample: 0 means
+    /// every neighbour's phase is older than `gains.timeout_ms`, and the aircraft flies `r` (u = 0).
+    pub fresh_neighbors: Vec<u8>,
 }
 
 impl Trace {
@@ -218,7 +223,7 @@ fn edge_angles(formation: &Formation) -> Vec<(usize, usize, f64)> {
     formation
         .edges()
         .iter()
-        .map(|e| (e.tail, e.head, e.angle_deg.to_radians()))
+        .map(|e| (e.tail, e.head, e.angle_rad()))
         .collect()
 }
 
@@ -356,6 +361,7 @@ impl Sim {
                 radius_command_m: r,
                 theta_rad: 0.0,
                 onboard_errors_rad: [f32::NAN; gvf_dcf::MAX_NEIGHBORS],
+                fresh_neighbors: 0,
                 gps_error,
                 last_step_ok: true,
                 last_glitched: false,
@@ -373,14 +379,15 @@ impl Sim {
                 .index_of(reg.neighbor_id)
                 .context("registration names an unknown aircraft")?;
             let ac = &mut aircraft[reg.aircraft];
+            // As the ground script does: a DCF_REG_TABLE with desired_sigma in tenths of a degree.
             ac.state
-                .register_neighbor(reg.neighbor_id, reg.sigma_rad as f32)
+                .handle_reg_table(ac.id, reg.neighbor_id, reg.sigma_ddeg)
                 .map_err(|e| {
                     anyhow!(
-                        "aircraft {}: the library refused neighbour {} (sigma {:.1} deg): {e:?}",
+                        "aircraft {}: the library refused neighbour {} (desired_sigma {} tenths of a degree): {e:?}",
                         ac.id,
                         reg.neighbor_id,
-                        reg.sigma_rad.to_degrees()
+                        reg.sigma_ddeg
                     )
                 })?;
             neighbors[reg.aircraft].push(other);
@@ -400,8 +407,8 @@ impl Sim {
         let mut events = Vec::new();
         for r in &faults.reconfigure {
             let mut next = formation.clone();
-            if let Some(angles) = &r.desired_angles_deg {
-                next.angles_deg = angles.clone();
+            if let Some(angles) = &r.desired_angles_ddeg {
+                next.angles_ddeg = angles.clone();
             }
             events.push((tick_of(r.t_s), Event::Clear));
             events.push((tick_of(r.t_s + r.gap_s), Event::Register(next)));
@@ -513,9 +520,8 @@ impl Sim {
                     // As dcfInitTables.py: per edge, both ends, sigma = B[end][edge] * angle in
                     // tenths of a degree.
                     for reg in formation.registrations() {
-                        let decideg = (reg.sigma_rad.to_degrees() * 10.0).round() as i16;
                         let ac_id = formation.ids[reg.aircraft];
-                        self.send_reg_table(ac_id, reg.neighbor_id, decideg, stats);
+                        self.send_reg_table(ac_id, reg.neighbor_id, reg.sigma_ddeg, stats);
                     }
                     self.edges = edge_angles(&formation);
                     self.edge_slots = find_edge_slots(&self.aircraft, &formation);
@@ -548,6 +554,7 @@ impl Sim {
             t.north.reserve(samples * n);
             t.radius_command.reserve(samples * n);
             t.roll.reserve(samples * n);
+            t.fresh_neighbors.reserve(samples * n);
             t.edge_error_deg.reserve(samples * self.edges.len());
             t.onboard_error_deg.reserve(samples * self.edges.len());
         }
@@ -652,6 +659,7 @@ impl Sim {
                     ac.radius_command_m = f64::from(tracked.output.radius_command_m);
                     ac.theta_rad = tracked.output.theta_rad;
                     let out = &tracked.output;
+                    ac.fresh_neighbors = out.neighbor_fresh_mask.count_ones() as u8;
                     for (slot, e) in ac.onboard_errors_rad.iter_mut().enumerate() {
                         *e = if out.neighbor_fresh_mask & (1 << slot) != 0 {
                             out.neighbor_error_rad[slot]
@@ -753,6 +761,7 @@ impl Sim {
             trace.north.push(ac.north_m);
             trace.radius_command.push(ac.radius_command_m);
             trace.roll.push(ac.roll_rad);
+            trace.fresh_neighbors.push(ac.fresh_neighbors);
         }
         for &(tail, head, angle) in &self.edges {
             let e =

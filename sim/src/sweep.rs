@@ -2,12 +2,12 @@
 
 use std::path::Path;
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::analysis::summarize;
+use crate::analysis::{SettleStatus, summarize};
 use crate::plot;
 use crate::scenario::Scenario;
 use crate::sim::simulate;
@@ -19,16 +19,29 @@ pub struct SweepRun {
     pub seed: u64,
     /// Settle time, `null` if never `[s]`.
     pub settle_time_s: Option<f64>,
-    /// Largest distance from the centre after entering the disc `[m]`.
+    /// `settled`, `in_band_from_start` or `not_settled`.
+    pub settle_status: SettleStatus,
+    /// Start of the final stretch within the band, however short; `null` if out at the end `[s]`.
+    pub band_entry_s: Option<f64>,
+    /// Largest distance from the centre, from each aircraft's entry into the disc (inbound leg
+    /// left out); NaN (`null`) if an aircraft never entered `[m]`.
     pub max_distance_m: f64,
+    /// Aircraft (id) that reached it.
+    pub max_distance_aircraft: Option<u8>,
+    /// When `[s]`.
+    pub max_distance_time_s: Option<f64>,
+    /// The largest distance from the settle time on; `null` when not settled `[m]`.
+    pub max_distance_after_settle_m: Option<f64>,
+    /// Every aircraft entered the disc and none left it.
+    pub confinement_held: bool,
     /// Fitted rate `[1/s]`.
     pub measured_rate_per_s: Option<f64>,
     /// Largest final edge error `[deg]`.
     pub final_max_error_deg: f64,
 }
 
-/// Distribution of settle times over the runs that settled.
-#[derive(Clone, Debug, Serialize)]
+/// Distribution of settle times over the runs that settled `[s]`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Distribution {
     /// Smallest.
     pub min: f64,
@@ -36,12 +49,37 @@ pub struct Distribution {
     pub p10: f64,
     /// Median.
     pub median: f64,
+    /// Median again, under the name of the percentiles beside it.
+    pub p50: f64,
     /// Mean.
     pub mean: f64,
     /// 90th percentile.
     pub p90: f64,
+    /// 99th percentile.
+    pub p99: f64,
     /// Largest.
     pub max: f64,
+}
+
+impl Distribution {
+    /// The distribution of `values` (any order); `None` when empty. Percentiles interpolate
+    /// linearly between the sorted values.
+    pub fn of(values: &[f64]) -> Option<Distribution> {
+        let mut v = values.to_vec();
+        v.sort_by(f64::total_cmp);
+        let (first, last) = (*v.first()?, *v.last()?);
+        let median = quantile(&v, 0.5);
+        Some(Distribution {
+            min: first,
+            p10: quantile(&v, 0.1),
+            median,
+            p50: median,
+            mean: v.iter().sum::<f64>() / v.len() as f64,
+            p90: quantile(&v, 0.9),
+            p99: quantile(&v, 0.99),
+            max: last,
+        })
+    }
 }
 
 /// `sweep_summary.json`.
@@ -53,12 +91,29 @@ pub struct SweepSummary {
     pub runs: usize,
     /// First seed (run `i` uses `first_seed + i`).
     pub first_seed: u64,
-    /// Share of runs that settled within the band.
+    /// Share of runs that settled within the band (`settled_runs / runs`).
     pub settled_share: f64,
+    /// Runs that settled (in the band for good, for at least the dwell).
+    pub settled_runs: usize,
+    /// Runs in the band from their first sample to their end (not counted as settled).
+    pub in_band_from_start_runs: usize,
+    /// Runs that did not settle.
+    pub not_settled_runs: usize,
+    /// Their seeds.
+    pub not_settled_seeds: Vec<u64>,
+    /// The dwell the final stretch within the band must last `[s]`.
+    pub settle_dwell_s: f64,
     /// Settle times of the runs that settled `[s]`.
     pub settle_time_s: Option<Distribution>,
-    /// Worst distance from the centre over all runs `[m]`.
+    /// Worst distance from the centre over all runs (each from its aircraft's entry into the disc,
+    /// inbound leg left out); NaN (`null`) if an aircraft of some run never entered `[m]`.
     pub worst_distance_m: f64,
+    /// The seed of that run.
+    pub worst_distance_seed: Option<u64>,
+    /// Worst distance after settling over the settled runs `[m]`.
+    pub worst_distance_after_settle_m: Option<f64>,
+    /// Runs in which an aircraft left the disc or never entered it.
+    pub confinement_broken_runs: usize,
     /// The confinement disc `[m]`.
     pub confinement_radius_m: f64,
     /// Predicted rate `[1/s]`.
@@ -82,6 +137,9 @@ pub fn sweep(
     first_seed: u64,
     progress: bool,
 ) -> Result<SweepSummary> {
+    if runs == 0 {
+        bail!("a sweep needs at least one run");
+    }
     let bar = if progress {
         ProgressBar::new(runs as u64)
     } else {
@@ -102,7 +160,13 @@ pub fn sweep(
             Ok(SweepRun {
                 seed: s.spec.seed,
                 settle_time_s: summary.settle_time_s,
+                settle_status: summary.settle_status,
+                band_entry_s: summary.band_entry_s,
                 max_distance_m: summary.max_distance_m,
+                max_distance_aircraft: summary.max_distance_aircraft,
+                max_distance_time_s: summary.max_distance_time_s,
+                max_distance_after_settle_m: summary.max_distance_after_settle_m,
+                confinement_held: summary.confinement_held,
                 measured_rate_per_s: summary.measured_rate_per_s,
                 final_max_error_deg: summary
                     .final_errors_deg
@@ -113,15 +177,24 @@ pub fn sweep(
         .collect();
     bar.finish_and_clear();
     let per_run = results.into_iter().collect::<Result<Vec<_>>>()?;
-    let mut settled: Vec<f64> = per_run.iter().filter_map(|r| r.settle_time_s).collect();
-    settled.sort_by(f64::total_cmp);
-    let settle_time_s = (!settled.is_empty()).then(|| Distribution {
-        min: settled[0],
-        p10: quantile(&settled, 0.1),
-        median: quantile(&settled, 0.5),
-        mean: settled.iter().sum::<f64>() / settled.len() as f64,
-        p90: quantile(&settled, 0.9),
-        max: settled[settled.len() - 1],
+    let settled: Vec<f64> = per_run
+        .iter()
+        .filter(|r| r.settle_status == SettleStatus::Settled)
+        .filter_map(|r| r.settle_time_s)
+        .collect();
+    let count = |status: SettleStatus| per_run.iter().filter(|r| r.settle_status == status).count();
+    let not_settled_seeds: Vec<u64> = per_run
+        .iter()
+        .filter(|r| r.settle_status == SettleStatus::NotSettled)
+        .map(|r| r.seed)
+        .collect();
+    // NaN (an aircraft never entered) is the worst.
+    let worst = per_run.iter().max_by(|a, b| {
+        match (a.max_distance_m.is_nan(), b.max_distance_m.is_nan()) {
+            (true, false) => std::cmp::Ordering::Greater,
+            (false, true) => std::cmp::Ordering::Less,
+            _ => a.max_distance_m.total_cmp(&b.max_distance_m),
+        }
     });
     let mut rates: Vec<f64> = per_run
         .iter()
@@ -143,8 +216,19 @@ pub fn sweep(
         } else {
             0.0
         },
-        settle_time_s,
-        worst_distance_m: per_run.iter().map(|r| r.max_distance_m).fold(0.0, f64::max),
+        settled_runs: settled.len(),
+        in_band_from_start_runs: count(SettleStatus::InBandFromStart),
+        not_settled_runs: not_settled_seeds.len(),
+        not_settled_seeds,
+        settle_dwell_s: spec.analysis.settle_dwell_s,
+        settle_time_s: Distribution::of(&settled),
+        worst_distance_m: worst.map_or(f64::NAN, |r| r.max_distance_m),
+        worst_distance_seed: worst.map(|r| r.seed),
+        worst_distance_after_settle_m: per_run
+            .iter()
+            .filter_map(|r| r.max_distance_after_settle_m)
+            .reduce(f64::max),
+        confinement_broken_runs: per_run.iter().filter(|r| !r.confinement_held).count(),
         confinement_radius_m: analysis.confinement_radius_m,
         predicted_rate_per_s: analysis.predicted_rate_per_s,
         median_measured_rate_per_s: (!rates.is_empty()).then(|| quantile(&rates, 0.5)),
@@ -157,19 +241,55 @@ impl SweepSummary {
     pub fn table(&self) -> String {
         let dist = match &self.settle_time_s {
             Some(d) => format!(
-                "min {:.1}, p10 {:.1}, median {:.1}, mean {:.1}, p90 {:.1}, max {:.1} s",
-                d.min, d.p10, d.median, d.mean, d.p90, d.max
+                "p50 {:.1}, p90 {:.1}, p99 {:.1}, max {:.1} s (min {:.1}, mean {:.1})",
+                d.p50, d.p90, d.p99, d.max, d.min, d.mean
             ),
             None => "no run settled".to_string(),
         };
+        let seeds = if self.not_settled_seeds.is_empty() {
+            String::new()
+        } else {
+            let shown: Vec<String> = self
+                .not_settled_seeds
+                .iter()
+                .take(10)
+                .map(u64::to_string)
+                .collect();
+            format!(
+                " (seeds {}{})",
+                shown.join(", "),
+                if self.not_settled_seeds.len() > 10 {
+                    ", ..."
+                } else {
+                    ""
+                }
+            )
+        };
+        let worst = match self.worst_distance_seed {
+            Some(seed) if self.worst_distance_m.is_finite() => format!(
+                "{:.1} m (seed {seed}; confinement disc {:.1} m, {} run(s) broke it){}",
+                self.worst_distance_m,
+                self.confinement_radius_m,
+                self.confinement_broken_runs,
+                self.worst_distance_after_settle_m
+                    .map(|d| format!("; after settling {d:.1} m"))
+                    .unwrap_or_default()
+            ),
+            Some(seed) => {
+                format!("not measured: an aircraft of seed {seed} never entered the disc")
+            }
+            None => "n.a.".to_string(),
+        };
         format!(
-            "  runs             {} (seeds {}..{})\n  settled          {:.1} %\n  settle times     {dist}\n  worst distance   {:.1} m (confinement disc {:.1} m)\n  rate             predicted {:.5} 1/s, median measured {}\n",
+            "  runs             {} (seeds {}..={})\n  settled          {} ({:.1} %; within +-band for at least {} s to the end)\n  not settled      {}{seeds}\n  in band at start {}\n  settle times     {dist}\n  worst distance   {worst}\n  rate             predicted {:.5} 1/s, median measured {}\n",
             self.runs,
             self.first_seed,
-            self.first_seed + self.runs as u64,
+            self.first_seed + self.runs.saturating_sub(1) as u64,
+            self.settled_runs,
             100.0 * self.settled_share,
-            self.worst_distance_m,
-            self.confinement_radius_m,
+            self.settle_dwell_s,
+            self.not_settled_runs,
+            self.in_band_from_start_runs,
             self.predicted_rate_per_s,
             self.median_measured_rate_per_s
                 .map(|r| format!("{r:.5} 1/s"))
@@ -177,7 +297,7 @@ impl SweepSummary {
         )
     }
 
-    /// Writes `sweep_summary.json` and `settle_histogram.svg` into `dir`.
+    /// Writes `sweep_summary.json` and `settle_histogram.svg` (and `.png`) into `dir`.
     pub fn write(&self, dir: &Path) -> Result<()> {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
         let json = serde_json::to_string_pretty(self).context("sweep summary to JSON")?;
@@ -186,13 +306,16 @@ impl SweepSummary {
         let times: Vec<f64> = self
             .per_run
             .iter()
+            .filter(|r| r.settle_status == SettleStatus::Settled)
             .filter_map(|r| r.settle_time_s)
             .collect();
         plot::settle_histogram(
             &dir.join("settle_histogram.svg"),
             &self.scenario,
             &times,
-            self.runs - times.len(),
+            self.not_settled_runs,
+            self.in_band_from_start_runs,
         )
+        .map(|_| ())
     }
 }

@@ -32,7 +32,7 @@ fn timeline() -> Timeline {
         blackout_s: [60.0, 90.0],
         reconfigure_s: [70.0, 160.0],
         reconfigure_gap_s: 5.0,
-        reconfigure_angle_deg: 20.0,
+        reconfigure_angle_ddeg: 200,
         glitch_s: 100.0,
     }
 }
@@ -174,7 +174,7 @@ fn a_refused_tick_keeps_the_previous_command() {
 
 fn error_of(faults: &str) -> String {
     let text = format!(
-        "[aircraft]\nids = [1, 2, 3]\n[formation]\ntopology = [[1, 0], [-1, 1], [0, -1]]\ndesired_angles_deg = [0, 0]\n[faults]\n{faults}\n"
+        "[aircraft]\nids = [1, 2, 3]\n[formation]\ntopology = [[1, 0], [-1, 1], [0, -1]]\ndesired_angles_ddeg = [0, 0]\n[faults]\n{faults}\n"
     );
     format!(
         "{:#}",
@@ -190,6 +190,9 @@ fn the_faults_section_parses_and_explains_its_errors() {
     assert_eq!(f.silent_ids, vec![3]);
     assert_eq!(f.clock_start_ms, 4_294_867_296);
     assert_eq!(f.reconfigure.len(), 2);
+    // 30 degrees per edge, written in tenths of a degree as the ground script sends it.
+    assert_eq!(f.reconfigure[0].desired_angles_ddeg, Some(vec![300, 300]));
+    assert_eq!(f.reconfigure[1].desired_angles_ddeg, None);
     assert_eq!(Scenario::paper().spec.faults, Default::default());
     let cases: &[(&str, &[&str])] = &[
         ("silent = [3]", &["unknown field `silent`", "silent_ids"]),
@@ -208,10 +211,18 @@ fn the_faults_section_parses_and_explains_its_errors() {
         ),
         ("clock_start_ms = -1", &["clock_start_ms", "u32"]),
         (
-            "reconfigure = [{ t_s = 50, desired_angles_deg = [30] }]",
+            "reconfigure = [{ t_s = 50, desired_angles_ddeg = [300] }]",
+            &[
+                "`faults.reconfigure[0].desired_angles_ddeg`",
+                "one angle per edge (2), found 1",
+            ],
+        ),
+        (
+            "reconfigure = [{ t_s = 50, desired_angles_deg = [30, 30] }]",
             &[
                 "`faults.reconfigure[0].desired_angles_deg`",
-                "one angle per edge (2), found 1",
+                "tenths of a degree",
+                "desired_angles_ddeg",
             ],
         ),
         (
@@ -219,10 +230,10 @@ fn the_faults_section_parses_and_explains_its_errors() {
             &["`faults.reconfigure[1].t_s`", "time order", "70"],
         ),
         (
-            "reconfigure = [{ t_s = 50, desired_angles_deg = [30, 200] }]",
+            "reconfigure = [{ t_s = 50, desired_angles_ddeg = [300, 2000] }]",
             &[
-                "`faults.reconfigure[0].desired_angles_deg[1]`",
-                "-180 to 180",
+                "`faults.reconfigure[0].desired_angles_ddeg[1]`",
+                "-1800 to 1800",
             ],
         ),
         (

@@ -1,7 +1,7 @@
 //! End-to-end checks of the simulator against the paper: settling, convergence rate, confinement,
 //! cycles and the error messages of bad scenario files.
 
-use dcf_sim::analysis::summarize;
+use dcf_sim::analysis::{SettleStatus, summarize};
 use dcf_sim::graph::Formation;
 use dcf_sim::scenario::{Scenario, StartSpec};
 use dcf_sim::sim::simulate;
@@ -17,13 +17,37 @@ fn the_paper_scenario_settles_within_ten_degrees() {
     let result = simulate(&scenario, true).expect("runs");
     let summary = summarize(&scenario, &result);
     let settle = summary.settle_time_s.expect("settles");
+    assert_eq!(summary.settle_status, SettleStatus::Settled);
     assert!(settle < 300.0, "settle time {settle}");
     assert!(
         summary.final_errors_deg.iter().all(|e| e.abs() <= 10.0),
         "{:?}",
         summary.final_errors_deg
     );
-    assert!(summary.max_distance_m <= summary.confinement_radius_m + TRACKING_MARGIN_M);
+    // Confinement, measured from each aircraft's entry into the disc past its inbound leg: well
+    // inside the disc (not pinned to its radius), and reached after the aircraft came in.
+    assert!(summary.confinement_held);
+    assert!(
+        summary.max_distance_m < summary.confinement_radius_m - 20.0,
+        "max {} vs disc {}",
+        summary.max_distance_m,
+        summary.confinement_radius_m
+    );
+    let t_max = summary.max_distance_time_s.expect("measured");
+    assert!(summary.max_distance_aircraft.is_some());
+    assert!(t_max > summary.entered_disc_s.expect("entered"));
+    let after = summary.max_distance_after_settle.expect("settled");
+    assert!(after.time_s >= settle && after.distance_m <= summary.max_distance_m);
+    assert!(
+        summary
+            .verdict
+            .starts_with("verdict: settled within +-10 deg at")
+    );
+    assert!(
+        summary.verdict.contains("confinement held"),
+        "{}",
+        summary.verdict
+    );
     assert_eq!(result.step_errors, 0);
     assert!(result.link.lost > 0 && result.link.delivered > 0);
     let measured = summary.measured_rate_per_s.expect("a rate fit");
@@ -112,26 +136,26 @@ fn ids(n: u8) -> Vec<u8> {
 #[test]
 fn path_rates_match_the_prediction() {
     for n in [3, 5, 8] {
-        assert_rate_within_20_percent(Formation::path(&ids(n), 0.0).unwrap());
+        assert_rate_within_20_percent(Formation::path(&ids(n), 0).unwrap());
     }
 }
 
 #[test]
 fn star_rates_match_the_prediction() {
     for n in [8, 6, 4] {
-        assert_rate_within_20_percent(Formation::star(&ids(n), 0.0).unwrap());
+        assert_rate_within_20_percent(Formation::star(&ids(n), 0).unwrap());
     }
 }
 
 #[test]
 fn tree_rates_match_the_prediction() {
     let tree6 =
-        Formation::from_edges(&ids(6), &[(0, 1), (0, 2), (1, 3), (1, 4), (2, 5)], 0.0).unwrap();
+        Formation::from_edges(&ids(6), &[(0, 1), (0, 2), (1, 3), (1, 4), (2, 5)], 0).unwrap();
     assert_rate_within_20_percent(tree6);
     let tree8 = Formation::from_edges(
         &ids(8),
         &[(0, 1), (1, 2), (1, 3), (3, 4), (0, 5), (5, 6), (5, 7)],
-        0.0,
+        0,
     )
     .unwrap();
     assert_rate_within_20_percent(tree8);
@@ -140,7 +164,7 @@ fn tree_rates_match_the_prediction() {
 #[test]
 fn the_rate_check_can_fail() {
     // The same clean run judged against a prediction for twice the gain must miss by far.
-    let (measured, predicted, _) = rate_case(Formation::path(&ids(3), 0.0).unwrap());
+    let (measured, predicted, _) = rate_case(Formation::path(&ids(3), 0).unwrap());
     assert!((measured / (2.0 * predicted) - 1.0).abs() > 0.2);
 }
 
@@ -216,7 +240,7 @@ fn a_formation_with_a_cycle_is_reported() {
             .report(80.0, 5.0, 13.0)
             .contains("1 independent cycle")
     );
-    let tree = Formation::path(&ids(4), 0.0)
+    let tree = Formation::path(&ids(4), 0)
         .unwrap()
         .analyse(80.0, 5.0, 13.0);
     assert_eq!(tree.cycles, 0);
@@ -281,7 +305,7 @@ const GOOD: &str = r#"
 ids = [1, 2, 3]
 [formation]
 topology = [[1, 0], [-1, 1], [0, -1]]
-desired_angles_deg = [0, 0]
+desired_angles_ddeg = [0, 0]
 "#;
 
 #[test]
@@ -331,15 +355,32 @@ fn bad_scenario_files_give_clear_errors() {
             &["`start.phases_deg`", "one entry per aircraft (3), found 2"],
         ),
         (
-            "[aircraft]\nids = [1, 2, 3]\n[formation]\ntopology = [[1, 0], [1, 1], [0, -1]]\ndesired_angles_deg = [0, 0]\n",
+            "[aircraft]\nids = [1, 2, 3]\n[formation]\ntopology = [[1, 0], [1, 1], [0, -1]]\ndesired_angles_ddeg = [0, 0]\n",
             &["`formation.topology`", "edge (column) 1", "exactly one +1"],
         ),
         (
             "[aircraft]\nids = [1, 2, 3]\n[formation]\ntopology = [[1, 0], [-1, 1], [0, -1]]\n",
             &[
-                "`formation.desired_angles_deg`",
+                "`formation.desired_angles_ddeg`",
                 "one desired angle per edge",
+                "tenths of a degree",
             ],
+        ),
+        (
+            "[aircraft]\nids = [1, 2, 3]\n[formation]\ntopology = [[1, 0], [-1, 1], [0, -1]]\ndesired_angles_deg = [0, 0]\n",
+            &[
+                "`formation.desired_angles_deg`",
+                "tenths of a degree",
+                "`formation.desired_angles_ddeg`",
+            ],
+        ),
+        (
+            "[aircraft]\nids = [1, 2, 3]\n[formation]\ntopology = [[1, 0], [-1, 1], [0, -1]]\ndesired_angles_ddeg = [0, 2000]\n",
+            &["`formation.desired_angles_ddeg`", "-1800 to 1800"],
+        ),
+        (
+            &format!("{GOOD}[analysis]\nsettle_dwell_s = 700\n"),
+            &["`analysis.settle_dwell_s`", "at most duration_s"],
         ),
         (
             "[formation]\nfile = \"nope.json\"\n",

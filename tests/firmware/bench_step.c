@@ -81,8 +81,15 @@ __attribute__((noinline)) static uint32_t measure(const gvf_dcf_tick_input *inpu
     return n;
 }
 
+/* The budget is judged on mps2-an386 only (both boards count the same instructions; one verdict
+ * is enough), so the per-count maxima it needs are kept on that board only. */
+#ifdef FW_BOARD_mps2_an386
+#define BENCH_CHECK_BUDGET 1
+#endif
+
+#ifdef BENCH_CHECK_BUDGET
 /* Prints one budget line; under BENCH_ENFORCE_BUDGET an excess is a failed check. */
-__attribute__((unused)) static int budget(const char *what, uint32_t value, uint32_t limit)
+static int budget(const char *what, uint32_t value, uint32_t limit)
 {
     printf("BUDGET %s %s: %lu (limit %lu)\n", value <= limit ? "ok" : "over", what, (unsigned long)value,
            (unsigned long)limit);
@@ -91,12 +98,15 @@ __attribute__((unused)) static int budget(const char *what, uint32_t value, uint
 #endif
     return value > limit;
 }
+#endif
 
 int main(void)
 {
     const uint32_t now_ms = 123456u;
     char key[40];
-    uint32_t insn[N_COUNTS];
+#ifdef BENCH_CHECK_BUDGET
+    uint32_t insn[N_COUNTS]; /* worst count per neighbour count, for the budget */
+#endif
     make_inputs(now_ms);
     printf("bench_step on %s: instructions per gvf_dcf_step call (r = 80 m, k = 2)\n", FW_BOARD);
     printf("  neighbours   max insn   first insn\n");
@@ -112,7 +122,9 @@ int main(void)
             if (n > worst) worst = n;
             FW_CHECK_EQ("deterministic count", measure(&inputs[i]), n);
         }
+#ifdef BENCH_CHECK_BUDGET
         insn[c] = worst;
+#endif
         printf("  %10d %10lu %12lu\n", n_nei, (unsigned long)worst, (unsigned long)first);
         snprintf(key, sizeof key, "step_insn_%d", n_nei);
         fw_result(key, worst);
@@ -130,7 +142,7 @@ int main(void)
     printf("  stack used by one call: %lu bytes\n", (unsigned long)stack);
     fw_result("step_stack_bytes", stack);
 
-#ifdef FW_BOARD_mps2_an386
+#ifdef BENCH_CHECK_BUDGET
     int over = 0;
     over += budget("no neighbour", insn[0], BUDGET_INSN_0);
     over += budget("four neighbours", insn[3], BUDGET_INSN_4);

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "gvf_dcf_pprz.h"
+#include "pprzlink/dl_protocol.h"
 
 unsigned check_failures;
 
@@ -84,6 +85,7 @@ bool stub_telemetry_send(uint16_t id)
 struct stub_theta_tx stub_theta_tx[STUB_MAX_THETA_TX];
 unsigned stub_theta_tx_count;
 bool stub_print_frames;
+bool stub_print_gvf;
 
 int16_t stub_dcf_table[64];
 int16_t stub_dcf_errors[16];
@@ -92,6 +94,8 @@ unsigned stub_dcf_count;
 
 struct stub_gvf_msg stub_gvf;
 unsigned stub_gvf_count;
+uint8_t stub_gvf_frame[128];
+size_t stub_gvf_frame_len;
 
 char stub_info_last[256];
 unsigned stub_info_count;
@@ -118,29 +122,100 @@ void pprz_msg_send_DCF(struct transport_tx *trans, struct link_device *dev, uint
   stub_dcf_count++;
 }
 
-void pprz_msg_send_GVF(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
-                       float *_error, uint8_t *_traj, int8_t *_s, float *_ke, uint8_t nb_p,
-                       float *_p, float *_error_n, float *_n_norm, float *_t_norm,
-                       float *_omega_d, float *_omega)
+static size_t put_float(uint8_t *out, size_t at, float v)
 {
+  uint32_t bits;
+  memcpy(&bits, &v, sizeof(bits));
+  out[at] = (uint8_t)(bits & 0xFF);
+  out[at + 1] = (uint8_t)((bits >> 8) & 0xFF);
+  out[at + 2] = (uint8_t)((bits >> 16) & 0xFF);
+  out[at + 3] = (uint8_t)(bits >> 24);
+  return at + 4;
+}
+
+/* records the fields, encodes the frame the generated code would send, and reads omega_d back with
+ * the generated getter where there is one */
+static void record_gvf(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id, float *_error,
+                       uint8_t *_traj, int8_t *_s, float *_ke, uint8_t nb_p, float *_p, const float *extra)
+{
+  uint8_t payload[128];
+  size_t at = 0;
+  unsigned i;
   check_channel(trans, dev, ac_id, "GVF channel");
   CHECK_TRUE(nb_p <= 8, "GVF p size");
   if (nb_p > 8) {
     return;
   }
+  stub_gvf.fields = extra != NULL ? 10 : 5;
   stub_gvf.error = *_error;
   stub_gvf.traj = *_traj;
   stub_gvf.s = *_s;
   stub_gvf.ke = *_ke;
   stub_gvf.nb_p = nb_p;
   memcpy(stub_gvf.p, _p, nb_p * sizeof(float));
-  stub_gvf.error_n = *_error_n;
-  stub_gvf.n_norm = *_n_norm;
-  stub_gvf.t_norm = *_t_norm;
-  stub_gvf.omega_d = *_omega_d;
-  stub_gvf.omega = *_omega;
+  /* NaN where the older message has no field */
+  stub_gvf.error_n = extra != NULL ? extra[0] : NAN;
+  stub_gvf.n_norm = extra != NULL ? extra[1] : NAN;
+  stub_gvf.t_norm = extra != NULL ? extra[2] : NAN;
+  stub_gvf.omega_d = extra != NULL ? extra[3] : NAN;
+  stub_gvf.omega = extra != NULL ? extra[4] : NAN;
   stub_gvf_count++;
+
+  at = put_float(payload, at, *_error);
+  payload[at++] = *_traj;
+  payload[at++] = (uint8_t)*_s;
+  at = put_float(payload, at, *_ke);
+  payload[at++] = nb_p;
+  for (i = 0; i < nb_p; i++) {
+    at = put_float(payload, at, _p[i]);
+  }
+  if (extra != NULL) {
+    for (i = 0; i < 5; i++) {
+      at = put_float(payload, at, extra[i]);
+    }
+  }
+  stub_gvf_frame_len = pprz_v2_encode(stub_gvf_frame, sizeof(stub_gvf_frame), ac_id, 0, PPRZ_CLASS_TELEMETRY,
+                                      0, PPRZ_MSG_ID_GVF, payload, (uint8_t)at);
+  CHECK_TRUE(stub_gvf_frame_len != 0, "GVF frame fits");
+#ifdef DL_GVF_omega_d
+  {
+    /* buf at SENDER, as the generated getters take it */
+    float omega_d = DL_GVF_omega_d(&stub_gvf_frame[2]);
+    CHECK_TRUE(extra != NULL && memcmp(&omega_d, &extra[3], sizeof(omega_d)) == 0,
+               "GVF omega_d read back by its getter");
+  }
+#endif
+  if (stub_print_gvf) {
+    printf("GVF %u ", (unsigned)stub_time_ms);
+    for (i = 0; i < stub_gvf_frame_len; i++) {
+      printf("%02x", stub_gvf_frame[i]);
+    }
+    printf("\n");
+  }
 }
+
+#if STUB_PPRZLINK_GVF_FIELDS == 10
+void pprz_msg_send_GVF(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
+                       float *_error, uint8_t *_traj, int8_t *_s, float *_ke, uint8_t nb_p,
+                       float *_p, float *_error_n, float *_n_norm, float *_t_norm,
+                       float *_omega_d, float *_omega)
+{
+  float extra[5];
+  extra[0] = *_error_n;
+  extra[1] = *_n_norm;
+  extra[2] = *_t_norm;
+  extra[3] = *_omega_d;
+  extra[4] = *_omega;
+  record_gvf(trans, dev, ac_id, _error, _traj, _s, _ke, nb_p, _p, extra);
+}
+#else
+void pprz_msg_send_GVF(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
+                       float *_error, uint8_t *_traj, int8_t *_s, float *_ke, uint8_t nb_p,
+                       float *_p)
+{
+  record_gvf(trans, dev, ac_id, _error, _traj, _s, _ke, nb_p, _p, NULL);
+}
+#endif
 
 void pprz_msg_send_INFO_MSG(struct transport_tx *trans, struct link_device *dev, uint8_t ac_id,
                             uint8_t nb_msg, char *_msg)
@@ -287,8 +362,13 @@ size_t stub_frame_theta(uint8_t *out, size_t cap, uint8_t sender, uint8_t receiv
 
 int stub_datalink_receive(const uint8_t *frame, size_t len)
 {
-  /* the receive buffer starts at an odd address so that no field is aligned by luck */
-  static uint8_t rx[1 + 256];
+  /* the frame is copied one byte past an 8-byte boundary, so that SENDER (buf[0]) is at an odd address
+   * and the payload (buf[4]) is odd as well: no multi-byte field is aligned by luck */
+  static union {
+    uint8_t bytes[8 + 256];
+    uint64_t align;
+  } rx_buf;
+  uint8_t *rx = rx_buf.bytes;
   uint8_t *buf;
   uint8_t class_id, msg_id;
   if (!pprz_v2_check(frame, len)) {
@@ -296,6 +376,7 @@ int stub_datalink_receive(const uint8_t *frame, size_t len)
   }
   memcpy(&rx[1], frame, len);
   buf = &rx[1 + 2]; /* STX, LEN stripped: buf[0] is SENDER, as in generated code */
+  CHECK_TRUE(((uintptr_t)&buf[4]) % 2u == 1u, "the payload handed to the glue is misaligned");
   class_id = buf[2] & 0x0F;
   msg_id = buf[3];
   /* the module XML's datalink bindings */

@@ -87,6 +87,8 @@ extern struct stub_theta_tx stub_theta_tx[STUB_MAX_THETA_TX];
 extern unsigned stub_theta_tx_count;
 /* print every DCF_THETA sent as "TX <ms> <frame hex>" */
 extern bool stub_print_frames;
+/* print every GVF sent as "GVF <ms> <frame hex>" */
+extern bool stub_print_gvf;
 
 extern int16_t stub_dcf_table[64];
 extern int16_t stub_dcf_errors[16];
@@ -94,16 +96,20 @@ extern uint8_t stub_dcf_nb_table, stub_dcf_nb_errors;
 extern unsigned stub_dcf_count;
 
 struct stub_gvf_msg {
+  unsigned fields; /* 5 or 10: the GVF message of the pprzlink the program was built against */
   float error;
   uint8_t traj;
   int8_t s;
   float ke;
   uint8_t nb_p;
   float p[8];
-  float error_n, n_norm, t_norm, omega_d, omega;
+  float error_n, n_norm, t_norm, omega_d, omega; /* NaN with the 5-field message */
 };
 extern struct stub_gvf_msg stub_gvf;
 extern unsigned stub_gvf_count;
+/* the last GVF message as a pprzlink v2 frame (see stub_print_gvf) */
+extern uint8_t stub_gvf_frame[128];
+extern size_t stub_gvf_frame_len;
 
 extern char stub_info_last[256];
 extern unsigned stub_info_count;

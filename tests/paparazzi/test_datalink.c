@@ -182,7 +182,7 @@ static void test_settings(void)
   /* radius 0: out of range */
   gvf_dcf_pprz_SetRadius(0.f);
   CHECK_EQ_INT(gvf_dcf_pprz.refused_settings, 1, "radius 0 refused");
-  CHECK_NEAR(gvf_dcf_pprz.radius, 80.f, 0.f, "radius kept");
+  CHECK_NEAR(dcf_control.radius, 80.f, 0.f, "radius kept");
   CHECK_EQ_INT(stub_info_count, info_before + 1, "refusal reported");
   CHECK_TRUE(strstr(stub_info_last, "radius") != NULL, "INFO_MSG names the setting");
 
@@ -190,34 +190,34 @@ static void test_settings(void)
   gvf_dcf_pprz_SetK(7.f);
   CHECK_EQ_INT(gvf_dcf_pprz.refused_settings, 2, "k 7 refused");
   CHECK_EQ_INT(gvf_dcf_pprz.last_refusal, GVF_DCF_STATUS_CONFINEMENT, "confinement status");
-  CHECK_NEAR(gvf_dcf_pprz.k, 1.f, 0.f, "k kept");
+  CHECK_NEAR(dcf_control.k, 1.f, 0.f, "k kept");
   gvf_dcf_pprz_SetK(5.f);
-  CHECK_NEAR(gvf_dcf_pprz.k, 5.f, 0.f, "k 5 accepted");
+  CHECK_NEAR(dcf_control.k, 5.f, 0.f, "k 5 accepted");
 
   /* radius 50 with k 5, N 4: 50 - 62.8 < 1 refused; 100 accepted */
   gvf_dcf_pprz_SetRadius(50.f);
   CHECK_EQ_INT(gvf_dcf_pprz.last_refusal, GVF_DCF_STATUS_CONFINEMENT, "small radius breaks confinement");
-  CHECK_NEAR(gvf_dcf_pprz.radius, 80.f, 0.f, "radius kept");
+  CHECK_NEAR(dcf_control.radius, 80.f, 0.f, "radius kept");
   gvf_dcf_pprz_SetRadius(100.f);
-  CHECK_NEAR(gvf_dcf_pprz.radius, 100.f, 0.f, "radius 100 accepted");
+  CHECK_NEAR(dcf_control.radius, 100.f, 0.f, "radius 100 accepted");
 
   /* direction: 0 refused, -1 accepted */
   gvf_dcf_pprz_SetS(0.f);
-  CHECK_EQ_INT(gvf_dcf_pprz.s, 1, "s 0 refused");
+  CHECK_EQ_INT(dcf_control.s, 1, "s 0 refused");
   gvf_dcf_pprz_SetS(-1.f);
-  CHECK_EQ_INT(gvf_dcf_pprz.s, -1, "s -1 accepted");
+  CHECK_EQ_INT(dcf_control.s, -1, "s -1 accepted");
 
   gvf_dcf_pprz_SetKe(2.f);
   gvf_dcf_pprz_SetKn(0.5f);
   gvf_dcf_pprz_SetKe(-1.f);
-  CHECK_NEAR(gvf_dcf_pprz.ke, 2.f, 0.f, "ke -1 refused, 2 kept");
-  CHECK_NEAR(gvf_dcf_pprz.kn, 0.5f, 0.f, "kn 0.5 accepted");
+  CHECK_NEAR(dcf_control.ke, 2.f, 0.f, "ke -1 refused, 2 kept");
+  CHECK_NEAR(dcf_control.kn, 0.5f, 0.f, "kn 0.5 accepted");
   gvf_dcf_pprz_SetTimeout(2500.f);
-  CHECK_EQ_INT(gvf_dcf_pprz.timeout, 2500, "timeout accepted");
+  CHECK_EQ_INT(dcf_control.timeout, 2500, "timeout accepted");
   gvf_dcf_pprz_SetTimeout(-5.f);
-  CHECK_EQ_INT(gvf_dcf_pprz.timeout, 2500, "negative timeout refused");
+  CHECK_EQ_INT(dcf_control.timeout, 2500, "negative timeout refused");
   gvf_dcf_pprz_SetBroadtime(500.f);
-  CHECK_EQ_INT(gvf_dcf_pprz.broadtime, 500, "broadtime accepted");
+  CHECK_EQ_INT(dcf_control.broadtime, 500, "broadtime accepted");
 
   /* the library holds what the settings show */
   CHECK_EQ_INT(gvf_dcf_get_config(&gvf_dcf_pprz_state, &config), GVF_DCF_STATUS_OK, "get_config");
@@ -229,6 +229,35 @@ static void test_settings(void)
   CHECK_EQ_INT(config.timeout_ms, 2500, "library timeout");
   CHECK_EQ_INT(config.max_neighbors, 4, "library max neighbours");
   CHECK_EQ_INT(gvf_dcf_pprz.refused_settings, 6, "refusals counted");
+
+  /* the settings are 16-bit (upstream's dcf_control): broadtime beyond 65535 ms is refused, a
+   * library timeout beyond it (accepted up to GVF_DCF_MAX_TIMEOUT_MS) shows saturated */
+  info_before = stub_info_count;
+  gvf_dcf_pprz_SetBroadtime(65535.f);
+  CHECK_EQ_INT(dcf_control.broadtime, 65535, "broadtime 65535 accepted");
+  gvf_dcf_pprz_SetBroadtime(65536.f);
+  CHECK_EQ_INT(dcf_control.broadtime, 65535, "broadtime 65536 refused");
+  CHECK_EQ_INT(gvf_dcf_pprz.refused_settings, 7, "broadtime refusal counted");
+  CHECK_EQ_INT(gvf_dcf_pprz.last_refusal, GVF_DCF_STATUS_INVALID_CONFIG, "broadtime refusal status");
+  CHECK_EQ_INT(stub_info_count, info_before + 1, "broadtime refusal reported");
+  CHECK_TRUE(strstr(stub_info_last, "setting broadtime refused") != NULL, "INFO_MSG names broadtime");
+  gvf_dcf_pprz_SetBroadtime(500.f);
+  gvf_dcf_pprz_SetTimeout(70000.f);
+  CHECK_EQ_INT(gvf_dcf_get_config(&gvf_dcf_pprz_state, &config), GVF_DCF_STATUS_OK, "get_config");
+  CHECK_EQ_INT(config.timeout_ms, 70000, "library takes 70 s");
+  CHECK_EQ_INT(dcf_control.timeout, UINT16_MAX, "the 16-bit setting saturates");
+  gvf_dcf_pprz_SetTimeout(2500.f);
+  CHECK_EQ_INT(dcf_control.timeout, 2500, "timeout back to 2500");
+  CHECK_EQ_INT(gvf_dcf_pprz.refused_settings, 7, "no further refusal");
+}
+
+/* GVF telemetry is for while one of the module's flight-plan functions flies: this program never
+ * calls one, so the registered GVF message stays silent */
+static void test_gvf_silent(void)
+{
+  CHECK_TRUE(stub_telemetry_send(PPRZ_MSG_ID_GVF), "GVF registered");
+  CHECK_EQ_INT(stub_gvf_count, 0, "no GVF message: the module has not flown");
+  CHECK_EQ_INT(gvf_dcf_pprz.last_flown_ms, 0, "never flown");
 }
 
 static void test_clear(void)
@@ -256,17 +285,18 @@ int main(void)
   stub_time_ms = 1000;
   gvf_dcf_pprz_init();
   CHECK_EQ_INT(gvf_dcf_pprz_state.own_id, AC_ID, "own id");
-  CHECK_NEAR(gvf_dcf_pprz.k, 1.f, 0.f, "k from -DDCF_GAIN_K");
-  CHECK_NEAR(gvf_dcf_pprz.radius, 80.f, 0.f, "default radius");
-  CHECK_EQ_INT(gvf_dcf_pprz.broadtime, 200, "default broadtime");
-  CHECK_EQ_INT(gvf_dcf_pprz.timeout, 1500, "default timeout");
-  CHECK_EQ_INT(gvf_dcf_pprz.s, 1, "default s");
+  CHECK_NEAR(dcf_control.k, 1.f, 0.f, "k from -DDCF_GAIN_K");
+  CHECK_NEAR(dcf_control.radius, 80.f, 0.f, "default radius");
+  CHECK_EQ_INT(dcf_control.broadtime, 200, "default broadtime");
+  CHECK_EQ_INT(dcf_control.timeout, 1500, "default timeout");
+  CHECK_EQ_INT(dcf_control.s, 1, "default s");
   CHECK_EQ_INT(stub_info_count, 0, "init reports nothing");
 
   test_encoder_vector();
   test_reg_table();
   test_theta();
   test_dcf_telemetry();
+  test_gvf_silent();
   test_settings();
   test_clear();
   return check_summary("test_datalink");

@@ -3,10 +3,12 @@
  * simulated aircraft of pprz_stub.c, with two neighbours' phases injected as real pprzlink v2
  * DCF_THETA frames. Aircraft 2 of the paper's path 1-2-3 (neighbours 1 and 3, desired angles 0),
  * airframe defaults (r = 80 m, k = 10, ke = kn = 1, s = +1, timeout 1500 ms, broadtime 200 ms).
- * Built with -DAC_ID=2 -DPERIODIC_TELEMETRY=1.
+ * Built with -DAC_ID=2 -DPERIODIC_TELEMETRY=1, once per GVF message: -DSTUB_PPRZLINK_GVF_FIELDS=10
+ * (pprzlink 2025) and =5 (older pprzlink); no GVF module linked (the airframe's DCF_KE/KN/S fly).
  *
  * Prints every DCF_THETA frame it sends during the formation segment as "TX <ms> <hex>" and the
- * segment as "WINDOW <start> <end>", which tests/paparazzi_glue.rs decodes independently.
+ * segment as "WINDOW <start> <end>", and the GVF messages of the telemetry check as "GVF <ms> <hex>",
+ * which tests/paparazzi_glue.rs decodes independently.
  * SPDX-License-Identifier: MIT OR Apache-2.0
  */
 #include <math.h>
@@ -179,7 +181,7 @@ static void formation_segment(void)
       CHECK_EQ_INT(lateral_mode, LATERAL_MODE_ROLL, "AUTO2 sets lateral_mode");
       CHECK_NEAR(h_ctl_roll_setpoint, roll, 0.0, "AUTO2 roll set point = library output, bounded");
       CHECK_TRUE(fabsf(h_ctl_roll_setpoint) <= h_ctl_roll_max_setpoint, "roll within h_ctl_roll_max_setpoint");
-      CHECK_NEAR(gvf_dcf_pprz.theta, ref.theta_rad, 0.0, "theta of the tick");
+      CHECK_NEAR(dcf_control.theta, ref.theta_rad, 0.0, "theta of the tick");
     } else {
       CHECK_NEAR(h_ctl_roll_setpoint, SENTINEL_ROLL, 0.0, "roll untouched outside AUTO2");
       CHECK_EQ_INT(lateral_mode, SENTINEL_LATERAL, "lateral_mode untouched outside AUTO2");
@@ -192,7 +194,7 @@ static void formation_segment(void)
       CHECK_TRUE(tx->receiver == NEI[0] || tx->receiver == NEI[1], "DCF_THETA to a neighbour");
       CHECK_EQ_INT(tx->sender, AC_ID, "DCF_THETA sender");
       CHECK_EQ_INT(tx->component, 0, "DCF_THETA component");
-      CHECK_NEAR(tx->theta, gvf_dcf_pprz.theta, 0.0, "DCF_THETA carries this tick's theta");
+      CHECK_NEAR(tx->theta, dcf_control.theta, 0.0, "DCF_THETA carries this tick's theta");
       if (per_receiver[n] == 0) {
         CHECK_EQ_INT(tx->t_ms, T_AUTO2_START, "first DCF_THETA on entering AUTO2");
       } else {
@@ -316,6 +318,7 @@ static void standby_orbits(void)
   CHECK_TRUE(phi < 0.1, "standby ellipse converges");
 
   CHECK_TRUE(stub_telemetry_send(PPRZ_MSG_ID_GVF), "GVF registered");
+  CHECK_EQ_INT(stub_gvf.fields, STUB_PPRZLINK_GVF_FIELDS, "GVF message of the pprzlink built against");
   CHECK_EQ_INT(stub_gvf.traj, 1, "GVF traj ellipse");
   CHECK_EQ_INT(stub_gvf.s, 1, "GVF s");
   CHECK_NEAR(stub_gvf.ke, 1.0, 0.0, "GVF ke");
@@ -326,6 +329,141 @@ static void standby_orbits(void)
   CHECK_NEAR(stub_gvf.p[3], 60.0, 0.0, "GVF p b");
   CHECK_NEAR(stub_gvf.p[4], 30.0, 0.0, "GVF p alpha");
   CHECK_TRUE(fabsf(stub_gvf.error) < 0.1f, "GVF error small on the ellipse");
+}
+
+/* the library's GVF parameters as the glue hands them over (airframe defaults, no GVF module) */
+static void reference_params(struct gvf_dcf_gvf_params *params)
+{
+  struct gvf_dcf_config config;
+  CHECK_EQ_INT(gvf_dcf_get_config(&gvf_dcf_pprz_state, &config), GVF_DCF_STATUS_OK, "get_config");
+  params->gain_ke = config.gain_ke;
+  params->gain_kn = config.gain_kn;
+  params->direction = config.direction;
+  params->roll_max_rad = config.roll_max_rad;
+}
+
+static void reference_vehicle(struct gvf_dcf_vehicle *vehicle)
+{
+  vehicle->position_east_m = stub_state_pos_enu.x;
+  vehicle->position_north_m = stub_state_pos_enu.y;
+  vehicle->velocity_east_mps = stub_state_speed_enu.x;
+  vehicle->velocity_north_mps = stub_state_speed_enu.y;
+  vehicle->pitch_rad = stub_state_eulers.theta;
+}
+
+/* sends the GVF telemetry message and checks that it went out carrying `ref` and `p` */
+static void expect_gvf(const struct gvf_dcf_gvf_output *ref, const float p[5], const char *what)
+{
+  unsigned before = stub_gvf_count;
+  unsigned i;
+  CHECK_TRUE(stub_telemetry_send(PPRZ_MSG_ID_GVF), "GVF registered");
+  CHECK_EQ_INT(stub_gvf_count, before + 1, what);
+  if (stub_gvf_count != before + 1) {
+    return;
+  }
+  CHECK_EQ_INT(stub_gvf.fields, STUB_PPRZLINK_GVF_FIELDS, "GVF message of the pprzlink built against");
+  CHECK_NEAR(stub_gvf.error, ref->error, 0.0, "GVF error of the flown orbit");
+  CHECK_EQ_INT(stub_gvf.traj, 1, "GVF traj ellipse");
+  CHECK_EQ_INT(stub_gvf.s, 1, "GVF s (DCF_S)");
+  CHECK_NEAR(stub_gvf.ke, 1.0, 0.0, "GVF ke (DCF_KE)");
+  CHECK_EQ_INT(stub_gvf.nb_p, 5, "GVF p size");
+  for (i = 0; i < 5; i++) {
+    CHECK_NEAR(stub_gvf.p[i], p[i], 0.0, "GVF p: xc, yc, a, b, alpha [deg]");
+  }
+#if STUB_PPRZLINK_GVF_FIELDS == 10
+  /* pprzlink 2025: the tracker's terms, as the GVF module sends them */
+  CHECK_NEAR(stub_gvf.error_n, ref->heading_error, 0.0, "GVF error_n: heading alignment m x md");
+  CHECK_NEAR(stub_gvf.n_norm, ref->n_norm, 0.0, "GVF n_norm");
+  CHECK_NEAR(stub_gvf.t_norm, ref->t_norm, 0.0, "GVF t_norm");
+  CHECK_NEAR(stub_gvf.omega_d, ref->omega_d_rad_s, 0.0, "GVF omega_d");
+  CHECK_NEAR(stub_gvf.omega, ref->omega_rad_s, 0.0, "GVF omega");
+  CHECK_TRUE(ref->t_norm > 0.f && ref->omega_rad_s != 0.f, "the reference terms are not trivially zero");
+#endif
+}
+
+static void expect_gvf_silent(const char *what)
+{
+  unsigned before = stub_gvf_count;
+  CHECK_TRUE(stub_telemetry_send(PPRZ_MSG_ID_GVF), "GVF registered");
+  CHECK_EQ_INT(stub_gvf_count, before, what);
+}
+
+/* GVF telemetry: sent only within 200 ms of the last run of one of the module's flight-plan
+ * functions, carrying the orbit that function flew */
+static void gvf_telemetry(void)
+{
+  struct gvf_dcf_gvf_params params;
+  struct gvf_dcf_vehicle vehicle;
+  struct gvf_dcf_ellipse ellipse;
+  struct gvf_dcf_gvf_output ref;
+  float p[5];
+  uint32_t t0;
+
+  stub_ap_mode = AP_MODE_AUTO2;
+  stub_sim_advance(1000);
+  expect_gvf_silent("GVF silent 1 s after the module last flew");
+
+  /* the ellipse, and what the library computes for it in this state */
+  t0 = stub_time_ms;
+  reference_params(&params);
+  reference_vehicle(&vehicle);
+  ellipse.center_east_m = waypoints[WP_STDBY].x;
+  ellipse.center_north_m = waypoints[WP_STDBY].y;
+  ellipse.a_m = 100.f;
+  ellipse.b_m = 60.f;
+  ellipse.alpha_rad = 30.f * (3.14159265358979f / 180.f);
+  CHECK_EQ_INT(gvf_dcf_gvf_ellipse(&params, &ellipse, &vehicle, &ref), GVF_DCF_STATUS_OK, "reference ellipse");
+  CHECK_TRUE(gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, 30.f), "ellipse keeps running");
+  CHECK_EQ_INT(gvf_dcf_pprz.last_flown_ms, t0, "last_flown_ms of the ellipse");
+  p[0] = waypoints[WP_STDBY].x;
+  p[1] = waypoints[WP_STDBY].y;
+  p[2] = 100.f;
+  p[3] = 60.f;
+  p[4] = 30.f;
+  stub_print_gvf = true;
+  expect_gvf(&ref, p, "GVF sent right after the ellipse");
+  stub_time_ms = t0 + 100u;
+  expect_gvf(&ref, p, "GVF sent 100 ms after the ellipse");
+  stub_time_ms = t0 + 200u;
+  expect_gvf(&ref, p, "GVF sent 200 ms after the ellipse");
+  stub_print_gvf = false;
+  stub_time_ms = t0 + 201u;
+  expect_gvf_silent("GVF silent 201 ms after the ellipse");
+  stub_time_ms = t0 + 60000u;
+  expect_gvf_silent("GVF silent a minute after the ellipse");
+
+  /* the formation function: the circle of this tick's radius command */
+  t0 = stub_time_ms;
+  CHECK_TRUE(distributed_circular(WP_CIRCLE), "distributed_circular keeps running");
+  CHECK_EQ_INT(gvf_dcf_pprz.step_status, GVF_DCF_STATUS_OK, "formation tick");
+  CHECK_EQ_INT(gvf_dcf_pprz.last_flown_ms, t0, "last_flown_ms of the formation");
+  p[0] = waypoints[WP_CIRCLE].x;
+  p[1] = waypoints[WP_CIRCLE].y;
+  p[2] = gvf_dcf_pprz.radius_cmd;
+  p[3] = gvf_dcf_pprz.radius_cmd;
+  p[4] = 0.f;
+  stub_time_ms = t0 + 150u;
+  expect_gvf(&gvf_dcf_pprz_last.gvf, p, "GVF sent 150 ms after the formation tick");
+  stub_time_ms = t0 + 250u;
+  expect_gvf_silent("GVF silent 250 ms after the formation tick");
+
+  /* the window across the wrap of the 32-bit millisecond clock (after 49.7 days) */
+  stub_time_ms = UINT32_MAX - 49u;
+  reference_params(&params);
+  reference_vehicle(&vehicle);
+  CHECK_EQ_INT(gvf_dcf_gvf_circle(&params, waypoints[WP_STDBY].x, waypoints[WP_STDBY].y, 60.f, &vehicle, &ref),
+               GVF_DCF_STATUS_OK, "reference circle");
+  CHECK_TRUE(gvf_dcf_circle_wp(WP_STDBY, 60.f), "circle keeps running");
+  p[0] = waypoints[WP_STDBY].x;
+  p[1] = waypoints[WP_STDBY].y;
+  p[2] = 60.f;
+  p[3] = 60.f;
+  p[4] = 0.f;
+  stub_time_ms = 150u;
+  expect_gvf(&ref, p, "GVF sent 200 ms after a circle flown before the clock wrapped");
+  stub_time_ms = 151u;
+  expect_gvf_silent("GVF silent 201 ms after, across the wrap");
+  printf("gvf telemetry: %u fields, %u messages\n", stub_gvf.fields, stub_gvf_count);
 }
 
 int main(void)
@@ -349,5 +487,6 @@ int main(void)
   formation_segment();
   failure_modes();
   standby_orbits();
+  gvf_telemetry();
   return check_summary("test_flight");
 }

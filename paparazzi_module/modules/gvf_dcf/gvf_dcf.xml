@@ -81,9 +81,14 @@ staticlib/ folder, for the RUST_ARCH this module chooses from the board's float 
 # Paparazzi's cargo step (Makefile.ac, build_rust_modules) runs
 #   cargo build --target $(RUST_ARCH) --release --features use_std|not_std
 # in every folder of RUST_MODULES; Makefile.chibios and Makefile.nps link $(RUST_LIBS) from $(RUST_DIRS).
-# The staticlib crate shares the workspace's target folder. -lm after the library: it calls sqrtf.
+# The staticlib crate shares the workspace's target folder.
 RUST_MODULES += $(GVF_DCF_CRATE_DIR)/staticlib
 RUST_DIRS += $(GVF_DCF_CRATE_DIR)/target/$(RUST_ARCH)/release
+    </raw>
+  </makefile>
+  <makefile target="nps" firmware="fixedwing">
+    <raw>
+# -lm after the library: it calls sqrtf
 RUST_LIBS += -lgvf_dcf -lm
     </raw>
   </makefile>
@@ -104,6 +109,13 @@ ifeq ($(GVF_DCF_RUST_ARCH),)
   endif
 endif
 RUST_ARCH := $(GVF_DCF_RUST_ARCH)
+# A Rust staticlib for a bare-metal target carries weak copies of memcpy, memset, the C math API
+# (atan2f, sinf, sqrtf...) and the __aeabi_* helpers; the first archive that defines a symbol wins,
+# and the g++ driver that links ChibiOS firmware moves the -lm of ULIBS behind RUST_LIBS. Without
+# newlib and libgcc ahead of the library, the whole autopilot would call Rust's copies (the libm
+# crate's sinf computes in f64: soft-float on this FPU). -l:libm.a is a plain archive name, which
+# the driver leaves where it is; -lm after the library: it calls sqrtf.
+RUST_LIBS += -l:libm.a -l:libc.a -lgcc -lgvf_dcf -lm
     </raw>
   </makefile>
   <makefile target="ap" firmware="fixedwing" cond="ifneq ($(ARCH), chibios)">

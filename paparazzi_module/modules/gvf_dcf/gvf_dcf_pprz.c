@@ -113,6 +113,8 @@ static struct gvf_dcf_gvf_output gvf_last;
 static float gvf_last_p[5];
 
 static uint32_t last_broadcast_ms;
+/* whether a flight-plan function of the module has flown since init (GVF telemetry) */
+static bool gvf_flown;
 static bool broadcast_started;
 
 /* ---------------------------------------------------------------- helpers */
@@ -174,6 +176,12 @@ static void apply_config(const struct gvf_dcf_config *config, const char *what)
   settings_from_config();
 }
 
+/* Bitwise equality: a NaN gain the library refused once must compare equal to itself. */
+static bool same_float(float a, float b)
+{
+  return memcmp(&a, &b, sizeof(a)) == 0;
+}
+
 /* With the GVF module loaded, fly its direction and ellipse gains. A set the library refuses is
  * reported once (not every tick) and the previous configuration stays. */
 static void follow_gvf_module(void)
@@ -192,8 +200,8 @@ static void follow_gvf_module(void)
       config.direction == gvf_control.s) {
     return;
   }
-  if (refused && refused_ke == gvf_ellipse_par.ke && refused_kn == gvf_ellipse_par.kn &&
-      refused_s == gvf_control.s) {
+  if (refused && same_float(refused_ke, gvf_ellipse_par.ke) &&
+      same_float(refused_kn, gvf_ellipse_par.kn) && refused_s == gvf_control.s) {
     return;
   }
   config.gain_ke = gvf_ellipse_par.ke;
@@ -249,6 +257,7 @@ static void remember_ellipse(const struct gvf_dcf_gvf_output *out, float xc, flo
                              float b, float alpha)
 {
   gvf_last = *out;
+  gvf_flown = true;
   gvf_dcf_pprz.last_flown_ms = get_sys_time_msec();
   gvf_last_p[0] = xc;
   gvf_last_p[1] = yc;
@@ -344,7 +353,8 @@ static void send_gvf(struct transport_tx *trans, struct link_device *dev)
   uint8_t traj = GVF_DCF_TRAJ_ELLIPSE;
   int8_t s;
   float ke;
-  if ((uint32_t)(get_sys_time_msec() - gvf_dcf_pprz.last_flown_ms) > GVF_DCF_GVF_TELEMETRY_WINDOW_MS) {
+  if (!gvf_flown ||
+      (uint32_t)(get_sys_time_msec() - gvf_dcf_pprz.last_flown_ms) > GVF_DCF_GVF_TELEMETRY_WINDOW_MS) {
     return;
   }
   current_config(&config);
@@ -374,6 +384,7 @@ void gvf_dcf_pprz_init(void)
   memset(&gvf_last, 0, sizeof(gvf_last));
   memset(gvf_last_p, 0, sizeof(gvf_last_p));
   broadcast_started = false;
+  gvf_flown = false;
   last_broadcast_ms = 0;
 
   gvf_dcf_config_default(&config);

@@ -1,0 +1,166 @@
+//! The command line: help for the tool and every subcommand, values checked as scenario files
+//! check them, unknown options and extra arguments refused, clear errors and non-zero exits.
+
+use std::process::{Command, Output};
+
+fn dcf_sim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_dcf-sim"))
+        .args(args)
+        .current_dir(std::env::temp_dir())
+        .output()
+        .expect("runs")
+}
+
+fn text(out: &Output) -> String {
+    format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    )
+}
+
+const SCENARIOS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/");
+
+#[test]
+fn help_for_the_tool_and_every_subcommand() {
+    let out = dcf_sim(&["--help"]);
+    assert!(out.status.success(), "{}", text(&out));
+    let help = text(&out);
+    for command in ["paper", "run", "check", "sweep", "faults", "bench"] {
+        assert!(help.contains(command), "{help}");
+        let out = dcf_sim(&[command, "--help"]);
+        assert!(out.status.success(), "{command} --help: {}", text(&out));
+        assert!(text(&out).contains("Usage: dcf-sim"), "{}", text(&out));
+    }
+    assert!(text(&dcf_sim(&["check", "--help"])).contains("--airspeed"));
+    assert!(text(&dcf_sim(&["sweep", "--help"])).contains("--runs"));
+    assert!(text(&dcf_sim(&["help", "sweep"])).contains("--runs"));
+    // No command: the usage, and a failure status.
+    let out = dcf_sim(&[]);
+    assert!(!out.status.success());
+    assert!(text(&out).contains("Usage"), "{}", text(&out));
+}
+
+/// Runs `args`, expects a failure whose output holds every one of `wanted`.
+fn refused(args: &[&str], wanted: &[&str]) {
+    let out = dcf_sim(args);
+    let t = text(&out);
+    assert!(!out.status.success(), "{args:?} succeeded:\n{t}");
+    for w in wanted {
+        assert!(t.contains(w), "{args:?}: output lacks {w:?}:\n{t}");
+    }
+    assert!(!t.contains("panicked"), "{args:?} panicked:\n{t}");
+}
+
+#[test]
+fn bad_values_are_refused_as_scenario_files_refuse_them() {
+    let json = format!("{SCENARIOS}paper_formation.json");
+    refused(
+        &["check", &json, "--gain", "-3"],
+        &["--gain", "from 0 to 1000", "-3"],
+    );
+    refused(
+        &["check", &json, "--airspeed", "0"],
+        &["--airspeed", "from 1 to 100"],
+    );
+    refused(&["check", &json, "--airspeed", "-13"], &["--airspeed"]);
+    refused(&["check", &json, "--radius", "nan"], &["--radius", "NaN"]);
+    refused(&["check", &json, "--radius", "inf"], &["--radius"]);
+    refused(
+        &["check", &json, "--radius", "eighty"],
+        &["--radius", "expected a number"],
+    );
+    refused(&["sweep", "paper", "--runs", "0"], &["--runs", "from 1"]);
+    refused(&["sweep", "paper", "--runs", "-5"], &["--runs"]);
+    refused(&["paper", "--seed", "x"], &["--seed"]);
+}
+
+#[test]
+fn options_of_another_subcommand_and_extra_arguments_are_refused() {
+    let json = format!("{SCENARIOS}paper_formation.json");
+    refused(&["paper", "--runs", "5"], &["unexpected argument '--runs'"]);
+    refused(
+        &["check", &json, "--seed", "3"],
+        &["unexpected argument '--seed'"],
+    );
+    refused(&["bench", "--out", "x"], &["unexpected argument '--out'"]);
+    refused(&["paper", "extra"], &["unexpected argument 'extra'"]);
+    refused(&["check", &json, &json], &["unexpected argument"]);
+    refused(
+        &["paper", "--frobnicate"],
+        &["unexpected argument '--frobnicate'"],
+    );
+    refused(&["fly"], &["unrecognized subcommand 'fly'"]);
+}
+
+#[test]
+fn files_of_the_wrong_kind_or_with_unknown_keys_are_explained() {
+    // A formation JSON given to `run`: what was expected, and what to do instead.
+    refused(
+        &["run", &format!("{SCENARIOS}paper_formation.json")],
+        &[
+            "expected a scenario file (TOML",
+            "formation JSON",
+            "dcf-sim check",
+        ],
+    );
+    let dir = std::env::temp_dir().join(format!("dcf-sim-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.json");
+    std::fs::write(
+        &bad,
+        r#"{"ids": [1, 2, 3], "topology": [[1, 0], [-1, 1], [0, -1]],
+            "desired_intervehicle_angles": [0, 0], "radius": -80}"#,
+    )
+    .unwrap();
+    refused(
+        &["check", bad.to_str().unwrap()],
+        &["unknown field `radius`"],
+    );
+    let toml = dir.join("bad.toml");
+    std::fs::write(
+        &toml,
+        "[aircraft]\nids = [1, 2]\n[formation]\ntopology = [[1], [-1]]\ndesired_angles_ddeg = [0]\n[wind]\nspeed = 3\n",
+    )
+    .unwrap();
+    refused(
+        &["run", toml.to_str().unwrap()],
+        &["unknown field `speed`", "speed_mps"],
+    );
+    refused(
+        &["run", "/nonexistent/x.toml"],
+        &["cannot read scenario file"],
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn check_reports_the_angles_as_sent_and_the_verdict() {
+    let json = format!("{SCENARIOS}star5_formation.json");
+    let out = dcf_sim(&["check", &json, "--radius", "100", "--gain", "5"]);
+    let t = text(&out);
+    assert!(out.status.success(), "{t}");
+    assert!(t.contains("10-11: 720 ddeg = 72 deg"), "{t}");
+    assert!(t.contains("10-13: -1440 ddeg = -144 deg"), "{t}");
+    // k = 10 breaks the star's confinement: r - pi k 4 < 0.
+    let out = dcf_sim(&["check", &json, "--radius", "100", "--gain", "10"]);
+    assert_eq!(out.status.code(), Some(1), "{}", text(&out));
+    assert!(text(&out).contains("FAIL"));
+}
+
+#[test]
+fn a_run_ends_with_a_one_line_verdict() {
+    let dir = std::env::temp_dir().join(format!("dcf-sim-verdict-{}", std::process::id()));
+    let out = dcf_sim(&["paper", "--out", dir.to_str().unwrap()]);
+    let t = String::from_utf8_lossy(&out.stdout).to_string();
+    assert!(out.status.success(), "{}", text(&out));
+    let last = t.lines().last().unwrap_or_default();
+    assert!(
+        last.starts_with("verdict: settled within +-10 deg at "),
+        "{last}"
+    );
+    assert!(last.contains("confinement held: max "), "{last}");
+    assert!(last.contains("measured vs "), "{last}");
+    assert!(dir.join("trajectories.png").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}

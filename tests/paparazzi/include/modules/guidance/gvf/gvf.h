@@ -1,0 +1,27 @@
+/*
+ * Host stub of Paparazzi's modules/guidance/gvf/gvf.h (the GVF module) for the gvf_dcf glue tests.
+ * Declares only what the glue uses, with Paparazzi's types (written for these tests).
+ *
+ * The glue declares gvf_control weak: a test program that stands for "GVF module loaded" links
+ * tests/paparazzi/gvf_module_stub.c, which defines it; the others leave it undefined (address NULL).
+ * SPDX-License-Identifier: MIT OR Apache-2.0
+ */
+#ifndef GVF_H
+#define GVF_H
+
+#include "std.h"
+
+/* the GVF module's controller state: gains, last error, direction s (+1 / -1) */
+typedef struct {
+  float ke;
+  float kn;
+  float error;
+  float omega;
+  float speed;
+  int8_t s;
+  bool align;
+} gvf_con;
+
+extern gvf_con gvf_control;
+
+#endif
