@@ -125,3 +125,29 @@ pprz_scratch_tree() { # dest [messages.xml]
         make -s libpprz && make -s generators && make -s static_h
     )
 }
+
+# Installs the module into the scratch tree $2 the way paparazzi_module/README.md says, with the
+# example airframes, flight plans, telemetry and conf.xml; the crate is linked at sw/ext/gvf_dcf.
+# in-tree: XML in conf/modules, sources in sw/airborne/modules/gvf_dcf. out-of-tree: nothing of the
+# module in the tree (the caller exports PAPARAZZI_MODULES_PATH=<repo>/paparazzi_module).
+pprz_install_module() { # in-tree|out-of-tree tree
+    local tree=$2 conf="$2/conf" m="$pprz_repo/paparazzi_module"
+    mkdir -p "$conf/airframes/gvf_dcf" "$conf/flight_plans/gvf_dcf" "$conf/telemetry/gvf_dcf"
+    cp "$m"/conf/airframes/gvf_dcf/*.xml "$conf/airframes/gvf_dcf/"
+    cp "$m"/conf/flight_plans/gvf_dcf/*.xml "$conf/flight_plans/gvf_dcf/"
+    cp "$m"/conf/telemetry/gvf_dcf/*.xml "$conf/telemetry/gvf_dcf/"
+    cp "$m/conf/conf_gvf_dcf.xml" "$conf/conf.xml"
+    # the crate where the module looks for it by default
+    mkdir -p "$tree/sw/ext"
+    ln -sfn "$pprz_repo" "$tree/sw/ext/gvf_dcf"
+    if [ "$1" = in-tree ]; then
+        cp "$m/modules/gvf_dcf/gvf_dcf.xml" "$conf/modules/"
+        mkdir -p "$tree/sw/airborne/modules/gvf_dcf"
+        cp "$m"/modules/gvf_dcf/*.[ch] "$tree/sw/airborne/modules/gvf_dcf/"
+    else
+        # nothing of the module inside the tree: Paparazzi finds the XML and the sources in
+        # $PAPARAZZI_MODULES_PATH/modules/gvf_dcf/; settings_modules names the XML by that path
+        sed -i "s|modules/gvf_dcf.xml|$m/modules/gvf_dcf/gvf_dcf.xml|g" "$conf/conf.xml"
+    fi
+    echo "installed $1"
+}
