@@ -131,7 +131,7 @@ fn info_msgs(stdout: &str) -> Vec<&str> {
 
 #[test]
 fn pprzlink_v2_encoder_matches_the_notes_test_vector() {
-    // NOTES.md: DCF_THETA from aircraft 5 to aircraft 7 with theta = 1.0.
+    // A known frame: DCF_THETA from aircraft 5 to aircraft 7 with theta = 1.0.
     let frame = encode(
         5,
         7,

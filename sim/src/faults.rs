@@ -1,4 +1,4 @@
-//! Fault scenarios: the paper's flight under each fault of issue 6 (radio blackout, a silent
+//! Fault scenarios: the paper's flight under each radio and sensor fault (radio blackout, a silent
 //! aircraft, duplicated, reordered and late messages, the `u32` clock wrapping, an in-flight
 //! reconfiguration, a GPS glitch, a NaN position), judged on three properties: no aircraft leaves
 //! its confinement disc plus [`TRACKING_MARGIN_M`], the library never outputs a non-finite value,

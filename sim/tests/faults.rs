@@ -1,4 +1,4 @@
-//! Fault scenarios (issue 6): the paper's flight under a radio blackout, a silent aircraft,
+//! Fault scenarios: the paper's flight under a radio blackout, a silent aircraft,
 //! duplicated, reordered and late messages, the `u32` clock wrapping, an in-flight reconfiguration
 //! through `DCF_REG_TABLE`, a GPS glitch and a NaN position. For each: no aircraft leaves its disc
 //! plus the tracking margin, no non-finite output, and the errors re-settle within +-10 degrees

@@ -45,7 +45,7 @@ static struct gvf_dcf_neighbor_info slot(uint32_t i)
 
 static void test_encoder_vector(void)
 {
-  /* NOTES.md: DCF_THETA from aircraft 5 to aircraft 7 with theta = 1.0 */
+  /* a known frame: DCF_THETA from aircraft 5 to aircraft 7 with theta = 1.0 */
   static const uint8_t expected[12] = {0x99, 0x0c, 0x05, 0x07, 0x01, 0xfe, 0x00, 0x00, 0x80, 0x3f, 0xd6, 0x00};
   size_t n = stub_frame_theta(frame, sizeof(frame), 5, 7, 1.0f);
   size_t i;

@@ -102,7 +102,7 @@ pub fn run_program(exe: &Path, args: &[&str]) -> Output {
 /// Like [`build_c_program`], with `pre_lib_flags` on the link line before the staticlib. Programs
 /// that call the C library's `memset`/`memcpy`/`strlen` pass `["-lm", "-lc"]`: the host staticlib
 /// carries its own weak copies of those, and the first archive on the line wins (the same rule the
-/// ARM link follows, see ../shared/toolchain/ARM.md).
+/// ARM link follows, see docs/flight-processor.md).
 pub fn build_c_program_linked(
     name: &str,
     sources: &[&str],

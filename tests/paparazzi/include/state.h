@@ -1,6 +1,6 @@
 /*
  * Host stub of Paparazzi's state.h for the gvf_dcf glue tests.
- * Declares only what the glue uses, with Paparazzi's signatures (see ../shared/paparazzi/NOTES.md).
+ * Declares only what the glue uses, with Paparazzi's signatures, as a Paparazzi tree declares them.
  * SPDX-License-Identifier: MIT OR Apache-2.0
  */
 #ifndef STATE_H

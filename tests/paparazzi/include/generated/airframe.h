@@ -1,6 +1,6 @@
 /*
  * Host stub of Paparazzi's generated/airframe.h for the gvf_dcf glue tests.
- * Declares only what the glue uses, with Paparazzi's signatures (see ../shared/paparazzi/NOTES.md).
+ * Declares only what the glue uses, with Paparazzi's signatures, as a Paparazzi tree declares them.
  * SPDX-License-Identifier: MIT OR Apache-2.0
  */
 #ifndef AIRFRAME_H
