@@ -102,7 +102,7 @@ typedef struct gvf_dcf_neighbor_table {
 
 // The formation controller's state, owned by the caller (one per aircraft).
 typedef struct gvf_dcf_state {
-  // Set by `gvf_dcf_init` (`State::new`); anything else means uninitialised.
+  // Set by `gvf_dcf_init`; anything else means uninitialised.
   uint32_t magic;
   // This aircraft's id.
   uint8_t own_id;
@@ -129,7 +129,7 @@ typedef struct gvf_dcf_neighbor_info {
   float sigma_rad;
   // Last received phase (0 before the first) `[rad]`.
   float theta_rad;
-  // Time since the last phase arrived, `u32::MAX` before the first `[ms]`.
+  // Time since the last phase arrived; the largest `uint32_t` (4294967295) before the first `[ms]`.
   uint32_t age_ms;
 } gvf_dcf_neighbor_info;
 

@@ -455,7 +455,7 @@ impl TickOutput {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct State {
-    /// Set by `gvf_dcf_init` (`State::new`); anything else means uninitialised.
+    /// Set by `gvf_dcf_init`; anything else means uninitialised.
     magic: u32,
     /// This aircraft's id.
     own_id: u8,

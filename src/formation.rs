@@ -52,7 +52,7 @@ pub struct NeighborInfo {
     pub sigma_rad: f32,
     /// Last received phase (0 before the first) `[rad]`.
     pub theta_rad: f32,
-    /// Time since the last phase arrived, `u32::MAX` before the first `[ms]`.
+    /// Time since the last phase arrived; the largest `uint32_t` (4294967295) before the first `[ms]`.
     pub age_ms: u32,
 }
 

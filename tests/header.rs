@@ -78,3 +78,115 @@ fn header_compiles_alone_as_c99_and_cpp() {
         );
     }
 }
+
+/// The names a C translation unit sees from the header: every macro, type and function it defines,
+/// taken from the lines outside comments (cbindgen's layout: `#define NAME`, `typedef ... NAME;`,
+/// `typedef struct NAME {`, and declarations `type NAME(...` at the start of a line).
+fn defined_names(header: &str) -> Vec<String> {
+    fn ident_before(s: &str, end: usize) -> String {
+        s[..end]
+            .trim_end()
+            .rsplit(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .next()
+            .unwrap_or_default()
+            .to_string()
+    }
+    let mut names = Vec::new();
+    let mut in_block_comment = false;
+    for line in header.lines() {
+        let trimmed = line.trim_start();
+        if in_block_comment {
+            in_block_comment = !trimmed.contains("*/");
+            continue;
+        }
+        if trimmed.starts_with("/*") {
+            in_block_comment = !trimmed.contains("*/");
+            continue;
+        }
+        if trimmed.starts_with("//") || trimmed.is_empty() {
+            continue;
+        }
+        if let Some(rest) = trimmed.strip_prefix("#define ") {
+            names.push(
+                rest.split_whitespace()
+                    .next()
+                    .unwrap_or_default()
+                    .to_string(),
+            );
+        } else if trimmed.starts_with("typedef ") {
+            if let Some(brace) = trimmed.find('{') {
+                names.push(ident_before(trimmed, brace));
+            } else if let Some(semi) = trimmed.find(';') {
+                names.push(ident_before(trimmed, semi));
+            }
+        } else if trimmed.starts_with("} ") && trimmed.ends_with(';') {
+            names.push(ident_before(trimmed, trimmed.len() - 1));
+        } else if !line.starts_with(' ')
+            && !trimmed.starts_with('#')
+            && !trimmed.starts_with("extern")
+            && let Some(paren) = trimmed.find('(')
+        {
+            names.push(ident_before(trimmed, paren));
+        }
+    }
+    names
+}
+
+#[test]
+fn every_name_the_header_defines_carries_the_prefix() {
+    let header = std::fs::read_to_string(support::repo_path("include/gvf_dcf.h")).expect("header");
+    let names = defined_names(&header);
+    // The header has about 30 macros, a dozen types and as many functions: a parser that found
+    // (nearly) nothing would make this test pass vacuously.
+    assert!(
+        names.len() > 50,
+        "found only {} names: {names:?}",
+        names.len()
+    );
+    for required in [
+        "GVF_DCF_H",
+        "GVF_DCF_STATUS_OK",
+        "gvf_dcf_state",
+        "gvf_dcf_step",
+        "gvf_dcf_status",
+    ] {
+        assert!(
+            names.iter().any(|n| n == required),
+            "{required} not found among {names:?}"
+        );
+    }
+    let bad: Vec<&String> = names
+        .iter()
+        .filter(|n| !(n.starts_with("gvf_dcf_") || n.starts_with("GVF_DCF_")))
+        .collect();
+    assert!(
+        bad.is_empty(),
+        "names without the gvf_dcf_ / GVF_DCF_ prefix in include/gvf_dcf.h: {bad:?}"
+    );
+}
+
+#[test]
+fn the_prefix_check_catches_an_unprefixed_name() {
+    let names = defined_names(
+        "#define MAX_WIND_MPS 50.0\ntypedef struct wind {\n  float x;\n} wind;\nvoid step(void);\n",
+    );
+    assert_eq!(names, ["MAX_WIND_MPS", "wind", "wind", "step"]);
+}
+
+#[test]
+fn the_header_speaks_c_not_rust() {
+    // Doc comments come from the Rust sources; a C reader cannot resolve Rust paths or constants.
+    let header = std::fs::read_to_string(support::repo_path("include/gvf_dcf.h")).expect("header");
+    for (number, line) in header.lines().enumerate() {
+        for rust in [
+            "::", "Self", "Option<", "Result<", "&mut ", "u32::", "f32::",
+        ] {
+            assert!(
+                !line.contains(rust),
+                "include/gvf_dcf.h:{}: Rust syntax `{rust}` in `{}`",
+                number + 1,
+                line.trim()
+            );
+        }
+    }
+}
