@@ -19,6 +19,7 @@
  * tree (PAPARAZZI_MODULES_PATH/modules/gvf_dcf/) */
 #include "gvf_dcf_pprz.h"
 
+#include <stddef.h>
 #include <string.h>
 
 #include "generated/airframe.h"
@@ -543,20 +544,24 @@ void gvf_dcf_pprz_parse_theta(uint8_t *buf)
 
 /* ---------------------------------------------------------------- settings */
 
-void gvf_dcf_pprz_SetK(float k)
+/* One float field of the configuration, at `offset`, set through the library (which refuses a value
+ * out of range or one that breaks the confinement bound). */
+static void set_config_float(size_t offset, float value, const char *what)
 {
   struct gvf_dcf_config config;
   current_config(&config);
-  config.gain_k = k;
-  apply_config(&config, "setting k");
+  memcpy((char *)&config + offset, &value, sizeof(value));
+  apply_config(&config, what);
+}
+
+void gvf_dcf_pprz_SetK(float k)
+{
+  set_config_float(offsetof(struct gvf_dcf_config, gain_k), k, "setting k");
 }
 
 void gvf_dcf_pprz_SetRadius(float radius)
 {
-  struct gvf_dcf_config config;
-  current_config(&config);
-  config.radius_m = radius;
-  apply_config(&config, "setting radius");
+  set_config_float(offsetof(struct gvf_dcf_config, radius_m), radius, "setting radius");
 }
 
 void gvf_dcf_pprz_SetTimeout(float timeout)
@@ -580,18 +585,12 @@ void gvf_dcf_pprz_SetBroadtime(float broadtime)
 
 void gvf_dcf_pprz_SetKe(float ke)
 {
-  struct gvf_dcf_config config;
-  current_config(&config);
-  config.gain_ke = ke;
-  apply_config(&config, "setting ke");
+  set_config_float(offsetof(struct gvf_dcf_config, gain_ke), ke, "setting ke");
 }
 
 void gvf_dcf_pprz_SetKn(float kn)
 {
-  struct gvf_dcf_config config;
-  current_config(&config);
-  config.gain_kn = kn;
-  apply_config(&config, "setting kn");
+  set_config_float(offsetof(struct gvf_dcf_config, gain_kn), kn, "setting kn");
 }
 
 void gvf_dcf_pprz_SetS(float s)
