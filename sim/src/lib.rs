@@ -7,6 +7,7 @@ pub mod analysis;
 pub mod bench;
 pub mod faults;
 pub mod graph;
+pub mod import;
 pub mod output;
 pub mod plot;
 pub mod rng;

@@ -9,7 +9,7 @@ use clap::{Args, Parser, Subcommand};
 use dcf_sim::analysis::summarize;
 use dcf_sim::graph::Formation;
 use dcf_sim::scenario::{Scenario, limits, within};
-use dcf_sim::{bench, faults, output, sim, sweep};
+use dcf_sim::{bench, faults, import, output, plot, sim, sweep};
 
 /// The GVF distributed circular formation in simulation (the gvf_dcf library in the loop).
 ///
@@ -78,6 +78,22 @@ enum Command {
     Faults(RunOptions),
     /// Measure simulated aircraft-ticks per second on one core.
     Bench,
+    /// Judge and plot a flight recorded elsewhere (e.g. Paparazzi NPS): read a CSV in the
+    /// simulator's timeseries.csv columns and write summary.json and the same plots as `run`.
+    Analyze {
+        /// The scenario of the flight (formation, circle, gains, link blackouts, analysis keys);
+        /// its `duration_s` becomes the CSV's last time.
+        #[arg(value_name = "SCENARIO.toml")]
+        scenario: PathBuf,
+        /// The time series: t_s, and per aircraft east_ID_m, north_ID_m, radius_cmd_ID_m,
+        /// roll_ID_deg (optional: per edge eK_TAIL_HEAD_deg and onboard_eK_TAIL_HEAD_deg,
+        /// per aircraft fresh_ID).
+        #[arg(long, value_name = "FILE")]
+        csv: PathBuf,
+        /// Output folder (summary.json and the plots; the CSV is not rewritten).
+        #[arg(short, long, value_name = "DIR")]
+        out: PathBuf,
+    },
 }
 
 /// Where the results go and which seed flies.
@@ -326,6 +342,39 @@ fn run_faults(options: &RunOptions) -> Result<bool> {
     Ok(ok)
 }
 
+fn run_analyze(scenario: &Path, csv: &Path, out: &Path) -> Result<()> {
+    let mut scenario = Scenario::load(scenario)?;
+    let text =
+        std::fs::read_to_string(csv).with_context(|| format!("cannot read {}", csv.display()))?;
+    let trace = import::read_trace(&scenario, &text).with_context(|| csv.display().to_string())?;
+    scenario.spec.duration_s = trace.t[trace.len() - 1];
+    let result = sim::RunResult {
+        trace,
+        ..sim::RunResult::default()
+    };
+    let summary = summarize(&scenario, &result);
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    let json_path = out.join("summary.json");
+    let json = serde_json::to_string_pretty(&summary).context("summary to JSON")?;
+    std::fs::write(&json_path, json + "\n")
+        .with_context(|| format!("cannot write {}", json_path.display()))?;
+    let plots = plot::write_run_plots(out, &scenario, &result.trace, &summary)
+        .with_context(|| format!("cannot draw the plots in {}", out.display()))?;
+    println!(
+        "analysed {} samples of {} aircraft from {}",
+        result.trace.len(),
+        scenario.ids().len(),
+        csv.display()
+    );
+    println!("\nsummary:\n{}", summary.table());
+    println!("wrote:\n  {}", json_path.display());
+    for f in plots {
+        println!("  {}", f.display());
+    }
+    println!("\n{}", summary.verdict);
+    Ok(())
+}
+
 fn run_bench() -> Result<()> {
     let report = bench::run(1.0)?;
     println!("one core, release build:");
@@ -367,6 +416,7 @@ fn main_inner(cli: Cli) -> Result<ExitCode> {
             }
         }
         Command::Bench => run_bench()?,
+        Command::Analyze { scenario, csv, out } => run_analyze(&scenario, &csv, &out)?,
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -5,7 +5,15 @@
   Register the neighbours from the ground (dcfInitTables.py with conf/formations/dcf_paper_3ac.json)
   before or while flying the "DCF formation" block. SPDX-License-Identifier: MIT OR Apache-2.0
 -->
-<flight_plan name="gvf_dcf formation" lat0="43.46223" lon0="1.27289" max_dist_from_home="1000" ground_alt="185" security_height="25" alt="260">
+<flight_plan name="gvf_dcf formation" lat0="43.46223" lon0="1.27289" max_dist_from_home="1000" ground_alt="185" security_height="25" alt="215">
+  <!-- The paper's aircraft flew 30, 32 and 35 m above the ground: the waypoints are at 30 m and each
+       aircraft adds its own DCF_ALT_SEP (m, default 0) in the standby and formation blocks, e.g.
+       make AIRCRAFT=DCF_NPS_22 USER_CFLAGS=-DDCF_ALT_SEP=2 ... (scripts/paparazzi-flight: 0, 2, 5) -->
+  <header>
+#ifndef DCF_ALT_SEP
+#define DCF_ALT_SEP 0.f
+#endif
+  </header>
   <waypoints>
     <waypoint name="HOME" x="0." y="0."/>
     <waypoint name="STDBY" x="-150." y="100."/>
@@ -39,14 +47,14 @@
       <circle wp="STDBY" radius="nav_radius"/>
     </block>
     <!-- standby orbits flown by the GVF of the Rust library (ke, kn, s of the module) -->
-    <block name="GVF standby circle" strip_button="GVF circle" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_STDBY), 0.)">
+    <block name="GVF standby circle" strip_button="GVF circle" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_STDBY) + DCF_ALT_SEP, 0.)">
       <call fun="gvf_dcf_circle_wp(WP_STDBY, 80.)"/>
     </block>
-    <block name="GVF standby ellipse" strip_button="GVF ellipse" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_STDBY), 0.)">
+    <block name="GVF standby ellipse" strip_button="GVF ellipse" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_STDBY) + DCF_ALT_SEP, 0.)">
       <call fun="gvf_dcf_ellipse_wp(WP_STDBY, 120., 70., 30.)"/>
     </block>
     <!-- the formation: same call as with the upstream distributed_circular_formation module -->
-    <block name="DCF formation" strip_button="DCF" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_CIRCLE), 0.)">
+    <block name="DCF formation" strip_button="DCF" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_CIRCLE) + DCF_ALT_SEP, 0.)">
       <!-- the formation lives on the ground link (DCF_REG_TABLE) and the air-to-air phases: without any
            datalink for 30 s, leave it for the standby orbit -->
       <exception cond="datalink_time > 30" deroute="GVF standby circle"/>

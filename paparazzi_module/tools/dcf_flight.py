@@ -1,0 +1,533 @@
+#!/usr/bin/env python3
+"""dcf_flight: turn a formation flight recorded by dcf_relay.py into dcf-sim's formats, and judge it.
+
+  export  the recording (JSON lines) -> timeseries.csv in dcf-sim's columns (positions relative to
+          the formation centre, radius command, roll set point, edge errors from the positions,
+          the on-board errors of the DCF telemetry), scenario.toml (the same flight for dcf-sim:
+          radius, gain, measured speed, link rate, loss, blackouts, the aircraft's positions and
+          headings at the formation switch) and flight.json (what the CSV does not carry: blocks,
+          altitude, roll set points over the whole flight, INFO_MSG, relay counters, pacing).
+          `dcf-sim analyze scenario.toml --csv timeseries.csv --out DIR` then writes summary.json
+          and the plots; `dcf-sim run scenario.toml` flies the same flight in dcf-sim.
+  check   asserts a flight's properties and compares it with dcf-sim's flight (see --help).
+
+Only the Python standard library is needed. SPDX-License-Identifier: MIT OR Apache-2.0
+"""
+
+import argparse
+import bisect
+import json
+import math
+import os
+import statistics
+import sys
+import xml.etree.ElementTree as ET
+
+
+class FlightError(Exception):
+    pass
+
+
+def wrap(a):
+    """Into (-pi, pi]."""
+    a = math.fmod(a + math.pi, 2 * math.pi)
+    if a <= 0:
+        a += 2 * math.pi
+    return a - math.pi
+
+
+def airframe_params(path):
+    """The DCF section and the roll limit of an airframe XML (defaults of the module otherwise)."""
+    p = {"RADIUS": 80.0, "GAIN_K": 10.0, "KE": 1.0, "KN": 1.0, "S": 1.0, "TIMEOUT": 1500.0,
+         "BROADTIME": 200.0, "MAX_NEIGHBORS": 4.0, "ROLL_MAX_SETPOINT": 35.0, "NOMINAL_AIRSPEED": 13.0}
+    root = ET.parse(path).getroot()
+    for sec in root.iter("section"):
+        prefix = sec.get("prefix") or ""
+        for d in sec.findall("define"):
+            name = d.get("name")
+            key = name if prefix in ("DCF_", "H_CTL_") else None
+            if sec.get("name") == "MISC" and name == "NOMINAL_AIRSPEED":
+                key = name
+            if key in p:
+                try:
+                    p[key] = float(d.get("value"))
+                except ValueError:
+                    pass
+    return p
+
+
+def flight_plan_ground_alt(path):
+    return float(ET.parse(path).getroot().get("ground_alt", "0"))
+
+
+def read_record(path):
+    series = {}
+    events = []
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if not line:
+                continue
+            o = json.loads(line)
+            if "event" in o:
+                events.append(o)
+            else:
+                series.setdefault(o["ac"], {}).setdefault(o["m"], []).append((o["t"], o["f"]))
+    return series, events
+
+
+def last_before(samples, times, t):
+    """The last sample at or before t (samples sorted by time), or None."""
+    i = bisect.bisect_right(times, t) - 1
+    return samples[i][1] if i >= 0 else None
+
+
+def interp(times, values, t):
+    i = bisect.bisect_right(times, t)
+    if i == 0 or i >= len(times):
+        return None
+    t0, t1 = times[i - 1], times[i]
+    if t1 - t0 > 2.0:      # a gap in the telemetry: no position
+        return None
+    w = (t - t0) / (t1 - t0) if t1 > t0 else 0.0
+    return values[i - 1] + w * (values[i] - values[i - 1])
+
+
+def regular_times(received, period, window=41):
+    """The times at which an aircraft sent a periodic message, from the times the relay received
+    them. The aircraft sends it every `period` s of its simulated time; reception adds a delay (UDP,
+    the relay's loop, several frames in one datagram) of up to a few tenths of a simulated second
+    at time factor 10, which would put a 13 m/s aircraft metres off its place on the circle. Each
+    message gets the slot of the period grid nearest to its reception (never an earlier one than the
+    previous message's), the grid's offset being the running median of the recent receptions'
+    offsets. (Counting messages instead is thrown off for good by one lost or extra message; NPS
+    sends in bursts, every 0.4 s of simulated time at time factor 10, and catches up after a stall.)"""
+    out = []
+    recent = []
+    last = None
+    for t in received:
+        offset = sorted(recent)[len(recent) // 2] if recent else t
+        k = int(round((t - offset) / period))
+        if last is not None and k < last:
+            k = last
+        last = k
+        out.append(offset + k * period)
+        recent.append(t - k * period)
+        if len(recent) > window:
+            recent.pop(0)
+    return out
+
+
+def export(args):
+    af = airframe_params(args.airframe)
+    ground = flight_plan_ground_alt(args.flight_plan)
+    series, events = read_record(args.record)
+    ev = {e["event"]: e for e in events}
+    if "formation_switch" not in ev:
+        raise FlightError("%s: the relay never switched to the formation (no formation_switch event)" % args.record)
+    start, sw = ev["start"], ev["formation_switch"]
+    stats = ev.get("stats", {})
+    blocks = start["blocks"]
+    ids = sw["ids"]
+    topology = sw["topology"]
+    angles = sw["angles_ddeg"]
+    t_sw = sw["t"]
+    fblock = blocks.index(args.formation_block)
+    s = 1.0 if af["S"] >= 0 else -1.0
+    for i in ids:
+        if i not in series and str(i) not in series:
+            raise FlightError("no telemetry from aircraft %d" % i)
+    ser = {i: series.get(i) or series.get(str(i)) for i in ids}
+
+    # the formation centre: GVF p[0], p[1] while flying the formation block
+    centres = []
+    for i in ids:
+        g = [(t, f) for t, f in ser[i].get("GVF", []) if t >= t_sw + 2.0]
+        if not g:
+            raise FlightError("aircraft %d sent no GVF telemetry in the formation" % i)
+        centres.append((g[0][1]["p"][0], g[0][1]["p"][1]))
+    cx, cy = centres[0]
+    if any(math.hypot(x - cx, y - cy) > 0.5 for x, y in centres):
+        raise FlightError("the aircraft fly around different centres: %s" % centres)
+
+    nav = {}
+    for i in ids:
+        n = ser[i].get("NAVIGATION", [])
+        nav[i] = (regular_times([t for t, _ in n], args.nav_period),
+                  [f["pos_x"] - cx for _, f in n], [f["pos_y"] - cy for _, f in n],
+                  [f["cur_block"] for _, f in n])
+    t_end = min(nav[i][0][-1] for i in ids)
+    duration = min(args.duration, t_end - t_sw) if args.duration else t_end - t_sw
+    if duration < 60:
+        raise FlightError("only %.0f s recorded after the formation switch" % duration)
+    dt = 1.0 / args.hz
+    edges = []
+    for k in range(len(angles)):
+        tail = next(r for r in range(len(ids)) if topology[r][k] == 1)
+        head = next(r for r in range(len(ids)) if topology[r][k] == -1)
+        edges.append((tail, head, math.radians(angles[k] / 10.0)))
+
+    def lookup(i, m, after):
+        smp = [(t, f) for t, f in ser[i].get(m, []) if t >= after]
+        return smp, [t for t, _ in smp]
+
+    gvf = {i: lookup(i, "GVF", t_sw) for i in ids}
+    des = {i: lookup(i, "DESIRED", t_sw - 5) for i in ids}
+    dcf = {i: lookup(i, "DCF", t_sw) for i in ids}
+    timeout = af["TIMEOUT"]
+
+    head = ["t_s"]
+    for i in ids:
+        head += ["east_%d_m" % i, "north_%d_m" % i, "distance_%d_m" % i, "radius_cmd_%d_m" % i, "roll_%d_deg" % i]
+    for k, (a, b, _) in enumerate(edges):
+        head.append("e%d_%d_%d_deg" % (k + 1, ids[a], ids[b]))
+    for k, (a, b, _) in enumerate(edges):
+        head.append("onboard_e%d_%d_%d_deg" % (k + 1, ids[a], ids[b]))
+    head.append("error_norm_deg")
+    head += ["fresh_%d" % i for i in ids]
+    rows = []
+    n_steps = int(math.floor(duration / dt + 1e-9)) + 1
+    for step in range(n_steps):
+        t = t_sw + step * dt
+        pos = {}
+        for i in ids:
+            ts, xs, ys, _ = nav[i]
+            x, y = interp(ts, xs, t), interp(ts, ys, t)
+            if x is None or y is None:
+                pos = None
+                break
+            pos[i] = (x, y)
+        if pos is None:
+            continue
+        row = ["%.2f" % (step * dt)]
+        for i in ids:
+            x, y = pos[i]
+            g = last_before(*gvf[i], t)
+            r = g["p"][2] if g else af["RADIUS"]
+            d = last_before(*des[i], t)
+            roll = math.degrees(d["roll"]) if d else 0.0
+            row += ["%.2f" % x, "%.2f" % y, "%.2f" % math.hypot(x, y), "%.2f" % r, "%.2f" % roll]
+        phase = {i: math.atan2(pos[i][1], pos[i][0]) for i in ids}
+        errs = []
+        for a, b, ang in edges:
+            errs.append(math.degrees(wrap(wrap(phase[ids[a]] - phase[ids[b]]) - s * ang)))
+        row += ["%.3f" % e for e in errs]
+        for a, b, _ in edges:
+            m = last_before(*dcf[ids[a]], t)
+            val = ""
+            if m:
+                tab, er = m["table"], m["errors"]
+                for slot in range(len(er)):
+                    if tab[4 * slot] == ids[b] and tab[4 * slot + 3] <= timeout:
+                        val = "%.3f" % (er[slot] / 10.0)
+            row.append(val)
+        row.append("%.3f" % math.sqrt(sum(e * e for e in errs)))
+        for i in ids:
+            m = last_before(*dcf[i], t)
+            fresh = 0
+            if m:
+                tab = m["table"]
+                fresh = sum(1 for slot in range(len(tab) // 4)
+                            if tab[4 * slot] > 0 and tab[4 * slot + 3] <= timeout)
+            row.append(str(fresh))
+        rows.append(row)
+    os.makedirs(args.out, exist_ok=True)
+    with open(os.path.join(args.out, "timeseries.csv"), "w") as f:
+        f.write(",".join(head) + "\n")
+        for r in rows:
+            f.write(",".join(r) + "\n")
+
+    # what the CSV does not carry
+    per = {}
+    speeds = []
+    for i in ids:
+        n = ser[i]["NAVIGATION"]
+        seen = []
+        for _, fl in n:
+            if not seen or seen[-1] != fl["cur_block"]:
+                seen.append(fl["cur_block"])
+        # the first NAVIGATION in the formation block after the switch, and any later one elsewhere
+        k0 = next((k for k, (t, fl) in enumerate(n) if t >= t_sw and fl["cur_block"] == fblock), None)
+        entry = n[k0][0] - t_sw if k0 is not None else None
+        left = [] if k0 is None else [round(t - t_sw, 1) for t, fl in n[k0 + 1:]
+                                      if t <= t_sw + duration and fl["cur_block"] != fblock]
+        gps = [(t, fl) for t, fl in ser[i].get("GPS", []) if t_sw <= t <= t_sw + duration]
+        sp = [fl["speed"] / 100.0 for _, fl in gps]
+        speeds += sp
+        alt = [fl["alt"] / 1000.0 - ground for _, fl in gps]
+        roll_all = [abs(math.degrees(fl["roll"])) for t, fl in ser[i].get("DESIRED", [])]
+        roll_form = [abs(math.degrees(fl["roll"])) for t, fl in ser[i].get("DESIRED", [])
+                     if t_sw <= t <= t_sw + duration]
+        n_form = sum(1 for t, _ in n if t_sw <= t <= t_sw + duration)
+        # NAVIGATION comes every 0.5 s of the aircraft's simulated time: its count over the window
+        # against the relay's clock tells whether NPS kept the time factor
+        pacing = n_form * 0.5 / duration
+        radii = [fl["p"][2] for t, fl in ser[i].get("GVF", []) if t_sw + 2 <= t <= t_sw + duration]
+        per[str(i)] = {
+            "blocks_seen": [blocks[b] if b < len(blocks) else str(b) for b in seen],
+            "formation_entry_s": entry,
+            "left_formation_at_s": left[:20],
+            "left_formation_samples": len(left),
+            "altitude_above_ground_m": {"mean": round(statistics.mean(alt), 2), "min": round(min(alt), 2),
+                                        "max": round(max(alt), 2)} if alt else None,
+            "ground_speed_mps": {"mean": round(statistics.mean(sp), 3), "min": min(sp), "max": max(sp)} if sp else None,
+            "roll_setpoint_max_deg": round(max(roll_all), 2) if roll_all else None,
+            "roll_setpoint_max_in_formation_deg": round(max(roll_form), 2) if roll_form else None,
+            "radius_command_m": {"min": round(min(radii), 2), "max": round(max(radii), 2)} if radii else None,
+            "pacing": round(pacing, 4),
+        }
+    speed = statistics.mean(speeds) if speeds else af["NOMINAL_AIRSPEED"]
+    info = stats.get("info_msgs", [])
+    flight = {
+        "ids": ids, "time_factor": start.get("time_factor"), "formation_switch_s": t_sw,
+        "duration_s": duration, "center_m": [cx, cy], "ground_alt_m": ground,
+        "predict_phase": args.predict_phase, "airframe": af, "aircraft": per,
+        "mean_ground_speed_mps": round(speed, 3),
+        "info_msgs": info, "refusals": [m for m in info if "refused" in m.get("msg", "")],
+        "relay": {k: stats.get(k) for k in ("theta_frames_heard", "link", "pings", "bad_frames",
+                                             "unknown_frames", "registration_tries", "theta_per_link",
+                                             "block_requests")},
+        "link": {"loss": sw.get("loss"), "latency_ms": sw.get("latency_ms"), "jitter_ms": sw.get("jitter_ms"),
+                 "blackouts_s": sw.get("blackouts")},
+    }
+    with open(os.path.join(args.out, "flight.json"), "w") as f:
+        json.dump(flight, f, indent=2)
+        f.write("\n")
+
+    # the same flight for dcf-sim: start where the aircraft were at the switch
+    first = rows[0]
+    positions, headings = [], []
+    for i in ids:
+        ts, xs, ys, _ = nav[i]
+        x0, y0 = interp(ts, xs, t_sw), interp(ts, ys, t_sw)
+        x1, y1 = interp(ts, xs, t_sw + 1.0), interp(ts, ys, t_sw + 1.0)
+        positions.append([round(x0, 2), round(y0, 2)])
+        headings.append(round(math.degrees(math.atan2(x1 - x0, y1 - y0)) % 360.0, 2))
+    del first
+    bl = ", ".join("[%.1f, %.1f]" % (a, b) for a, b in (sw.get("blackouts") or []))
+    toml = """# The NPS formation flight of dcf_relay.py (%s) as a dcf-sim scenario: same radius, gain,
+# gains, roll limit, measured ground speed, phase rate (DCF_BROADTIME), loss, latency and blackouts,
+# starting where the NPS aircraft were at the formation switch (positions relative to the centre).
+name = "%s"
+duration_s = %.1f
+seed = %d
+navigation_hz = 20.0
+record_hz = %.1f
+
+[aircraft]
+ids = [%s]
+airspeed_mps = %.3f
+roll_time_constant_s = 0.5
+
+[start]
+mode = "positions"
+positions_m = [%s]
+headings_deg = [%s]
+
+[circle]
+center_m = [0.0, 0.0]
+radius_m = %.1f
+direction = "%s"
+
+[gains]
+k = %.3f
+ke = %.3f
+kn = %.3f
+roll_max_rad = %.4f
+timeout_ms = %d
+max_neighbors = %d
+predict_phase = %s
+
+[formation]
+topology = [%s]
+desired_angles_ddeg = [%s]
+
+[link]
+rate_hz = %.3f
+loss = %.3f
+latency_ms = %.1f
+jitter_ms = %.1f
+blackouts_s = [%s]
+""" % (os.path.basename(args.record), args.name, math.floor(duration * 10) / 10, args.seed, args.hz,
+       ", ".join(str(i) for i in ids), speed,
+       ", ".join("[%.2f, %.2f]" % tuple(p) for p in positions), ", ".join("%.2f" % h for h in headings),
+       af["RADIUS"], "clockwise" if s > 0 else "counter_clockwise",
+       af["GAIN_K"], af["KE"], af["KN"], math.radians(af["ROLL_MAX_SETPOINT"]), int(af["TIMEOUT"]),
+       int(af["MAX_NEIGHBORS"]), "true" if args.predict_phase else "false",
+       ", ".join("[%s]" % ", ".join(str(int(v)) for v in r) for r in topology),
+       ", ".join(str(a) for a in angles),
+       1000.0 / af["BROADTIME"], sw.get("loss") or 0.0, sw.get("latency_ms") or 0.0,
+       sw.get("jitter_ms") or 0.0, bl)
+    with open(os.path.join(args.out, "scenario.toml"), "w") as f:
+        f.write(toml)
+    print("dcf_flight: %s: %d samples over %.0f s after the switch, centre (%.1f, %.1f), %.2f m/s"
+          % (args.out, len(rows), duration, cx, cy, speed))
+    return 0
+
+
+# ------------------------------------------------------------------------------------ check
+
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def max_error_after(csv_path, t_from):
+    """Largest |edge error| from t_from to the end, from a timeseries.csv."""
+    worst = 0.0
+    with open(csv_path) as f:
+        head = f.readline().strip().split(",")
+        cols = [k for k, h in enumerate(head) if h.startswith("e") and h.endswith("_deg") and h[1].isdigit()]
+        for line in f:
+            v = line.strip().split(",")
+            if float(v[0]) >= t_from:
+                worst = max(worst, max(abs(float(v[k])) for k in cols))
+    return worst
+
+
+def smoothed_settle_time(csv_path, band_deg, dwell_s, window_s=5.0):
+    """Start of the final stretch, lasting at least dwell_s to the end, in which every edge error
+    averaged over a centred window_s window stays within +-band_deg; None if there is none.
+
+    The settle-time comparison with dcf-sim uses this: NPS telemetry reaches the recorder in bursts,
+    and an aircraft's position stamped a few hundred ms off its true time puts samples several
+    degrees off, which at the 10 degree threshold moves the raw settle time by tens of seconds. A 5 s
+    window (an eighth of a lap) removes that sampling jitter and keeps the convergence itself."""
+    times, rows = [], []
+    with open(csv_path) as f:
+        head = f.readline().strip().split(",")
+        cols = [k for k, h in enumerate(head) if h.startswith("e") and h.endswith("_deg") and h[1].isdigit()]
+        for line in f:
+            v = line.strip().split(",")
+            times.append(float(v[0]))
+            rows.append([float(v[k]) for k in cols])
+    if not times:
+        return None
+    half = window_s / 2.0
+    inside = []
+    lo = hi = 0
+    sums = [0.0] * len(cols)
+    for i, t in enumerate(times):
+        while hi < len(times) and times[hi] <= t + half:
+            sums = [a + b for a, b in zip(sums, rows[hi])]
+            hi += 1
+        while times[lo] < t - half:
+            sums = [a - b for a, b in zip(sums, rows[lo])]
+            lo += 1
+        n = hi - lo
+        inside.append(all(abs(x / n) <= band_deg for x in sums))
+    start = None
+    for i in range(len(times) - 1, -1, -1):
+        if not inside[i]:
+            break
+        start = times[i]
+    if start is None or times[-1] - start < dwell_s:
+        return None
+    return start
+
+
+def check(args):
+    failures = []
+    lines = []
+
+    def verdict(ok, what):
+        lines.append("dcf_flight: %-4s %s" % ("ok" if ok else "FAIL", what))
+        if not ok:
+            failures.append(what)
+
+    nps = load_json(os.path.join(args.nps, "summary.json"))
+    flight = load_json(os.path.join(args.nps, "flight.json"))
+    sim = load_json(os.path.join(args.sim, "summary.json"))
+    band = nps["band_deg"]
+    for i, a in flight["aircraft"].items():
+        verdict(a["formation_entry_s"] is not None and a["formation_entry_s"] < 10 and a["left_formation_samples"] == 0,
+                "aircraft %s entered the formation block %.1f s after the switch and stayed in it"
+                % (i, a["formation_entry_s"] if a["formation_entry_s"] is not None else float("nan")))
+    settled = nps["settle_status"] == "settled"
+    ts = nps["settle_time_s"]
+    after = max_error_after(os.path.join(args.nps, "timeseries.csv"), ts) if settled else float("nan")
+    verdict(settled and after <= band,
+            "inter-vehicle errors settled within +-%g deg at %s s and stayed (max %.2f deg after, final %s)"
+            % (band, "%.1f" % ts if ts is not None else "never", after,
+               ", ".join("%.2f" % e for e in nps["final_errors_deg"])))
+    verdict(bool(nps["confinement_held"]),
+            "confinement: max %.1f m (ac %s at %.1f s) inside the %.1f m disc, each from its entry"
+            % (nps["max_distance_m"] if nps["max_distance_m"] is not None else float("nan"),
+               nps["max_distance_aircraft"], nps["max_distance_time_s"] or float("nan"),
+               nps["confinement_radius_m"]))
+    limit = flight["airframe"]["ROLL_MAX_SETPOINT"]
+    worst = max(a["roll_setpoint_max_deg"] for a in flight["aircraft"].values())
+    verdict(worst <= limit + 0.05, "roll set points within +-%g deg (max %.2f deg over the flight)" % (limit, worst))
+    verdict(not flight["refusals"], "no INFO_MSG refusal (%d INFO_MSG in all)" % len(flight["info_msgs"]))
+    pace = [a["pacing"] for a in flight["aircraft"].values()]
+    verdict(all(abs(p - 1.0) <= 0.02 for p in pace),
+            "NPS kept the time factor: simulated/relay time %s" % ", ".join("%.3f" % p for p in pace))
+    # against dcf-sim's flight of the same formation: settle times of the 5 s averaged errors (see
+    # smoothed_settle_time; the raw errors are judged above)
+    dwell = nps.get("settle_dwell_s", 60.0)
+    tsm = smoothed_settle_time(os.path.join(args.nps, "timeseries.csv"), band, dwell)
+    tsm_sim = smoothed_settle_time(os.path.join(args.sim, "timeseries.csv"), band, dwell)
+    lo, hi = args.settle_band
+    ok = tsm is not None and tsm_sim is not None and tsm_sim > 0 and lo <= tsm / tsm_sim <= hi
+    verdict(ok, "settle time of the 5 s averaged errors %s s against dcf-sim's %s s: ratio %s, band [%g, %g]"
+            " (raw: %s s against %s s)"
+            % ("%.1f" % tsm if tsm is not None else "never", "%.1f" % tsm_sim if tsm_sim is not None else "never",
+               "%.2f" % (tsm / tsm_sim) if tsm and tsm_sim else "n.a.", lo, hi,
+               "%.1f" % ts if ts is not None else "never",
+               "%.1f" % sim["settle_time_s"] if sim["settle_time_s"] is not None else "never"))
+    m, ms = nps["measured_rate_per_s"], sim["measured_rate_per_s"]
+    lo, hi = args.rate_band
+    ok = m is not None and ms is not None and lo <= m / ms <= hi
+    verdict(ok, "decay rate %s 1/s against dcf-sim's %s 1/s (predicted k v lambda / r^2 = %.4f): ratio %s, band [%g, %g]"
+            % ("%.4f" % m if m is not None else "none", "%.4f" % ms if ms is not None else "none",
+               nps["predicted_rate_per_s"], "%.2f" % (m / ms) if m and ms else "n.a.", lo, hi))
+    for line in lines:
+        print(line)
+    if failures:
+        print("dcf_flight: %s: %d check(s) failed" % (args.nps, len(failures)), file=sys.stderr)
+        return 1
+    return 0
+
+
+def band(text):
+    try:
+        lo, hi = (float(x) for x in text.split(":"))
+    except ValueError:
+        raise argparse.ArgumentTypeError("expected LOW:HIGH")
+    if not 0 < lo <= hi:
+        raise argparse.ArgumentTypeError("expected 0 < LOW <= HIGH")
+    return lo, hi
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = p.add_subparsers(dest="cmd", required=True)
+    e = sub.add_parser("export", help="recording -> timeseries.csv, scenario.toml, flight.json")
+    e.add_argument("--record", required=True, help="dcf_relay.py --record file")
+    e.add_argument("--airframe", required=True, help="the aircraft's airframe XML (DCF section, roll limit)")
+    e.add_argument("--flight-plan", required=True, help="the flight plan XML (ground_alt)")
+    e.add_argument("--formation-block", default="DCF formation")
+    e.add_argument("--predict-phase", type=int, choices=(0, 1), default=1)
+    e.add_argument("--duration", type=float, default=0.0, help="seconds after the switch to keep (default all)")
+    e.add_argument("--nav-period", type=float, default=0.5, help="NAVIGATION period of the telemetry (s)")
+    e.add_argument("--hz", type=float, default=2.0, help="rate of the CSV (default 2: the telemetry's)")
+    e.add_argument("--name", default="nps", help="scenario name")
+    e.add_argument("--seed", type=int, default=1, help="seed of the dcf-sim scenario")
+    e.add_argument("--out", required=True)
+    c = sub.add_parser("check", help="assert a flight's properties against dcf-sim's flight")
+    c.add_argument("--nps", required=True, help="folder with summary.json (dcf-sim analyze), flight.json, timeseries.csv")
+    c.add_argument("--sim", required=True, help="folder with dcf-sim's summary.json of scenario.toml")
+    c.add_argument("--settle-band", type=band, default=(0.5, 2.0), metavar="LOW:HIGH",
+                   help="allowed ratio of the settle times, NPS / dcf-sim")
+    c.add_argument("--rate-band", type=band, default=(0.5, 2.0), metavar="LOW:HIGH",
+                   help="allowed ratio of the measured decay rates, NPS / dcf-sim")
+    args = p.parse_args(argv)
+    try:
+        return export(args) if args.cmd == "export" else check(args)
+    except (FlightError, OSError, KeyError, ValueError) as err:
+        print("dcf_flight: error: %s" % err, file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,222 @@
+#!/usr/bin/env python3
+"""Tests of the relay and the flight tools (python3 -m unittest in this folder, or run this file).
+They need no Paparazzi tree: a small messages.xml and fake aircraft on local UDP ports stand in.
+SPDX-License-Identifier: MIT OR Apache-2.0"""
+
+import json
+import math
+import os
+import socket
+import sys
+import tempfile
+import threading
+import time
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import dcf_flight  # noqa: E402
+import dcf_relay  # noqa: E402
+from pprz_frames import Messages, pack_frame, split_frames  # noqa: E402
+
+MESSAGES = """<protocol>
+ <msg_class name="telemetry" id="1">
+  <message name="NAVIGATION" id="10">
+   <field name="cur_block" type="uint8"/><field name="cur_stage" type="uint8"/>
+   <field name="pos_x" type="float"/><field name="pos_y" type="float"/>
+  </message>
+  <message name="DCF" id="40"><field name="table" type="int16[]"/><field name="errors" type="int16[]"/></message>
+  <message name="INFO_MSG" id="215"><field name="msg" type="char[]"/></message>
+  <message name="DCF_THETA" id="254"><field name="theta" type="float"/></message>
+ </msg_class>
+ <msg_class name="datalink" id="2">
+  <message name="BLOCK" id="5"><field name="block_id" type="uint8"/><field name="ac_id" type="uint8"/></message>
+  <message name="PING" id="8"/>
+  <message name="DCF_REG_TABLE" id="158">
+   <field name="ac_id" type="uint8"/><field name="nei_id" type="uint8"/><field name="desired_sigma" type="int16"/>
+  </message>
+ </msg_class>
+</protocol>
+"""
+
+FORMATION = {"ids": [1, 2, 3], "topology": [[1, 0], [-1, 1], [0, -1]], "desired_intervehicle_angles": [900, -450]}
+
+
+def free_port():
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+class Files(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.mkdtemp()
+        self.messages_path = os.path.join(self.dir, "messages.xml")
+        with open(self.messages_path, "w") as f:
+            f.write(MESSAGES)
+        self.formation_path = os.path.join(self.dir, "formation.json")
+        with open(self.formation_path, "w") as f:
+            json.dump(FORMATION, f)
+        self.messages = Messages(self.messages_path)
+
+
+class FramesTest(Files):
+    def test_a_frame_round_trips_and_a_bad_checksum_is_dropped(self):
+        msg = self.messages.get("telemetry", "DCF")
+        payload = msg.encode(table=[22, 150, -900, 40], errors=[-37])
+        frame = pack_frame(21, 0, 1, 40, payload)
+        self.assertEqual(frame[0], 0x99)
+        self.assertEqual(frame[1], len(frame))
+        theta = self.messages.frame("telemetry", "DCF_THETA", 21, 22, theta=1.25)
+        frames, bad = split_frames(b"\x00junk" + frame + theta)
+        self.assertEqual(bad, 0)
+        self.assertEqual([(f.sender, f.receiver, f.msg_id) for f in frames], [(21, 0, 40), (21, 22, 254)])
+        self.assertEqual(msg.decode(frames[0].payload), {"table": [22, 150, -900, 40], "errors": [-37]})
+        self.assertAlmostEqual(self.messages.lookup(frames[1]).decode(frames[1].payload)["theta"], 1.25)
+        broken = bytearray(frame)
+        broken[7] ^= 0xFF
+        frames, bad = split_frames(bytes(broken))
+        self.assertEqual((frames, bad), ([], 1))
+
+    def test_text_and_short_payloads(self):
+        info = self.messages.get("telemetry", "INFO_MSG")
+        self.assertEqual(info.decode(info.encode(msg="gvf_dcf: refused")), {"msg": "gvf_dcf: refused"})
+        with self.assertRaises(ValueError):
+            self.messages.get("telemetry", "NAVIGATION").decode(b"\x01\x02\x03")
+
+
+class GroundScriptTest(Files):
+    def test_registrations_are_those_of_dcfinittables(self):
+        ids, topo, angles = dcf_relay.load_formation(self.formation_path, [21, 22, 23])
+        self.assertEqual(ids, [21, 22, 23])   # mapped in --aircraft order
+        regs = dcf_relay.registrations(ids, topo, angles)
+        self.assertEqual(regs[:3], [(21, 0, 0), (22, 0, 0), (23, 0, 0)])
+        self.assertEqual(regs[3:], [(21, 22, 900), (22, 21, -900), (22, 23, -450), (23, 22, 450)])
+        self.assertEqual(dcf_relay.neighbours(ids, topo), {21: {22}, 22: {21, 23}, 23: {22}})
+        ids, _, _ = dcf_relay.load_formation(self.formation_path, [7, 8, 9], {1: 9, 2: 8, 3: 7})
+        self.assertEqual(ids, [9, 8, 7])
+
+    def test_bad_formations_are_refused(self):
+        bad = dict(FORMATION, topology=[[1, 0], [1, 1], [0, -1]])
+        with open(self.formation_path, "w") as f:
+            json.dump(bad, f)
+        with self.assertRaises(dcf_relay.RelayError):
+            dcf_relay.load_formation(self.formation_path, [1, 2, 3])
+        with open(self.formation_path, "w") as f:
+            json.dump(dict(FORMATION, desired_intervehicle_angles=[900]), f)
+        with self.assertRaises(dcf_relay.RelayError):
+            dcf_relay.load_formation(self.formation_path, [1, 2, 3])
+
+    def test_block_names_from_xml_and_header(self):
+        xml = os.path.join(self.dir, "fp.xml")
+        with open(xml, "w") as f:
+            f.write('<flight_plan><blocks><block name="A"/><block name="B c"/></blocks></flight_plan>')
+        self.assertEqual(dcf_relay.block_names(xml), ["A", "B c"])
+        h = os.path.join(self.dir, "flight_plan.h")
+        with open(h, "w") as f:
+            f.write('#define FP_BLOCKS { \\\n "A" , \\\n "B c" , \\\n}\n')
+        self.assertEqual(dcf_relay.block_names(h), ["A", "B c"])
+
+
+class LinkTest(unittest.TestCase):
+    def test_loss_blackout_and_delays(self):
+        link = dcf_relay.Link(loss=0.3, latency_ms=50, jitter_ms=100, blackouts=[(10, 20)], seed=3)
+        fates = [link.fate(5.0) for _ in range(20000)]
+        lost = sum(1 for f in fates if f is None) / len(fates)
+        self.assertAlmostEqual(lost, 0.3, delta=0.02)
+        kept = [f for f in fates if f is not None]
+        self.assertTrue(all(50 <= f <= 150 for f in kept))
+        self.assertTrue(all(link.fate(t) is None for t in (10.0, 15.0, 19.99)))
+        self.assertIsNotNone(dcf_relay.Link().fate(None))
+        late = dcf_relay.Link(late_p=1.0, late_ms=2500)
+        self.assertEqual(late.fate(0.0), 2500)
+        with self.assertRaises(dcf_relay.RelayError):
+            dcf_relay.Link(loss=1.5)
+
+
+class RelayTest(Files):
+    """The relay between fake aircraft: phases go where they are addressed, or to the neighbours."""
+
+    def test_phases_are_delivered_to_their_receiver_or_the_neighbours(self):
+        listen = free_port()
+        socks = {}
+        for ac in (21, 22, 23):
+            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            s.bind(("127.0.0.1", 0))
+            s.settimeout(0.05)
+            socks[ac] = s
+        record = os.path.join(self.dir, "rec.jsonl")
+        args = dcf_relay.parser().parse_args(
+            ["--messages", self.messages_path, "--listen", str(listen), "--formation", self.formation_path,
+             "--time-factor", "10", "--duration", "6", "--max-wall", "20", "--record", record, "--ping-s", "100"]
+            + sum((["--aircraft", "%d:%d" % (ac, s.getsockname()[1])] for ac, s in socks.items()), []))
+        relay = dcf_relay.Relay(args)
+        th = threading.Thread(target=relay.run)
+        th.start()
+        tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        time.sleep(0.1)
+        addressed = self.messages.frame("telemetry", "DCF_THETA", 21, 22, theta=0.5)
+        broadcast = self.messages.frame("telemetry", "DCF_THETA", 22, 0, theta=1.5)
+        nav = self.messages.frame("telemetry", "NAVIGATION", 23, 0, cur_block=4, cur_stage=0, pos_x=1.0, pos_y=2.0)
+        tx.sendto(addressed + nav, ("127.0.0.1", listen))
+        tx.sendto(broadcast, ("127.0.0.1", listen))
+        got = {ac: [] for ac in socks}
+        end = time.time() + 0.5
+        while time.time() < end:
+            for ac, s in socks.items():
+                try:
+                    data = s.recv(4096)
+                except socket.timeout:
+                    continue
+                frames, _ = split_frames(data)
+                got[ac] += [(f.sender, f.receiver, self.messages.lookup(f).name) for f in frames]
+        th.join(5)
+        self.assertFalse(th.is_alive())
+        theta = {ac: [g for g in v if g[2] == "DCF_THETA"] for ac, v in got.items()}
+        self.assertEqual(theta[22], [(21, 22, "DCF_THETA")])                 # addressed: 22 only
+        self.assertEqual(theta[21], [(22, 0, "DCF_THETA")])                  # broadcast: 22's neighbours
+        self.assertEqual(theta[23], [(22, 0, "DCF_THETA")])
+        with open(record) as f:
+            lines = [json.loads(x) for x in f]
+        navs = [x for x in lines if x.get("m") == "NAVIGATION"]
+        self.assertEqual(navs[0]["ac"], 23)
+        self.assertAlmostEqual(navs[0]["f"]["pos_y"], 2.0)
+        stats = [x for x in lines if x.get("event") == "stats"][0]
+        self.assertEqual(stats["theta_frames_heard"], 2)
+        self.assertEqual(stats["link"]["delivered"], 3)
+
+
+class FlightToolsTest(unittest.TestCase):
+    def test_wrap_and_interpolation(self):
+        self.assertAlmostEqual(dcf_flight.wrap(3 * math.pi / 2), -math.pi / 2)
+        self.assertAlmostEqual(dcf_flight.wrap(math.pi), math.pi)
+        self.assertAlmostEqual(dcf_flight.interp([0, 1], [0, 10], 0.25), 2.5)
+        self.assertIsNone(dcf_flight.interp([0, 5], [0, 10], 1.0))   # a telemetry gap
+        self.assertIsNone(dcf_flight.interp([0, 1], [0, 10], 2.0))
+
+    def test_periodic_messages_get_their_sending_times_back(self):
+        import random
+        rng = random.Random(1)
+        sent = [3.0 + 0.5 * k for k in range(400)]
+        # delays up to 0.3 s, a few of 0.6 s, two frames of one datagram at the same time
+        got = [t + rng.uniform(0.0, 0.3) + (0.6 if k % 97 == 5 else 0.0) for k, t in enumerate(sent)]
+        got[200] = got[201]
+        del got[300:303]   # three messages lost
+        del sent[300:303]
+        times = dcf_flight.regular_times(got, 0.5)
+        med = sorted(a - b for a, b in zip(times, sent))[len(sent) // 2]
+        placed = sum(1 for a, b in zip(times, sent) if abs(a - b - med) < 0.06)
+        self.assertGreater(placed, 0.95 * len(sent))          # a 0.6 s late one may take the next slot
+        self.assertTrue(all(b >= a for a, b in zip(times, times[1:])))
+        raw = [abs(a - b - 0.15) < 0.06 for a, b in zip(got, sent)]
+        self.assertLess(sum(raw), 0.5 * len(sent))            # reception times alone are far worse
+
+    def test_airframe_parameters(self):
+        here = os.path.dirname(os.path.abspath(__file__))
+        af = dcf_flight.airframe_params(os.path.join(here, "..", "conf", "airframes", "gvf_dcf", "gvf_dcf_apogee.xml"))
+        self.assertEqual((af["RADIUS"], af["GAIN_K"], af["ROLL_MAX_SETPOINT"], af["BROADTIME"]), (80.0, 10.0, 35.0, 200.0))
+
+
+if __name__ == "__main__":
+    unittest.main()
