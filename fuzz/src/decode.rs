@@ -1,0 +1,687 @@
+//! Inputs and their decoding: arbitrary bytes to sequences of C-ABI calls ([`decode_ops`]).
+
+use super::*;
+
+/// Interesting floats: non-finite, signed zeros, subnormals, extremes and the documented limits.
+pub const SPECIAL_FLOATS: [f32; 34] = [
+    f32::NAN,
+    f32::INFINITY,
+    f32::NEG_INFINITY,
+    0.0,
+    -0.0,
+    1.0e-45, // smallest subnormal
+    -1.0e-45,
+    1.1754942e-38, // largest subnormal
+    f32::MIN_POSITIVE,
+    f32::MAX,
+    f32::MIN,
+    1.0e30,
+    1.0,
+    -1.0,
+    0.99999994,
+    1.0e-6,
+    9.9999994e-7,
+    PI,
+    std::f32::consts::FRAC_PI_2,
+    1.570_796_5,
+    -PI,
+    std::f32::consts::TAU,
+    1.5,
+    1.5000001,
+    0.7,
+    80.0,
+    10.0,
+    100.0,
+    100.00001,
+    1000.0,
+    1000.0001,
+    10000.0,
+    100000.0,
+    100000.01,
+];
+
+/// A float argument: any bit pattern, a special value, or a value of a flyable magnitude.
+#[derive(Clone, Copy, Debug)]
+pub struct F(pub f32);
+
+impl PartialEq for F {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.to_bits() == other.0.to_bits()
+    }
+}
+
+impl<'a> Arbitrary<'a> for F {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(F(match tag {
+            0..=31 => f32::from_bits(u.arbitrary()?),
+            32..=63 => SPECIAL_FLOATS[usize::from(u.arbitrary::<u8>()?) % SPECIAL_FLOATS.len()],
+            64..=159 => f32::from(u.arbitrary::<i16>()?) * 0.01,
+            160..=223 => f32::from(u.arbitrary::<i16>()?),
+            224..=255 => u.arbitrary::<i32>()? as f32,
+        }))
+    }
+}
+
+/// An aircraft id: a small one (0..=9, so that registrations and phases meet), this aircraft's own
+/// id, or any byte.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Id {
+    /// `n % 10`.
+    Small(u8),
+    /// The id the state was initialised with (1 before any `init`).
+    Own,
+    /// Any byte.
+    Raw(u8),
+}
+
+impl<'a> Arbitrary<'a> for Id {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(match tag {
+            0..=0x7F => Id::Small(tag % 10),
+            0x80..=0xBF => Id::Own,
+            _ => Id::Raw(u.arbitrary()?),
+        })
+    }
+}
+
+/// A time argument, relative to the harness's clock (which starts at 0 and may wrap).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Time {
+    /// The clock as it is.
+    Same,
+    /// Advance the clock, then use it.
+    Advance(u16),
+    /// The clock minus this, without moving it (a delayed or reordered message).
+    Back(u16),
+    /// Set the clock.
+    Set(u32),
+    /// Set the clock this far before the wrap (`u32::MAX - n`).
+    NearWrap(u16),
+}
+
+impl<'a> Arbitrary<'a> for Time {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(match tag % 5 {
+            0 => Time::Same,
+            1 => Time::Advance(u.arbitrary()?),
+            2 => Time::Back(u.arbitrary()?),
+            3 => Time::Set(u.arbitrary()?),
+            _ => Time::NearWrap(u.arbitrary()?),
+        })
+    }
+}
+
+/// How a pointer argument is passed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Ptr {
+    /// A valid, aligned pointer.
+    Valid,
+    /// NULL.
+    Null,
+    /// One byte past an aligned buffer.
+    Misaligned,
+}
+
+impl<'a> Arbitrary<'a> for Ptr {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(match tag {
+            0..=0xEF => Ptr::Valid,
+            0xF0..=0xF7 => Ptr::Null,
+            _ => Ptr::Misaligned,
+        })
+    }
+}
+
+/// A direction `s`: mostly `+1` or `-1`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dir(pub i32);
+
+impl<'a> Arbitrary<'a> for Dir {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(Dir(match tag % 4 {
+            0 => 1,
+            1 => -1,
+            2 => 0,
+            _ => u.arbitrary()?,
+        }))
+    }
+}
+
+/// Interesting `u32` values (timeouts, neighbour counts, flags, statuses).
+pub const SPECIAL_U32: [u32; 12] = [
+    0,
+    1,
+    2,
+    8,
+    9,
+    12,
+    13,
+    1500,
+    600_000,
+    600_001,
+    u32::MAX,
+    0x8000_0000,
+];
+
+/// A `u32` argument: a byte, a `u16`, any value or a special one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct U(pub u32);
+
+impl<'a> Arbitrary<'a> for U {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(U(match tag % 4 {
+            0 => u32::from(u.arbitrary::<u8>()?),
+            1 => u32::from(u.arbitrary::<u16>()?),
+            2 => u.arbitrary()?,
+            _ => SPECIAL_U32[usize::from(u.arbitrary::<u8>()?) % SPECIAL_U32.len()],
+        }))
+    }
+}
+
+/// A configuration: the default with some fields replaced (decoded from a `u16` mask whose bit `i`
+/// says that field `i` follows).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConfigIn {
+    /// `radius_m`.
+    pub radius: F,
+    /// `gain_k`.
+    pub k: F,
+    /// `gain_ke`.
+    pub ke: F,
+    /// `gain_kn`.
+    pub kn: F,
+    /// `direction`.
+    pub direction: Dir,
+    /// `roll_max_rad`.
+    pub roll: F,
+    /// `timeout_ms`.
+    pub timeout: U,
+    /// `max_neighbors`.
+    pub max_neighbors: U,
+    /// `predict_phase`.
+    pub predict: U,
+}
+
+fn field<'a, T: Arbitrary<'a>>(
+    u: &mut Unstructured<'a>,
+    mask: u16,
+    bit: u32,
+    default: T,
+) -> Result<T> {
+    if mask & (1 << bit) != 0 {
+        u.arbitrary()
+    } else {
+        Ok(default)
+    }
+}
+
+impl ConfigIn {
+    /// The default configuration (the paper's flight).
+    pub fn default_config() -> Self {
+        let d = Config::default();
+        ConfigIn {
+            radius: F(d.radius_m),
+            k: F(d.gain_k),
+            ke: F(d.gain_ke),
+            kn: F(d.gain_kn),
+            direction: Dir(d.direction),
+            roll: F(d.roll_max_rad),
+            timeout: U(d.timeout_ms),
+            max_neighbors: U(d.max_neighbors),
+            predict: U(d.predict_phase),
+        }
+    }
+
+    /// The C struct.
+    pub fn to_config(&self) -> Config {
+        Config {
+            radius_m: self.radius.0,
+            gain_k: self.k.0,
+            gain_ke: self.ke.0,
+            gain_kn: self.kn.0,
+            direction: self.direction.0,
+            roll_max_rad: self.roll.0,
+            timeout_ms: self.timeout.0,
+            max_neighbors: self.max_neighbors.0,
+            predict_phase: self.predict.0,
+        }
+    }
+
+    /// The mask that says which fields differ from the default (what [`encode`] writes).
+    pub(crate) fn canonical_mask(&self) -> u16 {
+        let d = Self::default_config();
+        let differs = [
+            self.radius != d.radius,
+            self.k != d.k,
+            self.ke != d.ke,
+            self.kn != d.kn,
+            self.direction != d.direction,
+            self.roll != d.roll,
+            self.timeout != d.timeout,
+            self.max_neighbors != d.max_neighbors,
+            self.predict != d.predict,
+        ];
+        differs
+            .iter()
+            .enumerate()
+            .fold(0, |m, (i, &x)| if x { m | (1 << i) } else { m })
+    }
+}
+
+impl<'a> Arbitrary<'a> for ConfigIn {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let d = Self::default_config();
+        let mask: u16 = u.arbitrary()?;
+        Ok(ConfigIn {
+            radius: field(u, mask, 0, d.radius)?,
+            k: field(u, mask, 1, d.k)?,
+            ke: field(u, mask, 2, d.ke)?,
+            kn: field(u, mask, 3, d.kn)?,
+            direction: field(u, mask, 4, d.direction)?,
+            roll: field(u, mask, 5, d.roll)?,
+            timeout: field(u, mask, 6, d.timeout)?,
+            max_neighbors: field(u, mask, 7, d.max_neighbors)?,
+            predict: field(u, mask, 8, d.predict)?,
+        })
+    }
+}
+
+/// Plain GVF gains: the default (ke = kn = 1, s = +1, 0.7 rad) with fields replaced per `mask`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GvfParamsIn {
+    /// `gain_ke`.
+    pub ke: F,
+    /// `gain_kn`.
+    pub kn: F,
+    /// `direction`.
+    pub direction: Dir,
+    /// `roll_max_rad`.
+    pub roll: F,
+}
+
+impl GvfParamsIn {
+    /// ke = kn = 1, clockwise, 0.7 rad.
+    pub const DEFAULT: GvfParamsIn = GvfParamsIn {
+        ke: F(1.0),
+        kn: F(1.0),
+        direction: Dir(1),
+        roll: F(0.7),
+    };
+
+    pub(crate) fn to_params(self) -> GvfParams {
+        GvfParams {
+            gain_ke: self.ke.0,
+            gain_kn: self.kn.0,
+            direction: self.direction.0,
+            roll_max_rad: self.roll.0,
+        }
+    }
+}
+
+impl<'a> Arbitrary<'a> for GvfParamsIn {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let d = Self::DEFAULT;
+        let mask = u16::from(u.arbitrary::<u8>()?);
+        Ok(GvfParamsIn {
+            ke: field(u, mask, 0, d.ke)?,
+            kn: field(u, mask, 1, d.kn)?,
+            direction: field(u, mask, 2, d.direction)?,
+            roll: field(u, mask, 3, d.roll)?,
+        })
+    }
+}
+
+/// An aircraft state estimate.
+#[derive(Clone, Copy, Debug, PartialEq, Arbitrary)]
+pub struct VehicleIn {
+    /// East `[m]`.
+    pub east: F,
+    /// North `[m]`.
+    pub north: F,
+    /// Velocity east `[m/s]`.
+    pub v_east: F,
+    /// Velocity north `[m/s]`.
+    pub v_north: F,
+    /// Pitch `[rad]`.
+    pub pitch: F,
+}
+
+impl VehicleIn {
+    pub(crate) fn to_vehicle(self) -> Vehicle {
+        Vehicle {
+            position_east_m: self.east.0,
+            position_north_m: self.north.0,
+            velocity_east_mps: self.v_east.0,
+            velocity_north_mps: self.v_north.0,
+            pitch_rad: self.pitch.0,
+        }
+    }
+
+    fn floats(&self) -> [f32; 5] {
+        [
+            self.east.0,
+            self.north.0,
+            self.v_east.0,
+            self.v_north.0,
+            self.pitch.0,
+        ]
+    }
+
+    /// Finite, positions within 100 km, velocities within 1000 m/s and the pitch within a
+    /// quarter-turn.
+    pub(crate) fn in_range(&self) -> bool {
+        self.floats().iter().all(|x| x.is_finite())
+            && self.east.0.abs() <= 100_000.0
+            && self.north.0.abs() <= 100_000.0
+            && self.v_east.0.abs() <= 1000.0
+            && self.v_north.0.abs() <= 1000.0
+            && self.pitch.0.abs() <= std::f32::consts::FRAC_PI_2
+    }
+}
+
+/// An ellipse.
+#[derive(Clone, Copy, Debug, PartialEq, Arbitrary)]
+pub struct EllipseIn {
+    /// Centre east `[m]`.
+    pub cx: F,
+    /// Centre north `[m]`.
+    pub cy: F,
+    /// Semi-axis a `[m]`.
+    pub a: F,
+    /// Semi-axis b `[m]`.
+    pub b: F,
+    /// Rotation `[rad]`.
+    pub alpha: F,
+}
+
+/// One C-ABI call and its arguments.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Op {
+    /// `gvf_dcf_init`.
+    Init {
+        /// `state`.
+        state: Ptr,
+        /// `own_id`.
+        own: Id,
+        /// `*config`.
+        config: ConfigIn,
+        /// `config`.
+        config_ptr: Ptr,
+    },
+    /// `gvf_dcf_set_config`.
+    SetConfig {
+        /// `state`.
+        state: Ptr,
+        /// `*config`.
+        config: ConfigIn,
+        /// `config`.
+        config_ptr: Ptr,
+    },
+    /// `gvf_dcf_get_config`.
+    GetConfig {
+        /// `state`.
+        state: Ptr,
+        /// `config_out`.
+        out: Ptr,
+    },
+    /// `gvf_dcf_register_neighbor`.
+    Register {
+        /// `state`.
+        state: Ptr,
+        /// `neighbor_id`.
+        id: Id,
+        /// `sigma_rad`.
+        sigma: F,
+    },
+    /// `gvf_dcf_clear_neighbors`.
+    Clear {
+        /// `state`.
+        state: Ptr,
+    },
+    /// `gvf_dcf_handle_reg_table`.
+    RegTable {
+        /// `state`.
+        state: Ptr,
+        /// `ac_id`.
+        ac: Id,
+        /// `nei_id`.
+        nei: Id,
+        /// `desired_sigma_decideg`.
+        sigma: i16,
+    },
+    /// `gvf_dcf_receive_phase`.
+    Receive {
+        /// `state`.
+        state: Ptr,
+        /// `sender_id`.
+        id: Id,
+        /// `theta_rad`.
+        theta: F,
+        /// `now_ms`.
+        time: Time,
+    },
+    /// `gvf_dcf_step`.
+    Step {
+        /// `state`.
+        state: Ptr,
+        /// `input->vehicle`.
+        vehicle: VehicleIn,
+        /// `input->center_east_m`.
+        cx: F,
+        /// `input->center_north_m`.
+        cy: F,
+        /// `input->now_ms`.
+        time: Time,
+        /// `input`.
+        input_ptr: Ptr,
+        /// `output_out`.
+        out: Ptr,
+    },
+    /// `gvf_dcf_neighbor_count`.
+    Count {
+        /// `state`.
+        state: Ptr,
+        /// `count_out`.
+        out: Ptr,
+    },
+    /// `gvf_dcf_get_neighbor`.
+    GetNeighbor {
+        /// `state`.
+        state: Ptr,
+        /// `index`.
+        index: U,
+        /// `now_ms`.
+        time: Time,
+        /// `info_out`.
+        out: Ptr,
+    },
+    /// `gvf_dcf_gvf_circle`.
+    Circle {
+        /// `*params`.
+        params: GvfParamsIn,
+        /// `params`.
+        params_ptr: Ptr,
+        /// `center_east_m`.
+        cx: F,
+        /// `center_north_m`.
+        cy: F,
+        /// `radius_m`.
+        radius: F,
+        /// `*vehicle`.
+        vehicle: VehicleIn,
+        /// `vehicle`.
+        vehicle_ptr: Ptr,
+        /// `output_out`.
+        out: Ptr,
+    },
+    /// `gvf_dcf_gvf_ellipse`.
+    Ellipse {
+        /// `*params`.
+        params: GvfParamsIn,
+        /// `params`.
+        params_ptr: Ptr,
+        /// `*ellipse`.
+        ellipse: EllipseIn,
+        /// `ellipse`.
+        ellipse_ptr: Ptr,
+        /// `*vehicle`.
+        vehicle: VehicleIn,
+        /// `vehicle`.
+        vehicle_ptr: Ptr,
+        /// `output_out`.
+        out: Ptr,
+    },
+    /// `gvf_dcf_confinement_radius`.
+    Confinement {
+        /// `*config`.
+        config: ConfigIn,
+        /// `config`.
+        config_ptr: Ptr,
+        /// `neighbors`.
+        neighbors: U,
+        /// `radius_out`.
+        out: Ptr,
+    },
+    /// `gvf_dcf_velocity_from_course`.
+    Velocity {
+        /// `speed_mps`.
+        speed: F,
+        /// `course_rad`.
+        course: F,
+        /// `east_out`.
+        east_out: Ptr,
+        /// `north_out`.
+        north_out: Ptr,
+    },
+    /// `gvf_dcf_status_name`.
+    StatusName {
+        /// `status` (as `i32`).
+        status: U,
+    },
+    /// `gvf_dcf_config_default`.
+    ConfigDefault {
+        /// `config_out`.
+        out: Ptr,
+    },
+}
+
+/// Number of [`Op`] kinds (the tag byte is taken modulo this).
+pub const OP_KINDS: u8 = 16;
+
+impl<'a> Arbitrary<'a> for Op {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(match tag % OP_KINDS {
+            0 => Op::Init {
+                state: u.arbitrary()?,
+                own: u.arbitrary()?,
+                config: u.arbitrary()?,
+                config_ptr: u.arbitrary()?,
+            },
+            1 => Op::SetConfig {
+                state: u.arbitrary()?,
+                config: u.arbitrary()?,
+                config_ptr: u.arbitrary()?,
+            },
+            2 => Op::GetConfig {
+                state: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            3 => Op::Register {
+                state: u.arbitrary()?,
+                id: u.arbitrary()?,
+                sigma: u.arbitrary()?,
+            },
+            4 => Op::Clear {
+                state: u.arbitrary()?,
+            },
+            5 => Op::RegTable {
+                state: u.arbitrary()?,
+                ac: u.arbitrary()?,
+                nei: u.arbitrary()?,
+                sigma: u.arbitrary()?,
+            },
+            6 => Op::Receive {
+                state: u.arbitrary()?,
+                id: u.arbitrary()?,
+                theta: u.arbitrary()?,
+                time: u.arbitrary()?,
+            },
+            7 => Op::Step {
+                state: u.arbitrary()?,
+                vehicle: u.arbitrary()?,
+                cx: u.arbitrary()?,
+                cy: u.arbitrary()?,
+                time: u.arbitrary()?,
+                input_ptr: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            8 => Op::Count {
+                state: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            9 => Op::GetNeighbor {
+                state: u.arbitrary()?,
+                index: u.arbitrary()?,
+                time: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            10 => Op::Circle {
+                params: u.arbitrary()?,
+                params_ptr: u.arbitrary()?,
+                cx: u.arbitrary()?,
+                cy: u.arbitrary()?,
+                radius: u.arbitrary()?,
+                vehicle: u.arbitrary()?,
+                vehicle_ptr: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            11 => Op::Ellipse {
+                params: u.arbitrary()?,
+                params_ptr: u.arbitrary()?,
+                ellipse: u.arbitrary()?,
+                ellipse_ptr: u.arbitrary()?,
+                vehicle: u.arbitrary()?,
+                vehicle_ptr: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            12 => Op::Confinement {
+                config: u.arbitrary()?,
+                config_ptr: u.arbitrary()?,
+                neighbors: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            13 => Op::Velocity {
+                speed: u.arbitrary()?,
+                course: u.arbitrary()?,
+                east_out: u.arbitrary()?,
+                north_out: u.arbitrary()?,
+            },
+            14 => Op::StatusName {
+                status: u.arbitrary()?,
+            },
+            _ => Op::ConfigDefault {
+                out: u.arbitrary()?,
+            },
+        })
+    }
+}
+
+/// Decodes a whole input into calls (at most `limit`; the rest of the input is ignored).
+pub fn decode_ops(data: &[u8], limit: usize) -> Vec<Op> {
+    let mut u = Unstructured::new(data);
+    let mut ops = Vec::new();
+    while !u.is_empty() && ops.len() < limit {
+        match Op::arbitrary(&mut u) {
+            Ok(op) => ops.push(op),
+            Err(_) => break,
+        }
+    }
+    ops
+}

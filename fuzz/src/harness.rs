@@ -1,0 +1,1171 @@
+//! The harness: each call made through `gvf_dcf::ffi` exactly as C would, and the contract checked
+//! after it against a shadow model of the state.
+
+use super::*;
+
+/// What the harness knows the state must hold (after a successful `init`).
+#[derive(Clone, Debug)]
+struct Model {
+    own_id: u8,
+    config: Config,
+    /// Registered neighbours in slot order, with the time of their last phase.
+    neighbors: Vec<(u8, Option<u32>)>,
+}
+
+/// An aligned scratch buffer for misaligned pointers (one byte in).
+#[repr(C, align(16))]
+struct Scratch([u8; 512]);
+
+/// The calls' common state: the caller-owned `gvf_dcf_state`, the clock, and the model.
+pub struct Harness {
+    state: State,
+    /// `None` while the state holds bytes the harness did not make through `init` (an uninitialised
+    /// or corrupted state): then only the contract's model-free checks apply.
+    model: Option<Model>,
+    /// `true` when the state is known to be uninitialised (all zero, never passed through `init`).
+    known_uninit: bool,
+    clock: u32,
+    scratch: Box<Scratch>,
+}
+
+fn fail(op: &Op, what: std::fmt::Arguments) -> ! {
+    panic!("contract violated by {op:?}: {what}");
+}
+
+macro_rules! ensure {
+    ($op:expr, $cond:expr, $($fmt:tt)+) => {
+        if !$cond {
+            fail($op, format_args!($($fmt)+));
+        }
+    };
+}
+
+/// The bytes of a plain-data value (every type of the C ABI is `#[repr(C)]` without implicit padding:
+/// the header's `_Static_assert`s on the sizes and tests/c/api_test.c say so).
+fn bytes_of<T>(value: &T) -> &[u8] {
+    // SAFETY: T is one of the ABI's plain-data types, all of whose bytes are initialised.
+    unsafe { std::slice::from_raw_parts((value as *const T).cast::<u8>(), size_of::<T>()) }
+}
+
+/// A value of a plain-data type with every byte set to the sentinel.
+fn sentinel<T>() -> T {
+    let mut v = MaybeUninit::<T>::uninit();
+    // SAFETY: every bit pattern is a valid value of the ABI's plain-data types (u8/u32/i32/f32 fields).
+    unsafe {
+        v.as_mut_ptr().write_bytes(SENTINEL, 1);
+        v.assume_init()
+    }
+}
+
+fn is_sentinel<T>(value: &T) -> bool {
+    bytes_of(value).iter().all(|&b| b == SENTINEL)
+}
+
+const DOCUMENTED: std::ops::RangeInclusive<i32> = GVF_DCF_STATUS_OK..=GVF_DCF_STATUS_EMPTY_SLOT;
+
+fn written(status: i32) -> bool {
+    status == GVF_DCF_STATUS_OK || status == GVF_DCF_STATUS_DEGENERATE
+}
+
+fn in_range(x: f32, lo: f32, hi: f32) -> bool {
+    x >= lo && x <= hi
+}
+
+/// The configuration's fields are finite and inside the ranges the header documents.
+fn config_valid(c: &Config) -> bool {
+    in_range(c.radius_m, 1.0, 10_000.0)
+        && in_range(c.gain_k, 0.0, 1000.0)
+        && in_range(c.gain_ke, 0.0, 100.0)
+        && in_range(c.gain_kn, 0.0, 100.0)
+        && (c.direction == 1 || c.direction == -1)
+        && c.roll_max_rad > 0.0
+        && c.roll_max_rad <= 1.5
+        && c.timeout_ms <= 600_000
+        && c.max_neighbors <= MAX_NEIGHBORS as u32
+        && c.predict_phase <= 1
+}
+
+fn config_finite(c: &Config) -> bool {
+    [c.radius_m, c.gain_k, c.gain_ke, c.gain_kn, c.roll_max_rad]
+        .iter()
+        .all(|x| x.is_finite())
+}
+
+fn config_bits(c: &Config) -> [u32; 9] {
+    [
+        c.radius_m.to_bits(),
+        c.gain_k.to_bits(),
+        c.gain_ke.to_bits(),
+        c.gain_kn.to_bits(),
+        c.direction as u32,
+        c.roll_max_rad.to_bits(),
+        c.timeout_ms,
+        c.max_neighbors,
+        c.predict_phase,
+    ]
+}
+
+/// `r - pi k n` computed in `f64` (the library computes it in `f32`; the checks allow for that).
+fn inner_radius(c: &Config, n: usize) -> f64 {
+    f64::from(c.radius_m) - std::f64::consts::PI * f64::from(c.gain_k) * n as f64
+}
+
+/// Margin for comparisons with the library's `f32` arithmetic on values of magnitude `scale`.
+fn tol(scale: f64) -> f64 {
+    1e-5 * scale.abs().max(1.0)
+}
+
+/// The confinement condition holds for `n` neighbours, clearly (`Some(true)`), clearly not
+/// (`Some(false)`), or too close to call against `f32` rounding (`None`).
+fn confinement(c: &Config, n: usize) -> Option<bool> {
+    let inner = inner_radius(c, n);
+    let t = tol(f64::from(c.radius_m));
+    if inner >= f64::from(MIN_AXIS_M) + t {
+        Some(true)
+    } else if inner < f64::from(MIN_AXIS_M) - t {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+fn gvf_params_valid(p: &GvfParams) -> bool {
+    in_range(p.gain_ke, 0.0, 100.0)
+        && in_range(p.gain_kn, 0.0, 100.0)
+        && (p.direction == 1 || p.direction == -1)
+        && p.roll_max_rad > 0.0
+        && p.roll_max_rad <= 1.5
+}
+
+fn center_valid(x: f32, y: f32) -> bool {
+    x.is_finite() && y.is_finite() && x.abs() <= 100_000.0 && y.abs() <= 100_000.0
+}
+
+fn angle_ok(x: f32) -> bool {
+    // The documented range is (-pi, pi]; -pi itself is the same angle and is accepted here.
+    x.is_finite() && (-PI..=PI).contains(&x)
+}
+
+/// Checks a tracker output: finite, the roll within its limit, the safe command when degenerate.
+fn check_gvf_output(op: &Op, status: i32, out: &GvfOutput, roll_max: f32) {
+    let fields = [
+        out.roll_setpoint_rad,
+        out.error,
+        out.omega_rad_s,
+        out.omega_d_rad_s,
+        out.heading_error,
+        out.n_norm,
+        out.t_norm,
+    ];
+    ensure!(
+        op,
+        fields.iter().all(|x| x.is_finite()),
+        "non-finite output {out:?}"
+    );
+    ensure!(
+        op,
+        out.roll_setpoint_rad.abs() <= roll_max,
+        "roll {} beyond its limit {roll_max}",
+        out.roll_setpoint_rad
+    );
+    ensure!(
+        op,
+        out.n_norm >= 0.0 && out.t_norm >= 0.0,
+        "negative norms {out:?}"
+    );
+    if status == GVF_DCF_STATUS_DEGENERATE {
+        ensure!(
+            op,
+            out.roll_setpoint_rad == 0.0 && out.omega_rad_s == 0.0,
+            "the safe command is wings level: {out:?}"
+        );
+    }
+}
+
+impl Default for Harness {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Harness {
+    /// A harness whose state is all zero, as a C `static gvf_dcf_state` before `gvf_dcf_init`.
+    pub fn new() -> Self {
+        Harness {
+            // SAFETY: all-zero bytes are a valid (uninitialised) gvf_dcf_state.
+            state: unsafe { std::mem::zeroed() },
+            model: None,
+            known_uninit: true,
+            clock: 0,
+            scratch: Box::new(Scratch([SENTINEL; 512])),
+        }
+    }
+
+    /// A harness whose state holds `bytes` (a corrupted or foreign state); with `magic` its first
+    /// four bytes say "initialised", so that the calls get past that check.
+    pub fn with_raw_state(bytes: &[u8], magic: bool) -> Self {
+        let mut h = Self::new();
+        let n = bytes.len().min(size_of::<State>());
+        // SAFETY: any byte pattern is a valid gvf_dcf_state (plain data); n is within it.
+        unsafe {
+            std::ptr::copy_nonoverlapping(
+                bytes.as_ptr(),
+                (&mut h.state as *mut State).cast::<u8>(),
+                n,
+            );
+        }
+        if magic {
+            let tag = 0x4756_4644u32.to_ne_bytes();
+            // SAFETY: the first four bytes of the state are its u32 magic.
+            unsafe {
+                std::ptr::copy_nonoverlapping(
+                    tag.as_ptr(),
+                    (&mut h.state as *mut State).cast::<u8>(),
+                    4,
+                );
+            }
+        }
+        h.known_uninit = false;
+        h
+    }
+
+    /// Runs every call of `data` (at most `limit`).
+    pub fn run_bytes(&mut self, data: &[u8], limit: usize) {
+        for op in decode_ops(data, limit) {
+            self.run(&op);
+        }
+    }
+
+    fn own_id(&self) -> u8 {
+        self.model.as_ref().map_or(1, |m| m.own_id)
+    }
+
+    fn resolve(&self, id: Id) -> u8 {
+        match id {
+            Id::Small(n) => n,
+            Id::Own => self.own_id(),
+            Id::Raw(n) => n,
+        }
+    }
+
+    fn time(&mut self, t: Time) -> u32 {
+        match t {
+            Time::Same => self.clock,
+            Time::Advance(d) => {
+                self.clock = self.clock.wrapping_add(u32::from(d));
+                self.clock
+            }
+            Time::Back(d) => self.clock.wrapping_sub(u32::from(d)),
+            Time::Set(v) => {
+                self.clock = v;
+                v
+            }
+            Time::NearWrap(d) => {
+                self.clock = u32::MAX - u32::from(d);
+                self.clock
+            }
+        }
+    }
+
+    fn state_ptr(&mut self, p: Ptr) -> *mut State {
+        match p {
+            Ptr::Valid => &mut self.state,
+            Ptr::Null => std::ptr::null_mut(),
+            Ptr::Misaligned => self.misaligned(),
+        }
+    }
+
+    fn misaligned<T>(&mut self) -> *mut T {
+        // SAFETY: one byte into a 512-byte buffer; never dereferenced by a correct library.
+        unsafe { self.scratch.0.as_mut_ptr().add(1).cast::<T>() }
+    }
+
+    /// A pointer to `value` (or NULL, or misaligned) as the call takes it.
+    fn arg<T>(&mut self, p: Ptr, value: &mut T) -> *mut T {
+        match p {
+            Ptr::Valid => value,
+            Ptr::Null => std::ptr::null_mut(),
+            Ptr::Misaligned => self.misaligned(),
+        }
+    }
+
+    /// Checks made after every call: the status, the untouched scratch buffer, the NULL rule, and
+    /// the state left unchanged by a refusal.
+    fn common(&self, op: &Op, status: i32, ptrs: &[Ptr], before: &State, mutating: bool) {
+        ensure!(
+            op,
+            DOCUMENTED.contains(&status),
+            "undocumented status {status}"
+        );
+        ensure!(
+            op,
+            self.scratch.0.iter().all(|&b| b == SENTINEL),
+            "wrote through a misaligned pointer"
+        );
+        if ptrs.iter().any(|&p| p != Ptr::Valid) {
+            ensure!(
+                op,
+                status == GVF_DCF_STATUS_NULL_POINTER,
+                "NULL/misaligned pointer gave {status}"
+            );
+        } else {
+            ensure!(
+                op,
+                status != GVF_DCF_STATUS_NULL_POINTER,
+                "NULL_POINTER for valid pointers"
+            );
+        }
+        if !mutating || status != GVF_DCF_STATUS_OK {
+            ensure!(
+                op,
+                bytes_of(before) == bytes_of(&self.state),
+                "state changed although the call {} (status {status})",
+                if mutating {
+                    "was refused"
+                } else {
+                    "only reads it"
+                }
+            );
+        }
+    }
+
+    /// For calls on the state with valid pointers: NOT_INITIALIZED exactly when it is known to be.
+    fn check_init_status(&self, op: &Op, status: i32, ptrs_valid: bool) -> bool {
+        if !ptrs_valid {
+            return false;
+        }
+        if self.known_uninit {
+            ensure!(
+                op,
+                status == GVF_DCF_STATUS_NOT_INITIALIZED,
+                "uninitialised state gave {status}"
+            );
+            return false;
+        }
+        if self.model.is_some() {
+            ensure!(
+                op,
+                status != GVF_DCF_STATUS_NOT_INITIALIZED,
+                "initialised state reported NOT_INITIALIZED"
+            );
+        }
+        self.model.is_some()
+    }
+
+    /// Checks the whole model against what the library reports (after every call, in model mode).
+    fn verify_model(&mut self, op: &Op) {
+        let Some(model) = self.model.clone() else {
+            return;
+        };
+        let before = self.state;
+        let mut config: Config = sentinel();
+        // SAFETY: valid pointers to live values.
+        let st = unsafe { gvf_dcf_get_config(&self.state, &mut config) };
+        ensure!(op, st == GVF_DCF_STATUS_OK, "get_config gave {st}");
+        ensure!(
+            op,
+            config_bits(&config) == config_bits(&model.config),
+            "config {config:?}, expected {:?}",
+            model.config
+        );
+        ensure!(
+            op,
+            config_valid(&config),
+            "stored config invalid {config:?}"
+        );
+        let mut count: u8 = SENTINEL;
+        // SAFETY: valid pointers to live values.
+        let st = unsafe { gvf_dcf_neighbor_count(&self.state, &mut count) };
+        ensure!(op, st == GVF_DCF_STATUS_OK, "neighbor_count gave {st}");
+        let n = model.neighbors.len();
+        ensure!(
+            op,
+            usize::from(count) == n,
+            "{count} neighbours, expected {n}"
+        );
+        ensure!(
+            op,
+            count as u32 <= config.max_neighbors,
+            "{count} neighbours over max_neighbors {}",
+            config.max_neighbors
+        );
+        if n > 0 {
+            ensure!(
+                op,
+                confinement(&config, n) != Some(false),
+                "r - pi k N = {} < 1 m with {n} neighbours",
+                inner_radius(&config, n)
+            );
+        }
+        ensure!(
+            op,
+            bytes_of(&before) == bytes_of(&self.state),
+            "a read changed the state"
+        );
+    }
+
+    /// Makes one call and checks its contract.
+    pub fn run(&mut self, op: &Op) {
+        self.run_unverified(op);
+        self.verify_model(op);
+    }
+
+    #[allow(clippy::too_many_lines)]
+    fn run_unverified(&mut self, op: &Op) {
+        let before = self.state;
+        match *op {
+            Op::Init {
+                state,
+                own,
+                config,
+                config_ptr,
+            } => {
+                let own = self.resolve(own);
+                let mut c = config.to_config();
+                let sp = self.state_ptr(state);
+                let cp = self.arg(config_ptr, &mut c);
+                // SAFETY: valid, NULL or misaligned pointers: the library checks them.
+                let st = unsafe { gvf_dcf_init(sp, own, cp) };
+                self.common(op, st, &[state, config_ptr], &before, true);
+                if state != Ptr::Valid || config_ptr != Ptr::Valid {
+                    return;
+                }
+                let valid = config_valid(&c);
+                if own != 0 && valid {
+                    ensure!(op, st == GVF_DCF_STATUS_OK, "valid init refused: {st}");
+                } else {
+                    ensure!(op, st != GVF_DCF_STATUS_OK, "invalid init accepted");
+                    if own != 0 {
+                        let expected = if config_finite(&c) {
+                            GVF_DCF_STATUS_INVALID_CONFIG
+                        } else {
+                            GVF_DCF_STATUS_NOT_FINITE
+                        };
+                        ensure!(op, st == expected, "init gave {st}, expected {expected}");
+                    } else if valid {
+                        ensure!(op, st == GVF_DCF_STATUS_INVALID_ID, "own id 0 gave {st}");
+                    }
+                }
+                if st == GVF_DCF_STATUS_OK {
+                    self.model = Some(Model {
+                        own_id: own,
+                        config: c,
+                        neighbors: Vec::new(),
+                    });
+                    self.known_uninit = false;
+                }
+            }
+            Op::SetConfig {
+                state,
+                config,
+                config_ptr,
+            } => {
+                let mut c = config.to_config();
+                let sp = self.state_ptr(state);
+                let cp = self.arg(config_ptr, &mut c);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_set_config(sp, cp) };
+                self.common(op, st, &[state, config_ptr], &before, true);
+                let valid_ptrs = state == Ptr::Valid && config_ptr == Ptr::Valid;
+                if !self.check_init_status(op, st, valid_ptrs) {
+                    return;
+                }
+                let Some(model) = self.model.as_mut() else {
+                    return;
+                };
+                let n = model.neighbors.len();
+                if !config_valid(&c) {
+                    let expected = if config_finite(&c) {
+                        GVF_DCF_STATUS_INVALID_CONFIG
+                    } else {
+                        GVF_DCF_STATUS_NOT_FINITE
+                    };
+                    ensure!(
+                        op,
+                        st == expected,
+                        "set_config gave {st}, expected {expected}"
+                    );
+                } else {
+                    let full = n > c.max_neighbors as usize;
+                    let conf = if n == 0 {
+                        Some(true)
+                    } else {
+                        confinement(&c, n)
+                    };
+                    match (full, conf) {
+                        (false, Some(true)) => {
+                            ensure!(
+                                op,
+                                st == GVF_DCF_STATUS_OK,
+                                "valid set_config refused: {st}"
+                            )
+                        }
+                        (true, Some(true)) => {
+                            ensure!(
+                                op,
+                                st == GVF_DCF_STATUS_TABLE_FULL,
+                                "gave {st}, not TABLE_FULL"
+                            )
+                        }
+                        (false, Some(false)) => ensure!(
+                            op,
+                            st == GVF_DCF_STATUS_CONFINEMENT,
+                            "gave {st}, not CONFINEMENT"
+                        ),
+                        (true, Some(false)) => ensure!(
+                            op,
+                            st == GVF_DCF_STATUS_TABLE_FULL || st == GVF_DCF_STATUS_CONFINEMENT,
+                            "gave {st}"
+                        ),
+                        (false, None) => ensure!(
+                            op,
+                            st == GVF_DCF_STATUS_OK || st == GVF_DCF_STATUS_CONFINEMENT,
+                            "gave {st}"
+                        ),
+                        (true, None) => ensure!(
+                            op,
+                            st == GVF_DCF_STATUS_TABLE_FULL || st == GVF_DCF_STATUS_CONFINEMENT,
+                            "gave {st}"
+                        ),
+                    }
+                }
+                if st == GVF_DCF_STATUS_OK {
+                    model.config = c;
+                }
+            }
+            Op::GetConfig { state, out } => {
+                let mut o: Config = sentinel();
+                let sp = self.state_ptr(state);
+                let op_ = self.arg(out, &mut o);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_get_config(sp, op_) };
+                self.common(op, st, &[state, out], &before, false);
+                if !written(st) {
+                    ensure!(op, is_sentinel(&o), "output written on {st}");
+                }
+                if self.check_init_status(op, st, state == Ptr::Valid && out == Ptr::Valid) {
+                    ensure!(op, st == GVF_DCF_STATUS_OK, "get_config gave {st}");
+                }
+            }
+            Op::Register { state, id, sigma } => {
+                let id = self.resolve(id);
+                let sp = self.state_ptr(state);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_register_neighbor(sp, id, sigma.0) };
+                self.common(op, st, &[state], &before, true);
+                if self.check_init_status(op, st, state == Ptr::Valid) {
+                    self.check_register(op, st, id, sigma.0);
+                }
+            }
+            Op::Clear { state } => {
+                let sp = self.state_ptr(state);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_clear_neighbors(sp) };
+                self.common(op, st, &[state], &before, true);
+                if self.check_init_status(op, st, state == Ptr::Valid) {
+                    ensure!(op, st == GVF_DCF_STATUS_OK, "clear gave {st}");
+                    if let Some(m) = self.model.as_mut() {
+                        m.neighbors.clear();
+                    }
+                }
+            }
+            Op::RegTable {
+                state,
+                ac,
+                nei,
+                sigma,
+            } => {
+                let (ac, nei) = (self.resolve(ac), self.resolve(nei));
+                let sp = self.state_ptr(state);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_handle_reg_table(sp, ac, nei, sigma) };
+                self.common(op, st, &[state], &before, true);
+                if self.check_init_status(op, st, state == Ptr::Valid) {
+                    if ac != self.own_id() {
+                        ensure!(op, st == GVF_DCF_STATUS_NOT_ADDRESSED, "gave {st}");
+                    } else if nei == 0 {
+                        ensure!(op, st == GVF_DCF_STATUS_OK, "clearing gave {st}");
+                        if let Some(m) = self.model.as_mut() {
+                            m.neighbors.clear();
+                        }
+                    } else {
+                        let sigma_rad = f32::from(sigma) * (PI / 1800.0);
+                        self.check_register(op, st, nei, sigma_rad);
+                    }
+                }
+            }
+            Op::Receive {
+                state,
+                id,
+                theta,
+                time,
+            } => {
+                let id = self.resolve(id);
+                let now = self.time(time);
+                let sp = self.state_ptr(state);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_receive_phase(sp, id, theta.0, now) };
+                self.common(op, st, &[state], &before, true);
+                if self.check_init_status(op, st, state == Ptr::Valid) {
+                    let m = self.model.as_mut().expect("model mode");
+                    let slot = m.neighbors.iter_mut().find(|(n, _)| id != 0 && *n == id);
+                    match (theta.0.is_finite(), slot) {
+                        (true, Some(slot)) => {
+                            ensure!(op, st == GVF_DCF_STATUS_OK, "phase refused: {st}");
+                            slot.1 = Some(now);
+                        }
+                        (true, None) => {
+                            ensure!(op, st == GVF_DCF_STATUS_UNKNOWN_NEIGHBOR, "gave {st}")
+                        }
+                        (false, Some(_)) => {
+                            ensure!(op, st == GVF_DCF_STATUS_NOT_FINITE, "gave {st}")
+                        }
+                        (false, None) => ensure!(
+                            op,
+                            st == GVF_DCF_STATUS_NOT_FINITE
+                                || st == GVF_DCF_STATUS_UNKNOWN_NEIGHBOR,
+                            "gave {st}"
+                        ),
+                    }
+                }
+            }
+            Op::Step {
+                state,
+                vehicle,
+                cx,
+                cy,
+                time,
+                input_ptr,
+                out,
+            } => {
+                let now = self.time(time);
+                let mut input = TickInput {
+                    vehicle: vehicle.to_vehicle(),
+                    center_east_m: cx.0,
+                    center_north_m: cy.0,
+                    now_ms: now,
+                };
+                let mut o: TickOutput = sentinel();
+                let sp = self.state_ptr(state);
+                let ip = self.arg(input_ptr, &mut input);
+                let op_ = self.arg(out, &mut o);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_step(sp, ip, op_) };
+                self.common(op, st, &[state, input_ptr, out], &before, false);
+                if !written(st) {
+                    ensure!(op, is_sentinel(&o), "output written on {st}");
+                }
+                let valid_ptrs =
+                    state == Ptr::Valid && input_ptr == Ptr::Valid && out == Ptr::Valid;
+                let in_range = vehicle.in_range() && center_valid(cx.0, cy.0);
+                if valid_ptrs && !self.known_uninit {
+                    if !in_range {
+                        ensure!(op, !written(st), "out-of-range tick accepted");
+                    } else if self.model.is_some() {
+                        ensure!(op, written(st), "in-range tick refused: {st}");
+                    }
+                } else {
+                    self.check_init_status(op, st, valid_ptrs);
+                }
+                if written(st) {
+                    self.check_step_output(op, st, &input, &o);
+                }
+            }
+            Op::Count { state, out } => {
+                // A `uint8_t *` cannot be misaligned: one byte into the scratch buffer is valid.
+                let out = if out == Ptr::Misaligned {
+                    Ptr::Valid
+                } else {
+                    out
+                };
+                let mut o: u8 = SENTINEL;
+                let sp = self.state_ptr(state);
+                let op_ = self.arg(out, &mut o);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_neighbor_count(sp, op_) };
+                self.common(op, st, &[state, out], &before, false);
+                if !written(st) {
+                    ensure!(op, o == SENTINEL, "output written on {st}");
+                }
+                if self.check_init_status(op, st, state == Ptr::Valid && out == Ptr::Valid) {
+                    ensure!(op, st == GVF_DCF_STATUS_OK, "count gave {st}");
+                }
+                if st == GVF_DCF_STATUS_OK {
+                    ensure!(op, usize::from(o) <= MAX_NEIGHBORS, "count {o}");
+                }
+            }
+            Op::GetNeighbor {
+                state,
+                index,
+                time,
+                out,
+            } => {
+                let now = self.time(time);
+                let mut o: NeighborInfo = sentinel();
+                let sp = self.state_ptr(state);
+                let op_ = self.arg(out, &mut o);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_get_neighbor(sp, index.0, now, op_) };
+                self.common(op, st, &[state, out], &before, false);
+                if !written(st) {
+                    ensure!(op, is_sentinel(&o), "output written on {st}");
+                }
+                if self.check_init_status(op, st, state == Ptr::Valid && out == Ptr::Valid) {
+                    let m = self.model.as_ref().expect("model mode");
+                    let i = index.0 as usize;
+                    if i >= MAX_NEIGHBORS {
+                        ensure!(op, st == GVF_DCF_STATUS_OUT_OF_RANGE, "gave {st}");
+                    } else if let Some(&(id, received)) = m.neighbors.get(i) {
+                        ensure!(op, st == GVF_DCF_STATUS_OK, "gave {st}");
+                        ensure!(op, o.id == id, "slot {i} holds {}, expected {id}", o.id);
+                        let age = received.map_or(u32::MAX, |r| now.wrapping_sub(r));
+                        ensure!(
+                            op,
+                            o.has_phase == u8::from(received.is_some()) && o.age_ms == age,
+                            "info {o:?}, expected age {age}"
+                        );
+                        if received.is_none() {
+                            ensure!(op, o.theta_rad == 0.0, "theta before any phase {o:?}");
+                        }
+                    } else {
+                        ensure!(op, st == GVF_DCF_STATUS_EMPTY_SLOT, "gave {st}");
+                    }
+                }
+                if st == GVF_DCF_STATUS_OK {
+                    ensure!(
+                        op,
+                        o.id != 0 && o.has_phase <= 1 && o.reserved == [0; 2],
+                        "bad info {o:?}"
+                    );
+                    // A slot with non-finite angles (a corrupted table) is refused.
+                    ensure!(
+                        op,
+                        o.sigma_rad.is_finite() && o.theta_rad.is_finite(),
+                        "bad info {o:?}"
+                    );
+                    if self.model.is_some() {
+                        ensure!(
+                            op,
+                            angle_ok(o.sigma_rad) && angle_ok(o.theta_rad),
+                            "bad info {o:?}"
+                        );
+                    }
+                }
+            }
+            Op::Circle {
+                params,
+                params_ptr,
+                cx,
+                cy,
+                radius,
+                vehicle,
+                vehicle_ptr,
+                out,
+            } => {
+                let mut p = params.to_params();
+                let mut v = vehicle.to_vehicle();
+                let mut o: GvfOutput = sentinel();
+                let pp = self.arg(params_ptr, &mut p);
+                let vp = self.arg(vehicle_ptr, &mut v);
+                let op_ = self.arg(out, &mut o);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_gvf_circle(pp, cx.0, cy.0, radius.0, vp, op_) };
+                self.common(op, st, &[params_ptr, vehicle_ptr, out], &before, false);
+                if !written(st) {
+                    ensure!(op, is_sentinel(&o), "output written on {st}");
+                }
+                let valid_ptrs = [params_ptr, vehicle_ptr, out]
+                    .iter()
+                    .all(|&x| x == Ptr::Valid);
+                let valid = gvf_params_valid(&p)
+                    && center_valid(cx.0, cy.0)
+                    && in_range(radius.0, 1.0, 10_000.0)
+                    && vehicle.in_range();
+                if valid_ptrs {
+                    ensure!(op, valid == written(st), "valid {valid} but status {st}");
+                }
+                if written(st) {
+                    check_gvf_output(op, st, &o, p.roll_max_rad);
+                }
+            }
+            Op::Ellipse {
+                params,
+                params_ptr,
+                ellipse,
+                ellipse_ptr,
+                vehicle,
+                vehicle_ptr,
+                out,
+            } => {
+                let mut p = params.to_params();
+                let mut e = EllipseParams {
+                    center_east_m: ellipse.cx.0,
+                    center_north_m: ellipse.cy.0,
+                    a_m: ellipse.a.0,
+                    b_m: ellipse.b.0,
+                    alpha_rad: ellipse.alpha.0,
+                };
+                let mut v = vehicle.to_vehicle();
+                let mut o: GvfOutput = sentinel();
+                let pp = self.arg(params_ptr, &mut p);
+                let ep = self.arg(ellipse_ptr, &mut e);
+                let vp = self.arg(vehicle_ptr, &mut v);
+                let op_ = self.arg(out, &mut o);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_gvf_ellipse(pp, ep, vp, op_) };
+                let ptrs = [params_ptr, ellipse_ptr, vehicle_ptr, out];
+                self.common(op, st, &ptrs, &before, false);
+                if !written(st) {
+                    ensure!(op, is_sentinel(&o), "output written on {st}");
+                }
+                let valid = gvf_params_valid(&p)
+                    && center_valid(e.center_east_m, e.center_north_m)
+                    && in_range(e.a_m, 1.0, 10_000.0)
+                    && in_range(e.b_m, 1.0, 10_000.0)
+                    && e.alpha_rad.is_finite()
+                    && vehicle.in_range();
+                if ptrs.iter().all(|&x| x == Ptr::Valid) {
+                    ensure!(op, valid == written(st), "valid {valid} but status {st}");
+                }
+                if written(st) {
+                    check_gvf_output(op, st, &o, p.roll_max_rad);
+                }
+            }
+            Op::Confinement {
+                config,
+                config_ptr,
+                neighbors,
+                out,
+            } => {
+                let mut c = config.to_config();
+                let mut o: f32 = sentinel();
+                let cp = self.arg(config_ptr, &mut c);
+                let op_ = self.arg(out, &mut o);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_confinement_radius(cp, neighbors.0, op_) };
+                self.common(op, st, &[config_ptr, out], &before, false);
+                if !written(st) {
+                    ensure!(op, is_sentinel(&o), "output written on {st}");
+                }
+                if config_ptr == Ptr::Valid && out == Ptr::Valid {
+                    let valid = config_valid(&c) && neighbors.0 as usize <= MAX_NEIGHBORS;
+                    ensure!(
+                        op,
+                        valid == (st == GVF_DCF_STATUS_OK),
+                        "valid {valid}, status {st}"
+                    );
+                }
+                if st == GVF_DCF_STATUS_OK {
+                    let expected = f64::from(c.radius_m)
+                        + std::f64::consts::PI * f64::from(c.gain_k) * f64::from(neighbors.0);
+                    ensure!(
+                        op,
+                        o.is_finite() && (f64::from(o) - expected).abs() <= tol(expected),
+                        "confinement radius {o}, expected {expected}"
+                    );
+                }
+                ensure!(
+                    op,
+                    st != GVF_DCF_STATUS_DEGENERATE,
+                    "DEGENERATE from confinement_radius"
+                );
+            }
+            Op::Velocity {
+                speed,
+                course,
+                east_out,
+                north_out,
+            } => {
+                let (mut e, mut n): (f32, f32) = (sentinel(), sentinel());
+                let ep = self.arg(east_out, &mut e);
+                let np = self.arg(north_out, &mut n);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_velocity_from_course(speed.0, course.0, ep, np) };
+                self.common(op, st, &[east_out, north_out], &before, false);
+                if st != GVF_DCF_STATUS_OK {
+                    ensure!(
+                        op,
+                        is_sentinel(&e) && is_sentinel(&n),
+                        "output written on {st}"
+                    );
+                }
+                if east_out == Ptr::Valid && north_out == Ptr::Valid {
+                    let finite = speed.0.is_finite() && course.0.is_finite();
+                    let expected = if finite {
+                        GVF_DCF_STATUS_OK
+                    } else {
+                        GVF_DCF_STATUS_NOT_FINITE
+                    };
+                    ensure!(op, st == expected, "gave {st}, expected {expected}");
+                }
+                if st == GVF_DCF_STATUS_OK {
+                    let (ef, nf, sf) = (f64::from(e), f64::from(n), f64::from(speed.0));
+                    ensure!(op, e.is_finite() && n.is_finite(), "non-finite velocity");
+                    ensure!(
+                        op,
+                        ((ef * ef + nf * nf).sqrt() - sf.abs()).abs() <= 1e-5 * sf.abs() + 1e-30,
+                        "|({e}, {n})| is not the speed {}",
+                        speed.0
+                    );
+                }
+            }
+            Op::StatusName { status } => {
+                let s = status.0 as i32;
+                let name = gvf_dcf_status_name(s);
+                ensure!(op, !name.is_null(), "NULL name");
+                // SAFETY: documented as a static NUL-terminated string.
+                let name = unsafe { CStr::from_ptr(name) }
+                    .to_str()
+                    .expect("ASCII name");
+                ensure!(op, name.starts_with("GVF_DCF_STATUS_"), "name {name}");
+                ensure!(
+                    op,
+                    DOCUMENTED.contains(&s) == (name != "GVF_DCF_STATUS_UNKNOWN"),
+                    "status {s} named {name}"
+                );
+            }
+            Op::ConfigDefault { out } => {
+                let mut o: Config = sentinel();
+                let op_ = self.arg(out, &mut o);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_config_default(op_) };
+                self.common(op, st, &[out], &before, false);
+                if out == Ptr::Valid {
+                    ensure!(op, st == GVF_DCF_STATUS_OK, "gave {st}");
+                    ensure!(
+                        op,
+                        o == Config::default() && config_valid(&o),
+                        "default {o:?}"
+                    );
+                } else {
+                    ensure!(op, is_sentinel(&o), "output written on {st}");
+                }
+            }
+        }
+    }
+
+    /// The expected outcome of registering `id` with `sigma_rad` (a register call or a
+    /// `DCF_REG_TABLE`), and the model's update.
+    fn check_register(&mut self, op: &Op, st: i32, id: u8, sigma_rad: f32) {
+        let Some(m) = self.model.as_mut() else {
+            return;
+        };
+        let bad_id = id == 0 || id == m.own_id;
+        let finite = sigma_rad.is_finite();
+        let known = m.neighbors.iter().any(|&(n, _)| n == id);
+        let n = m.neighbors.len();
+        let room = n < (m.config.max_neighbors as usize).min(MAX_NEIGHBORS);
+        let expected: &[i32] = match (bad_id, finite) {
+            (true, true) => &[GVF_DCF_STATUS_INVALID_ID],
+            (true, false) => &[GVF_DCF_STATUS_INVALID_ID, GVF_DCF_STATUS_NOT_FINITE],
+            (false, false) => &[GVF_DCF_STATUS_NOT_FINITE],
+            (false, true) if known => &[GVF_DCF_STATUS_OK],
+            (false, true) => match (room, confinement(&m.config, n + 1)) {
+                (true, Some(true)) => &[GVF_DCF_STATUS_OK],
+                (true, Some(false)) => &[GVF_DCF_STATUS_CONFINEMENT],
+                (true, None) => &[GVF_DCF_STATUS_OK, GVF_DCF_STATUS_CONFINEMENT],
+                (false, Some(false) | None) => {
+                    &[GVF_DCF_STATUS_TABLE_FULL, GVF_DCF_STATUS_CONFINEMENT]
+                }
+                (false, Some(true)) => &[GVF_DCF_STATUS_TABLE_FULL],
+            },
+        };
+        ensure!(
+            op,
+            expected.contains(&st),
+            "registering {id} (sigma {sigma_rad}) with {n} neighbours gave {st}, expected {expected:?}"
+        );
+        if st == GVF_DCF_STATUS_OK && !known {
+            m.neighbors.push((id, None));
+        }
+    }
+
+    /// The documented properties of a tick's output.
+    fn check_step_output(&self, op: &Op, st: i32, input: &TickInput, o: &TickOutput) {
+        // The configuration and the neighbour count, from the library itself (the model, where
+        // there is one, has already been checked against them).
+        let mut config: Config = sentinel();
+        let mut count: u8 = 0;
+        // SAFETY: valid pointers to live values.
+        let ok = unsafe {
+            gvf_dcf_get_config(&self.state, &mut config) == GVF_DCF_STATUS_OK
+                && gvf_dcf_neighbor_count(&self.state, &mut count) == GVF_DCF_STATUS_OK
+        };
+        ensure!(
+            op,
+            ok,
+            "a tick succeeded on a state whose config cannot be read"
+        );
+        ensure!(
+            op,
+            [o.radius_command_m, o.formation_u_m, o.theta_rad]
+                .iter()
+                .chain(o.neighbor_error_rad.iter())
+                .all(|x| x.is_finite()),
+            "non-finite output {o:?}"
+        );
+        if !config_valid(&config) {
+            // Only a corrupted state holds an invalid configuration. The tick checks the fields
+            // that bound the command (direction, roll limit) and refuses non-finite results; the
+            // rest is not validated per tick, so finiteness and the roll limit are what is promised.
+            ensure!(
+                op,
+                self.model.is_none(),
+                "invalid config {config:?} in a model state"
+            );
+            ensure!(
+                op,
+                (config.direction == 1 || config.direction == -1)
+                    && config.roll_max_rad > 0.0
+                    && config.roll_max_rad <= 1.5,
+                "a tick succeeded with direction {} and roll limit {}",
+                config.direction,
+                config.roll_max_rad
+            );
+            check_gvf_output(op, st, &o.gvf, config.roll_max_rad);
+            return;
+        }
+        check_gvf_output(op, st, &o.gvf, config.roll_max_rad);
+        let n = usize::from(count);
+        let r = f64::from(config.radius_m);
+        let margin = std::f64::consts::PI * f64::from(config.gain_k) * n as f64;
+        let rc = f64::from(o.radius_command_m);
+        let t = tol(r + margin);
+        ensure!(
+            op,
+            rc >= r - margin - t && rc <= r + margin + t,
+            "radius command {rc} outside [{}, {}] (N = {n})",
+            r - margin,
+            r + margin
+        );
+        ensure!(op, angle_ok(o.theta_rad), "theta {}", o.theta_rad);
+        // A corrupted table with a free slot between neighbours: the tick may stop at the free slot
+        // (finding 2 of the fuzz report), so only `<=` holds without the model.
+        let count_ok = if self.model.is_some() {
+            usize::from(o.neighbor_count) == n
+        } else {
+            usize::from(o.neighbor_count) <= n
+        };
+        ensure!(
+            op,
+            count_ok && o.fresh_count <= o.neighbor_count,
+            "counts {} fresh of {} (N = {n})",
+            o.fresh_count,
+            o.neighbor_count
+        );
+        ensure!(op, o.reserved == 0, "reserved {:?}", o.reserved);
+        ensure!(
+            op,
+            usize::from(o.neighbor_fresh_mask) < 1 << usize::from(o.neighbor_count),
+            "fresh mask {:#x} beyond {} neighbours",
+            o.neighbor_fresh_mask,
+            o.neighbor_count
+        );
+        let mut fresh = 0;
+        let mut sum = 0.0f64;
+        for i in 0..MAX_NEIGHBORS {
+            let (e, f) = (
+                o.neighbor_error_rad[i],
+                o.neighbor_fresh_mask & (1 << i) != 0,
+            );
+            ensure!(op, angle_ok(e), "error {e} outside (-pi, pi]");
+            if f {
+                fresh += 1;
+                sum += f64::from(e);
+                let mut info: NeighborInfo = sentinel();
+                // SAFETY: valid pointers to live values.
+                let st =
+                    unsafe { gvf_dcf_get_neighbor(&self.state, i as u32, input.now_ms, &mut info) };
+                ensure!(
+                    op,
+                    st == GVF_DCF_STATUS_OK && info.age_ms <= config.timeout_ms,
+                    "fresh neighbour {i}: status {st}, aged {} ms",
+                    info.age_ms
+                );
+            } else {
+                ensure!(op, e == 0.0, "error {e} for a neighbour not used");
+            }
+        }
+        ensure!(op, fresh == o.fresh_count, "fresh flags vs count");
+        let s = f64::from(config.direction);
+        let u = -s * f64::from(config.gain_k) * sum;
+        ensure!(
+            op,
+            (f64::from(o.formation_u_m) - u).abs() <= tol(margin),
+            "u = {}, expected -s k sum(e) = {u}",
+            o.formation_u_m
+        );
+        if let Some(m) = &self.model {
+            // Freshness slot by slot; the commanded radius r + u, clamped.
+            for i in 0..MAX_NEIGHBORS {
+                let received = m.neighbors.get(i).and_then(|&(_, r)| r);
+                let age = received.map_or(u32::MAX, |r| input.now_ms.wrapping_sub(r));
+                let expect_fresh = received.is_some() && age <= config.timeout_ms;
+                let fresh = o.neighbor_fresh_mask & (1 << i) != 0;
+                ensure!(
+                    op,
+                    fresh == expect_fresh,
+                    "slot {i} fresh {fresh} expected {expect_fresh}"
+                );
+            }
+            let fresh_margin =
+                std::f64::consts::PI * f64::from(config.gain_k) * f64::from(o.fresh_count);
+            let clamped =
+                (r + f64::from(o.formation_u_m)).clamp(r - fresh_margin, r + fresh_margin);
+            ensure!(
+                op,
+                (rc - clamped).abs() <= t,
+                "radius command {rc}, expected clamp(r + u) = {clamped}"
+            );
+            ensure!(op, rc >= 1.0 - t, "radius command {rc} below 1 m");
+        }
+        let v = &input.vehicle;
+        let theta = (f64::from(v.position_north_m) - f64::from(input.center_north_m))
+            .atan2(f64::from(v.position_east_m) - f64::from(input.center_east_m));
+        let d = (theta - f64::from(o.theta_rad)).rem_euclid(std::f64::consts::TAU);
+        let d = d.min(std::f64::consts::TAU - d);
+        // f32 subtraction of the centre loses up to half an ulp of 100 km: allow for it at the
+        // distance the aircraft is from the centre.
+        let dist = (f64::from(v.position_north_m) - f64::from(input.center_north_m))
+            .hypot(f64::from(v.position_east_m) - f64::from(input.center_east_m));
+        ensure!(
+            op,
+            d <= 1e-5 + 0.02 / dist.max(1e-30),
+            "theta {} vs atan2 {theta}",
+            o.theta_rad
+        );
+    }
+}
+
+/// The bytes of the state after running `ops` on a fresh harness (for the raw-state seeds).
+pub fn state_after(ops: &[Op]) -> Vec<u8> {
+    let mut h = Harness::new();
+    for op in ops {
+        h.run(op);
+    }
+    bytes_of(&h.state).to_vec()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn encoding_round_trips() {
+        for (name, ops) in crate::seeds::all() {
+            let bytes = encode_ops(&ops);
+            assert_eq!(decode_ops(&bytes, usize::MAX), ops, "seed {name}");
+        }
+    }
+
+    #[test]
+    fn seeds_pass_the_harness() {
+        for (name, ops) in crate::seeds::all() {
+            let mut h = Harness::new();
+            for op in &ops {
+                h.run(op);
+            }
+            eprintln!("seed {name}: {} calls", ops.len());
+        }
+    }
+}
