@@ -67,6 +67,8 @@ pub struct ScenarioFile {
     pub faults: FaultsSpec,
 }
 
+/// Defaults of the keys whose section has no `Default` (the file itself, the random start, the
+/// faults' per-entry counts).
 mod defaults {
     pub fn duration_s() -> f64 {
         600.0
@@ -77,68 +79,14 @@ mod defaults {
     pub fn record_hz() -> f64 {
         10.0
     }
-    pub fn airspeed_mps() -> f64 {
-        13.0
-    }
-    pub fn roll_time_constant_s() -> f64 {
-        0.5
-    }
     pub fn min_distance_m() -> f64 {
         150.0
     }
     pub fn max_distance_m() -> f64 {
         400.0
     }
-    pub fn radius_m() -> f64 {
-        80.0
-    }
-    pub fn k() -> f64 {
-        10.0
-    }
-    pub fn one() -> f64 {
-        1.0
-    }
-    pub fn roll_max_rad() -> f64 {
-        0.7
-    }
-    pub fn timeout_ms() -> u32 {
-        1500
-    }
-    pub fn max_neighbors() -> u32 {
-        4
-    }
-    pub fn yes() -> bool {
-        true
-    }
-    pub fn rate_hz() -> f64 {
-        2.0
-    }
-    pub fn latency_ms() -> f64 {
-        50.0
-    }
-    pub fn correlation_s() -> f64 {
-        60.0
-    }
-    pub fn band_deg() -> f64 {
-        10.0
-    }
-    pub fn fit_upper_deg() -> f64 {
-        60.0
-    }
-    pub fn fit_lower_deg() -> f64 {
-        2.0
-    }
-    pub fn on_circle_tolerance_m() -> f64 {
-        10.0
-    }
-    pub fn duplicate_delay_ms() -> f64 {
-        200.0
-    }
     pub fn one_tick() -> u32 {
         1
-    }
-    pub fn settle_dwell_s() -> f64 {
-        60.0
     }
 }
 
@@ -163,15 +111,13 @@ pub fn within(key: &str, value: f64, low: f64, high: f64, unit: &str) -> Result<
 
 /// `[aircraft]`.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct AircraftSpec {
     /// Aircraft ids (1 to 255); may be left out when the formation file lists them.
     pub ids: Option<Vec<u8>>,
     /// Constant airspeed `[m/s]`.
-    #[serde(default = "defaults::airspeed_mps")]
     pub airspeed_mps: f64,
     /// Time constant of the roll loop (roll follows its set point with this first-order lag) `[s]`.
-    #[serde(default = "defaults::roll_time_constant_s")]
     pub roll_time_constant_s: f64,
 }
 
@@ -179,8 +125,8 @@ impl Default for AircraftSpec {
     fn default() -> Self {
         AircraftSpec {
             ids: None,
-            airspeed_mps: defaults::airspeed_mps(),
-            roll_time_constant_s: defaults::roll_time_constant_s(),
+            airspeed_mps: 13.0,
+            roll_time_constant_s: 0.5,
         }
     }
 }
@@ -244,66 +190,64 @@ impl Direction {
 
 /// `[circle]`.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct CircleSpec {
     /// Centre (the CIRCLE waypoint), east and north `[m]`.
-    #[serde(default)]
     pub center_m: [f64; 2],
     /// Nominal radius `r` `[m]`.
-    #[serde(default = "defaults::radius_m")]
     pub radius_m: f64,
     /// `"clockwise"` or `"counter_clockwise"`.
-    #[serde(default)]
     pub direction: Direction,
 }
 
 impl Default for CircleSpec {
+    /// The library's default circle (`Config::default()`), around the origin.
     fn default() -> Self {
+        let config = gvf_dcf::Config::default();
         CircleSpec {
             center_m: [0.0, 0.0],
-            radius_m: defaults::radius_m(),
-            direction: Direction::Clockwise,
+            radius_m: f64::from(config.radius_m),
+            direction: if config.direction < 0 {
+                Direction::CounterClockwise
+            } else {
+                Direction::Clockwise
+            },
         }
     }
 }
 
 /// `[gains]`: the library's `Config`.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct GainsSpec {
     /// Formation gain `k` `[m/rad]`.
-    #[serde(default = "defaults::k")]
     pub k: f64,
     /// Vector-field gain `ke`.
-    #[serde(default = "defaults::one")]
     pub ke: f64,
     /// Alignment gain `kn` `[1/s]`.
-    #[serde(default = "defaults::one")]
     pub kn: f64,
     /// Roll limit `[rad]`.
-    #[serde(default = "defaults::roll_max_rad")]
     pub roll_max_rad: f64,
     /// Phases older than this are left out `[ms]`.
-    #[serde(default = "defaults::timeout_ms")]
     pub timeout_ms: u32,
     /// Size of each aircraft's neighbour table.
-    #[serde(default = "defaults::max_neighbors")]
     pub max_neighbors: u32,
     /// Predict neighbours' phases forward by their age.
-    #[serde(default = "defaults::yes")]
     pub predict_phase: bool,
 }
 
 impl Default for GainsSpec {
+    /// The library's own defaults (`Config::default()`: the paper's flight).
     fn default() -> Self {
+        let config = gvf_dcf::Config::default();
         GainsSpec {
-            k: defaults::k(),
-            ke: 1.0,
-            kn: 1.0,
-            roll_max_rad: defaults::roll_max_rad(),
-            timeout_ms: defaults::timeout_ms(),
-            max_neighbors: defaults::max_neighbors(),
-            predict_phase: true,
+            k: f64::from(config.gain_k),
+            ke: f64::from(config.gain_ke),
+            kn: f64::from(config.gain_kn),
+            roll_max_rad: f64::from(config.roll_max_rad),
+            timeout_ms: config.timeout_ms,
+            max_neighbors: config.max_neighbors,
+            predict_phase: config.predict_phase != 0,
         }
     }
 }
@@ -325,31 +269,26 @@ pub struct FormationSpec {
 
 /// `[link]`.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct LinkSpec {
     /// How often each aircraft sends its phase to each neighbour `[Hz]`.
-    #[serde(default = "defaults::rate_hz")]
     pub rate_hz: f64,
     /// Probability that a message is lost, in `[0, 1]`.
-    #[serde(default)]
     pub loss: f64,
     /// Delay from sending to reception `[ms]`.
-    #[serde(default = "defaults::latency_ms")]
     pub latency_ms: f64,
     /// Uniform extra delay in `[0, jitter_ms]` `[ms]`.
-    #[serde(default)]
     pub jitter_ms: f64,
     /// Windows `[[t1, t2], ..]` during which every radio is off `[s]`.
-    #[serde(default)]
     pub blackouts_s: Vec<[f64; 2]>,
 }
 
 impl Default for LinkSpec {
     fn default() -> Self {
         LinkSpec {
-            rate_hz: defaults::rate_hz(),
+            rate_hz: 2.0,
             loss: 0.0,
-            latency_ms: defaults::latency_ms(),
+            latency_ms: 50.0,
             jitter_ms: 0.0,
             blackouts_s: Vec::new(),
         }
@@ -370,16 +309,13 @@ pub struct WindSpec {
 
 /// `[gps]`: position errors as a first-order Gauss-Markov process, plus white velocity noise.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct GpsSpec {
     /// Horizontal position accuracy (RMS of the 2-D error; each axis gets `noise_m / sqrt 2`) `[m]`.
-    #[serde(default)]
     pub noise_m: f64,
     /// Correlation time of the position error; 0 for white noise `[s]`.
-    #[serde(default = "defaults::correlation_s")]
     pub correlation_s: f64,
     /// Standard deviation of each velocity component `[m/s]`.
-    #[serde(default)]
     pub velocity_noise_mps: f64,
 }
 
@@ -387,7 +323,7 @@ impl Default for GpsSpec {
     fn default() -> Self {
         GpsSpec {
             noise_m: 0.0,
-            correlation_s: defaults::correlation_s(),
+            correlation_s: 60.0,
             velocity_noise_mps: 0.0,
         }
     }
@@ -395,65 +331,52 @@ impl Default for GpsSpec {
 
 /// `[analysis]`.
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct AnalysisSpec {
     /// Settled means every edge error within `+-band_deg` `[deg]`.
-    #[serde(default = "defaults::band_deg")]
     pub band_deg: f64,
     /// The rate fit starts when the error norm is below this `[deg]`.
-    #[serde(default = "defaults::fit_upper_deg")]
     pub fit_upper_deg: f64,
     /// and ends when it falls below this `[deg]`.
-    #[serde(default = "defaults::fit_lower_deg")]
     pub fit_lower_deg: f64,
     /// The fit starts only after every aircraft is this close to its commanded circle `[m]`.
-    #[serde(default = "defaults::on_circle_tolerance_m")]
     pub on_circle_tolerance_m: f64,
     /// Settled means the errors stay within the band from the settle time to the end of the run,
     /// and that this final stretch lasts at least this long `[s]`.
-    #[serde(default = "defaults::settle_dwell_s")]
     pub settle_dwell_s: f64,
 }
 
 impl Default for AnalysisSpec {
     fn default() -> Self {
         AnalysisSpec {
-            band_deg: defaults::band_deg(),
-            fit_upper_deg: defaults::fit_upper_deg(),
-            fit_lower_deg: defaults::fit_lower_deg(),
-            on_circle_tolerance_m: defaults::on_circle_tolerance_m(),
-            settle_dwell_s: defaults::settle_dwell_s(),
+            band_deg: 10.0,
+            fit_upper_deg: 60.0,
+            fit_lower_deg: 2.0,
+            on_circle_tolerance_m: 10.0,
+            settle_dwell_s: 60.0,
         }
     }
 }
 
 /// `[faults]`: what goes wrong during the flight. The defaults inject nothing.
 #[derive(Clone, Debug, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct FaultsSpec {
     /// Aircraft that never send their phase (they still receive and fly the formation law).
-    #[serde(default)]
     pub silent_ids: Vec<u8>,
     /// Probability that a delivered message is delivered a second time, in `[0, 1]`.
-    #[serde(default)]
     pub duplicate: f64,
     /// The copy arrives uniformly within this long after the original `[ms]`.
-    #[serde(default = "defaults::duplicate_delay_ms")]
     pub duplicate_delay_ms: f64,
     /// Messages that arrive late (after more than the timeout, say).
-    #[serde(default)]
     pub late: Option<LateSpec>,
     /// The `u32` millisecond clock at `t = 0`; `now_ms = clock_start_ms + t` wrapping `[ms]`.
-    #[serde(default)]
     pub clock_start_ms: u32,
     /// In-flight reconfigurations (`DCF_REG_TABLE` clear, then the formation registered again).
-    #[serde(default)]
     pub reconfigure: Vec<ReconfigureSpec>,
     /// GPS glitches: the position the library sees jumps for a few ticks.
-    #[serde(default)]
     pub gps_glitches: Vec<GlitchSpec>,
     /// The estimator gives a NaN position for a few ticks.
-    #[serde(default)]
     pub nan_positions: Vec<NanSpec>,
 }
 
@@ -462,7 +385,7 @@ impl Default for FaultsSpec {
         FaultsSpec {
             silent_ids: Vec::new(),
             duplicate: 0.0,
-            duplicate_delay_ms: defaults::duplicate_delay_ms(),
+            duplicate_delay_ms: 200.0,
             late: None,
             clock_start_ms: 0,
             reconfigure: Vec::new(),
