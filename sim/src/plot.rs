@@ -258,16 +258,30 @@ fn clip(points: &[(f64, f64)], lo: f64, hi: f64, jump: f64) -> Vec<Vec<(f64, f64
 
 type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
-fn mesh<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, x: &str, y: &str) -> Result<()> {
-    chart
-        .configure_mesh()
+/// The mesh every chart draws (axis titles, fonts, light grid), left open for a chart's own
+/// additions (label counts) before `draw`.
+fn mesh_style<'a, 'b, DB, X, Y>(
+    chart: &'b mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
+    x: &'b str,
+    y: &'b str,
+) -> plotters::chart::MeshStyle<'a, 'b, X, Y, DB>
+where
+    DB: DrawingBackend,
+    X: Ranged + plotters::coord::ranged1d::ValueFormatter<X::ValueType>,
+    Y: Ranged + plotters::coord::ranged1d::ValueFormatter<Y::ValueType>,
+{
+    let mut style = chart.configure_mesh();
+    style
         .x_desc(x)
         .y_desc(y)
         .label_style((FAMILY, 14))
         .axis_desc_style((FAMILY, 15))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()
-        .map_err(err)
+        .light_line_style(RGBColor(235, 235, 235));
+    style
+}
+
+fn mesh<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, x: &str, y: &str) -> Result<()> {
+    mesh_style(chart, x, y).draw().map_err(err)
 }
 
 fn circle_points(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
@@ -528,14 +542,8 @@ impl Errors<'_> {
             .y_label_area_size(60)
             .build_cartesian_2d(0.0..t_end, -lim..lim)
             .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc("time [s]")
-            .y_desc("error [deg]")
+        mesh_style(&mut chart, "time [s]", "error [deg]")
             .y_labels(if lim > 100.0 { 13 } else { 9 })
-            .label_style((FAMILY, 14))
-            .axis_desc_style((FAMILY, 15))
-            .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(err)?;
         chart
@@ -691,13 +699,7 @@ impl Figure for Decay<'_> {
             .y_label_area_size(60)
             .build_cartesian_2d(0.0..t_end, (bottom..top).log_scale())
             .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc("time [s]")
-            .y_desc("|e| [deg]")
-            .label_style((FAMILY, 14))
-            .axis_desc_style((FAMILY, 15))
-            .light_line_style(RGBColor(235, 235, 235))
+        mesh_style(&mut chart, "time [s]", "|e| [deg]")
             .draw()
             .map_err(err)?;
         let line = colour(0);
