@@ -1,22 +1,16 @@
 //! `dcf-sim analyze`: a run's own timeseries.csv, read back, is judged as the run was judged, and a
 //! bad CSV is refused with the reason.
 
+mod common;
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
 
+use common::text;
+
+/// `dcf-sim ARGS` from the package folder (the tests' working directory).
 fn dcf_sim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dcf-sim"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn text(out: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    )
+    common::dcf_sim_in(&PathBuf::from(env!("CARGO_MANIFEST_DIR")), args)
 }
 
 fn scratch(name: &str) -> PathBuf {

@@ -1,22 +1,15 @@
 //! The command line: help for the tool and every subcommand, values checked as scenario files
 //! check them, unknown options and extra arguments refused, clear errors and non-zero exits.
 
-use std::process::{Command, Output};
+mod common;
 
+use std::process::Output;
+
+use common::text;
+
+/// `dcf-sim ARGS` from a folder with no scenario files in it.
 fn dcf_sim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_dcf-sim"))
-        .args(args)
-        .current_dir(std::env::temp_dir())
-        .output()
-        .expect("runs")
-}
-
-fn text(out: &Output) -> String {
-    format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    )
+    common::dcf_sim_in(&std::env::temp_dir(), args)
 }
 
 const SCENARIOS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/");
