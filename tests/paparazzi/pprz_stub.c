@@ -276,6 +276,15 @@ void stub_sim_publish(void)
   stub_state_eulers.psi = (float)stub_ac.course;
 }
 
+void stub_reference_vehicle(struct gvf_dcf_vehicle *vehicle)
+{
+  vehicle->position_east_m = stub_state_pos_enu.x;
+  vehicle->position_north_m = stub_state_pos_enu.y;
+  vehicle->velocity_east_mps = stub_state_speed_enu.x;
+  vehicle->velocity_north_mps = stub_state_speed_enu.y;
+  vehicle->pitch_rad = stub_state_eulers.theta;
+}
+
 void stub_sim_advance(uint32_t dt_ms)
 {
   uint32_t t;

@@ -12,6 +12,7 @@
 #include <stdio.h>
 
 #include "std.h"
+#include "gvf_dcf.h"
 #include "state.h"
 #include "autopilot.h"
 #include "firmwares/fixedwing/stabilization/stabilization_attitude.h"
@@ -75,6 +76,9 @@ void stub_sim_reset(double x, double y, double course, double speed);
 void stub_sim_publish(void);
 /* flies dt_ms: the roll follows h_ctl_roll_setpoint in AUTO2, manual_roll otherwise */
 void stub_sim_advance(uint32_t dt_ms);
+/* the published state as the library's vehicle input (what the glue hands over), for reference
+ * computations in the tests */
+void stub_reference_vehicle(struct gvf_dcf_vehicle *vehicle);
 
 /* ------------------------------------------------------------ captured messages */
 #define STUB_MAX_THETA_TX 8192

@@ -342,15 +342,6 @@ static void reference_params(struct gvf_dcf_gvf_params *params)
   params->roll_max_rad = config.roll_max_rad;
 }
 
-static void reference_vehicle(struct gvf_dcf_vehicle *vehicle)
-{
-  vehicle->position_east_m = stub_state_pos_enu.x;
-  vehicle->position_north_m = stub_state_pos_enu.y;
-  vehicle->velocity_east_mps = stub_state_speed_enu.x;
-  vehicle->velocity_north_mps = stub_state_speed_enu.y;
-  vehicle->pitch_rad = stub_state_eulers.theta;
-}
-
 /* sends the GVF telemetry message and checks that it went out carrying `ref` and `p` */
 static void expect_gvf(const struct gvf_dcf_gvf_output *ref, const float p[5], const char *what)
 {
@@ -406,7 +397,7 @@ static void gvf_telemetry(void)
   /* the ellipse, and what the library computes for it in this state */
   t0 = stub_time_ms;
   reference_params(&params);
-  reference_vehicle(&vehicle);
+  stub_reference_vehicle(&vehicle);
   ellipse.center_east_m = waypoints[WP_STDBY].x;
   ellipse.center_north_m = waypoints[WP_STDBY].y;
   ellipse.a_m = 100.f;
@@ -450,7 +441,7 @@ static void gvf_telemetry(void)
   /* the window across the wrap of the 32-bit millisecond clock (after 49.7 days) */
   stub_time_ms = UINT32_MAX - 49u;
   reference_params(&params);
-  reference_vehicle(&vehicle);
+  stub_reference_vehicle(&vehicle);
   CHECK_EQ_INT(gvf_dcf_gvf_circle(&params, waypoints[WP_STDBY].x, waypoints[WP_STDBY].y, 60.f, &vehicle, &ref),
                GVF_DCF_STATUS_OK, "reference circle");
   CHECK_TRUE(gvf_dcf_circle_wp(WP_STDBY, 60.f), "circle keeps running");

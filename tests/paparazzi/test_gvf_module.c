@@ -65,15 +65,6 @@ static void expect_gains(struct gains g, const char *what)
   CHECK_EQ_INT(config.direction, g.s, what);
 }
 
-static void reference_vehicle(struct gvf_dcf_vehicle *vehicle)
-{
-  vehicle->position_east_m = stub_state_pos_enu.x;
-  vehicle->position_north_m = stub_state_pos_enu.y;
-  vehicle->velocity_east_mps = stub_state_speed_enu.x;
-  vehicle->velocity_north_mps = stub_state_speed_enu.y;
-  vehicle->pitch_rad = stub_state_eulers.theta;
-}
-
 /* roll set point the standby circle flies with gains `g`, bounded as the glue bounds it */
 static float circle_roll(struct gains g, float radius)
 {
@@ -85,7 +76,7 @@ static float circle_roll(struct gains g, float radius)
   params.gain_kn = g.kn;
   params.direction = g.s;
   params.roll_max_rad = library_config().roll_max_rad;
-  reference_vehicle(&vehicle);
+  stub_reference_vehicle(&vehicle);
   CHECK_EQ_INT(gvf_dcf_gvf_circle(&params, waypoints[WP_STDBY].x, waypoints[WP_STDBY].y, radius, &vehicle, &out),
                GVF_DCF_STATUS_OK, "reference circle");
   roll = out.roll_setpoint_rad;
@@ -106,7 +97,7 @@ static float formation_roll(struct gains g)
   config.direction = g.s;
   CHECK_EQ_INT(gvf_dcf_init(&mirror, AC_ID, &config), GVF_DCF_STATUS_OK, "mirror init");
   memset(&in, 0, sizeof(in));
-  reference_vehicle(&in.vehicle);
+  stub_reference_vehicle(&in.vehicle);
   in.center_east_m = waypoints[WP_CIRCLE].x;
   in.center_north_m = waypoints[WP_CIRCLE].y;
   in.now_ms = stub_time_ms;
