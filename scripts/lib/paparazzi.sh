@@ -14,6 +14,25 @@
 pprz_repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 
 pprz_log() { echo "$pprz_tool: $*" >&2; }
+
+# step NAME CMD...: runs CMD (in this shell, so that what it exports stays) with its output in
+# $logs/NAME.log, prints one line, stops the script on failure with the end of the log.
+step() {
+    local name=$1; shift
+    local t0 rc
+    t0=$(date +%s.%N)
+    if "$@" >"$logs/$name.log" 2>&1; then rc=0; else rc=$?; fi
+    printf '%s: %-4s %-44s %6.1f s\n' "$pprz_tool" "$([ "$rc" -eq 0 ] && echo ok || echo FAIL)" "$name" \
+        "$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')"
+    if [ "$rc" -ne 0 ]; then
+        tail -n 40 "$logs/$name.log" | sed 's/^/    /' >&2
+        echo "$pprz_tool: FAILED at $name (log: $logs/$name.log)" >&2
+        exit "$rc"
+    fi
+}
+
+# pmake ARGS...: Paparazzi's make in the scratch tree $tree.
+pmake() { (cd "$tree" && PAPARAZZI_SRC="$tree" PAPARAZZI_HOME="$tree" make "$@"); }
 pprz_die() { pprz_log "error: $*"; exit 1; }
 
 # Sets PPRZ_SRC_TREE (the tree to copy) and PPRZ_FIXTURE (may be empty). Returns 1 when there is no
