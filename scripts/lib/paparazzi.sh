@@ -121,7 +121,7 @@ pprz_ivy() { # prefix
 pprz_restore_symlinks() { # dir
     local f c
     while IFS= read -r -d '' f; do
-        c=$(cat "$f")
+        c=$(<"$f")   # no cat per file: a user's tree has thousands of small files
         if [[ "$c" =~ ^[A-Za-z0-9_.][A-Za-z0-9_./-]*$ ]] && [ -e "$(dirname "$f")/$c" ]; then
             rm -f "$f" && ln -s "$c" "$f"
         fi
