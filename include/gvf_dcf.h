@@ -58,6 +58,9 @@ typedef int32_t gvf_dcf_status;
 
 // Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).
 typedef struct gvf_dcf_config {
+  // `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
   // Nominal circle radius `r`, in `[1, 10000]` `[m]`.
   float radius_m;
   // Formation gain `k`, in `[0, 1000]`; 0 turns the formation off `[m/rad]`.
@@ -78,6 +81,133 @@ typedef struct gvf_dcf_config {
   // 0: use phases as received (upstream's behaviour).
   uint32_t predict_phase;
 } gvf_dcf_config;
+
+// Gains of a plain GVF orbit (no formation).
+typedef struct gvf_dcf_gvf_params {
+  // `sizeof(struct gvf_dcf_gvf_params)`, as `gvf_dcf_gvf_params_default` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Vector-field gain `ke`, in `[0, 100]`.
+  float gain_ke;
+  // Alignment gain `kn`, in `[0, 100]` `[1/s]`.
+  float gain_kn;
+  // Direction `s`: `+1` clockwise, `-1` counter-clockwise.
+  int32_t direction;
+  // Roll set point limit, in `(0, 1.5]` `[rad]`.
+  float roll_max_rad;
+} gvf_dcf_gvf_params;
+
+// An ellipse to orbit: centre (ENU), semi-axes, clockwise rotation.
+typedef struct gvf_dcf_ellipse {
+  // `sizeof(struct gvf_dcf_ellipse)`, as `gvf_dcf_ellipse_init` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Centre east `[m]`.
+  float center_east_m;
+  // Centre north `[m]`.
+  float center_north_m;
+  // Semi-axis along east before rotation, in `[1, 10000]` `[m]`.
+  float a_m;
+  // Semi-axis along north before rotation, in `[1, 10000]` `[m]`.
+  float b_m;
+  // Clockwise rotation `[rad]`.
+  float alpha_rad;
+} gvf_dcf_ellipse;
+
+// What the aircraft's state estimate gives the tracker.
+typedef struct gvf_dcf_vehicle {
+  // Position east of the flight-plan origin `[m]`.
+  float position_east_m;
+  // Position north of the flight-plan origin `[m]`.
+  float position_north_m;
+  // Ground velocity east `[m/s]` (`stateGetSpeedEnu_f()->x`, or `v sin(course)`).
+  float velocity_east_mps;
+  // Ground velocity north `[m/s]` (`stateGetSpeedEnu_f()->y`, or `v cos(course)`).
+  float velocity_north_mps;
+  // Pitch, in `[-pi/2, pi/2]` (Paparazzi's Euler pitch) `[rad]`.
+  float pitch_rad;
+} gvf_dcf_vehicle;
+
+// Input of one navigation tick.
+typedef struct gvf_dcf_tick_input {
+  // `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // The aircraft.
+  struct gvf_dcf_vehicle vehicle;
+  // Centre of the formation circle (the flight plan's waypoint) east `[m]`.
+  float center_east_m;
+  // Centre north `[m]`.
+  float center_north_m;
+  // Current time (`get_sys_time_msec()`, wrapping) `[ms]`.
+  uint32_t now_ms;
+} gvf_dcf_tick_input;
+
+// The tracker's output (what Paparazzi's `GVF` telemetry shows, and the roll set point).
+typedef struct gvf_dcf_gvf_output {
+  // `sizeof(struct gvf_dcf_gvf_output)`, as `gvf_dcf_gvf_output_init` sets it (the library writes it in a tick output); any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Roll set point, positive right wing down, within the roll limit `[rad]`.
+  float roll_setpoint_rad;
+  // Level-set error `e` (normalised, dimensionless).
+  float error;
+  // Turn-rate command, counter-clockwise positive `[rad/s]`.
+  float omega_rad_s;
+  // Feed-forward turn rate `omega_d` `[rad/s]`.
+  float omega_d_rad_s;
+  // Heading alignment term `m x md` (dimensionless).
+  float heading_error;
+  // `|ke e n|` `[1/m]`.
+  float n_norm;
+  // `|n|` `[1/m]`.
+  float t_norm;
+} gvf_dcf_gvf_output;
+
+// Output of one navigation tick: everything the glue flies and reports.
+typedef struct gvf_dcf_tick_output {
+  // `sizeof(struct gvf_dcf_tick_output)`, as `gvf_dcf_tick_output_init` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // The tracker on the commanded circle (roll set point and GVF telemetry).
+  struct gvf_dcf_gvf_output gvf;
+  // Radius of the circle tracked this tick, `r + u`, in `[r - pi k N, r + pi k N]` `[m]`.
+  float radius_command_m;
+  // Formation correction `u = -s k sum(e_ij)` `[m]`.
+  float formation_u_m;
+  // This aircraft's phase about the centre (to send as `DCF_THETA`) `[rad]`.
+  float theta_rad;
+  // Error to each neighbour, slot by slot; 0 where the neighbour is not fresh `[rad]`.
+  float neighbor_error_rad[GVF_DCF_MAX_NEIGHBORS];
+  // Bit `i` (`1 << i`) set where the neighbour in table slot `i` was fresh and used. Ages and
+  // phases are in `gvf_dcf_get_neighbor`.
+  uint8_t neighbor_fresh_mask;
+  // Number of fresh neighbours used this tick.
+  uint8_t fresh_count;
+  // Number of registered neighbours.
+  uint8_t neighbor_count;
+  // Padding, always zero.
+  uint8_t reserved;
+} gvf_dcf_tick_output;
+
+// What the formation knows of one neighbour, for telemetry.
+typedef struct gvf_dcf_neighbor_info {
+  // `sizeof(struct gvf_dcf_neighbor_info)`, as `gvf_dcf_neighbor_info_init` sets it; any other
+  // value is refused with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Aircraft id.
+  uint8_t id;
+  // 1 once a phase has been received, else 0.
+  uint8_t has_phase;
+  // Padding, always zero.
+  uint8_t reserved[2];
+  // Desired angle `[rad]`.
+  float sigma_rad;
+  // Last received phase (0 before the first) `[rad]`.
+  float theta_rad;
+  // Time since the last phase arrived; the largest `uint32_t` (4294967295) before the first `[ms]`.
+  uint32_t age_ms;
+} gvf_dcf_neighbor_info;
 
 // One slot of the neighbour table. Plain data so that C can hold it; use the functions, not the fields.
 typedef struct gvf_dcf_neighbor {
@@ -116,115 +246,6 @@ typedef struct gvf_dcf_state {
   // The neighbour table.
   struct gvf_dcf_neighbor_table table;
 } gvf_dcf_state;
-
-// What the formation knows of one neighbour, for telemetry.
-typedef struct gvf_dcf_neighbor_info {
-  // Aircraft id.
-  uint8_t id;
-  // 1 once a phase has been received, else 0.
-  uint8_t has_phase;
-  // Padding, always zero.
-  uint8_t reserved[2];
-  // Desired angle `[rad]`.
-  float sigma_rad;
-  // Last received phase (0 before the first) `[rad]`.
-  float theta_rad;
-  // Time since the last phase arrived; the largest `uint32_t` (4294967295) before the first `[ms]`.
-  uint32_t age_ms;
-} gvf_dcf_neighbor_info;
-
-// What the aircraft's state estimate gives the tracker.
-typedef struct gvf_dcf_vehicle {
-  // Position east of the flight-plan origin `[m]`.
-  float position_east_m;
-  // Position north of the flight-plan origin `[m]`.
-  float position_north_m;
-  // Ground velocity east `[m/s]` (`stateGetSpeedEnu_f()->x`, or `v sin(course)`).
-  float velocity_east_mps;
-  // Ground velocity north `[m/s]` (`stateGetSpeedEnu_f()->y`, or `v cos(course)`).
-  float velocity_north_mps;
-  // Pitch, in `[-pi/2, pi/2]` (Paparazzi's Euler pitch) `[rad]`.
-  float pitch_rad;
-} gvf_dcf_vehicle;
-
-// Input of one navigation tick.
-typedef struct gvf_dcf_tick_input {
-  // The aircraft.
-  struct gvf_dcf_vehicle vehicle;
-  // Centre of the formation circle (the flight plan's waypoint) east `[m]`.
-  float center_east_m;
-  // Centre north `[m]`.
-  float center_north_m;
-  // Current time (`get_sys_time_msec()`, wrapping) `[ms]`.
-  uint32_t now_ms;
-} gvf_dcf_tick_input;
-
-// The tracker's output (what Paparazzi's `GVF` telemetry shows, and the roll set point).
-typedef struct gvf_dcf_gvf_output {
-  // Roll set point, positive right wing down, within the roll limit `[rad]`.
-  float roll_setpoint_rad;
-  // Level-set error `e` (normalised, dimensionless).
-  float error;
-  // Turn-rate command, counter-clockwise positive `[rad/s]`.
-  float omega_rad_s;
-  // Feed-forward turn rate `omega_d` `[rad/s]`.
-  float omega_d_rad_s;
-  // Heading alignment term `m x md` (dimensionless).
-  float heading_error;
-  // `|ke e n|` `[1/m]`.
-  float n_norm;
-  // `|n|` `[1/m]`.
-  float t_norm;
-} gvf_dcf_gvf_output;
-
-// Output of one navigation tick: everything the glue flies and reports.
-typedef struct gvf_dcf_tick_output {
-  // The tracker on the commanded circle (roll set point and GVF telemetry).
-  struct gvf_dcf_gvf_output gvf;
-  // Radius of the circle tracked this tick, `r + u`, in `[r - pi k N, r + pi k N]` `[m]`.
-  float radius_command_m;
-  // Formation correction `u = -s k sum(e_ij)` `[m]`.
-  float formation_u_m;
-  // This aircraft's phase about the centre (to send as `DCF_THETA`) `[rad]`.
-  float theta_rad;
-  // Error to each neighbour, slot by slot; 0 where the neighbour is not fresh `[rad]`.
-  float neighbor_error_rad[GVF_DCF_MAX_NEIGHBORS];
-  // Bit `i` (`1 << i`) set where the neighbour in table slot `i` was fresh and used. Ages and
-  // phases are in `gvf_dcf_get_neighbor`.
-  uint8_t neighbor_fresh_mask;
-  // Number of fresh neighbours used this tick.
-  uint8_t fresh_count;
-  // Number of registered neighbours.
-  uint8_t neighbor_count;
-  // Padding, always zero.
-  uint8_t reserved;
-} gvf_dcf_tick_output;
-
-// Gains of a plain GVF orbit (no formation).
-typedef struct gvf_dcf_gvf_params {
-  // Vector-field gain `ke`, in `[0, 100]`.
-  float gain_ke;
-  // Alignment gain `kn`, in `[0, 100]` `[1/s]`.
-  float gain_kn;
-  // Direction `s`: `+1` clockwise, `-1` counter-clockwise.
-  int32_t direction;
-  // Roll set point limit, in `(0, 1.5]` `[rad]`.
-  float roll_max_rad;
-} gvf_dcf_gvf_params;
-
-// An ellipse to orbit: centre (ENU), semi-axes, clockwise rotation.
-typedef struct gvf_dcf_ellipse {
-  // Centre east `[m]`.
-  float center_east_m;
-  // Centre north `[m]`.
-  float center_north_m;
-  // Semi-axis along east before rotation, in `[1, 10000]` `[m]`.
-  float a_m;
-  // Semi-axis along north before rotation, in `[1, 10000]` `[m]`.
-  float b_m;
-  // Clockwise rotation `[rad]`.
-  float alpha_rad;
-} gvf_dcf_ellipse;
 
 // Success; outputs were written.
 #define GVF_DCF_STATUS_OK 0
@@ -269,16 +290,59 @@ typedef struct gvf_dcf_ellipse {
 // The table slot holds no neighbour. Nothing was written.
 #define GVF_DCF_STATUS_EMPTY_SLOT 12
 
+// A struct's `struct_size` is not the size this library knows for it: it was not initialised (by its
+// `gvf_dcf_*_init` or `_default` function, or `{ .struct_size = sizeof(struct ...) }`), or it comes
+// from another version of the header. Nothing was changed.
+#define GVF_DCF_STATUS_STRUCT_SIZE 13
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
 
 // Writes the default configuration (the paper's flight: r = 80 m, k = 10, ke = kn = 1, s = +1,
-// roll limit 0.7 rad, timeout 1500 ms, 4 neighbours, phase prediction on) to `config_out`.
+// roll limit 0.7 rad, timeout 1500 ms, 4 neighbours, phase prediction on) and its `struct_size` to
+// `config_out`: the way to initialise a `gvf_dcf_config`.
 //
 // # Safety
 // `config_out` is NULL or points to writable memory for a `gvf_dcf_config`.
 gvf_dcf_status gvf_dcf_config_default(struct gvf_dcf_config *config_out);
+
+// Writes the default plain-orbit gains (those of `gvf_dcf_config_default`: ke = kn = 1, s = +1,
+// roll limit 0.7 rad) and the `struct_size` to `params_out`.
+//
+// # Safety
+// `params_out` is NULL or points to writable memory for a `gvf_dcf_gvf_params`.
+gvf_dcf_status gvf_dcf_gvf_params_default(struct gvf_dcf_gvf_params *params_out);
+
+// Initialises `ellipse_out`: its `struct_size`, every value 0 (set the semi-axes: 0 m is refused).
+//
+// # Safety
+// `ellipse_out` is NULL or points to writable memory for a `gvf_dcf_ellipse`.
+gvf_dcf_status gvf_dcf_ellipse_init(struct gvf_dcf_ellipse *ellipse_out);
+
+// Initialises `input_out`: its `struct_size`, every value 0.
+//
+// # Safety
+// `input_out` is NULL or points to writable memory for a `gvf_dcf_tick_input`.
+gvf_dcf_status gvf_dcf_tick_input_init(struct gvf_dcf_tick_input *input_out);
+
+// Initialises `output_out`: its `struct_size`, every value 0.
+//
+// # Safety
+// `output_out` is NULL or points to writable memory for a `gvf_dcf_tick_output`.
+gvf_dcf_status gvf_dcf_tick_output_init(struct gvf_dcf_tick_output *output_out);
+
+// Initialises `output_out`: its `struct_size`, every value 0.
+//
+// # Safety
+// `output_out` is NULL or points to writable memory for a `gvf_dcf_gvf_output`.
+gvf_dcf_status gvf_dcf_gvf_output_init(struct gvf_dcf_gvf_output *output_out);
+
+// Initialises `info_out`: its `struct_size`, every value 0.
+//
+// # Safety
+// `info_out` is NULL or points to writable memory for a `gvf_dcf_neighbor_info`.
+gvf_dcf_status gvf_dcf_neighbor_info_init(struct gvf_dcf_neighbor_info *info_out);
 
 // Initialises `state` for aircraft `own_id` (1..255) with `config` and an empty neighbour table.
 //

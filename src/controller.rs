@@ -6,17 +6,17 @@
 
 use nalgebra::Vector2;
 
+use crate::curve::{CircleFamily, ClosedCurve, confinement_holds, confinement_margin_m};
 use crate::error::Error;
 use crate::formation::{
-    FormationParams, MAX_NEIGHBORS, NeighborInfo, NeighborTable, confinement_holds,
-    confinement_margin_m, formation_step_into,
+    FormationParams, MAX_NEIGHBORS, NeighborInfo, NeighborTable, formation_step_into,
 };
 use crate::gvf::{
     Degenerate, DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics, normalize_bounded,
     track_circle, track_with_velocity,
 };
 use crate::level_set::{Ellipse, MIN_AXIS_M, inverse_square};
-use crate::math::{all_finite, atan2, checked_div};
+use crate::math::{all_finite, checked_div};
 
 /// Largest nominal radius accepted `[m]`.
 pub const MAX_RADIUS_M: f32 = 10_000.0;
@@ -39,10 +39,78 @@ pub const MAX_PITCH_RAD: f32 = core::f32::consts::FRAC_PI_2;
 /// Marks an initialised [`State`] (`"GVFD"`).
 const STATE_MAGIC: u32 = 0x4756_4644;
 
+/// A struct that C allocates and the library tells apart by its size: the first field, `struct_size`,
+/// holds `sizeof` the struct as the caller's header declares it. The library accepts exactly the sizes
+/// it knows (today one per struct) and refuses any other ([`Error::StructSize`]): a struct nobody
+/// initialised, one laid out positionally against another version, or one from a newer header. A
+/// later version appends fields and keeps accepting the sizes it replaced, filling the new fields
+/// with defaults that give the old behaviour.
+pub trait Versioned {
+    /// The size of this version of the struct `[bytes]`.
+    const STRUCT_SIZE: u32;
+    /// The size the caller stored `[bytes]`.
+    fn struct_size(&self) -> u32;
+    /// `Ok` when the stored size is this version's.
+    #[inline(always)]
+    fn check_struct_size(&self) -> Result<(), Error> {
+        check_size(self.struct_size(), Self::STRUCT_SIZE)
+    }
+    /// The size stored at `ptr`, read alone (the rest may not be initialised yet: an output) `[bytes]`.
+    ///
+    /// # Safety
+    /// `ptr` is non-NULL, aligned and points to memory readable for a `Self`.
+    #[allow(unsafe_code)]
+    unsafe fn stored_size(ptr: *const Self) -> u32;
+}
+
+/// `Ok` when `stored` is `known`, else [`Error::StructSize`].
+#[inline(always)]
+pub fn check_size(stored: u32, known: u32) -> Result<(), Error> {
+    if stored == known {
+        Ok(())
+    } else {
+        Err(Error::StructSize)
+    }
+}
+
+/// Implements [`Versioned`] for structs whose first field is `struct_size: u32`.
+macro_rules! versioned {
+    ($($name:ty),* $(,)?) => {
+        $(
+            impl Versioned for $name {
+                const STRUCT_SIZE: u32 = core::mem::size_of::<$name>() as u32;
+                #[inline(always)]
+                fn struct_size(&self) -> u32 {
+                    self.struct_size
+                }
+                #[allow(unsafe_code)]
+                #[inline(always)]
+                unsafe fn stored_size(ptr: *const Self) -> u32 {
+                    // SAFETY: forwarded from the caller; only the first field is read.
+                    unsafe { core::ptr::addr_of!((*ptr).struct_size).read() }
+                }
+            }
+        )*
+    };
+}
+
+versioned!(
+    Config,
+    GvfParams,
+    EllipseParams,
+    GvfOutput,
+    TickInput,
+    TickOutput,
+    NeighborInfo,
+);
+
 /// Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Config {
+    /// `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; any other value is refused with
+    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    pub struct_size: u32,
     /// Nominal circle radius `r`, in `[1, 10000]` `[m]`.
     pub radius_m: f32,
     /// Formation gain `k`, in `[0, 1000]`; 0 turns the formation off `[m/rad]`.
@@ -69,6 +137,7 @@ impl Default for Config {
     /// 1500 ms timeout and 4 neighbours, phase prediction on.
     fn default() -> Self {
         Config {
+            struct_size: Self::STRUCT_SIZE,
             radius_m: 80.0,
             gain_k: 10.0,
             gain_ke: 1.0,
@@ -87,8 +156,9 @@ fn in_range(value: f32, low: f32, high: f32) -> bool {
 }
 
 impl Config {
-    /// Checks every field against its documented range.
+    /// Checks the struct size and every field against its documented range.
     pub fn validate(&self) -> Result<(), Error> {
+        self.check_struct_size()?;
         if !all_finite(&[
             self.radius_m,
             self.gain_k,
@@ -111,14 +181,16 @@ impl Config {
         self.command_gains().map(|_| ())
     }
 
-    /// The phase rate per unit ground speed, `-s / (1000 r)` `[rad/ms / (m/s)]` (a neighbour on the
-    /// nominal circle at speed `v` moves by `-s v / r` rad/s), or 0 with prediction off.
-    fn phase_rate_per_mps(&self) -> f32 {
+    /// The phase rate per unit ground speed on the nominal member of `curve`,
+    /// `-s / (1000 L(r))` with `L` the curve's length per radian of phase `[rad/ms / (m/s)]` (a
+    /// neighbour on a circle of radius `r` at speed `v` moves by `-s v / r` rad/s), or 0 with
+    /// prediction off.
+    fn phase_rate_per_mps<C: ClosedCurve>(&self, curve: &C) -> f32 {
         let s = Direction::from_sign(self.direction).map_or(0.0, Direction::sign);
         if self.predict_phase == 0 {
             0.0
         } else {
-            checked_div(-s, self.radius_m * 1000.0).unwrap_or(0.0)
+            checked_div(-s, curve.metres_per_rad(self.radius_m) * 1000.0).unwrap_or(0.0)
         }
     }
 
@@ -210,6 +282,9 @@ impl Vehicle {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GvfParams {
+    /// `sizeof(struct gvf_dcf_gvf_params)`, as `gvf_dcf_gvf_params_default` sets it; any other value is refused with
+    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    pub struct_size: u32,
     /// Vector-field gain `ke`, in `[0, 100]`.
     pub gain_ke: f32,
     /// Alignment gain `kn`, in `[0, 100]` `[1/s]`.
@@ -218,6 +293,20 @@ pub struct GvfParams {
     pub direction: i32,
     /// Roll set point limit, in `(0, 1.5]` `[rad]`.
     pub roll_max_rad: f32,
+}
+
+impl Default for GvfParams {
+    /// The gains of [`Config::default`]: ke = kn = 1, clockwise, 0.7 rad of roll.
+    fn default() -> Self {
+        let config = Config::default();
+        GvfParams {
+            struct_size: Self::STRUCT_SIZE,
+            gain_ke: config.gain_ke,
+            gain_kn: config.gain_kn,
+            direction: config.direction,
+            roll_max_rad: config.roll_max_rad,
+        }
+    }
 }
 
 impl GvfParams {
@@ -244,8 +333,11 @@ impl GvfParams {
 
 /// An ellipse to orbit: centre (ENU), semi-axes, clockwise rotation.
 #[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EllipseParams {
+    /// `sizeof(struct gvf_dcf_ellipse)`, as `gvf_dcf_ellipse_init` sets it; any other value is refused with
+    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    pub struct_size: u32,
     /// Centre east `[m]`.
     pub center_east_m: f32,
     /// Centre north `[m]`.
@@ -258,10 +350,27 @@ pub struct EllipseParams {
     pub alpha_rad: f32,
 }
 
+impl Default for EllipseParams {
+    /// Zero centre, axes and rotation (the axes must be set: 0 m is refused).
+    fn default() -> Self {
+        EllipseParams {
+            struct_size: Self::STRUCT_SIZE,
+            center_east_m: 0.0,
+            center_north_m: 0.0,
+            a_m: 0.0,
+            b_m: 0.0,
+            alpha_rad: 0.0,
+        }
+    }
+}
+
 /// The tracker's output (what Paparazzi's `GVF` telemetry shows, and the roll set point).
 #[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GvfOutput {
+    /// `sizeof(struct gvf_dcf_gvf_output)`, as `gvf_dcf_gvf_output_init` sets it (the library writes it in a tick output); any other value is refused with
+    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    pub struct_size: u32,
     /// Roll set point, positive right wing down, within the roll limit `[rad]`.
     pub roll_setpoint_rad: f32,
     /// Level-set error `e` (normalised, dimensionless).
@@ -278,9 +387,17 @@ pub struct GvfOutput {
     pub t_norm: f32,
 }
 
+impl Default for GvfOutput {
+    /// All terms 0.
+    fn default() -> Self {
+        GvfOutput::from(GvfCommand::default())
+    }
+}
+
 impl From<GvfCommand> for GvfOutput {
     fn from(command: GvfCommand) -> Self {
         GvfOutput {
+            struct_size: Self::STRUCT_SIZE,
             roll_setpoint_rad: command.roll_setpoint_rad,
             error: command.error,
             omega_rad_s: command.omega_rad_s,
@@ -405,8 +522,11 @@ pub fn gvf_ellipse(
 
 /// Input of one navigation tick.
 #[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TickInput {
+    /// `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; any other value is refused with
+    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    pub struct_size: u32,
     /// The aircraft.
     pub vehicle: Vehicle,
     /// Centre of the formation circle (the flight plan's waypoint) east `[m]`.
@@ -417,10 +537,26 @@ pub struct TickInput {
     pub now_ms: u32,
 }
 
+impl Default for TickInput {
+    /// Every value 0: an aircraft at rest at the origin, centre at the origin, time 0.
+    fn default() -> Self {
+        TickInput {
+            struct_size: Self::STRUCT_SIZE,
+            vehicle: Vehicle::default(),
+            center_east_m: 0.0,
+            center_north_m: 0.0,
+            now_ms: 0,
+        }
+    }
+}
+
 /// Output of one navigation tick: everything the glue flies and reports.
 #[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TickOutput {
+    /// `sizeof(struct gvf_dcf_tick_output)`, as `gvf_dcf_tick_output_init` sets it; any other value is refused with
+    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    pub struct_size: u32,
     /// The tracker on the commanded circle (roll set point and GVF telemetry).
     pub gvf: GvfOutput,
     /// Radius of the circle tracked this tick, `r + u`, in `[r - pi k N, r + pi k N]` `[m]`.
@@ -440,6 +576,24 @@ pub struct TickOutput {
     pub neighbor_count: u8,
     /// Padding, always zero.
     pub reserved: u8,
+}
+
+impl Default for TickOutput {
+    /// Every value 0.
+    fn default() -> Self {
+        TickOutput {
+            struct_size: Self::STRUCT_SIZE,
+            gvf: GvfOutput::default(),
+            radius_command_m: 0.0,
+            formation_u_m: 0.0,
+            theta_rad: 0.0,
+            neighbor_error_rad: [0.0; MAX_NEIGHBORS],
+            neighbor_fresh_mask: 0,
+            fresh_count: 0,
+            neighbor_count: 0,
+            reserved: 0,
+        }
+    }
 }
 
 impl TickOutput {
@@ -482,7 +636,7 @@ impl State {
             own_id,
             reserved: [0; 3],
             config: *config,
-            phase_rate_per_mps: config.phase_rate_per_mps(),
+            phase_rate_per_mps: config.phase_rate_per_mps(&CircleFamily),
             table: NeighborTable::default(),
         })
     }
@@ -520,11 +674,11 @@ impl State {
         if count > config.max_neighbors as usize {
             return Err(Error::TableFull);
         }
-        if count > 0 && !confinement_holds(config.radius_m, config.gain_k, count) {
+        if count > 0 && !confinement_holds(&CircleFamily, config.radius_m, config.gain_k, count) {
             return Err(Error::Confinement);
         }
         self.config = *config;
-        self.phase_rate_per_mps = config.phase_rate_per_mps();
+        self.phase_rate_per_mps = config.phase_rate_per_mps(&CircleFamily);
         Ok(())
     }
 
@@ -537,6 +691,7 @@ impl State {
             id,
             sigma_rad,
             c.max_neighbors as usize,
+            &CircleFamily,
             c.radius_m,
             c.gain_k,
         )
@@ -598,6 +753,9 @@ impl State {
     /// [`State::step`] writing its output into `output` (only on success; on an error `output` is
     /// left as it was), and returning whether it is the degenerate case's safe command.
     ///
+    /// The formation flies circles about the input's centre ([`CircleFamily`]); [`State::step_on`] is
+    /// the same tick on any [`ClosedCurve`].
+    ///
     /// The configuration is not validated in full again here: [`State::new`] and
     /// [`State::set_config`] accept only valid ones. Should a caller overwrite the plain-data state
     /// anyway, the two fields that shape the command without passing a finiteness check (the roll
@@ -609,6 +767,19 @@ impl State {
         input: &TickInput,
         output: &mut TickOutput,
     ) -> Result<Option<DegenerateKind>, Error> {
+        self.step_on(&CircleFamily, input, output)
+    }
+
+    /// [`State::step_into`] on the members of `curve` about the input's centre: the phase, the
+    /// tracker, the confinement of the size command and the phase prediction all come from `curve`
+    /// (the state's prediction rate was set for it).
+    #[inline(always)]
+    pub fn step_on<C: ClosedCurve>(
+        &self,
+        curve: &C,
+        input: &TickInput,
+        output: &mut TickOutput,
+    ) -> Result<Option<DegenerateKind>, Error> {
         self.check_initialized()?;
         let config = &self.config;
         let gains = config.command_gains()?;
@@ -617,7 +788,7 @@ impl State {
         let s = gains.direction.sign();
 
         let offset = kinematics.position - center;
-        let theta_rad = atan2(offset.y, offset.x);
+        let theta_rad = curve.phase_rad(offset);
         let speed_mps = kinematics.speed_mps();
         let phase_rate_rad_per_ms = speed_mps * self.phase_rate_per_mps;
         let params = FormationParams {
@@ -635,25 +806,22 @@ impl State {
             &mut errors_rad,
         );
 
-        // |e_ij| <= pi keeps |u| <= pi k N, so r + u stays in [r - pi k N, r + pi k N]; the clamp
-        // only absorbs f32 rounding (a NaN u passes and is refused below).
+        // |e_ij| <= pi keeps |u| <= pi k N, so the size r + u stays in [r - pi k N, r + pi k N]; the
+        // clamp only absorbs f32 rounding (a NaN u passes and is refused below).
         let mut u_m = formation.u_m;
         let margin_m = confinement_margin_m(config.gain_k, usize::from(formation.fresh_count));
         if u_m.abs() > margin_m {
             u_m = to_margin(u_m, margin_m);
         }
         let radius_command_m = config.radius_m + u_m;
-        // A radius below 1 m or not finite (only a state overwritten by hand can give one) is
-        // refused here.
-        let inv_radius_sq = inverse_square(radius_command_m).ok_or(Error::OutOfRange)?;
-        let tracked = tracked_output(track_circle(
-            offset,
-            inv_radius_sq,
-            &gains,
-            &kinematics,
-            speed_mps,
-        ))?;
-        // Field by field: each piece is small enough to be copied inline (no memcpy call).
+        // A member too small to fly or not finite (only a state overwritten by hand can give one)
+        // is refused here.
+        let command = curve
+            .track(offset, radius_command_m, &gains, &kinematics, speed_mps)
+            .ok_or(Error::OutOfRange)?;
+        let tracked = tracked_output(command)?;
+        // Field by field: each piece is small enough to be copied inline (no memcpy call), and the
+        // caller's `struct_size` is left as it was checked.
         output.gvf = tracked.output;
         output.radius_command_m = radius_command_m;
         output.formation_u_m = u_m;

@@ -19,7 +19,7 @@ pub enum Error {
     InvalidId = 6,
     /// The neighbour table already holds `max_neighbors` aircraft.
     TableFull = 7,
-    /// The change would break the confinement condition `r - pi k N > 0`.
+    /// The change would break the confinement condition (for a circle `r - pi k N >= 1 m`).
     Confinement = 8,
     /// A phase arrived from an aircraft that is not in the neighbour table.
     UnknownNeighbor = 9,
@@ -27,4 +27,6 @@ pub enum Error {
     NotAddressed = 10,
     /// A neighbour slot index names no registered neighbour.
     EmptySlot = 12,
+    /// A struct's `struct_size` is not the size of any version this library knows.
+    StructSize = 13,
 }

@@ -9,6 +9,12 @@
 //! - Every pointer is checked (NULL or misaligned gives `GVF_DCF_STATUS_NULL_POINTER`), every float for
 //!   finiteness (`GVF_DCF_STATUS_NOT_FINITE`), and outputs are written only on success. The one status
 //!   that writes outputs is `GVF_DCF_STATUS_DEGENERATE`, whose outputs hold the documented safe command.
+//! - Every struct the caller allocates and passes by pointer carries its `struct_size` as its first
+//!   field: initialise it with its `gvf_dcf_*_init` (or `_default`) function, or in C with
+//!   `{ .struct_size = sizeof(struct gvf_dcf_...) }` and the fields you need; a size this library does
+//!   not know gives `GVF_DCF_STATUS_STRUCT_SIZE`. The exceptions are `gvf_dcf_vehicle` (frozen: new
+//!   per-tick inputs go into `gvf_dcf_tick_input`) and `gvf_dcf_state` (made by `gvf_dcf_init`, marked
+//!   by its magic number).
 //! - State is caller-owned plain data (`gvf_dcf_state`), made by `gvf_dcf_init` and changed only through
 //!   these functions; the library keeps no global state and never allocates.
 #![allow(unsafe_code)]
@@ -18,10 +24,11 @@ use core::ffi::{CStr, c_char};
 
 use crate::controller::{
     Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Tracked, Vehicle,
-    gvf_circle, gvf_ellipse,
+    Versioned, check_size, gvf_circle, gvf_ellipse,
 };
+use crate::curve::{CircleFamily, confinement_radius_m};
 use crate::error::Error;
-use crate::formation::{MAX_NEIGHBORS, NeighborInfo, confinement_margin_m};
+use crate::formation::{MAX_NEIGHBORS, NeighborInfo};
 use crate::math::sin_cos;
 
 /// A status code: `GVF_DCF_STATUS_OK` or one of the `GVF_DCF_STATUS_*` errors. A plain `int32_t`, so that
@@ -58,6 +65,10 @@ pub const GVF_DCF_STATUS_NOT_ADDRESSED: gvf_dcf_status = 10;
 pub const GVF_DCF_STATUS_DEGENERATE: gvf_dcf_status = 11;
 /// The table slot holds no neighbour. Nothing was written.
 pub const GVF_DCF_STATUS_EMPTY_SLOT: gvf_dcf_status = 12;
+/// A struct's `struct_size` is not the size this library knows for it: it was not initialised (by its
+/// `gvf_dcf_*_init` or `_default` function, or `{ .struct_size = sizeof(struct ...) }`), or it comes
+/// from another version of the header. Nothing was changed.
+pub const GVF_DCF_STATUS_STRUCT_SIZE: gvf_dcf_status = 13;
 
 /// The status of an error. The values are part of the ABI.
 fn status_of(error: Error) -> gvf_dcf_status {
@@ -72,6 +83,7 @@ fn status_of(error: Error) -> gvf_dcf_status {
         Error::UnknownNeighbor => GVF_DCF_STATUS_UNKNOWN_NEIGHBOR,
         Error::NotAddressed => GVF_DCF_STATUS_NOT_ADDRESSED,
         Error::EmptySlot => GVF_DCF_STATUS_EMPTY_SLOT,
+        Error::StructSize => GVF_DCF_STATUS_STRUCT_SIZE,
     }
 }
 
@@ -176,6 +188,41 @@ fn out_ptr<T>(ptr: *mut T) -> Result<*mut T, Refused> {
     checked(ptr.cast_const()).map(<*const T>::cast_mut)
 }
 
+/// Reads a versioned input after the pointer check and the size check.
+///
+/// # Safety
+/// As [`read`].
+unsafe fn read_versioned<T: Copy + Versioned>(ptr: *const T) -> Result<T, Refused> {
+    // SAFETY: forwarded from the caller.
+    let value = unsafe { read(ptr) }?;
+    value.check_struct_size()?;
+    Ok(value)
+}
+
+/// [`out_ptr`] for a versioned output, with the size check on the `struct_size` the caller stored.
+///
+/// # Safety
+/// A non-NULL aligned `ptr` must point to memory readable and writable for a `T`.
+unsafe fn out_versioned<T: Versioned>(ptr: *mut T) -> Result<*mut T, Refused> {
+    let out = out_ptr(ptr)?;
+    // SAFETY: checked non-NULL and aligned; readable per the contract.
+    check_size(unsafe { T::stored_size(out) }, T::STRUCT_SIZE)?;
+    Ok(out)
+}
+
+/// Writes the initial value of a versioned struct (its size, defaults elsewhere) to `ptr`.
+///
+/// # Safety
+/// `ptr` is NULL or points to writable memory for a `T`.
+unsafe fn init<T: Versioned + Default>(ptr: *mut T) -> gvf_dcf_status {
+    run(|| {
+        let out = out_ptr(ptr)?;
+        // SAFETY: checked by out_ptr; writable per the contract.
+        unsafe { write(out, T::default()) };
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
 /// Writes a tracker result and returns its status (`GVF_DCF_STATUS_DEGENERATE` for the safe command).
 ///
 /// # Safety
@@ -191,18 +238,76 @@ unsafe fn write_tracked<T>(ptr: *mut T, tracked: Tracked<T>) -> gvf_dcf_status {
 }
 
 /// Writes the default configuration (the paper's flight: r = 80 m, k = 10, ke = kn = 1, s = +1,
-/// roll limit 0.7 rad, timeout 1500 ms, 4 neighbours, phase prediction on) to `config_out`.
+/// roll limit 0.7 rad, timeout 1500 ms, 4 neighbours, phase prediction on) and its `struct_size` to
+/// `config_out`: the way to initialise a `gvf_dcf_config`.
 ///
 /// # Safety
 /// `config_out` is NULL or points to writable memory for a `gvf_dcf_config`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gvf_dcf_config_default(config_out: *mut Config) -> gvf_dcf_status {
-    run(|| {
-        let out = out_ptr(config_out)?;
-        // SAFETY: checked by out_ptr; writable per the contract.
-        unsafe { write(out, Config::default()) };
-        Ok(GVF_DCF_STATUS_OK)
-    })
+    // SAFETY: forwarded.
+    unsafe { init(config_out) }
+}
+
+/// Writes the default plain-orbit gains (those of `gvf_dcf_config_default`: ke = kn = 1, s = +1,
+/// roll limit 0.7 rad) and the `struct_size` to `params_out`.
+///
+/// # Safety
+/// `params_out` is NULL or points to writable memory for a `gvf_dcf_gvf_params`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_gvf_params_default(params_out: *mut GvfParams) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { init(params_out) }
+}
+
+/// Initialises `ellipse_out`: its `struct_size`, every value 0 (set the semi-axes: 0 m is refused).
+///
+/// # Safety
+/// `ellipse_out` is NULL or points to writable memory for a `gvf_dcf_ellipse`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_ellipse_init(ellipse_out: *mut EllipseParams) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { init(ellipse_out) }
+}
+
+/// Initialises `input_out`: its `struct_size`, every value 0.
+///
+/// # Safety
+/// `input_out` is NULL or points to writable memory for a `gvf_dcf_tick_input`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_tick_input_init(input_out: *mut TickInput) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { init(input_out) }
+}
+
+/// Initialises `output_out`: its `struct_size`, every value 0.
+///
+/// # Safety
+/// `output_out` is NULL or points to writable memory for a `gvf_dcf_tick_output`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_tick_output_init(output_out: *mut TickOutput) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { init(output_out) }
+}
+
+/// Initialises `output_out`: its `struct_size`, every value 0.
+///
+/// # Safety
+/// `output_out` is NULL or points to writable memory for a `gvf_dcf_gvf_output`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_gvf_output_init(output_out: *mut GvfOutput) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { init(output_out) }
+}
+
+/// Initialises `info_out`: its `struct_size`, every value 0.
+///
+/// # Safety
+/// `info_out` is NULL or points to writable memory for a `gvf_dcf_neighbor_info`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_neighbor_info_init(info_out: *mut NeighborInfo) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { init(info_out) }
 }
 
 /// Initialises `state` for aircraft `own_id` (1..255) with `config` and an empty neighbour table.
@@ -219,7 +324,7 @@ pub unsafe extern "C" fn gvf_dcf_init(
     run(|| {
         let out = out_ptr(state)?;
         // SAFETY: readable per the contract.
-        let config = unsafe { read(config) }?;
+        let config = unsafe { read_versioned(config) }?;
         let fresh = State::new(own_id, &config)?;
         // SAFETY: checked by out_ptr; writable per the contract.
         unsafe { write(out, fresh) };
@@ -242,7 +347,7 @@ pub unsafe extern "C" fn gvf_dcf_set_config(
 ) -> gvf_dcf_status {
     run(|| {
         // SAFETY: per the contract.
-        let (state, config) = unsafe { (borrow_mut(state)?, read(config)?) };
+        let (state, config) = unsafe { (borrow_mut(state)?, read_versioned(config)?) };
         state.set_config(&config)?;
         Ok(GVF_DCF_STATUS_OK)
     })
@@ -259,7 +364,8 @@ pub unsafe extern "C" fn gvf_dcf_get_config(
     config_out: *mut Config,
 ) -> gvf_dcf_status {
     run(|| {
-        let out = out_ptr(config_out)?;
+        // SAFETY: readable and writable per the contract.
+        let out = unsafe { out_versioned(config_out) }?;
         // SAFETY: readable per the contract.
         let state = unsafe { borrow(state) }?;
         state.check_initialized()?;
@@ -377,7 +483,8 @@ pub unsafe extern "C" fn gvf_dcf_get_neighbor(
     info_out: *mut NeighborInfo,
 ) -> gvf_dcf_status {
     run(|| {
-        let out = out_ptr(info_out)?;
+        // SAFETY: readable and writable per the contract.
+        let out = unsafe { out_versioned(info_out) }?;
         // SAFETY: readable per the contract.
         let state = unsafe { borrow(state) }?;
         let index = usize::try_from(index).map_err(|_| Refused(GVF_DCF_STATUS_OUT_OF_RANGE))?;
@@ -413,6 +520,9 @@ pub unsafe extern "C" fn gvf_dcf_step(
         // is a valid value of these plain-data types. The output is written only on success
         // (step_into), in place, field by field: no copy of the whole output.
         let (state, input, out) = unsafe { (&*state, &*input, &mut *output_out) };
+        // Both sizes in one test: one branch on the tick's path.
+        let sizes = (input.struct_size ^ TickInput::STRUCT_SIZE) | (out.struct_size ^ TickOutput::STRUCT_SIZE);
+        check_size(sizes, 0)?;
         let degenerate = state.step_into(input, out)?;
         Ok(if degenerate.is_some() {
             GVF_DCF_STATUS_DEGENERATE
@@ -437,9 +547,10 @@ pub unsafe extern "C" fn gvf_dcf_gvf_circle(
     output_out: *mut GvfOutput,
 ) -> gvf_dcf_status {
     run(|| {
-        let out = out_ptr(output_out)?;
+        // SAFETY: readable and writable per the contract.
+        let out = unsafe { out_versioned(output_out) }?;
         // SAFETY: readable per the contract.
-        let (params, vehicle) = unsafe { (read(params)?, read(vehicle)?) };
+        let (params, vehicle) = unsafe { (read_versioned(params)?, read(vehicle)?) };
         let tracked = gvf_circle(&params, center_east_m, center_north_m, radius_m, &vehicle)?;
         // SAFETY: checked by out_ptr; writable per the contract.
         Ok(unsafe { write_tracked(out, tracked) })
@@ -460,9 +571,11 @@ pub unsafe extern "C" fn gvf_dcf_gvf_ellipse(
     output_out: *mut GvfOutput,
 ) -> gvf_dcf_status {
     run(|| {
-        let out = out_ptr(output_out)?;
+        // SAFETY: readable and writable per the contract.
+        let out = unsafe { out_versioned(output_out) }?;
         // SAFETY: readable per the contract.
-        let (params, ellipse, vehicle) = unsafe { (read(params)?, read(ellipse)?, read(vehicle)?) };
+        let (params, ellipse, vehicle) =
+            unsafe { (read_versioned(params)?, read_versioned(ellipse)?, read(vehicle)?) };
         let tracked = gvf_ellipse(&params, &ellipse, &vehicle)?;
         // SAFETY: checked by out_ptr; writable per the contract.
         Ok(unsafe { write_tracked(out, tracked) })
@@ -510,7 +623,7 @@ pub unsafe extern "C" fn gvf_dcf_confinement_radius(
     run(|| {
         let out = out_ptr(radius_out)?;
         // SAFETY: readable per the contract.
-        let config = unsafe { read(config) }?;
+        let config = unsafe { read_versioned(config) }?;
         config.validate()?;
         let neighbors =
             usize::try_from(neighbors).map_err(|_| Refused(GVF_DCF_STATUS_OUT_OF_RANGE))?;
@@ -521,7 +634,7 @@ pub unsafe extern "C" fn gvf_dcf_confinement_radius(
         unsafe {
             write(
                 out,
-                config.radius_m + confinement_margin_m(config.gain_k, neighbors),
+                confinement_radius_m(&CircleFamily, config.radius_m, config.gain_k, neighbors),
             )
         };
         Ok(GVF_DCF_STATUS_OK)
@@ -546,6 +659,7 @@ pub extern "C" fn gvf_dcf_status_name(status: gvf_dcf_status) -> *const c_char {
         GVF_DCF_STATUS_NOT_ADDRESSED => c"GVF_DCF_STATUS_NOT_ADDRESSED",
         GVF_DCF_STATUS_DEGENERATE => c"GVF_DCF_STATUS_DEGENERATE",
         GVF_DCF_STATUS_EMPTY_SLOT => c"GVF_DCF_STATUS_EMPTY_SLOT",
+        GVF_DCF_STATUS_STRUCT_SIZE => c"GVF_DCF_STATUS_STRUCT_SIZE",
         _ => c"GVF_DCF_STATUS_UNKNOWN",
     };
     name.as_ptr()
@@ -568,6 +682,7 @@ mod tests {
             Error::UnknownNeighbor,
             Error::NotAddressed,
             Error::EmptySlot,
+            Error::StructSize,
         ];
         for error in all {
             assert_eq!(

@@ -8,14 +8,14 @@
 //!   `e_ij = wrap(wrap(theta_i - theta_j) - s sigma_ij)` in `(-pi, pi]`, where `sigma_ij` is the desired
 //!   angle (as the ground script sends it: `+angle` at an edge's tail, `-angle` at its head) and `s` the
 //!   direction of travel (`+1` clockwise). Upstream forgets the outer wrap.
-//! - Because every `|e_ij| <= pi`, the radius command stays in `[r - pi k N, r + pi k N]` for `N`
-//!   neighbours; the table refuses any change that would make `r - pi k N` smaller than 1 m (the paper
-//!   asks for `> 0`; 1 m is the smallest circle the tracker flies).
+//! - Because every `|e_ij| <= pi`, the size command stays in `[r - pi k N, r + pi k N]` for `N`
+//!   neighbours; the table refuses any change that would make the smallest commanded curve smaller
+//!   than 1 m ([`crate::curve::confinement_holds`]; for a circle the paper's `r - pi k N > 0`).
 //! - Clock: `u32` milliseconds that wrap (after about 49.7 days); ages are wrapping differences.
 
 use crate::error::Error;
-use crate::level_set::MIN_AXIS_M;
-use crate::math::{PI, wrap_pi};
+use crate::curve::{ClosedCurve, confinement_holds};
+use crate::math::wrap_pi;
 
 /// Capacity of the neighbour table (the header's `GVF_DCF_MAX_NEIGHBORS`).
 pub const MAX_NEIGHBORS: usize = 8;
@@ -40,8 +40,11 @@ pub struct Neighbor {
 
 /// What the formation knows of one neighbour, for telemetry.
 #[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NeighborInfo {
+    /// `sizeof(struct gvf_dcf_neighbor_info)`, as `gvf_dcf_neighbor_info_init` sets it; any other
+    /// value is refused with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    pub struct_size: u32,
     /// Aircraft id.
     pub id: u8,
     /// 1 once a phase has been received, else 0.
@@ -56,26 +59,29 @@ pub struct NeighborInfo {
     pub age_ms: u32,
 }
 
+/// The size of this version of [`NeighborInfo`] `[bytes]`.
+const NEIGHBOR_INFO_SIZE: u32 = core::mem::size_of::<NeighborInfo>() as u32;
+
+impl Default for NeighborInfo {
+    /// No neighbour: id 0, no phase.
+    fn default() -> Self {
+        NeighborInfo {
+            struct_size: NEIGHBOR_INFO_SIZE,
+            id: 0,
+            has_phase: 0,
+            reserved: [0; 2],
+            sigma_rad: 0.0,
+            theta_rad: 0.0,
+            age_ms: 0,
+        }
+    }
+}
+
 /// The neighbour table: registered neighbours occupy the first slots, in registration order.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct NeighborTable {
     slots: [Neighbor; MAX_NEIGHBORS],
-}
-
-/// `true` when `N` neighbours keep the smallest radius command flyable: `r - pi k N >= 1 m`.
-///
-/// This is the paper's condition `r - pi k N > 0`, tightened to the smallest circle the tracker accepts
-/// ([`MIN_AXIS_M`]).
-#[inline]
-pub fn confinement_holds(radius_m: f32, gain_k: f32, neighbors: usize) -> bool {
-    radius_m - confinement_margin_m(gain_k, neighbors) >= MIN_AXIS_M
-}
-
-/// Half-width of the interval of radius commands with `N` neighbours, `pi k N` `[m]`.
-#[inline]
-pub fn confinement_margin_m(gain_k: f32, neighbors: usize) -> f32 {
-    PI * gain_k * neighbors as f32
 }
 
 impl NeighborTable {
@@ -115,14 +121,17 @@ impl NeighborTable {
     ///
     /// Refused with [`Error::InvalidId`] for id 0 or `own_id`, [`Error::NotFinite`] for a NaN/Inf angle,
     /// [`Error::TableFull`] when `max_neighbors` are registered, and [`Error::Confinement`] when one more
-    /// neighbour would break `r - pi k N > 0`.
-    pub fn register(
+    /// neighbour would break the confinement condition on `curve` of nominal size `size_m`
+    /// ([`confinement_holds`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn register<C: ClosedCurve>(
         &mut self,
         own_id: u8,
         id: u8,
         sigma_rad: f32,
         max_neighbors: usize,
-        radius_m: f32,
+        curve: &C,
+        size_m: f32,
         gain_k: f32,
     ) -> Result<(), Error> {
         if id == 0 || id == own_id {
@@ -149,7 +158,7 @@ impl NeighborTable {
         if count >= max_neighbors.min(MAX_NEIGHBORS) {
             return Err(Error::TableFull);
         }
-        if !confinement_holds(radius_m, gain_k, count + 1) {
+        if !confinement_holds(curve, size_m, gain_k, count + 1) {
             return Err(Error::Confinement);
         }
         let slot = free.ok_or(Error::TableFull)?;
@@ -188,6 +197,7 @@ impl NeighborTable {
             return Err(Error::OutOfRange);
         }
         Ok(NeighborInfo {
+            struct_size: NEIGHBOR_INFO_SIZE,
             id: slot.id,
             has_phase: u8::from(slot.has_phase != 0),
             reserved: [0; 2],
@@ -317,6 +327,8 @@ pub fn formation_step_into(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::curve::CircleFamily;
+    use crate::math::PI;
 
     const OWN: u8 = 1;
 
@@ -333,7 +345,7 @@ mod tests {
         let mut table = NeighborTable::default();
         for &(id, sigma) in neighbors {
             table
-                .register(OWN, id, sigma, MAX_NEIGHBORS, 80.0, 1.0)
+                .register(OWN, id, sigma, MAX_NEIGHBORS, &CircleFamily, 80.0, 1.0)
                 .expect("registration");
         }
         table
@@ -465,35 +477,35 @@ mod tests {
     fn registration_refusals_are_distinct() {
         let mut table = NeighborTable::default();
         assert_eq!(
-            table.register(OWN, 0, 0.0, 4, 80.0, 1.0),
+            table.register(OWN, 0, 0.0, 4, &CircleFamily, 80.0, 1.0),
             Err(Error::InvalidId)
         );
         assert_eq!(
-            table.register(OWN, OWN, 0.0, 4, 80.0, 1.0),
+            table.register(OWN, OWN, 0.0, 4, &CircleFamily, 80.0, 1.0),
             Err(Error::InvalidId)
         );
         assert_eq!(
-            table.register(OWN, 2, f32::NAN, 4, 80.0, 1.0),
+            table.register(OWN, 2, f32::NAN, 4, &CircleFamily, 80.0, 1.0),
             Err(Error::NotFinite)
         );
         for id in 2..=3 {
-            table.register(OWN, id, 0.0, 2, 80.0, 1.0).expect("room");
+            table.register(OWN, id, 0.0, 2, &CircleFamily, 80.0, 1.0).expect("room");
         }
         assert_eq!(
-            table.register(OWN, 9, 0.0, 2, 80.0, 1.0),
+            table.register(OWN, 9, 0.0, 2, &CircleFamily, 80.0, 1.0),
             Err(Error::TableFull)
         );
         assert_eq!(
-            table.register(OWN, 2, 1.0, 2, 80.0, 1.0),
+            table.register(OWN, 2, 1.0, 2, &CircleFamily, 80.0, 1.0),
             Ok(()),
             "updating needs no room"
         );
         // r = 80, k = 10: two neighbours give 80 - 62.8 > 0, three give 80 - 94.2 < 0.
         let mut table = NeighborTable::default();
-        table.register(OWN, 2, 0.0, 8, 80.0, 10.0).expect("one");
-        table.register(OWN, 3, 0.0, 8, 80.0, 10.0).expect("two");
+        table.register(OWN, 2, 0.0, 8, &CircleFamily, 80.0, 10.0).expect("one");
+        table.register(OWN, 3, 0.0, 8, &CircleFamily, 80.0, 10.0).expect("two");
         assert_eq!(
-            table.register(OWN, 4, 0.0, 8, 80.0, 10.0),
+            table.register(OWN, 4, 0.0, 8, &CircleFamily, 80.0, 10.0),
             Err(Error::Confinement)
         );
         assert_eq!(table.len(), 2);

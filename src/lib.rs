@@ -5,14 +5,17 @@
 //! UAVs with constant speeds", for the Paparazzi autopilot.
 //!
 //! `no_std`, no heap, no globals, `f32` throughout, no panicking path. The safe Rust core is
-//! [`level_set`] (the curves), [`gvf`] (the tracking law; it states the frames and signs),
-//! [`formation`] (the neighbour table and the formation law) and [`controller`] (the per-tick entry
-//! point and the plain-data types it shares with C). [`ffi`] is the C ABI (`include/gvf_dcf.h`).
+//! [`level_set`] (the curves as implicit functions), [`gvf`] (the tracking law; it states the frames
+//! and signs), [`curve`] (the families of closed curves a formation flies, and the confinement bound
+//! on them), [`formation`] (the neighbour table and the formation law) and [`controller`] (the
+//! per-tick entry point and the plain-data types it shares with C). [`ffi`] is the C ABI
+//! (`include/gvf_dcf.h`).
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod controller;
+pub mod curve;
 pub mod error;
 pub mod ffi;
 pub mod formation;
@@ -22,8 +25,9 @@ pub mod math;
 
 pub use controller::{
     Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Tracked, Vehicle,
-    gvf_circle, gvf_ellipse,
+    Versioned, gvf_circle, gvf_ellipse,
 };
+pub use curve::{CircleFamily, ClosedCurve};
 pub use error::Error;
 pub use formation::{MAX_NEIGHBORS, NeighborInfo};
 

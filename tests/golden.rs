@@ -124,6 +124,7 @@ fn reference_gvf<C: Curve>(
         heading_error: heading_error as f32,
         n_norm: ((ke * e).abs() * n_norm) as f32,
         t_norm: n_norm as f32,
+        ..GvfOutput::default()
     }
 }
 
@@ -218,6 +219,7 @@ fn formation_tick_matches_the_f64_reference() {
             timeout_ms: 1500,
             max_neighbors: 8,
             predict_phase: (rng.next_u64() % 2) as u32,
+            ..Config::default()
         };
         let mut state = State::new(1, &config).expect("valid config");
         let now_ms = (rng.next_u64() % u64::from(u32::MAX)) as u32;
@@ -240,6 +242,7 @@ fn formation_tick_matches_the_f64_reference() {
             center_east_m: cx,
             center_north_m: cy,
             now_ms,
+            ..TickInput::default()
         };
         let tick = state.step(&input).expect("finite in-range input");
         assert!(tick.degenerate.is_none(), "case {case}: not degenerate");
@@ -322,6 +325,7 @@ fn rotated_ellipse_matches_the_f64_reference() {
                 -1
             },
             roll_max_rad: rng.uniform(0.3, 1.2),
+            ..GvfParams::default()
         };
         let ellipse = EllipseParams {
             center_east_m: rng.uniform(-200.0, 200.0),
@@ -329,6 +333,7 @@ fn rotated_ellipse_matches_the_f64_reference() {
             a_m: rng.uniform(40.0, 200.0),
             b_m: rng.uniform(40.0, 200.0),
             alpha_rad: rng.uniform(-PI, PI),
+            ..EllipseParams::default()
         };
         let vehicle = random_vehicle(
             &mut rng,

@@ -45,6 +45,7 @@ fn config_and_count() -> impl Strategy<Value = (Config, usize)> {
                         timeout_ms,
                         max_neighbors: MAX_NEIGHBORS as u32,
                         predict_phase: predict,
+                        ..Config::default()
                     };
                     (config, count)
                 })
@@ -86,6 +87,7 @@ fn tick_input() -> impl Strategy<Value = TickInput> {
             center_east_m: cx,
             center_north_m: cy,
             now_ms,
+            ..TickInput::default()
         })
 }
 

@@ -57,6 +57,7 @@ fn input() -> TickInput {
         center_east_m: 12.0,
         center_north_m: -7.0,
         now_ms: NOW_MS,
+        ..TickInput::default()
     }
 }
 

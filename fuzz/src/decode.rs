@@ -250,6 +250,7 @@ impl ConfigIn {
             timeout_ms: self.timeout.0,
             max_neighbors: self.max_neighbors.0,
             predict_phase: self.predict.0,
+            ..Config::default()
         }
     }
 
@@ -320,6 +321,7 @@ impl GvfParamsIn {
             gain_kn: self.kn.0,
             direction: self.direction.0,
             roll_max_rad: self.roll.0,
+            ..GvfParams::default()
         }
     }
 }

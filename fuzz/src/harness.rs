@@ -644,6 +644,7 @@ impl Harness {
                     center_east_m: cx.0,
                     center_north_m: cy.0,
                     now_ms: now,
+                    ..TickInput::default()
                 };
                 let mut o: TickOutput = sentinel();
                 let sp = self.state_ptr(state);
@@ -804,6 +805,7 @@ impl Harness {
                     a_m: ellipse.a.0,
                     b_m: ellipse.b.0,
                     alpha_rad: ellipse.alpha.0,
+                    ..EllipseParams::default()
                 };
                 let mut v = vehicle.to_vehicle();
                 let mut o: GvfOutput = sentinel();

@@ -289,6 +289,7 @@ impl Sim {
             timeout_ms: spec.gains.timeout_ms,
             max_neighbors: spec.gains.max_neighbors,
             predict_phase: u32::from(spec.gains.predict_phase),
+            ..Config::default()
         };
         let s = f64::from(spec.circle.direction.sign());
         let center = spec.circle.center_m;
@@ -643,6 +644,7 @@ impl Sim {
                 center_east_m: self.center[0] as f32,
                 center_north_m: self.center[1] as f32,
                 now_ms,
+                ..TickInput::default()
             };
             let accepted = ac.state.step(&input);
             ac.last_step_ok = matches!(accepted, Ok(ref t) if t.output.is_finite());
