@@ -521,7 +521,8 @@ pub unsafe extern "C" fn gvf_dcf_step(
         // (step_into), in place, field by field: no copy of the whole output.
         let (state, input, out) = unsafe { (&*state, &*input, &mut *output_out) };
         // Both sizes in one test: one branch on the tick's path.
-        let sizes = (input.struct_size ^ TickInput::STRUCT_SIZE) | (out.struct_size ^ TickOutput::STRUCT_SIZE);
+        let sizes = (input.struct_size ^ TickInput::STRUCT_SIZE)
+            | (out.struct_size ^ TickOutput::STRUCT_SIZE);
         check_size(sizes, 0)?;
         let degenerate = state.step_into(input, out)?;
         Ok(if degenerate.is_some() {
@@ -574,8 +575,13 @@ pub unsafe extern "C" fn gvf_dcf_gvf_ellipse(
         // SAFETY: readable and writable per the contract.
         let out = unsafe { out_versioned(output_out) }?;
         // SAFETY: readable per the contract.
-        let (params, ellipse, vehicle) =
-            unsafe { (read_versioned(params)?, read_versioned(ellipse)?, read(vehicle)?) };
+        let (params, ellipse, vehicle) = unsafe {
+            (
+                read_versioned(params)?,
+                read_versioned(ellipse)?,
+                read(vehicle)?,
+            )
+        };
         let tracked = gvf_ellipse(&params, &ellipse, &vehicle)?;
         // SAFETY: checked by out_ptr; writable per the contract.
         Ok(unsafe { write_tracked(out, tracked) })

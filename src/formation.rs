@@ -13,8 +13,8 @@
 //!   than 1 m ([`crate::curve::confinement_holds`]; for a circle the paper's `r - pi k N > 0`).
 //! - Clock: `u32` milliseconds that wrap (after about 49.7 days); ages are wrapping differences.
 
-use crate::error::Error;
 use crate::curve::{ClosedCurve, confinement_holds};
+use crate::error::Error;
 use crate::math::wrap_pi;
 
 /// Capacity of the neighbour table (the header's `GVF_DCF_MAX_NEIGHBORS`).
@@ -489,7 +489,9 @@ mod tests {
             Err(Error::NotFinite)
         );
         for id in 2..=3 {
-            table.register(OWN, id, 0.0, 2, &CircleFamily, 80.0, 1.0).expect("room");
+            table
+                .register(OWN, id, 0.0, 2, &CircleFamily, 80.0, 1.0)
+                .expect("room");
         }
         assert_eq!(
             table.register(OWN, 9, 0.0, 2, &CircleFamily, 80.0, 1.0),
@@ -502,8 +504,12 @@ mod tests {
         );
         // r = 80, k = 10: two neighbours give 80 - 62.8 > 0, three give 80 - 94.2 < 0.
         let mut table = NeighborTable::default();
-        table.register(OWN, 2, 0.0, 8, &CircleFamily, 80.0, 10.0).expect("one");
-        table.register(OWN, 3, 0.0, 8, &CircleFamily, 80.0, 10.0).expect("two");
+        table
+            .register(OWN, 2, 0.0, 8, &CircleFamily, 80.0, 10.0)
+            .expect("one");
+        table
+            .register(OWN, 3, 0.0, 8, &CircleFamily, 80.0, 10.0)
+            .expect("two");
         assert_eq!(
             table.register(OWN, 4, 0.0, 8, &CircleFamily, 80.0, 10.0),
             Err(Error::Confinement)

@@ -15,6 +15,7 @@ use serde::Serialize;
 
 use crate::graph::Analysis;
 use crate::scenario::Scenario;
+use crate::shape::Track;
 use crate::sim::{LinkStats, RunResult, Trace};
 
 /// A log-linear fit of the error norm.
@@ -251,7 +252,7 @@ pub fn log_linear_fit(t: &[f64], y: &[f64]) -> Option<(f64, f64)> {
 /// degrees, starting once every aircraft is within `tolerance_m` of its commanded circle.
 pub fn fit_rate(
     trace: &Trace,
-    center: [f64; 2],
+    track: &Track,
     upper: f64,
     lower: f64,
     tolerance_m: f64,
@@ -260,8 +261,9 @@ pub fn fit_rate(
     let on_circle = |i: usize| {
         (0..n).all(|a| {
             let k = i * n + a;
-            let d = (trace.east[k] - center[0]).hypot(trace.north[k] - center[1]);
-            (d - trace.radius_command[k]).abs() <= tolerance_m
+            let d =
+                track.distance_to_member_m(trace.east[k], trace.north[k], trace.radius_command[k]);
+            d.abs() <= tolerance_m
         })
     };
     let on = (0..trace.len()).find(|&i| on_circle(i))?;
@@ -290,7 +292,10 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     let trace = &result.trace;
     let r = spec.circle.radius_m;
     let k = spec.gains.k;
-    let formation = scenario.formation.analyse(r, k, spec.aircraft.airspeed_mps);
+    let track = scenario.track();
+    let formation = scenario
+        .formation
+        .analyse(&track, r, k, spec.aircraft.airspeed_mps);
     let band = spec.analysis.band_deg;
     let center = spec.circle.center_m;
     let n = trace.aircraft;
@@ -352,7 +357,7 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     let confinement_per_aircraft_m: Vec<f64> = formation
         .neighbor_counts
         .iter()
-        .map(|c| r + core::f64::consts::PI * k * *c as f64)
+        .map(|c| track.outer_radius_m(r + core::f64::consts::PI * k * *c as f64))
         .collect();
     let max_distance_per_aircraft_m = (0..n)
         .map(|a| {
@@ -381,7 +386,7 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         .collect();
     let fit = fit_rate(
         trace,
-        center,
+        &track,
         spec.analysis.fit_upper_deg,
         spec.analysis.fit_lower_deg,
         spec.analysis.on_circle_tolerance_m,

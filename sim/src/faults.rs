@@ -296,10 +296,6 @@ pub fn run_case(case: &FaultCase) -> Result<Outcome> {
     let summary = summarize(scenario, &result);
     let trace = &result.trace;
     let n = trace.aircraft;
-    let center = scenario.spec.circle.center_m;
-    let dist = |i: usize, a: usize| {
-        (trace.east[i * n + a] - center[0]).hypot(trace.north[i * n + a] - center[1])
-    };
     let mut worst = (0, f64::NAN, f64::NAN);
     for a in 0..n {
         let disc = summary.confinement_per_aircraft_m[a];
@@ -340,9 +336,16 @@ pub fn run_case(case: &FaultCase) -> Result<Outcome> {
     // From the first time every aircraft is on its commanded circle (before, the phase prediction
     // at the nominal rate -s v / r is off for an aircraft still far out).
     let tolerance = scenario.spec.analysis.on_circle_tolerance_m;
+    let track = scenario.track();
     let on_circle = (0..trace.len())
         .find(|&i| {
-            (0..n).all(|a| (dist(i, a) - trace.radius_command[i * n + a]).abs() <= tolerance)
+            (0..n).all(|a| {
+                let k = i * n + a;
+                track
+                    .distance_to_member_m(trace.east[k], trace.north[k], trace.radius_command[k])
+                    .abs()
+                    <= tolerance
+            })
         })
         .unwrap_or(trace.len());
     let mut max_dev: f64 = 0.0;

@@ -13,6 +13,8 @@ use anyhow::{Result, bail};
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::{Deserialize, Serialize};
 
+use crate::shape::Track;
+
 /// Largest desired angle accepted, in tenths of a degree (180 degrees; the library wraps the angle
 /// into `(-pi, pi]`, so larger values add nothing but confusion) `[ddeg]`.
 pub const MAX_ANGLE_DDEG: i16 = 1800;
@@ -463,8 +465,15 @@ impl Formation {
         self.ids.iter().position(|x| *x == id)
     }
 
-    /// The paper's analysis for radius `r`, gain `k` and airspeed `v`.
-    pub fn analyse(&self, radius_m: f64, gain_k: f64, airspeed_mps: f64) -> Analysis {
+    /// The paper's analysis on the curves of `track` for nominal size `r` (a circle's radius), gain
+    /// `k` and airspeed `v`.
+    pub fn analyse(
+        &self,
+        track: &Track,
+        radius_m: f64,
+        gain_k: f64,
+        airspeed_mps: f64,
+    ) -> Analysis {
         let n = self.ids.len();
         let m = self.b.ncols();
         // Union-find for components and the edges that close cycles.
@@ -497,6 +506,10 @@ impl Formation {
         let neighbor_counts = self.neighbor_counts();
         let max_neighbors = neighbor_counts.iter().copied().max().unwrap_or(0);
         let margin = core::f64::consts::PI * gain_k * max_neighbors as f64;
+        // The phase rate is v / L(r + u) with L the length per radian of phase; linearised about
+        // u = 0 for scaled copies (L(r) proportional to r) the correction changes it by
+        // -v u / (r L(r)): the paper's k v lambda / r^2 on a circle.
+        let length_m = track.metres_per_rad(radius_m);
         Analysis {
             aircraft: n,
             edges: m,
@@ -505,12 +518,12 @@ impl Formation {
             cycle_edges,
             eigenvalues,
             lambda_min,
-            predicted_rate_per_s: gain_k * airspeed_mps * lambda_min / (radius_m * radius_m),
+            predicted_rate_per_s: gain_k * airspeed_mps * lambda_min / (radius_m * length_m),
             neighbor_counts,
             max_neighbors,
-            confinement_radius_m: radius_m + margin,
-            inner_radius_m: radius_m - margin,
-            confinement_ok: radius_m - margin > 0.0,
+            confinement_radius_m: track.outer_radius_m(radius_m + margin),
+            inner_radius_m: track.inner_radius_m(radius_m - margin),
+            confinement_ok: track.confinement_holds(radius_m, gain_k, max_neighbors),
         }
     }
 
@@ -537,11 +550,12 @@ mod tests {
     #[test]
     fn paper_formation_analysis() {
         let f = Formation::from_upstream_json(PAPER).unwrap().formation;
-        let a = f.analyse(80.0, 10.0, 13.0);
+        let a = f.analyse(&Track::circles([0.0, 0.0]), 80.0, 10.0, 13.0);
         assert_eq!((a.cycles, a.components, a.max_neighbors), (0, 1, 2));
         assert!((a.eigenvalues[0] - 1.0).abs() < 1e-9 && (a.eigenvalues[1] - 3.0).abs() < 1e-9);
         assert!((a.predicted_rate_per_s - 130.0 / 6400.0).abs() < 1e-12);
-        assert!((a.confinement_radius_m - (80.0 + 20.0 * core::f64::consts::PI)).abs() < 1e-9);
+        // The disc comes from the library's f32 curve: f32 precision.
+        assert!((a.confinement_radius_m - (80.0 + 20.0 * core::f64::consts::PI)).abs() < 1e-4);
         assert!(a.confinement_ok && a.passes());
     }
 
@@ -562,7 +576,7 @@ mod tests {
     #[test]
     fn a_triangle_has_one_cycle() {
         let f = Formation::from_edges(&[1, 2, 3], &[(0, 1), (1, 2), (2, 0)], 0).unwrap();
-        let a = f.analyse(80.0, 5.0, 13.0);
+        let a = f.analyse(&Track::circles([0.0, 0.0]), 80.0, 5.0, 13.0);
         assert_eq!((a.cycles, a.cycle_edges.clone()), (1, vec![2]));
         assert_eq!(a.lambda_min, 0.0);
         assert!(!a.passes());

@@ -12,5 +12,6 @@ pub mod output;
 pub mod plot;
 pub mod rng;
 pub mod scenario;
+pub mod shape;
 pub mod sim;
 pub mod sweep;

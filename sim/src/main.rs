@@ -9,6 +9,7 @@ use clap::{Args, Parser, Subcommand};
 use dcf_sim::analysis::summarize;
 use dcf_sim::graph::Formation;
 use dcf_sim::scenario::{Scenario, limits, within};
+use dcf_sim::shape::Track;
 use dcf_sim::{bench, faults, import, output, plot, sim, sweep};
 
 /// The GVF distributed circular formation in simulation (the gvf_dcf library in the loop).
@@ -157,6 +158,7 @@ fn run_one(mut scenario: Scenario, options: &RunOptions) -> Result<()> {
     }
     let spec = &scenario.spec;
     let analysis = scenario.formation.analyse(
+        &scenario.track(),
         spec.circle.radius_m,
         spec.gains.k,
         spec.aircraft.airspeed_mps,
@@ -236,7 +238,7 @@ fn check(
         );
         (s.formation, r, k, v)
     };
-    let analysis = formation.analyse(r, k, v);
+    let analysis = formation.analyse(&Track::circles([0.0, 0.0]), r, k, v);
     println!(
         "formation {file} (ids {:?}), r = {r} m, k = {k}, v = {v} m/s",
         formation.ids

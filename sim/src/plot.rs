@@ -17,6 +17,7 @@ use plotters::prelude::*;
 
 use crate::analysis::Summary;
 use crate::scenario::Scenario;
+use crate::shape::Track;
 use crate::sim::Trace;
 
 /// The Okabe-Ito colours, in the order the aircraft (and edges) take them: blue, vermillion, bluish
@@ -284,15 +285,6 @@ fn mesh<DB: DrawingBackend>(chart: &mut Chart<'_, DB>, x: &str, y: &str) -> Resu
     mesh_style(chart, x, y).draw().map_err(err)
 }
 
-fn circle_points(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
-    (0..=360)
-        .map(|d| {
-            let a = (d as f64).to_radians();
-            (c[0] + r * a.cos(), c[1] + r * a.sin())
-        })
-        .collect()
-}
-
 fn shade_blackouts<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
     scenario: &Scenario,
@@ -381,9 +373,12 @@ impl Figure for Trajectories<'_> {
             summary,
         } = self.0;
         let (area, side) = root.split_horizontally(900);
-        let c = scenario.spec.circle.center_m;
+        let track = scenario.track();
+        let c = track.center_m;
         let n = trace.aircraft;
         let disc = summary.confinement_radius_m;
+        // The confinement disc is a disc whatever the shape: the outline of the circle of its radius.
+        let disc_outline = Track::circles(c).outline_m(disc);
         let r = scenario.spec.circle.radius_m;
         let mut half = disc * 1.08;
         for i in 0..trace.len() * n {
@@ -405,15 +400,12 @@ impl Figure for Trajectories<'_> {
         // Below the tracks: the disc, filled, with its edge.
         chart
             .draw_series(std::iter::once(Polygon::new(
-                circle_points(c, disc),
+                disc_outline.clone(),
                 DISC.mix(0.08),
             )))
             .map_err(err)?;
         chart
-            .draw_series(LineSeries::new(
-                circle_points(c, disc),
-                DISC.stroke_width(2),
-            ))
+            .draw_series(LineSeries::new(disc_outline, DISC.stroke_width(2)))
             .map_err(err)?;
         for a in 0..n {
             let pts: Vec<(f64, f64)> = (0..trace.len())
@@ -426,7 +418,7 @@ impl Figure for Trajectories<'_> {
         // Above the tracks: the target circle, dashed, so the tracks show through its gaps.
         chart
             .draw_series(DashedLineSeries::new(
-                circle_points(c, r),
+                track.outline_m(r),
                 10,
                 6,
                 BLACK.stroke_width(3),

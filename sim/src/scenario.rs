@@ -14,6 +14,7 @@ use serde::Deserialize;
 use serde::de::IgnoredAny;
 
 use crate::graph::{Formation, MAX_ANGLE_DDEG};
+use crate::shape::Track;
 
 /// The built-in scenario of the paper's flight.
 pub const PAPER_TOML: &str = include_str!("../scenarios/paper.toml");
@@ -465,6 +466,11 @@ pub struct Scenario {
 }
 
 impl Scenario {
+    /// The curves the formation flies, about the circle's centre.
+    pub fn track(&self) -> Track {
+        Track::circles(self.spec.circle.center_m)
+    }
+
     /// Aircraft ids, in formation row order.
     pub fn ids(&self) -> &[u8] {
         &self.formation.ids
@@ -637,8 +643,10 @@ impl Scenario {
             }
         }
         let n_max = counts.iter().copied().max().unwrap_or(0);
-        let inner = s.circle.radius_m - core::f64::consts::PI * s.gains.k * n_max as f64;
-        if inner < 1.0 {
+        let track = self.track();
+        let inner = track
+            .inner_radius_m(s.circle.radius_m - core::f64::consts::PI * s.gains.k * n_max as f64);
+        if !track.confinement_holds(s.circle.radius_m, s.gains.k, n_max) {
             bail!(
                 "`gains.k`: r - pi k max|N_i| = {} - pi * {} * {n_max} = {inner:.1} m; the paper needs it positive and the library at least 1 m: expected k below {:.3}",
                 s.circle.radius_m,

@@ -14,6 +14,7 @@ use gvf_dcf::{Config, Error, State, TickInput, Vehicle};
 use crate::graph::Formation;
 use crate::rng::Rng;
 use crate::scenario::{Scenario, StartSpec};
+use crate::shape::Track;
 
 /// Paparazzi's gravity (`GVF_GRAVITY`) `[m/s^2]`.
 pub const GRAVITY_MPS2: f64 = 9.806;
@@ -235,7 +236,8 @@ pub struct Sim {
     dt_s: f64,
     steps: u64,
     record_every: u64,
-    center: [f64; 2],
+    /// The curves flown, about the formation's centre.
+    track: Track,
     s: f64,
     airspeed: f64,
     wind: [f64; 2],
@@ -292,7 +294,8 @@ impl Sim {
             ..Config::default()
         };
         let s = f64::from(spec.circle.direction.sign());
-        let center = spec.circle.center_m;
+        let track = scenario.track();
+        let center = track.center_m;
         let r = spec.circle.radius_m;
         let mut start_rng = Rng::new(spec.seed, 0);
         let starts: Vec<(f64, f64, f64)> = (0..n)
@@ -319,14 +322,7 @@ impl Sim {
                     headings_deg[i].to_radians(),
                 ),
                 StartSpec::OnCircle { phases_deg } => {
-                    let th = phases_deg[i].to_radians();
-                    // Velocity along s E n: clockwise (s = +1) moves to decreasing phase.
-                    let (ve, vn) = (s * th.sin(), -s * th.cos());
-                    (
-                        center[0] + r * th.cos(),
-                        center[1] + r * th.sin(),
-                        ve.atan2(vn),
-                    )
+                    track.start_on(phases_deg[i].to_radians(), r, s)
                 }
             })
             .collect();
@@ -439,7 +435,7 @@ impl Sim {
             dt_s,
             steps: (spec.duration_s / dt_s).round() as u64,
             record_every: (spec.navigation_hz / spec.record_hz).round().max(1.0) as u64,
-            center,
+            track,
             s,
             airspeed: spec.aircraft.airspeed_mps,
             wind: [-wind_speed * from.sin(), -wind_speed * from.cos()],
@@ -535,10 +531,10 @@ impl Sim {
         self.blackouts.iter().any(|[t1, t2]| t >= *t1 && t < *t2)
     }
 
-    /// True phase of aircraft `i` about the centre `[rad]`.
+    /// True phase of aircraft `i` on the curve `[rad]` (the tick's phase of the true position).
     pub fn true_phase(&self, i: usize) -> f64 {
         let a = &self.aircraft[i];
-        (a.north_m - self.center[1]).atan2(a.east_m - self.center[0])
+        self.track.phase_rad(a.east_m, a.north_m)
     }
 
     /// Runs the whole scenario; `record` keeps the time series.
@@ -641,8 +637,8 @@ impl Sim {
                     velocity_north_mps: vn as f32,
                     pitch_rad: 0.0,
                 },
-                center_east_m: self.center[0] as f32,
-                center_north_m: self.center[1] as f32,
+                center_east_m: self.track.center_m[0] as f32,
+                center_north_m: self.track.center_m[1] as f32,
                 now_ms,
                 ..TickInput::default()
             };

@@ -203,6 +203,7 @@ pub fn sweep(
     rates.sort_by(f64::total_cmp);
     let spec = &scenario.spec;
     let analysis = scenario.formation.analyse(
+        &scenario.track(),
         spec.circle.radius_m,
         spec.gains.k,
         spec.aircraft.airspeed_mps,

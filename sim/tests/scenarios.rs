@@ -4,6 +4,7 @@
 use dcf_sim::analysis::{SettleStatus, summarize};
 use dcf_sim::graph::Formation;
 use dcf_sim::scenario::{Scenario, StartSpec};
+use dcf_sim::shape::Track;
 use dcf_sim::sim::simulate;
 
 /// Extra distance allowed beyond an aircraft's confinement disc: the tracker converges to its
@@ -63,11 +64,13 @@ fn the_paper_scenario_settles_within_ten_degrees() {
 fn rate_case(formation: Formation) -> (f64, f64, String) {
     let mut s = Scenario::paper();
     let r = 60.0;
-    let analysis = formation.analyse(r, 1.0, 13.0);
+    let analysis = formation.analyse(&Track::circles([0.0, 0.0]), r, 1.0, 13.0);
     let n_max = analysis.max_neighbors as f64;
     let k = 0.8 * (r - 1.0) / (core::f64::consts::PI * n_max);
     let mode = formation.slowest_mode();
-    let lambda = formation.analyse(r, k, 13.0).lambda_min;
+    let lambda = formation
+        .analyse(&Track::circles([0.0, 0.0]), r, k, 13.0)
+        .lambda_min;
     let peak = mode.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let amplitude_deg = 6.0;
     // theta = c B v gives edge errors B^T theta = c lambda v (desired angles 0).
@@ -98,7 +101,9 @@ fn rate_case(formation: Formation) -> (f64, f64, String) {
     spec.link.latency_ms = 0.0;
     spec.analysis.fit_upper_deg = 0.8 * norm0;
     spec.analysis.fit_lower_deg = 0.15 * norm0;
-    let predicted = formation.analyse(r, k, 13.0).predicted_rate_per_s;
+    let predicted = formation
+        .analyse(&Track::circles([0.0, 0.0]), r, k, 13.0)
+        .predicted_rate_per_s;
     spec.duration_s = (1.3 * (0.8f64 / 0.15).ln() / predicted + 20.0).min(2000.0);
     let label = format!(
         "{} aircraft, edges {:?}",
@@ -231,7 +236,9 @@ fn a_formation_with_a_cycle_is_reported() {
     ))
     .unwrap();
     let file = Formation::from_upstream_json(&text).unwrap();
-    let analysis = file.formation.analyse(80.0, 5.0, 13.0);
+    let analysis = file
+        .formation
+        .analyse(&Track::circles([0.0, 0.0]), 80.0, 5.0, 13.0);
     assert_eq!(analysis.cycles, 1);
     assert_eq!(analysis.lambda_min, 0.0);
     assert!(!analysis.passes());
@@ -240,9 +247,10 @@ fn a_formation_with_a_cycle_is_reported() {
             .report(80.0, 5.0, 13.0)
             .contains("1 independent cycle")
     );
-    let tree = Formation::path(&ids(4), 0)
-        .unwrap()
-        .analyse(80.0, 5.0, 13.0);
+    let tree =
+        Formation::path(&ids(4), 0)
+            .unwrap()
+            .analyse(&Track::circles([0.0, 0.0]), 80.0, 5.0, 13.0);
     assert_eq!(tree.cycles, 0);
     assert!(tree.passes());
 }

@@ -16,21 +16,27 @@
 //! ENU from the centre `[m]`, phases counter-clockwise from east `[rad]`, sizes in metres (the
 //! circle's size is its radius).
 //!
-//! A new shape is one type implementing [`ClosedCurve`]; the formation tick
+//! A new shape is one file here with one type implementing [`ClosedCurve`] (and its `mod` line
+//! below); the formation tick
 //! ([`crate::State::step_on`]), the confinement bound ([`confinement_holds`],
 //! [`confinement_radius_m`]) and the simulator's analysis and plots are written against the trait.
 
 use nalgebra::Vector2;
 
-use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics, track_circle};
-use crate::level_set::{MIN_AXIS_M, inverse_square};
-use crate::math::{PI, atan2, sin_cos};
+use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics};
+use crate::level_set::MIN_AXIS_M;
+use crate::math::PI;
+
+mod circle;
+
+pub use circle::CircleFamily;
 
 /// A family of closed curves about a centre, each member picked by its size `[m]`, every member
 /// star-shaped about the centre (each ray from the centre crosses it once).
 pub trait ClosedCurve {
     /// The phase of the point at `offset` from the centre `[rad]`, in `(-pi, pi]`, counter-clockwise
-    /// positive; it advances at the rate `v / metres_per_rad(size)` along a member flown at speed `v`.
+    /// positive; it advances at the rate `v / metres_per_rad(size)` along a member flown at speed `v`,
+    /// and depends only on the direction of `offset` (every member crosses a ray at the same phase).
     fn phase_rad(&self, offset: Vector2<f32>) -> f32;
 
     /// The length of the member of size `size_m` per radian of phase `[m/rad]` (a circle: its radius).
@@ -92,58 +98,6 @@ pub fn confinement_radius_m<C: ClosedCurve>(
     curve.outer_radius_m(size_m + confinement_margin_m(gain_k, neighbors))
 }
 
-/// The circles about a centre; a member's size is its radius `[m]`.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct CircleFamily;
-
-impl ClosedCurve for CircleFamily {
-    /// The polar angle `atan2(y, x)`: at constant speed on a circle it advances uniformly.
-    #[inline(always)]
-    fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
-        atan2(offset.y, offset.x)
-    }
-
-    #[inline(always)]
-    fn metres_per_rad(&self, size_m: f32) -> f32 {
-        size_m
-    }
-
-    /// The closed-form circle law ([`track_circle`]).
-    #[inline(always)]
-    fn track(
-        &self,
-        offset: Vector2<f32>,
-        size_m: f32,
-        gains: &GvfGains,
-        kinematics: &Kinematics,
-        speed_mps: f32,
-    ) -> Option<Result<GvfCommand, Degenerate>> {
-        let inv_radius_sq = inverse_square(size_m)?;
-        Some(track_circle(
-            offset,
-            inv_radius_sq,
-            gains,
-            kinematics,
-            speed_mps,
-        ))
-    }
-
-    #[inline(always)]
-    fn outer_radius_m(&self, size_m: f32) -> f32 {
-        size_m
-    }
-
-    #[inline(always)]
-    fn inner_radius_m(&self, size_m: f32) -> f32 {
-        size_m
-    }
-
-    fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
-        let (sin, cos) = sin_cos(phase_rad);
-        Vector2::new(cos, sin) * size_m
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -163,7 +117,11 @@ mod tests {
         for i in -7..=8 {
             let phase = i as f32 * PI / 8.0;
             let point = CircleFamily.point_m(phase, 80.0);
-            assert!((point.norm() - 80.0).abs() < 1e-4, "radius {}", point.norm());
+            assert!(
+                (point.norm() - 80.0).abs() < 1e-4,
+                "radius {}",
+                point.norm()
+            );
             let back = CircleFamily.phase_rad(point);
             let wrapped = crate::math::wrap_pi(back - phase);
             assert!(wrapped.abs() < 1e-5, "phase {phase}: got {back}");
@@ -205,6 +163,10 @@ mod tests {
             .track(offset, 80.0, &gains(), &kinematics, 13.0)
             .expect("flyable")
             .expect("not degenerate");
-        assert!(command.error < 0.0, "inside the circle: error {}", command.error);
+        assert!(
+            command.error < 0.0,
+            "inside the circle: error {}",
+            command.error
+        );
     }
 }

@@ -1,0 +1,148 @@
+//! The curve the formation flies, as the simulator sees it: the library's own
+//! [`gvf_dcf::ClosedCurve`] (the one the tick flies) about the scenario's centre, with `f64` helpers
+//! for the analysis, the starts and the plots. Nothing here restates a shape's geometry: phases,
+//! sizes, the confinement disc and the points drawn all come from the library.
+//!
+//! Frames and signs are the library's: ENU `[m]` about the centre, phases counter-clockwise from east
+//! `[rad]`, a member of the family picked by its size (a circle's size is its radius) `[m]`.
+
+use gvf_dcf::curve::{self, CircleFamily, ClosedCurve};
+use nalgebra::Vector2;
+
+/// The shapes a scenario can fly (the scenario format's registry of [`ClosedCurve`]s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Curve {
+    /// Circles: the paper's formation.
+    Circle(CircleFamily),
+}
+
+impl Curve {
+    /// The library's curve.
+    fn get(&self) -> &impl ClosedCurve {
+        match self {
+            Curve::Circle(circle) => circle,
+        }
+    }
+}
+
+/// A family of curves about a centre.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Track {
+    /// Centre east, north `[m]`.
+    pub center_m: [f64; 2],
+    /// The shape.
+    pub curve: Curve,
+}
+
+impl Track {
+    /// Circles about `center_m`.
+    pub fn circles(center_m: [f64; 2]) -> Self {
+        Track {
+            center_m,
+            curve: Curve::Circle(CircleFamily),
+        }
+    }
+
+    fn offset(&self, east_m: f64, north_m: f64) -> Vector2<f32> {
+        Vector2::new(
+            (east_m - self.center_m[0]) as f32,
+            (north_m - self.center_m[1]) as f32,
+        )
+    }
+
+    /// The formation's phase of the point `(east_m, north_m)` `[rad]`, as the tick computes it.
+    pub fn phase_rad(&self, east_m: f64, north_m: f64) -> f64 {
+        f64::from(self.curve.get().phase_rad(self.offset(east_m, north_m)))
+    }
+
+    /// The point of the member of size `size_m` at phase `phase_rad`, east and north `[m]`.
+    pub fn point_m(&self, phase_rad: f64, size_m: f64) -> [f64; 2] {
+        let p = self.curve.get().point_m(phase_rad as f32, size_m as f32);
+        [
+            self.center_m[0] + f64::from(p.x),
+            self.center_m[1] + f64::from(p.y),
+        ]
+    }
+
+    /// The closed polyline of the member of size `size_m` (361 points) `[m]`.
+    pub fn outline_m(&self, size_m: f64) -> Vec<(f64, f64)> {
+        (0..=360)
+            .map(|d| {
+                let p = self.point_m(f64::from(d).to_radians(), size_m);
+                (p[0], p[1])
+            })
+            .collect()
+    }
+
+    /// Position and heading (clockwise from north) of an aircraft on the member of size `size_m` at
+    /// phase `phase_rad`, flying it in direction `s` (`+1` clockwise) `[m, m, rad]`.
+    pub fn start_on(&self, phase_rad: f64, size_m: f64, s: f64) -> (f64, f64, f64) {
+        let p = self.point_m(phase_rad, size_m);
+        // Clockwise (s = +1) flies towards decreasing phase: the tangent from a step back in phase.
+        let step = 1e-3;
+        let ahead = self.point_m(phase_rad - s * step, size_m);
+        let (ve, vn) = (ahead[0] - p[0], ahead[1] - p[1]);
+        (p[0], p[1], ve.atan2(vn))
+    }
+
+    /// Signed distance from the point to the member of size `size_m`, along the ray from the centre
+    /// (positive outside) `[m]`: the phase depends only on the direction of the offset, so the
+    /// member's point at the same phase lies on that ray.
+    pub fn distance_to_member_m(&self, east_m: f64, north_m: f64, size_m: f64) -> f64 {
+        let offset = self.offset(east_m, north_m);
+        let on = self
+            .curve
+            .get()
+            .point_m(self.curve.get().phase_rad(offset), size_m as f32);
+        f64::from(offset.norm() - on.norm())
+    }
+
+    /// Length of the member of size `size_m` per radian of phase `[m/rad]`.
+    pub fn metres_per_rad(&self, size_m: f64) -> f64 {
+        f64::from(self.curve.get().metres_per_rad(size_m as f32))
+    }
+
+    /// The largest distance from the centre of the member of size `size_m` `[m]`.
+    pub fn outer_radius_m(&self, size_m: f64) -> f64 {
+        f64::from(self.curve.get().outer_radius_m(size_m as f32))
+    }
+
+    /// The smallest distance from the centre of the member of size `size_m` `[m]`.
+    pub fn inner_radius_m(&self, size_m: f64) -> f64 {
+        f64::from(self.curve.get().inner_radius_m(size_m as f32))
+    }
+
+    /// The library's confinement condition for `neighbors` neighbours.
+    pub fn confinement_holds(&self, size_m: f64, gain_k: f64, neighbors: usize) -> bool {
+        curve::confinement_holds(self.curve.get(), size_m as f32, gain_k as f32, neighbors)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn given_circles_when_starting_on_one_then_the_aircraft_is_on_it_flying_along_it() {
+        let track = Track::circles([10.0, -20.0]);
+        // Clockwise at phase 0 (east of the centre): heading south, 180 degrees.
+        let (e, n, heading) = track.start_on(0.0, 80.0, 1.0);
+        assert!(
+            (e - 90.0).abs() < 1e-3 && (n + 20.0).abs() < 1e-3,
+            "({e}, {n})"
+        );
+        assert!(
+            (heading.abs() - core::f64::consts::PI).abs() < 1e-3,
+            "heading {heading}"
+        );
+        // Counter-clockwise at phase 90 degrees (north of the centre): heading west, -90 degrees.
+        let (_, _, heading) = track.start_on(core::f64::consts::FRAC_PI_2, 80.0, -1.0);
+        assert!(
+            (heading + core::f64::consts::FRAC_PI_2).abs() < 1e-3,
+            "heading {heading}"
+        );
+        assert!(track.distance_to_member_m(e, n, 80.0).abs() < 1e-3);
+        assert!((track.distance_to_member_m(10.0, 80.0, 80.0) - 20.0).abs() < 1e-3);
+        assert!((track.phase_rad(10.0, 80.0) - core::f64::consts::FRAC_PI_2).abs() < 1e-6);
+    }
+}
