@@ -8,6 +8,7 @@ pub mod bench;
 pub mod faults;
 pub mod graph;
 pub mod import;
+pub mod model;
 pub mod output;
 pub mod plot;
 pub mod rng;

@@ -12,12 +12,10 @@ use anyhow::{Context, Result, anyhow};
 use gvf_dcf::{Config, Error, State, TickInput, Vehicle};
 
 use crate::graph::Formation;
+use crate::model::{Body, Params, roll_alpha};
 use crate::rng::Rng;
 use crate::scenario::{Scenario, StartSpec};
 use crate::shape::Track;
-
-/// Paparazzi's gravity (`GVF_GRAVITY`) `[m/s^2]`.
-pub const GRAVITY_MPS2: f64 = 9.806;
 
 /// Wraps an angle into `(-pi, pi]`.
 #[inline]
@@ -32,12 +30,6 @@ pub fn wrap_pi(a: f64) -> f64 {
     a
 }
 
-impl Aircraft {
-    /// Heading, clockwise from north `[rad]`.
-    pub fn heading_rad(&self) -> f64 {
-        self.heading_sin_cos.0.atan2(self.heading_sin_cos.1)
-    }
-}
 
 /// One simulated aircraft.
 #[derive(Clone, Debug)]
@@ -46,15 +38,8 @@ pub struct Aircraft {
     pub id: u8,
     /// The library's controller state (what the autopilot holds).
     pub state: State,
-    /// True position east, north `[m]`.
-    pub east_m: f64,
-    /// North `[m]`.
-    pub north_m: f64,
-    /// `sin` and `cos` of the heading (clockwise from north), advanced by rotation (no trigonometry
-    /// per tick).
-    heading_sin_cos: (f64, f64),
-    /// Roll, positive right wing down `[rad]`.
-    pub roll_rad: f64,
+    /// The true position, heading and roll (the aircraft model, [`crate::model`]).
+    pub body: Body,
     /// Roll set point of the last tick `[rad]`.
     pub roll_setpoint_rad: f64,
     /// Radius command of the last tick `[m]`.
@@ -239,10 +224,8 @@ pub struct Sim {
     /// The curves flown, about the formation's centre.
     track: Track,
     s: f64,
-    airspeed: f64,
-    wind: [f64; 2],
-    roll_alpha: f64,
-    roll_max: f64,
+    /// The aircraft model's parameters (airspeed, wind, roll lag and limit, step).
+    model: Params,
     gps_a: f64,
     gps_b: f64,
     gps_noise: f64,
@@ -350,10 +333,7 @@ impl Sim {
             aircraft.push(Aircraft {
                 id,
                 state,
-                east_m,
-                north_m,
-                heading_sin_cos: heading_rad.sin_cos(),
-                roll_rad: 0.0,
+                body: Body::new(east_m, north_m, heading_rad),
                 roll_setpoint_rad: 0.0,
                 radius_command_m: r,
                 theta_rad: 0.0,
@@ -437,14 +417,14 @@ impl Sim {
             record_every: (spec.navigation_hz / spec.record_hz).round().max(1.0) as u64,
             track,
             s,
-            airspeed: spec.aircraft.airspeed_mps,
-            wind: [-wind_speed * from.sin(), -wind_speed * from.cos()],
-            roll_alpha: if tau > 0.0 {
-                1.0 - (-dt_s / tau).exp()
-            } else {
-                1.0
+            model: Params {
+                airspeed_mps: spec.aircraft.airspeed_mps,
+                wind_east_mps: -wind_speed * from.sin(),
+                wind_north_mps: -wind_speed * from.cos(),
+                roll_alpha: roll_alpha(tau, dt_s),
+                roll_max_rad: spec.gains.roll_max_rad,
+                dt_s,
             },
-            roll_max: spec.gains.roll_max_rad,
             gps_a,
             gps_b: (1.0 - gps_a * gps_a).sqrt(),
             gps_noise: spec.gps.noise_m * core::f64::consts::FRAC_1_SQRT_2,
@@ -534,7 +514,7 @@ impl Sim {
     /// True phase of aircraft `i` on the curve `[rad]` (the tick's phase of the true position).
     pub fn true_phase(&self, i: usize) -> f64 {
         let a = &self.aircraft[i];
-        self.track.phase_rad(a.east_m, a.north_m)
+        self.track.phase_rad(a.body.east_m, a.body.north_m)
     }
 
     /// Runs the whole scenario; `record` keeps the time series.
@@ -596,12 +576,10 @@ impl Sim {
                 }
             }
         }
-        let dt = self.dt_s;
-        let v = self.airspeed;
+        let model = self.model;
         for i in 0..self.aircraft.len() {
             let ac = &mut self.aircraft[i];
-            let (sin_h, cos_h) = ac.heading_sin_cos;
-            let (mut ve, mut vn) = (v * sin_h + self.wind[0], v * cos_h + self.wind[1]);
+            let [mut ve, mut vn] = ac.body.ground_velocity_mps(&model);
             if self.gps_noise > 0.0 {
                 ac.gps_error[0] =
                     self.gps_a * ac.gps_error[0] + self.gps_b * self.gps_noise * ac.noise.normal();
@@ -612,7 +590,10 @@ impl Sim {
                 ve += self.vel_noise * ac.noise.normal();
                 vn += self.vel_noise * ac.noise.normal();
             }
-            let (mut east, mut north) = (ac.east_m + ac.gps_error[0], ac.north_m + ac.gps_error[1]);
+            let (mut east, mut north) = (
+                ac.body.east_m + ac.gps_error[0],
+                ac.body.north_m + ac.gps_error[1],
+            );
             ac.last_glitched = false;
             for &(a, first, end, offset) in &self.glitches {
                 if a == i && (first..end).contains(&step) {
@@ -671,24 +652,7 @@ impl Sim {
                     result.step_errors += 1;
                 }
             }
-            // Coordinated turn: roll lags its set point; heading rate g tan(roll) / v (right = clockwise).
-            ac.roll_rad += (ac.roll_setpoint_rad - ac.roll_rad) * self.roll_alpha;
-            ac.roll_rad = ac.roll_rad.clamp(-self.roll_max, self.roll_max);
-            let rate = GRAVITY_MPS2 * ac.roll_rad.tan() / v;
-            // Half a step of turn, as a rotation: the midpoint heading moves the aircraft, a second
-            // half step gives the new heading.
-            let half = 0.5 * rate * dt;
-            let h2 = half * half;
-            let (sd, cd) = (
-                half * (1.0 - h2 / 6.0 * (1.0 - h2 / 20.0)),
-                1.0 - h2 / 2.0 * (1.0 - h2 / 12.0),
-            );
-            let (sin_m, cos_m) = (sin_h * cd + cos_h * sd, cos_h * cd - sin_h * sd);
-            ac.east_m += (v * sin_m + self.wind[0]) * dt;
-            ac.north_m += (v * cos_m + self.wind[1]) * dt;
-            let (sin_e, cos_e) = (sin_m * cd + cos_m * sd, cos_m * cd - sin_m * sd);
-            let renorm = 1.5 - 0.5 * (sin_e * sin_e + cos_e * cos_e);
-            ac.heading_sin_cos = (sin_e * renorm, cos_e * renorm);
+            ac.body.advance(&model, ac.roll_setpoint_rad);
         }
         // Broadcast phases.
         for i in 0..self.aircraft.len() {
@@ -755,10 +719,10 @@ impl Sim {
     fn record(&self, t: f64, trace: &mut Trace) {
         trace.t.push(t);
         for ac in &self.aircraft {
-            trace.east.push(ac.east_m);
-            trace.north.push(ac.north_m);
+            trace.east.push(ac.body.east_m);
+            trace.north.push(ac.body.north_m);
             trace.radius_command.push(ac.radius_command_m);
-            trace.roll.push(ac.roll_rad);
+            trace.roll.push(ac.body.roll_rad);
             trace.fresh_neighbors.push(ac.fresh_neighbors);
         }
         for &(tail, head, angle) in &self.edges {

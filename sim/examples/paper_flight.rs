@@ -1,24 +1,32 @@
 //! The paper's formation flight in a few lines of the library's Rust API: three aircraft at 13 m/s,
 //! circle r = 80 m, k = 10, path graph 1-2-3 with zero desired angles, navigation at 20 Hz, phases at
 //! 2 Hz with 30 % of them lost, random starts up to 160 m from the centre. Prints the inter-vehicle
-//! errors every 10 s and a verdict. (`dcf-sim paper` is the full simulator, with plots.)
+//! errors every 10 s and a verdict. (`dcf-sim paper` is the full simulator, with plots.) The aircraft
+//! are the simulator's model (`dcf_sim::model`, the one the C tests fly too).
 //!
-//! Run with `cargo run --release --example paper_flight`.
+//! Run with `cargo run --release -p dcf-sim --example paper_flight`.
 
 use std::f32::consts::PI;
 
+use dcf_sim::model::{Body, Params};
 use gvf_dcf::{Config, State, TickInput, Vehicle};
 
-const AIRSPEED_MPS: f32 = 13.0;
 const DT_S: f32 = 0.05; // 20 Hz navigation, and the aircraft model's step
 const DURATION_S: f32 = 600.0;
 const LOSS: f32 = 0.3;
+/// Constant airspeed, no wind, roll following its set point within a step, limited to 0.7 rad.
+const MODEL: Params = Params {
+    airspeed_mps: 13.0,
+    wind_east_mps: 0.0,
+    wind_north_mps: 0.0,
+    roll_alpha: 1.0,
+    roll_max_rad: 0.7,
+    dt_s: DT_S as f64,
+};
 
 struct Aircraft {
-    x: f32,
-    y: f32,
-    course: f32, // ENU angle from east, counter-clockwise
-    roll: f32,
+    body: Body,
+    roll_setpoint_rad: f64,
     theta: f32,
     state: State,
 }
@@ -42,11 +50,14 @@ fn main() {
         .map(|id| {
             let (r, a) = (160.0 * rng.unit().sqrt(), 2.0 * PI * rng.unit());
             let state = State::new(id, &config).expect("the default config is valid");
+            let heading_rad = 2.0 * PI * rng.unit();
             Aircraft {
-                x: r * a.cos(),
-                y: r * a.sin(),
-                course: 2.0 * PI * rng.unit(),
-                roll: 0.0,
+                body: Body::new(
+                    f64::from(r * a.cos()),
+                    f64::from(r * a.sin()),
+                    f64::from(heading_rad),
+                ),
+                roll_setpoint_rad: 0.0,
                 theta: 0.0,
                 state,
             }
@@ -71,19 +82,20 @@ fn main() {
         let t = step as f32 * DT_S;
         let now_ms = step * 50;
         for aircraft in &mut fleet {
+            let [east_mps, north_mps] = aircraft.body.ground_velocity_mps(&MODEL);
             let input = TickInput {
                 vehicle: Vehicle {
-                    position_east_m: aircraft.x,
-                    position_north_m: aircraft.y,
-                    velocity_east_mps: AIRSPEED_MPS * aircraft.course.cos(),
-                    velocity_north_mps: AIRSPEED_MPS * aircraft.course.sin(),
+                    position_east_m: aircraft.body.east_m as f32,
+                    position_north_m: aircraft.body.north_m as f32,
+                    velocity_east_mps: east_mps as f32,
+                    velocity_north_mps: north_mps as f32,
                     pitch_rad: 0.0,
                 },
                 now_ms,
                 ..TickInput::default()
             };
             if let Ok(tick) = aircraft.state.step(&input) {
-                aircraft.roll = tick.output.gvf.roll_setpoint_rad;
+                aircraft.roll_setpoint_rad = f64::from(tick.output.gvf.roll_setpoint_rad);
                 aircraft.theta = tick.output.theta_rad;
             }
         }
@@ -103,8 +115,8 @@ fn main() {
         let errors_deg: Vec<f32> = edges
             .iter()
             .map(|&(a, b)| {
-                gvf_dcf::math::wrap_pi(fleet[a].y.atan2(fleet[a].x) - fleet[b].y.atan2(fleet[b].x))
-                    .to_degrees()
+                let phase = |i: usize| fleet[i].body.north_m.atan2(fleet[i].body.east_m) as f32;
+                gvf_dcf::math::wrap_pi(phase(a) - phase(b)).to_degrees()
             })
             .collect();
         let within = errors_deg.iter().all(|e| e.abs() <= 10.0);
@@ -120,10 +132,7 @@ fn main() {
             );
         }
         for aircraft in &mut fleet {
-            // Coordinated turn: a right-wing-down roll turns clockwise.
-            aircraft.course -= 9.806 * aircraft.roll.tan() / AIRSPEED_MPS * DT_S;
-            aircraft.x += AIRSPEED_MPS * aircraft.course.cos() * DT_S;
-            aircraft.y += AIRSPEED_MPS * aircraft.course.sin() * DT_S;
+            aircraft.body.advance(&MODEL, aircraft.roll_setpoint_rad);
         }
     }
     match settled_since {
