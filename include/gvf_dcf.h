@@ -367,8 +367,8 @@ gvf_dcf_status gvf_dcf_set_config(struct gvf_dcf_state *state,
 // Copies the current configuration to `config_out`.
 //
 // # Safety
-// `state` is NULL or points to a readable `gvf_dcf_state`; `config_out` is NULL or points to writable
-// memory for a `gvf_dcf_config`.
+// `state` is NULL or points to a readable `gvf_dcf_state`; `config_out` is NULL or points to a
+// readable and writable `gvf_dcf_config` whose `struct_size` is set.
 gvf_dcf_status gvf_dcf_get_config(const struct gvf_dcf_state *state,
                                   struct gvf_dcf_config *config_out);
 
@@ -422,7 +422,8 @@ gvf_dcf_status gvf_dcf_neighbor_count(const struct gvf_dcf_state *state,
 // `GVF_DCF_STATUS_EMPTY_SLOT` for a free slot.
 //
 // # Safety
-// `state` is NULL or points to a readable `gvf_dcf_state`; `info_out` is NULL or writable.
+// `state` is NULL or points to a readable `gvf_dcf_state`; `info_out` is NULL or points to a
+// readable and writable `gvf_dcf_neighbor_info` whose `struct_size` is set.
 gvf_dcf_status gvf_dcf_get_neighbor(const struct gvf_dcf_state *state,
                                     uint32_t index,
                                     uint32_t now_ms,
@@ -434,8 +435,8 @@ gvf_dcf_status gvf_dcf_get_neighbor(const struct gvf_dcf_state *state,
 // speed. Any other status writes nothing: keep the previous command.
 //
 // # Safety
-// `state` and `input` are NULL or point to readable values; `output_out` is NULL or writable and
-// overlaps neither.
+// `state` and `input` are NULL or point to readable values; `output_out` is NULL or points to a
+// readable and writable `gvf_dcf_tick_output` whose `struct_size` is set, and overlaps neither.
 gvf_dcf_status gvf_dcf_step(const struct gvf_dcf_state *state,
                             const struct gvf_dcf_tick_input *input,
                             struct gvf_dcf_tick_output *output_out);
@@ -444,7 +445,8 @@ gvf_dcf_status gvf_dcf_step(const struct gvf_dcf_state *state,
 // Writes `output_out` and returns `GVF_DCF_STATUS_OK` or `GVF_DCF_STATUS_DEGENERATE` (safe command).
 //
 // # Safety
-// `params` and `vehicle` are NULL or readable; `output_out` is NULL or writable.
+// `params` and `vehicle` are NULL or readable; `output_out` is NULL or points to a readable and
+// writable `gvf_dcf_gvf_output` whose `struct_size` is set.
 gvf_dcf_status gvf_dcf_gvf_circle(const struct gvf_dcf_gvf_params *params,
                                   float center_east_m,
                                   float center_north_m,
@@ -457,7 +459,8 @@ gvf_dcf_status gvf_dcf_gvf_circle(const struct gvf_dcf_gvf_params *params,
 // (`GVF_DCF_STATUS_INVALID_CONFIG`), where upstream silently flies 60 m.
 //
 // # Safety
-// `params`, `ellipse` and `vehicle` are NULL or readable; `output_out` is NULL or writable.
+// `params`, `ellipse` and `vehicle` are NULL or readable; `output_out` is NULL or points to a
+// readable and writable `gvf_dcf_gvf_output` whose `struct_size` is set.
 gvf_dcf_status gvf_dcf_gvf_ellipse(const struct gvf_dcf_gvf_params *params,
                                    const struct gvf_dcf_ellipse *ellipse,
                                    const struct gvf_dcf_vehicle *vehicle,

@@ -356,8 +356,8 @@ pub unsafe extern "C" fn gvf_dcf_set_config(
 /// Copies the current configuration to `config_out`.
 ///
 /// # Safety
-/// `state` is NULL or points to a readable `gvf_dcf_state`; `config_out` is NULL or points to writable
-/// memory for a `gvf_dcf_config`.
+/// `state` is NULL or points to a readable `gvf_dcf_state`; `config_out` is NULL or points to a
+/// readable and writable `gvf_dcf_config` whose `struct_size` is set.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gvf_dcf_get_config(
     state: *const State,
@@ -474,7 +474,8 @@ pub unsafe extern "C" fn gvf_dcf_neighbor_count(
 /// `GVF_DCF_STATUS_EMPTY_SLOT` for a free slot.
 ///
 /// # Safety
-/// `state` is NULL or points to a readable `gvf_dcf_state`; `info_out` is NULL or writable.
+/// `state` is NULL or points to a readable `gvf_dcf_state`; `info_out` is NULL or points to a
+/// readable and writable `gvf_dcf_neighbor_info` whose `struct_size` is set.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gvf_dcf_get_neighbor(
     state: *const State,
@@ -501,8 +502,8 @@ pub unsafe extern "C" fn gvf_dcf_get_neighbor(
 /// speed. Any other status writes nothing: keep the previous command.
 ///
 /// # Safety
-/// `state` and `input` are NULL or point to readable values; `output_out` is NULL or writable and
-/// overlaps neither.
+/// `state` and `input` are NULL or point to readable values; `output_out` is NULL or points to a
+/// readable and writable `gvf_dcf_tick_output` whose `struct_size` is set, and overlaps neither.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gvf_dcf_step(
     state: *const State,
@@ -537,7 +538,8 @@ pub unsafe extern "C" fn gvf_dcf_step(
 /// Writes `output_out` and returns `GVF_DCF_STATUS_OK` or `GVF_DCF_STATUS_DEGENERATE` (safe command).
 ///
 /// # Safety
-/// `params` and `vehicle` are NULL or readable; `output_out` is NULL or writable.
+/// `params` and `vehicle` are NULL or readable; `output_out` is NULL or points to a readable and
+/// writable `gvf_dcf_gvf_output` whose `struct_size` is set.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gvf_dcf_gvf_circle(
     params: *const GvfParams,
@@ -563,7 +565,8 @@ pub unsafe extern "C" fn gvf_dcf_gvf_circle(
 /// (`GVF_DCF_STATUS_INVALID_CONFIG`), where upstream silently flies 60 m.
 ///
 /// # Safety
-/// `params`, `ellipse` and `vehicle` are NULL or readable; `output_out` is NULL or writable.
+/// `params`, `ellipse` and `vehicle` are NULL or readable; `output_out` is NULL or points to a
+/// readable and writable `gvf_dcf_gvf_output` whose `struct_size` is set.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gvf_dcf_gvf_ellipse(
     params: *const GvfParams,

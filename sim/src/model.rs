@@ -111,7 +111,11 @@ mod tests {
         let before = body.roll_rad;
         body.advance(&half, 0.0);
         let want = before * (-0.01f64 / 0.25).exp();
-        assert!((body.roll_rad - want).abs() < 1e-12, "{} vs {want}", body.roll_rad);
+        assert!(
+            (body.roll_rad - want).abs() < 1e-12,
+            "{} vs {want}",
+            body.roll_rad
+        );
         // Wind carries the aircraft.
         let windy = Params {
             wind_east_mps: 5.0,

@@ -30,7 +30,6 @@ pub fn wrap_pi(a: f64) -> f64 {
     a
 }
 
-
 /// One simulated aircraft.
 #[derive(Clone, Debug)]
 pub struct Aircraft {
