@@ -369,8 +369,13 @@ pub unsafe extern "C" fn gvf_dcf_get_config(
         // SAFETY: readable per the contract.
         let state = unsafe { borrow(state) }?;
         state.check_initialized()?;
-        // SAFETY: checked by out_ptr; writable per the contract.
-        unsafe { write(out, *state.config()) };
+        // This version's size whatever a state overwritten by hand holds: the caller's struct is that.
+        let config = Config {
+            struct_size: Config::STRUCT_SIZE,
+            ..*state.config()
+        };
+        // SAFETY: checked by out_versioned; writable per the contract.
+        unsafe { write(out, config) };
         Ok(GVF_DCF_STATUS_OK)
     })
 }

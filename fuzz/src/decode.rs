@@ -136,6 +136,116 @@ impl<'a> Arbitrary<'a> for Ptr {
     }
 }
 
+/// The `struct_size` a caller stores in a versioned struct (`gvf_dcf::Versioned`): this version's
+/// size, or a wrong one (a struct nobody initialised, or one from another version of the header).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Size {
+    /// `T::STRUCT_SIZE`.
+    Right,
+    /// 0 (a zeroed, uninitialised struct).
+    Zero,
+    /// `T::STRUCT_SIZE - 4` (an older, shorter version).
+    Minus4,
+    /// `T::STRUCT_SIZE + 4` (a newer, longer version).
+    Plus4,
+    /// Any value (may happen to be the right one).
+    Raw(u32),
+}
+
+impl Size {
+    /// The value stored for a struct whose size is `right`.
+    pub fn value(self, right: u32) -> u32 {
+        match self {
+            Size::Right => right,
+            Size::Zero => 0,
+            Size::Minus4 => right.wrapping_sub(4),
+            Size::Plus4 => right.wrapping_add(4),
+            Size::Raw(v) => v,
+        }
+    }
+}
+
+/// How a pointer to a versioned struct (one with `struct_size` first) is passed: valid, with the
+/// `struct_size` the caller stored in it, NULL, or misaligned. One byte, as [`Ptr`]'s, of which
+/// 0xE0..=0xEF (1 in 16) choose a wrong size; 0xEC..=0xEF are followed by the raw `u32` size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Buf {
+    /// A valid, aligned pointer to a struct holding this size.
+    Valid(Size),
+    /// NULL.
+    Null,
+    /// One byte past an aligned buffer.
+    Misaligned,
+}
+
+impl Buf {
+    /// A valid pointer to a correctly initialised struct.
+    pub const OK: Buf = Buf::Valid(Size::Right);
+
+    /// The pointer alone.
+    pub fn ptr(self) -> Ptr {
+        match self {
+            Buf::Valid(_) => Ptr::Valid,
+            Buf::Null => Ptr::Null,
+            Buf::Misaligned => Ptr::Misaligned,
+        }
+    }
+}
+
+impl<'a> Arbitrary<'a> for Buf {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(match tag {
+            0..=0xDF => Buf::Valid(Size::Right),
+            0xE0..=0xE3 => Buf::Valid(Size::Zero),
+            0xE4..=0xE7 => Buf::Valid(Size::Minus4),
+            0xE8..=0xEB => Buf::Valid(Size::Plus4),
+            0xEC..=0xEF => Buf::Valid(Size::Raw(u.arbitrary()?)),
+            0xF0..=0xF7 => Buf::Null,
+            _ => Buf::Misaligned,
+        })
+    }
+}
+
+/// A versioned struct the `gvf_dcf_*_init` / `_default` functions initialise.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Kind {
+    /// `gvf_dcf_config_default`.
+    Config,
+    /// `gvf_dcf_gvf_params_default`.
+    GvfParams,
+    /// `gvf_dcf_ellipse_init`.
+    Ellipse,
+    /// `gvf_dcf_tick_input_init`.
+    TickInput,
+    /// `gvf_dcf_tick_output_init`.
+    TickOutput,
+    /// `gvf_dcf_gvf_output_init`.
+    GvfOutput,
+    /// `gvf_dcf_neighbor_info_init`.
+    NeighborInfo,
+}
+
+impl Kind {
+    /// Every kind, in the order of their encoding.
+    pub const ALL: [Kind; 7] = [
+        Kind::Config,
+        Kind::GvfParams,
+        Kind::Ellipse,
+        Kind::TickInput,
+        Kind::TickOutput,
+        Kind::GvfOutput,
+        Kind::NeighborInfo,
+    ];
+}
+
+impl<'a> Arbitrary<'a> for Kind {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(Kind::ALL[usize::from(tag) % Kind::ALL.len()])
+    }
+}
+
 /// A direction `s`: mostly `+1` or `-1`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dir(pub i32);
@@ -153,7 +263,7 @@ impl<'a> Arbitrary<'a> for Dir {
 }
 
 /// Interesting `u32` values (timeouts, neighbour counts, flags, statuses).
-pub const SPECIAL_U32: [u32; 12] = [
+pub const SPECIAL_U32: [u32; 13] = [
     0,
     1,
     2,
@@ -161,6 +271,7 @@ pub const SPECIAL_U32: [u32; 12] = [
     9,
     12,
     13,
+    14,
     1500,
     600_000,
     600_001,
@@ -413,8 +524,8 @@ pub enum Op {
         own: Id,
         /// `*config`.
         config: ConfigIn,
-        /// `config`.
-        config_ptr: Ptr,
+        /// `config` (and its `struct_size`).
+        config_ptr: Buf,
     },
     /// `gvf_dcf_set_config`.
     SetConfig {
@@ -422,15 +533,15 @@ pub enum Op {
         state: Ptr,
         /// `*config`.
         config: ConfigIn,
-        /// `config`.
-        config_ptr: Ptr,
+        /// `config` (and its `struct_size`).
+        config_ptr: Buf,
     },
     /// `gvf_dcf_get_config`.
     GetConfig {
         /// `state`.
         state: Ptr,
-        /// `config_out`.
-        out: Ptr,
+        /// `config_out` (and its `struct_size`).
+        out: Buf,
     },
     /// `gvf_dcf_register_neighbor`.
     Register {
@@ -480,10 +591,10 @@ pub enum Op {
         cy: F,
         /// `input->now_ms`.
         time: Time,
-        /// `input`.
-        input_ptr: Ptr,
-        /// `output_out`.
-        out: Ptr,
+        /// `input` (and its `struct_size`).
+        input_ptr: Buf,
+        /// `output_out` (and its `struct_size`).
+        out: Buf,
     },
     /// `gvf_dcf_neighbor_count`.
     Count {
@@ -500,15 +611,15 @@ pub enum Op {
         index: U,
         /// `now_ms`.
         time: Time,
-        /// `info_out`.
-        out: Ptr,
+        /// `info_out` (and its `struct_size`).
+        out: Buf,
     },
     /// `gvf_dcf_gvf_circle`.
     Circle {
         /// `*params`.
         params: GvfParamsIn,
-        /// `params`.
-        params_ptr: Ptr,
+        /// `params` (and its `struct_size`).
+        params_ptr: Buf,
         /// `center_east_m`.
         cx: F,
         /// `center_north_m`.
@@ -519,32 +630,32 @@ pub enum Op {
         vehicle: VehicleIn,
         /// `vehicle`.
         vehicle_ptr: Ptr,
-        /// `output_out`.
-        out: Ptr,
+        /// `output_out` (and its `struct_size`).
+        out: Buf,
     },
     /// `gvf_dcf_gvf_ellipse`.
     Ellipse {
         /// `*params`.
         params: GvfParamsIn,
-        /// `params`.
-        params_ptr: Ptr,
+        /// `params` (and its `struct_size`).
+        params_ptr: Buf,
         /// `*ellipse`.
         ellipse: EllipseIn,
-        /// `ellipse`.
-        ellipse_ptr: Ptr,
+        /// `ellipse` (and its `struct_size`).
+        ellipse_ptr: Buf,
         /// `*vehicle`.
         vehicle: VehicleIn,
         /// `vehicle`.
         vehicle_ptr: Ptr,
-        /// `output_out`.
-        out: Ptr,
+        /// `output_out` (and its `struct_size`).
+        out: Buf,
     },
     /// `gvf_dcf_confinement_radius`.
     Confinement {
         /// `*config`.
         config: ConfigIn,
-        /// `config`.
-        config_ptr: Ptr,
+        /// `config` (and its `struct_size`).
+        config_ptr: Buf,
         /// `neighbors`.
         neighbors: U,
         /// `radius_out`.
@@ -566,9 +677,11 @@ pub enum Op {
         /// `status` (as `i32`).
         status: U,
     },
-    /// `gvf_dcf_config_default`.
-    ConfigDefault {
-        /// `config_out`.
+    /// One of the `gvf_dcf_*_init` / `_default` functions.
+    InitStruct {
+        /// Which struct.
+        kind: Kind,
+        /// Its output pointer (the struct starts as sentinel bytes, `struct_size` too).
         out: Ptr,
     },
 }
@@ -668,7 +781,8 @@ impl<'a> Arbitrary<'a> for Op {
             14 => Op::StatusName {
                 status: u.arbitrary()?,
             },
-            _ => Op::ConfigDefault {
+            _ => Op::InitStruct {
+                kind: u.arbitrary()?,
                 out: u.arbitrary()?,
             },
         })

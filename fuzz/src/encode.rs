@@ -61,6 +61,20 @@ impl Encoder {
             Ptr::Misaligned => 0xF8,
         });
     }
+    fn buf(&mut self, v: Buf) {
+        match v {
+            Buf::Valid(Size::Right) => self.u8(0),
+            Buf::Valid(Size::Zero) => self.u8(0xE0),
+            Buf::Valid(Size::Minus4) => self.u8(0xE4),
+            Buf::Valid(Size::Plus4) => self.u8(0xE8),
+            Buf::Valid(Size::Raw(n)) => {
+                self.u8(0xEC);
+                self.u32(n);
+            }
+            Buf::Null => self.u8(0xF0),
+            Buf::Misaligned => self.u8(0xF8),
+        }
+    }
     fn dir(&mut self, v: Dir) {
         match v.0 {
             1 => self.u8(0),
@@ -134,7 +148,7 @@ impl Encoder {
                 self.ptr(state);
                 self.id(own);
                 self.config(&config);
-                self.ptr(config_ptr);
+                self.buf(config_ptr);
             }
             Op::SetConfig {
                 state,
@@ -144,12 +158,12 @@ impl Encoder {
                 self.u8(1);
                 self.ptr(state);
                 self.config(&config);
-                self.ptr(config_ptr);
+                self.buf(config_ptr);
             }
             Op::GetConfig { state, out } => {
                 self.u8(2);
                 self.ptr(state);
-                self.ptr(out);
+                self.buf(out);
             }
             Op::Register { state, id, sigma } => {
                 self.u8(3);
@@ -200,8 +214,8 @@ impl Encoder {
                 self.f(cx);
                 self.f(cy);
                 self.time(time);
-                self.ptr(input_ptr);
-                self.ptr(out);
+                self.buf(input_ptr);
+                self.buf(out);
             }
             Op::Count { state, out } => {
                 self.u8(8);
@@ -218,7 +232,7 @@ impl Encoder {
                 self.ptr(state);
                 self.uval(index);
                 self.time(time);
-                self.ptr(out);
+                self.buf(out);
             }
             Op::Circle {
                 params,
@@ -232,13 +246,13 @@ impl Encoder {
             } => {
                 self.u8(10);
                 self.params(&params);
-                self.ptr(params_ptr);
+                self.buf(params_ptr);
                 self.f(cx);
                 self.f(cy);
                 self.f(radius);
                 self.vehicle(&vehicle);
                 self.ptr(vehicle_ptr);
-                self.ptr(out);
+                self.buf(out);
             }
             Op::Ellipse {
                 params,
@@ -251,14 +265,14 @@ impl Encoder {
             } => {
                 self.u8(11);
                 self.params(&params);
-                self.ptr(params_ptr);
+                self.buf(params_ptr);
                 for x in [ellipse.cx, ellipse.cy, ellipse.a, ellipse.b, ellipse.alpha] {
                     self.f(x);
                 }
-                self.ptr(ellipse_ptr);
+                self.buf(ellipse_ptr);
                 self.vehicle(&vehicle);
                 self.ptr(vehicle_ptr);
-                self.ptr(out);
+                self.buf(out);
             }
             Op::Confinement {
                 config,
@@ -268,7 +282,7 @@ impl Encoder {
             } => {
                 self.u8(12);
                 self.config(&config);
-                self.ptr(config_ptr);
+                self.buf(config_ptr);
                 self.uval(neighbors);
                 self.ptr(out);
             }
@@ -288,8 +302,10 @@ impl Encoder {
                 self.u8(14);
                 self.uval(status);
             }
-            Op::ConfigDefault { out } => {
+            Op::InitStruct { kind, out } => {
                 self.u8(15);
+                let index = Kind::ALL.iter().position(|&k| k == kind).expect("a kind");
+                self.u8(index as u8);
                 self.ptr(out);
             }
         }

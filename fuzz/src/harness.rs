@@ -61,7 +61,54 @@ fn is_sentinel<T>(value: &T) -> bool {
     bytes_of(value).iter().all(|&b| b == SENTINEL)
 }
 
-const DOCUMENTED: std::ops::RangeInclusive<i32> = GVF_DCF_STATUS_OK..=GVF_DCF_STATUS_EMPTY_SLOT;
+/// Stores `size` in the `struct_size` of a versioned struct.
+fn set_struct_size<T: Versioned>(value: &mut T, size: u32) {
+    // SAFETY: every `Versioned` struct is `#[repr(C)]` with `struct_size: u32` as its first field.
+    unsafe { (value as *mut T).cast::<u32>().write(size) }
+}
+
+/// The `struct_size` a caller stores for `buf` (this version's size when it is not a valid pointer:
+/// then the library cannot read it).
+fn stored_size<T: Versioned>(buf: Buf) -> u32 {
+    match buf {
+        Buf::Valid(size) => size.value(T::STRUCT_SIZE),
+        Buf::Null | Buf::Misaligned => T::STRUCT_SIZE,
+    }
+}
+
+/// `false` when `buf` points to a struct whose `struct_size` the library must refuse.
+fn size_ok<T: Versioned>(buf: Buf) -> bool {
+    stored_size::<T>(buf) == T::STRUCT_SIZE
+}
+
+/// An output struct as the caller passes it: sentinel bytes, but the `struct_size` `buf` says (the
+/// right one unless the input chose otherwise). A refusal must leave it exactly so.
+fn out_value<T: Versioned>(buf: Buf) -> T {
+    let mut value: T = sentinel();
+    set_struct_size(&mut value, stored_size::<T>(buf));
+    value
+}
+
+/// One of the checks a call makes before any work, in the order `src/ffi.rs` makes them.
+#[derive(Clone, Copy, Debug)]
+enum Check {
+    /// A pointer: NULL or misaligned gives `GVF_DCF_STATUS_NULL_POINTER`.
+    Ptr(Ptr),
+    /// A `struct_size` (read only once its pointer passed): wrong gives
+    /// `GVF_DCF_STATUS_STRUCT_SIZE`.
+    Size(bool),
+}
+
+/// The status of the first of `checks` that fails, if one does.
+fn refusal(checks: &[Check]) -> Option<i32> {
+    checks.iter().find_map(|&check| match check {
+        Check::Ptr(Ptr::Valid) | Check::Size(true) => None,
+        Check::Ptr(_) => Some(GVF_DCF_STATUS_NULL_POINTER),
+        Check::Size(false) => Some(GVF_DCF_STATUS_STRUCT_SIZE),
+    })
+}
+
+const DOCUMENTED: std::ops::RangeInclusive<i32> = GVF_DCF_STATUS_OK..=GVF_DCF_STATUS_STRUCT_SIZE;
 
 fn written(status: i32) -> bool {
     status == GVF_DCF_STATUS_OK || status == GVF_DCF_STATUS_DEGENERATE
@@ -182,6 +229,26 @@ fn check_gvf_output(op: &Op, status: i32, out: &GvfOutput, roll_max: f32) {
     }
 }
 
+/// A versioned output after a call: on a refusal exactly as the caller left it (`start`); when
+/// written, its `struct_size` is this version's (the library writes no other).
+fn check_out<T: Versioned>(op: &Op, status: i32, out: &T, start: &T) {
+    if written(status) {
+        ensure!(
+            op,
+            out.struct_size() == T::STRUCT_SIZE,
+            "output written with struct_size {}, not {}",
+            out.struct_size(),
+            T::STRUCT_SIZE
+        );
+    } else {
+        ensure!(
+            op,
+            bytes_of(out) == bytes_of(start),
+            "output written on {status}"
+        );
+    }
+}
+
 impl Default for Harness {
     fn default() -> Self {
         Self::new()
@@ -289,9 +356,16 @@ impl Harness {
         }
     }
 
-    /// Checks made after every call: the status, the untouched scratch buffer, the NULL rule, and
-    /// the state left unchanged by a refusal.
-    fn common(&self, op: &Op, status: i32, ptrs: &[Ptr], before: &State, mutating: bool) {
+    /// [`Harness::arg`] for a versioned input, with the `struct_size` `buf` says stored in it.
+    fn buf_arg<T: Versioned>(&mut self, buf: Buf, value: &mut T) -> *mut T {
+        set_struct_size(value, stored_size::<T>(buf));
+        self.arg(buf.ptr(), value)
+    }
+
+    /// Checks made after every call: the status, the untouched scratch buffer, the pointer and size
+    /// rules (the first failing check of `checks` gives its status), and the state left unchanged
+    /// by a refusal.
+    fn common(&self, op: &Op, status: i32, checks: &[Check], before: &State, mutating: bool) {
         ensure!(
             op,
             DOCUMENTED.contains(&status),
@@ -302,18 +376,17 @@ impl Harness {
             self.scratch.0.iter().all(|&b| b == SENTINEL),
             "wrote through a misaligned pointer"
         );
-        if ptrs.iter().any(|&p| p != Ptr::Valid) {
-            ensure!(
+        match refusal(checks) {
+            Some(expected) => ensure!(
                 op,
-                status == GVF_DCF_STATUS_NULL_POINTER,
-                "NULL/misaligned pointer gave {status}"
-            );
-        } else {
-            ensure!(
+                status == expected,
+                "a bad pointer or struct_size gave {status}, expected {expected} (checks {checks:?})"
+            ),
+            None => ensure!(
                 op,
-                status != GVF_DCF_STATUS_NULL_POINTER,
-                "NULL_POINTER for valid pointers"
-            );
+                status != GVF_DCF_STATUS_NULL_POINTER && status != GVF_DCF_STATUS_STRUCT_SIZE,
+                "{status} for valid pointers and sizes"
+            ),
         }
         if !mutating || status != GVF_DCF_STATUS_OK {
             ensure!(
@@ -358,10 +431,16 @@ impl Harness {
             return;
         };
         let before = self.state;
-        let mut config: Config = sentinel();
+        let mut config: Config = out_value(Buf::OK);
         // SAFETY: valid pointers to live values.
         let st = unsafe { gvf_dcf_get_config(&self.state, &mut config) };
         ensure!(op, st == GVF_DCF_STATUS_OK, "get_config gave {st}");
+        ensure!(
+            op,
+            config.struct_size == Config::STRUCT_SIZE,
+            "get_config wrote struct_size {}",
+            config.struct_size
+        );
         ensure!(
             op,
             config_bits(&config) == config_bits(&model.config),
@@ -423,11 +502,16 @@ impl Harness {
                 let own = self.resolve(own);
                 let mut c = config.to_config();
                 let sp = self.state_ptr(state);
-                let cp = self.arg(config_ptr, &mut c);
+                let cp = self.buf_arg(config_ptr, &mut c);
                 // SAFETY: valid, NULL or misaligned pointers: the library checks them.
                 let st = unsafe { gvf_dcf_init(sp, own, cp) };
-                self.common(op, st, &[state, config_ptr], &before, true);
-                if state != Ptr::Valid || config_ptr != Ptr::Valid {
+                let checks = [
+                    Check::Ptr(state),
+                    Check::Ptr(config_ptr.ptr()),
+                    Check::Size(size_ok::<Config>(config_ptr)),
+                ];
+                self.common(op, st, &checks, &before, true);
+                if refusal(&checks).is_some() {
                     return;
                 }
                 let valid = config_valid(&c);
@@ -462,12 +546,16 @@ impl Harness {
             } => {
                 let mut c = config.to_config();
                 let sp = self.state_ptr(state);
-                let cp = self.arg(config_ptr, &mut c);
+                let cp = self.buf_arg(config_ptr, &mut c);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_set_config(sp, cp) };
-                self.common(op, st, &[state, config_ptr], &before, true);
-                let valid_ptrs = state == Ptr::Valid && config_ptr == Ptr::Valid;
-                if !self.check_init_status(op, st, valid_ptrs) {
+                let checks = [
+                    Check::Ptr(state),
+                    Check::Ptr(config_ptr.ptr()),
+                    Check::Size(size_ok::<Config>(config_ptr)),
+                ];
+                self.common(op, st, &checks, &before, true);
+                if !self.check_init_status(op, st, refusal(&checks).is_none()) {
                     return;
                 }
                 let Some(model) = self.model.as_mut() else {
@@ -534,16 +622,20 @@ impl Harness {
                 }
             }
             Op::GetConfig { state, out } => {
-                let mut o: Config = sentinel();
+                let mut o: Config = out_value(out);
+                let start = o;
                 let sp = self.state_ptr(state);
-                let op_ = self.arg(out, &mut o);
+                let op_ = self.arg(out.ptr(), &mut o);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_get_config(sp, op_) };
-                self.common(op, st, &[state, out], &before, false);
-                if !written(st) {
-                    ensure!(op, is_sentinel(&o), "output written on {st}");
-                }
-                if self.check_init_status(op, st, state == Ptr::Valid && out == Ptr::Valid) {
+                let checks = [
+                    Check::Ptr(out.ptr()),
+                    Check::Size(size_ok::<Config>(out)),
+                    Check::Ptr(state),
+                ];
+                self.common(op, st, &checks, &before, false);
+                check_out(op, st, &o, &start);
+                if self.check_init_status(op, st, refusal(&checks).is_none()) {
                     ensure!(op, st == GVF_DCF_STATUS_OK, "get_config gave {st}");
                 }
             }
@@ -552,7 +644,7 @@ impl Harness {
                 let sp = self.state_ptr(state);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_register_neighbor(sp, id, sigma.0) };
-                self.common(op, st, &[state], &before, true);
+                self.common(op, st, &[Check::Ptr(state)], &before, true);
                 if self.check_init_status(op, st, state == Ptr::Valid) {
                     self.check_register(op, st, id, sigma.0);
                 }
@@ -561,7 +653,7 @@ impl Harness {
                 let sp = self.state_ptr(state);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_clear_neighbors(sp) };
-                self.common(op, st, &[state], &before, true);
+                self.common(op, st, &[Check::Ptr(state)], &before, true);
                 if self.check_init_status(op, st, state == Ptr::Valid) {
                     ensure!(op, st == GVF_DCF_STATUS_OK, "clear gave {st}");
                     if let Some(m) = self.model.as_mut() {
@@ -579,7 +671,7 @@ impl Harness {
                 let sp = self.state_ptr(state);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_handle_reg_table(sp, ac, nei, sigma) };
-                self.common(op, st, &[state], &before, true);
+                self.common(op, st, &[Check::Ptr(state)], &before, true);
                 if self.check_init_status(op, st, state == Ptr::Valid) {
                     if ac != self.own_id() {
                         ensure!(op, st == GVF_DCF_STATUS_NOT_ADDRESSED, "gave {st}");
@@ -605,7 +697,7 @@ impl Harness {
                 let sp = self.state_ptr(state);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_receive_phase(sp, id, theta.0, now) };
-                self.common(op, st, &[state], &before, true);
+                self.common(op, st, &[Check::Ptr(state)], &before, true);
                 if self.check_init_status(op, st, state == Ptr::Valid) {
                     let m = self.model.as_mut().expect("model mode");
                     let slot = m.neighbors.iter_mut().find(|(n, _)| id != 0 && *n == id);
@@ -646,18 +738,24 @@ impl Harness {
                     now_ms: now,
                     ..TickInput::default()
                 };
-                let mut o: TickOutput = sentinel();
+                let mut o: TickOutput = out_value(out);
+                let start = o;
                 let sp = self.state_ptr(state);
-                let ip = self.arg(input_ptr, &mut input);
-                let op_ = self.arg(out, &mut o);
+                let ip = self.buf_arg(input_ptr, &mut input);
+                let op_ = self.arg(out.ptr(), &mut o);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_step(sp, ip, op_) };
-                self.common(op, st, &[state, input_ptr, out], &before, false);
-                if !written(st) {
-                    ensure!(op, is_sentinel(&o), "output written on {st}");
-                }
-                let valid_ptrs =
-                    state == Ptr::Valid && input_ptr == Ptr::Valid && out == Ptr::Valid;
+                // The three pointers at once, then both sizes.
+                let checks = [
+                    Check::Ptr(state),
+                    Check::Ptr(input_ptr.ptr()),
+                    Check::Ptr(out.ptr()),
+                    Check::Size(size_ok::<TickInput>(input_ptr)),
+                    Check::Size(size_ok::<TickOutput>(out)),
+                ];
+                self.common(op, st, &checks, &before, false);
+                check_out(op, st, &o, &start);
+                let valid_ptrs = refusal(&checks).is_none();
                 let in_range = vehicle.in_range() && center_valid(cx.0, cy.0);
                 if valid_ptrs && !self.known_uninit {
                     if !in_range {
@@ -684,7 +782,13 @@ impl Harness {
                 let op_ = self.arg(out, &mut o);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_neighbor_count(sp, op_) };
-                self.common(op, st, &[state, out], &before, false);
+                self.common(
+                    op,
+                    st,
+                    &[Check::Ptr(out), Check::Ptr(state)],
+                    &before,
+                    false,
+                );
                 if !written(st) {
                     ensure!(op, o == SENTINEL, "output written on {st}");
                 }
@@ -702,16 +806,20 @@ impl Harness {
                 out,
             } => {
                 let now = self.time(time);
-                let mut o: NeighborInfo = sentinel();
+                let mut o: NeighborInfo = out_value(out);
+                let start = o;
                 let sp = self.state_ptr(state);
-                let op_ = self.arg(out, &mut o);
+                let op_ = self.arg(out.ptr(), &mut o);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_get_neighbor(sp, index.0, now, op_) };
-                self.common(op, st, &[state, out], &before, false);
-                if !written(st) {
-                    ensure!(op, is_sentinel(&o), "output written on {st}");
-                }
-                if self.check_init_status(op, st, state == Ptr::Valid && out == Ptr::Valid) {
+                let checks = [
+                    Check::Ptr(out.ptr()),
+                    Check::Size(size_ok::<NeighborInfo>(out)),
+                    Check::Ptr(state),
+                ];
+                self.common(op, st, &checks, &before, false);
+                check_out(op, st, &o, &start);
+                if self.check_init_status(op, st, refusal(&checks).is_none()) {
                     let m = self.model.as_ref().expect("model mode");
                     let i = index.0 as usize;
                     if i >= MAX_NEIGHBORS {
@@ -765,19 +873,23 @@ impl Harness {
             } => {
                 let mut p = params.to_params();
                 let mut v = vehicle.to_vehicle();
-                let mut o: GvfOutput = sentinel();
-                let pp = self.arg(params_ptr, &mut p);
+                let mut o: GvfOutput = out_value(out);
+                let start = o;
+                let pp = self.buf_arg(params_ptr, &mut p);
                 let vp = self.arg(vehicle_ptr, &mut v);
-                let op_ = self.arg(out, &mut o);
+                let op_ = self.arg(out.ptr(), &mut o);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_gvf_circle(pp, cx.0, cy.0, radius.0, vp, op_) };
-                self.common(op, st, &[params_ptr, vehicle_ptr, out], &before, false);
-                if !written(st) {
-                    ensure!(op, is_sentinel(&o), "output written on {st}");
-                }
-                let valid_ptrs = [params_ptr, vehicle_ptr, out]
-                    .iter()
-                    .all(|&x| x == Ptr::Valid);
+                let checks = [
+                    Check::Ptr(out.ptr()),
+                    Check::Size(size_ok::<GvfOutput>(out)),
+                    Check::Ptr(params_ptr.ptr()),
+                    Check::Size(size_ok::<GvfParams>(params_ptr)),
+                    Check::Ptr(vehicle_ptr),
+                ];
+                self.common(op, st, &checks, &before, false);
+                check_out(op, st, &o, &start);
+                let valid_ptrs = refusal(&checks).is_none();
                 let valid = gvf_params_valid(&p)
                     && center_valid(cx.0, cy.0)
                     && in_range(radius.0, 1.0, 10_000.0)
@@ -808,25 +920,32 @@ impl Harness {
                     ..EllipseParams::default()
                 };
                 let mut v = vehicle.to_vehicle();
-                let mut o: GvfOutput = sentinel();
-                let pp = self.arg(params_ptr, &mut p);
-                let ep = self.arg(ellipse_ptr, &mut e);
+                let mut o: GvfOutput = out_value(out);
+                let start = o;
+                let pp = self.buf_arg(params_ptr, &mut p);
+                let ep = self.buf_arg(ellipse_ptr, &mut e);
                 let vp = self.arg(vehicle_ptr, &mut v);
-                let op_ = self.arg(out, &mut o);
+                let op_ = self.arg(out.ptr(), &mut o);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_gvf_ellipse(pp, ep, vp, op_) };
-                let ptrs = [params_ptr, ellipse_ptr, vehicle_ptr, out];
-                self.common(op, st, &ptrs, &before, false);
-                if !written(st) {
-                    ensure!(op, is_sentinel(&o), "output written on {st}");
-                }
+                let checks = [
+                    Check::Ptr(out.ptr()),
+                    Check::Size(size_ok::<GvfOutput>(out)),
+                    Check::Ptr(params_ptr.ptr()),
+                    Check::Size(size_ok::<GvfParams>(params_ptr)),
+                    Check::Ptr(ellipse_ptr.ptr()),
+                    Check::Size(size_ok::<EllipseParams>(ellipse_ptr)),
+                    Check::Ptr(vehicle_ptr),
+                ];
+                self.common(op, st, &checks, &before, false);
+                check_out(op, st, &o, &start);
                 let valid = gvf_params_valid(&p)
                     && center_valid(e.center_east_m, e.center_north_m)
                     && in_range(e.a_m, 1.0, 10_000.0)
                     && in_range(e.b_m, 1.0, 10_000.0)
                     && e.alpha_rad.is_finite()
                     && vehicle.in_range();
-                if ptrs.iter().all(|&x| x == Ptr::Valid) {
+                if refusal(&checks).is_none() {
                     ensure!(op, valid == written(st), "valid {valid} but status {st}");
                 }
                 if written(st) {
@@ -841,15 +960,20 @@ impl Harness {
             } => {
                 let mut c = config.to_config();
                 let mut o: f32 = sentinel();
-                let cp = self.arg(config_ptr, &mut c);
+                let cp = self.buf_arg(config_ptr, &mut c);
                 let op_ = self.arg(out, &mut o);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_confinement_radius(cp, neighbors.0, op_) };
-                self.common(op, st, &[config_ptr, out], &before, false);
+                let checks = [
+                    Check::Ptr(out),
+                    Check::Ptr(config_ptr.ptr()),
+                    Check::Size(size_ok::<Config>(config_ptr)),
+                ];
+                self.common(op, st, &checks, &before, false);
                 if !written(st) {
                     ensure!(op, is_sentinel(&o), "output written on {st}");
                 }
-                if config_ptr == Ptr::Valid && out == Ptr::Valid {
+                if refusal(&checks).is_none() {
                     let valid = config_valid(&c) && neighbors.0 as usize <= MAX_NEIGHBORS;
                     ensure!(
                         op,
@@ -883,7 +1007,13 @@ impl Harness {
                 let np = self.arg(north_out, &mut n);
                 // SAFETY: as above.
                 let st = unsafe { gvf_dcf_velocity_from_course(speed.0, course.0, ep, np) };
-                self.common(op, st, &[east_out, north_out], &before, false);
+                self.common(
+                    op,
+                    st,
+                    &[Check::Ptr(east_out), Check::Ptr(north_out)],
+                    &before,
+                    false,
+                );
                 if st != GVF_DCF_STATUS_OK {
                     ensure!(
                         op,
@@ -926,23 +1056,95 @@ impl Harness {
                     "status {s} named {name}"
                 );
             }
-            Op::ConfigDefault { out } => {
-                let mut o: Config = sentinel();
-                let op_ = self.arg(out, &mut o);
-                // SAFETY: as above.
-                let st = unsafe { gvf_dcf_config_default(op_) };
-                self.common(op, st, &[out], &before, false);
-                if out == Ptr::Valid {
-                    ensure!(op, st == GVF_DCF_STATUS_OK, "gave {st}");
-                    ensure!(
-                        op,
-                        o == Config::default() && config_valid(&o),
-                        "default {o:?}"
-                    );
-                } else {
-                    ensure!(op, is_sentinel(&o), "output written on {st}");
+            Op::InitStruct { kind, out } => match kind {
+                Kind::Config => {
+                    if let Some(c) = self.init_struct(op, out, gvf_dcf_config_default, &before) {
+                        ensure!(op, config_valid(&c), "default config invalid {c:?}");
+                    }
                 }
-            }
+                Kind::GvfParams => {
+                    let p = self.init_struct(op, out, gvf_dcf_gvf_params_default, &before);
+                    if let Some(p) = p {
+                        ensure!(op, gvf_params_valid(&p), "default params invalid {p:?}");
+                    }
+                }
+                Kind::Ellipse => self.init_zeroed(op, out, gvf_dcf_ellipse_init, &before, |_| {}),
+                Kind::TickInput => {
+                    self.init_zeroed(op, out, gvf_dcf_tick_input_init, &before, |_| {})
+                }
+                // The tracker's output inside the tick's carries its own size.
+                Kind::TickOutput => {
+                    self.init_zeroed(op, out, gvf_dcf_tick_output_init, &before, |o| {
+                        o.gvf.struct_size = GvfOutput::STRUCT_SIZE;
+                    })
+                }
+                Kind::GvfOutput => {
+                    self.init_zeroed(op, out, gvf_dcf_gvf_output_init, &before, |_| {})
+                }
+                Kind::NeighborInfo => {
+                    self.init_zeroed(op, out, gvf_dcf_neighbor_info_init, &before, |_| {})
+                }
+            },
+        }
+    }
+
+    /// A `gvf_dcf_*_init` / `_default` call on a struct of sentinel bytes (its `struct_size` too:
+    /// the call must not read it): NULL or misaligned gives NULL_POINTER and writes nothing; a valid
+    /// pointer gives OK and exactly the bytes of `T::default()`, whose `struct_size` is this
+    /// version's. Returns what was written.
+    fn init_struct<T: Versioned + Default + std::fmt::Debug>(
+        &mut self,
+        op: &Op,
+        out: Ptr,
+        init: unsafe extern "C" fn(*mut T) -> gvf_dcf_status,
+        before: &State,
+    ) -> Option<T> {
+        let mut o: T = sentinel();
+        let op_ = self.arg(out, &mut o);
+        // SAFETY: as in run_unverified.
+        let st = unsafe { init(op_) };
+        self.common(op, st, &[Check::Ptr(out)], before, false);
+        if out != Ptr::Valid {
+            ensure!(op, is_sentinel(&o), "output written on {st}");
+            return None;
+        }
+        ensure!(op, st == GVF_DCF_STATUS_OK, "gave {st}");
+        let d = T::default();
+        ensure!(
+            op,
+            T::STRUCT_SIZE as usize == size_of::<T>() && d.struct_size() == T::STRUCT_SIZE,
+            "T::default() holds struct_size {}, sizeof {}",
+            d.struct_size(),
+            size_of::<T>()
+        );
+        ensure!(
+            op,
+            bytes_of(&o) == bytes_of(&d),
+            "wrote {o:?}, not the default {d:?}"
+        );
+        Some(o)
+    }
+
+    /// [`Harness::init_struct`] for a struct documented as "its `struct_size`, every value 0":
+    /// zero bytes but the `struct_size` (and those of nested versioned structs, set by `nested`).
+    fn init_zeroed<T: Versioned + Default + std::fmt::Debug>(
+        &mut self,
+        op: &Op,
+        out: Ptr,
+        init: unsafe extern "C" fn(*mut T) -> gvf_dcf_status,
+        before: &State,
+        nested: fn(&mut T),
+    ) {
+        if let Some(o) = self.init_struct(op, out, init, before) {
+            // SAFETY: all-zero bytes are a valid value of the ABI's plain-data types.
+            let mut expected: T = unsafe { std::mem::zeroed() };
+            set_struct_size(&mut expected, T::STRUCT_SIZE);
+            nested(&mut expected);
+            ensure!(
+                op,
+                bytes_of(&o) == bytes_of(&expected),
+                "not zero but for the sizes: {o:?}"
+            );
         }
     }
 
@@ -986,7 +1188,7 @@ impl Harness {
     fn check_step_output(&self, op: &Op, st: i32, input: &TickInput, o: &TickOutput) {
         // The configuration and the neighbour count, from the library itself (the model, where
         // there is one, has already been checked against them).
-        let mut config: Config = sentinel();
+        let mut config: Config = out_value(Buf::OK);
         let mut count: u8 = 0;
         // SAFETY: valid pointers to live values.
         let ok = unsafe {
@@ -997,6 +1199,12 @@ impl Harness {
             op,
             ok,
             "a tick succeeded on a state whose config cannot be read"
+        );
+        ensure!(
+            op,
+            o.gvf.struct_size == GvfOutput::STRUCT_SIZE,
+            "the tick's gvf output holds struct_size {}",
+            o.gvf.struct_size
         );
         ensure!(
             op,
@@ -1074,7 +1282,7 @@ impl Harness {
             if f {
                 fresh += 1;
                 sum += f64::from(e);
-                let mut info: NeighborInfo = sentinel();
+                let mut info: NeighborInfo = out_value(Buf::OK);
                 // SAFETY: valid pointers to live values.
                 let st =
                     unsafe { gvf_dcf_get_neighbor(&self.state, i as u32, input.now_ms, &mut info) };
@@ -1158,6 +1366,34 @@ mod tests {
             let bytes = encode_ops(&ops);
             assert_eq!(decode_ops(&bytes, usize::MAX), ops, "seed {name}");
         }
+    }
+
+    /// The `raw_state` seeds as `examples/seeds.rs` writes them.
+    #[test]
+    fn raw_states_pass_the_harness() {
+        let real = state_after(&crate::seeds::paper_flight());
+        let ones = vec![0xFF; size_of::<State>()];
+        let cases = [
+            (real, false, crate::seeds::paper_flight()[6..40].to_vec()),
+            (ones, true, crate::seeds::refusals()[30..45].to_vec()),
+        ];
+        for (state, magic, ops) in cases {
+            let mut h = Harness::with_raw_state(&state, magic);
+            for op in &ops {
+                h.run(op);
+            }
+        }
+    }
+
+    /// A corrupted state (with the magic) whose configuration's `struct_size` is wrong:
+    /// `get_config` must still write this version's size into `config_out`.
+    #[test]
+    fn get_config_on_a_corrupted_state_writes_the_right_size() {
+        let mut h = Harness::with_raw_state(&[0xFF; size_of::<State>()], true);
+        h.run(&Op::GetConfig {
+            state: Ptr::Valid,
+            out: Buf::OK,
+        });
     }
 
     #[test]

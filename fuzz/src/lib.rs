@@ -2,13 +2,18 @@
 //! the `arbitrary` crate), an encoder that mirrors it (for the seed corpus), and a harness that makes
 //! each call through `gvf_dcf::ffi` exactly as C would and checks the documented contract after it:
 //!
-//! - every status is one of the documented `GVF_DCF_STATUS_*` values 0..=12;
+//! - every status is one of the documented `GVF_DCF_STATUS_*` values 0..=13;
 //! - outputs are written only on OK (and DEGENERATE, with the safe command): on any other status every
-//!   output buffer still holds its sentinel bytes, and the state is byte for byte unchanged;
+//!   output buffer still holds what the caller left in it (sentinel bytes and the `struct_size` the
+//!   input chose), and the state is byte for byte unchanged; a written output carries this version's
+//!   `struct_size`;
 //! - no output is NaN or infinite; the roll set point is within the roll limit; the radius command is
 //!   inside `[r - pi k N, r + pi k N]` for the `N` registered neighbours;
 //! - a refused `set_config` (or `init`) leaves the configuration unchanged;
-//! - NULL and misaligned pointers give `GVF_DCF_STATUS_NULL_POINTER` and change nothing;
+//! - NULL and misaligned pointers give `GVF_DCF_STATUS_NULL_POINTER`, a wrong `struct_size` in a
+//!   versioned input or output gives `GVF_DCF_STATUS_STRUCT_SIZE`, whichever `src/ffi.rs` checks
+//!   first, and they change nothing;
+//! - the `gvf_dcf_*_init` / `_default` functions write exactly `T::default()` (NULL_POINTER for NULL);
 //! - valid, in-range inputs are accepted; invalid ones are refused (a shadow model of the neighbour
 //!   table, the configuration and the clock says which).
 //!
@@ -24,7 +29,7 @@ use arbitrary::{Arbitrary, Result, Unstructured};
 use gvf_dcf::ffi::*;
 use gvf_dcf::{
     Config, EllipseParams, GvfOutput, GvfParams, MAX_NEIGHBORS, NeighborInfo, State, TickInput,
-    TickOutput, Vehicle,
+    TickOutput, Vehicle, Versioned,
 };
 
 /// pi as the library uses it (`f32`).

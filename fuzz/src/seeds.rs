@@ -1,9 +1,12 @@
 //! The seed inputs of `fuzz/corpus/` as call sequences (written by `examples/seeds.rs`, checked by the
 //! unit tests: they decode back to themselves and pass the harness).
 
-use crate::{ConfigIn, Dir, EllipseIn, F, GvfParamsIn, Id, Op, Ptr, Time, U, VehicleIn};
+use crate::{
+    Buf, ConfigIn, Dir, EllipseIn, F, GvfParamsIn, Id, Kind, Op, Ptr, Size, Time, U, VehicleIn,
+};
 
 const V: Ptr = Ptr::Valid;
+const B: Buf = Buf::OK;
 const TAU: f32 = std::f32::consts::TAU;
 
 fn init(own: u8, config: ConfigIn) -> Op {
@@ -11,7 +14,7 @@ fn init(own: u8, config: ConfigIn) -> Op {
         state: V,
         own: Id::Small(own),
         config,
-        config_ptr: V,
+        config_ptr: B,
     }
 }
 
@@ -49,8 +52,8 @@ fn step(v: VehicleIn, time: Time) -> Op {
         cx: F(0.0),
         cy: F(0.0),
         time,
-        input_ptr: V,
-        out: V,
+        input_ptr: B,
+        out: B,
     }
 }
 
@@ -59,7 +62,7 @@ fn get_neighbor(index: u32, time: Time) -> Op {
         state: V,
         index: U(index),
         time,
-        out: V,
+        out: B,
     }
 }
 
@@ -72,25 +75,25 @@ fn on_circle(theta: f32, radius: f32) -> VehicleIn {
 fn circle(params: GvfParamsIn, cx: f32, cy: f32, radius: f32, v: VehicleIn) -> Op {
     Op::Circle {
         params,
-        params_ptr: V,
+        params_ptr: B,
         cx: F(cx),
         cy: F(cy),
         radius: F(radius),
         vehicle: v,
         vehicle_ptr: V,
-        out: V,
+        out: B,
     }
 }
 
 fn ellipse(e: EllipseIn, v: VehicleIn) -> Op {
     Op::Ellipse {
         params: GvfParamsIn::DEFAULT,
-        params_ptr: V,
+        params_ptr: B,
         ellipse: e,
-        ellipse_ptr: V,
+        ellipse_ptr: B,
         vehicle: v,
         vehicle_ptr: V,
-        out: V,
+        out: B,
     }
 }
 
@@ -104,7 +107,10 @@ fn with(f: impl FnOnce(&mut ConfigIn)) -> ConfigIn {
 /// degrees, 30 % of phases lost, ticks at 20 Hz, telemetry, standby orbits.
 pub fn paper_flight() -> Vec<Op> {
     let mut ops = vec![
-        Op::ConfigDefault { out: V },
+        Op::InitStruct {
+            kind: Kind::Config,
+            out: V,
+        },
         init(1, ConfigIn::default_config()),
         register(2, TAU / 3.0),
         Op::RegTable {
@@ -116,7 +122,7 @@ pub fn paper_flight() -> Vec<Op> {
         Op::Count { state: V, out: V },
         Op::Confinement {
             config: ConfigIn::default_config(),
-            config_ptr: V,
+            config_ptr: B,
             neighbors: U(2),
             out: V,
         },
@@ -138,7 +144,7 @@ pub fn paper_flight() -> Vec<Op> {
             ops.push(get_neighbor(tick % 3, Time::Same));
         }
     }
-    ops.push(Op::GetConfig { state: V, out: V });
+    ops.push(Op::GetConfig { state: V, out: B });
     ops.push(circle(
         GvfParamsIn::DEFAULT,
         10.0,
@@ -199,18 +205,18 @@ pub fn non_finite() -> Vec<Op> {
             cx: F(nan),
             cy: F(0.0),
             time: Time::Same,
-            input_ptr: V,
-            out: V,
+            input_ptr: B,
+            out: B,
         },
         Op::SetConfig {
             state: V,
             config: with(|c| c.k = F(nan)),
-            config_ptr: V,
+            config_ptr: B,
         },
         Op::SetConfig {
             state: V,
             config: with(|c| c.ke = F(f32::INFINITY)),
-            config_ptr: V,
+            config_ptr: B,
         },
         circle(GvfParamsIn::DEFAULT, 0.0, 0.0, nan, on_circle(0.0, 50.0)),
         circle(
@@ -235,7 +241,7 @@ pub fn non_finite() -> Vec<Op> {
         ),
         Op::Confinement {
             config: with(|c| c.k = F(nan)),
-            config_ptr: V,
+            config_ptr: B,
             neighbors: U(1),
             out: V,
         },
@@ -289,7 +295,7 @@ pub fn refusals() -> Vec<Op> {
     let mut ops = vec![
         step(on_circle(0.0, 80.0), Time::Same),
         register(2, 0.0),
-        Op::GetConfig { state: V, out: V },
+        Op::GetConfig { state: V, out: B },
         Op::Count { state: V, out: V },
         init(0, ConfigIn::default_config()),
         init(1, with(|c| c.direction = Dir(0))),
@@ -298,13 +304,13 @@ pub fn refusals() -> Vec<Op> {
             state: Ptr::Null,
             own: Id::Small(1),
             config: ConfigIn::default_config(),
-            config_ptr: V,
+            config_ptr: B,
         },
         Op::Init {
             state: V,
             own: Id::Small(1),
             config: ConfigIn::default_config(),
-            config_ptr: Ptr::Misaligned,
+            config_ptr: Buf::Misaligned,
         },
         init(5, with(|c| c.k = F(1.0))),
         register(5, 0.0),
@@ -322,22 +328,22 @@ pub fn refusals() -> Vec<Op> {
                 c.k = F(1.0);
                 c.max_neighbors = U(2);
             }),
-            config_ptr: V,
+            config_ptr: B,
         },
         Op::SetConfig {
             state: V,
             config: ConfigIn::default_config(),
-            config_ptr: V,
+            config_ptr: B,
         },
         Op::SetConfig {
             state: V,
             config: with(|c| c.k = F(1.0)),
-            config_ptr: V,
+            config_ptr: B,
         },
         Op::SetConfig {
             state: Ptr::Misaligned,
             config: ConfigIn::default_config(),
-            config_ptr: V,
+            config_ptr: B,
         },
         Op::RegTable {
             state: V,
@@ -354,7 +360,7 @@ pub fn refusals() -> Vec<Op> {
         Op::SetConfig {
             state: V,
             config: ConfigIn::default_config(),
-            config_ptr: V,
+            config_ptr: B,
         },
         register(2, 0.5),
         register(3, 0.5),
@@ -369,7 +375,7 @@ pub fn refusals() -> Vec<Op> {
             state: V,
             index: U(0),
             time: Time::Same,
-            out: Ptr::Null,
+            out: Buf::Null,
         },
         // At the centre, and without ground speed: the safe command.
         step(vehicle(0.0, 0.0, 10.0, 0.0), Time::Same),
@@ -382,8 +388,8 @@ pub fn refusals() -> Vec<Op> {
             cx: F(0.0),
             cy: F(0.0),
             time: Time::Same,
-            input_ptr: Ptr::Null,
-            out: V,
+            input_ptr: Buf::Null,
+            out: B,
         },
         Op::Step {
             state: V,
@@ -391,8 +397,8 @@ pub fn refusals() -> Vec<Op> {
             cx: F(0.0),
             cy: F(0.0),
             time: Time::Same,
-            input_ptr: V,
-            out: Ptr::Misaligned,
+            input_ptr: B,
+            out: Buf::Misaligned,
         },
         circle(GvfParamsIn::DEFAULT, 0.0, 0.0, 0.5, on_circle(0.0, 1.0)),
         circle(
@@ -424,7 +430,7 @@ pub fn refusals() -> Vec<Op> {
         ),
         Op::Confinement {
             config: ConfigIn::default_config(),
-            config_ptr: V,
+            config_ptr: B,
             neighbors: U(9),
             out: V,
         },
@@ -434,12 +440,206 @@ pub fn refusals() -> Vec<Op> {
             east_out: Ptr::Null,
             north_out: V,
         },
-        Op::ConfigDefault { out: Ptr::Null },
+        Op::InitStruct {
+            kind: Kind::Config,
+            out: Ptr::Null,
+        },
         Op::Clear { state: Ptr::Null },
     ];
     for status in [0, 7, 12, 13, u32::MAX] {
         ops.push(Op::StatusName { status: U(status) });
     }
+    ops
+}
+
+/// A step with the given input and output buffers.
+fn step_with(state: Ptr, input_ptr: Buf, out: Buf) -> Op {
+    Op::Step {
+        state,
+        vehicle: on_circle(0.5, 80.0),
+        cx: F(0.0),
+        cy: F(0.0),
+        time: Time::Advance(50),
+        input_ptr,
+        out,
+    }
+}
+
+fn circle_with(params_ptr: Buf, vehicle_ptr: Ptr, out: Buf) -> Op {
+    Op::Circle {
+        params: GvfParamsIn::DEFAULT,
+        params_ptr,
+        cx: F(0.0),
+        cy: F(0.0),
+        radius: F(60.0),
+        vehicle: on_circle(1.0, 70.0),
+        vehicle_ptr,
+        out,
+    }
+}
+
+fn ellipse_with(params_ptr: Buf, ellipse_ptr: Buf, vehicle_ptr: Ptr, out: Buf) -> Op {
+    let e = EllipseIn {
+        cx: F(0.0),
+        cy: F(0.0),
+        a: F(120.0),
+        b: F(60.0),
+        alpha: F(0.5),
+    };
+    Op::Ellipse {
+        params: GvfParamsIn::DEFAULT,
+        params_ptr,
+        ellipse: e,
+        ellipse_ptr,
+        vehicle: on_circle(2.0, 90.0),
+        vehicle_ptr,
+        out,
+    }
+}
+
+/// The versioned ABI: every `gvf_dcf_*_init` / `_default` function (valid, NULL, misaligned), and a
+/// wrong `struct_size` (0, one version shorter or longer, arbitrary) in every versioned input and
+/// output, alone and together with other refusals, to pin the order of the checks: a bad pointer
+/// before a bad size of the same struct, the output's size before the state's pointer.
+pub fn struct_sizes() -> Vec<Op> {
+    let mut ops: Vec<Op> = Kind::ALL
+        .iter()
+        .map(|&kind| Op::InitStruct { kind, out: V })
+        .collect();
+    ops.push(Op::InitStruct {
+        kind: Kind::TickOutput,
+        out: Ptr::Null,
+    });
+    ops.push(Op::InitStruct {
+        kind: Kind::NeighborInfo,
+        out: Ptr::Misaligned,
+    });
+    let zero = Buf::Valid(Size::Zero);
+    let shorter = Buf::Valid(Size::Minus4);
+    let longer = Buf::Valid(Size::Plus4);
+    // The right size of a gvf_dcf_tick_input, spelt as a raw value.
+    let tick_input_size = std::mem::size_of::<gvf_dcf::TickInput>() as u32;
+    ops.extend([
+        // A zeroed config on an uninitialised state, an own id 0 too, a NULL state too.
+        Op::Init {
+            state: V,
+            own: Id::Small(1),
+            config: ConfigIn::default_config(),
+            config_ptr: zero,
+        },
+        Op::Init {
+            state: V,
+            own: Id::Small(0),
+            config: ConfigIn::default_config(),
+            config_ptr: shorter,
+        },
+        Op::Init {
+            state: Ptr::Null,
+            own: Id::Small(1),
+            config: ConfigIn::default_config(),
+            config_ptr: longer,
+        },
+        Op::SetConfig {
+            state: V,
+            config: ConfigIn::default_config(),
+            config_ptr: longer,
+        },
+        Op::GetConfig {
+            state: V,
+            out: zero,
+        },
+        step_with(V, zero, B),
+        init(1, ConfigIn::default_config()),
+        register(2, 2.0),
+        register(3, -2.0),
+        receive(2, 1.0, Time::Same),
+        receive(3, -1.0, Time::Same),
+        // Set_config: the size before the configuration's values and the confinement.
+        Op::SetConfig {
+            state: V,
+            config: with(|c| c.radius = F(0.5)),
+            config_ptr: longer,
+        },
+        Op::SetConfig {
+            state: Ptr::Misaligned,
+            config: ConfigIn::default_config(),
+            config_ptr: zero,
+        },
+        Op::SetConfig {
+            state: V,
+            config: with(|c| c.k = F(100.0)),
+            config_ptr: Buf::Valid(Size::Raw(u32::MAX)),
+        },
+        // get_config: config_out's size is checked before the state pointer.
+        Op::GetConfig {
+            state: Ptr::Null,
+            out: Buf::Valid(Size::Raw(7)),
+        },
+        Op::GetConfig {
+            state: V,
+            out: Buf::Null,
+        },
+        Op::GetConfig {
+            state: V,
+            out: shorter,
+        },
+        // step: all three pointers first, then both sizes.
+        step_with(V, B, zero),
+        step_with(V, longer, B),
+        step_with(V, shorter, longer),
+        step_with(Ptr::Null, zero, B),
+        step_with(V, zero, Buf::Misaligned),
+        step_with(V, Buf::Valid(Size::Raw(tick_input_size)), B),
+        // get_neighbor: info_out's size before the state pointer and the index.
+        Op::GetNeighbor {
+            state: V,
+            index: U(0),
+            time: Time::Same,
+            out: shorter,
+        },
+        Op::GetNeighbor {
+            state: Ptr::Null,
+            index: U(0),
+            time: Time::Same,
+            out: zero,
+        },
+        Op::GetNeighbor {
+            state: V,
+            index: U(9),
+            time: Time::Same,
+            out: longer,
+        },
+        // gvf_circle: output, then params, then the vehicle.
+        circle_with(B, V, zero),
+        circle_with(longer, V, B),
+        circle_with(zero, Ptr::Null, B),
+        circle_with(Buf::Null, V, shorter),
+        // gvf_ellipse: output, params, ellipse, vehicle.
+        ellipse_with(B, zero, V, B),
+        ellipse_with(B, Buf::Valid(Size::Raw(u32::MAX)), V, B),
+        ellipse_with(B, shorter, Ptr::Misaligned, B),
+        ellipse_with(longer, Buf::Null, V, B),
+        ellipse_with(B, B, V, Buf::Valid(Size::Raw(0x8000_0000))),
+        // confinement_radius: radius_out, then the config and its size.
+        Op::Confinement {
+            config: ConfigIn::default_config(),
+            config_ptr: zero,
+            neighbors: U(2),
+            out: V,
+        },
+        Op::Confinement {
+            config: with(|c| c.k = F(f32::NAN)),
+            config_ptr: longer,
+            neighbors: U(2),
+            out: Ptr::Null,
+        },
+        Op::StatusName { status: U(13) },
+        Op::StatusName { status: U(14) },
+        // Nothing above changed the state: the formation flies on.
+        step(on_circle(0.4, 80.0), Time::Advance(50)),
+        get_neighbor(1, Time::Same),
+        Op::GetConfig { state: V, out: B },
+    ]);
     ops
 }
 
@@ -450,5 +650,6 @@ pub fn all() -> Vec<(&'static str, Vec<Op>)> {
         ("non_finite", non_finite()),
         ("clock_wrap", clock_wrap()),
         ("refusals", refusals()),
+        ("struct_sizes", struct_sizes()),
     ]
 }
