@@ -27,7 +27,9 @@ int main(int argc, char **argv)
             return 1;
     }
     gvf_dcf_tick_input in;
-    memset(&in, 0, sizeof in);
+    gvf_dcf_tick_output out;
+    if (gvf_dcf_tick_input_init(&in) != GVF_DCF_STATUS_OK || gvf_dcf_tick_output_init(&out) != GVF_DCF_STATUS_OK)
+        return 1;
     in.vehicle.position_east_m = 97.0f;
     in.vehicle.position_north_m = -7.0f;
     in.vehicle.velocity_east_mps = 0.5f;
@@ -36,7 +38,6 @@ int main(int argc, char **argv)
     in.center_east_m = 12.0f;
     in.center_north_m = -7.0f;
     in.now_ms = now_ms;
-    gvf_dcf_tick_output out;
     unsigned fresh = 0;
     for (long i = 0; i < calls; i++) {
         if (gvf_dcf_step(&state, &in, &out) != GVF_DCF_STATUS_OK) return 1;

@@ -100,6 +100,7 @@ fn include_flags() -> Vec<String> {
         "tests/paparazzi/include",
         "tests/paparazzi",
         "paparazzi_module/modules/gvf_dcf",
+        "sim/model",
     ]
     .iter()
     .map(|dir| format!("-I{}", support::repo_path(dir).display()))

@@ -15,17 +15,24 @@ int check_failures = 0;
 
 /* The layout C sees is part of the ABI: these sizes hold on x86-64 and on the Cortex-M4F. */
 _Static_assert(sizeof(gvf_dcf_status) == 4, "status is an int32_t");
-_Static_assert(sizeof(gvf_dcf_config) == 36, "config layout");
+_Static_assert(sizeof(gvf_dcf_config) == 40, "config layout");
 _Static_assert(sizeof(gvf_dcf_neighbor) == 16, "neighbour slot layout");
-_Static_assert(sizeof(gvf_dcf_state) == 48 + 16 * GVF_DCF_MAX_NEIGHBORS, "state layout");
+_Static_assert(sizeof(gvf_dcf_state) == 52 + 16 * GVF_DCF_MAX_NEIGHBORS, "state layout");
 _Static_assert(sizeof(gvf_dcf_vehicle) == 20, "vehicle layout");
-_Static_assert(sizeof(gvf_dcf_tick_input) == 32, "tick input layout");
-_Static_assert(sizeof(gvf_dcf_gvf_output) == 28, "gvf output layout");
-_Static_assert(sizeof(gvf_dcf_tick_output) == 44 + 4 * GVF_DCF_MAX_NEIGHBORS, "tick output layout");
-_Static_assert(sizeof(gvf_dcf_neighbor_info) == 16, "neighbour info layout");
-_Static_assert(sizeof(gvf_dcf_gvf_params) == 16, "gvf params layout");
-_Static_assert(sizeof(gvf_dcf_ellipse) == 20, "ellipse layout");
+_Static_assert(sizeof(gvf_dcf_tick_input) == 36, "tick input layout");
+_Static_assert(sizeof(gvf_dcf_gvf_output) == 32, "gvf output layout");
+_Static_assert(sizeof(gvf_dcf_tick_output) == 52 + 4 * GVF_DCF_MAX_NEIGHBORS, "tick output layout");
+_Static_assert(sizeof(gvf_dcf_neighbor_info) == 20, "neighbour info layout");
+_Static_assert(sizeof(gvf_dcf_gvf_params) == 20, "gvf params layout");
+_Static_assert(sizeof(gvf_dcf_ellipse) == 24, "ellipse layout");
 _Static_assert(GVF_DCF_MAX_NEIGHBORS >= 8, "at least 8 neighbours");
+
+/* Every struct the caller allocates and passes by pointer starts with its struct_size. */
+_Static_assert(offsetof(gvf_dcf_config, struct_size) == 0 && offsetof(gvf_dcf_gvf_params, struct_size) == 0 &&
+                   offsetof(gvf_dcf_ellipse, struct_size) == 0 && offsetof(gvf_dcf_gvf_output, struct_size) == 0 &&
+                   offsetof(gvf_dcf_tick_input, struct_size) == 0 && offsetof(gvf_dcf_tick_output, struct_size) == 0 &&
+                   offsetof(gvf_dcf_neighbor_info, struct_size) == 0,
+               "struct_size first");
 
 /* Status values are fixed forever. */
 _Static_assert(GVF_DCF_STATUS_OK == 0 && GVF_DCF_STATUS_NULL_POINTER == 1 && GVF_DCF_STATUS_NOT_FINITE == 2 &&
@@ -33,7 +40,8 @@ _Static_assert(GVF_DCF_STATUS_OK == 0 && GVF_DCF_STATUS_NULL_POINTER == 1 && GVF
                    GVF_DCF_STATUS_NOT_INITIALIZED == 5 && GVF_DCF_STATUS_INVALID_ID == 6 &&
                    GVF_DCF_STATUS_TABLE_FULL == 7 && GVF_DCF_STATUS_CONFINEMENT == 8 &&
                    GVF_DCF_STATUS_UNKNOWN_NEIGHBOR == 9 && GVF_DCF_STATUS_NOT_ADDRESSED == 10 &&
-                   GVF_DCF_STATUS_DEGENERATE == 11 && GVF_DCF_STATUS_EMPTY_SLOT == 12,
+                   GVF_DCF_STATUS_DEGENERATE == 11 && GVF_DCF_STATUS_EMPTY_SLOT == 12 &&
+                   GVF_DCF_STATUS_STRUCT_SIZE == 13,
                "status values");
 
 static gvf_dcf_config default_config(void) {
@@ -44,7 +52,7 @@ static gvf_dcf_config default_config(void) {
 
 static gvf_dcf_tick_input input_at(float east_m, float north_m, float v_east, float v_north) {
   gvf_dcf_tick_input input;
-  memset(&input, 0, sizeof input);
+  CHECK_STATUS(gvf_dcf_tick_input_init(&input), GVF_DCF_STATUS_OK);
   input.vehicle.position_east_m = east_m;
   input.vehicle.position_north_m = north_m;
   input.vehicle.velocity_east_mps = v_east;
@@ -64,6 +72,37 @@ static int is_poisoned(const void *p, size_t n) {
     }
   }
   return 1;
+}
+
+/* A versioned struct filled with the poison pattern behind a struct_size of `size`: with the right
+ * size, the size check passes and any other refusal must still write nothing. */
+static void poison_sized(void *p, size_t n, uint32_t size) {
+  poison(p, n);
+  memcpy(p, &size, sizeof size);
+}
+#define POISON_SIZED(obj) poison_sized(&(obj), sizeof(obj), (uint32_t)sizeof(obj))
+
+/* The struct_size is the right one and every other byte still holds the poison. */
+static int is_poisoned_sized(const void *p, size_t n) {
+  uint32_t size;
+  memcpy(&size, p, sizeof size);
+  return size == (uint32_t)n && is_poisoned((const unsigned char *)p + sizeof size, n - sizeof size);
+}
+
+/* The struct_size values a struct of `size` bytes is refused with: never initialised (0), a smaller
+ * and a larger version of the struct, and the poison pattern. */
+#define N_WRONG_SIZES 4
+static uint32_t wrong_size(size_t size, int i) {
+  switch (i) {
+    case 0:
+      return 0u;
+    case 1:
+      return (uint32_t)size - 4u;
+    case 2:
+      return (uint32_t)size + 4u;
+    default:
+      return 0xA5A5A5A5u;
+  }
 }
 
 static void test_defaults_and_init(void) {
@@ -109,6 +148,7 @@ static void test_defaults_and_init(void) {
 
   CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
   gvf_dcf_config read_back;
+  POISON_SIZED(read_back);
   CHECK_STATUS(gvf_dcf_get_config(&state, &read_back), GVF_DCF_STATUS_OK);
   CHECK(memcmp(&read_back, &config, sizeof config) == 0, "config reads back");
   CHECK_STATUS(gvf_dcf_get_config(NULL, &read_back), GVF_DCF_STATUS_NULL_POINTER);
@@ -120,9 +160,15 @@ static void test_uninitialized_state_is_refused(void) {
   memset(&state, 0, sizeof state); /* what a C static starts as */
   gvf_dcf_tick_input input = input_at(80.0f, 0.0f, 0.0f, -13.0f);
   gvf_dcf_tick_output output;
+  POISON_SIZED(output);
   gvf_dcf_config config = default_config();
+  gvf_dcf_config config_out;
+  POISON_SIZED(config_out);
   uint8_t count = 0;
   CHECK_STATUS(gvf_dcf_step(&state, &input, &output), GVF_DCF_STATUS_NOT_INITIALIZED);
+  CHECK(is_poisoned_sized(&output, sizeof output), "a refused step writes nothing");
+  CHECK_STATUS(gvf_dcf_get_config(&state, &config_out), GVF_DCF_STATUS_NOT_INITIALIZED);
+  CHECK(is_poisoned_sized(&config_out, sizeof config_out), "a refused get_config writes nothing");
   CHECK_STATUS(gvf_dcf_register_neighbor(&state, 2, 0.0f), GVF_DCF_STATUS_NOT_INITIALIZED);
   CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, 0.0f, 0), GVF_DCF_STATUS_NOT_INITIALIZED);
   CHECK_STATUS(gvf_dcf_set_config(&state, &config), GVF_DCF_STATUS_NOT_INITIALIZED);
@@ -161,6 +207,7 @@ static void test_neighbor_table(void) {
   CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, 0.25f, 100), GVF_DCF_STATUS_OK);
 
   gvf_dcf_neighbor_info info;
+  CHECK_STATUS(gvf_dcf_neighbor_info_init(&info), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_get_neighbor(&state, 0, 350, &info), GVF_DCF_STATUS_OK);
   CHECK(info.id == 2 && info.has_phase == 1 && info.age_ms == 250, "slot 0: id %u has %u age %u", info.id,
         info.has_phase, (unsigned)info.age_ms);
@@ -168,11 +215,11 @@ static void test_neighbor_table(void) {
   CHECK_CLOSE(info.theta_rad, 0.25, 1e-6, 0.0);
   CHECK_STATUS(gvf_dcf_get_neighbor(&state, 1, 350, &info), GVF_DCF_STATUS_OK);
   CHECK(info.id == 3 && info.has_phase == 0 && info.age_ms == UINT32_MAX, "slot 1 never heard");
-  poison(&info, sizeof info);
+  POISON_SIZED(info);
   CHECK_STATUS(gvf_dcf_get_neighbor(&state, 3, 350, &info), GVF_DCF_STATUS_EMPTY_SLOT);
   CHECK_STATUS(gvf_dcf_get_neighbor(&state, GVF_DCF_MAX_NEIGHBORS, 350, &info), GVF_DCF_STATUS_OUT_OF_RANGE);
   CHECK_STATUS(gvf_dcf_get_neighbor(&state, 0, 350, NULL), GVF_DCF_STATUS_NULL_POINTER);
-  CHECK(is_poisoned(&info, sizeof info), "refused reads write nothing");
+  CHECK(is_poisoned_sized(&info, sizeof info), "refused reads write nothing");
 
   /* Configuration changes that the table cannot take. */
   gvf_dcf_config smaller = config;
@@ -182,6 +229,7 @@ static void test_neighbor_table(void) {
   aggressive.gain_k = 10.0f; /* 80 - 3 pi 10 < 0 */
   CHECK_STATUS(gvf_dcf_set_config(&state, &aggressive), GVF_DCF_STATUS_CONFINEMENT);
   gvf_dcf_config read_back;
+  CHECK_STATUS(gvf_dcf_config_default(&read_back), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_get_config(&state, &read_back), GVF_DCF_STATUS_OK);
   CHECK(read_back.gain_k == 1.0f && read_back.max_neighbors == 3, "a refused change keeps the old config");
   CHECK_STATUS(gvf_dcf_set_config(&state, NULL), GVF_DCF_STATUS_NULL_POINTER);
@@ -217,6 +265,7 @@ static void test_step(void) {
   gvf_dcf_state state;
   CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
   gvf_dcf_tick_output output;
+  CHECK_STATUS(gvf_dcf_tick_output_init(&output), GVF_DCF_STATUS_OK);
 
   /* On the circle, flying clockwise (south at the east point): turns right at v / r. */
   gvf_dcf_tick_input input = input_at(80.0f, 0.0f, 0.0f, -13.0f);
@@ -240,13 +289,14 @@ static void test_step(void) {
   CHECK_STATUS(gvf_dcf_step(&state, &input, &output), GVF_DCF_STATUS_OK);
   CHECK(output.fresh_count == 0 && output.neighbor_fresh_mask == 0, "stale");
   gvf_dcf_neighbor_info info;
+  CHECK_STATUS(gvf_dcf_neighbor_info_init(&info), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_get_neighbor(&state, 0, input.now_ms, &info), GVF_DCF_STATUS_OK);
   CHECK(info.age_ms == 1501, "stale, age %u", (unsigned)info.age_ms);
   CHECK_CLOSE(output.radius_command_m, 80.0, 0.0, 0.0);
 
   /* Bad inputs: nothing written. */
   gvf_dcf_tick_output untouched;
-  poison(&untouched, sizeof untouched);
+  POISON_SIZED(untouched);
   gvf_dcf_tick_input bad = input;
   bad.vehicle.position_east_m = NAN;
   CHECK_STATUS(gvf_dcf_step(&state, &bad, &untouched), GVF_DCF_STATUS_NOT_FINITE);
@@ -276,7 +326,7 @@ static void test_step(void) {
   CHECK_STATUS(gvf_dcf_step(&state, &input, NULL), GVF_DCF_STATUS_NULL_POINTER);
   CHECK_STATUS(gvf_dcf_step((const gvf_dcf_state *)((const char *)&state + 1), &input, &untouched),
                GVF_DCF_STATUS_NULL_POINTER); /* misaligned */
-  CHECK(is_poisoned(&untouched, sizeof untouched), "refused steps write nothing");
+  CHECK(is_poisoned_sized(&untouched, sizeof untouched), "refused steps write nothing");
 
   /* At the centre: degenerate, and the safe command (wings level) is written. */
   gvf_dcf_tick_input centre = input_at(0.0f, 0.0f, 13.0f, 0.0f);
@@ -299,7 +349,7 @@ static void test_corrupted_state(void) {
   CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, 0.1f, 1000), GVF_DCF_STATUS_OK);
   gvf_dcf_tick_input input = input_at(80.0f, 0.0f, 0.0f, -13.0f);
   gvf_dcf_tick_output output;
-  poison(&output, sizeof output);
+  POISON_SIZED(output);
 
   gvf_dcf_state bad = state;
   bad.config.roll_max_rad = NAN;
@@ -315,22 +365,25 @@ static void test_corrupted_state(void) {
   bad = state;
   bad.table.slots[0].theta_rad = INFINITY;
   CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_OUT_OF_RANGE);
-  CHECK(is_poisoned(&output, sizeof output), "refused steps on a corrupted state write nothing");
+  CHECK(is_poisoned_sized(&output, sizeof output), "refused steps on a corrupted state write nothing");
 
   gvf_dcf_neighbor_info info;
-  poison(&info, sizeof info);
+  POISON_SIZED(info);
   bad = state;
   bad.table.slots[0].sigma_rad = NAN;
   CHECK_STATUS(gvf_dcf_get_neighbor(&bad, 0, 1000, &info), GVF_DCF_STATUS_OUT_OF_RANGE);
-  CHECK(is_poisoned(&info, sizeof info), "a corrupted slot is not reported as valid");
+  CHECK(is_poisoned_sized(&info, sizeof info), "a corrupted slot is not reported as valid");
   bad.magic = 0;
   CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_NOT_INITIALIZED);
 }
 
 static void test_plain_gvf(void) {
-  gvf_dcf_gvf_params params = {1.0f, 1.0f, -1, 0.7f};
+  gvf_dcf_gvf_params params;
+  CHECK_STATUS(gvf_dcf_gvf_params_default(&params), GVF_DCF_STATUS_OK);
+  params.direction = -1;
   gvf_dcf_vehicle vehicle = {60.0f, 0.0f, 0.0f, 13.0f, 0.0f};
   gvf_dcf_gvf_output output;
+  CHECK_STATUS(gvf_dcf_gvf_output_init(&output), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_gvf_circle(&params, 0.0f, 0.0f, 60.0f, &vehicle, &output), GVF_DCF_STATUS_OK);
   CHECK_CLOSE(output.omega_rad_s, 13.0 / 60.0, 1e-6, 1e-5);
   CHECK(output.roll_setpoint_rad < 0.0f, "counter-clockwise is a left turn");
@@ -343,7 +396,11 @@ static void test_plain_gvf(void) {
   CHECK_STATUS(gvf_dcf_gvf_circle(&bad, 0.0f, 0.0f, 60.0f, &vehicle, &output), GVF_DCF_STATUS_INVALID_CONFIG);
 
   /* Rotated ellipse: a = 120 along east, turned clockwise by 90 degrees, so its tip is 120 m south. */
-  gvf_dcf_ellipse ellipse = {0.0f, 0.0f, 120.0f, 60.0f, 1.57079633f};
+  gvf_dcf_ellipse ellipse;
+  CHECK_STATUS(gvf_dcf_ellipse_init(&ellipse), GVF_DCF_STATUS_OK);
+  ellipse.a_m = 120.0f;
+  ellipse.b_m = 60.0f;
+  ellipse.alpha_rad = 1.57079633f;
   gvf_dcf_vehicle tip = {0.0f, -120.0f, 13.0f, 0.0f, 0.0f}; /* east at the south tip: counter-clockwise */
   CHECK_STATUS(gvf_dcf_gvf_ellipse(&params, &ellipse, &tip, &output), GVF_DCF_STATUS_OK);
   CHECK_CLOSE(output.error, 0.0, 1e-5, 0.0);
@@ -362,9 +419,238 @@ static void test_plain_gvf(void) {
   CHECK_STATUS(gvf_dcf_velocity_from_course(13.0f, 0.0f, NULL, &north), GVF_DCF_STATUS_NULL_POINTER);
 }
 
+/* Every versioned struct made the documented ways is accepted: by its init (or _default) function,
+ * and by the C99 designated initialiser { .struct_size = sizeof(struct ...) } with fields by name. */
+static void test_struct_size_accepted(void) {
+  /* gvf_dcf_config: input of init, set_config and confinement_radius, output of get_config */
+  gvf_dcf_config config;
+  poison(&config, sizeof config);
+  CHECK_STATUS(gvf_dcf_config_default(&config), GVF_DCF_STATUS_OK);
+  CHECK(config.struct_size == sizeof(struct gvf_dcf_config), "config_default writes the size, got %lu",
+        (unsigned long)config.struct_size);
+  struct gvf_dcf_config designated = {.struct_size = sizeof(struct gvf_dcf_config),
+                                      .radius_m = 80.0f,
+                                      .gain_k = 10.0f,
+                                      .gain_ke = 1.0f,
+                                      .gain_kn = 1.0f,
+                                      .direction = 1,
+                                      .roll_max_rad = 0.7f,
+                                      .timeout_ms = 1500,
+                                      .max_neighbors = 4,
+                                      .predict_phase = 1};
+  CHECK(memcmp(&designated, &config, sizeof config) == 0, "the designated defaults are config_default's");
+  gvf_dcf_state state;
+  float disc_m = 0.0f;
+  CHECK_STATUS(gvf_dcf_init(&state, 1, &designated), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_set_config(&state, &designated), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_confinement_radius(&designated, 1, &disc_m), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_set_config(&state, &config), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_confinement_radius(&config, 1, &disc_m), GVF_DCF_STATUS_OK);
+  gvf_dcf_config out_by_function;
+  CHECK_STATUS(gvf_dcf_config_default(&out_by_function), GVF_DCF_STATUS_OK);
+  out_by_function.radius_m = 123.0f; /* overwritten by get_config */
+  CHECK_STATUS(gvf_dcf_get_config(&state, &out_by_function), GVF_DCF_STATUS_OK);
+  struct gvf_dcf_config out_designated = {.struct_size = sizeof(struct gvf_dcf_config)};
+  CHECK_STATUS(gvf_dcf_get_config(&state, &out_designated), GVF_DCF_STATUS_OK);
+  CHECK(memcmp(&out_by_function, &config, sizeof config) == 0 && memcmp(&out_designated, &config, sizeof config) == 0,
+        "get_config into either initialised config");
+
+  /* gvf_dcf_neighbor_info: output of get_neighbor */
+  CHECK_STATUS(gvf_dcf_register_neighbor(&state, 2, 0.5f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, 0.25f, 900), GVF_DCF_STATUS_OK);
+  gvf_dcf_neighbor_info info;
+  poison(&info, sizeof info);
+  CHECK_STATUS(gvf_dcf_neighbor_info_init(&info), GVF_DCF_STATUS_OK);
+  struct gvf_dcf_neighbor_info info_designated = {.struct_size = sizeof(struct gvf_dcf_neighbor_info)};
+  CHECK(memcmp(&info, &info_designated, sizeof info) == 0, "neighbor_info_init: the size, every other byte 0");
+  CHECK_STATUS(gvf_dcf_get_neighbor(&state, 0, 1000, &info), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_neighbor(&state, 0, 1000, &info_designated), GVF_DCF_STATUS_OK);
+  CHECK(memcmp(&info, &info_designated, sizeof info) == 0 && info.struct_size == sizeof info && info.id == 2 &&
+            info.age_ms == 100,
+        "get_neighbor into either initialised info");
+
+  /* gvf_dcf_tick_input and gvf_dcf_tick_output: gvf_dcf_step */
+  gvf_dcf_tick_input input;
+  poison(&input, sizeof input);
+  CHECK_STATUS(gvf_dcf_tick_input_init(&input), GVF_DCF_STATUS_OK);
+  struct gvf_dcf_tick_input input_designated = {.struct_size = sizeof(struct gvf_dcf_tick_input)};
+  CHECK(memcmp(&input, &input_designated, sizeof input) == 0, "tick_input_init: the size, every other byte 0");
+  input.vehicle.position_east_m = 80.0f;
+  input.vehicle.velocity_north_mps = -13.0f;
+  input.now_ms = 1000;
+  input_designated.vehicle.position_east_m = 80.0f;
+  input_designated.vehicle.velocity_north_mps = -13.0f;
+  input_designated.now_ms = 1000;
+  gvf_dcf_tick_output output;
+  poison(&output, sizeof output);
+  CHECK_STATUS(gvf_dcf_tick_output_init(&output), GVF_DCF_STATUS_OK);
+  CHECK(output.struct_size == sizeof output && output.radius_command_m == 0.0f && output.gvf.roll_setpoint_rad == 0.0f &&
+            output.neighbor_count == 0 && output.reserved == 0,
+        "tick_output_init: the size, values 0");
+  struct gvf_dcf_tick_output output_designated = {.struct_size = sizeof(struct gvf_dcf_tick_output)};
+  CHECK_STATUS(gvf_dcf_step(&state, &input, &output), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_step(&state, &input_designated, &output_designated), GVF_DCF_STATUS_OK);
+  CHECK(memcmp(&output, &output_designated, sizeof output) == 0, "the same tick into either initialised output");
+  CHECK(output.struct_size == sizeof output && output.gvf.struct_size == sizeof output.gvf,
+        "a tick output holds valid sizes, its own and its gvf output's (the glue copies both)");
+
+  /* gvf_dcf_gvf_params, gvf_dcf_ellipse and gvf_dcf_gvf_output: the plain orbits */
+  gvf_dcf_gvf_params params;
+  poison(&params, sizeof params);
+  CHECK_STATUS(gvf_dcf_gvf_params_default(&params), GVF_DCF_STATUS_OK);
+  struct gvf_dcf_gvf_params params_designated = {
+      .struct_size = sizeof(struct gvf_dcf_gvf_params), .gain_ke = 1.0f, .gain_kn = 1.0f, .direction = 1, .roll_max_rad = 0.7f};
+  CHECK(memcmp(&params, &params_designated, sizeof params) == 0, "gvf_params_default: ke = kn = 1, s = +1, 0.7 rad");
+  gvf_dcf_vehicle vehicle = {60.0f, 0.0f, 0.0f, -13.0f, 0.0f}; /* clockwise on the 60 m circle */
+  gvf_dcf_gvf_output gvf_out;
+  poison(&gvf_out, sizeof gvf_out);
+  CHECK_STATUS(gvf_dcf_gvf_output_init(&gvf_out), GVF_DCF_STATUS_OK);
+  struct gvf_dcf_gvf_output gvf_out_designated = {.struct_size = sizeof(struct gvf_dcf_gvf_output)};
+  CHECK(memcmp(&gvf_out, &gvf_out_designated, sizeof gvf_out) == 0, "gvf_output_init: the size, every other byte 0");
+  CHECK_STATUS(gvf_dcf_gvf_circle(&params, 0.0f, 0.0f, 60.0f, &vehicle, &gvf_out), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_gvf_circle(&params_designated, 0.0f, 0.0f, 60.0f, &vehicle, &gvf_out_designated),
+               GVF_DCF_STATUS_OK);
+  CHECK(memcmp(&gvf_out, &gvf_out_designated, sizeof gvf_out) == 0 && gvf_out.struct_size == sizeof gvf_out,
+        "the same circle with either initialised params and output");
+  CHECK_CLOSE(gvf_out.omega_rad_s, -13.0 / 60.0, 1e-6, 1e-5);
+  gvf_dcf_ellipse ellipse;
+  poison(&ellipse, sizeof ellipse);
+  CHECK_STATUS(gvf_dcf_ellipse_init(&ellipse), GVF_DCF_STATUS_OK);
+  struct gvf_dcf_ellipse ellipse_designated = {.struct_size = sizeof(struct gvf_dcf_ellipse)};
+  CHECK(memcmp(&ellipse, &ellipse_designated, sizeof ellipse) == 0, "ellipse_init: the size, every other byte 0");
+  ellipse.a_m = 60.0f;
+  ellipse.b_m = 60.0f;
+  ellipse_designated.a_m = 60.0f;
+  ellipse_designated.b_m = 60.0f;
+  CHECK_STATUS(gvf_dcf_gvf_ellipse(&params, &ellipse, &vehicle, &gvf_out), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_gvf_ellipse(&params_designated, &ellipse_designated, &vehicle, &gvf_out_designated),
+               GVF_DCF_STATUS_OK);
+  CHECK(memcmp(&gvf_out, &gvf_out_designated, sizeof gvf_out) == 0, "the same ellipse with either initialised ellipse");
+}
+
+/* A wrong struct_size (never initialised, another version's, poison) is refused with
+ * GVF_DCF_STATUS_STRUCT_SIZE on every versioned input and output, and nothing is written: neither
+ * the output (its wrong struct_size included) nor the state. */
+static void test_struct_size_refused(void) {
+  gvf_dcf_config config = default_config();
+  config.gain_k = 1.0f;
+  gvf_dcf_state state, state_before;
+  CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_register_neighbor(&state, 2, 0.5f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, 0.25f, 900), GVF_DCF_STATUS_OK);
+  memcpy(&state_before, &state, sizeof state);
+  gvf_dcf_tick_input input = input_at(80.0f, 0.0f, 0.0f, -13.0f);
+  gvf_dcf_gvf_params params;
+  CHECK_STATUS(gvf_dcf_gvf_params_default(&params), GVF_DCF_STATUS_OK);
+  gvf_dcf_ellipse ellipse;
+  CHECK_STATUS(gvf_dcf_ellipse_init(&ellipse), GVF_DCF_STATUS_OK);
+  ellipse.a_m = 60.0f;
+  ellipse.b_m = 60.0f;
+  gvf_dcf_vehicle vehicle = {60.0f, 0.0f, 0.0f, -13.0f, 0.0f};
+
+  for (int i = 0; i < N_WRONG_SIZES; i++) {
+    unsigned long w = (unsigned long)wrong_size(sizeof(gvf_dcf_config), i); /* for the messages */
+
+    /* configurations: init (of a made state and of a fresh one), set_config, confinement_radius */
+    gvf_dcf_config bad_config = config;
+    bad_config.struct_size = wrong_size(sizeof bad_config, i);
+    CHECK_STATUS(gvf_dcf_init(&state, 1, &bad_config), GVF_DCF_STATUS_STRUCT_SIZE);
+    gvf_dcf_state fresh;
+    poison(&fresh, sizeof fresh);
+    CHECK_STATUS(gvf_dcf_init(&fresh, 1, &bad_config), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK(is_poisoned(&fresh, sizeof fresh), "init refused for the size writes nothing (wrong size %#lx)", w);
+    CHECK_STATUS(gvf_dcf_set_config(&state, &bad_config), GVF_DCF_STATUS_STRUCT_SIZE);
+    float disc_m = -1.0f;
+    CHECK_STATUS(gvf_dcf_confinement_radius(&bad_config, 1, &disc_m), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK(disc_m == -1.0f, "confinement_radius refused for the size writes nothing (wrong size %#lx)", w);
+
+    /* get_config's output */
+    gvf_dcf_config config_out, config_out_before;
+    poison_sized(&config_out, sizeof config_out, wrong_size(sizeof config_out, i));
+    memcpy(&config_out_before, &config_out, sizeof config_out);
+    CHECK_STATUS(gvf_dcf_get_config(&state, &config_out), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK(memcmp(&config_out, &config_out_before, sizeof config_out) == 0,
+          "get_config refused for the size writes nothing (wrong size %#lx)", w);
+
+    /* gvf_dcf_step: the input, then the output */
+    gvf_dcf_tick_output output, output_before;
+    POISON_SIZED(output);
+    memcpy(&output_before, &output, sizeof output);
+    gvf_dcf_tick_input bad_input = input;
+    bad_input.struct_size = wrong_size(sizeof bad_input, i);
+    CHECK_STATUS(gvf_dcf_step(&state, &bad_input, &output), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK(memcmp(&output, &output_before, sizeof output) == 0, "step refused for the input's size writes nothing (%#lx)",
+          (unsigned long)bad_input.struct_size);
+    gvf_dcf_tick_output bad_output, bad_output_before;
+    poison_sized(&bad_output, sizeof bad_output, wrong_size(sizeof bad_output, i));
+    memcpy(&bad_output_before, &bad_output, sizeof bad_output);
+    CHECK_STATUS(gvf_dcf_step(&state, &input, &bad_output), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK(memcmp(&bad_output, &bad_output_before, sizeof bad_output) == 0,
+          "step refused for the output's size writes nothing (%#lx)", (unsigned long)bad_output.struct_size);
+    CHECK_STATUS(gvf_dcf_step(&state, &bad_input, &bad_output), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK(memcmp(&bad_output, &bad_output_before, sizeof bad_output) == 0,
+          "step refused for both sizes writes nothing (%#lx)", (unsigned long)bad_output.struct_size);
+
+    /* the plain orbits: params, ellipse, output */
+    gvf_dcf_gvf_output gvf_out, gvf_out_before;
+    POISON_SIZED(gvf_out);
+    memcpy(&gvf_out_before, &gvf_out, sizeof gvf_out);
+    gvf_dcf_gvf_params bad_params = params;
+    bad_params.struct_size = wrong_size(sizeof bad_params, i);
+    CHECK_STATUS(gvf_dcf_gvf_circle(&bad_params, 0.0f, 0.0f, 60.0f, &vehicle, &gvf_out), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK_STATUS(gvf_dcf_gvf_ellipse(&bad_params, &ellipse, &vehicle, &gvf_out), GVF_DCF_STATUS_STRUCT_SIZE);
+    gvf_dcf_ellipse bad_ellipse = ellipse;
+    bad_ellipse.struct_size = wrong_size(sizeof bad_ellipse, i);
+    CHECK_STATUS(gvf_dcf_gvf_ellipse(&params, &bad_ellipse, &vehicle, &gvf_out), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK(memcmp(&gvf_out, &gvf_out_before, sizeof gvf_out) == 0,
+          "orbits refused for the params' or the ellipse's size write nothing (%#lx)", (unsigned long)bad_params.struct_size);
+    gvf_dcf_gvf_output bad_gvf_out, bad_gvf_out_before;
+    poison_sized(&bad_gvf_out, sizeof bad_gvf_out, wrong_size(sizeof bad_gvf_out, i));
+    memcpy(&bad_gvf_out_before, &bad_gvf_out, sizeof bad_gvf_out);
+    CHECK_STATUS(gvf_dcf_gvf_circle(&params, 0.0f, 0.0f, 60.0f, &vehicle, &bad_gvf_out), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK_STATUS(gvf_dcf_gvf_ellipse(&params, &ellipse, &vehicle, &bad_gvf_out), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK(memcmp(&bad_gvf_out, &bad_gvf_out_before, sizeof bad_gvf_out) == 0,
+          "orbits refused for the output's size write nothing (%#lx)", (unsigned long)bad_gvf_out.struct_size);
+
+    /* get_neighbor's output */
+    gvf_dcf_neighbor_info info, info_before;
+    poison_sized(&info, sizeof info, wrong_size(sizeof info, i));
+    memcpy(&info_before, &info, sizeof info);
+    CHECK_STATUS(gvf_dcf_get_neighbor(&state, 0, 1000, &info), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK(memcmp(&info, &info_before, sizeof info) == 0, "get_neighbor refused for the size writes nothing (%#lx)",
+          (unsigned long)info.struct_size);
+
+    CHECK(memcmp(&state, &state_before, sizeof state) == 0, "refusals for the size leave the state as it was (%#lx)", w);
+  }
+
+  /* the same calls with the right sizes go through: the refusals were the sizes' */
+  gvf_dcf_tick_output output;
+  CHECK_STATUS(gvf_dcf_tick_output_init(&output), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_step(&state, &input, &output), GVF_DCF_STATUS_OK);
+  CHECK(output.fresh_count == 1, "the neighbour survived the refusals");
+  gvf_dcf_gvf_output gvf_out;
+  CHECK_STATUS(gvf_dcf_gvf_output_init(&gvf_out), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_gvf_ellipse(&params, &ellipse, &vehicle, &gvf_out), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_set_config(&state, &config), GVF_DCF_STATUS_OK);
+}
+
+/* The init functions refuse NULL. */
+static void test_init_functions_refuse_null(void) {
+  CHECK_STATUS(gvf_dcf_config_default(NULL), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_gvf_params_default(NULL), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_ellipse_init(NULL), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_tick_input_init(NULL), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_tick_output_init(NULL), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_gvf_output_init(NULL), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_neighbor_info_init(NULL), GVF_DCF_STATUS_NULL_POINTER);
+}
+
 static void test_status_names(void) {
   CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_OK), "GVF_DCF_STATUS_OK") == 0, "OK name");
-  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_EMPTY_SLOT), "GVF_DCF_STATUS_EMPTY_SLOT") == 0, "last name");
+  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_EMPTY_SLOT), "GVF_DCF_STATUS_EMPTY_SLOT") == 0, "empty slot name");
+  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_STRUCT_SIZE), "GVF_DCF_STATUS_STRUCT_SIZE") == 0, "last name");
+  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_STRUCT_SIZE + 1), "GVF_DCF_STATUS_UNKNOWN") == 0, "past the last");
   CHECK(strcmp(gvf_dcf_status_name(-1), "GVF_DCF_STATUS_UNKNOWN") == 0, "unknown name");
   CHECK(strcmp(gvf_dcf_status_name(1000), "GVF_DCF_STATUS_UNKNOWN") == 0, "unknown name");
 }
@@ -376,6 +662,9 @@ int main(void) {
   test_step();
   test_corrupted_state();
   test_plain_gvf();
+  test_struct_size_accepted();
+  test_struct_size_refused();
+  test_init_functions_refuse_null();
   test_status_names();
   printf("api_test: %d failed checks\n", check_failures);
   return check_failures == 0 ? 0 : 1;

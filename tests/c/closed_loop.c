@@ -115,13 +115,14 @@ static outcome fly(uint32_t seed, double loss, int predict, double duration_s) {
     if (n % NAV_EVERY == 0) {
       for (int i = 0; i < N_AC; i++) {
         gvf_dcf_tick_input input;
-        memset(&input, 0, sizeof input);
+        CHECK_STATUS(gvf_dcf_tick_input_init(&input), GVF_DCF_STATUS_OK);
         input.vehicle.position_east_m = (float)ac[i].x;
         input.vehicle.position_north_m = (float)ac[i].y;
         input.vehicle.velocity_east_mps = (float)(AIRSPEED_MPS * cos(ac[i].course));
         input.vehicle.velocity_north_mps = (float)(AIRSPEED_MPS * sin(ac[i].course));
         input.now_ms = now_ms;
         gvf_dcf_tick_output output;
+        CHECK_STATUS(gvf_dcf_tick_output_init(&output), GVF_DCF_STATUS_OK);
         gvf_dcf_status status = gvf_dcf_step(&ac[i].state, &input, &output);
         CHECK(status == GVF_DCF_STATUS_OK || status == GVF_DCF_STATUS_DEGENERATE, "step: %s",
               gvf_dcf_status_name(status));

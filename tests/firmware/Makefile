@@ -36,7 +36,7 @@ FLOAT_ABI ?= hard
 ARCH    := -mcpu=cortex-m4 -mthumb -mfloat-abi=$(FLOAT_ABI) -mfpu=fpv4-sp-d16
 CFLAGS  := $(ARCH) -O2 -g -std=gnu11 -ffunction-sections -fdata-sections \
            -Wall -Wextra -Wno-unused-parameter -MMD -MP \
-           -Icommon $(addprefix -I,$(INCLUDE)) $(EXTRA_CFLAGS)
+           -Icommon $(addprefix -I,$(INCLUDE)) -I$(REPO)/sim/model $(EXTRA_CFLAGS)
 LDFLAGS := $(ARCH) -nostartfiles --specs=rdimon.specs -Lcommon -Wl,--gc-sections -Wl,-z,noexecstack \
            $(EXTRA_LDFLAGS)
 LIBS    := -lm -lc -lgcc

@@ -29,7 +29,9 @@ static const int neighbor_counts[] = {0, 1, 2, 4, 8};
 
 static gvf_dcf_state state;
 static gvf_dcf_tick_input inputs[N_POSITIONS];
-static gvf_dcf_tick_output output;
+/* Designated initialisers (not the init functions), so that the image holds the functions the .text
+ * figure counts: step, init, register, phase, default config. */
+static gvf_dcf_tick_output output = {.struct_size = sizeof(gvf_dcf_tick_output)};
 static volatile gvf_dcf_status sink_status;
 
 /* Positions on a ring of 85 m around (12, -7), flying roughly clockwise at 13 m/s: cos/sin of
@@ -43,15 +45,17 @@ static void make_inputs(uint32_t now_ms)
 {
     for (int i = 0; i < N_POSITIONS; i++) {
         float c = ring_cos[i], s = ring_cos[(i + 12) % N_POSITIONS]; /* sin = cos(a - pi/2) */
-        memset(&inputs[i], 0, sizeof inputs[i]);
-        inputs[i].vehicle.position_east_m = 12.0f + 85.0f * c;
-        inputs[i].vehicle.position_north_m = -7.0f + 85.0f * s;
-        inputs[i].vehicle.velocity_east_mps = 13.0f * s + 0.5f; /* clockwise tangent (s, -c) */
-        inputs[i].vehicle.velocity_north_mps = -13.0f * c;
-        inputs[i].vehicle.pitch_rad = 0.05f;
-        inputs[i].center_east_m = 12.0f;
-        inputs[i].center_north_m = -7.0f;
-        inputs[i].now_ms = now_ms;
+        inputs[i] = (gvf_dcf_tick_input){
+            .struct_size = sizeof(gvf_dcf_tick_input),
+            .vehicle = {.position_east_m = 12.0f + 85.0f * c,
+                        .position_north_m = -7.0f + 85.0f * s,
+                        .velocity_east_mps = 13.0f * s + 0.5f, /* clockwise tangent (s, -c) */
+                        .velocity_north_mps = -13.0f * c,
+                        .pitch_rad = 0.05f},
+            .center_east_m = 12.0f,
+            .center_north_m = -7.0f,
+            .now_ms = now_ms,
+        };
     }
 }
 

@@ -86,7 +86,7 @@ int main(void)
                 }
             }
             gvf_dcf_tick_input in;
-            memset(&in, 0, sizeof in);
+            gvf_dcf_tick_input_init(&in);
             in.vehicle.position_east_m = (float)(cx_cm + (int32_t)uniform(-60000, 60000, 1.0f)) * 0.01f;
             in.vehicle.position_north_m = (float)(cy_cm + (int32_t)uniform(-60000, 60000, 1.0f)) * 0.01f;
             in.vehicle.velocity_east_mps = uniform(-2000, 2000, 0.01f);
@@ -96,7 +96,7 @@ int main(void)
             in.center_north_m = cy;
             in.now_ms = now_ms;
             gvf_dcf_tick_output out;
-            memset(&out, 0, sizeof out);
+            gvf_dcf_tick_output_init(&out);
             gvf_dcf_status st = gvf_dcf_step(&state, &in, &out);
             put_u(c, t, "status", (uint32_t)st);
             put_f(c, t, "roll", out.gvf.roll_setpoint_rad);

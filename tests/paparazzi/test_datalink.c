@@ -37,7 +37,7 @@ static unsigned count(void)
 static struct gvf_dcf_neighbor_info slot(uint32_t i)
 {
   struct gvf_dcf_neighbor_info info;
-  memset(&info, 0, sizeof(info));
+  CHECK_EQ_INT(gvf_dcf_neighbor_info_init(&info), GVF_DCF_STATUS_OK, "neighbor_info_init");
   CHECK_EQ_INT(gvf_dcf_get_neighbor(&gvf_dcf_pprz_state, i, stub_time_ms, &info), GVF_DCF_STATUS_OK,
                "get_neighbor status");
   return info;
@@ -179,6 +179,7 @@ static void test_settings(void)
   struct gvf_dcf_config config;
   unsigned info_before = stub_info_count;
 
+  CHECK_EQ_INT(gvf_dcf_config_default(&config), GVF_DCF_STATUS_OK, "config_default");
   /* radius 0: out of range */
   gvf_dcf_pprz_SetRadius(0.f);
   CHECK_EQ_INT(gvf_dcf_pprz.refused_settings, 1, "radius 0 refused");

@@ -72,6 +72,7 @@ static void register_neighbours(void)
   unsigned n;
   struct gvf_dcf_config config;
   size_t len;
+  CHECK_EQ_INT(gvf_dcf_config_default(&config), GVF_DCF_STATUS_OK, "config_default");
   for (n = 0; n < 2; n++) {
     len = stub_frame_reg_table(frame, sizeof(frame), 0, AC_ID, NEI[n], 0);
     CHECK_EQ_INT(stub_datalink_receive(frame, len), 1, "DCF_REG_TABLE dispatched");
@@ -93,6 +94,7 @@ static void register_neighbours(void)
 /* what the glue must hand the library this tick */
 static void reference_input(struct gvf_dcf_tick_input *in)
 {
+  CHECK_EQ_INT(gvf_dcf_tick_input_init(in), GVF_DCF_STATUS_OK, "tick_input_init");
   in->vehicle.position_east_m = stub_state_pos_enu.x;
   in->vehicle.position_north_m = stub_state_pos_enu.y;
   in->vehicle.velocity_east_mps = stub_state_speed_enu.x;
@@ -170,6 +172,7 @@ static void formation_segment(void)
     h_ctl_roll_setpoint = SENTINEL_ROLL;
     lateral_mode = SENTINEL_LATERAL;
     reference_input(&in);
+    CHECK_EQ_INT(gvf_dcf_tick_output_init(&ref), GVF_DCF_STATUS_OK, "tick_output_init");
     ref_status = gvf_dcf_step(&mirror, &in, &ref);
     CHECK_TRUE(distributed_circular(WP_CIRCLE), "distributed_circular keeps running");
     CHECK_EQ_INT(gvf_dcf_pprz.step_status, GVF_DCF_STATUS_OK, "tick status");
@@ -335,7 +338,9 @@ static void standby_orbits(void)
 static void reference_params(struct gvf_dcf_gvf_params *params)
 {
   struct gvf_dcf_config config;
+  CHECK_EQ_INT(gvf_dcf_config_default(&config), GVF_DCF_STATUS_OK, "config_default");
   CHECK_EQ_INT(gvf_dcf_get_config(&gvf_dcf_pprz_state, &config), GVF_DCF_STATUS_OK, "get_config");
+  CHECK_EQ_INT(gvf_dcf_gvf_params_default(params), GVF_DCF_STATUS_OK, "gvf_params_default");
   params->gain_ke = config.gain_ke;
   params->gain_kn = config.gain_kn;
   params->direction = config.direction;
@@ -390,6 +395,8 @@ static void gvf_telemetry(void)
   float p[5];
   uint32_t t0;
 
+  CHECK_EQ_INT(gvf_dcf_ellipse_init(&ellipse), GVF_DCF_STATUS_OK, "ellipse_init");
+  CHECK_EQ_INT(gvf_dcf_gvf_output_init(&ref), GVF_DCF_STATUS_OK, "gvf_output_init");
   stub_ap_mode = AP_MODE_AUTO2;
   stub_sim_advance(1000);
   expect_gvf_silent("GVF silent 1 s after the module last flew");

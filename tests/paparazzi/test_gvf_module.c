@@ -48,7 +48,7 @@ static void place_aircraft(void)
 static struct gvf_dcf_config library_config(void)
 {
   struct gvf_dcf_config config;
-  memset(&config, 0, sizeof(config));
+  CHECK_EQ_INT(gvf_dcf_config_default(&config), GVF_DCF_STATUS_OK, "config_default");
   CHECK_EQ_INT(gvf_dcf_get_config(&gvf_dcf_pprz_state, &config), GVF_DCF_STATUS_OK, "get_config");
   return config;
 }
@@ -72,6 +72,8 @@ static float circle_roll(struct gains g, float radius)
   struct gvf_dcf_vehicle vehicle;
   struct gvf_dcf_gvf_output out;
   float roll;
+  CHECK_EQ_INT(gvf_dcf_gvf_params_default(&params), GVF_DCF_STATUS_OK, "gvf_params_default");
+  CHECK_EQ_INT(gvf_dcf_gvf_output_init(&out), GVF_DCF_STATUS_OK, "gvf_output_init");
   params.gain_ke = g.ke;
   params.gain_kn = g.kn;
   params.direction = g.s;
@@ -96,7 +98,8 @@ static float formation_roll(struct gains g)
   config.gain_kn = g.kn;
   config.direction = g.s;
   CHECK_EQ_INT(gvf_dcf_init(&mirror, AC_ID, &config), GVF_DCF_STATUS_OK, "mirror init");
-  memset(&in, 0, sizeof(in));
+  CHECK_EQ_INT(gvf_dcf_tick_input_init(&in), GVF_DCF_STATUS_OK, "tick_input_init");
+  CHECK_EQ_INT(gvf_dcf_tick_output_init(&out), GVF_DCF_STATUS_OK, "tick_output_init");
   stub_reference_vehicle(&in.vehicle);
   in.center_east_m = waypoints[WP_CIRCLE].x;
   in.center_north_m = waypoints[WP_CIRCLE].y;

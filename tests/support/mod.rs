@@ -115,7 +115,10 @@ pub fn build_c_program_linked(
         .args(C_FLAGS)
         .args(extra_flags)
         .arg("-I")
-        .arg(repo_path("include"));
+        .arg(repo_path("include"))
+        // The aircraft model the simulator flies too.
+        .arg("-I")
+        .arg(repo_path("sim/model"));
     for source in sources {
         command.arg(repo_path(source));
     }

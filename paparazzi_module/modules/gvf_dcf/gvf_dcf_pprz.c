@@ -147,6 +147,7 @@ static void report_refusal(const char *what, gvf_dcf_status status)
 static void settings_from_config(void)
 {
   struct gvf_dcf_config config;
+  gvf_dcf_config_default(&config);
   if (gvf_dcf_get_config(&gvf_dcf_pprz_state, &config) != GVF_DCF_STATUS_OK) {
     return;
   }
@@ -159,11 +160,12 @@ static void settings_from_config(void)
   dcf_control.s = (int8_t)config.direction;
 }
 
+/* Initialises `config` (struct_size included) and fills it with the library's current
+ * configuration, or leaves the defaults if the library refuses (a refused get_config writes nothing). */
 static void current_config(struct gvf_dcf_config *config)
 {
-  if (gvf_dcf_get_config(&gvf_dcf_pprz_state, config) != GVF_DCF_STATUS_OK) {
-    gvf_dcf_config_default(config);
-  }
+  gvf_dcf_config_default(config);
+  (void)gvf_dcf_get_config(&gvf_dcf_pprz_state, config);
 }
 
 /* Hand a changed configuration to the library; on refusal report it and keep the previous one. */
@@ -236,6 +238,7 @@ static void gvf_params(struct gvf_dcf_gvf_params *params)
 {
   struct gvf_dcf_config config;
   current_config(&config);
+  gvf_dcf_gvf_params_default(params);
   params->gain_ke = config.gain_ke;
   params->gain_kn = config.gain_kn;
   params->direction = config.direction;
@@ -273,6 +276,7 @@ static void broadcast_theta(float theta, uint32_t now_ms)
   uint32_t i;
   for (i = 0; i < GVF_DCF_MAX_NEIGHBORS; i++) {
     struct gvf_dcf_neighbor_info info;
+    gvf_dcf_neighbor_info_init(&info);
     if (gvf_dcf_get_neighbor(&gvf_dcf_pprz_state, i, now_ms, &info) != GVF_DCF_STATUS_OK) {
       continue;
     }
@@ -326,6 +330,7 @@ static void send_dcf(struct transport_tx *trans, struct link_device *dev)
   }
   for (i = 0; i < slots; i++) {
     struct gvf_dcf_neighbor_info info;
+    gvf_dcf_neighbor_info_init(&info);
     if (gvf_dcf_get_neighbor(&gvf_dcf_pprz_state, i, now_ms, &info) == GVF_DCF_STATUS_OK) {
       table[4 * i] = info.id;
       table[4 * i + 1] = rad_to_decideg(info.theta_rad);
@@ -381,8 +386,9 @@ void gvf_dcf_pprz_init(void)
 
   memset(&gvf_dcf_pprz, 0, sizeof(gvf_dcf_pprz));
   memset(&dcf_control, 0, sizeof(dcf_control));
-  memset(&gvf_dcf_pprz_last, 0, sizeof(gvf_dcf_pprz_last));
-  memset(&gvf_last, 0, sizeof(gvf_last));
+  /* the kept outputs: zero values and a valid struct_size (copies of library outputs keep it) */
+  gvf_dcf_tick_output_init(&gvf_dcf_pprz_last);
+  gvf_dcf_gvf_output_init(&gvf_last);
   memset(gvf_last_p, 0, sizeof(gvf_last_p));
   broadcast_started = false;
   gvf_flown = false;
@@ -428,7 +434,8 @@ bool distributed_circular(uint8_t wp)
   struct gvf_dcf_tick_output output;
   gvf_dcf_status status;
 
-  memset(&input, 0, sizeof(input));
+  gvf_dcf_tick_input_init(&input);
+  gvf_dcf_tick_output_init(&output);
   follow_gvf_module();
   read_vehicle(&input.vehicle);
   input.center_east_m = waypoints[wp].x;
@@ -468,6 +475,7 @@ bool gvf_dcf_circle_wp(uint8_t wp, float radius)
   float yc = waypoints[wp].y;
   gvf_dcf_status status;
 
+  gvf_dcf_gvf_output_init(&output);
   follow_gvf_module();
   gvf_params(&params);
   read_vehicle(&vehicle);
@@ -490,6 +498,8 @@ bool gvf_dcf_ellipse_wp(uint8_t wp, float a, float b, float alpha)
   struct gvf_dcf_ellipse ellipse;
   gvf_dcf_status status;
 
+  gvf_dcf_ellipse_init(&ellipse);
+  gvf_dcf_gvf_output_init(&output);
   follow_gvf_module();
   gvf_params(&params);
   read_vehicle(&vehicle);
