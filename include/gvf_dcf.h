@@ -347,8 +347,9 @@ gvf_dcf_status gvf_dcf_neighbor_info_init(struct gvf_dcf_neighbor_info *info_out
 // Initialises `state` for aircraft `own_id` (1..255) with `config` and an empty neighbour table.
 //
 // # Safety
-// `state` is NULL or points to writable memory for a `gvf_dcf_state`; `config` is NULL or points to a
-// readable `gvf_dcf_config`.
+// `state` is NULL or points to writable memory for a `gvf_dcf_state` (holding anything: it is only
+// written), not accessed elsewhere during the call; `config` is NULL or points to a readable
+// `gvf_dcf_config`, not overlapping the state.
 gvf_dcf_status gvf_dcf_init(struct gvf_dcf_state *state,
                             uint8_t own_id,
                             const struct gvf_dcf_config *config);

@@ -641,7 +641,24 @@ impl State {
         })
     }
 
-    /// `Ok` when the state was made by [`State::new`].
+    /// Makes `self` (whatever it held: C memory starts as anything) the state of [`State::new`], in
+    /// place: no state-sized copy (on the flight processor that copy is a `memcpy` call the library
+    /// would otherwise link for this alone). On an error `self` is left as it was.
+    pub fn reset(&mut self, own_id: u8, config: &Config) -> Result<(), Error> {
+        if own_id == 0 {
+            return Err(Error::InvalidId);
+        }
+        config.validate()?;
+        self.magic = STATE_MAGIC;
+        self.own_id = own_id;
+        self.reserved = [0; 3];
+        self.config = *config;
+        self.phase_rate_per_mps = config.phase_rate_per_mps(&CircleFamily);
+        self.table.clear();
+        Ok(())
+    }
+
+    /// `Ok` when the state was made by [`State::new`] or [`State::reset`].
     pub fn check_initialized(&self) -> Result<(), Error> {
         if self.magic == STATE_MAGIC {
             Ok(())

@@ -313,8 +313,9 @@ pub unsafe extern "C" fn gvf_dcf_neighbor_info_init(info_out: *mut NeighborInfo)
 /// Initialises `state` for aircraft `own_id` (1..255) with `config` and an empty neighbour table.
 ///
 /// # Safety
-/// `state` is NULL or points to writable memory for a `gvf_dcf_state`; `config` is NULL or points to a
-/// readable `gvf_dcf_config`.
+/// `state` is NULL or points to writable memory for a `gvf_dcf_state` (holding anything: it is only
+/// written), not accessed elsewhere during the call; `config` is NULL or points to a readable
+/// `gvf_dcf_config`, not overlapping the state.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gvf_dcf_init(
     state: *mut State,
@@ -322,12 +323,11 @@ pub unsafe extern "C" fn gvf_dcf_init(
     config: *const Config,
 ) -> gvf_dcf_status {
     run(|| {
-        let out = out_ptr(state)?;
-        // SAFETY: readable per the contract.
-        let config = unsafe { read_versioned(config) }?;
-        let fresh = State::new(own_id, &config)?;
-        // SAFETY: checked by out_ptr; writable per the contract.
-        unsafe { write(out, fresh) };
+        // SAFETY: per the contract; every bit pattern is a valid `State` (plain data), and
+        // `reset` writes only on success.
+        let (state, config) = unsafe { (borrow_mut(state)?, borrow(config)?) };
+        config.check_struct_size()?;
+        state.reset(own_id, config)?;
         Ok(GVF_DCF_STATUS_OK)
     })
 }
