@@ -3,6 +3,8 @@
  * turns, circle r = 80 m, k = 10, path graph 1-2-3 with zero desired angles, navigation at 20 Hz,
  * phases exchanged at 2 Hz over a lossy link, random starts up to 160 m from the centre.
  *
+ * The aircraft are the simulator's model (sim/model/aircraft_model.h).
+ *
  * Checks: with 30 % of messages lost, every inter-vehicle error is within +-10 degrees after 300 s and
  * every aircraft stays inside the confinement disc (plus a 10 m tracking margin) once it has first
  * reached it (inside the disc and within 5 m of its commanded circle); without loss, the steady-state error with phase prediction is clearly smaller than without.
@@ -14,6 +16,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "aircraft_model.h"
 #include "check.h"
 #include "gvf_dcf.h"
 
@@ -27,7 +30,6 @@ int check_failures = 0;
 #define BROADCAST_MS 500u /* 2 Hz exchange */
 #define ROLL_TAU_S 0.25
 #define AIRSPEED_MPS 13.0
-#define GRAVITY 9.806
 #define DEG (180.0 / PI_D)
 /* How far outside the confinement disc an aircraft may swing while it tracks a growing radius. */
 #define TRACKING_MARGIN_M 10.0
@@ -35,7 +37,7 @@ int check_failures = 0;
 #define REACHED_TOLERANCE_M 5.0
 
 typedef struct {
-  double x, y, course, roll; /* ENU position, course (ENU angle from east, ccw), roll (right wing down > 0) */
+  dcf_model_aircraft body; /* the simulator's aircraft model (sim/model/aircraft_model.h) */
   float roll_setpoint;
   float theta_sent;
   float radius_command;
@@ -84,13 +86,17 @@ static outcome fly(uint32_t seed, double loss, int predict, double duration_s) {
   float disc = 0.0f;
   CHECK_STATUS(gvf_dcf_confinement_radius(&config, 2, &disc), GVF_DCF_STATUS_OK);
   result.disc_m = disc;
+  /* Constant airspeed, no wind, the roll following its set point with a 0.25 s lag. */
+  const dcf_model_params model = {
+      .airspeed_mps = AIRSPEED_MPS,
+      .roll_alpha = dcf_model_roll_alpha(ROLL_TAU_S, SIM_DT_S),
+      .roll_max_rad = config.roll_max_rad,
+      .dt_s = SIM_DT_S,
+  };
 
   for (int i = 0; i < N_AC; i++) {
     double r = 160.0 * sqrt(uniform()), a = 2.0 * PI_D * uniform();
-    ac[i].x = r * cos(a);
-    ac[i].y = r * sin(a);
-    ac[i].course = 2.0 * PI_D * uniform();
-    ac[i].roll = 0.0;
+    dcf_model_start(&ac[i].body, r * cos(a), r * sin(a), 2.0 * PI_D * uniform());
     ac[i].roll_setpoint = 0.0f;
     ac[i].theta_sent = 0.0f;
     ac[i].radius_command = config.radius_m;
@@ -116,10 +122,12 @@ static outcome fly(uint32_t seed, double loss, int predict, double duration_s) {
       for (int i = 0; i < N_AC; i++) {
         gvf_dcf_tick_input input;
         CHECK_STATUS(gvf_dcf_tick_input_init(&input), GVF_DCF_STATUS_OK);
-        input.vehicle.position_east_m = (float)ac[i].x;
-        input.vehicle.position_north_m = (float)ac[i].y;
-        input.vehicle.velocity_east_mps = (float)(AIRSPEED_MPS * cos(ac[i].course));
-        input.vehicle.velocity_north_mps = (float)(AIRSPEED_MPS * sin(ac[i].course));
+        double ve, vn;
+        dcf_model_ground_velocity(&ac[i].body, &model, &ve, &vn);
+        input.vehicle.position_east_m = (float)ac[i].body.east_m;
+        input.vehicle.position_north_m = (float)ac[i].body.north_m;
+        input.vehicle.velocity_east_mps = (float)ve;
+        input.vehicle.velocity_north_mps = (float)vn;
         input.now_ms = now_ms;
         gvf_dcf_tick_output output;
         CHECK_STATUS(gvf_dcf_tick_output_init(&output), GVF_DCF_STATUS_OK);
@@ -153,7 +161,8 @@ static outcome fly(uint32_t seed, double loss, int predict, double duration_s) {
     /* Truth: inter-vehicle errors, confinement. */
     double worst = 0.0;
     for (int k = 0; k < N_EDGES; k++) {
-      double ti = atan2(ac[edges[k][0]].y, ac[edges[k][0]].x), tj = atan2(ac[edges[k][1]].y, ac[edges[k][1]].x);
+      const dcf_model_aircraft *bi = &ac[edges[k][0]].body, *bj = &ac[edges[k][1]].body;
+      double ti = atan2(bi->north_m, bi->east_m), tj = atan2(bj->north_m, bj->east_m);
       double e = wrap(ti - tj) * DEG;
       result.final_errors_deg[k] = e;
       if (fabs(e) > worst) worst = fabs(e);
@@ -164,19 +173,13 @@ static outcome fly(uint32_t seed, double loss, int predict, double duration_s) {
     }
     if (worst > 10.0) last_outside_band_s = t;
     for (int i = 0; i < N_AC; i++) {
-      double d = hypot(ac[i].x, ac[i].y);
+      double d = hypot(ac[i].body.east_m, ac[i].body.north_m);
       /* Reached: inside the disc and on its commanded circle, i.e. tracking (a start inside the disc
        * heading outwards first has to turn around, up to two turn diameters further out). */
       if (d <= result.disc_m && fabs(d - ac[i].radius_command) < REACHED_TOLERANCE_M) entered[i] = 1;
       if (entered[i] && d > result.max_distance_m) result.max_distance_m = d;
     }
-    /* Unicycle with a coordinated turn and a first-order roll response. */
-    for (int i = 0; i < N_AC; i++) {
-      ac[i].roll += (ac[i].roll_setpoint - ac[i].roll) * (SIM_DT_S / ROLL_TAU_S);
-      ac[i].course -= GRAVITY * tan(ac[i].roll) / AIRSPEED_MPS * SIM_DT_S;
-      ac[i].x += AIRSPEED_MPS * cos(ac[i].course) * SIM_DT_S;
-      ac[i].y += AIRSPEED_MPS * sin(ac[i].course) * SIM_DT_S;
-    }
+    for (int i = 0; i < N_AC; i++) dcf_model_advance(&ac[i].body, &model, ac[i].roll_setpoint);
   }
   result.settle_time_s = last_outside_band_s < duration_s - 1.0 ? last_outside_band_s : -1.0;
   result.mean_abs_error_deg = error_samples ? error_sum / (double)error_samples : 0.0;

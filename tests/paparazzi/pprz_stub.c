@@ -256,24 +256,27 @@ struct stub_aircraft stub_ac;
 void stub_sim_reset(double x, double y, double course, double speed)
 {
   memset(&stub_ac, 0, sizeof(stub_ac));
-  stub_ac.x = x;
-  stub_ac.y = y;
-  stub_ac.course = course;
-  stub_ac.speed = speed;
+  dcf_model_start(&stub_ac.body, x, y, course);
+  stub_ac.model.airspeed_mps = speed;
+  stub_ac.model.dt_s = 0.001;
+  stub_ac.model.roll_alpha = dcf_model_roll_alpha(0.2, stub_ac.model.dt_s);
+  stub_ac.model.roll_max_rad = 1.5;
   stub_sim_publish();
 }
 
 void stub_sim_publish(void)
 {
-  stub_state_pos_enu.x = (float)stub_ac.x;
-  stub_state_pos_enu.y = (float)stub_ac.y;
+  double ve, vn;
+  dcf_model_ground_velocity(&stub_ac.body, &stub_ac.model, &ve, &vn);
+  stub_state_pos_enu.x = (float)stub_ac.body.east_m;
+  stub_state_pos_enu.y = (float)stub_ac.body.north_m;
   stub_state_pos_enu.z = 100.f;
-  stub_state_speed_enu.x = (float)(stub_ac.speed * sin(stub_ac.course));
-  stub_state_speed_enu.y = (float)(stub_ac.speed * cos(stub_ac.course));
+  stub_state_speed_enu.x = (float)ve;
+  stub_state_speed_enu.y = (float)vn;
   stub_state_speed_enu.z = 0.f;
-  stub_state_eulers.phi = (float)stub_ac.roll;
+  stub_state_eulers.phi = (float)stub_ac.body.roll_rad;
   stub_state_eulers.theta = (float)stub_ac.pitch;
-  stub_state_eulers.psi = (float)stub_ac.course;
+  stub_state_eulers.psi = (float)dcf_model_heading_rad(&stub_ac.body);
 }
 
 void stub_reference_vehicle(struct gvf_dcf_vehicle *vehicle)
@@ -289,15 +292,9 @@ void stub_sim_advance(uint32_t dt_ms)
 {
   uint32_t t;
   for (t = 0; t < dt_ms; t++) {
-    const double dt = 0.001;
     double target = (stub_ap_mode == AP_MODE_AUTO2) ? (double)h_ctl_roll_setpoint : stub_ac.manual_roll;
-    /* roll loop with a 0.2 s time constant, coordinated turn, constant ground speed */
-    stub_ac.roll += (target - stub_ac.roll) * dt / 0.2;
-    stub_ac.course += 9.806 * tan(stub_ac.roll) / stub_ac.speed * dt;
-    stub_ac.x += stub_ac.speed * sin(stub_ac.course) * dt;
-    stub_ac.y += stub_ac.speed * cos(stub_ac.course) * dt;
+    dcf_model_advance(&stub_ac.body, &stub_ac.model, target);
   }
-  stub_ac.course = fmod(stub_ac.course, 2.0 * 3.14159265358979323846);
   stub_time_ms += dt_ms;
   stub_sim_publish();
 }

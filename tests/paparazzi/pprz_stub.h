@@ -13,6 +13,7 @@
 
 #include "std.h"
 #include "gvf_dcf.h"
+#include "aircraft_model.h"
 #include "state.h"
 #include "autopilot.h"
 #include "firmwares/fixedwing/stabilization/stabilization_attitude.h"
@@ -62,12 +63,10 @@ extern uint8_t stub_ap_mode;
 
 /* ------------------------------------------------------------ simulated aircraft */
 struct stub_aircraft {
-  double x, y;        /* ENU position [m] */
-  double course;      /* clockwise from north [rad] */
-  double speed;       /* ground speed [m/s] */
-  double roll;        /* [rad], positive right wing down */
-  double pitch;       /* [rad] */
-  double manual_roll; /* roll flown outside AUTO2 [rad] */
+  dcf_model_aircraft body; /* position, heading, roll: the simulator's model (sim/model/aircraft_model.h) */
+  dcf_model_params model;  /* airspeed (no wind: the ground speed), 0.2 s roll lag, 1 ms steps */
+  double pitch;            /* [rad] */
+  double manual_roll;      /* roll flown outside AUTO2 [rad] */
 };
 extern struct stub_aircraft stub_ac;
 

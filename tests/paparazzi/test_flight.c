@@ -214,7 +214,7 @@ static void formation_segment(void)
         initial_err = err;
       }
       if (stub_time_ms >= 140000u && stub_time_ms < T_NEI3_SILENT) {
-        double dist = hypot(stub_ac.x - waypoints[WP_CIRCLE].x, stub_ac.y - waypoints[WP_CIRCLE].y);
+        double dist = hypot(stub_ac.body.east_m - waypoints[WP_CIRCLE].x, stub_ac.body.north_m - waypoints[WP_CIRCLE].y);
         if (err > converged_err) {
           converged_err = err;
         }
@@ -282,7 +282,7 @@ static void standby_orbits(void)
     CHECK_TRUE(gvf_dcf_circle_wp(WP_STDBY, 60.f), "circle keeps running");
     CHECK_EQ_INT(lateral_mode, LATERAL_MODE_ROLL, "circle flies in AUTO2");
     if (stub_time_ms - t0 > 70000u) {
-      double d = hypot(stub_ac.x - waypoints[WP_STDBY].x, stub_ac.y - waypoints[WP_STDBY].y);
+      double d = hypot(stub_ac.body.east_m - waypoints[WP_STDBY].x, stub_ac.body.north_m - waypoints[WP_STDBY].y);
       if (fabs(d - 60.0) > worst) {
         worst = fabs(d - 60.0);
       }
@@ -307,7 +307,7 @@ static void standby_orbits(void)
   while (stub_time_ms - t0 < 150000u) {
     CHECK_TRUE(gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, 30.f), "ellipse keeps running");
     if (stub_time_ms - t0 > 120000u) {
-      double dx = stub_ac.x - waypoints[WP_STDBY].x, dy = stub_ac.y - waypoints[WP_STDBY].y;
+      double dx = stub_ac.body.east_m - waypoints[WP_STDBY].x, dy = stub_ac.body.north_m - waypoints[WP_STDBY].y;
       double c = cos(30.0 * PI / 180.0), s = sin(30.0 * PI / 180.0);
       double xe = dx * c - dy * s, ye = dx * s + dy * c;
       double p = xe * xe / (100.0 * 100.0) + ye * ye / (60.0 * 60.0) - 1.0;
