@@ -182,14 +182,65 @@ fn cos_unit(x: f32) -> f32 {
     1.0 + z * (Q[0] + z * (Q[1] + z * (Q[2] + z * Q[3])))
 }
 
-/// Sine and cosine of any angle, correctly rounded in almost every case (`libm`'s `sincosf`, which
-/// reduces the argument in extended precision) `[rad -> 1, 1]`.
+/// Sine and cosine of any angle, in `f32` arithmetic only, within 1e-7 of the true values (NaN and
+/// the infinities give NaN) `[rad -> 1, 1]`.
 ///
-/// For rotations set up once per call (an ellipse's axes, a course into a velocity), where accuracy
-/// near a quarter-turn matters more than speed; the per-tick cosine of the pitch uses [`abs_cos`].
+/// For the rotations set up once per call (an ellipse's axes, a course into a velocity, a point of a
+/// circle). The `libm` crate's `sincosf` reduces and evaluates in `f64`, which the Cortex-M4F emulates
+/// in software (soft-float helpers the glue would otherwise link for the ellipse alone). The angle is
+/// wrapped into `(-pi, pi]` and its magnitude folded onto `[0, pi/4]` from the nearest multiple of
+/// pi/4 (`sin(pi/2 - t) = cos(t)`, `sin(pi - t) = sin(t)`, ...), where one polynomial each holds; the
+/// folds subtract pi/2 and pi in two parts (the `f32` constant and its remainder), so each adds one
+/// rounding and nothing else.
 #[inline]
 pub fn sin_cos(angle_rad: f32) -> (f32, f32) {
-    libm::sincosf(angle_rad)
+    let x = wrap_pi(angle_rad);
+    let a = x.abs();
+    // One octant of [0, pi] each: the subtraction from the octant's edge is exact (the two are
+    // within a factor of two), and adding the edge's remainder is the one rounding.
+    let (sin_a, cos_a) = if a <= FRAC_PI_4 {
+        (sin_octant(a), cos_octant(a))
+    } else if a <= FRAC_PI_2 {
+        let t = (FRAC_PI_2 - a) + FRAC_PI_2_LO;
+        (cos_octant(t), sin_octant(t))
+    } else if a <= 3.0 * FRAC_PI_4 {
+        let t = (a - FRAC_PI_2) - FRAC_PI_2_LO;
+        (cos_octant(t), -sin_octant(t))
+    } else {
+        let t = (PI - a) + PI_LO;
+        (sin_octant(t), -cos_octant(t))
+    };
+    (sin_a.copysign(x), cos_a)
+}
+
+/// pi / 4 `[rad]`.
+const FRAC_PI_4: f32 = core::f32::consts::FRAC_PI_4;
+/// pi minus its `f32` value `[rad]`.
+const PI_LO: f32 = -8.742_278e-8;
+/// pi / 2 minus its `f32` value `[rad]`.
+const FRAC_PI_2_LO: f32 = -4.371_139e-8;
+
+/// cos(x) for x in `[0, pi/4]`: `1 + x^2 Q(x^2)`, with `Q` the cubic minimax polynomial there (Remez,
+/// fitted for this library; 5.4e-11 in exact arithmetic: what is left is the `f32` rounding).
+#[inline]
+fn cos_octant(x: f32) -> f32 {
+    const Q: [f32; 4] = [
+        -5.000_000_0e-1,
+        4.166_662_3e-2,
+        -1.388_676_4e-3,
+        2.439_045_1e-5,
+    ];
+    let z = x * x;
+    1.0 + z * (Q[0] + z * (Q[1] + z * (Q[2] + z * Q[3])))
+}
+
+/// sin(x) for x in `[0, pi/4]`: `x + x^3 P(x^2)`, with `P` the quadratic minimax polynomial of the
+/// relative error there (Remez, fitted for this library; 3.8e-9 in exact arithmetic).
+#[inline]
+fn sin_octant(x: f32) -> f32 {
+    const P: [f32; 3] = [-1.666_665_5e-1, 8.332_160_3e-3, -1.951_528_3e-4];
+    let z = x * x;
+    x + x * z * (P[0] + z * (P[1] + z * P[2]))
 }
 
 /// Square root, correctly rounded (IEEE 754 requires it of every implementation, so every target
@@ -320,6 +371,47 @@ mod tests {
         assert!((abs_cos(PI) - 1.0).abs() < 1e-7 && (abs_cos(-PI) - 1.0).abs() < 1e-7);
         assert!(abs_cos(f32::NAN).is_nan());
         assert!(abs_cos(f32::INFINITY).is_nan());
+    }
+
+    #[test]
+    fn sin_cos_matches_f64_everywhere() {
+        let mut worst = 0.0f64;
+        for i in -31_415..=31_415 {
+            let x = i as f32 * 1.0e-4;
+            let (s, c) = sin_cos(x);
+            let x64 = f64::from(x);
+            worst = worst
+                .max((f64::from(s) - x64.sin()).abs())
+                .max((f64::from(c) - x64.cos()).abs());
+        }
+        assert!(worst < 1.0e-7, "largest error on [-pi, pi]: {worst:e}");
+        // Small angles keep their sine's relative accuracy (an ellipse turned by a hair stays turned).
+        for x in [1.0e-30f32, 1.0e-8, 3.0e-4, -2.0e-3] {
+            let (s, c) = sin_cos(x);
+            let rel = (f64::from(s) - f64::from(x).sin()).abs() / f64::from(x).sin().abs();
+            let cos_error = (f64::from(c) - f64::from(x).cos()).abs();
+            assert!(
+                rel < 2.0e-7 && cos_error < 6.0e-8,
+                "sin_cos({x}) = ({s}, {c})"
+            );
+        }
+        // Beyond a half-turn the angle is wrapped first, within an ulp of the angle itself.
+        for i in -1_000..=1_000 {
+            let x = i as f32 * 0.37;
+            let (s, c) = sin_cos(x);
+            let bound = 2.0e-7 + f64::from(x.abs() * f32::EPSILON);
+            let x64 = f64::from(x);
+            assert!(
+                (f64::from(s) - x64.sin()).abs() < bound
+                    && (f64::from(c) - x64.cos()).abs() < bound,
+                "sin_cos({x}) = ({s}, {c}), bound {bound:e}"
+            );
+        }
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+        let (s, c) = sin_cos(f32::NAN);
+        assert!(s.is_nan() && c.is_nan());
+        let (s, c) = sin_cos(f32::INFINITY);
+        assert!(s.is_nan() && c.is_nan());
     }
 
     #[test]
