@@ -224,12 +224,7 @@ const FRAC_PI_2_LO: f32 = -4.371_139e-8;
 /// fitted for this library; 5.4e-11 in exact arithmetic: what is left is the `f32` rounding).
 #[inline]
 fn cos_octant(x: f32) -> f32 {
-    const Q: [f32; 4] = [
-        -5.000_000_0e-1,
-        4.166_662_3e-2,
-        -1.388_676_4e-3,
-        2.439_045_1e-5,
-    ];
+    const Q: [f32; 4] = [-5.0e-1, 4.166_662_3e-2, -1.388_676_4e-3, 2.439_045e-5];
     let z = x * x;
     1.0 + z * (Q[0] + z * (Q[1] + z * (Q[2] + z * Q[3])))
 }
@@ -238,7 +233,7 @@ fn cos_octant(x: f32) -> f32 {
 /// relative error there (Remez, fitted for this library; 3.8e-9 in exact arithmetic).
 #[inline]
 fn sin_octant(x: f32) -> f32 {
-    const P: [f32; 3] = [-1.666_665_5e-1, 8.332_160_3e-3, -1.951_528_3e-4];
+    const P: [f32; 3] = [-1.666_665_5e-1, 8.332_16e-3, -1.951_528_3e-4];
     let z = x * x;
     x + x * z * (P[0] + z * (P[1] + z * P[2]))
 }
