@@ -625,8 +625,15 @@ pub struct State {
 }
 
 impl State {
-    /// A state for aircraft `own_id` (not 0) with a validated `config` and an empty table.
+    /// A state for aircraft `own_id` (not 0) with a validated `config` and an empty table, flying
+    /// circles.
     pub fn new(own_id: u8, config: &Config) -> Result<Self, Error> {
+        State::new_on(&CircleFamily, own_id, config)
+    }
+
+    /// [`State::new`] for the members of `curve` (of nominal size `config.radius_m`): the phase
+    /// prediction is set for it. Every later call that takes a curve must be given the same one.
+    pub fn new_on<C: ClosedCurve>(curve: &C, own_id: u8, config: &Config) -> Result<Self, Error> {
         if own_id == 0 {
             return Err(Error::InvalidId);
         }
@@ -636,7 +643,7 @@ impl State {
             own_id,
             reserved: [0; 3],
             config: *config,
-            phase_rate_per_mps: config.phase_rate_per_mps(&CircleFamily),
+            phase_rate_per_mps: config.phase_rate_per_mps(curve),
             table: NeighborTable::default(),
         })
     }
@@ -685,22 +692,41 @@ impl State {
     /// Replaces the configuration; refused if invalid, if it would break `r - pi k N > 0` for the
     /// registered neighbours, or if it allows fewer neighbours than are registered.
     pub fn set_config(&mut self, config: &Config) -> Result<(), Error> {
+        self.set_config_on(&CircleFamily, config)
+    }
+
+    /// [`State::set_config`] for the members of `curve` (the confinement bound and the prediction).
+    pub fn set_config_on<C: ClosedCurve>(
+        &mut self,
+        curve: &C,
+        config: &Config,
+    ) -> Result<(), Error> {
         self.check_initialized()?;
         config.validate()?;
         let count = self.table.len();
         if count > config.max_neighbors as usize {
             return Err(Error::TableFull);
         }
-        if count > 0 && !confinement_holds(&CircleFamily, config.radius_m, config.gain_k, count) {
+        if count > 0 && !confinement_holds(curve, config.radius_m, config.gain_k, count) {
             return Err(Error::Confinement);
         }
         self.config = *config;
-        self.phase_rate_per_mps = config.phase_rate_per_mps(&CircleFamily);
+        self.phase_rate_per_mps = config.phase_rate_per_mps(curve);
         Ok(())
     }
 
     /// Registers (or updates) neighbour `id` with desired angle `sigma_rad`.
     pub fn register_neighbor(&mut self, id: u8, sigma_rad: f32) -> Result<(), Error> {
+        self.register_neighbor_on(&CircleFamily, id, sigma_rad)
+    }
+
+    /// [`State::register_neighbor`] with the confinement bound of `curve`.
+    pub fn register_neighbor_on<C: ClosedCurve>(
+        &mut self,
+        curve: &C,
+        id: u8,
+        sigma_rad: f32,
+    ) -> Result<(), Error> {
         self.check_initialized()?;
         let c = &self.config;
         self.table.register(
@@ -708,7 +734,7 @@ impl State {
             id,
             sigma_rad,
             c.max_neighbors as usize,
-            &CircleFamily,
+            curve,
             c.radius_m,
             c.gain_k,
         )
@@ -730,6 +756,17 @@ impl State {
         nei_id: u8,
         desired_sigma_decideg: i16,
     ) -> Result<(), Error> {
+        self.handle_reg_table_on(&CircleFamily, ac_id, nei_id, desired_sigma_decideg)
+    }
+
+    /// [`State::handle_reg_table`] with the confinement bound of `curve`.
+    pub fn handle_reg_table_on<C: ClosedCurve>(
+        &mut self,
+        curve: &C,
+        ac_id: u8,
+        nei_id: u8,
+        desired_sigma_decideg: i16,
+    ) -> Result<(), Error> {
         self.check_initialized()?;
         if ac_id != self.own_id {
             return Err(Error::NotAddressed);
@@ -738,7 +775,7 @@ impl State {
             return self.clear_neighbors();
         }
         let sigma_rad = f32::from(desired_sigma_decideg) * (crate::math::PI / 1800.0);
-        self.register_neighbor(nei_id, sigma_rad)
+        self.register_neighbor_on(curve, nei_id, sigma_rad)
     }
 
     /// Stores a neighbour's phase (a `DCF_THETA` message from `sender_id`) received at `now_ms`.

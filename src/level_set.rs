@@ -99,8 +99,25 @@ impl Ellipse {
         if !crate::math::all_finite(&[center.x, center.y, a_m, b_m, alpha_rad]) {
             return None;
         }
-        let inv_axes_sq = Vector2::new(inverse_square(a_m)?, inverse_square(b_m)?);
         let (s, c) = sin_cos(alpha_rad);
+        Ellipse::with_rotation(center, a_m, b_m, s, c)
+    }
+
+    /// [`Ellipse::new`] with the rotation given as `sin(alpha)` and `cos(alpha)` (computed once by a
+    /// caller that flies many ellipses of one orientation); `None` unless the centre is finite and
+    /// both semi-axes are at least [`MIN_AXIS_M`].
+    pub fn with_rotation(
+        center: Vector2<f32>,
+        a_m: f32,
+        b_m: f32,
+        sin_alpha: f32,
+        cos_alpha: f32,
+    ) -> Option<Self> {
+        if !(center.x.is_finite() && center.y.is_finite()) {
+            return None;
+        }
+        let inv_axes_sq = Vector2::new(inverse_square(a_m)?, inverse_square(b_m)?);
+        let (s, c) = (sin_alpha, cos_alpha);
         Some(Ellipse {
             center,
             rotation: Matrix2::new(c, -s, s, c),

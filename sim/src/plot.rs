@@ -462,10 +462,7 @@ impl Figure for Trajectories<'_> {
                 .map_err(err)?;
         }
         let mut entries = vec![
-            entry(
-                format!("target circle r = {r} m"),
-                &[dashed(BLACK, 3, 10, 6)],
-            ),
+            entry(track.describe_m(r), &[dashed(BLACK, 3, 10, 6)]),
             entry(
                 format!("confinement disc r + pi k N = {disc:.1} m"),
                 &[Mark::Fill(DISC.mix(0.15)), solid(DISC, 2)],
@@ -492,7 +489,7 @@ impl Figure for Trajectories<'_> {
             "end (smaller dot for each later aircraft: concentric when together)",
             &[Mark::Dot(RGBColor(160, 160, 160))],
         ));
-        entries.push(entry("circle centre", &[Mark::Cross(BLACK)]));
+        entries.push(entry("centre", &[Mark::Cross(BLACK)]));
         entries.push(entry(
             match (summary.max_distance_aircraft, summary.max_distance_time_s) {
                 (Some(id), Some(t)) => format!(

@@ -43,9 +43,13 @@ pub struct ScenarioFile {
     /// Where they start.
     #[serde(default)]
     pub start: StartSpec,
-    /// The target circle.
+    /// The target circle (its radius is the nominal size `r`; with `[ellipse]` the semi-axis `a`).
     #[serde(default)]
     pub circle: CircleSpec,
+    /// Fly ellipses instead: semi-axes `circle.radius_m` (along east before the rotation) and
+    /// `ellipse.b_m`, turned clockwise by `ellipse.alpha_deg` (none: circles).
+    #[serde(default)]
+    pub ellipse: Option<EllipseSpec>,
     /// Tracker and formation gains.
     #[serde(default)]
     pub gains: GainsSpec,
@@ -187,6 +191,17 @@ impl Direction {
             Direction::CounterClockwise => -1,
         }
     }
+}
+
+/// `[ellipse]`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EllipseSpec {
+    /// The other semi-axis `b` of the nominal member `[m]`.
+    pub b_m: f64,
+    /// Clockwise rotation `[deg]`.
+    #[serde(default)]
+    pub alpha_deg: f64,
 }
 
 /// `[circle]`.
@@ -466,9 +481,19 @@ pub struct Scenario {
 }
 
 impl Scenario {
-    /// The curves the formation flies, about the circle's centre.
+    /// The curves the formation flies, about the circle's centre: circles, or the ellipses of
+    /// `[ellipse]` (checked by [`Scenario::validate`]; an aspect out of range falls back to circles).
     pub fn track(&self) -> Track {
-        Track::circles(self.spec.circle.center_m)
+        let center_m = self.spec.circle.center_m;
+        match &self.spec.ellipse {
+            None => Track::circles(center_m),
+            Some(e) => Track::ellipses(
+                center_m,
+                e.b_m / self.spec.circle.radius_m,
+                e.alpha_deg.to_radians(),
+            )
+            .unwrap_or_else(|| Track::circles(center_m)),
+        }
     }
 
     /// Aircraft ids, in formation row order.
@@ -528,6 +553,19 @@ impl Scenario {
     pub fn validate(&self) -> Result<()> {
         let s = &self.spec;
         let n = self.formation.ids.len();
+        if let Some(e) = &s.ellipse {
+            let aspect = e.b_m / s.circle.radius_m;
+            let (lo, hi) = (
+                f64::from(gvf_dcf::curve::MIN_ASPECT),
+                f64::from(gvf_dcf::curve::MAX_ASPECT),
+            );
+            if !(e.alpha_deg.is_finite() && aspect.is_finite() && (lo..=hi).contains(&aspect)) {
+                bail!(
+                    "`ellipse`: b_m / circle.radius_m = {aspect} and alpha_deg = {}: expected an aspect from {lo} to {hi} and a finite angle",
+                    e.alpha_deg
+                );
+            }
+        }
         positive("duration_s", s.duration_s, "a positive number of seconds")?;
         if s.duration_s > 100_000.0 {
             bail!(

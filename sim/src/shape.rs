@@ -6,22 +6,56 @@
 //! Frames and signs are the library's: ENU `[m]` about the centre, phases counter-clockwise from east
 //! `[rad]`, a member of the family picked by its size (a circle's size is its radius) `[m]`.
 
-use gvf_dcf::curve::{self, CircleFamily, ClosedCurve};
+use gvf_dcf::curve::{self, CircleFamily, ClosedCurve, EllipseFamily};
+use gvf_dcf::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics};
 use nalgebra::Vector2;
 
 /// The shapes a scenario can fly (the scenario format's registry of [`ClosedCurve`]s).
+// The ellipse carries its arc-length table (520 bytes); a track is built once per run.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Curve {
     /// Circles: the paper's formation.
     Circle(CircleFamily),
+    /// Ellipses of one aspect and orientation.
+    Ellipse(EllipseFamily),
 }
 
-impl Curve {
-    /// The library's curve.
-    fn get(&self) -> &impl ClosedCurve {
-        match self {
-            Curve::Circle(circle) => circle,
+/// Forwards a [`ClosedCurve`] method to the shape.
+macro_rules! forward {
+    ($self:ident, $curve:ident => $call:expr) => {
+        match $self {
+            Curve::Circle($curve) => $call,
+            Curve::Ellipse($curve) => $call,
         }
+    };
+}
+
+impl ClosedCurve for Curve {
+    fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
+        forward!(self, c => c.phase_rad(offset))
+    }
+    fn metres_per_rad(&self, size_m: f32) -> f32 {
+        forward!(self, c => c.metres_per_rad(size_m))
+    }
+    fn track(
+        &self,
+        offset: Vector2<f32>,
+        size_m: f32,
+        gains: &GvfGains,
+        kinematics: &Kinematics,
+        speed_mps: f32,
+    ) -> Option<Result<GvfCommand, Degenerate>> {
+        forward!(self, c => c.track(offset, size_m, gains, kinematics, speed_mps))
+    }
+    fn outer_radius_m(&self, size_m: f32) -> f32 {
+        forward!(self, c => c.outer_radius_m(size_m))
+    }
+    fn inner_radius_m(&self, size_m: f32) -> f32 {
+        forward!(self, c => c.inner_radius_m(size_m))
+    }
+    fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
+        forward!(self, c => c.point_m(phase_rad, size_m))
     }
 }
 
@@ -43,6 +77,15 @@ impl Track {
         }
     }
 
+    /// Ellipses about `center_m` of aspect `b / a` turned clockwise by `alpha_rad`; `None` for an
+    /// aspect or angle the library refuses.
+    pub fn ellipses(center_m: [f64; 2], aspect: f64, alpha_rad: f64) -> Option<Self> {
+        Some(Track {
+            center_m,
+            curve: Curve::Ellipse(EllipseFamily::new(aspect as f32, alpha_rad as f32)?),
+        })
+    }
+
     fn offset(&self, east_m: f64, north_m: f64) -> Vector2<f32> {
         Vector2::new(
             (east_m - self.center_m[0]) as f32,
@@ -52,12 +95,25 @@ impl Track {
 
     /// The formation's phase of the point `(east_m, north_m)` `[rad]`, as the tick computes it.
     pub fn phase_rad(&self, east_m: f64, north_m: f64) -> f64 {
-        f64::from(self.curve.get().phase_rad(self.offset(east_m, north_m)))
+        f64::from(self.curve.phase_rad(self.offset(east_m, north_m)))
+    }
+
+    /// A legend line for the member of size `size_m`: "target circle r = 80 m" or "target ellipse
+    /// 160 m x 80 m, turned 30 deg clockwise".
+    pub fn describe_m(&self, size_m: f64) -> String {
+        match &self.curve {
+            Curve::Circle(_) => format!("target circle r = {size_m} m"),
+            Curve::Ellipse(e) => format!(
+                "target ellipse {size_m} m x {} m, turned {:.0} deg clockwise",
+                f64::from(e.aspect()) * size_m,
+                f64::from(e.alpha_rad()).to_degrees()
+            ),
+        }
     }
 
     /// The point of the member of size `size_m` at phase `phase_rad`, east and north `[m]`.
     pub fn point_m(&self, phase_rad: f64, size_m: f64) -> [f64; 2] {
-        let p = self.curve.get().point_m(phase_rad as f32, size_m as f32);
+        let p = self.curve.point_m(phase_rad as f32, size_m as f32);
         [
             self.center_m[0] + f64::from(p.x),
             self.center_m[1] + f64::from(p.y),
@@ -92,29 +148,28 @@ impl Track {
         let offset = self.offset(east_m, north_m);
         let on = self
             .curve
-            .get()
-            .point_m(self.curve.get().phase_rad(offset), size_m as f32);
+            .point_m(self.curve.phase_rad(offset), size_m as f32);
         f64::from(offset.norm() - on.norm())
     }
 
     /// Length of the member of size `size_m` per radian of phase `[m/rad]`.
     pub fn metres_per_rad(&self, size_m: f64) -> f64 {
-        f64::from(self.curve.get().metres_per_rad(size_m as f32))
+        f64::from(self.curve.metres_per_rad(size_m as f32))
     }
 
     /// The largest distance from the centre of the member of size `size_m` `[m]`.
     pub fn outer_radius_m(&self, size_m: f64) -> f64 {
-        f64::from(self.curve.get().outer_radius_m(size_m as f32))
+        f64::from(self.curve.outer_radius_m(size_m as f32))
     }
 
     /// The smallest distance from the centre of the member of size `size_m` `[m]`.
     pub fn inner_radius_m(&self, size_m: f64) -> f64 {
-        f64::from(self.curve.get().inner_radius_m(size_m as f32))
+        f64::from(self.curve.inner_radius_m(size_m as f32))
     }
 
     /// The library's confinement condition for `neighbors` neighbours.
     pub fn confinement_holds(&self, size_m: f64, gain_k: f64, neighbors: usize) -> bool {
-        curve::confinement_holds(self.curve.get(), size_m as f32, gain_k as f32, neighbors)
+        curve::confinement_holds(&self.curve, size_m as f32, gain_k as f32, neighbors)
     }
 }
 

@@ -9,7 +9,7 @@
 //! as the Paparazzi glue does.
 
 use anyhow::{Context, Result, anyhow};
-use gvf_dcf::{Config, Error, State, TickInput, Vehicle};
+use gvf_dcf::{Config, Error, State, TickInput, TickOutput, Tracked, Vehicle};
 
 use crate::graph::Formation;
 use crate::model::{Body, Params, roll_alpha};
@@ -323,7 +323,7 @@ impl Sim {
         let mut aircraft = Vec::with_capacity(n);
         for (i, &(east_m, north_m, heading_rad)) in starts.iter().enumerate() {
             let id = formation.ids[i];
-            let state = State::new(id, &config).map_err(|e| {
+            let state = State::new_on(&track.curve, id, &config).map_err(|e| {
                 anyhow!("aircraft {id}: the library refused the configuration: {e:?}")
             })?;
             let mut noise = Rng::new(spec.seed, 100 + i as u64);
@@ -357,7 +357,7 @@ impl Sim {
             let ac = &mut aircraft[reg.aircraft];
             // As the ground script does: a DCF_REG_TABLE with desired_sigma in tenths of a degree.
             ac.state
-                .handle_reg_table(ac.id, reg.neighbor_id, reg.sigma_ddeg)
+                .handle_reg_table_on(&track.curve, ac.id, reg.neighbor_id, reg.sigma_ddeg)
                 .map_err(|e| {
                     anyhow!(
                         "aircraft {}: the library refused neighbour {} (desired_sigma {} tenths of a degree): {e:?}",
@@ -468,7 +468,9 @@ impl Sim {
     ) {
         stats.reg_table_sent += 1;
         for ac in &mut self.aircraft {
-            let status = ac.state.handle_reg_table(ac_id, nei_id, sigma_decideg);
+            let status =
+                ac.state
+                    .handle_reg_table_on(&self.track.curve, ac_id, nei_id, sigma_decideg);
             let expected = if ac.id == ac_id {
                 status.is_ok()
             } else {
@@ -622,7 +624,11 @@ impl Sim {
                 now_ms,
                 ..TickInput::default()
             };
-            let accepted = ac.state.step(&input);
+            let mut output = TickOutput::default();
+            let accepted = ac
+                .state
+                .step_on(&self.track.curve, &input, &mut output)
+                .map(|degenerate| Tracked { output, degenerate });
             ac.last_step_ok = matches!(accepted, Ok(ref t) if t.output.is_finite());
             match accepted {
                 Ok(tracked) if !tracked.output.is_finite() => {

@@ -413,3 +413,56 @@ fn bad_scenario_files_give_clear_errors() {
         }
     }
 }
+
+/// The ellipse scenarios fly through the same curve abstraction as the circle: the phase is the
+/// share of the perimeter, so 120-degree desired angles spread three aircraft evenly along it.
+#[test]
+fn the_ellipse_formations_settle_and_stay_confined() {
+    for (file, desired_deg) in [
+        ("ellipse_consensus.toml", 0.0),
+        ("ellipse_spread.toml", 120.0),
+    ] {
+        let path = format!("{}/scenarios/{file}", env!("CARGO_MANIFEST_DIR"));
+        let scenario = Scenario::load(std::path::Path::new(&path)).expect("loads");
+        let track = scenario.track();
+        assert!(
+            track
+                .describe_m(160.0)
+                .starts_with("target ellipse 160 m x 80 m"),
+            "{file}: {}",
+            track.describe_m(160.0)
+        );
+        // The disc is the largest member's semi-axis: a + pi k N.
+        let disc = summarize(&scenario, &simulate(&scenario, false).expect("runs"));
+        assert!(
+            (disc.confinement_radius_m - (160.0 + 20.0 * core::f64::consts::PI)).abs() < 1e-3,
+            "{file}: disc {}",
+            disc.confinement_radius_m
+        );
+        let result = simulate(&scenario, true).expect("runs");
+        let summary = summarize(&scenario, &result);
+        assert_eq!(summary.settle_status, SettleStatus::Settled, "{file}");
+        assert!(summary.confinement_held, "{file}: left the disc");
+        assert!(
+            summary.final_errors_deg.iter().all(|e| e.abs() <= 10.0),
+            "{file}: {:?}",
+            summary.final_errors_deg
+        );
+        // The true phases (the library's, of the true positions) end desired_deg apart.
+        let n = result.trace.aircraft;
+        let last = result.trace.len() - 1;
+        let phase = |a: usize| {
+            track.phase_rad(
+                result.trace.east[last * n + a],
+                result.trace.north[last * n + a],
+            )
+        };
+        let gap = dcf_sim::sim::wrap_pi(phase(0) - phase(1))
+            .to_degrees()
+            .abs();
+        assert!(
+            (gap - desired_deg).abs() <= 10.0,
+            "{file}: aircraft 1 and 2 are {gap:.1} deg of perimeter apart"
+        );
+    }
+}

@@ -12,7 +12,8 @@
 //! - a point of a member at a phase (plots, and starts on the curve in the simulator).
 //!
 //! [`ClosedCurve`] is that contract; [`CircleFamily`] the circle, with the closed-form law and the
-//! phase `atan2` of the offset. Frames and signs are the library's (see [`crate::gvf`]): offsets are
+//! phase `atan2` of the offset; [`EllipseFamily`] the ellipses of one shape, with the phase as the
+//! share of the perimeter. Frames and signs are the library's (see [`crate::gvf`]): offsets are
 //! ENU from the centre `[m]`, phases counter-clockwise from east `[rad]`, sizes in metres (the
 //! circle's size is its radius).
 //!
@@ -28,8 +29,10 @@ use crate::level_set::MIN_AXIS_M;
 use crate::math::PI;
 
 mod circle;
+mod ellipse;
 
 pub use circle::CircleFamily;
+pub use ellipse::{ELLIPSE_TABLE_LEN, EllipseFamily, MAX_ASPECT, MIN_ASPECT};
 
 /// A family of closed curves about a centre, each member picked by its size `[m]`, every member
 /// star-shaped about the centre (each ray from the centre crosses it once).

@@ -1,0 +1,344 @@
+//! The ellipses of one shape and orientation: a member's size is its semi-axis `a` (along east before
+//! the rotation), its other semi-axis `b = q a` for the family's aspect `q`, the whole turned clockwise
+//! by `alpha` (Paparazzi's GVF ellipse convention).
+//!
+//! The phase is the share of the perimeter from the member's point on the `-x` axis of the ellipse's
+//! own frame, as an angle: `theta = 2 pi s(E) / L - pi`, with `s` the arc length and `E` the eccentric
+//! angle of the ray through the offset (`(x, y) = (a cos E, b sin E)` on the member; `E = atan2(y, q x)`
+//! in the ellipse's axes, the same for every member). At constant speed the phase advances uniformly,
+//! and scaled members share it (their lengths are proportional), so the paper's analysis carries over
+//! from circles. On the ellipse's axes it equals the polar angle there (0 on `+x`, `pi/2` on `+y`); the
+//! axes are the ENU axes turned clockwise by `alpha`, so for `alpha = 0` and `q = 1` it is the circle's
+//! phase.
+//!
+//! The arc length of the unit member (`a = 1`) is tabulated once, at construction, at
+//! [`ELLIPSE_TABLE_LEN`] equal steps of `E` (where `ds/dE = sqrt(sin^2 E + q^2 cos^2 E)` is smooth even
+//! for thin ellipses), with its derivative: a cubic Hermite interpolation between nodes gives the phase
+//! in a few multiplications per tick.
+
+use nalgebra::Vector2;
+
+use super::ClosedCurve;
+use crate::gvf::{
+    Degenerate, GvfCommand, GvfGains, Kinematics, normalize_bounded, track_with_velocity,
+};
+use crate::level_set::Ellipse;
+use crate::math::{PI, atan2, sin_cos, sqrt, wrap_pi};
+
+/// Intervals of the arc-length table (one node more) over a full turn of the eccentric angle.
+pub const ELLIPSE_TABLE_LEN: usize = 64;
+
+/// Smallest aspect `b / a` accepted.
+pub const MIN_ASPECT: f32 = 0.05;
+/// Largest aspect `b / a` accepted.
+pub const MAX_ASPECT: f32 = 20.0;
+
+/// Step of the table in eccentric angle `[rad]`.
+const STEP_RAD: f32 = 2.0 * PI / ELLIPSE_TABLE_LEN as f32;
+
+/// The family of ellipses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EllipseFamily {
+    /// `b / a`.
+    aspect: f32,
+    /// `sin(alpha)`, `cos(alpha)` of the clockwise rotation.
+    sin_alpha: f32,
+    cos_alpha: f32,
+    /// Arc length of the unit member from the eccentric angle `-pi` to each node `[m per m of a]`.
+    arc: [f32; ELLIPSE_TABLE_LEN + 1],
+    /// `ds / dE` at each node `[m per m of a, per rad]`.
+    rate: [f32; ELLIPSE_TABLE_LEN + 1],
+}
+
+/// `ds / dE` of the unit member with aspect `q` at eccentric angle `e`: `sqrt(sin^2 + q^2 cos^2)`.
+fn arc_rate(q: f32, e: f32) -> f32 {
+    let (s, c) = sin_cos(e);
+    sqrt(s * s + q * q * c * c)
+}
+
+impl EllipseFamily {
+    /// The ellipses of aspect `b / a = aspect` turned clockwise by `alpha_rad`; `None` unless both are
+    /// finite and the aspect within [`MIN_ASPECT`], [`MAX_ASPECT`].
+    pub fn new(aspect: f32, alpha_rad: f32) -> Option<Self> {
+        if !(alpha_rad.is_finite() && (MIN_ASPECT..=MAX_ASPECT).contains(&aspect)) {
+            return None;
+        }
+        let (sin_alpha, cos_alpha) = sin_cos(alpha_rad);
+        let mut arc = [0.0; ELLIPSE_TABLE_LEN + 1];
+        let mut rate = [0.0; ELLIPSE_TABLE_LEN + 1];
+        let mut total = 0.0f32;
+        let mut previous = arc_rate(aspect, -PI);
+        rate[0] = previous;
+        for k in 1..=ELLIPSE_TABLE_LEN {
+            let phi = -PI + k as f32 * STEP_RAD;
+            let middle = arc_rate(aspect, phi - 0.5 * STEP_RAD);
+            let here = arc_rate(aspect, phi);
+            // Simpson's rule on each step: the integrand is smooth and periodic.
+            total += STEP_RAD / 6.0 * (previous + 4.0 * middle + here);
+            if let (Some(a), Some(r)) = (arc.get_mut(k), rate.get_mut(k)) {
+                *a = total;
+                *r = here;
+            }
+            previous = here;
+        }
+        Some(EllipseFamily {
+            aspect,
+            sin_alpha,
+            cos_alpha,
+            arc,
+            rate,
+        })
+    }
+
+    /// The aspect `b / a`.
+    pub fn aspect(&self) -> f32 {
+        self.aspect
+    }
+
+    /// The clockwise rotation, in `(-pi, pi]` `[rad]`.
+    pub fn alpha_rad(&self) -> f32 {
+        atan2(self.sin_alpha, self.cos_alpha)
+    }
+
+    /// The perimeter of the unit member (`a = 1`) `[m per m of a]`.
+    pub fn unit_perimeter(&self) -> f32 {
+        self.arc[ELLIPSE_TABLE_LEN]
+    }
+
+    /// The offset in the ellipse's own axes.
+    #[inline(always)]
+    fn local(&self, offset: Vector2<f32>) -> Vector2<f32> {
+        let (s, c) = (self.sin_alpha, self.cos_alpha);
+        Vector2::new(c * offset.x - s * offset.y, s * offset.x + c * offset.y)
+    }
+
+    /// The arc length of the unit member at eccentric angle `e` in `[-pi, pi]` (cubic Hermite).
+    #[inline(always)]
+    fn arc_at(&self, e: f32) -> f32 {
+        let u = (e + PI) * (1.0 / STEP_RAD);
+        // Clamped into the table (a NaN angle gives slot 0 and stays NaN through `t`).
+        let k = (u as usize).min(ELLIPSE_TABLE_LEN - 1);
+        let t = u - k as f32;
+        let (Some(&s0), Some(&s1), Some(&d0), Some(&d1)) = (
+            self.arc.get(k),
+            self.arc.get(k + 1),
+            self.rate.get(k),
+            self.rate.get(k + 1),
+        ) else {
+            return f32::NAN;
+        };
+        let (m0, m1) = (d0 * STEP_RAD, d1 * STEP_RAD);
+        let (t2, t3) = (t * t, t * t * t);
+        s0 * (2.0 * t3 - 3.0 * t2 + 1.0)
+            + m0 * (t3 - 2.0 * t2 + t)
+            + s1 * (3.0 * t2 - 2.0 * t3)
+            + m1 * (t3 - t2)
+    }
+}
+
+impl ClosedCurve for EllipseFamily {
+    fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
+        let local = self.local(offset);
+        let e = atan2(local.y, self.aspect * local.x);
+        let share = self.arc_at(e) * (1.0 / self.unit_perimeter());
+        wrap_pi(2.0 * PI * share - PI)
+    }
+
+    fn metres_per_rad(&self, size_m: f32) -> f32 {
+        size_m * self.unit_perimeter() * (1.0 / (2.0 * PI))
+    }
+
+    fn track(
+        &self,
+        offset: Vector2<f32>,
+        size_m: f32,
+        gains: &GvfGains,
+        kinematics: &Kinematics,
+        _speed_mps: f32,
+    ) -> Option<Result<GvfCommand, Degenerate>> {
+        let set = Ellipse::with_rotation(
+            Vector2::zeros(),
+            size_m,
+            size_m * self.aspect,
+            self.sin_alpha,
+            self.cos_alpha,
+        )?;
+        let relative = Kinematics {
+            position: offset,
+            ..*kinematics
+        };
+        let velocity = normalize_bounded(kinematics.velocity);
+        Some(track_with_velocity(&set, gains, &relative, velocity))
+    }
+
+    fn outer_radius_m(&self, size_m: f32) -> f32 {
+        size_m * self.aspect.max(1.0)
+    }
+
+    fn inner_radius_m(&self, size_m: f32) -> f32 {
+        size_m * self.aspect.min(1.0)
+    }
+
+    fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
+        // The arc length wanted, then the eccentric angle by bisection on the (increasing) table and
+        // a few Newton steps on the interpolation itself, so that the phase of the point comes back.
+        let target = (wrap_pi(phase_rad) + PI) * (1.0 / (2.0 * PI)) * self.unit_perimeter();
+        let (mut low, mut high) = (0usize, ELLIPSE_TABLE_LEN);
+        while high - low > 1 {
+            let mid = (low + high) / 2;
+            if self.arc.get(mid).is_some_and(|&s| s <= target) {
+                low = mid;
+            } else {
+                high = mid;
+            }
+        }
+        let mut phi = -PI + (low as f32 + 0.5) * STEP_RAD;
+        for _ in 0..4 {
+            let rate = arc_rate(self.aspect, phi);
+            if rate > 0.0 {
+                phi = (phi - (self.arc_at(phi) - target) / rate).clamp(-PI, PI);
+            }
+        }
+        let (s, c) = sin_cos(phi);
+        let local = Vector2::new(c, self.aspect * s) * size_m;
+        // Back to ENU: the transpose of the rotation.
+        let (sa, ca) = (self.sin_alpha, self.cos_alpha);
+        Vector2::new(ca * local.x + sa * local.y, -sa * local.x + ca * local.y)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gvf::Direction;
+
+    /// The perimeter of the ellipse with semi-axes 1 and `q`, by the midpoint rule in `f64` on 20,000
+    /// steps (exact to about 1e-12 for these aspects).
+    fn perimeter(q: f64) -> f64 {
+        let n = 20_000;
+        let h = core::f64::consts::TAU / f64::from(n);
+        (0..n)
+            .map(|i| {
+                let e = (f64::from(i) + 0.5) * h;
+                (e.sin().powi(2) + q * q * e.cos().powi(2)).sqrt()
+            })
+            .sum::<f64>()
+            * h
+    }
+
+    #[test]
+    fn given_an_ellipse_when_tabulating_then_the_perimeter_is_right() {
+        for q in [0.05f32, 0.25, 0.5, 1.0, 2.0, 7.0] {
+            let family = EllipseFamily::new(q, 0.3).expect("valid");
+            let expected = perimeter(f64::from(q));
+            let rel = (f64::from(family.unit_perimeter()) - expected).abs() / expected;
+            assert!(
+                rel < 3e-5,
+                "q {q}: perimeter {} vs {expected}",
+                family.unit_perimeter()
+            );
+        }
+        assert!(EllipseFamily::new(1.0, 0.0).is_some());
+        assert!(EllipseFamily::new(0.01, 0.0).is_none());
+        assert!(EllipseFamily::new(0.5, f32::NAN).is_none());
+        assert!(EllipseFamily::new(f32::NAN, 0.0).is_none());
+    }
+
+    #[test]
+    fn given_a_circle_as_an_ellipse_when_taking_phases_then_they_are_polar_angles() {
+        let family = EllipseFamily::new(1.0, 0.7).expect("valid");
+        for i in -15..=16 {
+            let angle = i as f32 * PI / 16.0;
+            let (s, c) = sin_cos(angle);
+            let phase = family.phase_rad(Vector2::new(c, s) * 50.0);
+            // The ellipse's axes are the ENU axes turned clockwise by alpha: angles grow by alpha.
+            assert!(
+                wrap_pi(phase - angle - 0.7).abs() < 2e-5,
+                "angle {angle}: phase {phase}"
+            );
+        }
+    }
+
+    #[test]
+    fn given_an_ellipse_when_walking_its_perimeter_then_the_phase_advances_uniformly() {
+        // Walk the member of size 160 (b = 80) in tiny straight steps; the phase must follow the
+        // distance travelled at 2 pi / perimeter per metre.
+        let family = EllipseFamily::new(0.5, -0.4).expect("valid");
+        let size = 160.0f32;
+        let perimeter = f64::from(family.unit_perimeter() * size);
+        let steps = 20_000;
+        let mut travelled = 0.0f64;
+        let start = family.point_m(-3.0, size);
+        let mut previous = start;
+        let mut worst = 0.0f64;
+        for i in 1..=steps {
+            let phase = -3.0 + 6.0 * i as f32 / steps as f32;
+            let point = family.point_m(phase, size);
+            travelled += f64::from((point - previous).norm());
+            previous = point;
+            let expected = travelled / perimeter * 2.0 * core::f64::consts::PI;
+            let got = f64::from(family.phase_rad(point) - family.phase_rad(start));
+            worst = worst.max((got - expected).abs());
+        }
+        assert!(worst < 2e-4, "phase against distance off by {worst} rad");
+    }
+
+    #[test]
+    fn given_a_point_of_a_member_when_taking_its_phase_then_the_point_comes_back() {
+        let family = EllipseFamily::new(0.5, 1.1).expect("valid");
+        for i in -31..=32 {
+            let phase = i as f32 * PI / 32.0;
+            let point = family.point_m(phase, 160.0);
+            let back = family.phase_rad(point);
+            assert!(
+                wrap_pi(back - phase).abs() < 1e-4,
+                "phase {phase}: back {back}"
+            );
+            // On the member: the level set of the member of size 160 is zero there.
+            let set = Ellipse::new(Vector2::zeros(), 160.0, 80.0, 1.1).expect("valid");
+            let phi = crate::level_set::LevelSet::evaluate(&set, point).phi;
+            assert!(phi.abs() < 1e-4, "phase {phase}: phi {phi}");
+        }
+        assert!((family.outer_radius_m(160.0) - 160.0).abs() < 1e-4);
+        assert!((family.inner_radius_m(160.0) - 80.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn given_an_ellipse_when_tracking_then_it_is_the_level_set_law() {
+        let family = EllipseFamily::new(0.5, 0.3).expect("valid");
+        let gains = GvfGains {
+            ke: 1.0,
+            kn_per_s: 1.0,
+            direction: Direction::Clockwise,
+            roll_max_rad: 0.7,
+        };
+        let centre = Vector2::new(30.0, -40.0);
+        let kinematics = Kinematics {
+            position: centre + Vector2::new(120.0, 60.0),
+            velocity: Vector2::new(3.0, -12.0),
+            pitch_rad: 0.0,
+        };
+        let set = Ellipse::new(centre, 160.0, 80.0, 0.3).expect("valid");
+        let expected = crate::gvf::track(&set, &gains, &kinematics).expect("regular");
+        let got = family
+            .track(
+                kinematics.position - centre,
+                160.0,
+                &gains,
+                &kinematics,
+                0.0,
+            )
+            .expect("flyable")
+            .expect("regular");
+        assert!(
+            (got.roll_setpoint_rad - expected.roll_setpoint_rad).abs() < 1e-5
+                && (got.error - expected.error).abs() < 1e-5,
+            "{got:?} vs {expected:?}"
+        );
+        assert!(
+            family
+                .track(Vector2::zeros(), 0.5, &gains, &kinematics, 0.0)
+                .is_none()
+        );
+    }
+}
