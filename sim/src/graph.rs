@@ -105,8 +105,12 @@ pub struct Analysis {
     pub eigenvalues: Vec<f64>,
     /// Smallest eigenvalue of `B^T B` (0 with a cycle).
     pub lambda_min: f64,
-    /// Linearised convergence rate of the slowest error mode, `k v lambda_min / r^2` `[1/s]`.
+    /// Linearised convergence rate of the slowest error mode, `k v lambda_min / (r L)` with `L`
+    /// the nominal member's length per radian of phase (`r` for a circle: `k v lambda_min / r^2`)
+    /// `[1/s]`.
     pub predicted_rate_per_s: f64,
+    /// `L`: the nominal member's length per radian of phase `[m/rad]`.
+    pub metres_per_rad: f64,
     /// Number of neighbours of each aircraft `|N_i|`.
     pub neighbor_counts: Vec<usize>,
     /// `max |N_i|`.
@@ -147,18 +151,37 @@ impl Analysis {
         } else {
             String::new()
         };
+        let circle = (self.metres_per_rad - radius_m).abs() <= 1e-6 * radius_m;
+        let (disc_label, inner_label) = if circle {
+            ("confinement disc r + pi k N", "r - pi k N")
+        } else {
+            (
+                "confinement disc (the member of size r + pi k N)",
+                "smallest distance of the member of size r - pi k N",
+            )
+        };
+        let rate_formula = if circle {
+            format!(
+                "k v lambda_min / r^2 = {gain_k} * {airspeed_mps} * {:.4} / {radius_m}^2",
+                self.lambda_min
+            )
+        } else {
+            format!(
+                "k v lambda_min / (r L), L = {:.2} m of perimeter per radian of phase, = {gain_k} * {airspeed_mps} * {:.4} / ({radius_m} * {:.2})",
+                self.metres_per_rad, self.lambda_min, self.metres_per_rad
+            )
+        };
         format!(
             "aircraft {}, edges {}, components {}\n\
              cycles: {cycle_line}\n\
              eigenvalues of B^T B: [{}]\n\
-             predicted rate k v lambda_min / r^2 = {gain_k} * {airspeed_mps} * {:.4} / {radius_m}^2 = {:.5} 1/s{tau}\n\
+             predicted rate {rate_formula} = {:.5} 1/s{tau}\n\
              neighbours per aircraft: {:?}, max {}\n\
-             confinement disc r + pi k N = {:.1} m; r - pi k N = {:.1} m {}",
+             {disc_label} = {:.1} m; {inner_label} = {:.1} m {}",
             self.aircraft,
             self.edges,
             self.components,
             eig.join(", "),
-            self.lambda_min,
             self.predicted_rate_per_s,
             self.neighbor_counts,
             self.max_neighbors,
@@ -519,6 +542,7 @@ impl Formation {
             eigenvalues,
             lambda_min,
             predicted_rate_per_s: gain_k * airspeed_mps * lambda_min / (radius_m * length_m),
+            metres_per_rad: length_m,
             neighbor_counts,
             max_neighbors,
             confinement_radius_m: track.outer_radius_m(radius_m + margin),

@@ -213,7 +213,7 @@ fn check(
     let is_json = Path::new(file)
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("json"));
-    let (formation, r, k, v) = if is_json {
+    let (formation, r, k, v, track) = if is_json {
         let text = std::fs::read_to_string(file).with_context(|| format!("cannot read {file}"))?;
         let parsed = Formation::from_upstream_json(&text).with_context(|| file.to_string())?;
         let r = radius.or(parsed.radius_m).unwrap_or(80.0);
@@ -228,7 +228,13 @@ fn check(
         .with_context(|| file.to_string())?;
         within("gain", k, limits::GAIN_K.0, limits::GAIN_K.1, "m/rad")
             .with_context(|| file.to_string())?;
-        (parsed.formation, r, k, airspeed.unwrap_or(13.0))
+        (
+            parsed.formation,
+            r,
+            k,
+            airspeed.unwrap_or(13.0),
+            Track::circles([0.0, 0.0]),
+        )
     } else {
         let s = load(file)?;
         let (r, k, v) = (
@@ -236,9 +242,10 @@ fn check(
             gain.unwrap_or(s.spec.gains.k),
             airspeed.unwrap_or(s.spec.aircraft.airspeed_mps),
         );
-        (s.formation, r, k, v)
+        let track = s.track();
+        (s.formation, r, k, v, track)
     };
-    let analysis = formation.analyse(&Track::circles([0.0, 0.0]), r, k, v);
+    let analysis = formation.analyse(&track, r, k, v);
     println!(
         "formation {file} (ids {:?}), r = {r} m, k = {k}, v = {v} m/s",
         formation.ids

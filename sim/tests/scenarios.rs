@@ -273,6 +273,17 @@ fn the_check_command_fails_on_a_cycle_and_passes_the_paper() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{text}");
     assert!(text.contains("0.02031"), "{text}");
+    // On ellipses the prediction uses the perimeter per radian of phase (160 m x 80 m: 123.36 m).
+    let out = std::process::Command::new(exe)
+        .args(["check", &format!("{dir}ellipse_spread.toml")])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{text}");
+    assert!(
+        text.contains("L = 123.36 m") && text.contains("0.00659 1/s") && text.contains("= 48.6 m"),
+        "{text}"
+    );
 }
 
 #[test]
