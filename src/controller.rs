@@ -17,6 +17,8 @@ use crate::gvf::{
 };
 use crate::level_set::{Ellipse, MIN_AXIS_M, inverse_square};
 use crate::math::{all_finite, checked_div};
+use crate::versioned::versioned;
+pub use crate::versioned::{Versioned, check_size};
 
 /// Largest nominal radius accepted `[m]`.
 pub const MAX_RADIUS_M: f32 = 10_000.0;
@@ -39,61 +41,6 @@ pub const MAX_PITCH_RAD: f32 = core::f32::consts::FRAC_PI_2;
 /// Marks an initialised [`State`] (`"GVFD"`).
 const STATE_MAGIC: u32 = 0x4756_4644;
 
-/// A struct that C allocates and the library tells apart by its size: the first field, `struct_size`,
-/// holds `sizeof` the struct as the caller's header declares it. The library accepts exactly the sizes
-/// it knows (today one per struct) and refuses any other ([`Error::StructSize`]): a struct nobody
-/// initialised, one laid out positionally against another version, or one from a newer header. A
-/// later version appends fields and keeps accepting the sizes it replaced, filling the new fields
-/// with defaults that give the old behaviour.
-pub trait Versioned {
-    /// The size of this version of the struct `[bytes]`.
-    const STRUCT_SIZE: u32;
-    /// The size the caller stored `[bytes]`.
-    fn struct_size(&self) -> u32;
-    /// `Ok` when the stored size is this version's.
-    #[inline(always)]
-    fn check_struct_size(&self) -> Result<(), Error> {
-        check_size(self.struct_size(), Self::STRUCT_SIZE)
-    }
-    /// The size stored at `ptr`, read alone (the rest may not be initialised yet: an output) `[bytes]`.
-    ///
-    /// # Safety
-    /// `ptr` is non-NULL, aligned and points to memory readable for a `Self`.
-    #[allow(unsafe_code)]
-    unsafe fn stored_size(ptr: *const Self) -> u32;
-}
-
-/// `Ok` when `stored` is `known`, else [`Error::StructSize`].
-#[inline(always)]
-pub fn check_size(stored: u32, known: u32) -> Result<(), Error> {
-    if stored == known {
-        Ok(())
-    } else {
-        Err(Error::StructSize)
-    }
-}
-
-/// Implements [`Versioned`] for structs whose first field is `struct_size: u32`.
-macro_rules! versioned {
-    ($($name:ty),* $(,)?) => {
-        $(
-            impl Versioned for $name {
-                const STRUCT_SIZE: u32 = core::mem::size_of::<$name>() as u32;
-                #[inline(always)]
-                fn struct_size(&self) -> u32 {
-                    self.struct_size
-                }
-                #[allow(unsafe_code)]
-                #[inline(always)]
-                unsafe fn stored_size(ptr: *const Self) -> u32 {
-                    // SAFETY: forwarded from the caller; only the first field is read.
-                    unsafe { core::ptr::addr_of!((*ptr).struct_size).read() }
-                }
-            }
-        )*
-    };
-}
-
 versioned!(
     Config,
     GvfParams,
@@ -101,7 +48,6 @@ versioned!(
     GvfOutput,
     TickInput,
     TickOutput,
-    NeighborInfo,
 );
 
 /// Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).
@@ -634,24 +580,32 @@ impl State {
     /// [`State::new`] for the members of `curve` (of nominal size `config.radius_m`): the phase
     /// prediction is set for it. Every later call that takes a curve must be given the same one.
     pub fn new_on<C: ClosedCurve>(curve: &C, own_id: u8, config: &Config) -> Result<Self, Error> {
-        if own_id == 0 {
-            return Err(Error::InvalidId);
-        }
-        config.validate()?;
-        Ok(State {
-            magic: STATE_MAGIC,
-            own_id,
+        let mut state = State {
+            magic: 0,
+            own_id: 0,
             reserved: [0; 3],
-            config: *config,
-            phase_rate_per_mps: config.phase_rate_per_mps(curve),
+            config: Config::default(),
+            phase_rate_per_mps: 0.0,
             table: NeighborTable::default(),
-        })
+        };
+        state.reset_on(curve, own_id, config)?;
+        Ok(state)
     }
 
     /// Makes `self` (whatever it held: C memory starts as anything) the state of [`State::new`], in
     /// place: no state-sized copy (on the flight processor that copy is a `memcpy` call the library
     /// would otherwise link for this alone). On an error `self` is left as it was.
     pub fn reset(&mut self, own_id: u8, config: &Config) -> Result<(), Error> {
+        self.reset_on(&CircleFamily, own_id, config)
+    }
+
+    /// [`State::reset`] for the members of `curve`, as [`State::new_on`].
+    pub fn reset_on<C: ClosedCurve>(
+        &mut self,
+        curve: &C,
+        own_id: u8,
+        config: &Config,
+    ) -> Result<(), Error> {
         if own_id == 0 {
             return Err(Error::InvalidId);
         }
@@ -660,7 +614,7 @@ impl State {
         self.own_id = own_id;
         self.reserved = [0; 3];
         self.config = *config;
-        self.phase_rate_per_mps = config.phase_rate_per_mps(&CircleFamily);
+        self.phase_rate_per_mps = config.phase_rate_per_mps(curve);
         self.table.clear();
         Ok(())
     }

@@ -16,6 +16,7 @@
 use crate::curve::{ClosedCurve, confinement_holds};
 use crate::error::Error;
 use crate::math::wrap_pi;
+use crate::versioned::{Versioned, versioned};
 
 /// Capacity of the neighbour table (the header's `GVF_DCF_MAX_NEIGHBORS`).
 pub const MAX_NEIGHBORS: usize = 8;
@@ -59,14 +60,13 @@ pub struct NeighborInfo {
     pub age_ms: u32,
 }
 
-/// The size of this version of [`NeighborInfo`] `[bytes]`.
-const NEIGHBOR_INFO_SIZE: u32 = core::mem::size_of::<NeighborInfo>() as u32;
+versioned!(NeighborInfo);
 
 impl Default for NeighborInfo {
     /// No neighbour: id 0, no phase.
     fn default() -> Self {
         NeighborInfo {
-            struct_size: NEIGHBOR_INFO_SIZE,
+            struct_size: NeighborInfo::STRUCT_SIZE,
             id: 0,
             has_phase: 0,
             reserved: [0; 2],
@@ -197,7 +197,7 @@ impl NeighborTable {
             return Err(Error::OutOfRange);
         }
         Ok(NeighborInfo {
-            struct_size: NEIGHBOR_INFO_SIZE,
+            struct_size: NeighborInfo::STRUCT_SIZE,
             id: slot.id,
             has_phase: u8::from(slot.has_phase != 0),
             reserved: [0; 2],

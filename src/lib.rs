@@ -22,6 +22,7 @@ pub mod formation;
 pub mod gvf;
 pub mod level_set;
 pub mod math;
+pub mod versioned;
 
 pub use controller::{
     Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Tracked, Vehicle,

@@ -14,3 +14,10 @@ void dcf_model_advance_extern(dcf_model_aircraft *ac, const dcf_model_params *p,
 }
 
 double dcf_model_roll_alpha_extern(double roll_tau_s, double dt_s) { return dcf_model_roll_alpha(roll_tau_s, dt_s); }
+
+void dcf_model_ground_velocity_extern(const dcf_model_aircraft *ac, const dcf_model_params *p, double *east_mps,
+                                      double *north_mps) {
+  dcf_model_ground_velocity(ac, p, east_mps, north_mps);
+}
+
+double dcf_model_heading_rad_extern(const dcf_model_aircraft *ac) { return dcf_model_heading_rad(ac); }

@@ -357,7 +357,7 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     let confinement_per_aircraft_m: Vec<f64> = formation
         .neighbor_counts
         .iter()
-        .map(|c| track.outer_radius_m(r + core::f64::consts::PI * k * *c as f64))
+        .map(|&c| track.confinement_radius_m(r, k, c))
         .collect();
     let max_distance_per_aircraft_m = (0..n)
         .map(|a| {

@@ -528,7 +528,6 @@ impl Formation {
         let lambda_min = eigenvalues.first().copied().unwrap_or(0.0);
         let neighbor_counts = self.neighbor_counts();
         let max_neighbors = neighbor_counts.iter().copied().max().unwrap_or(0);
-        let margin = core::f64::consts::PI * gain_k * max_neighbors as f64;
         // The phase rate is v / L(r + u) with L the length per radian of phase; linearised about
         // u = 0 for scaled copies (L(r) proportional to r) the correction changes it by
         // -v u / (r L(r)): the paper's k v lambda / r^2 on a circle.
@@ -545,8 +544,8 @@ impl Formation {
             metres_per_rad: length_m,
             neighbor_counts,
             max_neighbors,
-            confinement_radius_m: track.outer_radius_m(radius_m + margin),
-            inner_radius_m: track.inner_radius_m(radius_m - margin),
+            confinement_radius_m: track.confinement_radius_m(radius_m, gain_k, max_neighbors),
+            inner_radius_m: track.confinement_inner_m(radius_m, gain_k, max_neighbors),
             confinement_ok: track.confinement_holds(radius_m, gain_k, max_neighbors),
         }
     }

@@ -12,6 +12,7 @@ pub struct Body {
     pub east_m: f64,
     /// Position north `[m]`.
     pub north_m: f64,
+    /// Sine and cosine of the heading (clockwise from north), advanced by the C model.
     sin_heading: f64,
     cos_heading: f64,
     /// Roll, positive right wing down `[rad]`.
@@ -40,6 +41,13 @@ unsafe extern "C" {
     fn dcf_model_start_extern(ac: *mut Body, east_m: f64, north_m: f64, heading_rad: f64);
     fn dcf_model_advance_extern(ac: *mut Body, p: *const Params, roll_setpoint_rad: f64);
     fn dcf_model_roll_alpha_extern(roll_tau_s: f64, dt_s: f64) -> f64;
+    fn dcf_model_ground_velocity_extern(
+        ac: *const Body,
+        p: *const Params,
+        east_mps: *mut f64,
+        north_mps: *mut f64,
+    );
+    fn dcf_model_heading_rad_extern(ac: *const Body) -> f64;
 }
 
 /// The share of the roll error a lag of time constant `roll_tau_s` closes in `dt_s` (1 without lag).
@@ -59,15 +67,17 @@ impl Body {
 
     /// Heading, clockwise from north `[rad]`.
     pub fn heading_rad(&self) -> f64 {
-        self.sin_heading.atan2(self.cos_heading)
+        // SAFETY: `self` is a valid `dcf_model_aircraft` (same `repr(C)` layout).
+        unsafe { dcf_model_heading_rad_extern(self) }
     }
 
     /// The true ground velocity east and north `[m/s]`.
     pub fn ground_velocity_mps(&self, p: &Params) -> [f64; 2] {
-        [
-            p.airspeed_mps * self.sin_heading + p.wind_east_mps,
-            p.airspeed_mps * self.cos_heading + p.wind_north_mps,
-        ]
+        let mut velocity = [0.0; 2];
+        let [east, north] = &mut velocity;
+        // SAFETY: valid values of the header's `repr(C)` types; the outputs are two distinct doubles.
+        unsafe { dcf_model_ground_velocity_extern(self, p, east, north) };
+        velocity
     }
 
     /// One step of `p.dt_s` towards the roll set point.

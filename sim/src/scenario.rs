@@ -482,7 +482,7 @@ pub struct Scenario {
 
 impl Scenario {
     /// The curves the formation flies, about the circle's centre: circles, or the ellipses of
-    /// `[ellipse]` (checked by [`Scenario::validate`]; an aspect out of range falls back to circles).
+    /// `[ellipse]` (whose values [`Scenario::validate`] has checked with the same constructor).
     pub fn track(&self) -> Track {
         let center_m = self.spec.circle.center_m;
         match &self.spec.ellipse {
@@ -555,11 +555,9 @@ impl Scenario {
         let n = self.formation.ids.len();
         if let Some(e) = &s.ellipse {
             let aspect = e.b_m / s.circle.radius_m;
-            let (lo, hi) = (
-                f64::from(gvf_dcf::curve::MIN_ASPECT),
-                f64::from(gvf_dcf::curve::MAX_ASPECT),
-            );
-            if !(e.alpha_deg.is_finite() && aspect.is_finite() && (lo..=hi).contains(&aspect)) {
+            let (lo, hi) = (gvf_dcf::curve::MIN_ASPECT, gvf_dcf::curve::MAX_ASPECT);
+            // The library's own check (EllipseFamily::new), so the file means what the aircraft flies.
+            if Track::ellipses(s.circle.center_m, aspect, e.alpha_deg.to_radians()).is_none() {
                 bail!(
                     "`ellipse`: b_m / circle.radius_m = {aspect} and alpha_deg = {}: expected an aspect from {lo} to {hi} and a finite angle",
                     e.alpha_deg
@@ -682,8 +680,7 @@ impl Scenario {
         }
         let n_max = counts.iter().copied().max().unwrap_or(0);
         let track = self.track();
-        let inner = track
-            .inner_radius_m(s.circle.radius_m - core::f64::consts::PI * s.gains.k * n_max as f64);
+        let inner = track.confinement_inner_m(s.circle.radius_m, s.gains.k, n_max);
         if !track.confinement_holds(s.circle.radius_m, s.gains.k, n_max) {
             bail!(
                 "`gains.k`: r - pi k max|N_i| = {} - pi * {} * {n_max} = {inner:.1} m; the paper needs it positive and the library at least 1 m: expected k below {:.3}",

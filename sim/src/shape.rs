@@ -157,14 +157,26 @@ impl Track {
         f64::from(self.curve.metres_per_rad(size_m as f32))
     }
 
-    /// The largest distance from the centre of the member of size `size_m` `[m]`.
-    pub fn outer_radius_m(&self, size_m: f64) -> f64 {
-        f64::from(self.curve.outer_radius_m(size_m as f32))
+    /// The library's confinement disc for `neighbors` neighbours: the outer radius of the largest
+    /// member the formation can command `[m]`.
+    pub fn confinement_radius_m(&self, size_m: f64, gain_k: f64, neighbors: usize) -> f64 {
+        f64::from(curve::confinement_radius_m(
+            &self.curve,
+            size_m as f32,
+            gain_k as f32,
+            neighbors,
+        ))
     }
 
-    /// The smallest distance from the centre of the member of size `size_m` `[m]`.
-    pub fn inner_radius_m(&self, size_m: f64) -> f64 {
-        f64::from(self.curve.inner_radius_m(size_m as f32))
+    /// The smallest distance from the centre of the smallest member the formation can command for
+    /// `neighbors` neighbours `[m]`.
+    pub fn confinement_inner_m(&self, size_m: f64, gain_k: f64, neighbors: usize) -> f64 {
+        f64::from(curve::confinement_inner_m(
+            &self.curve,
+            size_m as f32,
+            gain_k as f32,
+            neighbors,
+        ))
     }
 
     /// The library's confinement condition for `neighbors` neighbours.

@@ -76,6 +76,18 @@ pub fn confinement_margin_m(gain_k: f32, neighbors: usize) -> f32 {
     PI * gain_k * neighbors as f32
 }
 
+/// The smallest distance from the centre of the smallest member the formation can command for `N`
+/// neighbours, `inner(r - pi k N)` `[m]` (a circle: `r - pi k N`).
+#[inline]
+pub fn confinement_inner_m<C: ClosedCurve>(
+    curve: &C,
+    size_m: f32,
+    gain_k: f32,
+    neighbors: usize,
+) -> f32 {
+    curve.inner_radius_m(size_m - confinement_margin_m(gain_k, neighbors))
+}
+
 /// `true` when `N` neighbours keep the smallest member the formation can command flyable:
 /// `inner(r - pi k N) >= 1 m` (a circle: the paper's `r - pi k N > 0`, tightened to the smallest circle
 /// the tracker accepts, [`MIN_AXIS_M`]).
@@ -86,7 +98,7 @@ pub fn confinement_holds<C: ClosedCurve>(
     gain_k: f32,
     neighbors: usize,
 ) -> bool {
-    curve.inner_radius_m(size_m - confinement_margin_m(gain_k, neighbors)) >= MIN_AXIS_M
+    confinement_inner_m(curve, size_m, gain_k, neighbors) >= MIN_AXIS_M
 }
 
 /// The radius of the confinement disc about the centre for `N` neighbours: the outer radius of the
