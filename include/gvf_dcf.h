@@ -36,6 +36,24 @@
 // Largest magnitude of a ground-velocity component accepted `[m/s]`.
 #define GVF_DCF_MAX_SPEED_MPS 1000.0
 
+// The shape value of a [`crate::State`] flying circles (`gvf_dcf_init`, `gvf_dcf_set_circle`).
+#define GVF_DCF_SHAPE_CIRCLE 0
+
+// The shape value of a [`crate::State`] flying ellipses (`gvf_dcf_set_ellipse`).
+#define GVF_DCF_SHAPE_ELLIPSE 1
+
+// Intervals of the arc-length table over a full turn of the eccentric angle.
+#define GVF_DCF_ELLIPSE_TABLE_LEN 64
+
+// Nodes of the arc-length table: one more than its intervals.
+#define GVF_DCF_ELLIPSE_TABLE_NODES 65
+
+// Smallest aspect `b / a` accepted.
+#define GVF_DCF_MIN_ASPECT 0.05
+
+// Largest aspect `b / a` accepted.
+#define GVF_DCF_MAX_ASPECT 20.0
+
 // Capacity of the neighbour table (the header's `GVF_DCF_MAX_NEIGHBORS`).
 #define GVF_DCF_MAX_NEIGHBORS 8
 
@@ -230,6 +248,21 @@ typedef struct gvf_dcf_neighbor_table {
   struct gvf_dcf_neighbor slots[GVF_DCF_MAX_NEIGHBORS];
 } gvf_dcf_neighbor_table;
 
+// The family of ellipses. Plain data so that C can hold it inside a `gvf_dcf_state` (set by
+// `gvf_dcf_set_ellipse`); use the functions, not the fields.
+typedef struct gvf_dcf_ellipse_family {
+  // `b / a`.
+  float aspect;
+  // `sin(alpha)` of the clockwise rotation.
+  float sin_alpha;
+  // `cos(alpha)` of the clockwise rotation.
+  float cos_alpha;
+  // Arc length of the unit member from the eccentric angle `-pi` to each node `[m per m of a]`.
+  float arc[GVF_DCF_ELLIPSE_TABLE_NODES];
+  // `ds / dE` at each node `[m per m of a, per rad]`.
+  float rate[GVF_DCF_ELLIPSE_TABLE_NODES];
+} gvf_dcf_ellipse_family;
+
 // The formation controller's state, owned by the caller (one per aircraft).
 typedef struct gvf_dcf_state {
   // Set by `gvf_dcf_init`; anything else means uninitialised.
@@ -245,6 +278,13 @@ typedef struct gvf_dcf_state {
   float phase_rate_per_mps;
   // The neighbour table.
   struct gvf_dcf_neighbor_table table;
+  // The family of curves flown: `GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE` (set by
+  // `gvf_dcf_set_circle` and `gvf_dcf_set_ellipse`; `config.radius_m` is the nominal member's
+  // size: the radius, or the ellipse's semi-axis `a`).
+  uint32_t shape;
+  // The ellipses' aspect, rotation and arc-length table when `shape` is
+  // `GVF_DCF_SHAPE_ELLIPSE`, every field 0 otherwise.
+  struct gvf_dcf_ellipse_family ellipse;
 } gvf_dcf_state;
 
 // Success; outputs were written.
@@ -273,7 +313,9 @@ typedef struct gvf_dcf_state {
 // are registered). Nothing was changed.
 #define GVF_DCF_STATUS_TABLE_FULL 7
 
-// The change would break the confinement condition `r - pi k N >= 1 m`. Nothing was changed.
+// The change would break the confinement condition: the smallest member the formation can command
+// must stay flyable, `inner(r - pi k N) >= 1 m` (a circle: `r - pi k N >= 1 m`; an ellipse:
+// `min(1, b/a) (a - pi k N) >= 1 m`). Nothing was changed.
 #define GVF_DCF_STATUS_CONFINEMENT 8
 
 // A phase arrived from an aircraft that is not in the neighbour table; it was ignored.
@@ -294,6 +336,11 @@ typedef struct gvf_dcf_state {
 // `gvf_dcf_*_init` or `_default` function, or `{ .struct_size = sizeof(struct ...) }`), or it comes
 // from another version of the header. Nothing was changed.
 #define GVF_DCF_STATUS_STRUCT_SIZE 13
+
+// The call is for the other shape: `gvf_dcf_step` on a state flying ellipses, or
+// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`).
+// Nothing was written.
+#define GVF_DCF_STATUS_SHAPE_MISMATCH 14
 
 #ifdef __cplusplus
 extern "C" {
@@ -373,6 +420,52 @@ gvf_dcf_status gvf_dcf_set_config(struct gvf_dcf_state *state,
 gvf_dcf_status gvf_dcf_get_config(const struct gvf_dcf_state *state,
                                   struct gvf_dcf_config *config_out);
 
+// Makes the state fly circles of nominal radius `radius_m` (`gvf_dcf_step`), keeping the neighbours
+// and every other setting (the state of `gvf_dcf_init` flies circles already). Refused, and nothing
+// changed: `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG` (outside `[1, 10000]`),
+// `GVF_DCF_STATUS_CONFINEMENT` (`r - pi k N >= 1 m` for the registered neighbours).
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_set_circle(struct gvf_dcf_state *state,
+                                  float radius_m);
+
+// Makes the state fly ellipses (`gvf_dcf_step_ellipse`): the nominal one has semi-axes `a_m` (along
+// east before the rotation) and `b_m`, turned clockwise by `alpha_rad` (radians, as Paparazzi's GVF
+// ellipse `gvf_ellipse_wp`); the formation scales it (`a + u`, `(b / a)(a + u)`). The aspect and
+// rotation are tabulated here, once (an arc-length table of `GVF_DCF_ELLIPSE_TABLE_LEN` steps in
+// the state); `config.radius_m` becomes `a_m`, the neighbours and every other setting stay.
+// Refused, and nothing changed: `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG`
+// (a semi-axis outside `[1, 10000]`, or `b / a` outside `[GVF_DCF_MIN_ASPECT,
+// GVF_DCF_MAX_ASPECT]`), `GVF_DCF_STATUS_CONFINEMENT` (`min(1, b/a)(a - pi k N) >= 1 m` for the
+// registered neighbours).
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_set_ellipse(struct gvf_dcf_state *state,
+                                   float a_m,
+                                   float b_m,
+                                   float alpha_rad);
+
+// Writes the state's shape (`GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE`) to `shape_out`.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `shape_out` is NULL or writable.
+gvf_dcf_status gvf_dcf_get_shape(const struct gvf_dcf_state *state,
+                                 uint32_t *shape_out);
+
+// Writes the radius of the confinement disc about the centre for `neighbors` neighbours on the
+// state's shape and configuration to `radius_out` `[m]`: the largest distance from the centre of
+// the largest member the formation can command, `outer(r + pi k N)` (a circle: `r + pi k N`; an
+// ellipse: `max(1, b/a)(a + pi k N)`). No commanded member ever leaves it.
+// `GVF_DCF_STATUS_OUT_OF_RANGE` for `neighbors > GVF_DCF_MAX_NEIGHBORS`.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `radius_out` is NULL or writable.
+gvf_dcf_status gvf_dcf_get_confinement_radius(const struct gvf_dcf_state *state,
+                                              uint32_t neighbors,
+                                              float *radius_out);
+
 // Registers neighbour `neighbor_id` with desired angle `sigma_rad` (wrapped into (-pi, pi]), or updates
 // the angle of one already registered. Refusals: `GVF_DCF_STATUS_INVALID_ID` (0 or the own id),
 // `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_TABLE_FULL`, `GVF_DCF_STATUS_CONFINEMENT`.
@@ -430,10 +523,11 @@ gvf_dcf_status gvf_dcf_get_neighbor(const struct gvf_dcf_state *state,
                                     uint32_t now_ms,
                                     struct gvf_dcf_neighbor_info *info_out);
 
-// One navigation tick: the formation step on the aircraft's phase about the centre, then the GVF
-// tracker on the commanded circle. Writes `output_out` and returns `GVF_DCF_STATUS_OK`, or
-// `GVF_DCF_STATUS_DEGENERATE` with the safe command (wings level) at the centre or without ground
-// speed. Any other status writes nothing: keep the previous command.
+// One navigation tick of a state flying circles: the formation step on the aircraft's phase about
+// the centre, then the GVF tracker on the commanded circle. Writes `output_out` and returns
+// `GVF_DCF_STATUS_OK`, or `GVF_DCF_STATUS_DEGENERATE` with the safe command (wings level) at the
+// centre or without ground speed. Any other status writes nothing: keep the previous command
+// (`GVF_DCF_STATUS_SHAPE_MISMATCH`: the state flies ellipses, call `gvf_dcf_step_ellipse`).
 //
 // # Safety
 // `state` and `input` are NULL or point to readable values; `output_out` is NULL or points to a
@@ -441,6 +535,17 @@ gvf_dcf_status gvf_dcf_get_neighbor(const struct gvf_dcf_state *state,
 gvf_dcf_status gvf_dcf_step(const struct gvf_dcf_state *state,
                             const struct gvf_dcf_tick_input *input,
                             struct gvf_dcf_tick_output *output_out);
+
+// One navigation tick of a state flying ellipses (`gvf_dcf_set_ellipse`): `gvf_dcf_step` on the
+// commanded ellipse, the phase being the share of its perimeter (it advances uniformly at constant
+// speed; scaled ellipses share it). `radius_command_m` is the commanded semi-axis `a + u` (the
+// other is `(b / a) (a + u)`). `GVF_DCF_STATUS_SHAPE_MISMATCH` on a state flying circles.
+//
+// # Safety
+// As `gvf_dcf_step`.
+gvf_dcf_status gvf_dcf_step_ellipse(const struct gvf_dcf_state *state,
+                                    const struct gvf_dcf_tick_input *input,
+                                    struct gvf_dcf_tick_output *output_out);
 
 // A plain GVF circle of `radius_m` around (`center_east_m`, `center_north_m`), for standby orbits.
 // Writes `output_out` and returns `GVF_DCF_STATUS_OK` or `GVF_DCF_STATUS_DEGENERATE` (safe command).
@@ -477,8 +582,9 @@ gvf_dcf_status gvf_dcf_velocity_from_course(float speed_mps,
                                             float *east_out,
                                             float *north_out);
 
-// Writes the radius of the confinement disc `r + pi k N` for `neighbors` neighbours under `config` to
-// `radius_out` `[m]`: no aircraft's radius command ever leaves it.
+// Writes the radius of the confinement disc `r + pi k N` of a circle formation for `neighbors`
+// neighbours under `config` to `radius_out` `[m]`: no aircraft's radius command ever leaves it
+// (`gvf_dcf_get_confinement_radius` gives it for a state's shape).
 //
 // # Safety
 // `config` is NULL or readable; `radius_out` is NULL or writable.

@@ -6,7 +6,10 @@
 
 use nalgebra::Vector2;
 
-use crate::curve::{CircleFamily, ClosedCurve, confinement_holds, confinement_margin_m};
+use crate::curve::{
+    CircleFamily, ClosedCurve, EllipseFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape,
+    confinement_holds, confinement_margin_m, confinement_radius_m,
+};
 use crate::error::Error;
 use crate::formation::{
     FormationParams, MAX_NEIGHBORS, NeighborInfo, NeighborTable, formation_step_into,
@@ -568,18 +571,36 @@ pub struct State {
     phase_rate_per_mps: f32,
     /// The neighbour table.
     table: NeighborTable,
+    /// The family of curves flown: `GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE` (set by
+    /// `gvf_dcf_set_circle` and `gvf_dcf_set_ellipse`; `config.radius_m` is the nominal member's
+    /// size: the radius, or the ellipse's semi-axis `a`).
+    shape: u32,
+    /// The ellipses' aspect, rotation and arc-length table when `shape` is
+    /// `GVF_DCF_SHAPE_ELLIPSE`, every field 0 otherwise.
+    ellipse: EllipseFamily,
+}
+
+/// The [`Shape`] a state's `shape` and `ellipse` fields hold (free, so that it borrows those two
+/// fields only, beside a mutable borrow of the table).
+#[inline(always)]
+fn shape_of(shape: u32, ellipse: &EllipseFamily) -> Shape<'_> {
+    if shape == SHAPE_ELLIPSE {
+        Shape::Ellipse(ellipse)
+    } else {
+        Shape::Circle
+    }
 }
 
 impl State {
     /// A state for aircraft `own_id` (not 0) with a validated `config` and an empty table, flying
     /// circles.
     pub fn new(own_id: u8, config: &Config) -> Result<Self, Error> {
-        State::new_on(&CircleFamily, own_id, config)
+        State::new_on(Shape::Circle, own_id, config)
     }
 
-    /// [`State::new`] for the members of `curve` (of nominal size `config.radius_m`): the phase
-    /// prediction is set for it. Every later call that takes a curve must be given the same one.
-    pub fn new_on<C: ClosedCurve>(curve: &C, own_id: u8, config: &Config) -> Result<Self, Error> {
+    /// [`State::new`] flying the members of `shape` (of nominal size `config.radius_m`), which the
+    /// state keeps: the confinement bound, the phase prediction and the tick follow it.
+    pub fn new_on(shape: Shape<'_>, own_id: u8, config: &Config) -> Result<Self, Error> {
         let mut state = State {
             magic: 0,
             own_id: 0,
@@ -587,8 +608,10 @@ impl State {
             config: Config::default(),
             phase_rate_per_mps: 0.0,
             table: NeighborTable::default(),
+            shape: SHAPE_CIRCLE,
+            ellipse: EllipseFamily::ZERO,
         };
-        state.reset_on(curve, own_id, config)?;
+        state.reset_on(shape, own_id, config)?;
         Ok(state)
     }
 
@@ -596,16 +619,6 @@ impl State {
     /// place: no state-sized copy (on the flight processor that copy is a `memcpy` call the library
     /// would otherwise link for this alone). On an error `self` is left as it was.
     pub fn reset(&mut self, own_id: u8, config: &Config) -> Result<(), Error> {
-        self.reset_on(&CircleFamily, own_id, config)
-    }
-
-    /// [`State::reset`] for the members of `curve`, as [`State::new_on`].
-    pub fn reset_on<C: ClosedCurve>(
-        &mut self,
-        curve: &C,
-        own_id: u8,
-        config: &Config,
-    ) -> Result<(), Error> {
         if own_id == 0 {
             return Err(Error::InvalidId);
         }
@@ -614,9 +627,93 @@ impl State {
         self.own_id = own_id;
         self.reserved = [0; 3];
         self.config = *config;
-        self.phase_rate_per_mps = config.phase_rate_per_mps(curve);
+        self.phase_rate_per_mps = config.phase_rate_per_mps(&CircleFamily);
         self.table.clear();
+        self.shape = SHAPE_CIRCLE;
+        // Field by field: a whole-family store would be a memcpy call on the flight processor.
+        self.ellipse.clear();
         Ok(())
+    }
+
+    /// [`State::reset`] flying the members of `shape`, as [`State::new_on`].
+    pub fn reset_on(&mut self, shape: Shape<'_>, own_id: u8, config: &Config) -> Result<(), Error> {
+        // Both checked before anything changes: a refused shape leaves `self` as it was.
+        if own_id == 0 {
+            return Err(Error::InvalidId);
+        }
+        config.validate()?;
+        self.check_shape(shape, config.radius_m, 0)?;
+        self.reset(own_id, config)?;
+        self.store_shape(shape);
+        Ok(())
+    }
+
+    /// The family of curves this state flies.
+    pub fn shape(&self) -> Shape<'_> {
+        shape_of(self.shape, &self.ellipse)
+    }
+
+    /// `Ok` when `shape`'s member of `size_m` can be flown with `neighbors` neighbours: it is
+    /// flyable ([`Error::InvalidConfig`] otherwise) and so is the smallest one the formation can
+    /// command ([`Error::Confinement`]).
+    fn check_shape(&self, shape: Shape<'_>, size_m: f32, neighbors: usize) -> Result<(), Error> {
+        if !confinement_holds(&shape, size_m, 0.0, 0) {
+            return Err(Error::InvalidConfig);
+        }
+        if neighbors > 0 && !confinement_holds(&shape, size_m, self.config.gain_k, neighbors) {
+            return Err(Error::Confinement);
+        }
+        Ok(())
+    }
+
+    /// Stores `shape` (checked) and the phase prediction for it.
+    fn store_shape(&mut self, shape: Shape<'_>) {
+        match shape {
+            Shape::Circle => {
+                self.shape = SHAPE_CIRCLE;
+                self.ellipse.clear();
+            }
+            Shape::Ellipse(family) => {
+                self.shape = SHAPE_ELLIPSE;
+                self.ellipse = *family;
+            }
+        }
+        self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.shape());
+    }
+
+    /// Makes the state fly the members of `shape` with nominal size `size_m` (the radius, or the
+    /// ellipse's semi-axis `a`), keeping the neighbours and every other setting. Refused, and
+    /// nothing changed, if `size_m` is out of the configuration's range or the nominal member not
+    /// flyable ([`Error::InvalidConfig`], [`Error::NotFinite`]), or if the registered neighbours
+    /// would break the confinement bound on it ([`Error::Confinement`]).
+    pub fn set_shape(&mut self, shape: Shape<'_>, size_m: f32) -> Result<(), Error> {
+        self.check_initialized()?;
+        let config = Config {
+            radius_m: size_m,
+            ..self.config
+        };
+        config.validate()?;
+        self.check_shape(shape, size_m, self.table.len())?;
+        self.config = config;
+        self.store_shape(shape);
+        Ok(())
+    }
+
+    /// The radius of the confinement disc about the centre for `neighbors` neighbours on this
+    /// state's shape and configuration: the largest distance from the centre of the largest member
+    /// the formation can command, `outer(r + pi k N)` `[m]`.
+    pub fn confinement_radius_m(&self, neighbors: usize) -> Result<f32, Error> {
+        self.check_initialized()?;
+        if neighbors > MAX_NEIGHBORS {
+            return Err(Error::OutOfRange);
+        }
+        let c = &self.config;
+        Ok(confinement_radius_m(
+            &self.shape(),
+            c.radius_m,
+            c.gain_k,
+            neighbors,
+        ))
     }
 
     /// `Ok` when the state was made by [`State::new`] or [`State::reset`].
@@ -645,42 +742,32 @@ impl State {
 
     /// Replaces the configuration; refused if invalid, if it would break `r - pi k N > 0` for the
     /// registered neighbours, or if it allows fewer neighbours than are registered.
+    ///
+    /// The bounds are those of the state's shape ([`State::shape`]; `config.radius_m` is the size
+    /// of its nominal member).
     pub fn set_config(&mut self, config: &Config) -> Result<(), Error> {
-        self.set_config_on(&CircleFamily, config)
-    }
-
-    /// [`State::set_config`] for the members of `curve` (the confinement bound and the prediction).
-    pub fn set_config_on<C: ClosedCurve>(
-        &mut self,
-        curve: &C,
-        config: &Config,
-    ) -> Result<(), Error> {
         self.check_initialized()?;
         config.validate()?;
         let count = self.table.len();
         if count > config.max_neighbors as usize {
             return Err(Error::TableFull);
         }
-        if count > 0 && !confinement_holds(curve, config.radius_m, config.gain_k, count) {
+        let shape = self.shape();
+        if !confinement_holds(&shape, config.radius_m, 0.0, 0) {
+            return Err(Error::InvalidConfig);
+        }
+        if count > 0 && !confinement_holds(&shape, config.radius_m, config.gain_k, count) {
             return Err(Error::Confinement);
         }
+        self.phase_rate_per_mps = config.phase_rate_per_mps(&shape);
         self.config = *config;
-        self.phase_rate_per_mps = config.phase_rate_per_mps(curve);
         Ok(())
     }
 
     /// Registers (or updates) neighbour `id` with desired angle `sigma_rad`.
+    /// Refused ([`Error::Confinement`]) if one more neighbour would break the confinement bound on
+    /// the state's shape.
     pub fn register_neighbor(&mut self, id: u8, sigma_rad: f32) -> Result<(), Error> {
-        self.register_neighbor_on(&CircleFamily, id, sigma_rad)
-    }
-
-    /// [`State::register_neighbor`] with the confinement bound of `curve`.
-    pub fn register_neighbor_on<C: ClosedCurve>(
-        &mut self,
-        curve: &C,
-        id: u8,
-        sigma_rad: f32,
-    ) -> Result<(), Error> {
         self.check_initialized()?;
         let c = &self.config;
         self.table.register(
@@ -688,7 +775,7 @@ impl State {
             id,
             sigma_rad,
             c.max_neighbors as usize,
-            curve,
+            &shape_of(self.shape, &self.ellipse),
             c.radius_m,
             c.gain_k,
         )
@@ -710,17 +797,6 @@ impl State {
         nei_id: u8,
         desired_sigma_decideg: i16,
     ) -> Result<(), Error> {
-        self.handle_reg_table_on(&CircleFamily, ac_id, nei_id, desired_sigma_decideg)
-    }
-
-    /// [`State::handle_reg_table`] with the confinement bound of `curve`.
-    pub fn handle_reg_table_on<C: ClosedCurve>(
-        &mut self,
-        curve: &C,
-        ac_id: u8,
-        nei_id: u8,
-        desired_sigma_decideg: i16,
-    ) -> Result<(), Error> {
         self.check_initialized()?;
         if ac_id != self.own_id {
             return Err(Error::NotAddressed);
@@ -729,7 +805,7 @@ impl State {
             return self.clear_neighbors();
         }
         let sigma_rad = f32::from(desired_sigma_decideg) * (crate::math::PI / 1800.0);
-        self.register_neighbor_on(curve, nei_id, sigma_rad)
+        self.register_neighbor(nei_id, sigma_rad)
     }
 
     /// Stores a neighbour's phase (a `DCF_THETA` message from `sender_id`) received at `now_ms`.
@@ -749,9 +825,9 @@ impl State {
         self.table.info(index, now_ms)
     }
 
-    /// One navigation tick: the formation step on the aircraft's phase, then the tracker on the
-    /// commanded circle. At the centre or without ground speed the output holds the safe command
-    /// (wings level) and `degenerate` says why.
+    /// One navigation tick on the state's shape: the formation step on the aircraft's phase, then
+    /// the tracker on the commanded member. At the centre or without ground speed the output holds
+    /// the safe command (wings level) and `degenerate` says why.
     pub fn step(&self, input: &TickInput) -> Result<Tracked<TickOutput>, Error> {
         let mut output = TickOutput::default();
         let degenerate = self.step_into(input, &mut output)?;
@@ -760,17 +836,69 @@ impl State {
 
     /// [`State::step`] writing its output into `output` (only on success; on an error `output` is
     /// left as it was), and returning whether it is the degenerate case's safe command.
-    ///
-    /// The formation flies circles about the input's centre ([`CircleFamily`]); [`State::step_on`] is
-    /// the same tick on any [`ClosedCurve`].
-    ///
-    /// The configuration is not validated in full again here: [`State::new`] and
-    /// [`State::set_config`] accept only valid ones. Should a caller overwrite the plain-data state
-    /// anyway, the two fields that shape the command without passing a finiteness check (the roll
-    /// limit and the direction) are checked ([`Error::InvalidConfig`]), every division stays guarded
-    /// and non-finite results are refused ([`Error::OutOfRange`]).
-    #[inline]
     pub fn step_into(
+        &self,
+        input: &TickInput,
+        output: &mut TickOutput,
+    ) -> Result<Option<DegenerateKind>, Error> {
+        self.check_initialized()?;
+        self.step_on(&self.shape(), input, output)
+    }
+
+    /// 0 when the state is initialised and flies `shape`, anything else otherwise: one value to
+    /// test on the tick's path ([`State::not_flying`] says why it is not 0).
+    #[inline(always)]
+    pub(crate) fn flying_bits(&self, shape: u32) -> u32 {
+        (self.magic ^ STATE_MAGIC) | (self.shape ^ shape)
+    }
+
+    /// `Ok` when the state is initialised and flies `shape`, else [`Error::NotInitialized`] or
+    /// [`Error::ShapeMismatch`].
+    #[inline(always)]
+    fn check_flying(&self, shape: u32) -> Result<(), Error> {
+        if self.flying_bits(shape) == 0 {
+            Ok(())
+        } else {
+            Err(self.not_flying())
+        }
+    }
+
+    /// Why [`State::flying_bits`] is not 0 (asked only when it is not): uninitialised, else flying
+    /// the other shape.
+    #[cold]
+    #[inline(never)]
+    pub(crate) fn not_flying(&self) -> Error {
+        match self.check_initialized() {
+            Err(error) => error,
+            Ok(()) => Error::ShapeMismatch,
+        }
+    }
+
+    /// [`State::step_into`] for a state flying ellipses (`gvf_dcf_step_ellipse`): refused with
+    /// [`Error::ShapeMismatch`] on one flying circles. Only the ellipse's code is linked.
+    #[inline]
+    pub fn step_ellipse_into(
+        &self,
+        input: &TickInput,
+        output: &mut TickOutput,
+    ) -> Result<Option<DegenerateKind>, Error> {
+        self.check_flying(SHAPE_ELLIPSE)?;
+        self.step_ellipse_checked(input, output)
+    }
+
+    /// [`State::step_ellipse_into`] once [`State::flying_bits`] has said 0 for ellipses.
+    #[inline(always)]
+    pub(crate) fn step_ellipse_checked(
+        &self,
+        input: &TickInput,
+        output: &mut TickOutput,
+    ) -> Result<Option<DegenerateKind>, Error> {
+        self.step_on(&self.ellipse, input, output)
+    }
+
+    /// [`State::step_circle_into`] once [`State::flying_bits`] has said 0 for circles.
+    #[inline(always)]
+    pub(crate) fn step_circle_checked(
         &self,
         input: &TickInput,
         output: &mut TickOutput,
@@ -778,17 +906,34 @@ impl State {
         self.step_on(&CircleFamily, input, output)
     }
 
-    /// [`State::step_into`] on the members of `curve` about the input's centre: the phase, the
-    /// tracker, the confinement of the size command and the phase prediction all come from `curve`
-    /// (the state's prediction rate was set for it).
+    /// [`State::step_into`] for a state flying circles (`gvf_dcf_step`): refused with
+    /// [`Error::ShapeMismatch`] on one flying ellipses. Only the circle's code is linked.
+    ///
+    /// The configuration is not validated in full again here: [`State::new`] and
+    /// [`State::set_config`] accept only valid ones. Should a caller overwrite the plain-data state
+    /// anyway, the two fields that shape the command without passing a finiteness check (the roll
+    /// limit and the direction) are checked ([`Error::InvalidConfig`]), every division stays guarded
+    /// and non-finite results are refused ([`Error::OutOfRange`]).
+    #[inline]
+    pub fn step_circle_into(
+        &self,
+        input: &TickInput,
+        output: &mut TickOutput,
+    ) -> Result<Option<DegenerateKind>, Error> {
+        self.check_flying(SHAPE_CIRCLE)?;
+        self.step_circle_checked(input, output)
+    }
+
+    /// The tick on the members of `curve` about the input's centre: the phase, the tracker and the
+    /// confinement of the size command come from `curve`, which is the state's shape (the
+    /// prediction rate was set for it). The caller has checked that the state is initialised.
     #[inline(always)]
-    pub fn step_on<C: ClosedCurve>(
+    fn step_on<C: ClosedCurve>(
         &self,
         curve: &C,
         input: &TickInput,
         output: &mut TickOutput,
     ) -> Result<Option<DegenerateKind>, Error> {
-        self.check_initialized()?;
         let config = &self.config;
         let gains = config.command_gains()?;
         let kinematics = input.vehicle.validate()?;

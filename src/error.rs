@@ -29,4 +29,7 @@ pub enum Error {
     EmptySlot = 12,
     /// A struct's `struct_size` is not the size of any version this library knows.
     StructSize = 13,
+    /// The call is for the other shape: the state flies circles and the call is for ellipses, or
+    /// the other way round.
+    ShapeMismatch = 14,
 }

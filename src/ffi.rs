@@ -26,7 +26,9 @@ use crate::controller::{
     Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Tracked, Vehicle,
     Versioned, check_size, gvf_circle, gvf_ellipse,
 };
-use crate::curve::{CircleFamily, confinement_radius_m};
+use crate::curve::{
+    CircleFamily, EllipseFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape, confinement_radius_m,
+};
 use crate::error::Error;
 use crate::formation::{MAX_NEIGHBORS, NeighborInfo};
 use crate::math::sin_cos;
@@ -53,7 +55,9 @@ pub const GVF_DCF_STATUS_INVALID_ID: gvf_dcf_status = 6;
 /// The neighbour table already holds `max_neighbors` aircraft (or a configuration would allow fewer than
 /// are registered). Nothing was changed.
 pub const GVF_DCF_STATUS_TABLE_FULL: gvf_dcf_status = 7;
-/// The change would break the confinement condition `r - pi k N >= 1 m`. Nothing was changed.
+/// The change would break the confinement condition: the smallest member the formation can command
+/// must stay flyable, `inner(r - pi k N) >= 1 m` (a circle: `r - pi k N >= 1 m`; an ellipse:
+/// `min(1, b/a) (a - pi k N) >= 1 m`). Nothing was changed.
 pub const GVF_DCF_STATUS_CONFINEMENT: gvf_dcf_status = 8;
 /// A phase arrived from an aircraft that is not in the neighbour table; it was ignored.
 pub const GVF_DCF_STATUS_UNKNOWN_NEIGHBOR: gvf_dcf_status = 9;
@@ -69,6 +73,10 @@ pub const GVF_DCF_STATUS_EMPTY_SLOT: gvf_dcf_status = 12;
 /// `gvf_dcf_*_init` or `_default` function, or `{ .struct_size = sizeof(struct ...) }`), or it comes
 /// from another version of the header. Nothing was changed.
 pub const GVF_DCF_STATUS_STRUCT_SIZE: gvf_dcf_status = 13;
+/// The call is for the other shape: `gvf_dcf_step` on a state flying ellipses, or
+/// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`).
+/// Nothing was written.
+pub const GVF_DCF_STATUS_SHAPE_MISMATCH: gvf_dcf_status = 14;
 
 /// The status of an error. The values are part of the ABI.
 fn status_of(error: Error) -> gvf_dcf_status {
@@ -84,6 +92,7 @@ fn status_of(error: Error) -> gvf_dcf_status {
         Error::NotAddressed => GVF_DCF_STATUS_NOT_ADDRESSED,
         Error::EmptySlot => GVF_DCF_STATUS_EMPTY_SLOT,
         Error::StructSize => GVF_DCF_STATUS_STRUCT_SIZE,
+        Error::ShapeMismatch => GVF_DCF_STATUS_SHAPE_MISMATCH,
     }
 }
 
@@ -380,6 +389,110 @@ pub unsafe extern "C" fn gvf_dcf_get_config(
     })
 }
 
+/// Makes the state fly circles of nominal radius `radius_m` (`gvf_dcf_step`), keeping the neighbours
+/// and every other setting (the state of `gvf_dcf_init` flies circles already). Refused, and nothing
+/// changed: `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG` (outside `[1, 10000]`),
+/// `GVF_DCF_STATUS_CONFINEMENT` (`r - pi k N >= 1 m` for the registered neighbours).
+///
+/// # Safety
+/// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_set_circle(state: *mut State, radius_m: f32) -> gvf_dcf_status {
+    run(|| {
+        // SAFETY: per the contract.
+        unsafe { borrow_mut(state) }?.set_shape(Shape::Circle, radius_m)?;
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Makes the state fly ellipses (`gvf_dcf_step_ellipse`): the nominal one has semi-axes `a_m` (along
+/// east before the rotation) and `b_m`, turned clockwise by `alpha_rad` (radians, as Paparazzi's GVF
+/// ellipse `gvf_ellipse_wp`); the formation scales it (`a + u`, `(b / a)(a + u)`). The aspect and
+/// rotation are tabulated here, once (an arc-length table of `GVF_DCF_ELLIPSE_TABLE_LEN` steps in
+/// the state); `config.radius_m` becomes `a_m`, the neighbours and every other setting stay.
+/// Refused, and nothing changed: `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG`
+/// (a semi-axis outside `[1, 10000]`, or `b / a` outside `[GVF_DCF_MIN_ASPECT,
+/// GVF_DCF_MAX_ASPECT]`), `GVF_DCF_STATUS_CONFINEMENT` (`min(1, b/a)(a - pi k N) >= 1 m` for the
+/// registered neighbours).
+///
+/// # Safety
+/// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_set_ellipse(
+    state: *mut State,
+    a_m: f32,
+    b_m: f32,
+    alpha_rad: f32,
+) -> gvf_dcf_status {
+    run(|| {
+        // SAFETY: per the contract.
+        let state = unsafe { borrow_mut(state) }?;
+        state.check_initialized()?;
+        if !(a_m.is_finite() && b_m.is_finite() && alpha_rad.is_finite()) {
+            return Err(Refused(GVF_DCF_STATUS_NOT_FINITE));
+        }
+        if !(in_axis_range(a_m) && in_axis_range(b_m)) {
+            return Err(Refused(GVF_DCF_STATUS_INVALID_CONFIG));
+        }
+        let family = EllipseFamily::new(b_m / a_m, alpha_rad)
+            .ok_or(Refused(GVF_DCF_STATUS_INVALID_CONFIG))?;
+        state.set_shape(Shape::Ellipse(&family), a_m)?;
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// `true` for a semi-axis in `[1, 10000]` `[m]`.
+fn in_axis_range(axis_m: f32) -> bool {
+    (crate::level_set::MIN_AXIS_M..=crate::controller::MAX_RADIUS_M).contains(&axis_m)
+}
+
+/// Writes the state's shape (`GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE`) to `shape_out`.
+///
+/// # Safety
+/// `state` is NULL or points to a readable `gvf_dcf_state`; `shape_out` is NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_get_shape(
+    state: *const State,
+    shape_out: *mut u32,
+) -> gvf_dcf_status {
+    run(|| {
+        let out = out_ptr(shape_out)?;
+        // SAFETY: readable per the contract.
+        let state = unsafe { borrow(state) }?;
+        state.check_initialized()?;
+        // SAFETY: checked by out_ptr; writable per the contract.
+        unsafe { write(out, state.shape().kind()) };
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Writes the radius of the confinement disc about the centre for `neighbors` neighbours on the
+/// state's shape and configuration to `radius_out` `[m]`: the largest distance from the centre of
+/// the largest member the formation can command, `outer(r + pi k N)` (a circle: `r + pi k N`; an
+/// ellipse: `max(1, b/a)(a + pi k N)`). No commanded member ever leaves it.
+/// `GVF_DCF_STATUS_OUT_OF_RANGE` for `neighbors > GVF_DCF_MAX_NEIGHBORS`.
+///
+/// # Safety
+/// `state` is NULL or points to a readable `gvf_dcf_state`; `radius_out` is NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_get_confinement_radius(
+    state: *const State,
+    neighbors: u32,
+    radius_out: *mut f32,
+) -> gvf_dcf_status {
+    run(|| {
+        let out = out_ptr(radius_out)?;
+        // SAFETY: readable per the contract.
+        let state = unsafe { borrow(state) }?;
+        let neighbors =
+            usize::try_from(neighbors).map_err(|_| Refused(GVF_DCF_STATUS_OUT_OF_RANGE))?;
+        let radius_m = state.confinement_radius_m(neighbors)?;
+        // SAFETY: checked by out_ptr; writable per the contract.
+        unsafe { write(out, radius_m) };
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
 /// Registers neighbour `neighbor_id` with desired angle `sigma_rad` (wrapped into (-pi, pi]), or updates
 /// the angle of one already registered. Refusals: `GVF_DCF_STATUS_INVALID_ID` (0 or the own id),
 /// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_TABLE_FULL`, `GVF_DCF_STATUS_CONFINEMENT`.
@@ -501,16 +614,60 @@ pub unsafe extern "C" fn gvf_dcf_get_neighbor(
     })
 }
 
-/// One navigation tick: the formation step on the aircraft's phase about the centre, then the GVF
-/// tracker on the commanded circle. Writes `output_out` and returns `GVF_DCF_STATUS_OK`, or
-/// `GVF_DCF_STATUS_DEGENERATE` with the safe command (wings level) at the centre or without ground
-/// speed. Any other status writes nothing: keep the previous command.
+/// One navigation tick of a state flying circles: the formation step on the aircraft's phase about
+/// the centre, then the GVF tracker on the commanded circle. Writes `output_out` and returns
+/// `GVF_DCF_STATUS_OK`, or `GVF_DCF_STATUS_DEGENERATE` with the safe command (wings level) at the
+/// centre or without ground speed. Any other status writes nothing: keep the previous command
+/// (`GVF_DCF_STATUS_SHAPE_MISMATCH`: the state flies ellipses, call `gvf_dcf_step_ellipse`).
 ///
 /// # Safety
 /// `state` and `input` are NULL or point to readable values; `output_out` is NULL or points to a
 /// readable and writable `gvf_dcf_tick_output` whose `struct_size` is set, and overlaps neither.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gvf_dcf_step(
+    state: *const State,
+    input: *const TickInput,
+    output_out: *mut TickOutput,
+) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { step_with::<SHAPE_CIRCLE>(state, input, output_out) }
+}
+
+/// One navigation tick of a state flying ellipses (`gvf_dcf_set_ellipse`): `gvf_dcf_step` on the
+/// commanded ellipse, the phase being the share of its perimeter (it advances uniformly at constant
+/// speed; scaled ellipses share it). `radius_command_m` is the commanded semi-axis `a + u` (the
+/// other is `(b / a) (a + u)`). `GVF_DCF_STATUS_SHAPE_MISMATCH` on a state flying circles.
+///
+/// # Safety
+/// As `gvf_dcf_step`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_step_ellipse(
+    state: *const State,
+    input: *const TickInput,
+    output_out: *mut TickOutput,
+) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { step_with::<SHAPE_ELLIPSE>(state, input, output_out) }
+}
+
+/// Why a tick was refused before it ran: a struct size, else the state (uninitialised, or flying
+/// the other shape).
+#[cold]
+#[inline(never)]
+fn step_refusal(sizes: u32, state: &State) -> Error {
+    match check_size(sizes, 0) {
+        Err(error) => error,
+        Ok(()) => state.not_flying(),
+    }
+}
+
+/// The body of the tick functions, for the state's tick on `SHAPE` (a constant: each function
+/// links its shape's tick only).
+///
+/// # Safety
+/// As `gvf_dcf_step`.
+#[inline(always)]
+unsafe fn step_with<const SHAPE: u32>(
     state: *const State,
     input: *const TickInput,
     output_out: *mut TickOutput,
@@ -526,11 +683,18 @@ pub unsafe extern "C" fn gvf_dcf_step(
         // is a valid value of these plain-data types. The output is written only on success
         // (step_into), in place, field by field: no copy of the whole output.
         let (state, input, out) = unsafe { (&*state, &*input, &mut *output_out) };
-        // Both sizes in one test: one branch on the tick's path.
+        // Both sizes, the state's magic number and its shape in one test: one branch on the
+        // tick's path; which one failed is worked out off it.
         let sizes = (input.struct_size ^ TickInput::STRUCT_SIZE)
             | (out.struct_size ^ TickOutput::STRUCT_SIZE);
-        check_size(sizes, 0)?;
-        let degenerate = state.step_into(input, out)?;
+        if sizes | state.flying_bits(SHAPE) != 0 {
+            return Err(step_refusal(sizes, state).into());
+        }
+        let degenerate = if SHAPE == SHAPE_ELLIPSE {
+            state.step_ellipse_checked(input, out)
+        } else {
+            state.step_circle_checked(input, out)
+        }?;
         Ok(if degenerate.is_some() {
             GVF_DCF_STATUS_DEGENERATE
         } else {
@@ -623,8 +787,9 @@ pub unsafe extern "C" fn gvf_dcf_velocity_from_course(
     })
 }
 
-/// Writes the radius of the confinement disc `r + pi k N` for `neighbors` neighbours under `config` to
-/// `radius_out` `[m]`: no aircraft's radius command ever leaves it.
+/// Writes the radius of the confinement disc `r + pi k N` of a circle formation for `neighbors`
+/// neighbours under `config` to `radius_out` `[m]`: no aircraft's radius command ever leaves it
+/// (`gvf_dcf_get_confinement_radius` gives it for a state's shape).
 ///
 /// # Safety
 /// `config` is NULL or readable; `radius_out` is NULL or writable.
@@ -674,6 +839,7 @@ pub extern "C" fn gvf_dcf_status_name(status: gvf_dcf_status) -> *const c_char {
         GVF_DCF_STATUS_DEGENERATE => c"GVF_DCF_STATUS_DEGENERATE",
         GVF_DCF_STATUS_EMPTY_SLOT => c"GVF_DCF_STATUS_EMPTY_SLOT",
         GVF_DCF_STATUS_STRUCT_SIZE => c"GVF_DCF_STATUS_STRUCT_SIZE",
+        GVF_DCF_STATUS_SHAPE_MISMATCH => c"GVF_DCF_STATUS_SHAPE_MISMATCH",
         _ => c"GVF_DCF_STATUS_UNKNOWN",
     };
     name.as_ptr()
@@ -697,6 +863,7 @@ mod tests {
             Error::NotAddressed,
             Error::EmptySlot,
             Error::StructSize,
+            Error::ShapeMismatch,
         ];
         for error in all {
             assert_eq!(

@@ -6,8 +6,7 @@
 //! Frames and signs are the library's: ENU `[m]` about the centre, phases counter-clockwise from east
 //! `[rad]`, a member of the family picked by its size (a circle's size is its radius) `[m]`.
 
-use gvf_dcf::curve::{self, CircleFamily, ClosedCurve, EllipseFamily};
-use gvf_dcf::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics};
+use gvf_dcf::curve::{self, CircleFamily, ClosedCurve, EllipseFamily, Shape};
 use nalgebra::Vector2;
 
 /// The shapes a scenario can fly (the scenario format's registry of [`ClosedCurve`]s).
@@ -21,41 +20,14 @@ pub enum Curve {
     Ellipse(EllipseFamily),
 }
 
-/// Forwards a [`ClosedCurve`] method to the shape.
-macro_rules! forward {
-    ($self:ident, $curve:ident => $call:expr) => {
-        match $self {
-            Curve::Circle($curve) => $call,
-            Curve::Ellipse($curve) => $call,
+impl Curve {
+    /// The library's view of the shape: what a [`gvf_dcf::State`] flying it holds, and the
+    /// [`ClosedCurve`] every figure here is computed on.
+    pub fn shape(&self) -> Shape<'_> {
+        match self {
+            Curve::Circle(_) => Shape::Circle,
+            Curve::Ellipse(family) => Shape::Ellipse(family),
         }
-    };
-}
-
-impl ClosedCurve for Curve {
-    fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
-        forward!(self, c => c.phase_rad(offset))
-    }
-    fn metres_per_rad(&self, size_m: f32) -> f32 {
-        forward!(self, c => c.metres_per_rad(size_m))
-    }
-    fn track(
-        &self,
-        offset: Vector2<f32>,
-        size_m: f32,
-        gains: &GvfGains,
-        kinematics: &Kinematics,
-        speed_mps: f32,
-    ) -> Option<Result<GvfCommand, Degenerate>> {
-        forward!(self, c => c.track(offset, size_m, gains, kinematics, speed_mps))
-    }
-    fn outer_radius_m(&self, size_m: f32) -> f32 {
-        forward!(self, c => c.outer_radius_m(size_m))
-    }
-    fn inner_radius_m(&self, size_m: f32) -> f32 {
-        forward!(self, c => c.inner_radius_m(size_m))
-    }
-    fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
-        forward!(self, c => c.point_m(phase_rad, size_m))
     }
 }
 
@@ -95,7 +67,7 @@ impl Track {
 
     /// The formation's phase of the point `(east_m, north_m)` `[rad]`, as the tick computes it.
     pub fn phase_rad(&self, east_m: f64, north_m: f64) -> f64 {
-        f64::from(self.curve.phase_rad(self.offset(east_m, north_m)))
+        f64::from(self.curve.shape().phase_rad(self.offset(east_m, north_m)))
     }
 
     /// A legend line for the member of size `size_m`: "target circle r = 80 m" or "target ellipse
@@ -113,7 +85,7 @@ impl Track {
 
     /// The point of the member of size `size_m` at phase `phase_rad`, east and north `[m]`.
     pub fn point_m(&self, phase_rad: f64, size_m: f64) -> [f64; 2] {
-        let p = self.curve.point_m(phase_rad as f32, size_m as f32);
+        let p = self.curve.shape().point_m(phase_rad as f32, size_m as f32);
         [
             self.center_m[0] + f64::from(p.x),
             self.center_m[1] + f64::from(p.y),
@@ -148,20 +120,21 @@ impl Track {
         let offset = self.offset(east_m, north_m);
         let on = self
             .curve
-            .point_m(self.curve.phase_rad(offset), size_m as f32);
+            .shape()
+            .point_m(self.curve.shape().phase_rad(offset), size_m as f32);
         f64::from(offset.norm() - on.norm())
     }
 
     /// Length of the member of size `size_m` per radian of phase `[m/rad]`.
     pub fn metres_per_rad(&self, size_m: f64) -> f64 {
-        f64::from(self.curve.metres_per_rad(size_m as f32))
+        f64::from(self.curve.shape().metres_per_rad(size_m as f32))
     }
 
     /// The library's confinement disc for `neighbors` neighbours: the outer radius of the largest
     /// member the formation can command `[m]`.
     pub fn confinement_radius_m(&self, size_m: f64, gain_k: f64, neighbors: usize) -> f64 {
         f64::from(curve::confinement_radius_m(
-            &self.curve,
+            &self.curve.shape(),
             size_m as f32,
             gain_k as f32,
             neighbors,
@@ -172,7 +145,7 @@ impl Track {
     /// `neighbors` neighbours `[m]`.
     pub fn confinement_inner_m(&self, size_m: f64, gain_k: f64, neighbors: usize) -> f64 {
         f64::from(curve::confinement_inner_m(
-            &self.curve,
+            &self.curve.shape(),
             size_m as f32,
             gain_k as f32,
             neighbors,
@@ -181,7 +154,7 @@ impl Track {
 
     /// The library's confinement condition for `neighbors` neighbours.
     pub fn confinement_holds(&self, size_m: f64, gain_k: f64, neighbors: usize) -> bool {
-        curve::confinement_holds(&self.curve, size_m as f32, gain_k as f32, neighbors)
+        curve::confinement_holds(&self.curve.shape(), size_m as f32, gain_k as f32, neighbors)
     }
 }
 

@@ -323,7 +323,7 @@ impl Sim {
         let mut aircraft = Vec::with_capacity(n);
         for (i, &(east_m, north_m, heading_rad)) in starts.iter().enumerate() {
             let id = formation.ids[i];
-            let state = State::new_on(&track.curve, id, &config).map_err(|e| {
+            let state = State::new_on(track.curve.shape(), id, &config).map_err(|e| {
                 anyhow!("aircraft {id}: the library refused the configuration: {e:?}")
             })?;
             let mut noise = Rng::new(spec.seed, 100 + i as u64);
@@ -357,7 +357,7 @@ impl Sim {
             let ac = &mut aircraft[reg.aircraft];
             // As the ground script does: a DCF_REG_TABLE with desired_sigma in tenths of a degree.
             ac.state
-                .handle_reg_table_on(&track.curve, ac.id, reg.neighbor_id, reg.sigma_ddeg)
+                .handle_reg_table(ac.id, reg.neighbor_id, reg.sigma_ddeg)
                 .map_err(|e| {
                     anyhow!(
                         "aircraft {}: the library refused neighbour {} (desired_sigma {} tenths of a degree): {e:?}",
@@ -468,9 +468,7 @@ impl Sim {
     ) {
         stats.reg_table_sent += 1;
         for ac in &mut self.aircraft {
-            let status =
-                ac.state
-                    .handle_reg_table_on(&self.track.curve, ac_id, nei_id, sigma_decideg);
+            let status = ac.state.handle_reg_table(ac_id, nei_id, sigma_decideg);
             let expected = if ac.id == ac_id {
                 status.is_ok()
             } else {
@@ -627,7 +625,7 @@ impl Sim {
             let mut output = TickOutput::default();
             let accepted = ac
                 .state
-                .step_on(&self.track.curve, &input, &mut output)
+                .step_into(&input, &mut output)
                 .map(|degenerate| Tracked { output, degenerate });
             ac.last_step_ok = matches!(accepted, Ok(ref t) if t.output.is_finite());
             match accepted {

@@ -25,8 +25,11 @@ use crate::gvf::{
 use crate::level_set::Ellipse;
 use crate::math::{PI, atan2, sin_cos, sqrt, wrap_pi};
 
-/// Intervals of the arc-length table (one node more) over a full turn of the eccentric angle.
+/// Intervals of the arc-length table over a full turn of the eccentric angle.
 pub const ELLIPSE_TABLE_LEN: usize = 64;
+/// Nodes of the arc-length table: one more than its intervals.
+pub const ELLIPSE_TABLE_NODES: usize = 65;
+const _: () = assert!(ELLIPSE_TABLE_NODES == ELLIPSE_TABLE_LEN + 1);
 
 /// Smallest aspect `b / a` accepted.
 pub const MIN_ASPECT: f32 = 0.05;
@@ -36,18 +39,21 @@ pub const MAX_ASPECT: f32 = 20.0;
 /// Step of the table in eccentric angle `[rad]`.
 const STEP_RAD: f32 = 2.0 * PI / ELLIPSE_TABLE_LEN as f32;
 
-/// The family of ellipses.
+/// The family of ellipses. Plain data so that C can hold it inside a `gvf_dcf_state` (set by
+/// `gvf_dcf_set_ellipse`); use the functions, not the fields.
+#[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EllipseFamily {
     /// `b / a`.
     aspect: f32,
-    /// `sin(alpha)`, `cos(alpha)` of the clockwise rotation.
+    /// `sin(alpha)` of the clockwise rotation.
     sin_alpha: f32,
+    /// `cos(alpha)` of the clockwise rotation.
     cos_alpha: f32,
     /// Arc length of the unit member from the eccentric angle `-pi` to each node `[m per m of a]`.
-    arc: [f32; ELLIPSE_TABLE_LEN + 1],
+    arc: [f32; ELLIPSE_TABLE_NODES],
     /// `ds / dE` at each node `[m per m of a, per rad]`.
-    rate: [f32; ELLIPSE_TABLE_LEN + 1],
+    rate: [f32; ELLIPSE_TABLE_NODES],
 }
 
 /// `ds / dE` of the unit member with aspect `q` at eccentric angle `e`: `sqrt(sin^2 + q^2 cos^2)`.
@@ -57,6 +63,16 @@ fn arc_rate(q: f32, e: f32) -> f32 {
 }
 
 impl EllipseFamily {
+    /// Every field 0: what a state flying circles holds in place of an ellipse (not a family: its
+    /// aspect 0 is refused wherever a member is built).
+    pub const ZERO: EllipseFamily = EllipseFamily {
+        aspect: 0.0,
+        sin_alpha: 0.0,
+        cos_alpha: 0.0,
+        arc: [0.0; ELLIPSE_TABLE_NODES],
+        rate: [0.0; ELLIPSE_TABLE_NODES],
+    };
+
     /// The ellipses of aspect `b / a = aspect` turned clockwise by `alpha_rad`; `None` unless both are
     /// finite and the aspect within [`MIN_ASPECT`], [`MAX_ASPECT`].
     pub fn new(aspect: f32, alpha_rad: f32) -> Option<Self> {
@@ -64,8 +80,8 @@ impl EllipseFamily {
             return None;
         }
         let (sin_alpha, cos_alpha) = sin_cos(alpha_rad);
-        let mut arc = [0.0; ELLIPSE_TABLE_LEN + 1];
-        let mut rate = [0.0; ELLIPSE_TABLE_LEN + 1];
+        let mut arc = [0.0; ELLIPSE_TABLE_NODES];
+        let mut rate = [0.0; ELLIPSE_TABLE_NODES];
         let mut total = 0.0f32;
         let mut previous = arc_rate(aspect, -PI);
         rate[0] = previous;
@@ -88,6 +104,11 @@ impl EllipseFamily {
             arc,
             rate,
         })
+    }
+
+    /// Sets every field to 0 ([`EllipseFamily::ZERO`]), in place.
+    pub fn clear(&mut self) {
+        *self = Self::ZERO;
     }
 
     /// The aspect `b / a`.

@@ -13,12 +13,13 @@
 //!
 //! [`ClosedCurve`] is that contract; [`CircleFamily`] the circle, with the closed-form law and the
 //! phase `atan2` of the offset; [`EllipseFamily`] the ellipses of one shape, with the phase as the
-//! share of the perimeter. Frames and signs are the library's (see [`crate::gvf`]): offsets are
+//! share of the perimeter; [`Shape`] the one a formation state holds (the C ABI's
+//! `GVF_DCF_SHAPE_*`). Frames and signs are the library's (see [`crate::gvf`]): offsets are
 //! ENU from the centre `[m]`, phases counter-clockwise from east `[rad]`, sizes in metres (the
 //! circle's size is its radius).
 //!
-//! A new shape is one file here with one type implementing [`ClosedCurve`] (and its `mod` line
-//! below); the formation tick
+//! A new shape is one file here with one type implementing [`ClosedCurve`] (its `mod` line below,
+//! and a [`Shape`] variant if the state is to hold it); the formation tick
 //! ([`crate::State::step_on`]), the confinement bound ([`confinement_holds`],
 //! [`confinement_radius_m`]) and the simulator's analysis and plots are written against the trait.
 
@@ -32,7 +33,83 @@ mod circle;
 mod ellipse;
 
 pub use circle::CircleFamily;
-pub use ellipse::{ELLIPSE_TABLE_LEN, EllipseFamily, MAX_ASPECT, MIN_ASPECT};
+pub use ellipse::{ELLIPSE_TABLE_LEN, ELLIPSE_TABLE_NODES, EllipseFamily, MAX_ASPECT, MIN_ASPECT};
+
+/// The shape value of a [`crate::State`] flying circles (`gvf_dcf_init`, `gvf_dcf_set_circle`).
+pub const SHAPE_CIRCLE: u32 = 0;
+/// The shape value of a [`crate::State`] flying ellipses (`gvf_dcf_set_ellipse`).
+pub const SHAPE_ELLIPSE: u32 = 1;
+
+/// The family a formation state flies: circles, or the ellipses of one aspect and rotation (held by
+/// the state, tabulated once when it is set). Every method forwards to the family.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape<'a> {
+    /// [`CircleFamily`].
+    Circle,
+    /// An [`EllipseFamily`].
+    Ellipse(&'a EllipseFamily),
+}
+
+impl Shape<'_> {
+    /// The state's shape value ([`SHAPE_CIRCLE`] or [`SHAPE_ELLIPSE`]).
+    pub fn kind(&self) -> u32 {
+        match self {
+            Shape::Circle => SHAPE_CIRCLE,
+            Shape::Ellipse(_) => SHAPE_ELLIPSE,
+        }
+    }
+}
+
+impl ClosedCurve for Shape<'_> {
+    fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
+        match self {
+            Shape::Circle => CircleFamily.phase_rad(offset),
+            Shape::Ellipse(family) => family.phase_rad(offset),
+        }
+    }
+
+    fn metres_per_rad(&self, size_m: f32) -> f32 {
+        match self {
+            Shape::Circle => CircleFamily.metres_per_rad(size_m),
+            Shape::Ellipse(family) => family.metres_per_rad(size_m),
+        }
+    }
+
+    fn track(
+        &self,
+        offset: Vector2<f32>,
+        size_m: f32,
+        gains: &GvfGains,
+        kinematics: &Kinematics,
+        speed_mps: f32,
+    ) -> Option<Result<GvfCommand, Degenerate>> {
+        match self {
+            Shape::Circle => CircleFamily.track(offset, size_m, gains, kinematics, speed_mps),
+            Shape::Ellipse(family) => family.track(offset, size_m, gains, kinematics, speed_mps),
+        }
+    }
+
+    fn outer_radius_m(&self, size_m: f32) -> f32 {
+        match self {
+            Shape::Circle => CircleFamily.outer_radius_m(size_m),
+            Shape::Ellipse(family) => family.outer_radius_m(size_m),
+        }
+    }
+
+    fn inner_radius_m(&self, size_m: f32) -> f32 {
+        match self {
+            Shape::Circle => CircleFamily.inner_radius_m(size_m),
+            Shape::Ellipse(family) => family.inner_radius_m(size_m),
+        }
+    }
+
+    fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
+        match self {
+            Shape::Circle => CircleFamily.point_m(phase_rad, size_m),
+            Shape::Ellipse(family) => family.point_m(phase_rad, size_m),
+        }
+    }
+}
 
 /// A family of closed curves about a centre, each member picked by its size `[m]`, every member
 /// star-shaped about the centre (each ray from the centre crosses it once).

@@ -17,7 +17,9 @@ int check_failures = 0;
 _Static_assert(sizeof(gvf_dcf_status) == 4, "status is an int32_t");
 _Static_assert(sizeof(gvf_dcf_config) == 40, "config layout");
 _Static_assert(sizeof(gvf_dcf_neighbor) == 16, "neighbour slot layout");
-_Static_assert(sizeof(gvf_dcf_state) == 52 + 16 * GVF_DCF_MAX_NEIGHBORS, "state layout");
+_Static_assert(sizeof(gvf_dcf_ellipse_family) == 4 * (3 + 2 * GVF_DCF_ELLIPSE_TABLE_NODES), "ellipse family layout");
+_Static_assert(sizeof(gvf_dcf_state) == 56 + 16 * GVF_DCF_MAX_NEIGHBORS + sizeof(gvf_dcf_ellipse_family),
+               "state layout");
 _Static_assert(sizeof(gvf_dcf_vehicle) == 20, "vehicle layout");
 _Static_assert(sizeof(gvf_dcf_tick_input) == 36, "tick input layout");
 _Static_assert(sizeof(gvf_dcf_gvf_output) == 32, "gvf output layout");
@@ -41,8 +43,9 @@ _Static_assert(GVF_DCF_STATUS_OK == 0 && GVF_DCF_STATUS_NULL_POINTER == 1 && GVF
                    GVF_DCF_STATUS_TABLE_FULL == 7 && GVF_DCF_STATUS_CONFINEMENT == 8 &&
                    GVF_DCF_STATUS_UNKNOWN_NEIGHBOR == 9 && GVF_DCF_STATUS_NOT_ADDRESSED == 10 &&
                    GVF_DCF_STATUS_DEGENERATE == 11 && GVF_DCF_STATUS_EMPTY_SLOT == 12 &&
-                   GVF_DCF_STATUS_STRUCT_SIZE == 13,
+                   GVF_DCF_STATUS_STRUCT_SIZE == 13 && GVF_DCF_STATUS_SHAPE_MISMATCH == 14,
                "status values");
+_Static_assert(GVF_DCF_SHAPE_CIRCLE == 0 && GVF_DCF_SHAPE_ELLIPSE == 1, "shape values");
 
 static gvf_dcf_config default_config(void) {
   gvf_dcf_config config;
@@ -646,11 +649,121 @@ static void test_init_functions_refuse_null(void) {
   CHECK_STATUS(gvf_dcf_neighbor_info_init(NULL), GVF_DCF_STATUS_NULL_POINTER);
 }
 
+/* The ellipse formation: the state's shape, its refusals, the tick, the phase and the bound. */
+static void test_ellipse_formation(void) {
+  gvf_dcf_config config = default_config(); /* r = 80, k = 10, 4 neighbours */
+  config.max_neighbors = GVF_DCF_MAX_NEIGHBORS;
+  gvf_dcf_state state;
+  uint32_t shape = 99;
+  float radius = 0.0f;
+  CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_shape(&state, &shape), GVF_DCF_STATUS_OK);
+  CHECK(shape == GVF_DCF_SHAPE_CIRCLE, "init flies circles, shape %u", (unsigned)shape);
+
+  /* Refusals change nothing. */
+  CHECK_STATUS(gvf_dcf_set_ellipse(NULL, 160.0f, 80.0f, 0.0f), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_set_ellipse(&state, NAN, 80.0f, 0.0f), GVF_DCF_STATUS_NOT_FINITE);
+  CHECK_STATUS(gvf_dcf_set_ellipse(&state, 160.0f, 80.0f, INFINITY), GVF_DCF_STATUS_NOT_FINITE);
+  CHECK_STATUS(gvf_dcf_set_ellipse(&state, 0.5f, 80.0f, 0.0f), GVF_DCF_STATUS_INVALID_CONFIG);
+  CHECK_STATUS(gvf_dcf_set_ellipse(&state, 160.0f, 20000.0f, 0.0f), GVF_DCF_STATUS_INVALID_CONFIG);
+  CHECK_STATUS(gvf_dcf_set_ellipse(&state, 1000.0f, 10.0f, 0.0f), GVF_DCF_STATUS_INVALID_CONFIG); /* b/a 0.01 */
+  CHECK_STATUS(gvf_dcf_register_neighbor(&state, 2, 0.0f), GVF_DCF_STATUS_OK);
+  /* one neighbour, k = 10: min(1, b/a)(a - pi k) = 0.1 (40 - 31.4) < 1 m */
+  CHECK_STATUS(gvf_dcf_set_ellipse(&state, 40.0f, 4.0f, 0.0f), GVF_DCF_STATUS_CONFINEMENT);
+  CHECK_STATUS(gvf_dcf_get_shape(&state, &shape), GVF_DCF_STATUS_OK);
+  CHECK(shape == GVF_DCF_SHAPE_CIRCLE, "a refused ellipse leaves the circle, shape %u", (unsigned)shape);
+  gvf_dcf_config now = default_config();
+  CHECK_STATUS(gvf_dcf_get_config(&state, &now), GVF_DCF_STATUS_OK);
+  CHECK_CLOSE(now.radius_m, 80.0, 0.0, 0.0);
+
+  /* 160 m x 80 m, not rotated: the phase is the polar angle on the axes. */
+  CHECK_STATUS(gvf_dcf_set_ellipse(&state, 160.0f, 80.0f, 0.0f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_shape(&state, &shape), GVF_DCF_STATUS_OK);
+  CHECK(shape == GVF_DCF_SHAPE_ELLIPSE, "shape %u", (unsigned)shape);
+  CHECK_STATUS(gvf_dcf_get_config(&state, &now), GVF_DCF_STATUS_OK);
+  CHECK_CLOSE(now.radius_m, 160.0, 0.0, 0.0);
+  uint8_t count = 0;
+  CHECK_STATUS(gvf_dcf_neighbor_count(&state, &count), GVF_DCF_STATUS_OK);
+  CHECK(count == 1, "the neighbours stay, %u", (unsigned)count);
+
+  gvf_dcf_tick_output output, untouched;
+  CHECK_STATUS(gvf_dcf_tick_output_init(&output), GVF_DCF_STATUS_OK);
+  POISON_SIZED(untouched);
+  gvf_dcf_tick_input input = input_at(160.0f, 0.0f, 0.0f, -13.0f); /* east end, clockwise */
+  CHECK_STATUS(gvf_dcf_step(&state, &input, &untouched), GVF_DCF_STATUS_SHAPE_MISMATCH);
+  CHECK(is_poisoned_sized(&untouched, sizeof untouched), "the circle tick writes nothing on an ellipse");
+  CHECK_STATUS(gvf_dcf_step_ellipse(&state, &input, &output), GVF_DCF_STATUS_OK);
+  CHECK_CLOSE(output.theta_rad, 0.0, 1e-5, 0.0);
+  CHECK_CLOSE(output.radius_command_m, 160.0, 0.0, 0.0);
+  CHECK_CLOSE(output.gvf.error, 0.0, 1e-6, 0.0);
+  /* curvature at the end of the major axis a / b^2: turn rate v a / b^2, clockwise */
+  CHECK_CLOSE(output.gvf.omega_rad_s, -13.0 * 160.0 / (80.0 * 80.0), 1e-5, 1e-4);
+  gvf_dcf_tick_input north = input_at(0.0f, 80.0f, 13.0f, 0.0f);
+  CHECK_STATUS(gvf_dcf_step_ellipse(&state, &north, &output), GVF_DCF_STATUS_OK);
+  CHECK_CLOSE(output.theta_rad, 1.5707963, 1e-4, 0.0);
+
+  /* Phase prediction on the ellipse: the neighbour's phase moves at -s v / L, L = a P(b/a) / (2 pi),
+   * P(0.5) = 4.84422411 the unit ellipse's perimeter. Received 1 s before the tick. */
+  CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, 0.3f, 1000), GVF_DCF_STATUS_OK);
+  input.now_ms = 2000;
+  CHECK_STATUS(gvf_dcf_step_ellipse(&state, &input, &output), GVF_DCF_STATUS_OK);
+  double rate = 13.0 / (160.0 * 4.84422411 / (2.0 * 3.14159265358979));
+  CHECK_CLOSE(output.neighbor_error_rad[0], -(0.3 - rate), 1e-4, 0.0);
+  CHECK_CLOSE(output.radius_command_m, 160.0 + 10.0 * (0.3 - rate), 1e-3, 0.0);
+
+  /* Confinement: min(1, 0.5)(160 - 10 pi N) >= 1 m holds up to N = 5. */
+  for (uint8_t id = 3; id <= 6; id++) {
+    CHECK_STATUS(gvf_dcf_register_neighbor(&state, id, 0.0f), GVF_DCF_STATUS_OK);
+  }
+  CHECK_STATUS(gvf_dcf_register_neighbor(&state, 7, 0.0f), GVF_DCF_STATUS_CONFINEMENT);
+  CHECK_STATUS(gvf_dcf_handle_reg_table(&state, 1, 7, 900), GVF_DCF_STATUS_CONFINEMENT);
+  CHECK_STATUS(gvf_dcf_get_confinement_radius(&state, 2, &radius), GVF_DCF_STATUS_OK);
+  CHECK_CLOSE(radius, 160.0 + 20.0 * 3.14159265358979, 1e-4, 0.0);
+  CHECK_STATUS(gvf_dcf_get_confinement_radius(&state, GVF_DCF_MAX_NEIGHBORS + 1, &radius), GVF_DCF_STATUS_OUT_OF_RANGE);
+  CHECK_STATUS(gvf_dcf_get_confinement_radius(&state, 1, NULL), GVF_DCF_STATUS_NULL_POINTER);
+  /* b > a: the disc is the larger semi-axis, max(1, b/a)(a + pi k N). */
+  CHECK_STATUS(gvf_dcf_clear_neighbors(&state), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_set_ellipse(&state, 80.0f, 160.0f, 0.5f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_confinement_radius(&state, 1, &radius), GVF_DCF_STATUS_OK);
+  CHECK_CLOSE(radius, 2.0 * (80.0 + 10.0 * 3.14159265358979), 1e-4, 0.0);
+  /* set_config keeps the shape and checks its bound: a = 1.5 m would make b/a a = 3 m, fine; a
+   * member of a = 0.9 m is out of range. */
+  now.radius_m = 0.9f;
+  CHECK_STATUS(gvf_dcf_set_config(&state, &now), GVF_DCF_STATUS_INVALID_CONFIG);
+  CHECK_STATUS(gvf_dcf_set_ellipse(&state, 160.0f, 80.0f, 0.0f), GVF_DCF_STATUS_OK);
+  now.radius_m = 1.5f; /* b = 0.75 m: not flyable */
+  CHECK_STATUS(gvf_dcf_set_config(&state, &now), GVF_DCF_STATUS_INVALID_CONFIG);
+  CHECK_STATUS(gvf_dcf_get_config(&state, &now), GVF_DCF_STATUS_OK);
+  CHECK_CLOSE(now.radius_m, 160.0, 0.0, 0.0);
+
+  /* Back to circles. */
+  CHECK_STATUS(gvf_dcf_set_circle(&state, NAN), GVF_DCF_STATUS_NOT_FINITE);
+  CHECK_STATUS(gvf_dcf_set_circle(&state, 0.5f), GVF_DCF_STATUS_INVALID_CONFIG);
+  CHECK_STATUS(gvf_dcf_set_circle(&state, 90.0f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_shape(&state, &shape), GVF_DCF_STATUS_OK);
+  CHECK(shape == GVF_DCF_SHAPE_CIRCLE, "shape %u", (unsigned)shape);
+  POISON_SIZED(untouched);
+  CHECK_STATUS(gvf_dcf_step_ellipse(&state, &input, &untouched), GVF_DCF_STATUS_SHAPE_MISMATCH);
+  CHECK(is_poisoned_sized(&untouched, sizeof untouched), "the ellipse tick writes nothing on a circle");
+  gvf_dcf_tick_input on_circle = input_at(90.0f, 0.0f, 0.0f, -13.0f);
+  CHECK_STATUS(gvf_dcf_step(&state, &on_circle, &output), GVF_DCF_STATUS_OK);
+  CHECK_CLOSE(output.radius_command_m, 90.0, 0.0, 0.0);
+
+  gvf_dcf_state blank;
+  poison(&blank, sizeof blank);
+  CHECK_STATUS(gvf_dcf_set_ellipse(&blank, 160.0f, 80.0f, 0.0f), GVF_DCF_STATUS_NOT_INITIALIZED);
+  CHECK_STATUS(gvf_dcf_set_circle(&blank, 80.0f), GVF_DCF_STATUS_NOT_INITIALIZED);
+  CHECK_STATUS(gvf_dcf_get_shape(&blank, &shape), GVF_DCF_STATUS_NOT_INITIALIZED);
+  CHECK_STATUS(gvf_dcf_step_ellipse(&blank, &input, &untouched), GVF_DCF_STATUS_NOT_INITIALIZED);
+  CHECK_STATUS(gvf_dcf_get_confinement_radius(&blank, 1, &radius), GVF_DCF_STATUS_NOT_INITIALIZED);
+}
+
 static void test_status_names(void) {
   CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_OK), "GVF_DCF_STATUS_OK") == 0, "OK name");
   CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_EMPTY_SLOT), "GVF_DCF_STATUS_EMPTY_SLOT") == 0, "empty slot name");
-  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_STRUCT_SIZE), "GVF_DCF_STATUS_STRUCT_SIZE") == 0, "last name");
-  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_STRUCT_SIZE + 1), "GVF_DCF_STATUS_UNKNOWN") == 0, "past the last");
+  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_STRUCT_SIZE), "GVF_DCF_STATUS_STRUCT_SIZE") == 0, "struct size name");
+  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_SHAPE_MISMATCH), "GVF_DCF_STATUS_SHAPE_MISMATCH") == 0, "last name");
+  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_SHAPE_MISMATCH + 1), "GVF_DCF_STATUS_UNKNOWN") == 0, "past the last");
   CHECK(strcmp(gvf_dcf_status_name(-1), "GVF_DCF_STATUS_UNKNOWN") == 0, "unknown name");
   CHECK(strcmp(gvf_dcf_status_name(1000), "GVF_DCF_STATUS_UNKNOWN") == 0, "unknown name");
 }
@@ -660,6 +773,7 @@ int main(void) {
   test_uninitialized_state_is_refused();
   test_neighbor_table();
   test_step();
+  test_ellipse_formation();
   test_corrupted_state();
   test_plain_gvf();
   test_struct_size_accepted();
