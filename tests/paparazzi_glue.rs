@@ -313,8 +313,8 @@ fn check_gvf_frames(stdout: &str, gvf_fields: usize) {
     let p: Vec<f32> = (0..5).map(|i| f32_at(payload, 11 + 4 * i)).collect();
     assert_eq!(
         p,
-        [-150.0, 120.0, 100.0, 60.0, 30.0],
-        "p: xc, yc, a, b, alpha"
+        [-150.0, 120.0, 100.0, 60.0, 30f32.to_radians()],
+        "p: xc, yc, a, b, alpha [rad] (the GVF module's unit: its GCS viewer turns by -alpha rad)"
     );
     if gvf_fields == 10 {
         let extra: Vec<f32> = (0..5).map(|i| f32_at(payload, 31 + 4 * i)).collect();

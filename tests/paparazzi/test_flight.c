@@ -18,6 +18,8 @@
 #include "gvf_dcf_pprz.h"
 
 #define PI 3.14159265358979323846
+/* the GVF ellipse's rotation is in radians (gvf_ellipse_wp, the GVF telemetry) */
+#define ALPHA_30_DEG 0.52359878f
 #define NAV_PERIOD_MS 50
 #define V_MPS 15.0
 #define R_M 80.0
@@ -297,7 +299,7 @@ static void standby_orbits(void)
   h_ctl_roll_setpoint = SENTINEL_ROLL;
   lateral_mode = SENTINEL_LATERAL;
   gvf_dcf_circle_wp(WP_STDBY, 60.f);
-  gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, 30.f);
+  gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, ALPHA_30_DEG);
   CHECK_NEAR(h_ctl_roll_setpoint, SENTINEL_ROLL, 0.0, "standby roll untouched outside AUTO2");
   CHECK_EQ_INT(lateral_mode, SENTINEL_LATERAL, "standby lateral_mode untouched outside AUTO2");
 
@@ -305,7 +307,7 @@ static void standby_orbits(void)
   stub_ap_mode = AP_MODE_AUTO2;
   t0 = stub_time_ms;
   while (stub_time_ms - t0 < 150000u) {
-    CHECK_TRUE(gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, 30.f), "ellipse keeps running");
+    CHECK_TRUE(gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, ALPHA_30_DEG), "ellipse keeps running");
     if (stub_time_ms - t0 > 120000u) {
       double dx = stub_ac.body.east_m - waypoints[WP_STDBY].x, dy = stub_ac.body.north_m - waypoints[WP_STDBY].y;
       double c = cos(30.0 * PI / 180.0), s = sin(30.0 * PI / 180.0);
@@ -330,7 +332,7 @@ static void standby_orbits(void)
   CHECK_NEAR(stub_gvf.p[1], waypoints[WP_STDBY].y, 0.0, "GVF p yc");
   CHECK_NEAR(stub_gvf.p[2], 100.0, 0.0, "GVF p a");
   CHECK_NEAR(stub_gvf.p[3], 60.0, 0.0, "GVF p b");
-  CHECK_NEAR(stub_gvf.p[4], 30.0, 0.0, "GVF p alpha");
+  CHECK_NEAR(stub_gvf.p[4], ALPHA_30_DEG, 0.0, "GVF p alpha [rad]");
   CHECK_TRUE(fabsf(stub_gvf.error) < 0.1f, "GVF error small on the ellipse");
 }
 
@@ -364,7 +366,7 @@ static void expect_gvf(const struct gvf_dcf_gvf_output *ref, const float p[5], c
   CHECK_NEAR(stub_gvf.ke, 1.0, 0.0, "GVF ke (DCF_KE)");
   CHECK_EQ_INT(stub_gvf.nb_p, 5, "GVF p size");
   for (i = 0; i < 5; i++) {
-    CHECK_NEAR(stub_gvf.p[i], p[i], 0.0, "GVF p: xc, yc, a, b, alpha [deg]");
+    CHECK_NEAR(stub_gvf.p[i], p[i], 0.0, "GVF p: xc, yc, a, b, alpha [rad]");
   }
 #if STUB_PPRZLINK_GVF_FIELDS == 10
   /* pprzlink 2025: the tracker's terms, as the GVF module sends them */
@@ -409,15 +411,15 @@ static void gvf_telemetry(void)
   ellipse.center_north_m = waypoints[WP_STDBY].y;
   ellipse.a_m = 100.f;
   ellipse.b_m = 60.f;
-  ellipse.alpha_rad = 30.f * (3.14159265358979f / 180.f);
+  ellipse.alpha_rad = ALPHA_30_DEG;
   CHECK_EQ_INT(gvf_dcf_gvf_ellipse(&params, &ellipse, &vehicle, &ref), GVF_DCF_STATUS_OK, "reference ellipse");
-  CHECK_TRUE(gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, 30.f), "ellipse keeps running");
+  CHECK_TRUE(gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, ALPHA_30_DEG), "ellipse keeps running");
   CHECK_EQ_INT(gvf_dcf_pprz.last_flown_ms, t0, "last_flown_ms of the ellipse");
   p[0] = waypoints[WP_STDBY].x;
   p[1] = waypoints[WP_STDBY].y;
   p[2] = 100.f;
   p[3] = 60.f;
-  p[4] = 30.f;
+  p[4] = ALPHA_30_DEG;
   stub_print_gvf = true;
   expect_gvf(&ref, p, "GVF sent right after the ellipse");
   stub_time_ms = t0 + 100u;
@@ -464,6 +466,108 @@ static void gvf_telemetry(void)
   printf("gvf telemetry: %u fields, %u messages\n", stub_gvf.fields, stub_gvf_count);
 }
 
+/* The formation on an ellipse (distributed_elliptical): the library's ellipse tick flies the commanded
+ * ellipse, the phase sent is the library's, the GVF telemetry shows the commanded ellipse in the GVF
+ * module's units, a refused ellipse is reported once and the aircraft keeps its formation, a radius
+ * set meanwhile is the circle's, and distributed_circular brings the circle back. */
+static void ellipse_formation(void)
+{
+  const float a = 160.f, b = 80.f;
+  struct gvf_dcf_config config;
+  struct gvf_dcf_state ref;
+  struct gvf_dcf_tick_input input;
+  struct gvf_dcf_tick_output out;
+  float p[5];
+  uint32_t shape = 99, t0;
+  unsigned infos;
+  uint16_t refused;
+  double worst = 0.0;
+
+  stub_ap_mode = AP_MODE_AUTO2;
+  infos = stub_info_count;
+  t0 = stub_time_ms;
+  while (stub_time_ms - t0 < 300000u) {
+    CHECK_TRUE(distributed_elliptical(WP_CIRCLE, a, b, ALPHA_30_DEG), "distributed_elliptical keeps running");
+    if (stub_time_ms - t0 > 250000u) {
+      double dx = stub_ac.body.east_m - waypoints[WP_CIRCLE].x, dy = stub_ac.body.north_m - waypoints[WP_CIRCLE].y;
+      double c = cos(ALPHA_30_DEG), s = sin(ALPHA_30_DEG);
+      double xe = dx * c - dy * s, ye = dx * s + dy * c;
+      double ac = gvf_dcf_pprz.radius_cmd, bc = ac * (b / a);
+      double e = xe * xe / (ac * ac) + ye * ye / (bc * bc) - 1.0;
+      if (fabs(e) > worst) {
+        worst = fabs(e);
+      }
+    }
+    stub_sim_advance(NAV_PERIOD_MS);
+  }
+  printf("ellipse formation: worst level-set error %.3f over the last 50 s\n", worst);
+  CHECK_TRUE(worst < 0.1, "the ellipse formation converges to its commanded ellipse");
+  CHECK_EQ_INT(stub_info_count, infos, "no refusal");
+  CHECK_EQ_INT(gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape), GVF_DCF_STATUS_OK, "get_shape");
+  CHECK_EQ_INT(shape, GVF_DCF_SHAPE_ELLIPSE, "the state flies the ellipse");
+  CHECK_NEAR(dcf_control.radius, R_M, 0.0, "the radius setting stays the circle's");
+
+  /* the phase sent is the library's ellipse phase (share of the perimeter), not the polar angle */
+  CHECK_EQ_INT(gvf_dcf_config_default(&config), GVF_DCF_STATUS_OK, "config_default");
+  CHECK_EQ_INT(gvf_dcf_get_config(&gvf_dcf_pprz_state, &config), GVF_DCF_STATUS_OK, "get_config");
+  CHECK_NEAR(config.radius_m, a, 0.0, "the ellipse's a is the nominal size");
+  CHECK_EQ_INT(gvf_dcf_init(&ref, AC_ID, &config), GVF_DCF_STATUS_OK, "reference init");
+  CHECK_EQ_INT(gvf_dcf_set_ellipse(&ref, a, b, ALPHA_30_DEG), GVF_DCF_STATUS_OK, "reference ellipse");
+  CHECK_TRUE(distributed_elliptical(WP_CIRCLE, a, b, ALPHA_30_DEG), "distributed_elliptical keeps running");
+  gvf_dcf_tick_input_init(&input);
+  gvf_dcf_tick_output_init(&out);
+  stub_reference_vehicle(&input.vehicle);
+  input.center_east_m = waypoints[WP_CIRCLE].x;
+  input.center_north_m = waypoints[WP_CIRCLE].y;
+  input.now_ms = stub_time_ms;
+  CHECK_EQ_INT(gvf_dcf_step_ellipse(&ref, &input, &out), GVF_DCF_STATUS_OK, "reference ellipse tick");
+  CHECK_NEAR(dcf_control.theta, out.theta_rad, 0.0, "the phase is the library's ellipse phase");
+  {
+    double dx = input.vehicle.position_east_m - input.center_east_m;
+    double dy = input.vehicle.position_north_m - input.center_north_m;
+    printf("ellipse phase %.4f rad, polar angle %.4f rad\n", (double)out.theta_rad, atan2(dy, dx));
+  }
+
+  /* GVF telemetry: the commanded ellipse, (a + u, (b/a)(a + u), alpha in rad) */
+  p[0] = waypoints[WP_CIRCLE].x;
+  p[1] = waypoints[WP_CIRCLE].y;
+  p[2] = gvf_dcf_pprz.radius_cmd;
+  p[3] = (b / a) * gvf_dcf_pprz.radius_cmd;
+  p[4] = ALPHA_30_DEG;
+  expect_gvf(&gvf_dcf_pprz_last.gvf, p, "GVF shows the commanded ellipse");
+
+  /* a refused ellipse (b/a = 0.01): reported once, the aircraft keeps the ellipse it flies */
+  refused = gvf_dcf_pprz.refused_settings;
+  CHECK_TRUE(distributed_elliptical(WP_CIRCLE, 1000.f, 10.f, 0.f), "keeps running");
+  CHECK_TRUE(distributed_elliptical(WP_CIRCLE, 1000.f, 10.f, 0.f), "keeps running");
+  CHECK_EQ_INT(stub_info_count, infos + 1, "the refused ellipse is reported once");
+  CHECK_TRUE(strstr(stub_info_last, "ellipse refused: GVF_DCF_STATUS_INVALID_CONFIG") != NULL, "INFO_MSG says why");
+  CHECK_EQ_INT(gvf_dcf_pprz.refused_settings, refused + 1, "counted once");
+  CHECK_EQ_INT(gvf_dcf_pprz.step_status, GVF_DCF_STATUS_OK, "still flying");
+  CHECK_EQ_INT(gvf_dcf_get_config(&gvf_dcf_pprz_state, &config), GVF_DCF_STATUS_OK, "get_config");
+  CHECK_NEAR(config.radius_m, a, 0.0, "the previous ellipse stays");
+
+  /* the radius set while the ellipse flies is the circle's, flown when the circle comes back */
+  gvf_dcf_pprz_SetRadius(90.f);
+  CHECK_NEAR(dcf_control.radius, 90.f, 0.0, "radius setting kept for the circle");
+  CHECK_EQ_INT(gvf_dcf_get_config(&gvf_dcf_pprz_state, &config), GVF_DCF_STATUS_OK, "get_config");
+  CHECK_NEAR(config.radius_m, a, 0.0, "the ellipse keeps its size");
+  CHECK_TRUE(distributed_circular(WP_CIRCLE), "distributed_circular keeps running");
+  CHECK_EQ_INT(gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape), GVF_DCF_STATUS_OK, "get_shape");
+  CHECK_EQ_INT(shape, GVF_DCF_SHAPE_CIRCLE, "back on the circle");
+  CHECK_EQ_INT(gvf_dcf_get_config(&gvf_dcf_pprz_state, &config), GVF_DCF_STATUS_OK, "get_config");
+  CHECK_NEAR(config.radius_m, 90.f, 0.0, "the circle of the radius setting");
+  p[2] = gvf_dcf_pprz.radius_cmd;
+  p[3] = gvf_dcf_pprz.radius_cmd;
+  p[4] = 0.f;
+  expect_gvf(&gvf_dcf_pprz_last.gvf, p, "GVF shows the circle again");
+  /* and the ellipse again, tabulated anew */
+  CHECK_TRUE(distributed_elliptical(WP_CIRCLE, a, b, ALPHA_30_DEG), "keeps running");
+  CHECK_EQ_INT(gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape), GVF_DCF_STATUS_OK, "get_shape");
+  CHECK_EQ_INT(shape, GVF_DCF_SHAPE_ELLIPSE, "the ellipse again");
+  CHECK_EQ_INT(stub_info_count, infos + 1, "nothing more reported");
+}
+
 int main(void)
 {
   waypoints[WP_HOME].x = 0.f;
@@ -486,5 +590,6 @@ int main(void)
   failure_modes();
   standby_orbits();
   gvf_telemetry();
+  ellipse_formation();
   return check_summary("test_flight");
 }

@@ -27,6 +27,8 @@ extern gvf_con gvf_control __attribute__((weak));
 extern gvf_ell_par gvf_ellipse_par __attribute__((weak));
 
 #define PI 3.14159265358979323846
+/* the GVF ellipse's rotation is in radians (gvf_ellipse_wp, the GVF telemetry) */
+#define ALPHA_30_DEG 0.52359878f
 #define NAV_PERIOD_MS 50
 #define AIRFRAME_KE 2.f
 #define AIRFRAME_KN 3.f
@@ -137,7 +139,7 @@ static void fly_ticks(unsigned n)
   for (i = 0; i < n; i++) {
     CHECK_TRUE(distributed_circular(WP_CIRCLE), "distributed_circular keeps running");
     CHECK_TRUE(gvf_dcf_circle_wp(WP_STDBY, 60.f), "circle keeps running");
-    CHECK_TRUE(gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, 30.f), "ellipse keeps running");
+    CHECK_TRUE(gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, ALPHA_30_DEG), "ellipse keeps running");
     stub_sim_advance(NAV_PERIOD_MS);
   }
 }
@@ -179,7 +181,7 @@ static void follows_the_gvf_module(void)
   CHECK_TRUE(gvf_dcf_circle_wp(WP_STDBY, 60.f), "circle keeps running");
   expect_gains(tuned, "the circle takes the GVF module's gains");
   gvf_ellipse_par.kn = 2.f;
-  CHECK_TRUE(gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, 30.f), "ellipse keeps running");
+  CHECK_TRUE(gvf_dcf_ellipse_wp(WP_STDBY, 100.f, 60.f, ALPHA_30_DEG), "ellipse keeps running");
   g = tuned;
   g.kn = 2.f;
   expect_gains(g, "the ellipse takes the GVF module's gains");

@@ -27,8 +27,10 @@ DCF_KN. Differences: errors are wrapped into (-pi, pi] after subtracting the des
 confinement holds); registrations and settings the library refuses are reported with an INFO_MSG and
 the previous value is kept; neighbour phases are predicted forward by their age (DCF_PREDICT_PHASE).
 
-Also offers plain GVF orbits for standby: gvf_dcf_circle_wp(WP, radius) and
-gvf_dcf_ellipse_wp(WP, a, b, alpha_deg).
+The formation also flies ellipses: distributed_elliptical(WP, a, b, alpha), semi-axes a (along east before
+the rotation) and b in m, alpha in rad clockwise (the GVF module's gvf_ellipse_wp convention); the phase
+is the share of the perimeter, so the paper's analysis carries over. Also offers plain GVF orbits for
+standby: gvf_dcf_circle_wp(WP, radius) and gvf_dcf_ellipse_wp(WP, a, b, alpha) (alpha in rad).
 
 The library is built by Paparazzi's own cargo step (Makefile.ac, RUST_MODULES) from the crate's
 staticlib/ folder, for the RUST_ARCH this module chooses from the board's float ABI.
@@ -36,7 +38,7 @@ staticlib/ folder, for the RUST_ARCH this module chooses from the board's float 
     <section name="DCF" prefix="DCF_">
       <define name="MAX_NEIGHBORS" value="4" description="largest number of neighbours (at most GVF_DCF_MAX_NEIGHBORS = 8); also the number of slots in the DCF telemetry"/>
       <define name="GAIN_K" value="10" unit="m/rad" description="formation gain k; must satisfy RADIUS - pi GAIN_K N &gt;= 1 m for N registered neighbours"/>
-      <define name="RADIUS" value="80" unit="m" description="nominal radius r of the formation circle"/>
+      <define name="RADIUS" value="80" unit="m" description="nominal radius r of the formation circle (distributed_elliptical takes its ellipse from the flight plan)"/>
       <define name="TIMEOUT" value="1500" unit="ms" description="a neighbour's phase older than this is left out of the formation law"/>
       <define name="BROADTIME" value="200" unit="ms" description="period of the DCF_THETA broadcast in AUTO2 (upstream's documented name DCF_BROAD_TIME is accepted too)"/>
       <define name="KE" value="1" description="GVF gain ke (convergence to the circle; the level-set error is normalised); the GVF module's ellipse ke when it is loaded"/>

@@ -113,6 +113,15 @@ struct gvf_dcf_tick_output gvf_dcf_pprz_last;
 static struct gvf_dcf_gvf_output gvf_last;
 static float gvf_last_p[5];
 
+/* The circle's radius [m]: dcf_control.radius, kept while an ellipse flies (whose size is the flight
+ * plan's), applied when distributed_circular() flies again. */
+static float circle_radius_m;
+/* The last ellipse distributed_elliptical() asked for and whether the library refused it (a refusal
+ * is reported once per request, not every tick). */
+static float ellipse_request[3];
+static bool ellipse_requested;
+static bool ellipse_refused;
+
 static uint32_t last_broadcast_ms;
 /* whether a flight-plan function of the module has flown since init (GVF telemetry) */
 static bool gvf_flown;
@@ -151,8 +160,14 @@ static void settings_from_config(void)
   if (gvf_dcf_get_config(&gvf_dcf_pprz_state, &config) != GVF_DCF_STATUS_OK) {
     return;
   }
+  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
+  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
+  if (shape == GVF_DCF_SHAPE_CIRCLE) {
+    /* an ellipse's size is the flight plan's: the setting stays the circle's radius */
+    circle_radius_m = config.radius_m;
+  }
   dcf_control.k = config.gain_k;
-  dcf_control.radius = config.radius_m;
+  dcf_control.radius = circle_radius_m;
   /* the library keeps timeouts of at most GVF_DCF_MAX_TIMEOUT_MS; the setting's range is 0..5000 */
   dcf_control.timeout = config.timeout_ms > UINT16_MAX ? UINT16_MAX : (uint16_t)config.timeout_ms;
   dcf_control.ke = config.gain_ke;
@@ -392,6 +407,8 @@ void gvf_dcf_pprz_init(void)
   memset(gvf_last_p, 0, sizeof(gvf_last_p));
   broadcast_started = false;
   gvf_flown = false;
+  ellipse_requested = false;
+  ellipse_refused = false;
   last_broadcast_ms = 0;
 
   gvf_dcf_config_default(&config);
@@ -413,6 +430,7 @@ void gvf_dcf_pprz_init(void)
     gvf_dcf_config_default(&config);
     gvf_dcf_init(&gvf_dcf_pprz_state, AC_ID, &config);
   }
+  circle_radius_m = config.radius_m;
   dcf_control.broadtime = DCF_BROADTIME;
   gvf_dcf_pprz.step_status = GVF_DCF_STATUS_OK;
   gvf_dcf_pprz.radius_cmd = config.radius_m;
@@ -428,10 +446,21 @@ void gvf_dcf_pprz_init(void)
 
 /* ---------------------------------------------------------------- flight plan */
 
-bool distributed_circular(uint8_t wp)
+/* Bitwise equality of three floats (a NaN request compares equal to itself). */
+static bool same_request(const float *a, float x, float y, float z)
+{
+  return same_float(a[0], x) && same_float(a[1], y) && same_float(a[2], z);
+}
+
+/* One formation tick on the state's shape (whatever the last change the library accepted made it):
+ * gvf_dcf_step on circles, gvf_dcf_step_ellipse on ellipses; the GVF telemetry shows the commanded
+ * member, an ellipse of semi-axes a + u and (b/a)(a + u) turned by alpha [rad]. */
+static void formation_tick(uint8_t wp)
 {
   struct gvf_dcf_tick_input input;
   struct gvf_dcf_tick_output output;
+  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
+  float aspect = 1.f, alpha = 0.f;
   gvf_dcf_status status;
 
   gvf_dcf_tick_input_init(&input);
@@ -442,19 +471,26 @@ bool distributed_circular(uint8_t wp)
   input.center_north_m = waypoints[wp].y;
   input.now_ms = get_sys_time_msec();
 
-  status = gvf_dcf_step(&gvf_dcf_pprz_state, &input, &output);
+  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
+  if (shape == GVF_DCF_SHAPE_ELLIPSE) {
+    status = gvf_dcf_step_ellipse(&gvf_dcf_pprz_state, &input, &output);
+    aspect = gvf_dcf_pprz.ellipse_b / gvf_dcf_pprz.ellipse_a;
+    alpha = gvf_dcf_pprz.ellipse_alpha;
+  } else {
+    status = gvf_dcf_step(&gvf_dcf_pprz_state, &input, &output);
+  }
   gvf_dcf_pprz.step_status = status;
   if (status != GVF_DCF_STATUS_OK && status != GVF_DCF_STATUS_DEGENERATE) {
     /* nothing was written: keep the previous command */
     gvf_dcf_pprz.step_failures++;
-    return true;
+    return;
   }
 
   gvf_dcf_pprz_last = output;
   dcf_control.theta = output.theta_rad;
   gvf_dcf_pprz.radius_cmd = output.radius_command_m;
   remember_ellipse(&output.gvf, input.center_east_m, input.center_north_m, output.radius_command_m,
-                   output.radius_command_m, 0.f);
+                   aspect * output.radius_command_m, alpha);
 
   if (fly(output.gvf.roll_setpoint_rad)) {
     if (!broadcast_started || (uint32_t)(input.now_ms - last_broadcast_ms) >= dcf_control.broadtime) {
@@ -463,6 +499,54 @@ bool distributed_circular(uint8_t wp)
       broadcast_theta(output.theta_rad, input.now_ms);
     }
   }
+}
+
+bool distributed_circular(uint8_t wp)
+{
+  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
+  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
+  if (shape != GVF_DCF_SHAPE_CIRCLE) {
+    /* back from an ellipse: the circle of dcf_control.radius (refused: the ellipse goes on) */
+    gvf_dcf_status status = gvf_dcf_set_circle(&gvf_dcf_pprz_state, circle_radius_m);
+    if (status != GVF_DCF_STATUS_OK) {
+      gvf_dcf_pprz.refused_settings++;
+      report_refusal("circle", status);
+    } else {
+      ellipse_requested = false;
+    }
+    settings_from_config();
+  }
+  formation_tick(wp);
+  return true;
+}
+
+bool distributed_elliptical(uint8_t wp, float a, float b, float alpha)
+{
+  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
+  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
+  if (shape != GVF_DCF_SHAPE_ELLIPSE || !ellipse_requested || !same_request(ellipse_request, a, b, alpha)) {
+    /* a new ellipse (the flight plan's arguments changed, or it was not flown): tabulate it once */
+    bool again = ellipse_requested && ellipse_refused && same_request(ellipse_request, a, b, alpha);
+    if (!again) {
+      gvf_dcf_status status = gvf_dcf_set_ellipse(&gvf_dcf_pprz_state, a, b, alpha);
+      ellipse_request[0] = a;
+      ellipse_request[1] = b;
+      ellipse_request[2] = alpha;
+      ellipse_requested = true;
+      ellipse_refused = status != GVF_DCF_STATUS_OK;
+      if (ellipse_refused) {
+        /* the aircraft keeps the formation it flies */
+        gvf_dcf_pprz.refused_settings++;
+        report_refusal("ellipse", status);
+      } else {
+        gvf_dcf_pprz.ellipse_a = a;
+        gvf_dcf_pprz.ellipse_b = b;
+        gvf_dcf_pprz.ellipse_alpha = alpha;
+      }
+      settings_from_config();
+    }
+  }
+  formation_tick(wp);
   return true;
 }
 
@@ -507,7 +591,7 @@ bool gvf_dcf_ellipse_wp(uint8_t wp, float a, float b, float alpha)
   ellipse.center_north_m = waypoints[wp].y;
   ellipse.a_m = a;
   ellipse.b_m = b;
-  ellipse.alpha_rad = alpha * (3.14159265358979f / 180.f);
+  ellipse.alpha_rad = alpha;
   status = gvf_dcf_gvf_ellipse(&params, &ellipse, &vehicle, &output);
   gvf_dcf_pprz.step_status = status;
   if (status != GVF_DCF_STATUS_OK && status != GVF_DCF_STATUS_DEGENERATE) {
@@ -571,7 +655,19 @@ void gvf_dcf_pprz_SetK(float k)
 
 void gvf_dcf_pprz_SetRadius(float radius)
 {
-  set_config_float(offsetof(struct gvf_dcf_config, radius_m), radius, "setting radius");
+  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
+  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
+  if (shape == GVF_DCF_SHAPE_CIRCLE) {
+    set_config_float(offsetof(struct gvf_dcf_config, radius_m), radius, "setting radius");
+  } else if (radius >= 1.f && radius <= GVF_DCF_MAX_RADIUS_M) {
+    /* an ellipse flies: kept for the circle (the library checks it when the circle flies again) */
+    circle_radius_m = radius;
+    settings_from_config();
+  } else {
+    gvf_dcf_pprz.refused_settings++;
+    report_refusal("setting radius", GVF_DCF_STATUS_INVALID_CONFIG);
+    settings_from_config();
+  }
 }
 
 void gvf_dcf_pprz_SetTimeout(float timeout)

@@ -28,7 +28,7 @@
  *  (gvf_ellipse_par.ke, gvf_ellipse_par.kn, gvf_control.s), as upstream's DCF does. */
 struct GvfDcfControl {
   float k;                  ///< formation gain [m/rad]
-  float radius;             ///< nominal radius [m]
+  float radius;             ///< nominal radius of the formation circle [m] (an ellipse's size is the flight plan's)
   uint16_t timeout;         ///< neighbour phase timeout [ms]
   float theta;              ///< own phase about the centre at the last tick [rad] (read only)
   uint16_t broadtime;       ///< DCF_THETA broadcast period [ms]
@@ -49,6 +49,9 @@ struct GvfDcfPprz {
   uint16_t unknown_thetas;      ///< DCF_THETA received from aircraft not in the table
   uint16_t step_failures;       ///< ticks whose status was neither OK nor DEGENERATE (command kept)
   uint32_t last_flown_ms;       ///< when a flight-plan function of the module last ran [ms]
+  float ellipse_a;              ///< the formation ellipse the library flies: semi-axis a [m]
+  float ellipse_b;              ///< semi-axis b [m]
+  float ellipse_alpha;          ///< clockwise rotation [rad]
 };
 
 extern struct GvfDcfPprz gvf_dcf_pprz;
@@ -62,14 +65,24 @@ extern struct gvf_dcf_tick_output gvf_dcf_pprz_last;
 /** Module init: builds the configuration from the DCF_* airframe defines. */
 extern void gvf_dcf_pprz_init(void);
 
-/** Flight-plan function (upstream name and signature): fly the formation circle around `wp`.
- *  Always returns true (keep calling). */
+/** Flight-plan function (upstream name and signature): fly the formation circle of radius
+ *  dcf_control.radius around `wp`. Always returns true (keep calling). */
 extern bool distributed_circular(uint8_t wp);
 
+/** Flight-plan function: fly the formation on the ellipse around `wp` of semi-axes `a` (along east
+ *  before the rotation) and `b` [m], turned clockwise by `alpha` [rad] (the unit and sense of the
+ *  GVF module's gvf_ellipse_wp and of its GVF telemetry). The formation scales it: each aircraft
+ *  tracks a + u, (b/a)(a + u); the phase sent in DCF_THETA is the share of the perimeter. Every
+ *  aircraft of the formation must fly the same ellipse. The library tabulates the ellipse when the
+ *  arguments change; a refused one (axes out of range, b/a outside [0.05, 20], or the confinement
+ *  bound min(1, b/a)(a - pi k N) >= 1 m) is reported with an INFO_MSG and the aircraft keeps the
+ *  formation it flies. Always returns true. */
+extern bool distributed_elliptical(uint8_t wp, float a, float b, float alpha);
+
 /** Flight-plan functions for standby orbits: a plain GVF circle of `radius` [m] around `wp`, and an
- *  ellipse of semi-axes `a`, `b` [m] rotated clockwise by `alpha` [deg], flown with the module's
- *  ke, kn and s. (The library's own gvf_dcf_gvf_circle/gvf_dcf_gvf_ellipse are the C API these call.)
- *  Always return true. */
+ *  ellipse of semi-axes `a`, `b` [m] rotated clockwise by `alpha` [rad] (as gvf_ellipse_wp), flown
+ *  with the module's ke, kn and s. (The library's own gvf_dcf_gvf_circle/gvf_dcf_gvf_ellipse are the
+ *  C API these call.) Always return true. */
 extern bool gvf_dcf_circle_wp(uint8_t wp, float radius);
 extern bool gvf_dcf_ellipse_wp(uint8_t wp, float a, float b, float alpha);
 

@@ -51,7 +51,8 @@
       <call fun="gvf_dcf_circle_wp(WP_STDBY, 80.)"/>
     </block>
     <block name="GVF standby ellipse" strip_button="GVF ellipse" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_STDBY) + DCF_ALT_SEP, 0.)">
-      <call fun="gvf_dcf_ellipse_wp(WP_STDBY, 120., 70., 30.)"/>
+      <!-- alpha in radians, as the GVF module's gvf_ellipse_wp (0.5236 rad = 30 degrees clockwise) -->
+      <call fun="gvf_dcf_ellipse_wp(WP_STDBY, 120., 70., 0.5236)"/>
     </block>
     <!-- the formation: same call as with the upstream distributed_circular_formation module -->
     <block name="DCF formation" strip_button="DCF" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_CIRCLE) + DCF_ALT_SEP, 0.)">
@@ -59,6 +60,12 @@
            datalink for 30 s, leave it for the standby orbit -->
       <exception cond="datalink_time > 30" deroute="GVF standby circle"/>
       <call fun="distributed_circular(WP_CIRCLE)"/>
+    </block>
+    <!-- the formation on an ellipse: semi-axes 160 m (along east before the rotation) and 80 m, turned
+         0.5236 rad (30 degrees) clockwise; every aircraft of the formation flies the same one -->
+    <block name="DCF ellipse formation" strip_button="DCF ellipse" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_CIRCLE) + DCF_ALT_SEP, 0.)">
+      <exception cond="datalink_time > 30" deroute="GVF standby circle"/>
+      <call fun="distributed_elliptical(WP_CIRCLE, 160., 80., 0.5236)"/>
     </block>
     <block name="Land" strip_button="Land (AF-TD)" strip_icon="land-right.png">
       <circle wp="AF" radius="nav_radius" alt="WaypointAlt(WP_AF)" until="NavCircleCount() > 0.5"/>
