@@ -19,8 +19,23 @@
 #include "gvf_dcf.h"
 
 #define N_POSITIONS 16
+#ifdef BENCH_ELLIPSE
+/* bench_ellipse.c: the ellipse tick on semi-axes 160 m x 80 m turned ALPHA clockwise */
+#define BENCH_NAME "bench_ellipse"
+#define BENCH_CALL gvf_dcf_step_ellipse
+#define ELLIPSE_A_M 160.0f
+#define ELLIPSE_B_M 80.0f
+#define ELLIPSE_ALPHA_RAD 0.5f
+#define SIN_ALPHA 0.47942554f /* sin(0.5), cos(0.5): constants, no libm in the image */
+#define COS_ALPHA 0.87758256f
+#define BUDGET_INSN_0 450
+#define BUDGET_INSN_4 (450 + 4 * 40)
+#else
+#define BENCH_NAME "bench_step"
+#define BENCH_CALL gvf_dcf_step
 #define BUDGET_INSN_0 350
 #define BUDGET_INSN_4 500
+#endif
 #define BUDGET_INSN_PER_NEIGHBOR 40
 #define BUDGET_STACK_BYTES 512
 
@@ -45,6 +60,24 @@ static void make_inputs(uint32_t now_ms)
 {
     for (int i = 0; i < N_POSITIONS; i++) {
         float c = ring_cos[i], s = ring_cos[(i + 12) % N_POSITIONS]; /* sin = cos(a - pi/2) */
+#ifdef BENCH_ELLIPSE
+        /* 6 % outside the ellipse at eccentric angle a, flying its clockwise tangent at about
+         * 13 m/s, in the ellipse's axes, then turned back to ENU (x cos + y sin, -x sin + y cos) */
+        float x = 1.06f * ELLIPSE_A_M * c, y = 1.06f * ELLIPSE_B_M * s;
+        float vx = 0.1f * ELLIPSE_A_M * s + 0.5f, vy = -0.1f * ELLIPSE_B_M * c;
+        inputs[i] = (gvf_dcf_tick_input){
+            .struct_size = sizeof(gvf_dcf_tick_input),
+            .vehicle = {.position_east_m = 12.0f + COS_ALPHA * x + SIN_ALPHA * y,
+                        .position_north_m = -7.0f - SIN_ALPHA * x + COS_ALPHA * y,
+                        .velocity_east_mps = COS_ALPHA * vx + SIN_ALPHA * vy,
+                        .velocity_north_mps = -SIN_ALPHA * vx + COS_ALPHA * vy,
+                        .pitch_rad = 0.05f},
+            .center_east_m = 12.0f,
+            .center_north_m = -7.0f,
+            .now_ms = now_ms,
+        };
+        continue;
+#endif
         inputs[i] = (gvf_dcf_tick_input){
             .struct_size = sizeof(gvf_dcf_tick_input),
             .vehicle = {.position_east_m = 12.0f + 85.0f * c,
@@ -66,6 +99,10 @@ static void setup(int neighbors, uint32_t now_ms)
     config.gain_k = 2.0f;
     config.max_neighbors = GVF_DCF_MAX_NEIGHBORS;
     FW_CHECK_EQ("init", gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
+#ifdef BENCH_ELLIPSE
+    FW_CHECK_EQ("set_ellipse", gvf_dcf_set_ellipse(&state, ELLIPSE_A_M, ELLIPSE_B_M, ELLIPSE_ALPHA_RAD),
+                GVF_DCF_STATUS_OK);
+#endif
     for (int j = 0; j < neighbors; j++) {
         uint8_t id = (uint8_t)(2 + j);
         FW_CHECK_EQ("register", gvf_dcf_register_neighbor(&state, id, 0.3f * (float)(j - 3)),
@@ -79,7 +116,7 @@ static void setup(int neighbors, uint32_t now_ms)
 __attribute__((noinline)) static uint32_t measure(const gvf_dcf_tick_input *input)
 {
     fw_icount_begin();
-    gvf_dcf_status st = gvf_dcf_step(&state, input, &output);
+    gvf_dcf_status st = BENCH_CALL(&state, input, &output);
     uint32_t n = fw_icount_end();
     sink_status = st;
     return n;
@@ -92,12 +129,13 @@ __attribute__((noinline)) static uint32_t measure(const gvf_dcf_tick_input *inpu
 #endif
 
 #ifdef BENCH_CHECK_BUDGET
-/* Prints one budget line; under BENCH_ENFORCE_BUDGET an excess is a failed check. */
+/* Prints one budget line; under BENCH_ENFORCE_BUDGET an excess is a failed check. The ellipse
+ * tick's budget (issue 14) is not met yet: reported, not enforced. */
 static int budget(const char *what, uint32_t value, uint32_t limit)
 {
-    printf("BUDGET %s %s: %lu (limit %lu)\n", value <= limit ? "ok" : "over", what, (unsigned long)value,
-           (unsigned long)limit);
-#ifdef BENCH_ENFORCE_BUDGET
+    printf("BUDGET %s %s %s: %lu (limit %lu)\n", value <= limit ? "ok" : "over", BENCH_NAME, what,
+           (unsigned long)value, (unsigned long)limit);
+#if defined(BENCH_ENFORCE_BUDGET) && !defined(BENCH_ELLIPSE)
     FW_CHECK_RANGE(what, value, 0, limit);
 #endif
     return value > limit;
@@ -112,7 +150,11 @@ int main(void)
     uint32_t insn[N_COUNTS]; /* worst count per neighbour count, for the budget */
 #endif
     make_inputs(now_ms);
+#ifdef BENCH_ELLIPSE
+    printf("bench_ellipse on %s: instructions per gvf_dcf_step_ellipse call (160 m x 80 m, k = 2)\n", FW_BOARD);
+#else
     printf("bench_step on %s: instructions per gvf_dcf_step call (r = 80 m, k = 2)\n", FW_BOARD);
+#endif
     printf("  neighbours   max insn   first insn\n");
     for (int c = 0; c < N_COUNTS; c++) {
         int n_nei = neighbor_counts[c];
@@ -139,7 +181,7 @@ int main(void)
     setup(8, now_ms);
     uint32_t stack = 0;
     for (int i = 0; i < N_POSITIONS; i++) {
-        uint32_t d = FW_STACK_DEPTH(gvf_dcf_step(&state, &inputs[i], &output));
+        uint32_t d = FW_STACK_DEPTH(BENCH_CALL(&state, &inputs[i], &output));
         if (d > stack) stack = d;
     }
     FW_CHECK(!fw_stack_overflowed, "no stack overflow");
@@ -160,5 +202,5 @@ int main(void)
     over += budget("stack bytes", stack, BUDGET_STACK_BYTES - 1);
     fw_result("budget_over", over);
 #endif
-    return fw_test_summary("bench_step");
+    return fw_test_summary(BENCH_NAME);
 }
