@@ -108,7 +108,7 @@ fn refusal(checks: &[Check]) -> Option<i32> {
     })
 }
 
-const DOCUMENTED: std::ops::RangeInclusive<i32> = GVF_DCF_STATUS_OK..=GVF_DCF_STATUS_STRUCT_SIZE;
+const DOCUMENTED: std::ops::RangeInclusive<i32> = GVF_DCF_STATUS_OK..=GVF_DCF_STATUS_SHAPE_MISMATCH;
 
 fn written(status: i32) -> bool {
     status == GVF_DCF_STATUS_OK || status == GVF_DCF_STATUS_DEGENERATE
