@@ -20,7 +20,7 @@
 //!
 //! A new shape is one file here with one type implementing [`ClosedCurve`] (its `mod` line below,
 //! and a [`Shape`] variant if the state is to hold it); the formation tick
-//! ([`crate::State::step_on`]), the confinement bound ([`confinement_holds`],
+//! ([`crate::State::step_into`]), the confinement bound ([`confinement_holds`],
 //! [`confinement_radius_m`]) and the simulator's analysis and plots are written against the trait.
 
 use nalgebra::Vector2;
