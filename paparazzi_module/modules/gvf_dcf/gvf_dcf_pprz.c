@@ -659,7 +659,7 @@ void gvf_dcf_pprz_SetRadius(float radius)
   (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
   if (shape == GVF_DCF_SHAPE_CIRCLE) {
     set_config_float(offsetof(struct gvf_dcf_config, radius_m), radius, "setting radius");
-  } else if (radius >= 1.f && radius <= GVF_DCF_MAX_RADIUS_M) {
+  } else if (radius >= 1.f && radius <= (float)GVF_DCF_MAX_RADIUS_M) {
     /* an ellipse flies: kept for the circle (the library checks it when the circle flies again) */
     circle_radius_m = radius;
     settings_from_config();
