@@ -257,10 +257,15 @@ typedef struct gvf_dcf_ellipse_family {
   float sin_alpha;
   // `cos(alpha)` of the clockwise rotation.
   float cos_alpha;
-  // Arc length of the unit member from the eccentric angle `-pi` to each node `[m per m of a]`.
-  float arc[GVF_DCF_ELLIPSE_TABLE_NODES];
-  // `ds / dE` at each node `[m per m of a, per rad]`.
-  float rate[GVF_DCF_ELLIPSE_TABLE_NODES];
+  // `1 / aspect^2`: the tracker's `1 / b^2` is `inv_aspect_sq / a^2` (one division per tick).
+  float inv_aspect_sq;
+  // Perimeter of the unit member (`a = 1`) `[m per m of a]`.
+  float unit_perimeter;
+  // The phase plus `pi`, `2 pi s / L`, at each node (the share of the perimeter from the
+  // eccentric angle `-pi`, as an angle in `[0, 2 pi]`) `[rad]`.
+  float phase[GVF_DCF_ELLIPSE_TABLE_NODES];
+  // The phase's derivative by `E` at each node, times the step: the Hermite slope `[rad]`.
+  float slope[GVF_DCF_ELLIPSE_TABLE_NODES];
 } gvf_dcf_ellipse_family;
 
 // The formation controller's state, owned by the caller (one per aircraft).

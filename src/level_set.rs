@@ -212,3 +212,44 @@ mod tests {
         assert!(Ellipse::new(Vector2::zeros(), 50.0, 50.0, f32::NAN).is_none());
     }
 }
+
+/// An ellipse centred at the origin with its semi-axes along the x and y axes: [`Ellipse`] in the
+/// ellipse's own frame, where the gradient and Hessian need no rotation. The tracker's command is
+/// the same in any frame turned from ENU (turn rates and cross products are invariant under a
+/// rotation), so a caller that turns the position and velocity into the ellipse's axes once flies
+/// this one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AlignedEllipse {
+    /// `(1 / a^2, 1 / b^2)` `[1/m^2]`.
+    inv_axes_sq: Vector2<f32>,
+}
+
+impl AlignedEllipse {
+    /// The member of semi-axis `a_m` of a family of aspect `b / a` given as `inv_aspect_sq =
+    /// (a / b)^2` (computed once for the family: one division here instead of two); `None` unless
+    /// both semi-axes are at least [`MIN_AXIS_M`] (`1 / b^2` in `(0, 1]`; NaN fails).
+    #[inline(always)]
+    pub fn scaled(a_m: f32, inv_aspect_sq: f32) -> Option<Self> {
+        let inv_a_sq = inverse_square(a_m)?;
+        let inv_b_sq = inv_a_sq * inv_aspect_sq;
+        if inv_b_sq > 0.0 && inv_b_sq <= 1.0 {
+            Some(AlignedEllipse {
+                inv_axes_sq: Vector2::new(inv_a_sq, inv_b_sq),
+            })
+        } else {
+            None
+        }
+    }
+}
+
+impl LevelSet for AlignedEllipse {
+    #[inline]
+    fn evaluate(&self, position: Vector2<f32>) -> LevelValue {
+        let scaled = position.component_mul(&self.inv_axes_sq);
+        LevelValue {
+            phi: position.dot(&scaled) - 1.0,
+            gradient: scaled * 2.0,
+            hessian: Matrix2::from_diagonal(&(self.inv_axes_sq * 2.0)),
+        }
+    }
+}

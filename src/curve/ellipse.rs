@@ -11,19 +11,18 @@
 //! axes are the ENU axes turned clockwise by `alpha`, so for `alpha = 0` and `q = 1` it is the circle's
 //! phase.
 //!
-//! The arc length of the unit member (`a = 1`) is tabulated once, at construction, at
+//! The arc length of the unit member (`a = 1`) is integrated once, at construction, at
 //! [`ELLIPSE_TABLE_LEN`] equal steps of `E` (where `ds/dE = sqrt(sin^2 E + q^2 cos^2 E)` is smooth even
-//! for thin ellipses), with its derivative: a cubic Hermite interpolation between nodes gives the phase
-//! in a few multiplications per tick.
+//! for thin ellipses), and tabulated already as a phase, `2 pi s / L`, with its slope per step: a
+//! cubic Hermite interpolation between nodes (in Horner form) gives the phase in a few
+//! multiplications per tick.
 
 use nalgebra::Vector2;
 
 use super::ClosedCurve;
-use crate::gvf::{
-    Degenerate, GvfCommand, GvfGains, Kinematics, normalize_bounded, track_with_velocity,
-};
-use crate::level_set::Ellipse;
-use crate::math::{PI, atan2, sin_cos, sqrt, wrap_pi};
+use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics, Normalized, track_with_velocity};
+use crate::level_set::AlignedEllipse;
+use crate::math::{PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
 /// Intervals of the arc-length table over a full turn of the eccentric angle.
 pub const ELLIPSE_TABLE_LEN: usize = 64;
@@ -50,10 +49,15 @@ pub struct EllipseFamily {
     sin_alpha: f32,
     /// `cos(alpha)` of the clockwise rotation.
     cos_alpha: f32,
-    /// Arc length of the unit member from the eccentric angle `-pi` to each node `[m per m of a]`.
-    arc: [f32; ELLIPSE_TABLE_NODES],
-    /// `ds / dE` at each node `[m per m of a, per rad]`.
-    rate: [f32; ELLIPSE_TABLE_NODES],
+    /// `1 / aspect^2`: the tracker's `1 / b^2` is `inv_aspect_sq / a^2` (one division per tick).
+    inv_aspect_sq: f32,
+    /// Perimeter of the unit member (`a = 1`) `[m per m of a]`.
+    unit_perimeter: f32,
+    /// The phase plus `pi`, `2 pi s / L`, at each node (the share of the perimeter from the
+    /// eccentric angle `-pi`, as an angle in `[0, 2 pi]`) `[rad]`.
+    phase: [f32; ELLIPSE_TABLE_NODES],
+    /// The phase's derivative by `E` at each node, times the step: the Hermite slope `[rad]`.
+    slope: [f32; ELLIPSE_TABLE_NODES],
 }
 
 /// `ds / dE` of the unit member with aspect `q` at eccentric angle `e`: `sqrt(sin^2 + q^2 cos^2)`.
@@ -69,8 +73,10 @@ impl EllipseFamily {
         aspect: 0.0,
         sin_alpha: 0.0,
         cos_alpha: 0.0,
-        arc: [0.0; ELLIPSE_TABLE_NODES],
-        rate: [0.0; ELLIPSE_TABLE_NODES],
+        inv_aspect_sq: 0.0,
+        unit_perimeter: 0.0,
+        phase: [0.0; ELLIPSE_TABLE_NODES],
+        slope: [0.0; ELLIPSE_TABLE_NODES],
     };
 
     /// The ellipses of aspect `b / a = aspect` turned clockwise by `alpha_rad`; `None` unless both are
@@ -80,29 +86,37 @@ impl EllipseFamily {
             return None;
         }
         let (sin_alpha, cos_alpha) = sin_cos(alpha_rad);
-        let mut arc = [0.0; ELLIPSE_TABLE_NODES];
-        let mut rate = [0.0; ELLIPSE_TABLE_NODES];
+        let mut phase = [0.0; ELLIPSE_TABLE_NODES];
+        let mut slope = [0.0; ELLIPSE_TABLE_NODES];
         let mut total = 0.0f32;
         let mut previous = arc_rate(aspect, -PI);
-        rate[0] = previous;
+        slope[0] = previous;
         for k in 1..=ELLIPSE_TABLE_LEN {
             let phi = -PI + k as f32 * STEP_RAD;
             let middle = arc_rate(aspect, phi - 0.5 * STEP_RAD);
             let here = arc_rate(aspect, phi);
             // Simpson's rule on each step: the integrand is smooth and periodic.
             total += STEP_RAD / 6.0 * (previous + 4.0 * middle + here);
-            if let (Some(a), Some(r)) = (arc.get_mut(k), rate.get_mut(k)) {
-                *a = total;
-                *r = here;
+            if let (Some(p), Some(m)) = (phase.get_mut(k), slope.get_mut(k)) {
+                *p = total;
+                *m = here;
             }
             previous = here;
+        }
+        // From arc lengths to phases: the perimeter is at least 4 (the aspect is at least 0.05).
+        let to_phase = 2.0 * PI / total;
+        for (p, m) in phase.iter_mut().zip(slope.iter_mut()) {
+            *p *= to_phase;
+            *m *= to_phase * STEP_RAD;
         }
         Some(EllipseFamily {
             aspect,
             sin_alpha,
             cos_alpha,
-            arc,
-            rate,
+            inv_aspect_sq: 1.0 / (aspect * aspect),
+            unit_perimeter: total,
+            phase,
+            slope,
         })
     }
 
@@ -123,7 +137,7 @@ impl EllipseFamily {
 
     /// The perimeter of the unit member (`a = 1`) `[m per m of a]`.
     pub fn unit_perimeter(&self) -> f32 {
-        self.arc[ELLIPSE_TABLE_LEN]
+        self.unit_perimeter
     }
 
     /// The offset in the ellipse's own axes.
@@ -133,27 +147,21 @@ impl EllipseFamily {
         Vector2::new(c * offset.x - s * offset.y, s * offset.x + c * offset.y)
     }
 
-    /// The arc length of the unit member at eccentric angle `e` in `[-pi, pi]` (cubic Hermite).
+    /// The phase plus `pi` at eccentric angle `e` in `[-pi, pi]` (cubic Hermite between nodes, in
+    /// Horner form: `s0 + t (m0 + t (c2 + t c3))`) `[rad]`.
     #[inline(always)]
-    fn arc_at(&self, e: f32) -> f32 {
+    fn phase_at(&self, e: f32) -> f32 {
         let u = (e + PI) * (1.0 / STEP_RAD);
-        // Clamped into the table (a NaN angle gives slot 0 and stays NaN through `t`).
+        // Clamped into the table (a NaN angle gives slot 0 and stays NaN through `t`); `k + 1` is
+        // then at most ELLIPSE_TABLE_LEN: the indexing below cannot fail.
         let k = (u as usize).min(ELLIPSE_TABLE_LEN - 1);
         let t = u - k as f32;
-        let (Some(&s0), Some(&s1), Some(&d0), Some(&d1)) = (
-            self.arc.get(k),
-            self.arc.get(k + 1),
-            self.rate.get(k),
-            self.rate.get(k + 1),
-        ) else {
-            return f32::NAN;
-        };
-        let (m0, m1) = (d0 * STEP_RAD, d1 * STEP_RAD);
-        let (t2, t3) = (t * t, t * t * t);
-        s0 * (2.0 * t3 - 3.0 * t2 + 1.0)
-            + m0 * (t3 - 2.0 * t2 + t)
-            + s1 * (3.0 * t2 - 2.0 * t3)
-            + m1 * (t3 - t2)
+        let (s0, s1) = (self.phase[k], self.phase[k + 1]);
+        let (m0, m1) = (self.slope[k], self.slope[k + 1]);
+        let d = s1 - s0;
+        let c2 = 3.0 * d - 2.0 * m0 - m1;
+        let c3 = m0 + m1 - 2.0 * d;
+        s0 + t * (m0 + t * (c2 + t * c3))
     }
 }
 
@@ -161,8 +169,14 @@ impl ClosedCurve for EllipseFamily {
     fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
         let local = self.local(offset);
         let e = atan2(local.y, self.aspect * local.x);
-        let share = self.arc_at(e) * (1.0 / self.unit_perimeter());
-        wrap_pi(2.0 * PI * share - PI)
+        let theta = self.phase_at(e) - PI;
+        // The table grows from 0 to 2 pi: theta lies in [-pi, pi] up to rounding. -pi is the angle
+        // of pi, the documented range (-pi, pi]; a NaN passes (and the tick refuses it).
+        if theta <= -PI || theta > PI {
+            PI
+        } else {
+            theta
+        }
     }
 
     fn metres_per_rad(&self, size_m: f32) -> f32 {
@@ -175,20 +189,21 @@ impl ClosedCurve for EllipseFamily {
         size_m: f32,
         gains: &GvfGains,
         kinematics: &Kinematics,
-        _speed_mps: f32,
+        speed_mps: f32,
     ) -> Option<Result<GvfCommand, Degenerate>> {
-        let set = Ellipse::with_rotation(
-            Vector2::zeros(),
-            size_m,
-            size_m * self.aspect,
-            self.sin_alpha,
-            self.cos_alpha,
-        )?;
+        let set = AlignedEllipse::scaled(size_m, self.inv_aspect_sq)?;
+        // In the ellipse's axes: no rotation of the gradient and Hessian (the command is the same
+        // in any frame turned from ENU). The speed is the caller's (the tick needs it already).
         let relative = Kinematics {
-            position: offset,
-            ..*kinematics
+            position: self.local(offset),
+            velocity: self.local(kinematics.velocity),
+            pitch_rad: kinematics.pitch_rad,
         };
-        let velocity = normalize_bounded(kinematics.velocity);
+        let velocity = checked_div(1.0, speed_mps).map(|inverse_norm| Normalized {
+            unit: relative.velocity * inverse_norm,
+            norm: speed_mps,
+            inverse_norm,
+        });
         Some(track_with_velocity(&set, gains, &relative, velocity))
     }
 
@@ -203,11 +218,12 @@ impl ClosedCurve for EllipseFamily {
     fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
         // The arc length wanted, then the eccentric angle by bisection on the (increasing) table and
         // a few Newton steps on the interpolation itself, so that the phase of the point comes back.
-        let target = (wrap_pi(phase_rad) + PI) * (1.0 / (2.0 * PI)) * self.unit_perimeter();
+        let target = wrap_pi(phase_rad) + PI;
+        let to_phase = 2.0 * PI / self.unit_perimeter;
         let (mut low, mut high) = (0usize, ELLIPSE_TABLE_LEN);
         while high - low > 1 {
             let mid = (low + high) / 2;
-            if self.arc.get(mid).is_some_and(|&s| s <= target) {
+            if self.phase.get(mid).is_some_and(|&s| s <= target) {
                 low = mid;
             } else {
                 high = mid;
@@ -215,9 +231,9 @@ impl ClosedCurve for EllipseFamily {
         }
         let mut phi = -PI + (low as f32 + 0.5) * STEP_RAD;
         for _ in 0..4 {
-            let rate = arc_rate(self.aspect, phi);
+            let rate = arc_rate(self.aspect, phi) * to_phase;
             if rate > 0.0 {
-                phi = (phi - (self.arc_at(phi) - target) / rate).clamp(-PI, PI);
+                phi = (phi - (self.phase_at(phi) - target) / rate).clamp(-PI, PI);
             }
         }
         let (s, c) = sin_cos(phi);
@@ -232,6 +248,7 @@ impl ClosedCurve for EllipseFamily {
 mod tests {
     use super::*;
     use crate::gvf::Direction;
+    use crate::level_set::Ellipse;
 
     /// The perimeter of the ellipse with semi-axes 1 and `q`, by the midpoint rule in `f64` on 20,000
     /// steps (exact to about 1e-12 for these aspects).
@@ -347,7 +364,7 @@ mod tests {
                 160.0,
                 &gains,
                 &kinematics,
-                0.0,
+                kinematics.speed_mps(),
             )
             .expect("flyable")
             .expect("regular");

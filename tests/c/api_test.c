@@ -17,7 +17,7 @@ int check_failures = 0;
 _Static_assert(sizeof(gvf_dcf_status) == 4, "status is an int32_t");
 _Static_assert(sizeof(gvf_dcf_config) == 40, "config layout");
 _Static_assert(sizeof(gvf_dcf_neighbor) == 16, "neighbour slot layout");
-_Static_assert(sizeof(gvf_dcf_ellipse_family) == 4 * (3 + 2 * GVF_DCF_ELLIPSE_TABLE_NODES), "ellipse family layout");
+_Static_assert(sizeof(gvf_dcf_ellipse_family) == 4 * (5 + 2 * GVF_DCF_ELLIPSE_TABLE_NODES), "ellipse family layout");
 _Static_assert(sizeof(gvf_dcf_state) == 56 + 16 * GVF_DCF_MAX_NEIGHBORS + sizeof(gvf_dcf_ellipse_family),
                "state layout");
 _Static_assert(sizeof(gvf_dcf_vehicle) == 20, "vehicle layout");

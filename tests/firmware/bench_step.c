@@ -129,13 +129,12 @@ __attribute__((noinline)) static uint32_t measure(const gvf_dcf_tick_input *inpu
 #endif
 
 #ifdef BENCH_CHECK_BUDGET
-/* Prints one budget line; under BENCH_ENFORCE_BUDGET an excess is a failed check. The ellipse
- * tick's budget (issue 14) is not met yet: reported, not enforced. */
+/* Prints one budget line; under BENCH_ENFORCE_BUDGET an excess is a failed check. */
 static int budget(const char *what, uint32_t value, uint32_t limit)
 {
     printf("BUDGET %s %s %s: %lu (limit %lu)\n", value <= limit ? "ok" : "over", BENCH_NAME, what,
            (unsigned long)value, (unsigned long)limit);
-#if defined(BENCH_ENFORCE_BUDGET) && !defined(BENCH_ELLIPSE)
+#ifdef BENCH_ENFORCE_BUDGET
     FW_CHECK_RANGE(what, value, 0, limit);
 #endif
     return value > limit;
