@@ -10,10 +10,21 @@
 //! distance only falls from the disc's edge, so it cannot break the bound, and including it would
 //! pin the maximum to the disc radius). An aircraft that leaves the disc later must move outward and
 //! is counted. Separately, the same maximum after the settle time.
+//!
+//! Decay: the linearised law is `de/dt = -(k v / (r L)) B^T B e`, so each eigenspace of `B^T B`
+//! decays at its own rate `k v lambda / (r L)`, and the norm `|e|` of an error that starts mostly in
+//! a fast mode decays at that mode's rate, not at the slowest one the paper predicts. The norm's fit
+//! is kept (`measured_rate_per_s`); beside it the amplitudes of the projections of `e` onto the
+//! slowest and the fastest eigenspace are fitted, each against its own prediction ([`ModeDecay`]).
+//! A mode is measured only when it is excited: its amplitude when its fit window opens must lie at
+//! least [`MIN_E_FOLDS`] e-fold above the window's lower end, which is `fit_lower_deg` or
+//! [`FLOOR_FACTOR`] times the mode's own noise floor (its RMS once it has first fallen below
+//! `fit_lower_deg`), whichever is higher. The run is judged on the slowest mode when it is
+//! measured, else on the fastest (`judged_mode`, `judged_rate_ratio`).
 
 use serde::Serialize;
 
-use crate::graph::Analysis;
+use crate::graph::{Analysis, Eigenspace};
 use crate::scenario::Scenario;
 use crate::shape::Track;
 use crate::sim::{LinkStats, RunResult, Trace};
@@ -31,6 +42,102 @@ pub struct RateFit {
     pub samples: usize,
     /// Coefficient of determination of the fit.
     pub r_squared: f64,
+}
+
+/// A mode is measured only when its amplitude can fall at least this many e-folds (`ln` of the ratio
+/// of the amplitude at the window's start to the window's lower end) before the noise floor.
+pub const MIN_E_FOLDS: f64 = 1.0;
+
+/// A mode's fit window ends where its amplitude falls below this multiple of its noise floor (or
+/// `fit_lower_deg`, whichever is higher): below it the amplitude is mostly GPS noise and lost
+/// messages, not decay.
+pub const FLOOR_FACTOR: f64 = 2.0;
+
+/// A mode's noise floor is measured only over at least this long a stretch after it first fell
+/// below `fit_lower_deg` (a few GPS correlation times would be better; the runs are 10 to 15
+/// minutes) `[s]`.
+pub const FLOOR_MIN_S: f64 = 30.0;
+
+/// Which eigenspace of `B^T B`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Mode {
+    /// The smallest eigenvalue: the slowest mode, the paper's predicted rate.
+    Slow,
+    /// The largest eigenvalue: the fastest mode.
+    Fast,
+}
+
+impl Mode {
+    /// `slow`, `fast` (as in `summary.json`).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Mode::Slow => "slow",
+            Mode::Fast => "fast",
+        }
+    }
+}
+
+/// The measured decay of one error mode: the norm of the projection of the edge errors onto an
+/// eigenspace of `B^T B`, fitted like the error norm, beside its own prediction.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModeDecay {
+    /// Which mode.
+    pub mode: Mode,
+    /// Its eigenvalue of `B^T B`.
+    pub lambda: f64,
+    /// Dimension of its eigenspace.
+    pub multiplicity: usize,
+    /// `k v lambda / (r L)` `[1/s]`.
+    pub predicted_rate_per_s: f64,
+    /// RMS of the mode's amplitude from its first sample below `fit_lower_deg` (of the scenario)
+    /// after its peak to the end of the run; `null` when that is shorter than `FLOOR_MIN_S` or never
+    /// happens `[deg]`.
+    pub noise_floor_deg: Option<f64>,
+    /// Lower end of the fit window: `fit_lower_deg` or `FLOOR_FACTOR` times the noise floor,
+    /// whichever is higher `[deg]`.
+    pub fit_lower_deg: f64,
+    /// The amplitude when the fit window opens: its largest value at most `fit_upper_deg` from the
+    /// first sample with every aircraft on its curve on; `null` if never `[deg]`.
+    pub start_amplitude_deg: Option<f64>,
+    /// `ln(start_amplitude_deg / fit_lower_deg)`: how far the mode can decay above the floor;
+    /// `null` if the window never opens.
+    pub e_folds: Option<f64>,
+    /// `e_folds >= MIN_E_FOLDS` and a window of more than 5 samples: the mode is measured.
+    pub excited: bool,
+    /// The fit; `null` when the mode is not excited.
+    pub rate_fit: Option<RateFit>,
+    /// Its rate; `null` when the mode is not excited (no number is given for a mode lost in the
+    /// noise) `[1/s]`.
+    pub measured_rate_per_s: Option<f64>,
+    /// `measured_rate_per_s / predicted_rate_per_s`; `null` when not measured or nothing is
+    /// predicted.
+    pub rate_ratio: Option<f64>,
+}
+
+impl ModeDecay {
+    /// One phrase: measured against predicted, or why not measured.
+    pub fn describe(&self) -> String {
+        let name = format!("{} mode (lambda {:.4})", self.mode.as_str(), self.lambda);
+        match (self.measured_rate_per_s, self.rate_ratio) {
+            (Some(m), Some(q)) => format!(
+                "{name} {m:.4} 1/s measured vs {:.4} 1/s predicted ({:+.0} %)",
+                self.predicted_rate_per_s,
+                100.0 * (q - 1.0)
+            ),
+            (Some(m), None) => format!(
+                "{name} {m:.4} 1/s measured, {:.4} 1/s predicted (no ratio)",
+                self.predicted_rate_per_s
+            ),
+            _ => match (self.start_amplitude_deg, self.e_folds) {
+                (Some(a), Some(f)) => format!(
+                    "{name} not excited enough to measure ({a:.1} deg when its window opens, {f:.1} e-folds above its {:.1} deg floor bound, {MIN_E_FOLDS} needed)",
+                    self.fit_lower_deg
+                ),
+                _ => format!("{name} not measured (no fit window)"),
+            },
+        }
+    }
 }
 
 /// How a run ended against the settling band.
@@ -124,6 +231,23 @@ pub fn confinement_start(len: usize, disc_m: f64, dist: impl Fn(usize) -> f64) -
     Some(i)
 }
 
+/// The last stretch of a run whose largest edge error the summary reports `[s]`.
+pub const LATE_WINDOW_S: f64 = 300.0;
+
+/// The largest `|edge error|` over the samples from `t0_s` on, `None` when the run starts after
+/// `t0_s` (too short) or has no sample there `[deg]`.
+fn max_error_since(trace: &Trace, t0_s: f64) -> Option<f64> {
+    if trace.is_empty() || t0_s < trace.t[0] {
+        return None;
+    }
+    let first = trace.t.iter().position(|&t| t >= t0_s)?;
+    Some(
+        (first..trace.len())
+            .flat_map(|i| trace.errors(i).iter())
+            .fold(0.0f64, |m, e| m.max(e.abs())),
+    )
+}
+
 /// `summary.json`.
 #[derive(Clone, Debug, Serialize)]
 pub struct Summary {
@@ -135,6 +259,9 @@ pub struct Summary {
     pub ids: Vec<u8>,
     /// Simulated time `[s]`.
     pub duration_s: f64,
+    /// The curves are circles, sized by their radius `r`; otherwise ellipses, sized by their
+    /// semi-axis `a` (`circle.radius_m`).
+    pub circle: bool,
     /// Settling band `[deg]`.
     pub band_deg: f64,
     /// Start of the final stretch with every edge error within the band that reaches the end of the
@@ -152,6 +279,9 @@ pub struct Summary {
     pub started_in_band: bool,
     /// Edge errors at the end `[deg]`.
     pub final_errors_deg: Vec<f64>,
+    /// The largest edge error over the last [`LATE_WINDOW_S`] of the run (the steady state the
+    /// spread formations are judged on); `null` for a shorter run `[deg]`.
+    pub max_error_late_deg: Option<f64>,
     /// Largest distance from the centre of any aircraft, each measured from its own first entry into
     /// the confinement disc once its inbound leg ended; NaN (`null`) if an aircraft never entered `[m]`.
     pub max_distance_m: f64,
@@ -182,12 +312,22 @@ pub struct Summary {
     pub confinement_radius_m: f64,
     /// First time all aircraft were inside the disc; `null` if never `[s]`.
     pub entered_disc_s: Option<f64>,
-    /// `k v lambda_min(B^T B) / r^2` `[1/s]`.
+    /// `k v lambda_min(B^T B) / (r L)` (a circle: `/ r^2`), the slowest mode's rate `[1/s]`.
     pub predicted_rate_per_s: f64,
-    /// Fitted decay rate of the error norm; `null` when no window fits `[1/s]`.
+    /// Fitted decay rate of the error norm, which mixes the modes (see `judged_rate_ratio`);
+    /// `null` when no window fits `[1/s]`.
     pub measured_rate_per_s: Option<f64>,
     /// The fit behind it.
     pub rate_fit: Option<RateFit>,
+    /// The decay of the slowest mode (smallest eigenvalue of `B^T B`).
+    pub slow_mode: ModeDecay,
+    /// The decay of the fastest mode; `null` when `B^T B` has a single eigenvalue.
+    pub fast_mode: Option<ModeDecay>,
+    /// The mode the run's rate is judged on: the slowest when it is measured, else the fastest;
+    /// `null` when neither is.
+    pub judged_mode: Option<Mode>,
+    /// That mode's `measured / predicted` rate; `null` when no mode is measured.
+    pub judged_rate_ratio: Option<f64>,
     /// The formation analysis.
     pub formation: Analysis,
     /// Link counters.
@@ -202,7 +342,8 @@ pub struct Summary {
     /// `gains.timeout_ms`, after the first one arrived): it then flies `r` (u = 0) until the next
     /// phase arrives, the short steps to `r` in the radius plot.
     pub neighbor_timeouts_per_aircraft: Vec<u32>,
-    /// `measured_rate_per_s / predicted_rate_per_s`; `null` without a fit.
+    /// `measured_rate_per_s / predicted_rate_per_s` (the error norm against the slowest mode's
+    /// prediction); `null` without a fit.
     pub rate_ratio: Option<f64>,
     /// The one-line verdict printed at the end of a run.
     pub verdict: String,
@@ -248,6 +389,43 @@ pub fn log_linear_fit(t: &[f64], y: &[f64]) -> Option<(f64, f64)> {
     Some((b, r2))
 }
 
+/// The first sample with every aircraft within `tolerance_m` of its commanded curve; `None` if never.
+pub fn on_curve_from(trace: &Trace, track: &Track, tolerance_m: f64) -> Option<usize> {
+    let n = trace.aircraft;
+    (0..trace.len()).find(|&i| {
+        (0..n).all(|a| {
+            let k = i * n + a;
+            let d =
+                track.distance_to_member_m(trace.east[k], trace.north[k], trace.radius_command[k]);
+            d.abs() <= tolerance_m
+        })
+    })
+}
+
+/// The fit window of the amplitude `y` (one value per sample): from the first sample at or after
+/// `from` with `y <= upper` to the first after it with `y < lower` (exclusive; the end of the run if
+/// none); `None` if it never opens.
+fn window(y: &[f64], from: usize, upper: f64, lower: f64) -> Option<(usize, usize)> {
+    let start = (from..y.len()).find(|&i| y[i] <= upper)?;
+    let end = (start..y.len()).find(|&i| y[i] < lower).unwrap_or(y.len());
+    Some((start, end))
+}
+
+/// Log-linear fit of `y` at times `t` over `start..end`; `None` for 5 samples or fewer.
+fn fit_window(t: &[f64], y: &[f64], (start, end): (usize, usize)) -> Option<RateFit> {
+    if end <= start + 5 {
+        return None;
+    }
+    let (slope, r_squared) = log_linear_fit(&t[start..end], &y[start..end])?;
+    Some(RateFit {
+        rate_per_s: -slope,
+        start_s: t[start],
+        end_s: t[end - 1],
+        samples: end - start,
+        r_squared,
+    })
+}
+
 /// Fits the decay of the error norm over the window where it goes from `upper` down to `lower`
 /// degrees, starting once every aircraft is within `tolerance_m` of its commanded circle.
 pub fn fit_rate(
@@ -257,33 +435,71 @@ pub fn fit_rate(
     lower: f64,
     tolerance_m: f64,
 ) -> Option<RateFit> {
-    let n = trace.aircraft;
-    let on_circle = |i: usize| {
-        (0..n).all(|a| {
-            let k = i * n + a;
-            let d =
-                track.distance_to_member_m(trace.east[k], trace.north[k], trace.radius_command[k]);
-            d.abs() <= tolerance_m
-        })
-    };
-    let on = (0..trace.len()).find(|&i| on_circle(i))?;
-    let start = (on..trace.len()).find(|&i| trace.error_norm(i) <= upper)?;
-    let end = (start..trace.len())
-        .find(|&i| trace.error_norm(i) < lower)
-        .unwrap_or(trace.len());
-    if end <= start + 5 {
-        return None;
+    let on = on_curve_from(trace, track, tolerance_m)?;
+    let y: Vec<f64> = (0..trace.len()).map(|i| trace.error_norm(i)).collect();
+    fit_window(&trace.t, &y, window(&y, on, upper, lower)?)
+}
+
+/// The amplitude of `space` at every sample: the norm of the projection of the edge errors `[deg]`.
+pub fn mode_amplitudes(trace: &Trace, space: &Eigenspace) -> Vec<f64> {
+    (0..trace.len())
+        .map(|i| space.amplitude(trace.errors(i)))
+        .collect()
+}
+
+/// Measures one mode from its amplitudes `y` at times `t` (ascending).
+///
+/// The fit window opens at the largest `y` at most `upper` from sample `on` on (every aircraft on
+/// its curve; `None`: never): a mode that grows after that (fed by the others through the
+/// nonlinearity) is fitted from its peak, not through its rise. The noise floor is the RMS of `y`
+/// from its first sample below `lower` after the peak to the end, when that lasts at least
+/// [`FLOOR_MIN_S`]. The window ends at the first sample below `max(lower, FLOOR_FACTOR floor)`, and
+/// the rate is given only when the mode is excited: its peak at least [`MIN_E_FOLDS`] e-folds above
+/// that end (a peak in the settled noise is a few floors high at most, so it is not measured).
+pub fn measure_mode(
+    mode: Mode,
+    space: &Eigenspace,
+    predicted_rate_per_s: f64,
+    t: &[f64],
+    y: &[f64],
+    on: Option<usize>,
+    (upper, lower): (f64, f64),
+) -> ModeDecay {
+    let peak = on.and_then(|on| {
+        (on..y.len())
+            .filter(|&i| y[i] <= upper)
+            .max_by(|&i, &j| y[i].total_cmp(&y[j]))
+    });
+    let noise_floor_deg = peak.and_then(|peak| {
+        let below = (peak..y.len()).find(|&i| y[i] < lower)?;
+        let tail = &y[below..];
+        (t[t.len() - 1] - t[below] >= FLOOR_MIN_S)
+            .then(|| (tail.iter().map(|v| v * v).sum::<f64>() / tail.len() as f64).sqrt())
+    });
+    let fit_lower_deg = noise_floor_deg.map_or(lower, |f| lower.max(FLOOR_FACTOR * f));
+    let span = peak.and_then(|peak| window(y, peak, upper, fit_lower_deg));
+    let start_amplitude_deg = span.map(|(start, _)| y[start]);
+    let e_folds = start_amplitude_deg.map(|a| (a / fit_lower_deg).ln());
+    let fit = span
+        .filter(|_| e_folds.is_some_and(|f| f >= MIN_E_FOLDS))
+        .and_then(|span| fit_window(t, y, span));
+    let measured = fit.map(|f| f.rate_per_s);
+    ModeDecay {
+        mode,
+        lambda: space.lambda,
+        multiplicity: space.basis.len(),
+        predicted_rate_per_s,
+        noise_floor_deg,
+        fit_lower_deg,
+        start_amplitude_deg,
+        e_folds,
+        excited: fit.is_some(),
+        rate_fit: fit,
+        measured_rate_per_s: measured,
+        rate_ratio: measured
+            .filter(|_| predicted_rate_per_s > 0.0)
+            .map(|m| m / predicted_rate_per_s),
     }
-    let t = &trace.t[start..end];
-    let y: Vec<f64> = (start..end).map(|i| trace.error_norm(i)).collect();
-    let (slope, r_squared) = log_linear_fit(t, &y)?;
-    Some(RateFit {
-        rate_per_s: -slope,
-        start_s: t[0],
-        end_s: t[t.len() - 1],
-        samples: t.len(),
-        r_squared,
-    })
 }
 
 /// Builds the summary of a recorded run.
@@ -304,6 +520,7 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     } else {
         trace.errors(trace.len() - 1).to_vec()
     };
+    let max_error_late_deg = max_error_since(trace, spec.duration_s - LATE_WINDOW_S);
     let dist = |i: usize, a: usize| {
         let idx = i * n + a;
         (trace.east[idx] - center[0]).hypot(trace.north[idx] - center[1])
@@ -393,11 +610,33 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     );
     let measured = fit.map(|f| f.rate_per_s);
     let predicted = formation.predicted_rate_per_s;
+    // The modes, each from the first sample with every aircraft on its curve.
+    let on = on_curve_from(trace, &track, spec.analysis.on_circle_tolerance_m);
+    let spaces = scenario.formation.eigenspaces();
+    let fit_bounds = (spec.analysis.fit_upper_deg, spec.analysis.fit_lower_deg);
+    let measure = |mode: Mode, space: &Eigenspace, predicted: f64| {
+        let y = mode_amplitudes(trace, space);
+        measure_mode(mode, space, predicted, &trace.t, &y, on, fit_bounds)
+    };
+    let slow_mode = measure(Mode::Slow, &spaces[0], formation.predicted_rate_per_s);
+    let fast_mode = (spaces.len() > 1).then(|| {
+        measure(
+            Mode::Fast,
+            &spaces[spaces.len() - 1],
+            formation.predicted_fast_rate_per_s,
+        )
+    });
+    let judged = [Some(&slow_mode), fast_mode.as_ref()]
+        .into_iter()
+        .flatten()
+        .find(|m| m.rate_ratio.is_some())
+        .map(|m| (m.mode, m.rate_ratio));
     let mut summary = Summary {
         scenario: scenario.name.clone(),
         seed: spec.seed,
         ids: ids.clone(),
         duration_s: spec.duration_s,
+        circle: track.is_circle(),
         band_deg: band,
         settle_time_s: settle.settle_time_s,
         settle_status: settle.status,
@@ -405,6 +644,7 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         band_entry_s: settle.band_entry_s,
         started_in_band: settle.started_in_band,
         final_errors_deg,
+        max_error_late_deg,
         max_distance_m,
         max_distance_time_s: max_excursion.map(|e| e.time_s),
         max_distance_aircraft: max_excursion.map(|e| e.aircraft),
@@ -424,6 +664,10 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         predicted_rate_per_s: predicted,
         measured_rate_per_s: measured,
         rate_fit: fit,
+        judged_mode: judged.map(|(mode, _)| mode),
+        judged_rate_ratio: judged.and_then(|(_, ratio)| ratio),
+        slow_mode,
+        fast_mode,
         formation,
         link: result.link,
         step_errors: result.step_errors,
@@ -437,6 +681,28 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     summary
 }
 
+/// A table row for one mode.
+fn mode_row(m: &ModeDecay) -> String {
+    let floor = m
+        .noise_floor_deg
+        .map_or_else(|| "not measured".to_string(), |f| format!("{f:.2} deg"));
+    let fit = m
+        .rate_fit
+        .map(|f| {
+            format!(
+                ", {:.1} s .. {:.1} s, R^2 {:.3}",
+                f.start_s, f.end_s, f.r_squared
+            )
+        })
+        .unwrap_or_default();
+    format!(
+        "{} (x{}; noise floor {floor}, window down to {:.2} deg{fit})",
+        m.describe(),
+        m.multiplicity,
+        m.fit_lower_deg
+    )
+}
+
 fn opt(v: Option<f64>, digits: usize, unit: &str) -> String {
     match v {
         Some(x) if x.is_finite() => format!("{x:.digits$}{unit}"),
@@ -445,6 +711,22 @@ fn opt(v: Option<f64>, digits: usize, unit: &str) -> String {
 }
 
 impl Summary {
+    /// The modes measured, the slowest first, and what the run's rate is judged on.
+    pub fn rate_phrase(&self) -> String {
+        let fast = self
+            .fast_mode
+            .as_ref()
+            .map(|m| format!(", {}", m.describe()))
+            .unwrap_or_default();
+        let judged = match (self.judged_mode, self.judged_rate_ratio) {
+            (Some(mode), Some(q)) => {
+                format!("judged on the {} mode: x{q:.2}", mode.as_str())
+            }
+            _ => "rate NOT JUDGED: no mode measured".to_string(),
+        };
+        format!("rate: {}{fast}; {judged}", self.slow_mode.describe())
+    }
+
     /// The one-line verdict: settled or not and when, confinement held or not with its margin, the
     /// measured against the predicted rate.
     pub fn make_verdict(&self) -> String {
@@ -503,22 +785,22 @@ impl Summary {
                 )
             }
         };
-        let rate = match (self.measured_rate_per_s, self.rate_ratio) {
-            (Some(m), Some(q)) => format!(
-                "rate {m:.4} 1/s measured vs {:.4} 1/s predicted ({:+.0} %)",
-                self.predicted_rate_per_s,
-                100.0 * (q - 1.0)
-            ),
-            _ => format!(
-                "rate not measured (no fit window) vs {:.4} 1/s predicted",
-                self.predicted_rate_per_s
-            ),
-        };
-        format!("verdict: {settle}; {confinement}; {rate}")
+        let rate = self.rate_phrase();
+        let late = self
+            .max_error_late_deg
+            .map(|e| format!("; largest error over the last {LATE_WINDOW_S:.0} s {e:.2} deg"))
+            .unwrap_or_default();
+        format!("verdict: {settle}{late}; {confinement}; {rate}")
     }
 
     /// The short terminal table.
     pub fn table(&self) -> String {
+        let circle = self.circle;
+        let rate_formula = if circle {
+            "k v lambda_min / r^2"
+        } else {
+            "k v lambda_min / (a L), L the perimeter per radian of phase"
+        };
         let errors: Vec<String> = self
             .final_errors_deg
             .iter()
@@ -592,8 +874,13 @@ impl Summary {
             (
                 "confinement disc",
                 format!(
-                    "{:.1} m (r - pi k N = {:.1} m {})",
+                    "{:.1} m ({} = {:.1} m {})",
                     self.confinement_radius_m,
+                    if circle {
+                        "r - pi k N"
+                    } else {
+                        "smallest distance of the ellipse a - pi k N"
+                    },
                     self.formation.inner_radius_m,
                     if self.formation.confinement_ok {
                         "> 0"
@@ -606,15 +893,34 @@ impl Summary {
             (
                 "predicted rate",
                 format!(
-                    "{:.5} 1/s (k v lambda_min / r^2, lambda_min {:.4})",
-                    self.predicted_rate_per_s, self.formation.lambda_min
+                    "{:.5} 1/s ({}, lambda_min {:.4})",
+                    self.predicted_rate_per_s, rate_formula, self.formation.lambda_min
                 ),
             ),
             (
                 "measured rate",
-                format!("{}{ratio}", opt(self.measured_rate_per_s, 5, " 1/s")),
+                format!(
+                    "{}{ratio} (error norm: mixes the modes)",
+                    opt(self.measured_rate_per_s, 5, " 1/s")
+                ),
             ),
             ("fit window", window),
+            ("slow mode", mode_row(&self.slow_mode)),
+            (
+                "fast mode",
+                self.fast_mode
+                    .as_ref()
+                    .map_or_else(|| "none (B^T B has one eigenvalue)".to_string(), mode_row),
+            ),
+            (
+                "rate judged on",
+                match (self.judged_mode, self.judged_rate_ratio) {
+                    (Some(mode), Some(q)) => {
+                        format!("the {} mode: measured / predicted = {q:.2}", mode.as_str())
+                    }
+                    _ => "nothing: no mode excited enough to measure".to_string(),
+                },
+            ),
             (
                 "link",
                 format!(
@@ -655,6 +961,80 @@ mod tests {
         let y: Vec<f64> = t.iter().map(|t| 30.0 * (-0.05 * t).exp()).collect();
         let (b, r2) = log_linear_fit(&t, &y).unwrap();
         assert!((b + 0.05).abs() < 1e-9 && r2 > 0.999);
+    }
+
+    /// One mode measured from amplitudes `y` sampled at 10 Hz, every aircraft on its curve from
+    /// the first sample, the window from 60 down to 2 degrees.
+    fn mode_of(y: impl Fn(f64) -> f64, duration_s: f64) -> ModeDecay {
+        let t: Vec<f64> = (0..(duration_s * 10.0) as usize)
+            .map(|i| i as f64 * 0.1)
+            .collect();
+        let y: Vec<f64> = t.iter().map(|&t| y(t)).collect();
+        let space = Eigenspace {
+            lambda: 1.0,
+            basis: vec![vec![1.0]],
+        };
+        measure_mode(Mode::Slow, &space, 0.01, &t, &y, Some(0), (60.0, 2.0))
+    }
+
+    /// A positive wiggle between `a / 2` and `3 a / 2`, standing in for the settled noise `[deg]`.
+    fn wiggle(a: f64, t: f64) -> f64 {
+        a * (1.0 + 0.5 * (0.21 * t).sin())
+    }
+
+    #[test]
+    fn an_excited_mode_is_measured_against_its_prediction() {
+        let m = mode_of(|t| 40.0 * (-0.01 * t).exp() + wiggle(0.5, t), 900.0);
+        assert!(m.excited, "{m:?}");
+        let floor = m.noise_floor_deg.unwrap();
+        assert!((0.4..1.0).contains(&floor), "floor {floor}");
+        assert_eq!(
+            m.fit_lower_deg, 2.0,
+            "fit_lower_deg is above twice the floor"
+        );
+        assert!(m.e_folds.unwrap() > 2.5);
+        let ratio = m.rate_ratio.unwrap();
+        assert!((ratio - 1.0).abs() < 0.1, "ratio {ratio}");
+    }
+
+    #[test]
+    fn a_mode_that_rises_first_is_fitted_from_its_peak() {
+        // Up to 30 degrees in 50 s (fed by another mode), then down at 0.02 1/s.
+        let m = mode_of(
+            |t| {
+                if t < 50.0 {
+                    3.0 + 27.0 * t / 50.0
+                } else {
+                    30.0 * (-0.02 * (t - 50.0)).exp()
+                }
+            },
+            400.0,
+        );
+        let fit = m.rate_fit.unwrap();
+        assert!((fit.start_s - 50.0).abs() < 0.2, "{fit:?}");
+        assert!((fit.rate_per_s - 0.02).abs() < 1e-6, "{fit:?}");
+        assert!((m.rate_ratio.unwrap() - 2.0).abs() < 1e-3);
+    }
+
+    #[test]
+    fn a_mode_lost_in_the_noise_is_not_measured() {
+        // 6 degrees decaying on a floor of about 2: less than one e-fold above twice the floor.
+        let m = mode_of(|t| 6.0 * (-0.01 * t).exp() + wiggle(2.0, t), 900.0);
+        assert!(!m.excited, "{m:?}");
+        assert!(m.fit_lower_deg > 3.5, "{m:?}");
+        assert!(m.e_folds.unwrap() < MIN_E_FOLDS);
+        assert_eq!(
+            (m.measured_rate_per_s, m.rate_ratio, m.rate_fit),
+            (None, None, None)
+        );
+        assert!(
+            m.describe().contains("not excited enough"),
+            "{}",
+            m.describe()
+        );
+        // The same start with a quiet floor is measured.
+        let quiet = mode_of(|t| 6.0 * (-0.01 * t).exp() + wiggle(0.05, t), 900.0);
+        assert!(quiet.excited, "{quiet:?}");
     }
 
     #[test]

@@ -88,6 +88,30 @@ pub struct Registration {
     pub sigma_rad: f64,
 }
 
+/// Eigenvalues of `B^T B` closer than this are taken as one (a repeated eigenvalue).
+pub const EIGEN_TOLERANCE: f64 = 1e-6;
+
+/// One eigenspace of `B^T B`: an error mode of the linearised formation dynamics
+/// `de/dt = -(k v / (r L)) B^T B e`, which decays at `k v lambda / (r L)`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Eigenspace {
+    /// The eigenvalue.
+    pub lambda: f64,
+    /// An orthonormal basis of the eigenspace, each vector one entry per edge.
+    pub basis: Vec<Vec<f64>>,
+}
+
+impl Eigenspace {
+    /// The norm of the projection of the edge errors `e` onto the eigenspace (in the unit of `e`).
+    pub fn amplitude(&self, e: &[f64]) -> f64 {
+        self.basis
+            .iter()
+            .map(|v| v.iter().zip(e).map(|(a, b)| a * b).sum::<f64>().powi(2))
+            .sum::<f64>()
+            .sqrt()
+    }
+}
+
 /// The paper's analysis of a formation for a given radius, gain and airspeed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Analysis {
@@ -111,6 +135,10 @@ pub struct Analysis {
     pub predicted_rate_per_s: f64,
     /// `L`: the nominal member's length per radian of phase `[m/rad]`.
     pub metres_per_rad: f64,
+    /// Largest eigenvalue of `B^T B` (its fastest error mode).
+    pub lambda_max: f64,
+    /// Linearised convergence rate of the fastest error mode, `k v lambda_max / (r L)` `[1/s]`.
+    pub predicted_fast_rate_per_s: f64,
     /// Number of neighbours of each aircraft `|N_i|`.
     pub neighbor_counts: Vec<usize>,
     /// `max |N_i|`.
@@ -151,6 +179,17 @@ impl Analysis {
         } else {
             String::new()
         };
+        // A second, faster mode when B^T B has more than one distinct eigenvalue.
+        let fast_line = if self.lambda_max > self.lambda_min + EIGEN_TOLERANCE {
+            format!(
+                "\npredicted rate of the fastest mode (lambda_max {:.4}) = {:.5} 1/s (time constant {:.1} s)",
+                self.lambda_max,
+                self.predicted_fast_rate_per_s,
+                1.0 / self.predicted_fast_rate_per_s
+            )
+        } else {
+            String::new()
+        };
         let circle = (self.metres_per_rad - radius_m).abs() <= 1e-6 * radius_m;
         let (disc_label, inner_label) = if circle {
             ("confinement disc r + pi k N", "r - pi k N")
@@ -175,7 +214,7 @@ impl Analysis {
             "aircraft {}, edges {}, components {}\n\
              cycles: {cycle_line}\n\
              eigenvalues of B^T B: [{}]\n\
-             predicted rate {rate_formula} = {:.5} 1/s{tau}\n\
+             predicted rate {rate_formula} = {:.5} 1/s{tau}{fast_line}\n\
              neighbours per aircraft: {:?}, max {}\n\
              {disc_label} = {:.1} m; {inner_label} = {:.1} m {}",
             self.aircraft,
@@ -526,12 +565,14 @@ impl Formation {
             .collect();
         eigenvalues.sort_by(f64::total_cmp);
         let lambda_min = eigenvalues.first().copied().unwrap_or(0.0);
+        let lambda_max = eigenvalues.last().copied().unwrap_or(0.0);
         let neighbor_counts = self.neighbor_counts();
         let max_neighbors = neighbor_counts.iter().copied().max().unwrap_or(0);
         // The phase rate is v / L(r + u) with L the length per radian of phase; linearised about
         // u = 0 for scaled copies (L(r) proportional to r) the correction changes it by
         // -v u / (r L(r)): the paper's k v lambda / r^2 on a circle.
         let length_m = track.metres_per_rad(radius_m);
+        let rate_per_lambda = gain_k * airspeed_mps / (radius_m * length_m);
         Analysis {
             aircraft: n,
             edges: m,
@@ -540,14 +581,40 @@ impl Formation {
             cycle_edges,
             eigenvalues,
             lambda_min,
-            predicted_rate_per_s: gain_k * airspeed_mps * lambda_min / (radius_m * length_m),
+            predicted_rate_per_s: rate_per_lambda * lambda_min,
             metres_per_rad: length_m,
+            lambda_max,
+            predicted_fast_rate_per_s: rate_per_lambda * lambda_max,
             neighbor_counts,
             max_neighbors,
             confinement_radius_m: track.confinement_radius_m(radius_m, gain_k, max_neighbors),
             inner_radius_m: track.confinement_inner_m(radius_m, gain_k, max_neighbors),
             confinement_ok: track.confinement_holds(radius_m, gain_k, max_neighbors),
         }
+    }
+
+    /// The eigenspaces of `B^T B`, by ascending eigenvalue: each eigenvalue (eigenvalues within
+    /// [`EIGEN_TOLERANCE`] of each other are one) with an orthonormal basis of its eigenspace, each
+    /// vector one entry per edge. The first is the slowest error mode, the last the fastest.
+    pub fn eigenspaces(&self) -> Vec<Eigenspace> {
+        let eig = SymmetricEigen::new(self.b.transpose() * &self.b);
+        let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
+        order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+        let mut spaces: Vec<Eigenspace> = Vec::new();
+        for i in order {
+            let lambda = eig.eigenvalues[i];
+            let vector: Vec<f64> = eig.eigenvectors.column(i).iter().copied().collect();
+            match spaces.last_mut() {
+                Some(last) if (lambda - last.lambda).abs() <= EIGEN_TOLERANCE => {
+                    last.basis.push(vector)
+                }
+                _ => spaces.push(Eigenspace {
+                    lambda: if lambda.abs() < 1e-9 { 0.0 } else { lambda },
+                    basis: vec![vector],
+                }),
+            }
+        }
+        spaces
     }
 
     /// The slowest error mode: the unit eigenvector of `B^T B` for `lambda_min` (one entry per edge).
@@ -577,9 +644,33 @@ mod tests {
         assert_eq!((a.cycles, a.components, a.max_neighbors), (0, 1, 2));
         assert!((a.eigenvalues[0] - 1.0).abs() < 1e-9 && (a.eigenvalues[1] - 3.0).abs() < 1e-9);
         assert!((a.predicted_rate_per_s - 130.0 / 6400.0).abs() < 1e-12);
+        assert!((a.lambda_max - 3.0).abs() < 1e-9);
+        assert!((a.predicted_fast_rate_per_s - 3.0 * 130.0 / 6400.0).abs() < 1e-12);
         // The disc comes from the library's f32 curve: f32 precision.
         assert!((a.confinement_radius_m - (80.0 + 20.0 * core::f64::consts::PI)).abs() < 1e-4);
         assert!(a.confinement_ok && a.passes());
+    }
+
+    #[test]
+    fn eigenspaces_split_the_errors_into_modes() {
+        // Path 1-2-3: lambda 1 along (1, 1) / sqrt 2 (the two edges off together), 3 along
+        // (1, -1) / sqrt 2 (aircraft 2 off against the ends).
+        let f = Formation::path(&[1, 2, 3], 0).unwrap();
+        let spaces = f.eigenspaces();
+        assert_eq!(spaces.len(), 2);
+        assert!((spaces[0].lambda - 1.0).abs() < 1e-9 && (spaces[1].lambda - 3.0).abs() < 1e-9);
+        assert!((spaces[0].amplitude(&[3.0, 3.0]) - 18f64.sqrt()).abs() < 1e-9);
+        assert!(spaces[1].amplitude(&[3.0, 3.0]) < 1e-9);
+        assert!((spaces[1].amplitude(&[2.0, -2.0]) - 8f64.sqrt()).abs() < 1e-9);
+        // The projections split the norm: |e|^2 = sum of the squared amplitudes.
+        let e = [5.0, -1.0];
+        let sum: f64 = spaces.iter().map(|s| s.amplitude(&e).powi(2)).sum();
+        assert!((sum - 26.0).abs() < 1e-9);
+        // A star of 5: B^T B = I + 1 1^T, eigenvalue 1 three-fold and 5 once.
+        let star = Formation::star(&[1, 2, 3, 4, 5], 0).unwrap().eigenspaces();
+        assert_eq!(star.len(), 2);
+        assert_eq!((star[0].basis.len(), star[1].basis.len()), (3, 1));
+        assert!((star[0].lambda - 1.0).abs() < 1e-9 && (star[1].lambda - 5.0).abs() < 1e-9);
     }
 
     #[test]

@@ -58,6 +58,25 @@ impl Track {
         })
     }
 
+    /// `true` for circles (the size is the radius `r`), `false` for ellipses (the size is the
+    /// semi-axis `a` along east before the rotation).
+    pub fn is_circle(&self) -> bool {
+        matches!(self.curve, Curve::Circle(_))
+    }
+
+    /// The name of the size in labels: `r` for circles, `a` (the semi-axis) for ellipses.
+    pub fn size_symbol(&self) -> &'static str {
+        if self.is_circle() { "r" } else { "a" }
+    }
+
+    /// The interval of size commands with `neighbors` neighbours, `size -+ pi k N`, in the library's
+    /// `f32` (for circles the same numbers as the inner radius and the confinement disc) `[m]`.
+    pub fn size_command_bounds_m(&self, size_m: f64, gain_k: f64, neighbors: usize) -> (f64, f64) {
+        let margin = curve::confinement_margin_m(gain_k as f32, neighbors);
+        let size = size_m as f32;
+        (f64::from(size - margin), f64::from(size + margin))
+    }
+
     fn offset(&self, east_m: f64, north_m: f64) -> Vector2<f32> {
         Vector2::new(
             (east_m - self.center_m[0]) as f32,

@@ -7,7 +7,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::analysis::{SettleStatus, summarize};
+use crate::analysis::{Mode, SettleStatus, summarize};
 use crate::plot;
 use crate::scenario::Scenario;
 use crate::sim::simulate;
@@ -34,8 +34,16 @@ pub struct SweepRun {
     pub max_distance_after_settle_m: Option<f64>,
     /// Every aircraft entered the disc and none left it.
     pub confinement_held: bool,
-    /// Fitted rate `[1/s]`.
+    /// Fitted rate of the error norm `[1/s]`.
     pub measured_rate_per_s: Option<f64>,
+    /// The slowest mode's measured / predicted rate; `null` when it is not excited enough.
+    pub slow_rate_ratio: Option<f64>,
+    /// The fastest mode's measured / predicted rate; `null` when not excited enough (or none).
+    pub fast_rate_ratio: Option<f64>,
+    /// The mode the run's rate is judged on (`slow`, `fast`; `null`: none measured).
+    pub judged_mode: Option<Mode>,
+    /// That mode's measured / predicted rate.
+    pub judged_rate_ratio: Option<f64>,
     /// Largest final edge error `[deg]`.
     pub final_max_error_deg: f64,
 }
@@ -118,8 +126,14 @@ pub struct SweepSummary {
     pub confinement_radius_m: f64,
     /// Predicted rate `[1/s]`.
     pub predicted_rate_per_s: f64,
-    /// Median measured rate `[1/s]`.
+    /// Median measured rate of the error norm `[1/s]`.
     pub median_measured_rate_per_s: Option<f64>,
+    /// Runs whose slowest mode was excited enough to measure.
+    pub slow_mode_measured_runs: usize,
+    /// Median of their slowest mode's measured / predicted rate.
+    pub median_slow_rate_ratio: Option<f64>,
+    /// Median of the judged measured / predicted rate over the runs with one.
+    pub median_judged_rate_ratio: Option<f64>,
     /// Every run.
     pub per_run: Vec<SweepRun>,
 }
@@ -168,6 +182,10 @@ pub fn sweep(
                 max_distance_after_settle_m: summary.max_distance_after_settle_m,
                 confinement_held: summary.confinement_held,
                 measured_rate_per_s: summary.measured_rate_per_s,
+                slow_rate_ratio: summary.slow_mode.rate_ratio,
+                fast_rate_ratio: summary.fast_mode.as_ref().and_then(|m| m.rate_ratio),
+                judged_mode: summary.judged_mode,
+                judged_rate_ratio: summary.judged_rate_ratio,
                 final_max_error_deg: summary
                     .final_errors_deg
                     .iter()
@@ -201,6 +219,12 @@ pub fn sweep(
         .filter_map(|r| r.measured_rate_per_s)
         .collect();
     rates.sort_by(f64::total_cmp);
+    let median = |values: &mut Vec<f64>| {
+        values.sort_by(f64::total_cmp);
+        (!values.is_empty()).then(|| quantile(values, 0.5))
+    };
+    let mut slow_ratios: Vec<f64> = per_run.iter().filter_map(|r| r.slow_rate_ratio).collect();
+    let mut judged_ratios: Vec<f64> = per_run.iter().filter_map(|r| r.judged_rate_ratio).collect();
     let spec = &scenario.spec;
     let analysis = scenario.formation.analyse(
         &scenario.track(),
@@ -233,6 +257,9 @@ pub fn sweep(
         confinement_radius_m: analysis.confinement_radius_m,
         predicted_rate_per_s: analysis.predicted_rate_per_s,
         median_measured_rate_per_s: (!rates.is_empty()).then(|| quantile(&rates, 0.5)),
+        slow_mode_measured_runs: slow_ratios.len(),
+        median_slow_rate_ratio: median(&mut slow_ratios),
+        median_judged_rate_ratio: median(&mut judged_ratios),
         per_run,
     })
 }
@@ -282,7 +309,7 @@ impl SweepSummary {
             None => "n.a.".to_string(),
         };
         format!(
-            "  runs             {} (seeds {}..={})\n  settled          {} ({:.1} %; within +-band for at least {} s to the end)\n  not settled      {}{seeds}\n  in band at start {}\n  settle times     {dist}\n  worst distance   {worst}\n  rate             predicted {:.5} 1/s, median measured {}\n",
+            "  runs             {} (seeds {}..={})\n  settled          {} ({:.1} %; within +-band for at least {} s to the end)\n  not settled      {}{seeds}\n  in band at start {}\n  settle times     {dist}\n  worst distance   {worst}\n  rate             predicted {:.5} 1/s, median measured {} (error norm)\n  modes            slowest measured in {} run(s), median measured / predicted {}; judged (slowest, else fastest) median {}\n",
             self.runs,
             self.first_seed,
             self.first_seed + self.runs.saturating_sub(1) as u64,
@@ -295,6 +322,11 @@ impl SweepSummary {
             self.median_measured_rate_per_s
                 .map(|r| format!("{r:.5} 1/s"))
                 .unwrap_or_else(|| "n.a.".to_string()),
+            self.slow_mode_measured_runs,
+            self.median_slow_rate_ratio
+                .map_or_else(|| "n.a.".to_string(), |q| format!("{q:.2}")),
+            self.median_judged_rate_ratio
+                .map_or_else(|| "n.a.".to_string(), |q| format!("{q:.2}")),
         )
     }
 

@@ -51,11 +51,17 @@ fn a_run_read_back_is_judged_as_the_run() {
         "confinement_held",
         "confinement_radius_m",
         "predicted_rate_per_s",
+        "judged_mode",
     ] {
         assert_eq!(a[key], b[key], "{key}");
     }
     // the CSV keeps 2 decimals of the time and positions: the same up to rounding
-    for key in ["settle_time_s", "max_distance_m", "measured_rate_per_s"] {
+    for key in [
+        "settle_time_s",
+        "max_distance_m",
+        "measured_rate_per_s",
+        "judged_rate_ratio",
+    ] {
         let (x, y) = (a[key].as_f64().unwrap(), b[key].as_f64().unwrap());
         assert!(
             (x - y).abs() <= 0.02 * x.abs() + 0.02,

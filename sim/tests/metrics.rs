@@ -302,6 +302,10 @@ fn every_plot_is_written_as_svg_and_png() {
         "max_distance_after_settle",
         "max_distance_after_settle_m",
         "neighbor_timeouts_per_aircraft",
+        "slow_mode",
+        "fast_mode",
+        "judged_mode",
+        "judged_rate_ratio",
         "verdict",
     ] {
         assert!(json.get(key).is_some(), "summary.json lacks {key}");

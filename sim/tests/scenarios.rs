@@ -1,7 +1,7 @@
 //! End-to-end checks of the simulator against the paper: settling, convergence rate, confinement,
 //! cycles and the error messages of bad scenario files.
 
-use dcf_sim::analysis::{SettleStatus, summarize};
+use dcf_sim::analysis::{Mode, SettleStatus, summarize};
 use dcf_sim::graph::Formation;
 use dcf_sim::scenario::{Scenario, StartSpec};
 use dcf_sim::shape::Track;
@@ -57,11 +57,16 @@ fn the_paper_scenario_settles_within_ten_degrees() {
         (measured / predicted - 1.0).abs() < 0.5,
         "{measured} vs {predicted}"
     );
+    // The random start excites the slowest mode enough to measure it: the run is judged on it.
+    assert_eq!(summary.judged_mode, Some(Mode::Slow), "{}", summary.verdict);
+    let ratio = summary.judged_rate_ratio.expect("a judged ratio");
+    assert!((ratio - 1.0).abs() < 0.5, "{}", summary.verdict);
 }
 
 /// A clean scenario (no wind, noise, loss or latency) for `formation` on a circle of 60 m, with `k` at 80 % of
-/// the confinement limit and a pure slowest-mode initial error of at most 6 degrees.
-fn rate_case(formation: Formation) -> (f64, f64, String) {
+/// the confinement limit and a pure slowest-mode initial error of at most 6 degrees: the error norm's
+/// measured and predicted rate, a label, and the run's judged mode and ratio.
+fn rate_case(formation: Formation) -> (f64, f64, String, Option<Mode>, Option<f64>) {
     let mut s = Scenario::paper();
     let r = 60.0;
     let analysis = formation.analyse(&Track::circles([0.0, 0.0]), r, 1.0, 13.0);
@@ -121,17 +126,29 @@ fn rate_case(formation: Formation) -> (f64, f64, String) {
     let measured = summary
         .measured_rate_per_s
         .unwrap_or_else(|| panic!("{label}: no rate fit"));
-    (measured, predicted, label)
+    (
+        measured,
+        predicted,
+        label,
+        summary.judged_mode,
+        summary.judged_rate_ratio,
+    )
 }
 
 fn assert_rate_within_20_percent(formation: Formation) {
-    let (measured, predicted, label) = rate_case(formation);
+    let (measured, predicted, label, judged, judged_ratio) = rate_case(formation);
     let ratio = measured / predicted;
-    eprintln!("{label}: measured {measured:.5} predicted {predicted:.5} ratio {ratio:.3}");
+    eprintln!(
+        "{label}: measured {measured:.5} predicted {predicted:.5} ratio {ratio:.3}, judged {judged:?} {judged_ratio:?}"
+    );
     assert!(
         (ratio - 1.0).abs() < 0.2,
         "{label}: measured {measured:.5} vs predicted {predicted:.5} 1/s (ratio {ratio:.3})"
     );
+    // A pure slowest-mode start: its projection is the whole error, judged on the slowest mode.
+    assert_eq!(judged, Some(Mode::Slow), "{label}");
+    let q = judged_ratio.expect("a judged ratio");
+    assert!((q - 1.0).abs() < 0.2, "{label}: slowest mode ratio {q:.3}");
 }
 
 fn ids(n: u8) -> Vec<u8> {
@@ -169,7 +186,7 @@ fn tree_rates_match_the_prediction() {
 #[test]
 fn the_rate_check_can_fail() {
     // The same clean run judged against a prediction for twice the gain must miss by far.
-    let (measured, predicted, _) = rate_case(Formation::path(&ids(3), 0).unwrap());
+    let (measured, predicted, ..) = rate_case(Formation::path(&ids(3), 0).unwrap());
     assert!((measured / (2.0 * predicted) - 1.0).abs() > 0.2);
 }
 
@@ -459,6 +476,46 @@ fn the_ellipse_formations_settle_and_stay_confined() {
             "{file}: {:?}",
             summary.final_errors_deg
         );
+        // The decay, judged mode by mode: on the slowest mode when it is excited enough to
+        // measure, else on the fastest; each against its own k v lambda / (a L).
+        let slow = &summary.slow_mode;
+        let fast = summary.fast_mode.as_ref().expect("two eigenvalues");
+        assert!(
+            (fast.lambda / slow.lambda - 3.0).abs() < 1e-9,
+            "{file}: path of 3"
+        );
+        let judged = summary.judged_mode.expect("a mode measured");
+        let ratio = summary.judged_rate_ratio.expect("a judged ratio");
+        eprintln!("{file}: {}", summary.verdict);
+        assert!(
+            (0.7..=1.3).contains(&ratio),
+            "{file}: judged on the {} mode, ratio {ratio:.3}: {}",
+            judged.as_str(),
+            summary.verdict
+        );
+        if slow.excited {
+            assert_eq!(judged, Mode::Slow, "{file}");
+        } else {
+            // Not excited: reported as such, with no number.
+            assert_eq!(judged, Mode::Fast, "{file}");
+            assert!(slow.measured_rate_per_s.is_none() && slow.rate_ratio.is_none());
+            assert!(summary.verdict.contains("not excited enough"), "{file}");
+        }
+        // The same flight judged against a law of half the gain misses by far: the ratio can fail.
+        let mut half_gain = scenario.clone();
+        half_gain.spec.gains.k *= 0.5;
+        let wrong = summarize(&half_gain, &result);
+        let wrong_ratio = wrong.judged_rate_ratio.expect("a judged ratio");
+        assert!(
+            !(0.7..=1.3).contains(&wrong_ratio),
+            "{file}: ratio {wrong_ratio:.3} against half the gain"
+        );
+        // The spread formation's steady state with exact positions: the largest error over the
+        // last 300 s within 3 degrees.
+        if desired_deg != 0.0 {
+            let late = summary.max_error_late_deg.expect("a 900 s run");
+            assert!(late <= 3.0, "{file}: largest late error {late:.2} deg");
+        }
         // The true phases (the library's, of the true positions) end desired_deg apart.
         let n = result.trace.aircraft;
         let last = result.trace.len() - 1;
