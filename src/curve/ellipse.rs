@@ -152,12 +152,18 @@ impl EllipseFamily {
     #[inline(always)]
     fn phase_at(&self, e: f32) -> f32 {
         let u = (e + PI) * (1.0 / STEP_RAD);
-        // Clamped into the table (a NaN angle gives slot 0 and stays NaN through `t`); `k + 1` is
-        // then at most ELLIPSE_TABLE_LEN: the indexing below cannot fail.
+        // Clamped into the table (a NaN angle gives slot 0 and stays NaN through `t`): `k + 1` is at
+        // most ELLIPSE_TABLE_LEN, every `get` succeeds (and the compiler drops the checks).
         let k = (u as usize).min(ELLIPSE_TABLE_LEN - 1);
         let t = u - k as f32;
-        let (s0, s1) = (self.phase[k], self.phase[k + 1]);
-        let (m0, m1) = (self.slope[k], self.slope[k + 1]);
+        let (Some(&s0), Some(&s1), Some(&m0), Some(&m1)) = (
+            self.phase.get(k),
+            self.phase.get(k + 1),
+            self.slope.get(k),
+            self.slope.get(k + 1),
+        ) else {
+            return f32::NAN;
+        };
         let d = s1 - s0;
         let c2 = 3.0 * d - 2.0 * m0 - m1;
         let c3 = m0 + m1 - 2.0 * d;

@@ -2,7 +2,9 @@
  * distributed_circular, its datalink, settings, telemetry and init (link_calls.h), referenced and
  * nothing else; scripts/firmware-test reads the Rust .text of this image from its link map.
  * SPDX-License-Identifier: MIT OR Apache-2.0 */
+#include <math.h>
 #include <stdint.h>
+#include <string.h>
 
 #include "fw.h"
 #include "gvf_dcf.h"
@@ -13,7 +15,10 @@ static volatile uintptr_t used[] = {GVF_DCF_CIRCLE_FORMATION_CALLS(ADDRESS)
 #ifdef LINK_GLUE
                                         GVF_DCF_ELLIPSE_AND_STANDBY_CALLS(ADDRESS)
 #endif
-};
+                                    /* A Paparazzi firmware links newlib's memcpy and sqrtf for its own code
+                                     * (scripts/paparazzi-check reads it in the maps): so does this image,
+                                     * so that the library's weak copies are not counted as the glue's. */
+                                    (uintptr_t)&memcpy, (uintptr_t)&sqrtf};
 
 int main(void)
 {
