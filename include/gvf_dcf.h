@@ -36,10 +36,10 @@
 // Largest magnitude of a ground-velocity component accepted `[m/s]`.
 #define GVF_DCF_MAX_SPEED_MPS 1000.0
 
-// The shape value of a [`crate::State`] flying circles (`gvf_dcf_init`, `gvf_dcf_set_circle`).
+// The shape value of a state flying circles (`gvf_dcf_init`, `gvf_dcf_set_circle`).
 #define GVF_DCF_SHAPE_CIRCLE 0
 
-// The shape value of a [`crate::State`] flying ellipses (`gvf_dcf_set_ellipse`).
+// The shape value of a state flying ellipses (`gvf_dcf_set_ellipse`).
 #define GVF_DCF_SHAPE_ELLIPSE 1
 
 // Intervals of the arc-length table over a full turn of the eccentric angle.

@@ -8,7 +8,7 @@ use nalgebra::Vector2;
 
 use crate::curve::{
     CircleFamily, ClosedCurve, EllipseFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape,
-    confinement_holds, confinement_margin_m, confinement_radius_m,
+    confinement_holds, confinement_holds_with, confinement_margin_m, confinement_radius_m,
 };
 use crate::error::Error;
 use crate::formation::{
@@ -16,10 +16,10 @@ use crate::formation::{
 };
 use crate::gvf::{
     Degenerate, DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics, normalize_bounded,
-    track_circle, track_with_velocity,
+    track_with_velocity,
 };
-use crate::level_set::{Ellipse, MIN_AXIS_M, inverse_square};
-use crate::math::{all_finite, checked_div};
+use crate::level_set::{AlignedEllipse, MIN_AXIS_M, inverse_square, to_ellipse_axes};
+use crate::math::{all_finite, checked_div, sin_cos};
 use crate::versioned::versioned;
 pub use crate::versioned::{Versioned, check_size};
 
@@ -427,6 +427,28 @@ pub fn gvf_circle(
     radius_m: f32,
     vehicle: &Vehicle,
 ) -> Result<Tracked<GvfOutput>, Error> {
+    let mut output = GvfOutput::default();
+    let degenerate = gvf_circle_into(
+        params,
+        center_east_m,
+        center_north_m,
+        radius_m,
+        vehicle,
+        &mut output,
+    )?;
+    Ok(Tracked { output, degenerate })
+}
+
+/// [`gvf_circle`] writing its output into `output` (only on success), and returning whether it is
+/// the degenerate case's safe command.
+pub fn gvf_circle_into(
+    params: &GvfParams,
+    center_east_m: f32,
+    center_north_m: f32,
+    radius_m: f32,
+    vehicle: &Vehicle,
+    output: &mut GvfOutput,
+) -> Result<Option<DegenerateKind>, Error> {
     let gains = params.gains()?;
     let center = center_of(center_east_m, center_north_m)?;
     if !radius_m.is_finite() {
@@ -437,13 +459,43 @@ pub fn gvf_circle(
     }
     let kinematics = vehicle.validate()?;
     let inv_radius_sq = inverse_square(radius_m).ok_or(Error::InvalidConfig)?;
-    tracked_output(track_circle(
-        kinematics.position - center,
-        inv_radius_sq,
+    // The circle is the ellipse with a = b, not turned: one tracker for both plain orbits.
+    track_plain(
         &gains,
+        center,
+        Vector2::new(inv_radius_sq, inv_radius_sq),
+        (0.0, 1.0),
         &kinematics,
-        kinematics.speed_mps(),
-    ))
+        output,
+    )
+}
+
+/// The plain orbits' tracker: the ellipse law in the ellipse's own axes (centred at `center`,
+/// `(1 / a^2, 1 / b^2) = inv_axes_sq`, turned clockwise by the angle of `(sin, cos) = rotation`),
+/// where its gradient and Hessian need no rotation and the command is the one in ENU. Out of line:
+/// `gvf_dcf_gvf_circle` and `gvf_dcf_gvf_ellipse` share it (neither is a formation tick, whose
+/// laws are inlined for speed).
+#[inline(never)]
+fn track_plain(
+    gains: &GvfGains,
+    center: Vector2<f32>,
+    inv_axes_sq: Vector2<f32>,
+    rotation: (f32, f32),
+    kinematics: &Kinematics,
+    output: &mut GvfOutput,
+) -> Result<Option<DegenerateKind>, Error> {
+    let (sin_alpha, cos_alpha) = rotation;
+    let local = Kinematics {
+        position: to_ellipse_axes(sin_alpha, cos_alpha, kinematics.position - center),
+        velocity: to_ellipse_axes(sin_alpha, cos_alpha, kinematics.velocity),
+        pitch_rad: kinematics.pitch_rad,
+    };
+    let set = AlignedEllipse::from_inverse_squares(inv_axes_sq);
+    let velocity = normalize_bounded(local.velocity);
+    // Written in place (a returned result would be moved through a `memcpy` call).
+    let tracked = tracked_output(track_with_velocity(&set, gains, &local, velocity))?;
+    *output = tracked.output;
+    Ok(tracked.degenerate)
 }
 
 /// A plain GVF ellipse.
@@ -452,6 +504,19 @@ pub fn gvf_ellipse(
     ellipse: &EllipseParams,
     vehicle: &Vehicle,
 ) -> Result<Tracked<GvfOutput>, Error> {
+    let mut output = GvfOutput::default();
+    let degenerate = gvf_ellipse_into(params, ellipse, vehicle, &mut output)?;
+    Ok(Tracked { output, degenerate })
+}
+
+/// [`gvf_ellipse`] writing its output into `output` (only on success), and returning whether it
+/// is the degenerate case's safe command.
+pub fn gvf_ellipse_into(
+    params: &GvfParams,
+    ellipse: &EllipseParams,
+    vehicle: &Vehicle,
+    output: &mut GvfOutput,
+) -> Result<Option<DegenerateKind>, Error> {
     let gains = params.gains()?;
     let center = center_of(ellipse.center_east_m, ellipse.center_north_m)?;
     if !all_finite(&[ellipse.a_m, ellipse.b_m, ellipse.alpha_rad]) {
@@ -463,10 +528,18 @@ pub fn gvf_ellipse(
         return Err(Error::InvalidConfig);
     }
     let kinematics = vehicle.validate()?;
-    let set = Ellipse::new(center, ellipse.a_m, ellipse.b_m, ellipse.alpha_rad)
-        .ok_or(Error::InvalidConfig)?;
-    let velocity = normalize_bounded(kinematics.velocity);
-    tracked_output(track_with_velocity(&set, &gains, &kinematics, velocity))
+    let inv_axes_sq = Vector2::new(
+        inverse_square(ellipse.a_m).ok_or(Error::InvalidConfig)?,
+        inverse_square(ellipse.b_m).ok_or(Error::InvalidConfig)?,
+    );
+    track_plain(
+        &gains,
+        center,
+        inv_axes_sq,
+        sin_cos(ellipse.alpha_rad),
+        &kinematics,
+        output,
+    )
 }
 
 /// Input of one navigation tick.
@@ -657,10 +730,22 @@ impl State {
     /// flyable ([`Error::InvalidConfig`] otherwise) and so is the smallest one the formation can
     /// command ([`Error::Confinement`]).
     fn check_shape(&self, shape: Shape<'_>, size_m: f32, neighbors: usize) -> Result<(), Error> {
-        if !confinement_holds(&shape, size_m, 0.0, 0) {
+        self.check_inner(|size| shape.inner_radius_m(size), size_m, neighbors)
+    }
+
+    /// [`State::check_shape`] for a family given by its inner radius alone.
+    fn check_inner(
+        &self,
+        inner_radius_m: impl Fn(f32) -> f32,
+        size_m: f32,
+        neighbors: usize,
+    ) -> Result<(), Error> {
+        if !confinement_holds_with(&inner_radius_m, size_m, 0.0, 0) {
             return Err(Error::InvalidConfig);
         }
-        if neighbors > 0 && !confinement_holds(&shape, size_m, self.config.gain_k, neighbors) {
+        if neighbors > 0
+            && !confinement_holds_with(&inner_radius_m, size_m, self.config.gain_k, neighbors)
+        {
             return Err(Error::Confinement);
         }
         Ok(())
@@ -686,6 +771,10 @@ impl State {
     /// nothing changed, if `size_m` is out of the configuration's range or the nominal member not
     /// flyable ([`Error::InvalidConfig`], [`Error::NotFinite`]), or if the registered neighbours
     /// would break the confinement bound on it ([`Error::Confinement`]).
+    ///
+    /// Inlined, so that a caller with a constant shape (`gvf_dcf_set_circle`) links that shape's
+    /// branch only.
+    #[inline]
     pub fn set_shape(&mut self, shape: Shape<'_>, size_m: f32) -> Result<(), Error> {
         self.check_initialized()?;
         let config = Config {
@@ -696,6 +785,45 @@ impl State {
         self.check_shape(shape, size_m, self.table.len())?;
         self.config = config;
         self.store_shape(shape);
+        Ok(())
+    }
+
+    /// Makes the state fly the ellipses of semi-axes `a_m` (the nominal size) and `b_m` turned
+    /// clockwise by `alpha_rad`, tabulated in place in the state (`gvf_dcf_set_ellipse`: no
+    /// family-sized temporary on the flight processor's stack); the neighbours and every other
+    /// setting stay. Refused, and nothing changed: [`Error::NotFinite`], [`Error::InvalidConfig`]
+    /// (a semi-axis outside `[1, 10000]` m, `b / a` outside [`crate::curve::MIN_ASPECT`],
+    /// [`crate::curve::MAX_ASPECT`]), [`Error::Confinement`] (the registered neighbours on it).
+    pub fn set_ellipse(&mut self, a_m: f32, b_m: f32, alpha_rad: f32) -> Result<(), Error> {
+        self.check_initialized()?;
+        if !all_finite(&[a_m, b_m, alpha_rad]) {
+            return Err(Error::NotFinite);
+        }
+        if !(in_range(a_m, MIN_AXIS_M, MAX_RADIUS_M) && in_range(b_m, MIN_AXIS_M, MAX_RADIUS_M)) {
+            return Err(Error::InvalidConfig);
+        }
+        let aspect = b_m / a_m; // a_m >= 1 m: nothing to guard
+        if !EllipseFamily::accepts(aspect, alpha_rad) {
+            return Err(Error::InvalidConfig);
+        }
+        let config = Config {
+            radius_m: a_m,
+            ..self.config
+        };
+        config.validate()?;
+        self.check_inner(
+            |size| EllipseFamily::inner_radius_of(aspect, size),
+            a_m,
+            self.table.len(),
+        )?;
+        // Every check passed: the table is written in place (`fill` refuses, writing nothing,
+        // only what `accepts` refused above).
+        if !self.ellipse.fill(aspect, alpha_rad) {
+            return Err(Error::InvalidConfig);
+        }
+        self.config = config;
+        self.shape = SHAPE_ELLIPSE;
+        self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.shape());
         Ok(())
     }
 

@@ -23,12 +23,10 @@
 use core::ffi::{CStr, c_char};
 
 use crate::controller::{
-    Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Tracked, Vehicle,
-    Versioned, check_size, gvf_circle, gvf_ellipse,
+    Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Vehicle, Versioned,
+    check_size, gvf_circle_into, gvf_ellipse_into,
 };
-use crate::curve::{
-    CircleFamily, EllipseFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape, confinement_radius_m,
-};
+use crate::curve::{CircleFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape, confinement_radius_m};
 use crate::error::Error;
 use crate::formation::{MAX_NEIGHBORS, NeighborInfo};
 use crate::math::sin_cos;
@@ -232,14 +230,9 @@ unsafe fn init<T: Versioned + Default>(ptr: *mut T) -> gvf_dcf_status {
     })
 }
 
-/// Writes a tracker result and returns its status (`GVF_DCF_STATUS_DEGENERATE` for the safe command).
-///
-/// # Safety
-/// `ptr` must have passed [`out_ptr`] and point to writable memory for a `T`.
-unsafe fn write_tracked<T>(ptr: *mut T, tracked: Tracked<T>) -> gvf_dcf_status {
-    // SAFETY: forwarded from the caller.
-    unsafe { write(ptr, tracked.output) };
-    if tracked.degenerate.is_some() {
+/// The status of a tracker result: `GVF_DCF_STATUS_DEGENERATE` for the safe command.
+fn status_of_tracked(degenerate: Option<crate::gvf::DegenerateKind>) -> gvf_dcf_status {
+    if degenerate.is_some() {
         GVF_DCF_STATUS_DEGENERATE
     } else {
         GVF_DCF_STATUS_OK
@@ -426,24 +419,9 @@ pub unsafe extern "C" fn gvf_dcf_set_ellipse(
 ) -> gvf_dcf_status {
     run(|| {
         // SAFETY: per the contract.
-        let state = unsafe { borrow_mut(state) }?;
-        state.check_initialized()?;
-        if !(a_m.is_finite() && b_m.is_finite() && alpha_rad.is_finite()) {
-            return Err(Refused(GVF_DCF_STATUS_NOT_FINITE));
-        }
-        if !(in_axis_range(a_m) && in_axis_range(b_m)) {
-            return Err(Refused(GVF_DCF_STATUS_INVALID_CONFIG));
-        }
-        let family = EllipseFamily::new(b_m / a_m, alpha_rad)
-            .ok_or(Refused(GVF_DCF_STATUS_INVALID_CONFIG))?;
-        state.set_shape(Shape::Ellipse(&family), a_m)?;
+        unsafe { borrow_mut(state) }?.set_ellipse(a_m, b_m, alpha_rad)?;
         Ok(GVF_DCF_STATUS_OK)
     })
-}
-
-/// `true` for a semi-axis in `[1, 10000]` `[m]`.
-fn in_axis_range(axis_m: f32) -> bool {
-    (crate::level_set::MIN_AXIS_M..=crate::controller::MAX_RADIUS_M).contains(&axis_m)
 }
 
 /// Writes the state's shape (`GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE`) to `shape_out`.
@@ -695,11 +673,7 @@ unsafe fn step_with<const SHAPE: u32>(
         } else {
             state.step_circle_checked(input, out)
         }?;
-        Ok(if degenerate.is_some() {
-            GVF_DCF_STATUS_DEGENERATE
-        } else {
-            GVF_DCF_STATUS_OK
-        })
+        Ok(status_of_tracked(degenerate))
     })
 }
 
@@ -723,9 +697,18 @@ pub unsafe extern "C" fn gvf_dcf_gvf_circle(
         let out = unsafe { out_versioned(output_out) }?;
         // SAFETY: readable per the contract.
         let (params, vehicle) = unsafe { (read_versioned(params)?, read(vehicle)?) };
-        let tracked = gvf_circle(&params, center_east_m, center_north_m, radius_m, &vehicle)?;
-        // SAFETY: checked by out_ptr; writable per the contract.
-        Ok(unsafe { write_tracked(out, tracked) })
+        // SAFETY: checked by out_versioned; writable per the contract, and not accessed elsewhere
+        // during the call; written only on success.
+        let out = unsafe { &mut *out };
+        let degenerate = gvf_circle_into(
+            &params,
+            center_east_m,
+            center_north_m,
+            radius_m,
+            &vehicle,
+            out,
+        )?;
+        Ok(status_of_tracked(degenerate))
     })
 }
 
@@ -754,9 +737,10 @@ pub unsafe extern "C" fn gvf_dcf_gvf_ellipse(
                 read(vehicle)?,
             )
         };
-        let tracked = gvf_ellipse(&params, &ellipse, &vehicle)?;
-        // SAFETY: checked by out_ptr; writable per the contract.
-        Ok(unsafe { write_tracked(out, tracked) })
+        // SAFETY: as in gvf_dcf_gvf_circle.
+        let out = unsafe { &mut *out };
+        let degenerate = gvf_ellipse_into(&params, &ellipse, &vehicle, out)?;
+        Ok(status_of_tracked(degenerate))
     })
 }
 

@@ -224,7 +224,22 @@ pub struct AlignedEllipse {
     inv_axes_sq: Vector2<f32>,
 }
 
+/// `v` (ENU) in the axes of an ellipse turned clockwise by `alpha`, given `sin(alpha)` and
+/// `cos(alpha)`: `(c x - s y, s x + c y)`, the rotation of [`Ellipse`].
+#[inline(always)]
+pub fn to_ellipse_axes(sin_alpha: f32, cos_alpha: f32, v: Vector2<f32>) -> Vector2<f32> {
+    let (s, c) = (sin_alpha, cos_alpha);
+    Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+}
+
 impl AlignedEllipse {
+    /// The ellipse with `(1 / a^2, 1 / b^2) = inv_axes_sq`, each the [`inverse_square`] of a
+    /// validated semi-axis (in `(0, 1]`).
+    #[inline(always)]
+    pub fn from_inverse_squares(inv_axes_sq: Vector2<f32>) -> Self {
+        AlignedEllipse { inv_axes_sq }
+    }
+
     /// The member of semi-axis `a_m` of a family of aspect `b / a` given as `inv_aspect_sq =
     /// (a / b)^2` (computed once for the family: one division here instead of two); `None` unless
     /// both semi-axes are at least [`MIN_AXIS_M`] (`1 / b^2` in `(0, 1]`; NaN fails).

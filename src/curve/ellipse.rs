@@ -21,7 +21,7 @@ use nalgebra::Vector2;
 
 use super::ClosedCurve;
 use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics, Normalized, track_with_velocity};
-use crate::level_set::AlignedEllipse;
+use crate::level_set::{AlignedEllipse, to_ellipse_axes};
 use crate::math::{PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
 /// Intervals of the arc-length table over a full turn of the eccentric angle.
@@ -82,22 +82,34 @@ impl EllipseFamily {
     /// The ellipses of aspect `b / a = aspect` turned clockwise by `alpha_rad`; `None` unless both are
     /// finite and the aspect within [`MIN_ASPECT`], [`MAX_ASPECT`].
     pub fn new(aspect: f32, alpha_rad: f32) -> Option<Self> {
-        if !(alpha_rad.is_finite() && (MIN_ASPECT..=MAX_ASPECT).contains(&aspect)) {
-            return None;
+        let mut family = EllipseFamily::ZERO;
+        family.fill(aspect, alpha_rad).then_some(family)
+    }
+
+    /// `true` when [`EllipseFamily::new`] accepts the aspect and the rotation.
+    pub fn accepts(aspect: f32, alpha_rad: f32) -> bool {
+        alpha_rad.is_finite() && (MIN_ASPECT..=MAX_ASPECT).contains(&aspect)
+    }
+
+    /// Makes `self` the family of [`EllipseFamily::new`], in place (no family-sized temporary: on the
+    /// flight processor that is 556 bytes of stack and a `memcpy` call fewer); `false`, and `self`
+    /// unchanged, when [`EllipseFamily::accepts`] refuses the arguments.
+    pub fn fill(&mut self, aspect: f32, alpha_rad: f32) -> bool {
+        if !Self::accepts(aspect, alpha_rad) {
+            return false;
         }
         let (sin_alpha, cos_alpha) = sin_cos(alpha_rad);
-        let mut phase = [0.0; ELLIPSE_TABLE_NODES];
-        let mut slope = [0.0; ELLIPSE_TABLE_NODES];
         let mut total = 0.0f32;
         let mut previous = arc_rate(aspect, -PI);
-        slope[0] = previous;
+        self.phase[0] = 0.0;
+        self.slope[0] = previous;
         for k in 1..=ELLIPSE_TABLE_LEN {
             let phi = -PI + k as f32 * STEP_RAD;
             let middle = arc_rate(aspect, phi - 0.5 * STEP_RAD);
             let here = arc_rate(aspect, phi);
             // Simpson's rule on each step: the integrand is smooth and periodic.
             total += STEP_RAD / 6.0 * (previous + 4.0 * middle + here);
-            if let (Some(p), Some(m)) = (phase.get_mut(k), slope.get_mut(k)) {
+            if let (Some(p), Some(m)) = (self.phase.get_mut(k), self.slope.get_mut(k)) {
                 *p = total;
                 *m = here;
             }
@@ -105,19 +117,24 @@ impl EllipseFamily {
         }
         // From arc lengths to phases: the perimeter is at least 4 (the aspect is at least 0.05).
         let to_phase = 2.0 * PI / total;
-        for (p, m) in phase.iter_mut().zip(slope.iter_mut()) {
+        for (p, m) in self.phase.iter_mut().zip(self.slope.iter_mut()) {
             *p *= to_phase;
             *m *= to_phase * STEP_RAD;
         }
-        Some(EllipseFamily {
-            aspect,
-            sin_alpha,
-            cos_alpha,
-            inv_aspect_sq: 1.0 / (aspect * aspect),
-            unit_perimeter: total,
-            phase,
-            slope,
-        })
+        self.aspect = aspect;
+        self.sin_alpha = sin_alpha;
+        self.cos_alpha = cos_alpha;
+        self.inv_aspect_sq = 1.0 / (aspect * aspect);
+        self.unit_perimeter = total;
+        true
+    }
+
+    /// The smallest distance from the centre of the member of size `size_m` of the ellipses of
+    /// aspect `aspect`, `size min(1, aspect)` `[m]` (the family's `inner_radius_m`, for a caller
+    /// that has the aspect before the family).
+    #[inline]
+    pub fn inner_radius_of(aspect: f32, size_m: f32) -> f32 {
+        size_m * aspect.min(1.0)
     }
 
     /// Sets every field to 0 ([`EllipseFamily::ZERO`]), in place.
@@ -143,8 +160,7 @@ impl EllipseFamily {
     /// The offset in the ellipse's own axes.
     #[inline(always)]
     fn local(&self, offset: Vector2<f32>) -> Vector2<f32> {
-        let (s, c) = (self.sin_alpha, self.cos_alpha);
-        Vector2::new(c * offset.x - s * offset.y, s * offset.x + c * offset.y)
+        to_ellipse_axes(self.sin_alpha, self.cos_alpha, offset)
     }
 
     /// The phase plus `pi` at eccentric angle `e` in `[-pi, pi]` (cubic Hermite between nodes, in
@@ -218,7 +234,7 @@ impl ClosedCurve for EllipseFamily {
     }
 
     fn inner_radius_m(&self, size_m: f32) -> f32 {
-        size_m * self.aspect.min(1.0)
+        Self::inner_radius_of(self.aspect, size_m)
     }
 
     fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {

@@ -35,9 +35,9 @@ mod ellipse;
 pub use circle::CircleFamily;
 pub use ellipse::{ELLIPSE_TABLE_LEN, ELLIPSE_TABLE_NODES, EllipseFamily, MAX_ASPECT, MIN_ASPECT};
 
-/// The shape value of a [`crate::State`] flying circles (`gvf_dcf_init`, `gvf_dcf_set_circle`).
+/// The shape value of a state flying circles (`gvf_dcf_init`, `gvf_dcf_set_circle`).
 pub const SHAPE_CIRCLE: u32 = 0;
-/// The shape value of a [`crate::State`] flying ellipses (`gvf_dcf_set_ellipse`).
+/// The shape value of a state flying ellipses (`gvf_dcf_set_ellipse`).
 pub const SHAPE_ELLIPSE: u32 = 1;
 
 /// The family a formation state flies: circles, or the ellipses of one aspect and rotation (held by
@@ -162,7 +162,18 @@ pub fn confinement_inner_m<C: ClosedCurve>(
     gain_k: f32,
     neighbors: usize,
 ) -> f32 {
-    curve.inner_radius_m(size_m - confinement_margin_m(gain_k, neighbors))
+    confinement_inner_with(|size| curve.inner_radius_m(size), size_m, gain_k, neighbors)
+}
+
+/// [`confinement_inner_m`] for a family given by its inner radius `inner_radius_m(size)` alone.
+#[inline]
+fn confinement_inner_with(
+    inner_radius_m: impl Fn(f32) -> f32,
+    size_m: f32,
+    gain_k: f32,
+    neighbors: usize,
+) -> f32 {
+    inner_radius_m(size_m - confinement_margin_m(gain_k, neighbors))
 }
 
 /// `true` when `N` neighbours keep the smallest member the formation can command flyable:
@@ -175,7 +186,19 @@ pub fn confinement_holds<C: ClosedCurve>(
     gain_k: f32,
     neighbors: usize,
 ) -> bool {
-    confinement_inner_m(curve, size_m, gain_k, neighbors) >= MIN_AXIS_M
+    confinement_holds_with(|size| curve.inner_radius_m(size), size_m, gain_k, neighbors)
+}
+
+/// [`confinement_holds`] for a family given by its inner radius `inner_radius_m(size)` alone (a
+/// caller that checks a shape before building it).
+#[inline]
+pub fn confinement_holds_with(
+    inner_radius_m: impl Fn(f32) -> f32,
+    size_m: f32,
+    gain_k: f32,
+    neighbors: usize,
+) -> bool {
+    confinement_inner_with(inner_radius_m, size_m, gain_k, neighbors) >= MIN_AXIS_M
 }
 
 /// The radius of the confinement disc about the centre for `N` neighbours: the outer radius of the

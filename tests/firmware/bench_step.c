@@ -186,6 +186,20 @@ int main(void)
     FW_CHECK(!fw_stack_overflowed, "no stack overflow");
     printf("  stack used by one call: %lu bytes\n", (unsigned long)stack);
     fw_result("step_stack_bytes", stack);
+#ifdef BENCH_ELLIPSE
+    /* Tabulating an ellipse (when distributed_elliptical's arguments change): its stack and its
+     * instructions, once. */
+    uint32_t set_stack = FW_STACK_DEPTH(gvf_dcf_set_ellipse(&state, ELLIPSE_A_M, ELLIPSE_B_M, ELLIPSE_ALPHA_RAD));
+    FW_CHECK(!fw_stack_overflowed, "no stack overflow");
+    fw_icount_begin();
+    gvf_dcf_status set_st = gvf_dcf_set_ellipse(&state, ELLIPSE_A_M, ELLIPSE_B_M, ELLIPSE_ALPHA_RAD);
+    uint32_t set_insn = fw_icount_end();
+    FW_CHECK_EQ("set_ellipse", set_st, GVF_DCF_STATUS_OK);
+    printf("  gvf_dcf_set_ellipse: %lu instructions, %lu bytes of stack\n", (unsigned long)set_insn,
+           (unsigned long)set_stack);
+    fw_result("set_ellipse_insn", set_insn);
+    fw_result("set_ellipse_stack_bytes", set_stack);
+#endif
 
 #ifdef BENCH_CHECK_BUDGET
     int over = 0;
