@@ -8,7 +8,7 @@ use nalgebra::Vector2;
 
 use crate::curve::{
     CircleFamily, ClosedCurve, EllipseFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape,
-    confinement_holds, confinement_holds_with, confinement_margin_m, confinement_radius_m,
+    confinement_holds_with, confinement_margin_m, confinement_radius_m,
 };
 use crate::error::Error;
 use crate::formation::{
@@ -653,6 +653,29 @@ pub struct State {
     ellipse: EllipseFamily,
 }
 
+/// `Ok` when `shape`'s member of `size_m` can be flown with `neighbors` neighbours at gain
+/// `gain_k`: it is flyable ([`Error::InvalidConfig`] otherwise) and so is the smallest one the
+/// formation can command ([`Error::Confinement`]).
+fn check_shape(shape: Shape<'_>, size_m: f32, gain_k: f32, neighbors: usize) -> Result<(), Error> {
+    check_inner(|size| shape.inner_radius_m(size), size_m, gain_k, neighbors)
+}
+
+/// [`check_shape`] for a family given by its inner radius alone (checked before it is built).
+fn check_inner(
+    inner_radius_m: impl Fn(f32) -> f32,
+    size_m: f32,
+    gain_k: f32,
+    neighbors: usize,
+) -> Result<(), Error> {
+    if !confinement_holds_with(&inner_radius_m, size_m, 0.0, 0) {
+        return Err(Error::InvalidConfig);
+    }
+    if neighbors > 0 && !confinement_holds_with(&inner_radius_m, size_m, gain_k, neighbors) {
+        return Err(Error::Confinement);
+    }
+    Ok(())
+}
+
 /// The [`Shape`] a state's `shape` and `ellipse` fields hold (free, so that it borrows those two
 /// fields only, beside a mutable borrow of the table).
 #[inline(always)]
@@ -703,7 +726,6 @@ impl State {
         self.phase_rate_per_mps = config.phase_rate_per_mps(&CircleFamily);
         self.table.clear();
         self.shape = SHAPE_CIRCLE;
-        // Field by field: a whole-family store would be a memcpy call on the flight processor.
         self.ellipse.clear();
         Ok(())
     }
@@ -715,7 +737,7 @@ impl State {
             return Err(Error::InvalidId);
         }
         config.validate()?;
-        self.check_shape(shape, config.radius_m, 0)?;
+        check_shape(shape, config.radius_m, config.gain_k, 0)?;
         self.reset(own_id, config)?;
         self.store_shape(shape);
         Ok(())
@@ -724,31 +746,6 @@ impl State {
     /// The family of curves this state flies.
     pub fn shape(&self) -> Shape<'_> {
         shape_of(self.shape, &self.ellipse)
-    }
-
-    /// `Ok` when `shape`'s member of `size_m` can be flown with `neighbors` neighbours: it is
-    /// flyable ([`Error::InvalidConfig`] otherwise) and so is the smallest one the formation can
-    /// command ([`Error::Confinement`]).
-    fn check_shape(&self, shape: Shape<'_>, size_m: f32, neighbors: usize) -> Result<(), Error> {
-        self.check_inner(|size| shape.inner_radius_m(size), size_m, neighbors)
-    }
-
-    /// [`State::check_shape`] for a family given by its inner radius alone.
-    fn check_inner(
-        &self,
-        inner_radius_m: impl Fn(f32) -> f32,
-        size_m: f32,
-        neighbors: usize,
-    ) -> Result<(), Error> {
-        if !confinement_holds_with(&inner_radius_m, size_m, 0.0, 0) {
-            return Err(Error::InvalidConfig);
-        }
-        if neighbors > 0
-            && !confinement_holds_with(&inner_radius_m, size_m, self.config.gain_k, neighbors)
-        {
-            return Err(Error::Confinement);
-        }
-        Ok(())
     }
 
     /// Stores `shape` (checked) and the phase prediction for it.
@@ -782,7 +779,7 @@ impl State {
             ..self.config
         };
         config.validate()?;
-        self.check_shape(shape, size_m, self.table.len())?;
+        check_shape(shape, size_m, config.gain_k, self.table.len())?;
         self.config = config;
         self.store_shape(shape);
         Ok(())
@@ -811,9 +808,10 @@ impl State {
             ..self.config
         };
         config.validate()?;
-        self.check_inner(
+        check_inner(
             |size| EllipseFamily::inner_radius_of(aspect, size),
             a_m,
+            config.gain_k,
             self.table.len(),
         )?;
         // Every check passed: the table is written in place (`fill` refuses, writing nothing,
@@ -881,12 +879,7 @@ impl State {
             return Err(Error::TableFull);
         }
         let shape = self.shape();
-        if !confinement_holds(&shape, config.radius_m, 0.0, 0) {
-            return Err(Error::InvalidConfig);
-        }
-        if count > 0 && !confinement_holds(&shape, config.radius_m, config.gain_k, count) {
-            return Err(Error::Confinement);
-        }
+        check_shape(shape, config.radius_m, config.gain_k, count)?;
         self.phase_rate_per_mps = config.phase_rate_per_mps(&shape);
         self.config = *config;
         Ok(())
