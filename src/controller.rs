@@ -774,7 +774,9 @@ impl State {
     #[inline]
     pub fn set_shape(&mut self, shape: Shape<'_>, size_m: f32) -> Result<(), Error> {
         self.check_initialized()?;
+        // This version's size, whatever a state overwritten by hand holds (the caller passed none).
         let config = Config {
+            struct_size: Config::STRUCT_SIZE,
             radius_m: size_m,
             ..self.config
         };
@@ -804,6 +806,7 @@ impl State {
             return Err(Error::InvalidConfig);
         }
         let config = Config {
+            struct_size: Config::STRUCT_SIZE,
             radius_m: a_m,
             ..self.config
         };
@@ -1063,6 +1066,12 @@ impl State {
 
         let offset = kinematics.position - center;
         let theta_rad = curve.phase_rad(offset);
+        // A NaN phase (only a state overwritten by hand gives one) must not leave the library, even
+        // where no neighbour carries it into the size command; the circle's cannot be NaN.
+        // (A table's infinities come back as pi: NaN is the one to test.)
+        if !C::PHASE_ALWAYS_FINITE && theta_rad.is_nan() {
+            return Err(Error::OutOfRange);
+        }
         let speed_mps = kinematics.speed_mps();
         let phase_rate_rad_per_ms = speed_mps * self.phase_rate_per_mps;
         let params = FormationParams {

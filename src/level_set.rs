@@ -241,18 +241,15 @@ impl AlignedEllipse {
     }
 
     /// The member of semi-axis `a_m` of a family of aspect `b / a` given as `inv_aspect_sq =
-    /// (a / b)^2` (computed once for the family: one division here instead of two); `None` unless
-    /// both semi-axes are at least [`MIN_AXIS_M`] (`1 / b^2` in `(0, 1]`; NaN fails).
+    /// (a / b)^2` (computed once for the family: one division here instead of two). The caller has
+    /// tested that the member is flyable (both semi-axes at least [`MIN_AXIS_M`], so `a^2 >= 1`: the
+    /// division needs no guard), as the family's bounds test it: in `f32`, `(1 / a^2)(a / b)^2 <= 1`
+    /// can fail by an ulp where `a (b / a) >= 1` holds, so it is not tested again here.
     #[inline(always)]
-    pub fn scaled(a_m: f32, inv_aspect_sq: f32) -> Option<Self> {
-        let inv_a_sq = inverse_square(a_m)?;
-        let inv_b_sq = inv_a_sq * inv_aspect_sq;
-        if inv_b_sq > 0.0 && inv_b_sq <= 1.0 {
-            Some(AlignedEllipse {
-                inv_axes_sq: Vector2::new(inv_a_sq, inv_b_sq),
-            })
-        } else {
-            None
+    pub fn scaled(a_m: f32, inv_aspect_sq: f32) -> Self {
+        let inv_a_sq = 1.0 / (a_m * a_m);
+        AlignedEllipse {
+            inv_axes_sq: Vector2::new(inv_a_sq, inv_a_sq * inv_aspect_sq),
         }
     }
 }

@@ -25,20 +25,8 @@ fn main() {
             bytes.len()
         );
     }
-    // raw_state: [flags][state bytes][calls]. A real state (two neighbours with phases, made through
-    // the API) then the paper's ticks; and a state of 0xFF bytes (NaN floats, ids 255) with the magic.
-    let real = gvf_dcf_fuzz::state_after(&seeds::paper_flight());
-    let size = std::mem::size_of::<gvf_dcf::State>();
-    let samples: [(&str, u8, Vec<u8>, Vec<gvf_dcf_fuzz::Op>); 2] = [
-        ("real_state", 0, real, seeds::paper_flight()[6..40].to_vec()),
-        (
-            "all_ones_state",
-            1,
-            vec![0xFF; size],
-            seeds::refusals()[30..45].to_vec(),
-        ),
-    ];
-    for (name, flags, state, ops) in samples {
+    // raw_state: [flags][state bytes][calls] (src/seeds.rs says which).
+    for (name, flags, state, ops) in seeds::raw_states() {
         let mut bytes = vec![flags];
         bytes.extend_from_slice(&state);
         bytes.extend_from_slice(&encode_ops(&ops));

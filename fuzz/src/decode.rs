@@ -513,6 +513,61 @@ pub struct EllipseIn {
     pub alpha: F,
 }
 
+/// Interesting aspects `b / a` for `gvf_dcf_set_ellipse`: the documented limits
+/// (`GVF_DCF_MIN_ASPECT`, `GVF_DCF_MAX_ASPECT`) and one ulp either side, the circle, and ratios that
+/// are not exact in `f32`.
+pub const SPECIAL_ASPECTS: [f32; 16] = [
+    0.05,
+    0.049999997,
+    0.050000004,
+    20.0,
+    19.999998,
+    20.000002,
+    1.0,
+    0.99999994,
+    1.0000001,
+    0.5,
+    2.0,
+    0.1,
+    0.33333334,
+    0.6666667,
+    3.0,
+    10.0,
+];
+
+/// The second semi-axis `b_m` of a `gvf_dcf_set_ellipse` call: a value of its own, or the first
+/// semi-axis times an aspect (so that the aspect limits are met).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Axis {
+    /// `b_m` itself.
+    Abs(F),
+    /// `b_m = a_m * aspect`, in `f32`.
+    Times(F),
+}
+
+impl Axis {
+    /// `b_m` for the first semi-axis `a_m`.
+    pub fn value(self, a_m: f32) -> f32 {
+        match self {
+            Axis::Abs(b) => b.0,
+            Axis::Times(q) => a_m * q.0,
+        }
+    }
+}
+
+impl<'a> Arbitrary<'a> for Axis {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(match tag {
+            0..=0x9F => Axis::Abs(u.arbitrary()?),
+            0xA0..=0xDF => Axis::Times(F(
+                SPECIAL_ASPECTS[usize::from(u.arbitrary::<u8>()?) % SPECIAL_ASPECTS.len()]
+            )),
+            _ => Axis::Times(u.arbitrary()?),
+        })
+    }
+}
+
 /// One C-ABI call and its arguments.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Op {
@@ -684,10 +739,62 @@ pub enum Op {
         /// Its output pointer (the struct starts as sentinel bytes, `struct_size` too).
         out: Ptr,
     },
+    /// `gvf_dcf_set_ellipse`.
+    SetEllipse {
+        /// `state`.
+        state: Ptr,
+        /// `a_m`.
+        a: F,
+        /// `b_m`.
+        b: Axis,
+        /// `alpha_rad`.
+        alpha: F,
+    },
+    /// `gvf_dcf_set_circle`.
+    SetCircle {
+        /// `state`.
+        state: Ptr,
+        /// `radius_m`.
+        radius: F,
+    },
+    /// `gvf_dcf_get_shape`.
+    GetShape {
+        /// `state`.
+        state: Ptr,
+        /// `shape_out`.
+        out: Ptr,
+    },
+    /// `gvf_dcf_step_ellipse` (the arguments of `gvf_dcf_step`).
+    StepEllipse {
+        /// `state`.
+        state: Ptr,
+        /// `input->vehicle`.
+        vehicle: VehicleIn,
+        /// `input->center_east_m`.
+        cx: F,
+        /// `input->center_north_m`.
+        cy: F,
+        /// `input->now_ms`.
+        time: Time,
+        /// `input` (and its `struct_size`).
+        input_ptr: Buf,
+        /// `output_out` (and its `struct_size`).
+        out: Buf,
+    },
+    /// `gvf_dcf_get_confinement_radius`.
+    StateConfinement {
+        /// `state`.
+        state: Ptr,
+        /// `neighbors`.
+        neighbors: U,
+        /// `radius_out`.
+        out: Ptr,
+    },
 }
 
-/// Number of [`Op`] kinds (the tag byte is taken modulo this).
-pub const OP_KINDS: u8 = 16;
+/// Number of [`Op`] kinds (the tag byte is taken modulo this). Tags 0..=15 are the calls of the
+/// first corpus and keep their meaning; new calls take the next tags.
+pub const OP_KINDS: u8 = 21;
 
 impl<'a> Arbitrary<'a> for Op {
     fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
@@ -781,8 +888,36 @@ impl<'a> Arbitrary<'a> for Op {
             14 => Op::StatusName {
                 status: u.arbitrary()?,
             },
-            _ => Op::InitStruct {
+            15 => Op::InitStruct {
                 kind: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            16 => Op::SetEllipse {
+                state: u.arbitrary()?,
+                a: u.arbitrary()?,
+                b: u.arbitrary()?,
+                alpha: u.arbitrary()?,
+            },
+            17 => Op::SetCircle {
+                state: u.arbitrary()?,
+                radius: u.arbitrary()?,
+            },
+            18 => Op::GetShape {
+                state: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            19 => Op::StepEllipse {
+                state: u.arbitrary()?,
+                vehicle: u.arbitrary()?,
+                cx: u.arbitrary()?,
+                cy: u.arbitrary()?,
+                time: u.arbitrary()?,
+                input_ptr: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            _ => Op::StateConfinement {
+                state: u.arbitrary()?,
+                neighbors: u.arbitrary()?,
                 out: u.arbitrary()?,
             },
         })

@@ -129,6 +129,18 @@ impl Encoder {
         self.dir(p.direction);
         self.f(p.roll);
     }
+    fn axis(&mut self, v: Axis) {
+        match v {
+            Axis::Abs(b) => {
+                self.u8(0);
+                self.f(b);
+            }
+            Axis::Times(q) => {
+                self.u8(0xE0);
+                self.f(q);
+            }
+        }
+    }
     fn vehicle(&mut self, v: &VehicleIn) {
         for x in [v.east, v.north, v.v_east, v.v_north, v.pitch] {
             self.f(x);
@@ -306,6 +318,51 @@ impl Encoder {
                 self.u8(15);
                 let index = Kind::ALL.iter().position(|&k| k == kind).expect("a kind");
                 self.u8(index as u8);
+                self.ptr(out);
+            }
+            Op::SetEllipse { state, a, b, alpha } => {
+                self.u8(16);
+                self.ptr(state);
+                self.f(a);
+                self.axis(b);
+                self.f(alpha);
+            }
+            Op::SetCircle { state, radius } => {
+                self.u8(17);
+                self.ptr(state);
+                self.f(radius);
+            }
+            Op::GetShape { state, out } => {
+                self.u8(18);
+                self.ptr(state);
+                self.ptr(out);
+            }
+            Op::StepEllipse {
+                state,
+                vehicle,
+                cx,
+                cy,
+                time,
+                input_ptr,
+                out,
+            } => {
+                self.u8(19);
+                self.ptr(state);
+                self.vehicle(&vehicle);
+                self.f(cx);
+                self.f(cy);
+                self.time(time);
+                self.buf(input_ptr);
+                self.buf(out);
+            }
+            Op::StateConfinement {
+                state,
+                neighbors,
+                out,
+            } => {
+                self.u8(20);
+                self.ptr(state);
+                self.uval(neighbors);
                 self.ptr(out);
             }
         }

@@ -7,9 +7,132 @@ use super::*;
 #[derive(Clone, Debug)]
 struct Model {
     own_id: u8,
+    /// The configuration; `radius_m` is the size of the nominal member of `shape` (the radius, or
+    /// the ellipse's semi-axis `a`).
     config: Config,
     /// Registered neighbours in slot order, with the time of their last phase.
     neighbors: Vec<(u8, Option<u32>)>,
+    /// The family flown: circles after `init` and `set_circle`, ellipses after `set_ellipse`.
+    shape: ShapeModel,
+}
+
+/// The family of curves a state flies, as the model knows it.
+#[derive(Clone, Debug)]
+enum ShapeModel {
+    /// `GVF_DCF_SHAPE_CIRCLE`.
+    Circle,
+    /// `GVF_DCF_SHAPE_ELLIPSE`, as the last successful `set_ellipse` set it.
+    Ellipse(Rc<EllipseModel>),
+}
+
+impl ShapeModel {
+    /// What `gvf_dcf_get_shape` must say.
+    fn kind(&self) -> u32 {
+        match self {
+            ShapeModel::Circle => SHAPE_CIRCLE,
+            ShapeModel::Ellipse(_) => SHAPE_ELLIPSE,
+        }
+    }
+
+    /// `inner(size) / size`: the smallest distance from the centre of a member per metre of its
+    /// size (a circle: 1; an ellipse: `min(1, b/a)`).
+    fn inner_factor(&self) -> f64 {
+        match self {
+            ShapeModel::Circle => 1.0,
+            ShapeModel::Ellipse(e) => e.aspect.min(1.0),
+        }
+    }
+
+    /// `outer(size) / size`: the largest distance (a circle: 1; an ellipse: `max(1, b/a)`).
+    fn outer_factor(&self) -> f64 {
+        match self {
+            ShapeModel::Circle => 1.0,
+            ShapeModel::Ellipse(e) => e.aspect.max(1.0),
+        }
+    }
+}
+
+/// Steps of the model's phase table over a full turn of the eccentric angle (the library has 64,
+/// with cubic interpolation; 1024 with linear interpolation are exact to about 1e-5 rad here).
+const REF_STEPS: usize = 1024;
+
+/// An ellipse family as `gvf_dcf_set_ellipse` set it, with the documented phase (the share of the
+/// perimeter, as an angle) tabulated in `f64` when a tick first needs it.
+#[derive(Debug)]
+struct EllipseModel {
+    /// `b / a` of the call (in `f64`).
+    aspect: f64,
+    /// The clockwise rotation as passed `[rad]`.
+    alpha: f32,
+    /// `2 pi s(E) / L` at `REF_STEPS` equal steps of the eccentric angle `E` from `-pi` to `pi`,
+    /// for the arc length `s` from the point at `E = -pi` and the perimeter `L`.
+    phase: std::cell::OnceCell<Vec<f64>>,
+}
+
+impl EllipseModel {
+    fn new(aspect: f64, alpha: f32) -> Self {
+        EllipseModel {
+            aspect,
+            alpha,
+            phase: std::cell::OnceCell::new(),
+        }
+    }
+
+    /// The phase table (Simpson's rule on each step, on `ds/dE = sqrt(sin^2 E + q^2 cos^2 E)`).
+    fn phase_table(&self) -> &[f64] {
+        use std::f64::consts::{PI, TAU};
+        self.phase.get_or_init(|| {
+            let q = self.aspect;
+            let h = TAU / REF_STEPS as f64;
+            // The rate at every half step.
+            let rates: Vec<f64> = (0..=2 * REF_STEPS)
+                .map(|i| {
+                    let (s, c) = (-PI + i as f64 * 0.5 * h).sin_cos();
+                    (s * s + q * q * c * c).sqrt()
+                })
+                .collect();
+            let mut phase = Vec::with_capacity(REF_STEPS + 1);
+            phase.push(0.0);
+            let mut total = 0.0;
+            for k in 0..REF_STEPS {
+                total += h / 6.0 * (rates[2 * k] + 4.0 * rates[2 * k + 1] + rates[2 * k + 2]);
+                phase.push(total);
+            }
+            for p in &mut phase {
+                *p *= TAU / total;
+            }
+            phase
+        })
+    }
+
+    /// The phase of the point at (`east`, `north`) from the centre `[m]`, in `(-pi, pi]`, and how
+    /// far the library's `f32` value may be from it (its 64-node table is within 1e-4 rad; the
+    /// rest is the rounding of the offset, the rotation and the aspect's scaling, which a thin
+    /// ellipse magnifies by up to `max(b/a, a/b)`). `None` for a rotation too large to be reduced
+    /// accurately in `f32` (beyond 1000 rad).
+    fn phase_at(&self, east: f64, north: f64) -> Option<(f64, f64)> {
+        use std::f64::consts::{FRAC_PI_2, PI, TAU};
+        let alpha = f64::from(self.alpha);
+        if !(alpha.abs() <= 1000.0) {
+            return None;
+        }
+        // The ellipse's own axes: the ENU axes turned clockwise by alpha.
+        let (s, c) = alpha.sin_cos();
+        let (x, y) = (c * east - s * north, s * east + c * north);
+        let e = y.atan2(self.aspect * x);
+        let u = (e + PI) / TAU * REF_STEPS as f64;
+        let k = (u.floor().max(0.0) as usize).min(REF_STEPS - 1);
+        let t = u - k as f64;
+        let table = self.phase_table();
+        let theta = table[k] + t * (table[k + 1] - table[k]) - PI;
+        let ratio = self.aspect.max(1.0 / self.aspect);
+        let dist = east.hypot(north);
+        // The eccentric angle's error (offset rounding at up to 100 km, the rotation's sine and
+        // cosine and its reduction, the arctangent), times the phase's slope (at most pi/2).
+        let angle =
+            ratio * ((0.02 + 1e-6 * dist) / dist.max(1e-30) + 1e-6 + 2.4e-7 * alpha.abs()) + 1e-5;
+        Some((theta, 5e-4 + FRAC_PI_2 * angle))
+    }
 }
 
 /// An aligned scratch buffer for misaligned pointers (one byte in).
@@ -162,19 +285,72 @@ fn tol(scale: f64) -> f64 {
     1e-5 * scale.abs().max(1.0)
 }
 
-/// The confinement condition holds for `n` neighbours, clearly (`Some(true)`), clearly not
-/// (`Some(false)`), or too close to call against `f32` rounding (`None`).
-fn confinement(c: &Config, n: usize) -> Option<bool> {
-    let inner = inner_radius(c, n);
-    let t = tol(f64::from(c.radius_m));
-    if inner >= f64::from(MIN_AXIS_M) + t {
+/// `value >= 1 m` clearly (`Some(true)`), clearly not (`Some(false)`), or too close to call
+/// against `f32` rounding at the magnitude `scale` (`None`).
+fn at_least_min_axis(value: f64, scale: f64) -> Option<bool> {
+    let t = tol(scale);
+    if value >= f64::from(MIN_AXIS_M) + t {
         Some(true)
-    } else if inner < f64::from(MIN_AXIS_M) - t {
+    } else if value < f64::from(MIN_AXIS_M) - t {
         Some(false)
     } else {
         None
     }
 }
+
+/// The confinement condition `inner(r - pi k n) >= 1 m` for `n` neighbours on a shape whose
+/// inner radius is `inner_factor` times the size (a circle: 1; an ellipse: `min(1, b/a)`):
+/// clearly holds, clearly not, or too close to call (`None`).
+fn confinement(inner_factor: f64, c: &Config, n: usize) -> Option<bool> {
+    at_least_min_axis(inner_factor * inner_radius(c, n), f64::from(c.radius_m))
+}
+
+/// The nominal member of size `size_m` is flyable, `inner(size) >= 1 m` (the check of
+/// `set_config`, `set_circle` and `set_ellipse` before the confinement). Exact when the inner radius
+/// is the size itself (a circle, or an ellipse with `b >= a`: the library multiplies by 1).
+fn nominal_flyable(inner_factor: f64, size_m: f32) -> Option<bool> {
+    if inner_factor >= 1.0 {
+        Some(size_m >= MIN_AXIS_M)
+    } else {
+        at_least_min_axis(inner_factor * f64::from(size_m), f64::from(size_m))
+    }
+}
+
+/// `b / a` within `[GVF_DCF_MIN_ASPECT, GVF_DCF_MAX_ASPECT]` clearly, clearly not, or too close to
+/// call (the library divides in `f32`).
+fn aspect_ok(aspect: f64) -> Option<bool> {
+    let (lo, hi, t) = (f64::from(MIN_ASPECT), f64::from(MAX_ASPECT), 1e-6);
+    if aspect >= lo * (1.0 + t) && aspect <= hi * (1.0 - t) {
+        Some(true)
+    } else if aspect < lo * (1.0 - t) || aspect > hi * (1.0 + t) {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// The statuses a call may return whose checks, in the order the library makes them, each pass
+/// (`Some(true)`), fail (`Some(false)`: its status, and nothing after it) or are too close to call
+/// (`None`: its status, or whatever comes after it); OK when every one passes.
+fn outcomes(checks: &[(Option<bool>, i32)]) -> Vec<i32> {
+    let mut statuses = Vec::new();
+    for &(holds, status) in checks {
+        match holds {
+            Some(true) => {}
+            Some(false) => {
+                statuses.push(status);
+                return statuses;
+            }
+            None => statuses.push(status),
+        }
+    }
+    statuses.push(GVF_DCF_STATUS_OK);
+    statuses
+}
+
+/// The tick function for a shape (`gvf_dcf_step` or `gvf_dcf_step_ellipse`).
+type TickFn =
+    unsafe extern "C" fn(*const State, *const TickInput, *mut TickOutput) -> gvf_dcf_status;
 
 fn gvf_params_valid(p: &GvfParams) -> bool {
     in_range(p.gain_ke, 0.0, 100.0)
@@ -471,11 +647,21 @@ impl Harness {
         if n > 0 {
             ensure!(
                 op,
-                confinement(&config, n) != Some(false),
-                "r - pi k N = {} < 1 m with {n} neighbours",
-                inner_radius(&config, n)
+                confinement(model.shape.inner_factor(), &config, n) != Some(false),
+                "inner(r - pi k N) = {} < 1 m with {n} neighbours ({:?})",
+                model.shape.inner_factor() * inner_radius(&config, n),
+                model.shape
             );
         }
+        let mut shape: u32 = sentinel();
+        // SAFETY: valid pointers to live values.
+        let st = unsafe { gvf_dcf_get_shape(&self.state, &mut shape) };
+        ensure!(
+            op,
+            st == GVF_DCF_STATUS_OK && shape == model.shape.kind(),
+            "get_shape gave {st} and shape {shape}, expected {}",
+            model.shape.kind()
+        );
         ensure!(
             op,
             bytes_of(&before) == bytes_of(&self.state),
@@ -531,10 +717,12 @@ impl Harness {
                     }
                 }
                 if st == GVF_DCF_STATUS_OK {
+                    // A new state flies circles, whatever the old one flew.
                     self.model = Some(Model {
                         own_id: own,
                         config: c,
                         neighbors: Vec::new(),
+                        shape: ShapeModel::Circle,
                     });
                     self.known_uninit = false;
                 }
@@ -574,48 +762,33 @@ impl Harness {
                         "set_config gave {st}, expected {expected}"
                     );
                 } else {
-                    let full = n > c.max_neighbors as usize;
-                    let conf = if n == 0 {
-                        Some(true)
-                    } else {
-                        confinement(&c, n)
-                    };
-                    match (full, conf) {
-                        (false, Some(true)) => {
-                            ensure!(
-                                op,
-                                st == GVF_DCF_STATUS_OK,
-                                "valid set_config refused: {st}"
-                            )
-                        }
-                        (true, Some(true)) => {
-                            ensure!(
-                                op,
-                                st == GVF_DCF_STATUS_TABLE_FULL,
-                                "gave {st}, not TABLE_FULL"
-                            )
-                        }
-                        (false, Some(false)) => ensure!(
-                            op,
-                            st == GVF_DCF_STATUS_CONFINEMENT,
-                            "gave {st}, not CONFINEMENT"
+                    // The order of State::set_config: the table's size, the nominal member of the
+                    // state's shape, then the confinement on it.
+                    let f = model.shape.inner_factor();
+                    let expected = outcomes(&[
+                        (
+                            Some(n <= c.max_neighbors as usize),
+                            GVF_DCF_STATUS_TABLE_FULL,
                         ),
-                        (true, Some(false)) => ensure!(
-                            op,
-                            st == GVF_DCF_STATUS_TABLE_FULL || st == GVF_DCF_STATUS_CONFINEMENT,
-                            "gave {st}"
+                        (
+                            nominal_flyable(f, c.radius_m),
+                            GVF_DCF_STATUS_INVALID_CONFIG,
                         ),
-                        (false, None) => ensure!(
-                            op,
-                            st == GVF_DCF_STATUS_OK || st == GVF_DCF_STATUS_CONFINEMENT,
-                            "gave {st}"
+                        (
+                            if n == 0 {
+                                Some(true)
+                            } else {
+                                confinement(f, &c, n)
+                            },
+                            GVF_DCF_STATUS_CONFINEMENT,
                         ),
-                        (true, None) => ensure!(
-                            op,
-                            st == GVF_DCF_STATUS_TABLE_FULL || st == GVF_DCF_STATUS_CONFINEMENT,
-                            "gave {st}"
-                        ),
-                    }
+                    ]);
+                    ensure!(
+                        op,
+                        expected.contains(&st),
+                        "set_config with {n} neighbours on {:?} gave {st}, expected {expected:?}",
+                        model.shape
+                    );
                 }
                 if st == GVF_DCF_STATUS_OK {
                     model.config = c;
@@ -729,7 +902,21 @@ impl Harness {
                 time,
                 input_ptr,
                 out,
+            }
+            | Op::StepEllipse {
+                state,
+                vehicle,
+                cx,
+                cy,
+                time,
+                input_ptr,
+                out,
             } => {
+                let (shape, tick): (u32, TickFn) = if matches!(op, Op::Step { .. }) {
+                    (SHAPE_CIRCLE, gvf_dcf_step)
+                } else {
+                    (SHAPE_ELLIPSE, gvf_dcf_step_ellipse)
+                };
                 let now = self.time(time);
                 let mut input = TickInput {
                     vehicle: vehicle.to_vehicle(),
@@ -744,7 +931,7 @@ impl Harness {
                 let ip = self.buf_arg(input_ptr, &mut input);
                 let op_ = self.arg(out.ptr(), &mut o);
                 // SAFETY: as above.
-                let st = unsafe { gvf_dcf_step(sp, ip, op_) };
+                let st = unsafe { tick(sp, ip, op_) };
                 // The three pointers at once, then both sizes.
                 let checks = [
                     Check::Ptr(state),
@@ -758,16 +945,12 @@ impl Harness {
                 let valid_ptrs = refusal(&checks).is_none();
                 let in_range = vehicle.in_range() && center_valid(cx.0, cy.0);
                 if valid_ptrs && !self.known_uninit {
-                    if !in_range {
-                        ensure!(op, !written(st), "out-of-range tick accepted");
-                    } else if self.model.is_some() {
-                        ensure!(op, written(st), "in-range tick refused: {st}");
-                    }
+                    self.check_tick_status(op, st, shape, in_range);
                 } else {
                     self.check_init_status(op, st, valid_ptrs);
                 }
                 if written(st) {
-                    self.check_step_output(op, st, &input, &o);
+                    self.check_step_output(op, st, &input, &o, shape);
                 }
             }
             Op::Count { state, out } => {
@@ -1041,6 +1224,207 @@ impl Harness {
                     );
                 }
             }
+            Op::SetEllipse { state, a, b, alpha } => {
+                let (a_m, b_m, alpha_rad) = (a.0, b.value(a.0), alpha.0);
+                let sp = self.state_ptr(state);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_set_ellipse(sp, a_m, b_m, alpha_rad) };
+                self.common(op, st, &[Check::Ptr(state)], &before, true);
+                if !self.check_init_status(op, st, state == Ptr::Valid) {
+                    if st == GVF_DCF_STATUS_OK {
+                        self.check_shape_set(op, SHAPE_ELLIPSE, a_m);
+                    }
+                    return;
+                }
+                let m = self.model.as_mut().expect("model mode");
+                let n = m.neighbors.len();
+                let aspect = f64::from(b_m) / f64::from(a_m);
+                let f = aspect.min(1.0);
+                let sized = Config {
+                    radius_m: a_m,
+                    ..m.config
+                };
+                // The order of gvf_dcf_set_ellipse, then State::set_shape and check_shape.
+                let expected = outcomes(&[
+                    (
+                        Some(a_m.is_finite() && b_m.is_finite() && alpha_rad.is_finite()),
+                        GVF_DCF_STATUS_NOT_FINITE,
+                    ),
+                    (
+                        Some(in_range(a_m, 1.0, 10_000.0) && in_range(b_m, 1.0, 10_000.0)),
+                        GVF_DCF_STATUS_INVALID_CONFIG,
+                    ),
+                    (aspect_ok(aspect), GVF_DCF_STATUS_INVALID_CONFIG),
+                    (nominal_flyable(f, a_m), GVF_DCF_STATUS_INVALID_CONFIG),
+                    (
+                        if n == 0 {
+                            Some(true)
+                        } else {
+                            confinement(f, &sized, n)
+                        },
+                        GVF_DCF_STATUS_CONFINEMENT,
+                    ),
+                ]);
+                ensure!(
+                    op,
+                    expected.contains(&st),
+                    "set_ellipse({a_m}, {b_m}, {alpha_rad}) with {n} neighbours (k {}) gave {st}, \
+                     expected {expected:?}",
+                    m.config.gain_k
+                );
+                if st == GVF_DCF_STATUS_OK {
+                    m.config.radius_m = a_m;
+                    m.shape = ShapeModel::Ellipse(Rc::new(EllipseModel::new(aspect, alpha_rad)));
+                }
+            }
+            Op::SetCircle { state, radius } => {
+                let r = radius.0;
+                let sp = self.state_ptr(state);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_set_circle(sp, r) };
+                self.common(op, st, &[Check::Ptr(state)], &before, true);
+                if !self.check_init_status(op, st, state == Ptr::Valid) {
+                    if st == GVF_DCF_STATUS_OK {
+                        self.check_shape_set(op, SHAPE_CIRCLE, r);
+                    }
+                    return;
+                }
+                let m = self.model.as_mut().expect("model mode");
+                let n = m.neighbors.len();
+                let sized = Config {
+                    radius_m: r,
+                    ..m.config
+                };
+                // The order of State::set_shape: the configuration with the new size, then the
+                // confinement on the circle (the nominal circle is flyable once r >= 1 m).
+                let expected = outcomes(&[
+                    (Some(r.is_finite()), GVF_DCF_STATUS_NOT_FINITE),
+                    (
+                        Some(in_range(r, 1.0, 10_000.0)),
+                        GVF_DCF_STATUS_INVALID_CONFIG,
+                    ),
+                    (
+                        if n == 0 {
+                            Some(true)
+                        } else {
+                            confinement(1.0, &sized, n)
+                        },
+                        GVF_DCF_STATUS_CONFINEMENT,
+                    ),
+                ]);
+                ensure!(
+                    op,
+                    expected.contains(&st),
+                    "set_circle({r}) with {n} neighbours (k {}) gave {st}, expected {expected:?}",
+                    m.config.gain_k
+                );
+                if st == GVF_DCF_STATUS_OK {
+                    m.config.radius_m = r;
+                    m.shape = ShapeModel::Circle;
+                }
+            }
+            Op::GetShape { state, out } => {
+                let mut o: u32 = sentinel();
+                let sp = self.state_ptr(state);
+                let op_ = self.arg(out, &mut o);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_get_shape(sp, op_) };
+                let checks = [Check::Ptr(out), Check::Ptr(state)];
+                self.common(op, st, &checks, &before, false);
+                if st != GVF_DCF_STATUS_OK {
+                    ensure!(op, is_sentinel(&o), "output written on {st}");
+                }
+                ensure!(
+                    op,
+                    [
+                        GVF_DCF_STATUS_OK,
+                        GVF_DCF_STATUS_NULL_POINTER,
+                        GVF_DCF_STATUS_NOT_INITIALIZED
+                    ]
+                    .contains(&st),
+                    "get_shape gave {st}"
+                );
+                if self.check_init_status(op, st, refusal(&checks).is_none()) {
+                    let kind = self.model.as_ref().expect("model mode").shape.kind();
+                    ensure!(
+                        op,
+                        st == GVF_DCF_STATUS_OK && o == kind,
+                        "get_shape gave {st} and {o}, expected {kind}"
+                    );
+                }
+                if st == GVF_DCF_STATUS_OK {
+                    ensure!(
+                        op,
+                        o == SHAPE_CIRCLE || o == SHAPE_ELLIPSE,
+                        "undocumented shape {o}"
+                    );
+                }
+            }
+            Op::StateConfinement {
+                state,
+                neighbors,
+                out,
+            } => {
+                let mut o: f32 = sentinel();
+                let sp = self.state_ptr(state);
+                let op_ = self.arg(out, &mut o);
+                // SAFETY: as above.
+                let st = unsafe { gvf_dcf_get_confinement_radius(sp, neighbors.0, op_) };
+                let checks = [Check::Ptr(out), Check::Ptr(state)];
+                self.common(op, st, &checks, &before, false);
+                if st != GVF_DCF_STATUS_OK {
+                    ensure!(op, is_sentinel(&o), "output written on {st}");
+                }
+                ensure!(
+                    op,
+                    [
+                        GVF_DCF_STATUS_OK,
+                        GVF_DCF_STATUS_NULL_POINTER,
+                        GVF_DCF_STATUS_NOT_INITIALIZED,
+                        GVF_DCF_STATUS_OUT_OF_RANGE
+                    ]
+                    .contains(&st),
+                    "get_confinement_radius gave {st}"
+                );
+                let n = neighbors.0 as usize;
+                if st == GVF_DCF_STATUS_OK {
+                    ensure!(op, n <= MAX_NEIGHBORS, "{n} neighbours accepted");
+                }
+                let model = if self.check_init_status(op, st, refusal(&checks).is_none()) {
+                    let m = self.model.as_ref().expect("model mode");
+                    let expected = if n > MAX_NEIGHBORS {
+                        GVF_DCF_STATUS_OUT_OF_RANGE
+                    } else {
+                        GVF_DCF_STATUS_OK
+                    };
+                    ensure!(op, st == expected, "gave {st}, expected {expected}");
+                    Some(m.shape.outer_factor())
+                } else {
+                    None
+                };
+                if st == GVF_DCF_STATUS_OK {
+                    // Without a model: a valid configuration on a state not flying ellipses is
+                    // the circle's disc.
+                    let factor = model.or_else(|| {
+                        let (config, shape) = self.read_config_and_shape()?;
+                        (config_valid(&config) && shape == SHAPE_CIRCLE).then_some(1.0)
+                    });
+                    if let Some(factor) = factor {
+                        let mut config: Config = out_value(Buf::OK);
+                        // SAFETY: valid pointers to live values.
+                        let gc = unsafe { gvf_dcf_get_config(&self.state, &mut config) };
+                        ensure!(op, gc == GVF_DCF_STATUS_OK, "get_config gave {gc}");
+                        let expected = factor
+                            * (f64::from(config.radius_m)
+                                + std::f64::consts::PI * f64::from(config.gain_k) * n as f64);
+                        ensure!(
+                            op,
+                            o.is_finite() && (f64::from(o) - expected).abs() <= tol(expected),
+                            "confinement radius {o}, expected {expected}"
+                        );
+                    }
+                }
+            }
             Op::StatusName { status } => {
                 let s = status.0 as i32;
                 let name = gvf_dcf_status_name(s);
@@ -1164,7 +1548,7 @@ impl Harness {
             (true, false) => &[GVF_DCF_STATUS_INVALID_ID, GVF_DCF_STATUS_NOT_FINITE],
             (false, false) => &[GVF_DCF_STATUS_NOT_FINITE],
             (false, true) if known => &[GVF_DCF_STATUS_OK],
-            (false, true) => match (room, confinement(&m.config, n + 1)) {
+            (false, true) => match (room, confinement(m.shape.inner_factor(), &m.config, n + 1)) {
                 (true, Some(true)) => &[GVF_DCF_STATUS_OK],
                 (true, Some(false)) => &[GVF_DCF_STATUS_CONFINEMENT],
                 (true, None) => &[GVF_DCF_STATUS_OK, GVF_DCF_STATUS_CONFINEMENT],
@@ -1184,8 +1568,93 @@ impl Harness {
         }
     }
 
-    /// The documented properties of a tick's output.
-    fn check_step_output(&self, op: &Op, st: i32, input: &TickInput, o: &TickOutput) {
+    /// The status of a tick (`shape`: the one its function is for) with valid pointers and sizes
+    /// on a state not known to be uninitialised: SHAPE_MISMATCH on a state flying the other shape
+    /// (before the inputs are looked at), else written exactly when the inputs are in range.
+    fn check_tick_status(&self, op: &Op, st: i32, shape: u32, in_range: bool) {
+        if let Some(m) = &self.model {
+            let flying = m.shape.kind();
+            if flying != shape {
+                ensure!(
+                    op,
+                    st == GVF_DCF_STATUS_SHAPE_MISMATCH,
+                    "a tick for shape {shape} on a state flying {flying} gave {st}"
+                );
+            } else if in_range {
+                ensure!(op, written(st), "in-range tick refused: {st}");
+            } else {
+                ensure!(
+                    op,
+                    st == GVF_DCF_STATUS_NOT_FINITE || st == GVF_DCF_STATUS_OUT_OF_RANGE,
+                    "out-of-range tick gave {st}"
+                );
+            }
+            return;
+        }
+        // Without a model, the library's own word on the state: uninitialised, or flying which
+        // shape (`get_shape` says ellipses exactly when the tick for ellipses passes the shape
+        // check; a foreign shape value reads as circles but flies neither).
+        let mut kind: u32 = sentinel();
+        // SAFETY: valid pointers to live values.
+        let gs = unsafe { gvf_dcf_get_shape(&self.state, &mut kind) };
+        if gs == GVF_DCF_STATUS_NOT_INITIALIZED {
+            ensure!(
+                op,
+                st == GVF_DCF_STATUS_NOT_INITIALIZED,
+                "a tick on a state get_shape calls uninitialised gave {st}"
+            );
+        } else {
+            ensure!(op, gs == GVF_DCF_STATUS_OK, "get_shape gave {gs}");
+            ensure!(
+                op,
+                st != GVF_DCF_STATUS_NOT_INITIALIZED,
+                "a tick on a state get_shape reads gave NOT_INITIALIZED"
+            );
+            if kind != shape {
+                ensure!(
+                    op,
+                    st == GVF_DCF_STATUS_SHAPE_MISMATCH,
+                    "a tick for shape {shape} on a state get_shape says flies {kind} gave {st}"
+                );
+            } else if shape == SHAPE_ELLIPSE {
+                ensure!(
+                    op,
+                    st != GVF_DCF_STATUS_SHAPE_MISMATCH,
+                    "SHAPE_MISMATCH on a state flying ellipses"
+                );
+            }
+        }
+        if !in_range {
+            ensure!(op, !written(st), "out-of-range tick accepted");
+        }
+    }
+
+    /// After a `set_circle` or `set_ellipse` that succeeded on a state without a model: the state
+    /// flies `kind` with nominal size `size_m`.
+    fn check_shape_set(&self, op: &Op, kind: u32, size_m: f32) {
+        let read = self.read_config_and_shape();
+        ensure!(
+            op,
+            read.is_some_and(|(c, k)| k == kind && c.radius_m.to_bits() == size_m.to_bits()),
+            "after setting shape {kind} of size {size_m} the state reads {read:?}"
+        );
+    }
+
+    /// The configuration and the shape the library reports for the state (`None` if it refuses).
+    fn read_config_and_shape(&self) -> Option<(Config, u32)> {
+        let mut config: Config = out_value(Buf::OK);
+        let mut kind: u32 = sentinel();
+        // SAFETY: valid pointers to live values.
+        let ok = unsafe {
+            gvf_dcf_get_config(&self.state, &mut config) == GVF_DCF_STATUS_OK
+                && gvf_dcf_get_shape(&self.state, &mut kind) == GVF_DCF_STATUS_OK
+        };
+        ok.then_some((config, kind))
+    }
+
+    /// The documented properties of a tick's output (`shape`: the one the tick was for, which
+    /// the state flies since it succeeded).
+    fn check_step_output(&self, op: &Op, st: i32, input: &TickInput, o: &TickOutput, shape: u32) {
         // The configuration and the neighbour count, from the library itself (the model, where
         // there is one, has already been checked against them).
         let mut config: Config = out_value(Buf::OK);
@@ -1327,9 +1796,35 @@ impl Harness {
                 (rc - clamped).abs() <= t,
                 "radius command {rc}, expected clamp(r + u) = {clamped}"
             );
-            ensure!(op, rc >= 1.0 - t, "radius command {rc} below 1 m");
+            // The smallest member commanded is flyable: inner(r + u) >= 1 m.
+            let inner = m.shape.inner_factor() * rc;
+            ensure!(
+                op,
+                inner >= 1.0 - t,
+                "radius command {rc}: its smallest member {inner} is below 1 m ({:?})",
+                m.shape
+            );
         }
         let v = &input.vehicle;
+        if shape == SHAPE_ELLIPSE {
+            // The phase on the ellipse (the share of its perimeter), where the model knows it.
+            let Some(ShapeModel::Ellipse(e)) = self.model.as_ref().map(|m| &m.shape) else {
+                return;
+            };
+            let east = f64::from(v.position_east_m) - f64::from(input.center_east_m);
+            let north = f64::from(v.position_north_m) - f64::from(input.center_north_m);
+            if let Some((theta, within)) = e.phase_at(east, north) {
+                let d = (theta - f64::from(o.theta_rad)).rem_euclid(std::f64::consts::TAU);
+                let d = d.min(std::f64::consts::TAU - d);
+                ensure!(
+                    op,
+                    d <= within,
+                    "theta {} vs the perimeter share {theta} (off by {d}, allowed {within})",
+                    o.theta_rad
+                );
+            }
+            return;
+        }
         let theta = (f64::from(v.position_north_m) - f64::from(input.center_north_m))
             .atan2(f64::from(v.position_east_m) - f64::from(input.center_east_m));
         let d = (theta - f64::from(o.theta_rad)).rem_euclid(std::f64::consts::TAU);
@@ -1371,14 +1866,9 @@ mod tests {
     /// The `raw_state` seeds as `examples/seeds.rs` writes them.
     #[test]
     fn raw_states_pass_the_harness() {
-        let real = state_after(&crate::seeds::paper_flight());
-        let ones = vec![0xFF; size_of::<State>()];
-        let cases = [
-            (real, false, crate::seeds::paper_flight()[6..40].to_vec()),
-            (ones, true, crate::seeds::refusals()[30..45].to_vec()),
-        ];
-        for (state, magic, ops) in cases {
-            let mut h = Harness::with_raw_state(&state, magic);
+        for (name, flags, state, ops) in crate::seeds::raw_states() {
+            assert_eq!(state.len(), size_of::<State>(), "seed {name}");
+            let mut h = Harness::with_raw_state(&state, flags & 1 != 0);
             for op in &ops {
                 h.run(op);
             }
@@ -1396,6 +1886,23 @@ mod tests {
         });
     }
 
+    /// Every call of the decoder is made by some seed (the first byte of a call's encoding is its
+    /// tag).
+    #[test]
+    fn seeds_reach_every_call() {
+        let mut seen = [false; OP_KINDS as usize];
+        for (_, ops) in crate::seeds::all() {
+            for op in &ops {
+                seen[usize::from(encode_ops(std::slice::from_ref(op))[0])] = true;
+            }
+        }
+        let missing: Vec<usize> = (0..seen.len()).filter(|&t| !seen[t]).collect();
+        assert!(
+            missing.is_empty(),
+            "no seed makes the calls of tags {missing:?}"
+        );
+    }
+
     #[test]
     fn seeds_pass_the_harness() {
         for (name, ops) in crate::seeds::all() {
@@ -1405,5 +1912,91 @@ mod tests {
             }
             eprintln!("seed {name}: {} calls", ops.len());
         }
+    }
+
+    // Library findings of the ellipse calls (fixed: the tracker tests flyability as the bounds do,
+    // the ellipse tick refuses a NaN phase, the shape setters check this version's config size),
+    // kept as regression tests: each failed on the check it violated.
+
+    fn tick_at(east: f32, north: f32) -> Op {
+        Op::StepEllipse {
+            state: Ptr::Valid,
+            vehicle: VehicleIn {
+                east: F(east),
+                north: F(north),
+                v_east: F(0.0),
+                v_north: F(-13.0),
+                pitch: F(0.0),
+            },
+            cx: F(0.0),
+            cy: F(0.0),
+            time: Time::Same,
+            input_ptr: Buf::OK,
+            out: Buf::OK,
+        }
+    }
+
+    /// `set_ellipse(1.5000038, 1, 0)` is accepted (`a * fl(b/a) >= 1` in `f32`), but every tick on
+    /// it is refused with OUT_OF_RANGE: the tracker's `1/b^2 = (1/a^2)(a/b)^2` rounds above 1.
+    /// The same mismatch sits at the confinement bound (a = 12.232502, b = 0.11 a, k = 1, N = 1:
+    /// the bound holds, the member `a - pi k` is refused), reached by a command clamped to it.
+    #[test]
+    fn finding_accepted_ellipse_tick_refused() {
+        let mut h = Harness::new();
+        for op in [
+            Op::Init {
+                state: Ptr::Valid,
+                own: Id::Small(1),
+                config: ConfigIn::default_config(),
+                config_ptr: Buf::OK,
+            },
+            Op::SetEllipse {
+                state: Ptr::Valid,
+                a: F(f32::from_bits(0x3FC0_0020)),
+                b: Axis::Abs(F(1.0)),
+                alpha: F(0.0),
+            },
+            tick_at(50.0, 0.0),
+        ] {
+            h.run(&op);
+        }
+    }
+
+    /// A state flying an ellipse whose arc-length table is overwritten with NaN: without fresh
+    /// neighbours `step_ellipse` returns OK with `theta_rad` NaN (the phase's NaN is refused only
+    /// when it reaches the radius command).
+    #[test]
+    fn finding_corrupted_ellipse_table_nan_phase() {
+        let made = [
+            Op::Init {
+                state: Ptr::Valid,
+                own: Id::Small(1),
+                config: ConfigIn::default_config(),
+                config_ptr: Buf::OK,
+            },
+            Op::SetEllipse {
+                state: Ptr::Valid,
+                a: F(160.0),
+                b: Axis::Abs(F(80.0)),
+                alpha: F(0.3),
+            },
+        ];
+        let mut bytes = state_after(&made);
+        // The ellipse's phase and slope tables: the last 2 x 65 floats of the state.
+        let n = bytes.len();
+        bytes[n - 2 * 65 * 4..].fill(0xFF);
+        Harness::with_raw_state(&bytes, false).run(&tick_at(150.0, 10.0));
+    }
+
+    /// A state with the magic whose stored configuration's `struct_size` is not this version's
+    /// (every byte 0xFF): `set_circle` and `set_ellipse` return STRUCT_SIZE, which no argument of
+    /// theirs can carry (`State::set_shape` validates the stored configuration, `struct_size`
+    /// included; `get_config` was mended for the same case).
+    #[test]
+    fn finding_set_shape_struct_size_from_the_state() {
+        Harness::with_raw_state(&[0xFF; size_of::<State>()], true).run(&Op::SetCircle {
+            state: Ptr::Valid,
+            radius: F(80.0),
+        });
     }
 }

@@ -2,7 +2,7 @@
 //! the `arbitrary` crate), an encoder that mirrors it (for the seed corpus), and a harness that makes
 //! each call through `gvf_dcf::ffi` exactly as C would and checks the documented contract after it:
 //!
-//! - every status is one of the documented `GVF_DCF_STATUS_*` values 0..=13;
+//! - every status is one of the documented `GVF_DCF_STATUS_*` values 0..=14;
 //! - outputs are written only on OK (and DEGENERATE, with the safe command): on any other status every
 //!   output buffer still holds what the caller left in it (sentinel bytes and the `struct_size` the
 //!   input chose), and the state is byte for byte unchanged; a written output carries this version's
@@ -15,7 +15,10 @@
 //!   first, and they change nothing;
 //! - the `gvf_dcf_*_init` / `_default` functions write exactly `T::default()` (NULL_POINTER for NULL);
 //! - valid, in-range inputs are accepted; invalid ones are refused (a shadow model of the neighbour
-//!   table, the configuration and the clock says which).
+//!   table, the configuration, the shape flown and the clock says which): the confinement bound,
+//!   the tick that may be called (`gvf_dcf_step` or `gvf_dcf_step_ellipse`, else
+//!   `GVF_DCF_STATUS_SHAPE_MISMATCH`) and the phase follow the shape `gvf_dcf_set_ellipse` or
+//!   `gvf_dcf_set_circle` set.
 //!
 //! A violated check panics, which libFuzzer reports as a crash with the input that caused it.
 #![allow(unsafe_code)]
@@ -26,6 +29,9 @@ use std::ffi::CStr;
 use std::mem::{MaybeUninit, size_of};
 
 use arbitrary::{Arbitrary, Result, Unstructured};
+use std::rc::Rc;
+
+use gvf_dcf::curve::{MAX_ASPECT, MIN_ASPECT, SHAPE_CIRCLE, SHAPE_ELLIPSE};
 use gvf_dcf::ffi::*;
 use gvf_dcf::{
     Config, EllipseParams, GvfOutput, GvfParams, MAX_NEIGHBORS, NeighborInfo, State, TickInput,

@@ -12,6 +12,9 @@ use crate::math::{atan2, sin_cos};
 pub struct CircleFamily;
 
 impl ClosedCurve for CircleFamily {
+    /// `atan2` of finite values is finite.
+    const PHASE_ALWAYS_FINITE: bool = true;
+
     /// The polar angle `atan2(y, x)`: at constant speed on a circle it advances uniformly.
     #[inline(always)]
     fn phase_rad(&self, offset: Vector2<f32>) -> f32 {

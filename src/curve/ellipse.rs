@@ -21,7 +21,7 @@ use nalgebra::Vector2;
 
 use super::ClosedCurve;
 use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics, Normalized, track_with_velocity};
-use crate::level_set::{AlignedEllipse, to_ellipse_axes};
+use crate::level_set::{AlignedEllipse, MIN_AXIS_M, to_ellipse_axes};
 use crate::math::{PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
 /// Intervals of the arc-length table over a full turn of the eccentric angle.
@@ -134,7 +134,13 @@ impl EllipseFamily {
     /// that has the aspect before the family).
     #[inline]
     pub fn inner_radius_of(aspect: f32, size_m: f32) -> f32 {
-        size_m * aspect.min(1.0)
+        // A compare and a select (`f32::min`'s NaN rule costs more on the tick); a NaN aspect,
+        // which no accepted family holds, gives the size itself.
+        if aspect < 1.0 {
+            size_m * aspect
+        } else {
+            size_m
+        }
     }
 
     /// Sets every field to 0 ([`EllipseFamily::ZERO`]), in place.
@@ -213,7 +219,13 @@ impl ClosedCurve for EllipseFamily {
         kinematics: &Kinematics,
         speed_mps: f32,
     ) -> Option<Result<GvfCommand, Degenerate>> {
-        let set = AlignedEllipse::scaled(size_m, self.inv_aspect_sq)?;
+        // Flyable by the same f32 expression the configuration was accepted with (min(a, b) >= 1 m:
+        // a command clamped to its bound equals the accepted one exactly); NaN fails. It implies
+        // a >= 1 m (the inner radius is at most a).
+        if !(self.inner_radius_m(size_m) >= MIN_AXIS_M) {
+            return None;
+        }
+        let set = AlignedEllipse::scaled(size_m, self.inv_aspect_sq);
         // In the ellipse's axes: no rotation of the gradient and Hessian (the command is the same
         // in any frame turned from ENU). The speed is the caller's (the tick needs it already).
         let relative = Kinematics {

@@ -119,6 +119,11 @@ pub trait ClosedCurve {
     /// and depends only on the direction of `offset` (every member crosses a ray at the same phase).
     fn phase_rad(&self, offset: Vector2<f32>) -> f32;
 
+    /// `true` when [`ClosedCurve::phase_rad`] is finite for every finite offset whatever the
+    /// family's stored values hold (the circle's `atan2`); `false` when a family overwritten by hand
+    /// can make it NaN (a table), so that the tick tests the phase before it leaves the library.
+    const PHASE_ALWAYS_FINITE: bool = false;
+
     /// The length of the member of size `size_m` per radian of phase `[m/rad]` (a circle: its radius).
     fn metres_per_rad(&self, size_m: f32) -> f32;
 
