@@ -222,7 +222,8 @@ impl ClosedCurve for EllipseFamily {
         // Flyable by the same f32 expression the configuration was accepted with (min(a, b) >= 1 m:
         // a command clamped to its bound equals the accepted one exactly); NaN fails. It implies
         // a >= 1 m (the inner radius is at most a).
-        if !(self.inner_radius_m(size_m) >= MIN_AXIS_M) {
+        let flyable = self.inner_radius_m(size_m) >= MIN_AXIS_M;
+        if !flyable {
             return None;
         }
         let set = AlignedEllipse::scaled(size_m, self.inv_aspect_sq);
