@@ -244,9 +244,10 @@ impl AlignedEllipse {
     /// (a / b)^2` (computed once for the family: one division here instead of two). The caller has
     /// tested that the member is flyable (both semi-axes at least [`MIN_AXIS_M`], so `a^2 >= 1`: the
     /// division needs no guard), as the family's bounds test it: in `f32`, `(1 / a^2)(a / b)^2 <= 1`
-    /// can fail by an ulp where `a (b / a) >= 1` holds, so it is not tested again here.
+    /// can fail by an ulp where `a (b / a) >= 1` holds, so it is not tested again here. Crate-private
+    /// for that precondition: `a_m >= 1` is what lets `1 / a^2` go without the epsilon.
     #[inline(always)]
-    pub fn scaled(a_m: f32, inv_aspect_sq: f32) -> Self {
+    pub(crate) fn scaled(a_m: f32, inv_aspect_sq: f32) -> Self {
         let inv_a_sq = 1.0 / (a_m * a_m);
         AlignedEllipse {
             inv_axes_sq: Vector2::new(inv_a_sq, inv_a_sq * inv_aspect_sq),
