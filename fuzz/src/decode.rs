@@ -568,6 +568,25 @@ impl<'a> Arbitrary<'a> for Axis {
     }
 }
 
+/// The arguments of a tick (`gvf_dcf_step`, `gvf_dcf_step_ellipse`).
+#[derive(Clone, Copy, Debug, PartialEq, Arbitrary)]
+pub struct TickArgs {
+    /// `state`.
+    pub state: Ptr,
+    /// `input->vehicle`.
+    pub vehicle: VehicleIn,
+    /// `input->center_east_m`.
+    pub cx: F,
+    /// `input->center_north_m`.
+    pub cy: F,
+    /// `input->now_ms`.
+    pub time: Time,
+    /// `input` (and its `struct_size`).
+    pub input_ptr: Buf,
+    /// `output_out` (and its `struct_size`).
+    pub out: Buf,
+}
+
 /// One C-ABI call and its arguments.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Op {
@@ -635,22 +654,7 @@ pub enum Op {
         time: Time,
     },
     /// `gvf_dcf_step`.
-    Step {
-        /// `state`.
-        state: Ptr,
-        /// `input->vehicle`.
-        vehicle: VehicleIn,
-        /// `input->center_east_m`.
-        cx: F,
-        /// `input->center_north_m`.
-        cy: F,
-        /// `input->now_ms`.
-        time: Time,
-        /// `input` (and its `struct_size`).
-        input_ptr: Buf,
-        /// `output_out` (and its `struct_size`).
-        out: Buf,
-    },
+    Step(TickArgs),
     /// `gvf_dcf_neighbor_count`.
     Count {
         /// `state`.
@@ -765,22 +769,7 @@ pub enum Op {
         out: Ptr,
     },
     /// `gvf_dcf_step_ellipse` (the arguments of `gvf_dcf_step`).
-    StepEllipse {
-        /// `state`.
-        state: Ptr,
-        /// `input->vehicle`.
-        vehicle: VehicleIn,
-        /// `input->center_east_m`.
-        cx: F,
-        /// `input->center_north_m`.
-        cy: F,
-        /// `input->now_ms`.
-        time: Time,
-        /// `input` (and its `struct_size`).
-        input_ptr: Buf,
-        /// `output_out` (and its `struct_size`).
-        out: Buf,
-    },
+    StepEllipse(TickArgs),
     /// `gvf_dcf_get_confinement_radius`.
     StateConfinement {
         /// `state`.
@@ -835,15 +824,7 @@ impl<'a> Arbitrary<'a> for Op {
                 theta: u.arbitrary()?,
                 time: u.arbitrary()?,
             },
-            7 => Op::Step {
-                state: u.arbitrary()?,
-                vehicle: u.arbitrary()?,
-                cx: u.arbitrary()?,
-                cy: u.arbitrary()?,
-                time: u.arbitrary()?,
-                input_ptr: u.arbitrary()?,
-                out: u.arbitrary()?,
-            },
+            7 => Op::Step(u.arbitrary()?),
             8 => Op::Count {
                 state: u.arbitrary()?,
                 out: u.arbitrary()?,
@@ -906,15 +887,7 @@ impl<'a> Arbitrary<'a> for Op {
                 state: u.arbitrary()?,
                 out: u.arbitrary()?,
             },
-            19 => Op::StepEllipse {
-                state: u.arbitrary()?,
-                vehicle: u.arbitrary()?,
-                cx: u.arbitrary()?,
-                cy: u.arbitrary()?,
-                time: u.arbitrary()?,
-                input_ptr: u.arbitrary()?,
-                out: u.arbitrary()?,
-            },
+            19 => Op::StepEllipse(u.arbitrary()?),
             _ => Op::StateConfinement {
                 state: u.arbitrary()?,
                 neighbors: u.arbitrary()?,

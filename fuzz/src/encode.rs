@@ -141,6 +141,16 @@ impl Encoder {
             }
         }
     }
+    fn tick_args(&mut self, a: &TickArgs) {
+        self.ptr(a.state);
+        self.vehicle(&a.vehicle);
+        self.f(a.cx);
+        self.f(a.cy);
+        self.time(a.time);
+        self.buf(a.input_ptr);
+        self.buf(a.out);
+    }
+
     fn vehicle(&mut self, v: &VehicleIn) {
         for x in [v.east, v.north, v.v_east, v.v_north, v.pitch] {
             self.f(x);
@@ -211,23 +221,9 @@ impl Encoder {
                 self.f(theta);
                 self.time(time);
             }
-            Op::Step {
-                state,
-                vehicle,
-                cx,
-                cy,
-                time,
-                input_ptr,
-                out,
-            } => {
+            Op::Step(args) => {
                 self.u8(7);
-                self.ptr(state);
-                self.vehicle(&vehicle);
-                self.f(cx);
-                self.f(cy);
-                self.time(time);
-                self.buf(input_ptr);
-                self.buf(out);
+                self.tick_args(&args);
             }
             Op::Count { state, out } => {
                 self.u8(8);
@@ -337,23 +333,9 @@ impl Encoder {
                 self.ptr(state);
                 self.ptr(out);
             }
-            Op::StepEllipse {
-                state,
-                vehicle,
-                cx,
-                cy,
-                time,
-                input_ptr,
-                out,
-            } => {
+            Op::StepEllipse(args) => {
                 self.u8(19);
-                self.ptr(state);
-                self.vehicle(&vehicle);
-                self.f(cx);
-                self.f(cy);
-                self.time(time);
-                self.buf(input_ptr);
-                self.buf(out);
+                self.tick_args(&args);
             }
             Op::StateConfinement {
                 state,

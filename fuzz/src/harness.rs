@@ -302,6 +302,10 @@ fn at_least_min_axis(value: f64, scale: f64) -> Option<bool> {
 /// inner radius is `inner_factor` times the size (a circle: 1; an ellipse: `min(1, b/a)`):
 /// clearly holds, clearly not, or too close to call (`None`).
 fn confinement(inner_factor: f64, c: &Config, n: usize) -> Option<bool> {
+    if n == 0 {
+        // Not checked without neighbours (the nominal member's own test is `nominal_flyable`).
+        return Some(true);
+    }
     at_least_min_axis(inner_factor * inner_radius(c, n), f64::from(c.radius_m))
 }
 
@@ -774,14 +778,7 @@ impl Harness {
                             nominal_flyable(f, c.radius_m),
                             GVF_DCF_STATUS_INVALID_CONFIG,
                         ),
-                        (
-                            if n == 0 {
-                                Some(true)
-                            } else {
-                                confinement(f, &c, n)
-                            },
-                            GVF_DCF_STATUS_CONFINEMENT,
-                        ),
+                        (confinement(f, &c, n), GVF_DCF_STATUS_CONFINEMENT),
                     ]);
                     ensure!(
                         op,
@@ -894,25 +891,17 @@ impl Harness {
                     }
                 }
             }
-            Op::Step {
-                state,
-                vehicle,
-                cx,
-                cy,
-                time,
-                input_ptr,
-                out,
-            }
-            | Op::StepEllipse {
-                state,
-                vehicle,
-                cx,
-                cy,
-                time,
-                input_ptr,
-                out,
-            } => {
-                let (shape, tick): (u32, TickFn) = if matches!(op, Op::Step { .. }) {
+            Op::Step(args) | Op::StepEllipse(args) => {
+                let TickArgs {
+                    state,
+                    vehicle,
+                    cx,
+                    cy,
+                    time,
+                    input_ptr,
+                    out,
+                } = args;
+                let (shape, tick): (u32, TickFn) = if matches!(op, Op::Step(_)) {
                     (SHAPE_CIRCLE, gvf_dcf_step)
                 } else {
                     (SHAPE_ELLIPSE, gvf_dcf_step_ellipse)
@@ -1256,14 +1245,7 @@ impl Harness {
                     ),
                     (aspect_ok(aspect), GVF_DCF_STATUS_INVALID_CONFIG),
                     (nominal_flyable(f, a_m), GVF_DCF_STATUS_INVALID_CONFIG),
-                    (
-                        if n == 0 {
-                            Some(true)
-                        } else {
-                            confinement(f, &sized, n)
-                        },
-                        GVF_DCF_STATUS_CONFINEMENT,
-                    ),
+                    (confinement(f, &sized, n), GVF_DCF_STATUS_CONFINEMENT),
                 ]);
                 ensure!(
                     op,
@@ -1303,14 +1285,7 @@ impl Harness {
                         Some(in_range(r, 1.0, 10_000.0)),
                         GVF_DCF_STATUS_INVALID_CONFIG,
                     ),
-                    (
-                        if n == 0 {
-                            Some(true)
-                        } else {
-                            confinement(1.0, &sized, n)
-                        },
-                        GVF_DCF_STATUS_CONFINEMENT,
-                    ),
+                    (confinement(1.0, &sized, n), GVF_DCF_STATUS_CONFINEMENT),
                 ]);
                 ensure!(
                     op,
@@ -1919,7 +1894,7 @@ mod tests {
     // kept as regression tests: each failed on the check it violated.
 
     fn tick_at(east: f32, north: f32) -> Op {
-        Op::StepEllipse {
+        Op::StepEllipse(TickArgs {
             state: Ptr::Valid,
             vehicle: VehicleIn {
                 east: F(east),
@@ -1933,7 +1908,7 @@ mod tests {
             time: Time::Same,
             input_ptr: Buf::OK,
             out: Buf::OK,
-        }
+        })
     }
 
     /// `set_ellipse(1.5000038, 1, 0)` is accepted (`a * fl(b/a) >= 1` in `f32`), but every tick on

@@ -2,8 +2,8 @@
 //! unit tests: they decode back to themselves and pass the harness).
 
 use crate::{
-    Axis, Buf, ConfigIn, Dir, EllipseIn, F, GvfParamsIn, Id, Kind, Op, Ptr, Size, Time, U,
-    VehicleIn,
+    Axis, Buf, ConfigIn, Dir, EllipseIn, F, GvfParamsIn, Id, Kind, Op, Ptr, Size, TickArgs, Time,
+    U, VehicleIn,
 };
 
 const V: Ptr = Ptr::Valid;
@@ -47,7 +47,7 @@ fn vehicle(east: f32, north: f32, v_east: f32, v_north: f32) -> VehicleIn {
 }
 
 fn step(v: VehicleIn, time: Time) -> Op {
-    Op::Step {
+    Op::Step(TickArgs {
         state: V,
         vehicle: v,
         cx: F(0.0),
@@ -55,7 +55,7 @@ fn step(v: VehicleIn, time: Time) -> Op {
         time,
         input_ptr: B,
         out: B,
-    }
+    })
 }
 
 fn get_neighbor(index: u32, time: Time) -> Op {
@@ -200,7 +200,7 @@ pub fn non_finite() -> Vec<Op> {
             },
             Time::Same,
         ),
-        Op::Step {
+        Op::Step(TickArgs {
             state: V,
             vehicle: vehicle(50.0, 0.0, 0.0, 10.0),
             cx: F(nan),
@@ -208,7 +208,7 @@ pub fn non_finite() -> Vec<Op> {
             time: Time::Same,
             input_ptr: B,
             out: B,
-        },
+        }),
         Op::SetConfig {
             state: V,
             config: with(|c| c.k = F(nan)),
@@ -383,7 +383,7 @@ pub fn refusals() -> Vec<Op> {
         step(vehicle(40.0, 0.0, 0.0, 0.0), Time::Same),
         step(vehicle(100_000.01, 0.0, 10.0, 0.0), Time::Same),
         step(vehicle(10.0, 0.0, 1000.0001, 0.0), Time::Same),
-        Op::Step {
+        Op::Step(TickArgs {
             state: V,
             vehicle: vehicle(40.0, 0.0, 0.0, 10.0),
             cx: F(0.0),
@@ -391,8 +391,8 @@ pub fn refusals() -> Vec<Op> {
             time: Time::Same,
             input_ptr: Buf::Null,
             out: B,
-        },
-        Op::Step {
+        }),
+        Op::Step(TickArgs {
             state: V,
             vehicle: vehicle(40.0, 0.0, 0.0, 10.0),
             cx: F(0.0),
@@ -400,7 +400,7 @@ pub fn refusals() -> Vec<Op> {
             time: Time::Same,
             input_ptr: B,
             out: Buf::Misaligned,
-        },
+        }),
         circle(GvfParamsIn::DEFAULT, 0.0, 0.0, 0.5, on_circle(0.0, 1.0)),
         circle(
             GvfParamsIn::DEFAULT,
@@ -455,7 +455,7 @@ pub fn refusals() -> Vec<Op> {
 
 /// A step with the given input and output buffers.
 fn step_with(state: Ptr, input_ptr: Buf, out: Buf) -> Op {
-    Op::Step {
+    Op::Step(TickArgs {
         state,
         vehicle: on_circle(0.5, 80.0),
         cx: F(0.0),
@@ -463,7 +463,7 @@ fn step_with(state: Ptr, input_ptr: Buf, out: Buf) -> Op {
         time: Time::Advance(50),
         input_ptr,
         out,
-    }
+    })
 }
 
 fn circle_with(params_ptr: Buf, vehicle_ptr: Ptr, out: Buf) -> Op {
@@ -671,7 +671,7 @@ fn state_confinement(neighbors: u32) -> Op {
 }
 
 fn step_ellipse(v: VehicleIn, time: Time) -> Op {
-    Op::StepEllipse {
+    Op::StepEllipse(TickArgs {
         state: V,
         vehicle: v,
         cx: F(0.0),
@@ -679,11 +679,11 @@ fn step_ellipse(v: VehicleIn, time: Time) -> Op {
         time,
         input_ptr: B,
         out: B,
-    }
+    })
 }
 
 fn step_ellipse_with(state: Ptr, input_ptr: Buf, out: Buf) -> Op {
-    Op::StepEllipse {
+    Op::StepEllipse(TickArgs {
         state,
         vehicle: on_ellipse(0.5, 160.0, 80.0, 0.3),
         cx: F(0.0),
@@ -691,7 +691,7 @@ fn step_ellipse_with(state: Ptr, input_ptr: Buf, out: Buf) -> Op {
         time: Time::Advance(50),
         input_ptr,
         out,
-    }
+    })
 }
 
 fn set_config(config: ConfigIn) -> Op {
@@ -902,7 +902,7 @@ pub fn ellipse_refusals() -> Vec<Op> {
         step_ellipse(vehicle(100_000.01, 0.0, 10.0, 0.0), Time::Same),
         step_ellipse(vehicle(10.0, f32::NAN, 10.0, 0.0), Time::Same),
         step_ellipse(vehicle(-100_000.0, 100_000.0, -1000.0, 1000.0), Time::Same),
-        Op::StepEllipse {
+        Op::StepEllipse(TickArgs {
             state: V,
             vehicle: on_ellipse(1.0, 40.0, 2.0, 2.5),
             cx: F(f32::INFINITY),
@@ -910,7 +910,7 @@ pub fn ellipse_refusals() -> Vec<Op> {
             time: Time::Same,
             input_ptr: B,
             out: B,
-        },
+        }),
         // Pointers first (all three), then both sizes, then the state's shape.
         step_ellipse_with(V, Buf::Null, B),
         step_ellipse_with(V, B, Buf::Misaligned),
@@ -919,7 +919,7 @@ pub fn ellipse_refusals() -> Vec<Op> {
         step_ellipse_with(V, B, Buf::Valid(Size::Plus4)),
         step_ellipse_with(V, B, B),
         step(on_ellipse(1.0, 40.0, 2.0, 2.5), Time::Same),
-        Op::Step {
+        Op::Step(TickArgs {
             state: V,
             vehicle: on_ellipse(1.0, 40.0, 2.0, 2.5),
             cx: F(0.0),
@@ -927,7 +927,7 @@ pub fn ellipse_refusals() -> Vec<Op> {
             time: Time::Same,
             input_ptr: Buf::Valid(Size::Zero),
             out: B,
-        },
+        }),
         // get_shape and get_confinement_radius: the output pointer, then the state.
         Op::GetShape {
             state: Ptr::Null,
