@@ -52,14 +52,21 @@ __attribute__((noinline)) void fw_icount_begin(void)
 {
     if (!calibrated && !calibrating)
         fw_icount_init();
-    (void)SYST_CSR; /* reading clears COUNTFLAG */
+    /* The start value first, then the read that clears COUNTFLAG: a reload between the two reads
+     * is then one wrap the modulo in ticks_between() accounts for. The other order (and the other
+     * order in fw_icount_end) let a reload between the two reads leave the flag set beside a value
+     * that had not passed the start, and an ordinary call read as "wrapped more than once"
+     * (0xFFFFFFFF). */
     t_begin = SYST_CVR;
+    (void)SYST_CSR;
 }
 
 __attribute__((noinline)) uint32_t fw_icount_end(void)
 {
-    uint32_t now = SYST_CVR;
+    /* The flag first, then the value (the mirror of fw_icount_begin): a reload between the two
+     * reads leaves the value past the start and is one wrap for the modulo. */
     uint32_t csr = SYST_CSR;
+    uint32_t now = SYST_CVR;
     uint32_t t = ticks_between(t_begin, now, csr);
     if (!calibrated || t == 0xFFFFFFFFu)
         return t; /* raw ticks while calibrating */
@@ -69,8 +76,8 @@ __attribute__((noinline)) uint32_t fw_icount_end(void)
 
 __attribute__((noinline)) uint32_t fw_icount_end_ticks(void)
 {
+    uint32_t csr = SYST_CSR; /* as in fw_icount_end */
     uint32_t now = SYST_CVR;
-    uint32_t csr = SYST_CSR;
     return ticks_between(t_begin, now, csr);
 }
 
