@@ -519,14 +519,7 @@ pub fn gvf_ellipse_into(
 ) -> Result<Option<DegenerateKind>, Error> {
     let gains = params.gains()?;
     let center = center_of(ellipse.center_east_m, ellipse.center_north_m)?;
-    if !all_finite(&[ellipse.a_m, ellipse.b_m, ellipse.alpha_rad]) {
-        return Err(Error::NotFinite);
-    }
-    let valid = in_range(ellipse.a_m, MIN_AXIS_M, MAX_RADIUS_M)
-        && in_range(ellipse.b_m, MIN_AXIS_M, MAX_RADIUS_M);
-    if !valid {
-        return Err(Error::InvalidConfig);
-    }
+    check_ellipse_args(ellipse.a_m, ellipse.b_m, ellipse.alpha_rad)?;
     let kinematics = vehicle.validate()?;
     let inv_axes_sq = Vector2::new(
         inverse_square(ellipse.a_m).ok_or(Error::InvalidConfig)?,
@@ -653,6 +646,18 @@ pub struct State {
     ellipse: EllipseFamily,
 }
 
+/// The arguments of an ellipse: semi-axes `a_m`, `b_m` and rotation `alpha_rad` finite
+/// ([`Error::NotFinite`]), the semi-axes in `[1, 10000]` m ([`Error::InvalidConfig`]).
+fn check_ellipse_args(a_m: f32, b_m: f32, alpha_rad: f32) -> Result<(), Error> {
+    if !all_finite(&[a_m, b_m, alpha_rad]) {
+        return Err(Error::NotFinite);
+    }
+    if !(in_range(a_m, MIN_AXIS_M, MAX_RADIUS_M) && in_range(b_m, MIN_AXIS_M, MAX_RADIUS_M)) {
+        return Err(Error::InvalidConfig);
+    }
+    Ok(())
+}
+
 /// `Ok` when `shape`'s member of `size_m` can be flown with `neighbors` neighbours at gain
 /// `gain_k`: it is flyable ([`Error::InvalidConfig`] otherwise) and so is the smallest one the
 /// formation can command ([`Error::Confinement`]).
@@ -763,6 +768,18 @@ impl State {
         self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.shape());
     }
 
+    /// The current configuration with nominal size `size_m`, validated. It carries this version's
+    /// size, whatever a state overwritten by hand holds (the shape setters are passed no config).
+    fn resized_config(&self, size_m: f32) -> Result<Config, Error> {
+        let config = Config {
+            struct_size: Config::STRUCT_SIZE,
+            radius_m: size_m,
+            ..self.config
+        };
+        config.validate()?;
+        Ok(config)
+    }
+
     /// Makes the state fly the members of `shape` with nominal size `size_m` (the radius, or the
     /// ellipse's semi-axis `a`), keeping the neighbours and every other setting. Refused, and
     /// nothing changed, if `size_m` is out of the configuration's range or the nominal member not
@@ -774,13 +791,7 @@ impl State {
     #[inline]
     pub fn set_shape(&mut self, shape: Shape<'_>, size_m: f32) -> Result<(), Error> {
         self.check_initialized()?;
-        // This version's size, whatever a state overwritten by hand holds (the caller passed none).
-        let config = Config {
-            struct_size: Config::STRUCT_SIZE,
-            radius_m: size_m,
-            ..self.config
-        };
-        config.validate()?;
+        let config = self.resized_config(size_m)?;
         check_shape(shape, size_m, config.gain_k, self.table.len())?;
         self.config = config;
         self.store_shape(shape);
@@ -795,22 +806,12 @@ impl State {
     /// [`crate::curve::MAX_ASPECT`]), [`Error::Confinement`] (the registered neighbours on it).
     pub fn set_ellipse(&mut self, a_m: f32, b_m: f32, alpha_rad: f32) -> Result<(), Error> {
         self.check_initialized()?;
-        if !all_finite(&[a_m, b_m, alpha_rad]) {
-            return Err(Error::NotFinite);
-        }
-        if !(in_range(a_m, MIN_AXIS_M, MAX_RADIUS_M) && in_range(b_m, MIN_AXIS_M, MAX_RADIUS_M)) {
-            return Err(Error::InvalidConfig);
-        }
+        check_ellipse_args(a_m, b_m, alpha_rad)?;
         let aspect = b_m / a_m; // a_m >= 1 m: nothing to guard
         if !EllipseFamily::accepts(aspect, alpha_rad) {
             return Err(Error::InvalidConfig);
         }
-        let config = Config {
-            struct_size: Config::STRUCT_SIZE,
-            radius_m: a_m,
-            ..self.config
-        };
-        config.validate()?;
+        let config = self.resized_config(a_m)?;
         check_inner(
             |size| EllipseFamily::inner_radius_of(aspect, size),
             a_m,
@@ -976,17 +977,6 @@ impl State {
         (self.magic ^ STATE_MAGIC) | (self.shape ^ shape)
     }
 
-    /// `Ok` when the state is initialised and flies `shape`, else [`Error::NotInitialized`] or
-    /// [`Error::ShapeMismatch`].
-    #[inline(always)]
-    fn check_flying(&self, shape: u32) -> Result<(), Error> {
-        if self.flying_bits(shape) == 0 {
-            Ok(())
-        } else {
-            Err(self.not_flying())
-        }
-    }
-
     /// Why [`State::flying_bits`] is not 0 (asked only when it is not): uninitialised, else flying
     /// the other shape.
     #[cold]
@@ -998,19 +988,8 @@ impl State {
         }
     }
 
-    /// [`State::step_into`] for a state flying ellipses (`gvf_dcf_step_ellipse`): refused with
-    /// [`Error::ShapeMismatch`] on one flying circles. Only the ellipse's code is linked.
-    #[inline]
-    pub fn step_ellipse_into(
-        &self,
-        input: &TickInput,
-        output: &mut TickOutput,
-    ) -> Result<Option<DegenerateKind>, Error> {
-        self.check_flying(SHAPE_ELLIPSE)?;
-        self.step_ellipse_checked(input, output)
-    }
-
-    /// [`State::step_ellipse_into`] once [`State::flying_bits`] has said 0 for ellipses.
+    /// The ellipse tick (`gvf_dcf_step_ellipse`), once [`State::flying_bits`] has said 0 for
+    /// ellipses: only the ellipse's code is linked.
     #[inline(always)]
     pub(crate) fn step_ellipse_checked(
         &self,
@@ -1020,7 +999,8 @@ impl State {
         self.step_on(&self.ellipse, input, output)
     }
 
-    /// [`State::step_circle_into`] once [`State::flying_bits`] has said 0 for circles.
+    /// The circle tick (`gvf_dcf_step`), once [`State::flying_bits`] has said 0 for circles: only
+    /// the circle's code is linked.
     #[inline(always)]
     pub(crate) fn step_circle_checked(
         &self,
@@ -1030,27 +1010,15 @@ impl State {
         self.step_on(&CircleFamily, input, output)
     }
 
-    /// [`State::step_into`] for a state flying circles (`gvf_dcf_step`): refused with
-    /// [`Error::ShapeMismatch`] on one flying ellipses. Only the circle's code is linked.
+    /// The tick on the members of `curve` about the input's centre: the phase, the tracker and the
+    /// confinement of the size command come from `curve`, which is the state's shape (the
+    /// prediction rate was set for it). The caller has checked that the state is initialised.
     ///
     /// The configuration is not validated in full again here: [`State::new`] and
     /// [`State::set_config`] accept only valid ones. Should a caller overwrite the plain-data state
     /// anyway, the two fields that shape the command without passing a finiteness check (the roll
     /// limit and the direction) are checked ([`Error::InvalidConfig`]), every division stays guarded
     /// and non-finite results are refused ([`Error::OutOfRange`]).
-    #[inline]
-    pub fn step_circle_into(
-        &self,
-        input: &TickInput,
-        output: &mut TickOutput,
-    ) -> Result<Option<DegenerateKind>, Error> {
-        self.check_flying(SHAPE_CIRCLE)?;
-        self.step_circle_checked(input, output)
-    }
-
-    /// The tick on the members of `curve` about the input's centre: the phase, the tracker and the
-    /// confinement of the size command come from `curve`, which is the state's shape (the
-    /// prediction rate was set for it). The caller has checked that the state is initialised.
     #[inline(always)]
     fn step_on<C: ClosedCurve>(
         &self,
