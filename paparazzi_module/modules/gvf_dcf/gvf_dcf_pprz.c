@@ -152,6 +152,15 @@ static void report_refusal(const char *what, gvf_dcf_status status)
                          (uint8_t)len, text);
 }
 
+/* The shape the library's state flies (GVF_DCF_SHAPE_CIRCLE or GVF_DCF_SHAPE_ELLIPSE): whatever the
+ * last change it accepted made it. */
+static uint32_t flying_shape(void)
+{
+  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
+  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
+  return shape;
+}
+
 /* Make the GCS-visible tunables mirror the library's configuration. */
 static void settings_from_config(void)
 {
@@ -160,9 +169,7 @@ static void settings_from_config(void)
   if (gvf_dcf_get_config(&gvf_dcf_pprz_state, &config) != GVF_DCF_STATUS_OK) {
     return;
   }
-  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
-  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
-  if (shape == GVF_DCF_SHAPE_CIRCLE) {
+  if (flying_shape() == GVF_DCF_SHAPE_CIRCLE) {
     /* an ellipse's size is the flight plan's: the setting stays the circle's radius */
     circle_radius_m = config.radius_m;
   }
@@ -459,7 +466,6 @@ static void formation_tick(uint8_t wp)
 {
   struct gvf_dcf_tick_input input;
   struct gvf_dcf_tick_output output;
-  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
   float aspect = 1.f, alpha = 0.f;
   gvf_dcf_status status;
 
@@ -471,8 +477,7 @@ static void formation_tick(uint8_t wp)
   input.center_north_m = waypoints[wp].y;
   input.now_ms = get_sys_time_msec();
 
-  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
-  if (shape == GVF_DCF_SHAPE_ELLIPSE) {
+  if (flying_shape() == GVF_DCF_SHAPE_ELLIPSE) {
     status = gvf_dcf_step_ellipse(&gvf_dcf_pprz_state, &input, &output);
     aspect = gvf_dcf_pprz.ellipse_b / gvf_dcf_pprz.ellipse_a;
     alpha = gvf_dcf_pprz.ellipse_alpha;
@@ -503,9 +508,7 @@ static void formation_tick(uint8_t wp)
 
 bool distributed_circular(uint8_t wp)
 {
-  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
-  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
-  if (shape != GVF_DCF_SHAPE_CIRCLE) {
+  if (flying_shape() != GVF_DCF_SHAPE_CIRCLE) {
     /* back from an ellipse: the circle of dcf_control.radius (refused: the ellipse goes on) */
     gvf_dcf_status status = gvf_dcf_set_circle(&gvf_dcf_pprz_state, circle_radius_m);
     if (status != GVF_DCF_STATUS_OK) {
@@ -522,9 +525,7 @@ bool distributed_circular(uint8_t wp)
 
 bool distributed_elliptical(uint8_t wp, float a, float b, float alpha)
 {
-  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
-  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
-  if (shape != GVF_DCF_SHAPE_ELLIPSE || !ellipse_requested || !same_request(ellipse_request, a, b, alpha)) {
+  if (flying_shape() != GVF_DCF_SHAPE_ELLIPSE || !ellipse_requested || !same_request(ellipse_request, a, b, alpha)) {
     /* a new ellipse (the flight plan's arguments changed, or it was not flown): tabulate it once */
     bool again = ellipse_requested && ellipse_refused && same_request(ellipse_request, a, b, alpha);
     if (!again) {
@@ -655,9 +656,7 @@ void gvf_dcf_pprz_SetK(float k)
 
 void gvf_dcf_pprz_SetRadius(float radius)
 {
-  uint32_t shape = GVF_DCF_SHAPE_CIRCLE;
-  (void)gvf_dcf_get_shape(&gvf_dcf_pprz_state, &shape);
-  if (shape == GVF_DCF_SHAPE_CIRCLE) {
+  if (flying_shape() == GVF_DCF_SHAPE_CIRCLE) {
     set_config_float(offsetof(struct gvf_dcf_config, radius_m), radius, "setting radius");
   } else if (radius >= 1.f && radius <= (float)GVF_DCF_MAX_RADIUS_M) {
     /* an ellipse flies: kept for the circle (the library checks it when the circle flies again) */
