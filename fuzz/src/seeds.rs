@@ -46,8 +46,9 @@ fn vehicle(east: f32, north: f32, v_east: f32, v_north: f32) -> VehicleIn {
     }
 }
 
-fn step(v: VehicleIn, time: Time) -> Op {
-    Op::Step(TickArgs {
+/// A well-formed tick of `v` at `time` about the origin (for `Op::Step` or `Op::StepEllipse`).
+fn tick(v: VehicleIn, time: Time) -> TickArgs {
+    TickArgs {
         state: V,
         vehicle: v,
         cx: F(0.0),
@@ -55,7 +56,11 @@ fn step(v: VehicleIn, time: Time) -> Op {
         time,
         input_ptr: B,
         out: B,
-    })
+    }
+}
+
+fn step(v: VehicleIn, time: Time) -> Op {
+    Op::Step(tick(v, time))
 }
 
 fn get_neighbor(index: u32, time: Time) -> Op {
@@ -457,12 +462,9 @@ pub fn refusals() -> Vec<Op> {
 fn step_with(state: Ptr, input_ptr: Buf, out: Buf) -> Op {
     Op::Step(TickArgs {
         state,
-        vehicle: on_circle(0.5, 80.0),
-        cx: F(0.0),
-        cy: F(0.0),
-        time: Time::Advance(50),
         input_ptr,
         out,
+        ..tick(on_circle(0.5, 80.0), Time::Advance(50))
     })
 }
 
@@ -671,26 +673,15 @@ fn state_confinement(neighbors: u32) -> Op {
 }
 
 fn step_ellipse(v: VehicleIn, time: Time) -> Op {
-    Op::StepEllipse(TickArgs {
-        state: V,
-        vehicle: v,
-        cx: F(0.0),
-        cy: F(0.0),
-        time,
-        input_ptr: B,
-        out: B,
-    })
+    Op::StepEllipse(tick(v, time))
 }
 
 fn step_ellipse_with(state: Ptr, input_ptr: Buf, out: Buf) -> Op {
     Op::StepEllipse(TickArgs {
         state,
-        vehicle: on_ellipse(0.5, 160.0, 80.0, 0.3),
-        cx: F(0.0),
-        cy: F(0.0),
-        time: Time::Advance(50),
         input_ptr,
         out,
+        ..tick(on_ellipse(0.5, 160.0, 80.0, 0.3), Time::Advance(50))
     })
 }
 
