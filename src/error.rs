@@ -32,4 +32,9 @@ pub enum Error {
     /// The call is for the other shape: the state flies circles and the call is for ellipses, or
     /// the other way round.
     ShapeMismatch = 14,
+    /// The on-board wind estimate has not seen enough headings yet to give a wind.
+    NotReady = 15,
+    /// A neighbour's phase contradicts the prediction from its previous one by more than the phase
+    /// gate (a late or reordered message): it is kept out and the previous record stays.
+    PhaseGated = 16,
 }

@@ -75,6 +75,14 @@ pub const GVF_DCF_STATUS_STRUCT_SIZE: gvf_dcf_status = 13;
 /// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`).
 /// Nothing was written.
 pub const GVF_DCF_STATUS_SHAPE_MISMATCH: gvf_dcf_status = 14;
+/// The on-board wind estimate (`gvf_dcf_wind_estimate_get`) has not yet seen the ground velocity
+/// over enough headings to give a wind. Nothing was written.
+pub const GVF_DCF_STATUS_NOT_READY: gvf_dcf_status = 15;
+/// A neighbour's phase contradicts the prediction from its previous one by more than the
+/// configured phase gate (a late or reordered `DCF_THETA`): it was kept out and the neighbour's
+/// previous record stays. After `GVF_DCF_GATE_MAX_REJECTS` phases in a row are kept out, the next
+/// one is taken (the prediction, not the neighbour, is then what is wrong).
+pub const GVF_DCF_STATUS_PHASE_GATED: gvf_dcf_status = 16;
 
 /// The status of an error. The values are part of the ABI.
 fn status_of(error: Error) -> gvf_dcf_status {
@@ -91,6 +99,8 @@ fn status_of(error: Error) -> gvf_dcf_status {
         Error::EmptySlot => GVF_DCF_STATUS_EMPTY_SLOT,
         Error::StructSize => GVF_DCF_STATUS_STRUCT_SIZE,
         Error::ShapeMismatch => GVF_DCF_STATUS_SHAPE_MISMATCH,
+        Error::NotReady => GVF_DCF_STATUS_NOT_READY,
+        Error::PhaseGated => GVF_DCF_STATUS_PHASE_GATED,
     }
 }
 
@@ -824,6 +834,8 @@ pub extern "C" fn gvf_dcf_status_name(status: gvf_dcf_status) -> *const c_char {
         GVF_DCF_STATUS_EMPTY_SLOT => c"GVF_DCF_STATUS_EMPTY_SLOT",
         GVF_DCF_STATUS_STRUCT_SIZE => c"GVF_DCF_STATUS_STRUCT_SIZE",
         GVF_DCF_STATUS_SHAPE_MISMATCH => c"GVF_DCF_STATUS_SHAPE_MISMATCH",
+        GVF_DCF_STATUS_NOT_READY => c"GVF_DCF_STATUS_NOT_READY",
+        GVF_DCF_STATUS_PHASE_GATED => c"GVF_DCF_STATUS_PHASE_GATED",
         _ => c"GVF_DCF_STATUS_UNKNOWN",
     };
     name.as_ptr()
