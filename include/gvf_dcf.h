@@ -36,6 +36,9 @@
 // Largest magnitude of a ground-velocity component accepted `[m/s]`.
 #define GVF_DCF_MAX_SPEED_MPS 1000.0
 
+// Largest configured link latency accepted `[ms]`.
+#define GVF_DCF_MAX_LATENCY_MS 10000
+
 // The shape value of a state flying circles (`gvf_dcf_init`, `gvf_dcf_set_circle`).
 #define GVF_DCF_SHAPE_CIRCLE 0
 
@@ -54,8 +57,17 @@
 // Largest aspect `b / a` accepted.
 #define GVF_DCF_MAX_ASPECT 20.0
 
+// Largest wind-to-airspeed ratio `|w| / v` the phase is shaped for (`gvf_dcf_set_wind_bound`):
+// below 1 for a circle to be flyable at all, and where the phase's expansion is within 0.1 degree.
+#define GVF_DCF_MAX_WIND_RATIO 0.8
+
 // Capacity of the neighbour table (the header's `GVF_DCF_MAX_NEIGHBORS`).
 #define GVF_DCF_MAX_NEIGHBORS 8
+
+// Phases in a row the phase gate keeps out of one neighbour's record before it takes the next one
+// whatever it says: a late or reordered message is a single event, while a neighbour that keeps
+// contradicting its prediction (it changed its radius, or the prediction rate is wrong) is right.
+#define GVF_DCF_GATE_MAX_REJECTS 2
 
 // Smallest semi-axis or radius a level set accepts `[m]`.
 //
@@ -233,8 +245,10 @@ typedef struct gvf_dcf_neighbor {
   uint8_t id;
   // Non-zero once a phase has been received.
   uint8_t has_phase;
+  // Phases in a row kept out by the phase gate (at most `GVF_DCF_GATE_MAX_REJECTS`).
+  uint8_t gated_in_row;
   // Padding, always zero.
-  uint8_t reserved[2];
+  uint8_t reserved;
   // Desired angle to this neighbour, wrapped into `(-pi, pi]` `[rad]`.
   float sigma_rad;
   // The neighbour's last received phase, wrapped into `(-pi, pi]` `[rad]`.
@@ -290,7 +304,30 @@ typedef struct gvf_dcf_state {
   // The ellipses' aspect, rotation and arc-length table when `shape` is
   // `GVF_DCF_SHAPE_ELLIPSE`, every field 0 otherwise.
   struct gvf_dcf_ellipse_family ellipse;
+  // The strongest wind the wind tick accounts for, `|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`
+  // (0: off; `gvf_dcf_set_wind_bound`).
+  float wind_ratio_max;
+  // The configured link latency: a received phase was measured this long before it arrived
+  // (`gvf_dcf_set_link`) `[ms]`.
+  uint32_t link_latency_ms;
+  // The phase gate (0: off; `gvf_dcf_set_link`) `[rad]`.
+  float phase_gate_rad;
 } gvf_dcf_state;
+
+// What the aircraft knows of the wind, for the wind-aware tick (`gvf_dcf_step_wind`).
+typedef struct gvf_dcf_wind {
+  // `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Wind towards the east (where the air goes, as Paparazzi's
+  // `stateGetHorizontalWindspeed_f()->x`), at most 1000 in magnitude `[m/s]`.
+  float east_mps;
+  // Wind towards the north (`stateGetHorizontalWindspeed_f()->y`) `[m/s]`.
+  float north_mps;
+  // True airspeed (`stateGetAirspeed_f()`), in `[0, 1000]`; 0 when unknown: the tick then takes
+  // `|ground velocity - wind|` `[m/s]`.
+  float airspeed_mps;
+} gvf_dcf_wind;
 
 // Success; outputs were written.
 #define GVF_DCF_STATUS_OK 0
@@ -346,6 +383,16 @@ typedef struct gvf_dcf_state {
 // `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`).
 // Nothing was written.
 #define GVF_DCF_STATUS_SHAPE_MISMATCH 14
+
+// The on-board wind estimate (`gvf_dcf_wind_estimate_get`) has not yet seen the ground velocity
+// over enough headings to give a wind. Nothing was written.
+#define GVF_DCF_STATUS_NOT_READY 15
+
+// A neighbour's phase contradicts the prediction from its previous one by more than the
+// configured phase gate (a late or reordered `DCF_THETA`): it was kept out and the neighbour's
+// previous record stays. After `GVF_DCF_GATE_MAX_REJECTS` phases in a row are kept out, the next
+// one is taken (the prediction, not the neighbour, is then what is wrong).
+#define GVF_DCF_STATUS_PHASE_GATED 16
 
 #ifdef __cplusplus
 extern "C" {
@@ -509,6 +556,22 @@ gvf_dcf_status gvf_dcf_receive_phase(struct gvf_dcf_state *state,
                                      float theta_rad,
                                      uint32_t now_ms);
 
+// `gvf_dcf_receive_phase` through the phase gate of `gvf_dcf_set_link`: the neighbour's fresh
+// record is predicted forward at the rate of an aircraft at `speed_mps` on the nominal circle
+// (pass what the tick predicts with: the ground speed, or with `gvf_dcf_step_wind` the airspeed),
+// and a phase further from the prediction than the gate, such as a late or reordered message, is
+// kept out: `GVF_DCF_STATUS_PHASE_GATED`, the previous record stays (count these for telemetry).
+// After `GVF_DCF_GATE_MAX_REJECTS` in a row the next phase is taken. With the gate off, or
+// `speed_mps` 0, it is `gvf_dcf_receive_phase`.
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_receive_phase_gated(struct gvf_dcf_state *state,
+                                           uint8_t sender_id,
+                                           float theta_rad,
+                                           uint32_t now_ms,
+                                           float speed_mps);
+
 // Writes the number of registered neighbours to `count_out`.
 //
 // # Safety
@@ -551,6 +614,69 @@ gvf_dcf_status gvf_dcf_step(const struct gvf_dcf_state *state,
 gvf_dcf_status gvf_dcf_step_ellipse(const struct gvf_dcf_state *state,
                                     const struct gvf_dcf_tick_input *input,
                                     struct gvf_dcf_tick_output *output_out);
+
+// The wind-aware tick of a state flying circles: as `gvf_dcf_step` (the same circle of radius
+// `r + u` is tracked), but the phase (the formation's, and the one to send in `DCF_THETA`) is the
+// share of the lap's time in `wind`, which advances at the same rate at every point of the circle
+// whatever the wind, and neighbours are predicted at that rate. The wind is taken as at most
+// the bound of `gvf_dcf_set_wind_bound` times the airspeed (a stronger one is scaled down to it).
+// No wind, a bound of 0 (the default) or an airspeed below 1 m/s give `gvf_dcf_step` exactly.
+// Every aircraft of a formation must fly this tick, with (nearly) the same wind. Refusals as
+// `gvf_dcf_step`, and `GVF_DCF_STATUS_STRUCT_SIZE`, `GVF_DCF_STATUS_NOT_FINITE`,
+// `GVF_DCF_STATUS_OUT_OF_RANGE` for the wind; nothing is written then.
+//
+// # Safety
+// As `gvf_dcf_step`; `wind` is NULL or points to a readable `gvf_dcf_wind`.
+gvf_dcf_status gvf_dcf_step_wind(const struct gvf_dcf_state *state,
+                                 const struct gvf_dcf_tick_input *input,
+                                 const struct gvf_dcf_wind *wind,
+                                 struct gvf_dcf_tick_output *output_out);
+
+// Initialises `wind_out`: its `struct_size`, no wind, the airspeed unknown (0).
+//
+// # Safety
+// `wind_out` is NULL or points to writable memory for a `gvf_dcf_wind`.
+gvf_dcf_status gvf_dcf_wind_init(struct gvf_dcf_wind *wind_out);
+
+// Sets the strongest wind `gvf_dcf_step_wind` accounts for, as a share of the airspeed
+// (`|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`; 0, the default, turns the wind off): a stronger
+// wind, such as an estimate gone wrong, is scaled down to it. The circles flown, and so the
+// confinement bound, do not change. Refused, and nothing changed: `GVF_DCF_STATUS_NOT_FINITE`,
+// `GVF_DCF_STATUS_INVALID_CONFIG`.
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_set_wind_bound(struct gvf_dcf_state *state,
+                                      float ratio_max);
+
+// Writes the wind bound of `gvf_dcf_set_wind_bound` to `ratio_out`.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `ratio_out` is NULL or writable.
+gvf_dcf_status gvf_dcf_get_wind_bound(const struct gvf_dcf_state *state,
+                                      float *ratio_out);
+
+// Sets how received phases are aged and checked: `latency_ms`, how long before its arrival a
+// phase was measured (at most `GVF_DCF_MAX_LATENCY_MS` and the configuration's timeout: the age,
+// so the prediction and the freshness, include it), and `phase_gate_rad` in `[0, pi]` (0, the
+// default, is off): how far a phase passed to `gvf_dcf_receive_phase_gated` may be from the
+// prediction of the neighbour's fresh record. Refused, and nothing changed:
+// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG`.
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_set_link(struct gvf_dcf_state *state,
+                                uint32_t latency_ms,
+                                float phase_gate_rad);
+
+// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `latency_ms_out` and
+// `phase_gate_rad_out` are NULL or writable.
+gvf_dcf_status gvf_dcf_get_link(const struct gvf_dcf_state *state,
+                                uint32_t *latency_ms_out,
+                                float *phase_gate_rad_out);
 
 // A plain GVF circle of `radius_m` around (`center_east_m`, `center_north_m`), for standby orbits.
 // Writes `output_out` and returns `GVF_DCF_STATUS_OK` or `GVF_DCF_STATUS_DEGENERATE` (safe command).

@@ -7,12 +7,12 @@
 use nalgebra::Vector2;
 
 use crate::curve::{
-    CircleFamily, ClosedCurve, EllipseFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape,
-    confinement_holds_with, confinement_margin_m, confinement_radius_m,
+    CircleFamily, ClosedCurve, EllipseFamily, MAX_WIND_RATIO, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape,
+    WindCircleFamily, confinement_holds_with, confinement_margin_m, confinement_radius_m,
 };
 use crate::error::Error;
 use crate::formation::{
-    FormationParams, MAX_NEIGHBORS, NeighborInfo, NeighborTable, formation_step_into,
+    FormationParams, MAX_NEIGHBORS, NeighborInfo, NeighborTable, ReceiveParams, formation_step_into,
 };
 use crate::gvf::{
     Degenerate, DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics, normalize_bounded,
@@ -41,6 +41,9 @@ pub const MAX_SPEED_MPS: f32 = 1_000.0;
 /// Paparazzi's state interface gives (`stateGetNedToBodyEulers_f()->theta`) `[rad]`.
 pub const MAX_PITCH_RAD: f32 = core::f32::consts::FRAC_PI_2;
 
+/// Largest configured link latency accepted `[ms]`.
+pub const MAX_LATENCY_MS: u32 = 10_000;
+
 /// Marks an initialised [`State`] (`"GVFD"`).
 const STATE_MAGIC: u32 = 0x4756_4644;
 
@@ -51,6 +54,7 @@ versioned!(
     GvfOutput,
     TickInput,
     TickOutput,
+    Wind,
 );
 
 /// Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).
@@ -565,6 +569,85 @@ impl Default for TickInput {
     }
 }
 
+/// What the aircraft knows of the wind, for the wind-aware tick (`gvf_dcf_step_wind`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Wind {
+    /// `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
+    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    pub struct_size: u32,
+    /// Wind towards the east (where the air goes, as Paparazzi's
+    /// `stateGetHorizontalWindspeed_f()->x`), at most 1000 in magnitude `[m/s]`.
+    pub east_mps: f32,
+    /// Wind towards the north (`stateGetHorizontalWindspeed_f()->y`) `[m/s]`.
+    pub north_mps: f32,
+    /// True airspeed (`stateGetAirspeed_f()`), in `[0, 1000]`; 0 when unknown: the tick then takes
+    /// `|ground velocity - wind|` `[m/s]`.
+    pub airspeed_mps: f32,
+}
+
+impl Default for Wind {
+    /// No wind, airspeed unknown: the wind-aware tick is then the plain one exactly.
+    fn default() -> Self {
+        Wind {
+            struct_size: Self::STRUCT_SIZE,
+            east_mps: 0.0,
+            north_mps: 0.0,
+            airspeed_mps: 0.0,
+        }
+    }
+}
+
+impl Wind {
+    /// The circles in this wind ([`WindCircleFamily`]) for an aircraft with ground velocity
+    /// `ground_mps` travelling in the direction `s`, with the wind taken as at most `ratio_max`
+    /// times the airspeed (a stronger one is scaled down to it): `Ok(None)` when there is no wind
+    /// to account for (no wind, `ratio_max` 0, or an airspeed below 1 m/s), the plain circles'
+    /// phase then applying exactly. Refused: [`Error::StructSize`], [`Error::NotFinite`],
+    /// [`Error::OutOfRange`] (a component above 1000 m/s in magnitude, an airspeed outside
+    /// `[0, 1000]`).
+    #[inline(always)]
+    fn family(
+        &self,
+        ground_mps: Vector2<f32>,
+        ratio_max: f32,
+        s: f32,
+    ) -> Result<Option<WindCircleFamily>, Error> {
+        self.check_struct_size()?;
+        if !all_finite(&[self.east_mps, self.north_mps, self.airspeed_mps]) {
+            return Err(Error::NotFinite);
+        }
+        if !(finite_within(self.east_mps, MAX_SPEED_MPS)
+            && finite_within(self.north_mps, MAX_SPEED_MPS)
+            && in_range(self.airspeed_mps, 0.0, MAX_SPEED_MPS))
+        {
+            return Err(Error::OutOfRange);
+        }
+        let mut wind = Vector2::new(self.east_mps, self.north_mps);
+        let airspeed_mps = if self.airspeed_mps > 0.0 {
+            self.airspeed_mps
+        } else {
+            crate::math::sqrt((ground_mps - wind).norm_squared())
+        };
+        // A state overwritten by hand may hold any ratio (NaN is not above 0).
+        let ratio = if ratio_max > 0.0 {
+            ratio_max.min(MAX_WIND_RATIO)
+        } else {
+            0.0
+        };
+        let limit_mps = ratio * airspeed_mps;
+        let speed_sq = wind.norm_squared();
+        if speed_sq > limit_mps * limit_mps {
+            // |w| > limit >= 0: the division is by more than the limit, itself checked.
+            wind *= checked_div(limit_mps, crate::math::sqrt(speed_sq)).unwrap_or(0.0);
+        }
+        if wind.x == 0.0 && wind.y == 0.0 {
+            return Ok(None);
+        }
+        Ok(WindCircleFamily::new(wind, airspeed_mps, s))
+    }
+}
+
 /// Output of one navigation tick: everything the glue flies and reports.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -644,6 +727,14 @@ pub struct State {
     /// The ellipses' aspect, rotation and arc-length table when `shape` is
     /// `GVF_DCF_SHAPE_ELLIPSE`, every field 0 otherwise.
     ellipse: EllipseFamily,
+    /// The strongest wind the wind tick accounts for, `|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`
+    /// (0: off; `gvf_dcf_set_wind_bound`).
+    wind_ratio_max: f32,
+    /// The configured link latency: a received phase was measured this long before it arrived
+    /// (`gvf_dcf_set_link`) `[ms]`.
+    link_latency_ms: u32,
+    /// The phase gate (0: off; `gvf_dcf_set_link`) `[rad]`.
+    phase_gate_rad: f32,
 }
 
 /// The arguments of an ellipse: semi-axes `a_m`, `b_m` and rotation `alpha_rad` finite
@@ -661,7 +752,12 @@ fn check_ellipse_args(a_m: f32, b_m: f32, alpha_rad: f32) -> Result<(), Error> {
 /// `Ok` when `shape`'s member of `size_m` can be flown with `neighbors` neighbours at gain
 /// `gain_k`: it is flyable ([`Error::InvalidConfig`] otherwise) and so is the smallest one the
 /// formation can command ([`Error::Confinement`]).
-fn check_shape(shape: Shape<'_>, size_m: f32, gain_k: f32, neighbors: usize) -> Result<(), Error> {
+fn check_shape<C: ClosedCurve>(
+    shape: &C,
+    size_m: f32,
+    gain_k: f32,
+    neighbors: usize,
+) -> Result<(), Error> {
     check_inner(|size| shape.inner_radius_m(size), size_m, gain_k, neighbors)
 }
 
@@ -711,6 +807,9 @@ impl State {
             table: NeighborTable::default(),
             shape: SHAPE_CIRCLE,
             ellipse: EllipseFamily::ZERO,
+            wind_ratio_max: 0.0,
+            link_latency_ms: 0,
+            phase_gate_rad: 0.0,
         };
         state.reset_on(shape, own_id, config)?;
         Ok(state)
@@ -732,6 +831,9 @@ impl State {
         self.table.clear();
         self.shape = SHAPE_CIRCLE;
         self.ellipse.clear();
+        self.wind_ratio_max = 0.0;
+        self.link_latency_ms = 0;
+        self.phase_gate_rad = 0.0;
         Ok(())
     }
 
@@ -742,7 +844,7 @@ impl State {
             return Err(Error::InvalidId);
         }
         config.validate()?;
-        check_shape(shape, config.radius_m, config.gain_k, 0)?;
+        check_shape(&shape, config.radius_m, config.gain_k, 0)?;
         self.reset(own_id, config)?;
         self.store_shape(shape);
         Ok(())
@@ -792,7 +894,7 @@ impl State {
     pub fn set_shape(&mut self, shape: Shape<'_>, size_m: f32) -> Result<(), Error> {
         self.check_initialized()?;
         let config = self.resized_config(size_m)?;
-        check_shape(shape, size_m, config.gain_k, self.table.len())?;
+        check_shape(&shape, size_m, config.gain_k, self.table.len())?;
         self.config = config;
         self.store_shape(shape);
         Ok(())
@@ -882,8 +984,11 @@ impl State {
         if count > config.max_neighbors as usize {
             return Err(Error::TableFull);
         }
+        if config.timeout_ms < self.link_latency_ms {
+            return Err(Error::InvalidConfig);
+        }
         let shape = self.shape();
-        check_shape(shape, config.radius_m, config.gain_k, count)?;
+        check_shape(&shape, config.radius_m, config.gain_k, count)?;
         self.phase_rate_per_mps = config.phase_rate_per_mps(&shape);
         self.config = *config;
         Ok(())
@@ -904,6 +1009,59 @@ impl State {
             c.radius_m,
             c.gain_k,
         )
+    }
+
+    /// The strongest wind the wind tick accounts for, as a share of the airspeed (`|w| / v`, in
+    /// `[0, MAX_WIND_RATIO]`; 0, the default, turns it off): a stronger wind (a wind estimate gone
+    /// wrong, or a gale) is scaled down to it. The confinement bound does not change: the wind
+    /// tick flies the same circles, only its phase is the time share of the lap
+    /// ([`WindCircleFamily`]). Refused, and nothing changed: [`Error::NotFinite`],
+    /// [`Error::InvalidConfig`] (outside the range).
+    pub fn set_wind_bound(&mut self, ratio_max: f32) -> Result<(), Error> {
+        self.check_initialized()?;
+        if !ratio_max.is_finite() {
+            return Err(Error::NotFinite);
+        }
+        if !in_range(ratio_max, 0.0, MAX_WIND_RATIO) {
+            return Err(Error::InvalidConfig);
+        }
+        self.wind_ratio_max = ratio_max;
+        Ok(())
+    }
+
+    /// The wind bound `|w| / v` the formation is designed for ([`State::set_wind_bound`]).
+    pub fn wind_ratio_max(&self) -> f32 {
+        self.wind_ratio_max
+    }
+
+    /// Sets the link's handling: `latency_ms`, how long before its arrival a received phase was
+    /// measured (at most [`MAX_LATENCY_MS`] and the configuration's timeout), and `phase_gate_rad`,
+    /// in `[0, pi]` (0: off), how far a received phase may be from the prediction of the
+    /// neighbour's fresh record ([`State::receive_phase_gated`]). Refused, and nothing changed:
+    /// [`Error::NotFinite`], [`Error::InvalidConfig`].
+    pub fn set_link(&mut self, latency_ms: u32, phase_gate_rad: f32) -> Result<(), Error> {
+        self.check_initialized()?;
+        if !phase_gate_rad.is_finite() {
+            return Err(Error::NotFinite);
+        }
+        if latency_ms > MAX_LATENCY_MS.min(self.config.timeout_ms)
+            || !in_range(phase_gate_rad, 0.0, crate::math::PI)
+        {
+            return Err(Error::InvalidConfig);
+        }
+        self.link_latency_ms = latency_ms;
+        self.phase_gate_rad = phase_gate_rad;
+        Ok(())
+    }
+
+    /// The configured link latency `[ms]` ([`State::set_link`]).
+    pub fn link_latency_ms(&self) -> u32 {
+        self.link_latency_ms
+    }
+
+    /// The phase gate `[rad]` (0: off; [`State::set_link`]).
+    pub fn phase_gate_rad(&self) -> f32 {
+        self.phase_gate_rad
     }
 
     /// Forgets every neighbour.
@@ -934,14 +1092,45 @@ impl State {
     }
 
     /// Stores a neighbour's phase (a `DCF_THETA` message from `sender_id`) received at `now_ms`.
+    /// The phase is aged by the configured link latency ([`State::set_link`]); no gate (the gate
+    /// needs the speed: [`State::receive_phase_gated`]).
     pub fn receive_phase(
         &mut self,
         sender_id: u8,
         theta_rad: f32,
         now_ms: u32,
     ) -> Result<(), Error> {
+        self.receive_phase_gated(sender_id, theta_rad, now_ms, 0.0)
+    }
+
+    /// [`State::receive_phase`] through the phase gate: the neighbour's fresh record is predicted
+    /// forward at the rate of an aircraft at `speed_mps` on the nominal member (what the tick
+    /// predicts with: the ground speed, or the airspeed for the wind tick), and a phase further from
+    /// that than the gate is kept out ([`Error::PhaseGated`], the record stays; after
+    /// [`crate::formation::GATE_MAX_REJECTS`] in a row the next is taken). With the gate off, or
+    /// `speed_mps` 0 or not finite, no phase is gated.
+    pub fn receive_phase_gated(
+        &mut self,
+        sender_id: u8,
+        theta_rad: f32,
+        now_ms: u32,
+        speed_mps: f32,
+    ) -> Result<(), Error> {
         self.check_initialized()?;
-        self.table.receive_phase(sender_id, theta_rad, now_ms)
+        let rate = speed_mps * self.phase_rate_per_mps;
+        let gate_rad = if rate.is_finite() && rate != 0.0 {
+            self.phase_gate_rad
+        } else {
+            0.0
+        };
+        let params = ReceiveParams {
+            latency_ms: self.link_latency_ms,
+            gate_rad,
+            phase_rate_rad_per_ms: rate,
+            timeout_ms: self.config.timeout_ms,
+        };
+        self.table
+            .receive_phase_with(sender_id, theta_rad, now_ms, &params)
     }
 
     /// The neighbour in table slot `index` (0-based), with its age at `now_ms`.
@@ -968,6 +1157,50 @@ impl State {
     ) -> Result<Option<DegenerateKind>, Error> {
         self.check_initialized()?;
         self.step_on(&self.shape(), input, output)
+    }
+
+    /// The wind-aware tick on circles: the circle of radius `r + u` is tracked as by
+    /// [`State::step`], but the phase (the formation's, and the one to send) is the share of the
+    /// lap's time in `wind` ([`WindCircleFamily`]), which advances at the same rate at every point
+    /// of the circle, and neighbours are predicted at that rate. No wind (or a wind bound of 0, or
+    /// an airspeed below 1 m/s) gives [`State::step`] exactly. Every aircraft of the formation must
+    /// fly it with (nearly) the same wind. Refused as [`State::step`], and:
+    /// [`Error::ShapeMismatch`] on a state flying ellipses, the wind's refusals (size, finiteness,
+    /// range).
+    pub fn step_wind(&self, input: &TickInput, wind: &Wind) -> Result<Tracked<TickOutput>, Error> {
+        let mut output = TickOutput::default();
+        let degenerate = self.step_wind_into(input, wind, &mut output)?;
+        Ok(Tracked { output, degenerate })
+    }
+
+    /// [`State::step_wind`] writing its output into `output` (only on success).
+    pub fn step_wind_into(
+        &self,
+        input: &TickInput,
+        wind: &Wind,
+        output: &mut TickOutput,
+    ) -> Result<Option<DegenerateKind>, Error> {
+        if self.flying_bits(SHAPE_CIRCLE) != 0 {
+            return Err(self.not_flying());
+        }
+        self.step_wind_checked(input, wind, output)
+    }
+
+    /// The wind tick (`gvf_dcf_step_wind`) once [`State::flying_bits`] has said 0 for circles.
+    #[inline(always)]
+    pub(crate) fn step_wind_checked(
+        &self,
+        input: &TickInput,
+        wind: &Wind,
+        output: &mut TickOutput,
+    ) -> Result<Option<DegenerateKind>, Error> {
+        let v = &input.vehicle;
+        let ground = Vector2::new(v.velocity_east_mps, v.velocity_north_mps);
+        let s = self.config.direction as f32;
+        match wind.family(ground, self.wind_ratio_max, s)? {
+            Some(family) => self.step_on(&family, input, output),
+            None => self.step_on(&CircleFamily, input, output),
+        }
     }
 
     /// 0 when the state is initialised and flies `shape`, anything else otherwise: one value to
@@ -1041,7 +1274,7 @@ impl State {
             return Err(Error::OutOfRange);
         }
         let speed_mps = kinematics.speed_mps();
-        let phase_rate_rad_per_ms = speed_mps * self.phase_rate_per_mps;
+        let phase_rate_rad_per_ms = curve.prediction_speed_mps(speed_mps) * self.phase_rate_per_mps;
         let params = FormationParams {
             s,
             gain_k: config.gain_k,
@@ -1105,5 +1338,252 @@ mod tests {
             poison(&mut output);
             assert!(!output.is_finite(), "case {i}: {output:?}");
         }
+    }
+
+    fn flying_state() -> State {
+        let mut state = State::new(1, &Config::default()).expect("valid");
+        state.register_neighbor(2, 2.0).expect("room");
+        state.receive_phase(2, 0.3, 1000).expect("known");
+        state
+    }
+
+    fn tick_input() -> TickInput {
+        TickInput {
+            vehicle: Vehicle {
+                position_east_m: 70.0,
+                position_north_m: 30.0,
+                velocity_east_mps: -4.0,
+                velocity_north_mps: 12.0,
+                pitch_rad: 0.02,
+            },
+            now_ms: 1200,
+            ..TickInput::default()
+        }
+    }
+
+    #[test]
+    fn given_no_wind_when_ticking_with_wind_then_the_plain_tick_comes_out_bit_for_bit() {
+        let mut state = flying_state();
+        let plain = state.step(&tick_input()).expect("flies");
+        for bound in [0.0, 0.5] {
+            state.set_wind_bound(bound).expect("in range");
+            for wind in [
+                Wind::default(),
+                Wind {
+                    airspeed_mps: 13.0,
+                    ..Wind::default()
+                },
+            ] {
+                assert_eq!(state.step_wind(&tick_input(), &wind), Ok(plain));
+            }
+        }
+        // A wind with the bound at 0 is no wind.
+        state.set_wind_bound(0.0).expect("in range");
+        let wind = Wind {
+            east_mps: 5.0,
+            ..Wind::default()
+        };
+        assert_eq!(state.step_wind(&tick_input(), &wind), Ok(plain));
+    }
+
+    #[test]
+    fn given_wind_when_ticking_then_the_circle_is_the_same_and_the_phase_is_the_time_share() {
+        let mut state = flying_state();
+        state.set_wind_bound(0.5).expect("in range");
+        let wind = Wind {
+            east_mps: 5.0,
+            north_mps: -1.0,
+            airspeed_mps: 13.0,
+            ..Wind::default()
+        };
+        let plain = state.step(&tick_input()).expect("flies").output;
+        let windy = state.step_wind(&tick_input(), &wind).expect("flies").output;
+        let family = WindCircleFamily::new(Vector2::new(5.0, -1.0), 13.0, 1.0).expect("valid");
+        assert_eq!(windy.theta_rad, family.phase_rad(Vector2::new(70.0, 30.0)));
+        assert!(
+            (windy.theta_rad - plain.theta_rad).abs() > 0.01,
+            "the phase moved"
+        );
+        // The tracker flies the circle of the commanded radius (the radius moved with the phase).
+        let r = windy.radius_command_m;
+        let circle_error = (70.0f32 * 70.0 + 30.0 * 30.0) / (r * r) - 1.0;
+        assert!((windy.gvf.error - circle_error).abs() < 1e-6, "{windy:?}");
+        // A gale is scaled down to the bound: 0.5 x 13 m/s from the same direction.
+        let gale = Wind {
+            east_mps: 50.0,
+            north_mps: -10.0,
+            ..wind
+        };
+        let bounded =
+            WindCircleFamily::new(Vector2::new(5.0, -1.0) * (6.5 / 26.0f32.sqrt()), 13.0, 1.0)
+                .expect("valid");
+        let out = state.step_wind(&tick_input(), &gale).expect("flies").output;
+        assert!((out.theta_rad - bounded.phase_rad(Vector2::new(70.0, 30.0))).abs() < 1e-5);
+        // The airspeed unknown: |ground velocity - wind| = |(-9, 13)|.
+        let unknown = Wind {
+            airspeed_mps: 0.0,
+            ..wind
+        };
+        let derived =
+            WindCircleFamily::new(Vector2::new(5.0, -1.0), 250.0f32.sqrt(), 1.0).expect("valid");
+        let out = state
+            .step_wind(&tick_input(), &unknown)
+            .expect("flies")
+            .output;
+        assert!((out.theta_rad - derived.phase_rad(Vector2::new(70.0, 30.0))).abs() < 1e-6);
+    }
+
+    #[test]
+    fn wind_tick_refusals_write_nothing() {
+        let mut state = flying_state();
+        state.set_wind_bound(0.5).expect("in range");
+        let wind = Wind {
+            east_mps: 5.0,
+            airspeed_mps: 13.0,
+            ..Wind::default()
+        };
+        for (bad, expected) in [
+            (
+                Wind {
+                    struct_size: 3,
+                    ..wind
+                },
+                Error::StructSize,
+            ),
+            (
+                Wind {
+                    east_mps: f32::NAN,
+                    ..wind
+                },
+                Error::NotFinite,
+            ),
+            (
+                Wind {
+                    airspeed_mps: f32::INFINITY,
+                    ..wind
+                },
+                Error::NotFinite,
+            ),
+            (
+                Wind {
+                    north_mps: 1001.0,
+                    ..wind
+                },
+                Error::OutOfRange,
+            ),
+            (
+                Wind {
+                    airspeed_mps: -1.0,
+                    ..wind
+                },
+                Error::OutOfRange,
+            ),
+        ] {
+            let mut output = TickOutput {
+                theta_rad: 42.0,
+                ..TickOutput::default()
+            };
+            assert_eq!(
+                state.step_wind_into(&tick_input(), &bad, &mut output),
+                Err(expected)
+            );
+            assert_eq!(output.theta_rad, 42.0, "{bad:?}");
+        }
+        let mut input = tick_input();
+        input.vehicle.velocity_east_mps = f32::NAN;
+        assert_eq!(state.step_wind(&input, &wind), Err(Error::NotFinite));
+        state.set_ellipse(160.0, 80.0, 0.5).expect("fits");
+        assert_eq!(
+            state.step_wind(&tick_input(), &wind),
+            Err(Error::ShapeMismatch)
+        );
+        assert_eq!(
+            State::new(1, &Config::default()).map(|mut s| {
+                s.magic = 0;
+                s.step_wind(&tick_input(), &wind)
+            }),
+            Ok(Err(Error::NotInitialized))
+        );
+        assert_eq!(state.set_wind_bound(0.81), Err(Error::InvalidConfig));
+        assert_eq!(state.set_wind_bound(-0.1), Err(Error::InvalidConfig));
+        assert_eq!(state.set_wind_bound(f32::NAN), Err(Error::NotFinite));
+        assert_eq!(state.wind_ratio_max(), 0.5);
+    }
+
+    #[test]
+    fn given_a_latency_when_receiving_then_the_phase_is_aged_by_it() {
+        let mut state = State::new(1, &Config::default()).expect("valid");
+        state.register_neighbor(2, 0.0).expect("room");
+        state.set_link(200, 0.0).expect("valid");
+        state.receive_phase(2, 0.3, 1000).expect("known");
+        assert_eq!(state.neighbor_info(0, 1000).expect("slot").age_ms, 200);
+        // The prediction moves it forward by its true age (clockwise: -v / r per second).
+        let input = tick_input();
+        let out = state.step(&input).expect("flies").output;
+        let speed = (4.0f32 * 4.0 + 12.0 * 12.0).sqrt();
+        let predicted = 0.3 - speed / 80.0 * 0.4;
+        let expected = crate::math::wrap_pi(out.theta_rad - predicted);
+        assert!(
+            (out.neighbor_error_rad[0] - expected).abs() < 1e-5,
+            "{out:?}"
+        );
+        assert_eq!(
+            state.set_link(1501, 0.0),
+            Err(Error::InvalidConfig),
+            "above the timeout"
+        );
+        assert_eq!(state.set_link(100, 3.2), Err(Error::InvalidConfig));
+        assert_eq!(state.set_link(100, f32::NAN), Err(Error::NotFinite));
+        let short = Config {
+            timeout_ms: 150,
+            ..Config::default()
+        };
+        assert_eq!(
+            state.set_config(&short),
+            Err(Error::InvalidConfig),
+            "timeout below the latency"
+        );
+    }
+
+    #[test]
+    fn given_a_gate_when_a_late_phase_arrives_then_it_is_kept_out_until_it_persists() {
+        let mut state = State::new(1, &Config::default()).expect("valid");
+        state.register_neighbor(2, 0.0).expect("room");
+        state.set_link(0, 0.1).expect("valid");
+        // 13 m/s on 80 m, clockwise: -0.1625 rad/s.
+        state.receive_phase_gated(2, 1.0, 0, 13.0).expect("first");
+        state
+            .receive_phase_gated(2, 1.0 - 0.1625 * 0.5, 500, 13.0)
+            .expect("on time");
+        // A message measured 2 s earlier: 0.325 rad behind its prediction.
+        let late = 1.0 + 0.1625 * 1.5;
+        assert_eq!(
+            state.receive_phase_gated(2, late, 1000, 13.0),
+            Err(Error::PhaseGated)
+        );
+        let kept = state.neighbor_info(0, 1000).expect("slot");
+        assert_eq!((kept.theta_rad, kept.age_ms), (1.0 - 0.1625 * 0.5, 500));
+        assert_eq!(
+            state.receive_phase_gated(2, late, 1000, 13.0),
+            Err(Error::PhaseGated)
+        );
+        // The third in a row is taken: the prediction is what is wrong.
+        state
+            .receive_phase_gated(2, late, 1000, 13.0)
+            .expect("persists");
+        assert_eq!(state.neighbor_info(0, 1000).expect("slot").theta_rad, late);
+        // No speed, or no gate: nothing is gated.
+        state
+            .receive_phase_gated(2, -2.0, 1100, 0.0)
+            .expect("no speed");
+        state.set_link(0, 0.0).expect("valid");
+        state
+            .receive_phase_gated(2, 2.0, 1200, 13.0)
+            .expect("no gate");
+        // A stale record is no prediction.
+        state.set_link(0, 0.1).expect("valid");
+        state
+            .receive_phase_gated(2, -1.0, 5000, 13.0)
+            .expect("stale record");
     }
 }

@@ -24,7 +24,7 @@ use core::ffi::{CStr, c_char};
 
 use crate::controller::{
     Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Vehicle, Versioned,
-    check_size, gvf_circle_into, gvf_ellipse_into,
+    Wind, check_size, gvf_circle_into, gvf_ellipse_into,
 };
 use crate::curve::{CircleFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape, confinement_radius_m};
 use crate::error::Error;
@@ -553,6 +553,32 @@ pub unsafe extern "C" fn gvf_dcf_receive_phase(
     })
 }
 
+/// `gvf_dcf_receive_phase` through the phase gate of `gvf_dcf_set_link`: the neighbour's fresh
+/// record is predicted forward at the rate of an aircraft at `speed_mps` on the nominal circle
+/// (pass what the tick predicts with: the ground speed, or with `gvf_dcf_step_wind` the airspeed),
+/// and a phase further from the prediction than the gate, such as a late or reordered message, is
+/// kept out: `GVF_DCF_STATUS_PHASE_GATED`, the previous record stays (count these for telemetry).
+/// After `GVF_DCF_GATE_MAX_REJECTS` in a row the next phase is taken. With the gate off, or
+/// `speed_mps` 0, it is `gvf_dcf_receive_phase`.
+///
+/// # Safety
+/// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_receive_phase_gated(
+    state: *mut State,
+    sender_id: u8,
+    theta_rad: f32,
+    now_ms: u32,
+    speed_mps: f32,
+) -> gvf_dcf_status {
+    run(|| {
+        // SAFETY: per the contract.
+        unsafe { borrow_mut(state) }?
+            .receive_phase_gated(sender_id, theta_rad, now_ms, speed_mps)?;
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
 /// Writes the number of registered neighbours to `count_out`.
 ///
 /// # Safety
@@ -684,6 +710,142 @@ unsafe fn step_with<const SHAPE: u32>(
             state.step_circle_checked(input, out)
         }?;
         Ok(status_of_tracked(degenerate))
+    })
+}
+
+/// The wind-aware tick of a state flying circles: as `gvf_dcf_step` (the same circle of radius
+/// `r + u` is tracked), but the phase (the formation's, and the one to send in `DCF_THETA`) is the
+/// share of the lap's time in `wind`, which advances at the same rate at every point of the circle
+/// whatever the wind, and neighbours are predicted at that rate. The wind is taken as at most
+/// the bound of `gvf_dcf_set_wind_bound` times the airspeed (a stronger one is scaled down to it).
+/// No wind, a bound of 0 (the default) or an airspeed below 1 m/s give `gvf_dcf_step` exactly.
+/// Every aircraft of a formation must fly this tick, with (nearly) the same wind. Refusals as
+/// `gvf_dcf_step`, and `GVF_DCF_STATUS_STRUCT_SIZE`, `GVF_DCF_STATUS_NOT_FINITE`,
+/// `GVF_DCF_STATUS_OUT_OF_RANGE` for the wind; nothing is written then.
+///
+/// # Safety
+/// As `gvf_dcf_step`; `wind` is NULL or points to a readable `gvf_dcf_wind`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_step_wind(
+    state: *const State,
+    input: *const TickInput,
+    wind: *const Wind,
+    output_out: *mut TickOutput,
+) -> gvf_dcf_status {
+    run(|| {
+        check_pointers([
+            Pointer::of(state),
+            Pointer::of(input),
+            Pointer::of(wind),
+            Pointer::of(output_out.cast_const()),
+        ])?;
+        // SAFETY: as in `step_with`, with the wind readable per the contract.
+        let (state, input, wind, out) = unsafe { (&*state, &*input, &*wind, &mut *output_out) };
+        let sizes = (input.struct_size ^ TickInput::STRUCT_SIZE)
+            | (out.struct_size ^ TickOutput::STRUCT_SIZE)
+            | (wind.struct_size ^ Wind::STRUCT_SIZE);
+        if sizes | state.flying_bits(SHAPE_CIRCLE) != 0 {
+            return Err(step_refusal(sizes, state).into());
+        }
+        let degenerate = state.step_wind_checked(input, wind, out)?;
+        Ok(status_of_tracked(degenerate))
+    })
+}
+
+/// Initialises `wind_out`: its `struct_size`, no wind, the airspeed unknown (0).
+///
+/// # Safety
+/// `wind_out` is NULL or points to writable memory for a `gvf_dcf_wind`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_wind_init(wind_out: *mut Wind) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { init(wind_out) }
+}
+
+/// Sets the strongest wind `gvf_dcf_step_wind` accounts for, as a share of the airspeed
+/// (`|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`; 0, the default, turns the wind off): a stronger
+/// wind, such as an estimate gone wrong, is scaled down to it. The circles flown, and so the
+/// confinement bound, do not change. Refused, and nothing changed: `GVF_DCF_STATUS_NOT_FINITE`,
+/// `GVF_DCF_STATUS_INVALID_CONFIG`.
+///
+/// # Safety
+/// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_set_wind_bound(
+    state: *mut State,
+    ratio_max: f32,
+) -> gvf_dcf_status {
+    run(|| {
+        // SAFETY: per the contract.
+        unsafe { borrow_mut(state) }?.set_wind_bound(ratio_max)?;
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Writes the wind bound of `gvf_dcf_set_wind_bound` to `ratio_out`.
+///
+/// # Safety
+/// `state` is NULL or points to a readable `gvf_dcf_state`; `ratio_out` is NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_get_wind_bound(
+    state: *const State,
+    ratio_out: *mut f32,
+) -> gvf_dcf_status {
+    run(|| {
+        let out = out_ptr(ratio_out)?;
+        // SAFETY: readable per the contract.
+        let state = unsafe { borrow(state) }?;
+        state.check_initialized()?;
+        // SAFETY: checked by out_ptr; writable per the contract.
+        unsafe { write(out, state.wind_ratio_max()) };
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Sets how received phases are aged and checked: `latency_ms`, how long before its arrival a
+/// phase was measured (at most `GVF_DCF_MAX_LATENCY_MS` and the configuration's timeout: the age,
+/// so the prediction and the freshness, include it), and `phase_gate_rad` in `[0, pi]` (0, the
+/// default, is off): how far a phase passed to `gvf_dcf_receive_phase_gated` may be from the
+/// prediction of the neighbour's fresh record. Refused, and nothing changed:
+/// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG`.
+///
+/// # Safety
+/// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_set_link(
+    state: *mut State,
+    latency_ms: u32,
+    phase_gate_rad: f32,
+) -> gvf_dcf_status {
+    run(|| {
+        // SAFETY: per the contract.
+        unsafe { borrow_mut(state) }?.set_link(latency_ms, phase_gate_rad)?;
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`.
+///
+/// # Safety
+/// `state` is NULL or points to a readable `gvf_dcf_state`; `latency_ms_out` and
+/// `phase_gate_rad_out` are NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_get_link(
+    state: *const State,
+    latency_ms_out: *mut u32,
+    phase_gate_rad_out: *mut f32,
+) -> gvf_dcf_status {
+    run(|| {
+        let (latency_out, gate_out) = (out_ptr(latency_ms_out)?, out_ptr(phase_gate_rad_out)?);
+        // SAFETY: readable per the contract.
+        let state = unsafe { borrow(state) }?;
+        state.check_initialized()?;
+        // SAFETY: checked by out_ptr; writable per the contract.
+        unsafe {
+            write(latency_out, state.link_latency_ms());
+            write(gate_out, state.phase_gate_rad());
+        }
+        Ok(GVF_DCF_STATUS_OK)
     })
 }
 

@@ -21,6 +21,26 @@ use crate::versioned::{Versioned, versioned};
 /// Capacity of the neighbour table (the header's `GVF_DCF_MAX_NEIGHBORS`).
 pub const MAX_NEIGHBORS: usize = 8;
 
+/// Phases in a row the phase gate keeps out of one neighbour's record before it takes the next one
+/// whatever it says: a late or reordered message is a single event, while a neighbour that keeps
+/// contradicting its prediction (it changed its radius, or the prediction rate is wrong) is right.
+pub const GATE_MAX_REJECTS: u8 = 2;
+
+/// How a received phase is aged and checked ([`NeighborTable::receive_phase_with`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ReceiveParams {
+    /// The configured link latency: the phase was measured this long before it arrived `[ms]`.
+    pub latency_ms: u32,
+    /// The phase gate: a phase further than this from the prediction of the neighbour's fresh
+    /// record is kept out (0: no gate) `[rad]`.
+    pub gate_rad: f32,
+    /// The rate at which the record is predicted forward to the new phase's time (as in the
+    /// formation step) `[rad/ms]`.
+    pub phase_rate_rad_per_ms: f32,
+    /// A record older than this is not a prediction to gate against `[ms]`.
+    pub timeout_ms: u32,
+}
+
 /// One slot of the neighbour table. Plain data so that C can hold it; use the functions, not the fields.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -29,8 +49,10 @@ pub struct Neighbor {
     id: u8,
     /// Non-zero once a phase has been received.
     has_phase: u8,
+    /// Phases in a row kept out by the phase gate (at most `GVF_DCF_GATE_MAX_REJECTS`).
+    gated_in_row: u8,
     /// Padding, always zero.
-    reserved: [u8; 2],
+    reserved: u8,
     /// Desired angle to this neighbour, wrapped into `(-pi, pi]` `[rad]`.
     sigma_rad: f32,
     /// The neighbour's last received phase, wrapped into `(-pi, pi]` `[rad]`.
@@ -170,8 +192,24 @@ impl NeighborTable {
         Ok(())
     }
 
-    /// Stores the phase `theta_rad` that neighbour `id` sent, received at `now_ms`.
+    /// Stores the phase `theta_rad` that neighbour `id` sent, received at `now_ms` (no latency, no
+    /// gate: [`NeighborTable::receive_phase_with`] with the default parameters).
     pub fn receive_phase(&mut self, id: u8, theta_rad: f32, now_ms: u32) -> Result<(), Error> {
+        self.receive_phase_with(id, theta_rad, now_ms, &ReceiveParams::default())
+    }
+
+    /// Stores the phase `theta_rad` that neighbour `id` sent, received at `now_ms`, as measured
+    /// `params.latency_ms` earlier (its age, and so its prediction and freshness, include the
+    /// latency). With a gate, a phase that contradicts the prediction of the neighbour's fresh
+    /// record, `|wrap(theta - (theta_j + rate age))| > gate`, is kept out ([`Error::PhaseGated`]; the
+    /// record stays) unless [`GATE_MAX_REJECTS`] in a row were kept out already.
+    pub fn receive_phase_with(
+        &mut self,
+        id: u8,
+        theta_rad: f32,
+        now_ms: u32,
+        params: &ReceiveParams,
+    ) -> Result<(), Error> {
         if !theta_rad.is_finite() {
             return Err(Error::NotFinite);
         }
@@ -180,9 +218,25 @@ impl NeighborTable {
             .iter_mut()
             .find(|slot| id != 0 && slot.id == id)
             .ok_or(Error::UnknownNeighbor)?;
-        slot.theta_rad = wrap_pi(theta_rad);
-        slot.received_ms = now_ms;
+        let theta_rad = wrap_pi(theta_rad);
+        let measured_ms = now_ms.wrapping_sub(params.latency_ms);
+        let gated = params.gate_rad > 0.0
+            && slot.has_phase != 0
+            && slot.gated_in_row < GATE_MAX_REJECTS
+            && is_fresh(slot.received_ms, now_ms, params.timeout_ms);
+        if gated {
+            // Signed: a latency raised since the record was stored can put it after this phase.
+            let age_ms = measured_ms.wrapping_sub(slot.received_ms) as i32;
+            let predicted = slot.theta_rad + params.phase_rate_rad_per_ms * age_ms as f32;
+            if wrap_pi(theta_rad - predicted).abs() > params.gate_rad {
+                slot.gated_in_row += 1;
+                return Err(Error::PhaseGated);
+            }
+        }
+        slot.theta_rad = theta_rad;
+        slot.received_ms = measured_ms;
         slot.has_phase = 1;
+        slot.gated_in_row = 0;
         Ok(())
     }
 

@@ -31,9 +31,11 @@ use crate::math::PI;
 
 mod circle;
 mod ellipse;
+mod wind;
 
 pub use circle::CircleFamily;
 pub use ellipse::{ELLIPSE_TABLE_LEN, ELLIPSE_TABLE_NODES, EllipseFamily, MAX_ASPECT, MIN_ASPECT};
+pub use wind::{MAX_WIND_RATIO, WindCircleFamily};
 
 /// The shape value of a state flying circles (`gvf_dcf_init`, `gvf_dcf_set_circle`).
 pub const SHAPE_CIRCLE: u32 = 0;
@@ -126,6 +128,15 @@ pub trait ClosedCurve {
 
     /// The length of the member of size `size_m` per radian of phase `[m/rad]` (a circle: its radius).
     fn metres_per_rad(&self, size_m: f32) -> f32;
+
+    /// The speed at which an aircraft advances along a member, for the phase rate
+    /// `speed / metres_per_rad` that predicts neighbours' phases, given the ground speed: the ground
+    /// speed itself, except for a family shaped so that the phase advances at the airspeed's rate
+    /// ([`WindCircleFamily`]) `[m/s]`.
+    #[inline(always)]
+    fn prediction_speed_mps(&self, ground_speed_mps: f32) -> f32 {
+        ground_speed_mps
+    }
 
     /// The tracker's command for the member of size `size_m`, with the aircraft at `offset` from the
     /// centre moving at `speed_mps`: `None` when that member cannot be flown (too small, or not

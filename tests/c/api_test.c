@@ -18,8 +18,9 @@ _Static_assert(sizeof(gvf_dcf_status) == 4, "status is an int32_t");
 _Static_assert(sizeof(gvf_dcf_config) == 40, "config layout");
 _Static_assert(sizeof(gvf_dcf_neighbor) == 16, "neighbour slot layout");
 _Static_assert(sizeof(gvf_dcf_ellipse_family) == 4 * (5 + 2 * GVF_DCF_ELLIPSE_TABLE_NODES), "ellipse family layout");
-_Static_assert(sizeof(gvf_dcf_state) == 56 + 16 * GVF_DCF_MAX_NEIGHBORS + sizeof(gvf_dcf_ellipse_family),
+_Static_assert(sizeof(gvf_dcf_state) == 68 + 16 * GVF_DCF_MAX_NEIGHBORS + sizeof(gvf_dcf_ellipse_family),
                "state layout");
+_Static_assert(sizeof(gvf_dcf_wind) == 16, "wind layout");
 _Static_assert(sizeof(gvf_dcf_vehicle) == 20, "vehicle layout");
 _Static_assert(sizeof(gvf_dcf_tick_input) == 36, "tick input layout");
 _Static_assert(sizeof(gvf_dcf_gvf_output) == 32, "gvf output layout");
@@ -33,7 +34,7 @@ _Static_assert(GVF_DCF_MAX_NEIGHBORS >= 8, "at least 8 neighbours");
 _Static_assert(offsetof(gvf_dcf_config, struct_size) == 0 && offsetof(gvf_dcf_gvf_params, struct_size) == 0 &&
                    offsetof(gvf_dcf_ellipse, struct_size) == 0 && offsetof(gvf_dcf_gvf_output, struct_size) == 0 &&
                    offsetof(gvf_dcf_tick_input, struct_size) == 0 && offsetof(gvf_dcf_tick_output, struct_size) == 0 &&
-                   offsetof(gvf_dcf_neighbor_info, struct_size) == 0,
+                   offsetof(gvf_dcf_neighbor_info, struct_size) == 0 && offsetof(gvf_dcf_wind, struct_size) == 0,
                "struct_size first");
 
 /* Status values are fixed forever. */
@@ -43,7 +44,8 @@ _Static_assert(GVF_DCF_STATUS_OK == 0 && GVF_DCF_STATUS_NULL_POINTER == 1 && GVF
                    GVF_DCF_STATUS_TABLE_FULL == 7 && GVF_DCF_STATUS_CONFINEMENT == 8 &&
                    GVF_DCF_STATUS_UNKNOWN_NEIGHBOR == 9 && GVF_DCF_STATUS_NOT_ADDRESSED == 10 &&
                    GVF_DCF_STATUS_DEGENERATE == 11 && GVF_DCF_STATUS_EMPTY_SLOT == 12 &&
-                   GVF_DCF_STATUS_STRUCT_SIZE == 13 && GVF_DCF_STATUS_SHAPE_MISMATCH == 14,
+                   GVF_DCF_STATUS_STRUCT_SIZE == 13 && GVF_DCF_STATUS_SHAPE_MISMATCH == 14 &&
+                   GVF_DCF_STATUS_NOT_READY == 15 && GVF_DCF_STATUS_PHASE_GATED == 16,
                "status values");
 _Static_assert(GVF_DCF_SHAPE_CIRCLE == 0 && GVF_DCF_SHAPE_ELLIPSE == 1, "shape values");
 
@@ -758,12 +760,132 @@ static void test_ellipse_formation(void) {
   CHECK_STATUS(gvf_dcf_get_confinement_radius(&blank, 1, &radius), GVF_DCF_STATUS_NOT_INITIALIZED);
 }
 
+/* The wind tick: no wind is the plain tick bit for bit; a wind keeps the circle and moves the phase
+ * to the lap's time share; a gale is scaled down to the bound; refusals write nothing. */
+static void test_wind(void) {
+  gvf_dcf_config config = default_config();
+  gvf_dcf_state state;
+  gvf_dcf_tick_output plain, windy, untouched;
+  gvf_dcf_wind wind;
+  float ratio = -1.0f;
+  CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_register_neighbor(&state, 2, 2.0f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, 0.3f, 1000), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_tick_output_init(&plain), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_tick_output_init(&windy), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_wind_init(&wind), GVF_DCF_STATUS_OK);
+  CHECK(wind.struct_size == sizeof(gvf_dcf_wind) && wind.east_mps == 0.0f && wind.airspeed_mps == 0.0f, "wind init");
+  gvf_dcf_tick_input input = input_at(70.0f, 30.0f, -4.0f, 12.0f);
+  input.now_ms = 1200;
+  CHECK_STATUS(gvf_dcf_step(&state, &input, &plain), GVF_DCF_STATUS_OK);
+
+  /* The bound defaults to 0: any wind is then no wind. */
+  CHECK_STATUS(gvf_dcf_get_wind_bound(&state, &ratio), GVF_DCF_STATUS_OK);
+  CHECK(ratio == 0.0f, "default bound %g", ratio);
+  wind.east_mps = 5.0f;
+  wind.airspeed_mps = 13.0f;
+  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &windy), GVF_DCF_STATUS_OK);
+  CHECK(memcmp(&plain, &windy, sizeof(plain)) == 0, "bound 0: the plain tick");
+  CHECK_STATUS(gvf_dcf_set_wind_bound(&state, 0.5f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_wind_bound(&state, &ratio), GVF_DCF_STATUS_OK);
+  CHECK(ratio == 0.5f, "bound %g", ratio);
+  wind.east_mps = 0.0f;
+  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &windy), GVF_DCF_STATUS_OK);
+  CHECK(memcmp(&plain, &windy, sizeof(plain)) == 0, "no wind: the plain tick");
+
+  /* 5 m/s east at 13 m/s: the same circle (the radius command moved with the phase), another phase. */
+  wind.east_mps = 5.0f;
+  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &windy), GVF_DCF_STATUS_OK);
+  CHECK(fabs(windy.theta_rad - plain.theta_rad) > 0.01, "phase %g vs %g", windy.theta_rad, plain.theta_rad);
+  {
+    double r = windy.radius_command_m;
+    CHECK_CLOSE(windy.gvf.error, (70.0 * 70.0 + 30.0 * 30.0) / (r * r) - 1.0, 1e-6, 1e-5);
+  }
+  /* A gale from the same direction is scaled down to 0.5 x 13 m/s: 6.5 m/s east. */
+  {
+    gvf_dcf_tick_output gale, bounded;
+    CHECK_STATUS(gvf_dcf_tick_output_init(&gale), GVF_DCF_STATUS_OK);
+    CHECK_STATUS(gvf_dcf_tick_output_init(&bounded), GVF_DCF_STATUS_OK);
+    wind.east_mps = 50.0f;
+    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &gale), GVF_DCF_STATUS_OK);
+    wind.east_mps = 6.5f;
+    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &bounded), GVF_DCF_STATUS_OK);
+    CHECK_CLOSE(gale.theta_rad, bounded.theta_rad, 1e-6, 0.0);
+    wind.east_mps = 5.0f;
+  }
+
+  /* Refusals: nothing written. */
+  poison_sized(&untouched, sizeof(untouched), sizeof(untouched));
+  {
+    gvf_dcf_wind bad = wind;
+    bad.north_mps = NAN;
+    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &bad, &untouched), GVF_DCF_STATUS_NOT_FINITE);
+    bad = wind;
+    bad.airspeed_mps = -1.0f;
+    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &bad, &untouched), GVF_DCF_STATUS_OUT_OF_RANGE);
+    bad = wind;
+    bad.struct_size = 4;
+    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &bad, &untouched), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, NULL, &untouched), GVF_DCF_STATUS_NULL_POINTER);
+    CHECK_STATUS(gvf_dcf_step_wind(NULL, &input, &wind, &untouched), GVF_DCF_STATUS_NULL_POINTER);
+  }
+  CHECK(is_poisoned_sized(&untouched, sizeof(untouched)), "refused wind ticks wrote nothing");
+  CHECK_STATUS(gvf_dcf_set_wind_bound(&state, 0.81f), GVF_DCF_STATUS_INVALID_CONFIG);
+  CHECK_STATUS(gvf_dcf_set_wind_bound(&state, NAN), GVF_DCF_STATUS_NOT_FINITE);
+  CHECK_STATUS(gvf_dcf_get_wind_bound(&state, NULL), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_set_ellipse(&state, 160.0f, 80.0f, 0.5f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &untouched), GVF_DCF_STATUS_SHAPE_MISMATCH);
+  CHECK(is_poisoned_sized(&untouched, sizeof(untouched)), "mismatch wrote nothing");
+}
+
+/* The link: a configured latency ages phases; the gate keeps out a late phase, twice, then takes it. */
+static void test_link(void) {
+  gvf_dcf_config config = default_config();
+  gvf_dcf_state state;
+  gvf_dcf_neighbor_info info;
+  uint32_t latency = 1;
+  float gate = -1.0f;
+  CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_neighbor_info_init(&info), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_register_neighbor(&state, 2, 0.0f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_link(&state, &latency, &gate), GVF_DCF_STATUS_OK);
+  CHECK(latency == 0 && gate == 0.0f, "link defaults %u %g", (unsigned)latency, gate);
+  CHECK_STATUS(gvf_dcf_set_link(&state, 200, 0.1f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_link(&state, &latency, &gate), GVF_DCF_STATUS_OK);
+  CHECK(latency == 200 && gate == 0.1f, "link %u %g", (unsigned)latency, gate);
+  CHECK_STATUS(gvf_dcf_receive_phase_gated(&state, 2, 1.0f, 1000, 13.0f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_neighbor(&state, 0, 1000, &info), GVF_DCF_STATUS_OK);
+  CHECK(info.age_ms == 200, "aged by the latency: %u", (unsigned)info.age_ms);
+  /* 0.5 s later on time (clockwise at 13 m/s on 80 m: -0.1625 rad/s), then one 2 s late. */
+  CHECK_STATUS(gvf_dcf_receive_phase_gated(&state, 2, 1.0f - 0.1625f * 0.5f, 1500, 13.0f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_receive_phase_gated(&state, 2, 1.0f + 0.1625f * 1.5f, 2000, 13.0f), GVF_DCF_STATUS_PHASE_GATED);
+  CHECK_STATUS(gvf_dcf_get_neighbor(&state, 0, 2000, &info), GVF_DCF_STATUS_OK);
+  CHECK(info.age_ms == 700, "the record stays: age %u", (unsigned)info.age_ms);
+  CHECK_CLOSE(info.theta_rad, 1.0 - 0.1625 * 0.5, 1e-6, 0.0);
+  CHECK_STATUS(gvf_dcf_receive_phase_gated(&state, 2, 1.0f + 0.1625f * 1.5f, 2000, 13.0f), GVF_DCF_STATUS_PHASE_GATED);
+  CHECK_STATUS(gvf_dcf_receive_phase_gated(&state, 2, 1.0f + 0.1625f * 1.5f, 2000, 13.0f), GVF_DCF_STATUS_OK);
+  /* The plain receive never gates. */
+  CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, -2.0f, 2100), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_receive_phase_gated(&state, 9, 0.0f, 2100, 13.0f), GVF_DCF_STATUS_UNKNOWN_NEIGHBOR);
+  /* Refusals: above the timeout or GVF_DCF_MAX_LATENCY_MS, a gate outside [0, pi], NaN. */
+  CHECK_STATUS(gvf_dcf_set_link(&state, 1501, 0.1f), GVF_DCF_STATUS_INVALID_CONFIG);
+  CHECK_STATUS(gvf_dcf_set_link(&state, 100, 3.2f), GVF_DCF_STATUS_INVALID_CONFIG);
+  CHECK_STATUS(gvf_dcf_set_link(&state, 100, NAN), GVF_DCF_STATUS_NOT_FINITE);
+  CHECK_STATUS(gvf_dcf_get_link(&state, &latency, NULL), GVF_DCF_STATUS_NULL_POINTER);
+  config.timeout_ms = 150;
+  CHECK_STATUS(gvf_dcf_set_config(&state, &config), GVF_DCF_STATUS_INVALID_CONFIG);
+  CHECK_STATUS(gvf_dcf_get_link(&state, &latency, &gate), GVF_DCF_STATUS_OK);
+  CHECK(latency == 200 && gate == 0.1f, "kept: %u %g", (unsigned)latency, gate);
+}
+
 static void test_status_names(void) {
   CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_OK), "GVF_DCF_STATUS_OK") == 0, "OK name");
   CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_EMPTY_SLOT), "GVF_DCF_STATUS_EMPTY_SLOT") == 0, "empty slot name");
   CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_STRUCT_SIZE), "GVF_DCF_STATUS_STRUCT_SIZE") == 0, "struct size name");
-  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_SHAPE_MISMATCH), "GVF_DCF_STATUS_SHAPE_MISMATCH") == 0, "last name");
-  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_SHAPE_MISMATCH + 1), "GVF_DCF_STATUS_UNKNOWN") == 0, "past the last");
+  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_SHAPE_MISMATCH), "GVF_DCF_STATUS_SHAPE_MISMATCH") == 0, "shape name");
+  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_NOT_READY), "GVF_DCF_STATUS_NOT_READY") == 0, "not ready name");
+  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_PHASE_GATED), "GVF_DCF_STATUS_PHASE_GATED") == 0, "last name");
+  CHECK(strcmp(gvf_dcf_status_name(GVF_DCF_STATUS_PHASE_GATED + 1), "GVF_DCF_STATUS_UNKNOWN") == 0, "past the last");
   CHECK(strcmp(gvf_dcf_status_name(-1), "GVF_DCF_STATUS_UNKNOWN") == 0, "unknown name");
   CHECK(strcmp(gvf_dcf_status_name(1000), "GVF_DCF_STATUS_UNKNOWN") == 0, "unknown name");
 }
@@ -779,6 +901,8 @@ int main(void) {
   test_struct_size_accepted();
   test_struct_size_refused();
   test_init_functions_refuse_null();
+  test_wind();
+  test_link();
   test_status_names();
   printf("api_test: %d failed checks\n", check_failures);
   return check_failures == 0 ? 0 : 1;
