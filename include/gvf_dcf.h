@@ -282,6 +282,42 @@ typedef struct gvf_dcf_ellipse_family {
   float slope[GVF_DCF_ELLIPSE_TABLE_NODES];
 } gvf_dcf_ellipse_family;
 
+// What the aircraft knows of the wind, for the wind-aware tick (`gvf_dcf_set_wind`, then
+// `gvf_dcf_step_wind`).
+typedef struct gvf_dcf_wind {
+  // `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Wind towards the east (where the air goes, as Paparazzi's
+  // `stateGetHorizontalWindspeed_f()->x`), at most 1000 in magnitude `[m/s]`.
+  float east_mps;
+  // Wind towards the north (`stateGetHorizontalWindspeed_f()->y`) `[m/s]`.
+  float north_mps;
+  // True airspeed (`stateGetAirspeed_f()`, or `|ground velocity - wind|` without an airspeed
+  // sensor), in `[0, 1000]`; below 1 m/s the wind is not used `[m/s]`.
+  float airspeed_mps;
+} gvf_dcf_wind;
+
+// The circles about a centre in the wind `w` at airspeed `v`, with the time-share phase: its
+// coefficients, computed once when the wind is set (`gvf_dcf_set_wind`) and kept in the state, so
+// that the tick pays for the phase only. Plain data; every field 0 when no wind is set.
+typedef struct gvf_dcf_wind_phase {
+  // The wind's direction, a unit vector (ENU: east, north).
+  float wind_unit[2];
+  // `k = |w| / v`, in `(0, MAX_WIND_RATIO]`.
+  float ratio;
+  // The sense of travel `sigma`: `+1` counter-clockwise, `-1` clockwise (`-s`).
+  float sigma;
+  // `1 / c0`.
+  float inv_c0;
+  // `A2 / (2 c0)`, `A4 / (4 c0)`, `A6 / (6 c0)`: the lead's sine terms.
+  float harmonics[3];
+  // `-sigma k / c0`: the lead's cosine term.
+  float cos_coefficient;
+  // The speed at which the phase advances, `v_e = v (1 - k^2) / c0` `[m/s]`.
+  float phase_speed_mps;
+} gvf_dcf_wind_phase;
+
 // The formation controller's state, owned by the caller (one per aircraft).
 typedef struct gvf_dcf_state {
   // Set by `gvf_dcf_init`; anything else means uninitialised.
@@ -307,27 +343,19 @@ typedef struct gvf_dcf_state {
   // The strongest wind the wind tick accounts for, `|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`
   // (0: off; `gvf_dcf_set_wind_bound`).
   float wind_ratio_max;
+  // The wind last set (`gvf_dcf_set_wind`), as given.
+  struct gvf_dcf_wind wind;
+  // Non-zero when `wind_phase` holds the phase of that wind (bounded, for the configured
+  // direction); 0: the wind tick is the plain one.
+  uint32_t wind_on;
+  // The wind tick's phase, from `wind`, the bound and the direction (every field 0 when off).
+  struct gvf_dcf_wind_phase wind_phase;
   // The configured link latency: a received phase was measured this long before it arrived
   // (`gvf_dcf_set_link`) `[ms]`.
   uint32_t link_latency_ms;
   // The phase gate (0: off; `gvf_dcf_set_link`) `[rad]`.
   float phase_gate_rad;
 } gvf_dcf_state;
-
-// What the aircraft knows of the wind, for the wind-aware tick (`gvf_dcf_step_wind`).
-typedef struct gvf_dcf_wind {
-  // `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Wind towards the east (where the air goes, as Paparazzi's
-  // `stateGetHorizontalWindspeed_f()->x`), at most 1000 in magnitude `[m/s]`.
-  float east_mps;
-  // Wind towards the north (`stateGetHorizontalWindspeed_f()->y`) `[m/s]`.
-  float north_mps;
-  // True airspeed (`stateGetAirspeed_f()`), in `[0, 1000]`; 0 when unknown: the tick then takes
-  // `|ground velocity - wind|` `[m/s]`.
-  float airspeed_mps;
-} gvf_dcf_wind;
 
 // Success; outputs were written.
 #define GVF_DCF_STATUS_OK 0
@@ -617,20 +645,41 @@ gvf_dcf_status gvf_dcf_step_ellipse(const struct gvf_dcf_state *state,
 
 // The wind-aware tick of a state flying circles: as `gvf_dcf_step` (the same circle of radius
 // `r + u` is tracked), but the phase (the formation's, and the one to send in `DCF_THETA`) is the
-// share of the lap's time in `wind`, which advances at the same rate at every point of the circle
-// whatever the wind, and neighbours are predicted at that rate. The wind is taken as at most
-// the bound of `gvf_dcf_set_wind_bound` times the airspeed (a stronger one is scaled down to it).
-// No wind, a bound of 0 (the default) or an airspeed below 1 m/s give `gvf_dcf_step` exactly.
-// Every aircraft of a formation must fly this tick, with (nearly) the same wind. Refusals as
-// `gvf_dcf_step`, and `GVF_DCF_STATUS_STRUCT_SIZE`, `GVF_DCF_STATUS_NOT_FINITE`,
-// `GVF_DCF_STATUS_OUT_OF_RANGE` for the wind; nothing is written then.
+// share of the lap's time in the wind of `gvf_dcf_set_wind`, which advances at the same rate at
+// every point of the circle, and neighbours are predicted at that rate. Without a wind (none
+// set, a bound of 0, an airspeed below 1 m/s) it is `gvf_dcf_step` exactly. Every aircraft of a
+// formation must fly this tick, with (nearly) the same wind. Refusals as `gvf_dcf_step`.
 //
 // # Safety
-// As `gvf_dcf_step`; `wind` is NULL or points to a readable `gvf_dcf_wind`.
+// As `gvf_dcf_step`.
 gvf_dcf_status gvf_dcf_step_wind(const struct gvf_dcf_state *state,
                                  const struct gvf_dcf_tick_input *input,
-                                 const struct gvf_dcf_wind *wind,
                                  struct gvf_dcf_tick_output *output_out);
+
+// Sets the wind `gvf_dcf_step_wind` accounts for, until the next call: its phase is computed
+// here, once (call it when the wind estimate changes, not every tick). A wind above the bound of
+// `gvf_dcf_set_wind_bound` times the airspeed is scaled down to it; no wind, a bound of 0 or an
+// airspeed below 1 m/s turn the wind off. Refused, and nothing changed:
+// `GVF_DCF_STATUS_STRUCT_SIZE`, `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_OUT_OF_RANGE` (a
+// component above 1000 m/s in magnitude, an airspeed outside `[0, 1000]`).
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call; `wind`
+// is NULL or points to a readable `gvf_dcf_wind`.
+gvf_dcf_status gvf_dcf_set_wind(struct gvf_dcf_state *state,
+                                const struct gvf_dcf_wind *wind);
+
+// Copies the wind last set (`gvf_dcf_set_wind`, as given) to `wind_out`, and writes 1 to
+// `active_out` when the wind tick accounts for it (a bound above 0, an airspeed of at least
+// 1 m/s), else 0.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `wind_out` is NULL or points to a
+// readable and writable `gvf_dcf_wind` whose `struct_size` is set; `active_out` is NULL or
+// writable.
+gvf_dcf_status gvf_dcf_get_wind(const struct gvf_dcf_state *state,
+                                struct gvf_dcf_wind *wind_out,
+                                uint32_t *active_out);
 
 // Initialises `wind_out`: its `struct_size`, no wind, the airspeed unknown (0).
 //

@@ -569,7 +569,8 @@ impl Default for TickInput {
     }
 }
 
-/// What the aircraft knows of the wind, for the wind-aware tick (`gvf_dcf_step_wind`).
+/// What the aircraft knows of the wind, for the wind-aware tick (`gvf_dcf_set_wind`, then
+/// `gvf_dcf_step_wind`).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Wind {
@@ -581,13 +582,13 @@ pub struct Wind {
     pub east_mps: f32,
     /// Wind towards the north (`stateGetHorizontalWindspeed_f()->y`) `[m/s]`.
     pub north_mps: f32,
-    /// True airspeed (`stateGetAirspeed_f()`), in `[0, 1000]`; 0 when unknown: the tick then takes
-    /// `|ground velocity - wind|` `[m/s]`.
+    /// True airspeed (`stateGetAirspeed_f()`, or `|ground velocity - wind|` without an airspeed
+    /// sensor), in `[0, 1000]`; below 1 m/s the wind is not used `[m/s]`.
     pub airspeed_mps: f32,
 }
 
 impl Default for Wind {
-    /// No wind, airspeed unknown: the wind-aware tick is then the plain one exactly.
+    /// No wind, airspeed 0: the wind-aware tick is then the plain one exactly.
     fn default() -> Self {
         Wind {
             struct_size: Self::STRUCT_SIZE,
@@ -599,20 +600,10 @@ impl Default for Wind {
 }
 
 impl Wind {
-    /// The circles in this wind ([`WindCircleFamily`]) for an aircraft with ground velocity
-    /// `ground_mps` travelling in the direction `s`, with the wind taken as at most `ratio_max`
-    /// times the airspeed (a stronger one is scaled down to it): `Ok(None)` when there is no wind
-    /// to account for (no wind, `ratio_max` 0, or an airspeed below 1 m/s), the plain circles'
-    /// phase then applying exactly. Refused: [`Error::StructSize`], [`Error::NotFinite`],
-    /// [`Error::OutOfRange`] (a component above 1000 m/s in magnitude, an airspeed outside
-    /// `[0, 1000]`).
-    #[inline(always)]
-    fn family(
-        &self,
-        ground_mps: Vector2<f32>,
-        ratio_max: f32,
-        s: f32,
-    ) -> Result<Option<WindCircleFamily>, Error> {
+    /// `Ok` when the size is this version's, every value finite ([`Error::NotFinite`]), the
+    /// components at most 1000 m/s in magnitude and the airspeed in `[0, 1000]`
+    /// ([`Error::OutOfRange`]).
+    fn validate(&self) -> Result<(), Error> {
         self.check_struct_size()?;
         if !all_finite(&[self.east_mps, self.north_mps, self.airspeed_mps]) {
             return Err(Error::NotFinite);
@@ -623,28 +614,22 @@ impl Wind {
         {
             return Err(Error::OutOfRange);
         }
+        Ok(())
+    }
+
+    /// The circles in this (validated) wind ([`WindCircleFamily`]) for travel in the direction
+    /// `s`, with the wind taken as at most `ratio_max` times the airspeed (a stronger one is scaled
+    /// down to it): `None` when there is no wind to account for (no wind, `ratio_max` 0, or an
+    /// airspeed below 1 m/s), the plain circles' phase then applying exactly.
+    fn family(&self, ratio_max: f32, s: f32) -> Option<WindCircleFamily> {
         let mut wind = Vector2::new(self.east_mps, self.north_mps);
-        let airspeed_mps = if self.airspeed_mps > 0.0 {
-            self.airspeed_mps
-        } else {
-            crate::math::sqrt((ground_mps - wind).norm_squared())
-        };
-        // A state overwritten by hand may hold any ratio (NaN is not above 0).
-        let ratio = if ratio_max > 0.0 {
-            ratio_max.min(MAX_WIND_RATIO)
-        } else {
-            0.0
-        };
-        let limit_mps = ratio * airspeed_mps;
+        let limit_mps = ratio_max * self.airspeed_mps;
         let speed_sq = wind.norm_squared();
         if speed_sq > limit_mps * limit_mps {
             // |w| > limit >= 0: the division is by more than the limit, itself checked.
             wind *= checked_div(limit_mps, crate::math::sqrt(speed_sq)).unwrap_or(0.0);
         }
-        if wind.x == 0.0 && wind.y == 0.0 {
-            return Ok(None);
-        }
-        Ok(WindCircleFamily::new(wind, airspeed_mps, s))
+        WindCircleFamily::new(wind, self.airspeed_mps, s)
     }
 }
 
@@ -730,6 +715,13 @@ pub struct State {
     /// The strongest wind the wind tick accounts for, `|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`
     /// (0: off; `gvf_dcf_set_wind_bound`).
     wind_ratio_max: f32,
+    /// The wind last set (`gvf_dcf_set_wind`), as given.
+    wind: Wind,
+    /// Non-zero when `wind_phase` holds the phase of that wind (bounded, for the configured
+    /// direction); 0: the wind tick is the plain one.
+    wind_on: u32,
+    /// The wind tick's phase, from `wind`, the bound and the direction (every field 0 when off).
+    wind_phase: WindCircleFamily,
     /// The configured link latency: a received phase was measured this long before it arrived
     /// (`gvf_dcf_set_link`) `[ms]`.
     link_latency_ms: u32,
@@ -808,6 +800,9 @@ impl State {
             shape: SHAPE_CIRCLE,
             ellipse: EllipseFamily::ZERO,
             wind_ratio_max: 0.0,
+            wind: Wind::default(),
+            wind_on: 0,
+            wind_phase: WindCircleFamily::default(),
             link_latency_ms: 0,
             phase_gate_rad: 0.0,
         };
@@ -832,6 +827,9 @@ impl State {
         self.shape = SHAPE_CIRCLE;
         self.ellipse.clear();
         self.wind_ratio_max = 0.0;
+        self.wind = Wind::default();
+        self.wind_on = 0;
+        self.wind_phase = WindCircleFamily::default();
         self.link_latency_ms = 0;
         self.phase_gate_rad = 0.0;
         Ok(())
@@ -991,6 +989,7 @@ impl State {
         check_shape(&shape, config.radius_m, config.gain_k, count)?;
         self.phase_rate_per_mps = config.phase_rate_per_mps(&shape);
         self.config = *config;
+        self.refresh_wind();
         Ok(())
     }
 
@@ -1026,7 +1025,53 @@ impl State {
             return Err(Error::InvalidConfig);
         }
         self.wind_ratio_max = ratio_max;
+        self.refresh_wind();
         Ok(())
+    }
+
+    /// Sets the wind the wind tick ([`State::step_wind`]) accounts for, until the next call: its
+    /// phase is computed here, once (about 150 instructions on the Cortex-M4F), so that the tick
+    /// only evaluates it. Call it when the wind estimate changes (the glue: once a second). A wind
+    /// above the bound of [`State::set_wind_bound`] times the airspeed is scaled down to it; no
+    /// wind, a bound of 0 or an airspeed below 1 m/s turn the wind off (the tick is then the
+    /// plain one). Refused, and nothing changed: [`Error::StructSize`], [`Error::NotFinite`],
+    /// [`Error::OutOfRange`] (a component above 1000 m/s in magnitude, an airspeed outside `[0,
+    /// 1000]`).
+    pub fn set_wind(&mut self, wind: &Wind) -> Result<(), Error> {
+        self.check_initialized()?;
+        wind.validate()?;
+        self.wind = Wind {
+            struct_size: Wind::STRUCT_SIZE,
+            ..*wind
+        };
+        self.refresh_wind();
+        Ok(())
+    }
+
+    /// The wind last set ([`State::set_wind`]), as given.
+    pub fn wind(&self) -> Wind {
+        self.wind
+    }
+
+    /// `true` when the wind tick accounts for a wind (one is set, with a bound above 0 and an
+    /// airspeed of at least 1 m/s).
+    pub fn wind_active(&self) -> bool {
+        self.wind_on != 0
+    }
+
+    /// The wind tick's phase from the stored wind, the bound and the direction.
+    fn refresh_wind(&mut self) {
+        let s = self.config.direction as f32;
+        match self.wind.family(self.wind_ratio_max, s) {
+            Some(family) => {
+                self.wind_phase = family;
+                self.wind_on = 1;
+            }
+            None => {
+                self.wind_phase = WindCircleFamily::default();
+                self.wind_on = 0;
+            }
+        }
     }
 
     /// The wind bound `|w| / v` the formation is designed for ([`State::set_wind_bound`]).
@@ -1100,7 +1145,9 @@ impl State {
         theta_rad: f32,
         now_ms: u32,
     ) -> Result<(), Error> {
-        self.receive_phase_gated(sender_id, theta_rad, now_ms, 0.0)
+        self.check_initialized()?;
+        let measured_ms = now_ms.wrapping_sub(self.link_latency_ms);
+        self.table.receive_phase(sender_id, theta_rad, measured_ms)
     }
 
     /// [`State::receive_phase`] through the phase gate: the neighbour's fresh record is predicted
@@ -1161,15 +1208,14 @@ impl State {
 
     /// The wind-aware tick on circles: the circle of radius `r + u` is tracked as by
     /// [`State::step`], but the phase (the formation's, and the one to send) is the share of the
-    /// lap's time in `wind` ([`WindCircleFamily`]), which advances at the same rate at every point
-    /// of the circle, and neighbours are predicted at that rate. No wind (or a wind bound of 0, or
-    /// an airspeed below 1 m/s) gives [`State::step`] exactly. Every aircraft of the formation must
-    /// fly it with (nearly) the same wind. Refused as [`State::step`], and:
-    /// [`Error::ShapeMismatch`] on a state flying ellipses, the wind's refusals (size, finiteness,
-    /// range).
-    pub fn step_wind(&self, input: &TickInput, wind: &Wind) -> Result<Tracked<TickOutput>, Error> {
+    /// lap's time in the wind of [`State::set_wind`] ([`WindCircleFamily`]), which advances at the
+    /// same rate at every point of the circle, and neighbours are predicted at that rate. Without
+    /// a wind (none set, a bound of 0, an airspeed below 1 m/s) it is [`State::step`] exactly.
+    /// Every aircraft of the formation must fly it, with (nearly) the same wind. Refused as
+    /// [`State::step`], and [`Error::ShapeMismatch`] on a state flying ellipses.
+    pub fn step_wind(&self, input: &TickInput) -> Result<Tracked<TickOutput>, Error> {
         let mut output = TickOutput::default();
-        let degenerate = self.step_wind_into(input, wind, &mut output)?;
+        let degenerate = self.step_wind_into(input, &mut output)?;
         Ok(Tracked { output, degenerate })
     }
 
@@ -1177,13 +1223,12 @@ impl State {
     pub fn step_wind_into(
         &self,
         input: &TickInput,
-        wind: &Wind,
         output: &mut TickOutput,
     ) -> Result<Option<DegenerateKind>, Error> {
         if self.flying_bits(SHAPE_CIRCLE) != 0 {
             return Err(self.not_flying());
         }
-        self.step_wind_checked(input, wind, output)
+        self.step_wind_checked(input, output)
     }
 
     /// The wind tick (`gvf_dcf_step_wind`) once [`State::flying_bits`] has said 0 for circles.
@@ -1191,15 +1236,12 @@ impl State {
     pub(crate) fn step_wind_checked(
         &self,
         input: &TickInput,
-        wind: &Wind,
         output: &mut TickOutput,
     ) -> Result<Option<DegenerateKind>, Error> {
-        let v = &input.vehicle;
-        let ground = Vector2::new(v.velocity_east_mps, v.velocity_north_mps);
-        let s = self.config.direction as f32;
-        match wind.family(ground, self.wind_ratio_max, s)? {
-            Some(family) => self.step_on(&family, input, output),
-            None => self.step_on(&CircleFamily, input, output),
+        if self.wind_on != 0 {
+            self.step_on(&self.wind_phase, input, output)
+        } else {
+            self.step_on(&CircleFamily, input, output)
         }
     }
 
@@ -1361,43 +1403,44 @@ mod tests {
         }
     }
 
+    fn wind(east_mps: f32, north_mps: f32, airspeed_mps: f32) -> Wind {
+        Wind {
+            east_mps,
+            north_mps,
+            airspeed_mps,
+            ..Wind::default()
+        }
+    }
+
     #[test]
     fn given_no_wind_when_ticking_with_wind_then_the_plain_tick_comes_out_bit_for_bit() {
         let mut state = flying_state();
         let plain = state.step(&tick_input()).expect("flies");
-        for bound in [0.0, 0.5] {
-            state.set_wind_bound(bound).expect("in range");
-            for wind in [
-                Wind::default(),
-                Wind {
-                    airspeed_mps: 13.0,
-                    ..Wind::default()
-                },
-            ] {
-                assert_eq!(state.step_wind(&tick_input(), &wind), Ok(plain));
-            }
+        assert_eq!(state.step_wind(&tick_input()), Ok(plain), "no wind set");
+        // The bound defaults to 0: a wind is then no wind.
+        state.set_wind(&wind(5.0, 0.0, 13.0)).expect("valid");
+        assert!(!state.wind_active());
+        assert_eq!(state.step_wind(&tick_input()), Ok(plain), "bound 0");
+        state.set_wind_bound(0.5).expect("in range");
+        assert!(state.wind_active());
+        for (calm, what) in [
+            (wind(0.0, 0.0, 13.0), "no wind"),
+            (wind(5.0, 0.0, 0.5), "no airspeed"),
+        ] {
+            state.set_wind(&calm).expect("valid");
+            assert!(!state.wind_active(), "{what}");
+            assert_eq!(state.step_wind(&tick_input()), Ok(plain), "{what}");
         }
-        // A wind with the bound at 0 is no wind.
-        state.set_wind_bound(0.0).expect("in range");
-        let wind = Wind {
-            east_mps: 5.0,
-            ..Wind::default()
-        };
-        assert_eq!(state.step_wind(&tick_input(), &wind), Ok(plain));
     }
 
     #[test]
     fn given_wind_when_ticking_then_the_circle_is_the_same_and_the_phase_is_the_time_share() {
         let mut state = flying_state();
         state.set_wind_bound(0.5).expect("in range");
-        let wind = Wind {
-            east_mps: 5.0,
-            north_mps: -1.0,
-            airspeed_mps: 13.0,
-            ..Wind::default()
-        };
+        state.set_wind(&wind(5.0, -1.0, 13.0)).expect("valid");
+        assert_eq!(state.wind(), wind(5.0, -1.0, 13.0));
         let plain = state.step(&tick_input()).expect("flies").output;
-        let windy = state.step_wind(&tick_input(), &wind).expect("flies").output;
+        let windy = state.step_wind(&tick_input()).expect("flies").output;
         let family = WindCircleFamily::new(Vector2::new(5.0, -1.0), 13.0, 1.0).expect("valid");
         assert_eq!(windy.theta_rad, family.phase_rad(Vector2::new(70.0, 30.0)));
         assert!(
@@ -1409,101 +1452,84 @@ mod tests {
         let circle_error = (70.0f32 * 70.0 + 30.0 * 30.0) / (r * r) - 1.0;
         assert!((windy.gvf.error - circle_error).abs() < 1e-6, "{windy:?}");
         // A gale is scaled down to the bound: 0.5 x 13 m/s from the same direction.
-        let gale = Wind {
-            east_mps: 50.0,
-            north_mps: -10.0,
-            ..wind
-        };
+        state.set_wind(&wind(50.0, -10.0, 13.0)).expect("valid");
         let bounded =
             WindCircleFamily::new(Vector2::new(5.0, -1.0) * (6.5 / 26.0f32.sqrt()), 13.0, 1.0)
                 .expect("valid");
-        let out = state.step_wind(&tick_input(), &gale).expect("flies").output;
+        let out = state.step_wind(&tick_input()).expect("flies").output;
         assert!((out.theta_rad - bounded.phase_rad(Vector2::new(70.0, 30.0))).abs() < 1e-5);
-        // The airspeed unknown: |ground velocity - wind| = |(-9, 13)|.
-        let unknown = Wind {
-            airspeed_mps: 0.0,
-            ..wind
+        // The direction comes from the configuration, and follows it.
+        state.set_wind(&wind(5.0, -1.0, 13.0)).expect("valid");
+        let ccw = Config {
+            direction: -1,
+            ..Config::default()
         };
-        let derived =
-            WindCircleFamily::new(Vector2::new(5.0, -1.0), 250.0f32.sqrt(), 1.0).expect("valid");
-        let out = state
-            .step_wind(&tick_input(), &unknown)
-            .expect("flies")
-            .output;
-        assert!((out.theta_rad - derived.phase_rad(Vector2::new(70.0, 30.0))).abs() < 1e-6);
+        state.set_config(&ccw).expect("valid");
+        let family = WindCircleFamily::new(Vector2::new(5.0, -1.0), 13.0, -1.0).expect("valid");
+        let out = state.step_wind(&tick_input()).expect("flies").output;
+        assert_eq!(out.theta_rad, family.phase_rad(Vector2::new(70.0, 30.0)));
     }
 
     #[test]
-    fn wind_tick_refusals_write_nothing() {
+    fn wind_refusals_change_nothing() {
         let mut state = flying_state();
         state.set_wind_bound(0.5).expect("in range");
-        let wind = Wind {
-            east_mps: 5.0,
-            airspeed_mps: 13.0,
-            ..Wind::default()
-        };
+        let good = wind(5.0, 0.0, 13.0);
+        state.set_wind(&good).expect("valid");
+        let before = state;
         for (bad, expected) in [
             (
                 Wind {
                     struct_size: 3,
-                    ..wind
+                    ..good
                 },
                 Error::StructSize,
             ),
             (
                 Wind {
                     east_mps: f32::NAN,
-                    ..wind
+                    ..good
                 },
                 Error::NotFinite,
             ),
             (
                 Wind {
                     airspeed_mps: f32::INFINITY,
-                    ..wind
+                    ..good
                 },
                 Error::NotFinite,
             ),
             (
                 Wind {
                     north_mps: 1001.0,
-                    ..wind
+                    ..good
                 },
                 Error::OutOfRange,
             ),
             (
                 Wind {
                     airspeed_mps: -1.0,
-                    ..wind
+                    ..good
                 },
                 Error::OutOfRange,
             ),
         ] {
-            let mut output = TickOutput {
-                theta_rad: 42.0,
-                ..TickOutput::default()
-            };
-            assert_eq!(
-                state.step_wind_into(&tick_input(), &bad, &mut output),
-                Err(expected)
-            );
-            assert_eq!(output.theta_rad, 42.0, "{bad:?}");
+            assert_eq!(state.set_wind(&bad), Err(expected), "{bad:?}");
+            assert_eq!(state, before, "{bad:?} changed the state");
         }
         let mut input = tick_input();
         input.vehicle.velocity_east_mps = f32::NAN;
-        assert_eq!(state.step_wind(&input, &wind), Err(Error::NotFinite));
+        assert_eq!(state.step_wind(&input), Err(Error::NotFinite));
+        // A phase table overwritten with NaN: refused, not a NaN phase.
+        let mut poisoned = state;
+        poisoned.wind_phase.cos_coefficient = f32::NAN;
+        assert_eq!(poisoned.step_wind(&tick_input()), Err(Error::OutOfRange));
         state.set_ellipse(160.0, 80.0, 0.5).expect("fits");
-        assert_eq!(
-            state.step_wind(&tick_input(), &wind),
-            Err(Error::ShapeMismatch)
-        );
-        assert_eq!(
-            State::new(1, &Config::default()).map(|mut s| {
-                s.magic = 0;
-                s.step_wind(&tick_input(), &wind)
-            }),
-            Ok(Err(Error::NotInitialized))
-        );
+        assert_eq!(state.step_wind(&tick_input()), Err(Error::ShapeMismatch));
+        let mut blank = state;
+        blank.magic = 0;
+        assert_eq!(blank.step_wind(&tick_input()), Err(Error::NotInitialized));
+        assert_eq!(blank.set_wind(&good), Err(Error::NotInitialized));
         assert_eq!(state.set_wind_bound(0.81), Err(Error::InvalidConfig));
         assert_eq!(state.set_wind_bound(-0.1), Err(Error::InvalidConfig));
         assert_eq!(state.set_wind_bound(f32::NAN), Err(Error::NotFinite));

@@ -644,7 +644,7 @@ pub unsafe extern "C" fn gvf_dcf_step(
     output_out: *mut TickOutput,
 ) -> gvf_dcf_status {
     // SAFETY: forwarded.
-    unsafe { step_with::<SHAPE_CIRCLE>(state, input, output_out) }
+    unsafe { step_with::<SHAPE_CIRCLE, false>(state, input, output_out) }
 }
 
 /// One navigation tick of a state flying ellipses (`gvf_dcf_set_ellipse`): `gvf_dcf_step` on the
@@ -661,7 +661,7 @@ pub unsafe extern "C" fn gvf_dcf_step_ellipse(
     output_out: *mut TickOutput,
 ) -> gvf_dcf_status {
     // SAFETY: forwarded.
-    unsafe { step_with::<SHAPE_ELLIPSE>(state, input, output_out) }
+    unsafe { step_with::<SHAPE_ELLIPSE, false>(state, input, output_out) }
 }
 
 /// Why a tick was refused before it ran: a struct size, else the state (uninitialised, or flying
@@ -681,7 +681,7 @@ fn step_refusal(sizes: u32, state: &State) -> Error {
 /// # Safety
 /// As `gvf_dcf_step`.
 #[inline(always)]
-unsafe fn step_with<const SHAPE: u32>(
+unsafe fn step_with<const SHAPE: u32, const WIND: bool>(
     state: *const State,
     input: *const TickInput,
     output_out: *mut TickOutput,
@@ -706,6 +706,8 @@ unsafe fn step_with<const SHAPE: u32>(
         }
         let degenerate = if SHAPE == SHAPE_ELLIPSE {
             state.step_ellipse_checked(input, out)
+        } else if WIND {
+            state.step_wind_checked(input, out)
         } else {
             state.step_circle_checked(input, out)
         }?;
@@ -715,40 +717,74 @@ unsafe fn step_with<const SHAPE: u32>(
 
 /// The wind-aware tick of a state flying circles: as `gvf_dcf_step` (the same circle of radius
 /// `r + u` is tracked), but the phase (the formation's, and the one to send in `DCF_THETA`) is the
-/// share of the lap's time in `wind`, which advances at the same rate at every point of the circle
-/// whatever the wind, and neighbours are predicted at that rate. The wind is taken as at most
-/// the bound of `gvf_dcf_set_wind_bound` times the airspeed (a stronger one is scaled down to it).
-/// No wind, a bound of 0 (the default) or an airspeed below 1 m/s give `gvf_dcf_step` exactly.
-/// Every aircraft of a formation must fly this tick, with (nearly) the same wind. Refusals as
-/// `gvf_dcf_step`, and `GVF_DCF_STATUS_STRUCT_SIZE`, `GVF_DCF_STATUS_NOT_FINITE`,
-/// `GVF_DCF_STATUS_OUT_OF_RANGE` for the wind; nothing is written then.
+/// share of the lap's time in the wind of `gvf_dcf_set_wind`, which advances at the same rate at
+/// every point of the circle, and neighbours are predicted at that rate. Without a wind (none
+/// set, a bound of 0, an airspeed below 1 m/s) it is `gvf_dcf_step` exactly. Every aircraft of a
+/// formation must fly this tick, with (nearly) the same wind. Refusals as `gvf_dcf_step`.
 ///
 /// # Safety
-/// As `gvf_dcf_step`; `wind` is NULL or points to a readable `gvf_dcf_wind`.
+/// As `gvf_dcf_step`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gvf_dcf_step_wind(
     state: *const State,
     input: *const TickInput,
-    wind: *const Wind,
     output_out: *mut TickOutput,
 ) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { step_with::<SHAPE_CIRCLE, true>(state, input, output_out) }
+}
+
+/// Sets the wind `gvf_dcf_step_wind` accounts for, until the next call: its phase is computed
+/// here, once (call it when the wind estimate changes, not every tick). A wind above the bound of
+/// `gvf_dcf_set_wind_bound` times the airspeed is scaled down to it; no wind, a bound of 0 or an
+/// airspeed below 1 m/s turn the wind off. Refused, and nothing changed:
+/// `GVF_DCF_STATUS_STRUCT_SIZE`, `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_OUT_OF_RANGE` (a
+/// component above 1000 m/s in magnitude, an airspeed outside `[0, 1000]`).
+///
+/// # Safety
+/// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call; `wind`
+/// is NULL or points to a readable `gvf_dcf_wind`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_set_wind(state: *mut State, wind: *const Wind) -> gvf_dcf_status {
     run(|| {
-        check_pointers([
-            Pointer::of(state),
-            Pointer::of(input),
-            Pointer::of(wind),
-            Pointer::of(output_out.cast_const()),
-        ])?;
-        // SAFETY: as in `step_with`, with the wind readable per the contract.
-        let (state, input, wind, out) = unsafe { (&*state, &*input, &*wind, &mut *output_out) };
-        let sizes = (input.struct_size ^ TickInput::STRUCT_SIZE)
-            | (out.struct_size ^ TickOutput::STRUCT_SIZE)
-            | (wind.struct_size ^ Wind::STRUCT_SIZE);
-        if sizes | state.flying_bits(SHAPE_CIRCLE) != 0 {
-            return Err(step_refusal(sizes, state).into());
+        // SAFETY: per the contract.
+        let (state, wind) = unsafe { (borrow_mut(state)?, read(wind)?) };
+        state.set_wind(&wind)?;
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Copies the wind last set (`gvf_dcf_set_wind`, as given) to `wind_out`, and writes 1 to
+/// `active_out` when the wind tick accounts for it (a bound above 0, an airspeed of at least
+/// 1 m/s), else 0.
+///
+/// # Safety
+/// `state` is NULL or points to a readable `gvf_dcf_state`; `wind_out` is NULL or points to a
+/// readable and writable `gvf_dcf_wind` whose `struct_size` is set; `active_out` is NULL or
+/// writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_get_wind(
+    state: *const State,
+    wind_out: *mut Wind,
+    active_out: *mut u32,
+) -> gvf_dcf_status {
+    run(|| {
+        // SAFETY: readable and writable per the contract.
+        let out = unsafe { out_versioned(wind_out) }?;
+        let active = out_ptr(active_out)?;
+        // SAFETY: readable per the contract.
+        let state = unsafe { borrow(state) }?;
+        state.check_initialized()?;
+        let wind = Wind {
+            struct_size: Wind::STRUCT_SIZE,
+            ..state.wind()
+        };
+        // SAFETY: checked by out_versioned and out_ptr; writable per the contract.
+        unsafe {
+            write(out, wind);
+            write(active, u32::from(state.wind_active()));
         }
-        let degenerate = state.step_wind_checked(input, wind, out)?;
-        Ok(status_of_tracked(degenerate))
+        Ok(GVF_DCF_STATUS_OK)
     })
 }
 

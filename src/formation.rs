@@ -192,10 +192,22 @@ impl NeighborTable {
         Ok(())
     }
 
-    /// Stores the phase `theta_rad` that neighbour `id` sent, received at `now_ms` (no latency, no
-    /// gate: [`NeighborTable::receive_phase_with`] with the default parameters).
-    pub fn receive_phase(&mut self, id: u8, theta_rad: f32, now_ms: u32) -> Result<(), Error> {
-        self.receive_phase_with(id, theta_rad, now_ms, &ReceiveParams::default())
+    /// Stores the phase `theta_rad` that neighbour `id` sent, measured at `measured_ms` (its arrival
+    /// time less the link latency), with no gate.
+    pub fn receive_phase(&mut self, id: u8, theta_rad: f32, measured_ms: u32) -> Result<(), Error> {
+        if !theta_rad.is_finite() {
+            return Err(Error::NotFinite);
+        }
+        let slot = self
+            .slots
+            .iter_mut()
+            .find(|slot| id != 0 && slot.id == id)
+            .ok_or(Error::UnknownNeighbor)?;
+        slot.theta_rad = wrap_pi(theta_rad);
+        slot.received_ms = measured_ms;
+        slot.has_phase = 1;
+        slot.gated_in_row = 0;
+        Ok(())
     }
 
     /// Stores the phase `theta_rad` that neighbour `id` sent, received at `now_ms`, as measured

@@ -35,20 +35,24 @@ use crate::math::{atan2, checked_div, sin_cos, sqrt, wrap_pi};
 /// below 1 for a circle to be flyable at all, and where the phase's expansion is within 0.1 degree.
 pub const MAX_WIND_RATIO: f32 = 0.8;
 
-/// The circles about a centre in the wind `w` at airspeed `v`, with the time-share phase. Built by
-/// the wind tick for one tick ([`crate::State::step_wind`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// The circles about a centre in the wind `w` at airspeed `v`, with the time-share phase: its
+/// coefficients, computed once when the wind is set (`gvf_dcf_set_wind`) and kept in the state, so
+/// that the tick pays for the phase only. Plain data; every field 0 when no wind is set.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WindCircleFamily {
-    /// The wind's direction, a unit vector (ENU).
-    wind_unit: Vector2<f32>,
+    /// The wind's direction, a unit vector (ENU: east, north).
+    wind_unit: [f32; 2],
     /// `k = |w| / v`, in `(0, MAX_WIND_RATIO]`.
     ratio: f32,
     /// The sense of travel `sigma`: `+1` counter-clockwise, `-1` clockwise (`-s`).
     sigma: f32,
     /// `1 / c0`.
     inv_c0: f32,
-    /// `A2 / 2`, `A4 / 4`, `A6 / 6`.
+    /// `A2 / (2 c0)`, `A4 / (4 c0)`, `A6 / (6 c0)`: the lead's sine terms.
     harmonics: [f32; 3],
+    /// `-sigma k / c0`: the lead's cosine term.
+    pub(crate) cos_coefficient: f32,
     /// The speed at which the phase advances, `v_e = v (1 - k^2) / c0` `[m/s]`.
     phase_speed_mps: f32,
 }
@@ -68,21 +72,26 @@ impl WindCircleFamily {
         (k <= MAX_WIND_RATIO).then_some(())?;
         let k2 = k * k;
         let k4 = k2 * k2;
-        let k6 = k4 * k2;
-        let k8 = k4 * k4;
-        // The cosine series of sqrt(1 - k^2 cos^2 phi) to k^8 (module doc).
-        let c0 = 1.0 - k2 / 4.0 - 3.0 * k4 / 64.0 - 10.0 * k6 / 512.0 - 175.0 * k8 / 16384.0;
-        let a2 = -k2 / 4.0 - k4 / 16.0 - 15.0 * k6 / 512.0 - 280.0 * k8 / 16384.0;
-        let a4 = -k4 / 64.0 - 6.0 * k6 / 512.0 - 140.0 * k8 / 16384.0;
-        let a6 = -k6 / 512.0 - 40.0 * k8 / 16384.0;
+        // The cosine series of sqrt(1 - k^2 cos^2 phi) to k^8 (module doc), in Horner form in k^2,
+        // already divided by 2, 4 and 6 for the sine terms of the lead.
+        let c0 = 1.0
+            + k2 * (-1.0 / 4.0
+                + k2 * (-3.0 / 64.0 + k2 * (-10.0 / 512.0 + k2 * (-175.0 / 16384.0))));
+        let h2 = k2
+            * (-1.0 / 8.0 + k2 * (-1.0 / 32.0 + k2 * (-15.0 / 1024.0 + k2 * (-140.0 / 16384.0))));
+        let h4 = k4 * (-1.0 / 256.0 + k2 * (-6.0 / 2048.0 + k2 * (-35.0 / 16384.0)));
+        let h6 = k4 * k2 * (-1.0 / 3072.0 + k2 * (-40.0 / 98304.0));
         // c0 >= 0.81 for k <= 0.8: nothing to guard.
         let inv_c0 = 1.0 / c0;
+        let sigma = if s > 0.0 { -1.0 } else { 1.0 };
+        let unit = wind_mps * inv_speed;
         Some(WindCircleFamily {
-            wind_unit: wind_mps * inv_speed,
+            wind_unit: [unit.x, unit.y],
             ratio: k,
-            sigma: if s > 0.0 { -1.0 } else { 1.0 },
+            sigma,
             inv_c0,
-            harmonics: [a2 / 2.0, a4 / 4.0, a6 / 6.0],
+            harmonics: [h2 * inv_c0, h4 * inv_c0, h6 * inv_c0],
+            cos_coefficient: -sigma * k * inv_c0,
             phase_speed_mps: airspeed_mps * (1.0 - k2) * inv_c0,
         })
     }
@@ -100,22 +109,22 @@ impl WindCircleFamily {
     /// `tau - theta` at the unit offset `n` (the time share's lead over the polar angle) `[rad]`.
     #[inline(always)]
     fn phase_lead_rad(&self, n: Vector2<f32>) -> f32 {
-        let w = self.wind_unit;
-        let cos = n.dot(&w);
-        let sin = w.x * n.y - w.y * n.x;
+        let [wx, wy] = self.wind_unit;
+        let cos = n.x * wx + n.y * wy;
+        let sin = wx * n.y - wy * n.x;
         let cos2 = cos * cos - sin * sin;
         let sin2 = 2.0 * sin * cos;
         let cos4 = cos2 * cos2 - sin2 * sin2;
         let sin4 = 2.0 * sin2 * cos2;
         let sin6 = sin4 * cos2 + cos4 * sin2;
         let [h2, h4, h6] = self.harmonics;
-        (h2 * sin2 + h4 * sin4 + h6 * sin6 - self.sigma * self.ratio * cos) * self.inv_c0
+        h2 * sin2 + h4 * sin4 + h6 * sin6 + self.cos_coefficient * cos
     }
 }
 
 impl ClosedCurve for WindCircleFamily {
-    /// `atan2` of finite values is finite, and so is the lead (bounded coefficients).
-    const PHASE_ALWAYS_FINITE: bool = true;
+    /// Kept in the state: a state overwritten by hand can hold NaN coefficients.
+    const PHASE_ALWAYS_FINITE: bool = false;
 
     /// The time share `tau(theta)`, in `(-pi, pi]`; at the centre (no direction) the polar angle.
     #[inline(always)]
@@ -172,8 +181,9 @@ impl ClosedCurve for WindCircleFamily {
             let n = Vector2::new(cos, sin);
             let residual = wrap_pi(theta + self.phase_lead_rad(n) - target);
             // d tau / d theta = (sqrt(1 - k^2 cos^2 phi) + sigma k sin phi) / c0 >= (1 - k) / c0 > 0.
-            let cos_phi = n.dot(&self.wind_unit);
-            let sin_phi = self.wind_unit.x * n.y - self.wind_unit.y * n.x;
+            let [wx, wy] = self.wind_unit;
+            let cos_phi = n.x * wx + n.y * wy;
+            let sin_phi = wx * n.y - wy * n.x;
             let slope = (sqrt(1.0 - self.ratio * self.ratio * cos_phi * cos_phi)
                 + self.sigma * self.ratio * sin_phi)
                 * self.inv_c0;

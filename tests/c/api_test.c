@@ -18,8 +18,10 @@ _Static_assert(sizeof(gvf_dcf_status) == 4, "status is an int32_t");
 _Static_assert(sizeof(gvf_dcf_config) == 40, "config layout");
 _Static_assert(sizeof(gvf_dcf_neighbor) == 16, "neighbour slot layout");
 _Static_assert(sizeof(gvf_dcf_ellipse_family) == 4 * (5 + 2 * GVF_DCF_ELLIPSE_TABLE_NODES), "ellipse family layout");
-_Static_assert(sizeof(gvf_dcf_state) == 68 + 16 * GVF_DCF_MAX_NEIGHBORS + sizeof(gvf_dcf_ellipse_family),
+_Static_assert(sizeof(gvf_dcf_state) == 68 + 16 * GVF_DCF_MAX_NEIGHBORS + sizeof(gvf_dcf_ellipse_family) +
+                                            sizeof(gvf_dcf_wind) + 4 + sizeof(gvf_dcf_wind_phase),
                "state layout");
+_Static_assert(sizeof(gvf_dcf_wind_phase) == 40, "wind phase layout");
 _Static_assert(sizeof(gvf_dcf_wind) == 16, "wind layout");
 _Static_assert(sizeof(gvf_dcf_vehicle) == 20, "vehicle layout");
 _Static_assert(sizeof(gvf_dcf_tick_input) == 36, "tick input layout");
@@ -761,12 +763,13 @@ static void test_ellipse_formation(void) {
 }
 
 /* The wind tick: no wind is the plain tick bit for bit; a wind keeps the circle and moves the phase
- * to the lap's time share; a gale is scaled down to the bound; refusals write nothing. */
+ * to the lap's time share; a gale is scaled down to the bound; refusals change nothing. */
 static void test_wind(void) {
   gvf_dcf_config config = default_config();
-  gvf_dcf_state state;
+  gvf_dcf_state state, before;
   gvf_dcf_tick_output plain, windy, untouched;
-  gvf_dcf_wind wind;
+  gvf_dcf_wind wind, got;
+  uint32_t active = 7;
   float ratio = -1.0f;
   CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_register_neighbor(&state, 2, 2.0f), GVF_DCF_STATUS_OK);
@@ -774,28 +777,32 @@ static void test_wind(void) {
   CHECK_STATUS(gvf_dcf_tick_output_init(&plain), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_tick_output_init(&windy), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_wind_init(&wind), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_wind_init(&got), GVF_DCF_STATUS_OK);
   CHECK(wind.struct_size == sizeof(gvf_dcf_wind) && wind.east_mps == 0.0f && wind.airspeed_mps == 0.0f, "wind init");
   gvf_dcf_tick_input input = input_at(70.0f, 30.0f, -4.0f, 12.0f);
   input.now_ms = 1200;
   CHECK_STATUS(gvf_dcf_step(&state, &input, &plain), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &windy), GVF_DCF_STATUS_OK);
+  CHECK(memcmp(&plain, &windy, sizeof(plain)) == 0, "no wind set: the plain tick");
 
   /* The bound defaults to 0: any wind is then no wind. */
   CHECK_STATUS(gvf_dcf_get_wind_bound(&state, &ratio), GVF_DCF_STATUS_OK);
   CHECK(ratio == 0.0f, "default bound %g", ratio);
   wind.east_mps = 5.0f;
   wind.airspeed_mps = 13.0f;
-  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &windy), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_set_wind(&state, &wind), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_wind(&state, &got, &active), GVF_DCF_STATUS_OK);
+  CHECK(got.east_mps == 5.0f && got.airspeed_mps == 13.0f && active == 0, "kept, inactive (%u)", (unsigned)active);
+  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &windy), GVF_DCF_STATUS_OK);
   CHECK(memcmp(&plain, &windy, sizeof(plain)) == 0, "bound 0: the plain tick");
   CHECK_STATUS(gvf_dcf_set_wind_bound(&state, 0.5f), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_get_wind_bound(&state, &ratio), GVF_DCF_STATUS_OK);
   CHECK(ratio == 0.5f, "bound %g", ratio);
-  wind.east_mps = 0.0f;
-  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &windy), GVF_DCF_STATUS_OK);
-  CHECK(memcmp(&plain, &windy, sizeof(plain)) == 0, "no wind: the plain tick");
+  CHECK_STATUS(gvf_dcf_get_wind(&state, &got, &active), GVF_DCF_STATUS_OK);
+  CHECK(active == 1, "active with a bound");
 
   /* 5 m/s east at 13 m/s: the same circle (the radius command moved with the phase), another phase. */
-  wind.east_mps = 5.0f;
-  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &windy), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &windy), GVF_DCF_STATUS_OK);
   CHECK(fabs(windy.theta_rad - plain.theta_rad) > 0.01, "phase %g vs %g", windy.theta_rad, plain.theta_rad);
   {
     double r = windy.radius_command_m;
@@ -807,35 +814,54 @@ static void test_wind(void) {
     CHECK_STATUS(gvf_dcf_tick_output_init(&gale), GVF_DCF_STATUS_OK);
     CHECK_STATUS(gvf_dcf_tick_output_init(&bounded), GVF_DCF_STATUS_OK);
     wind.east_mps = 50.0f;
-    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &gale), GVF_DCF_STATUS_OK);
+    CHECK_STATUS(gvf_dcf_set_wind(&state, &wind), GVF_DCF_STATUS_OK);
+    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &gale), GVF_DCF_STATUS_OK);
     wind.east_mps = 6.5f;
-    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &bounded), GVF_DCF_STATUS_OK);
+    CHECK_STATUS(gvf_dcf_set_wind(&state, &wind), GVF_DCF_STATUS_OK);
+    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &bounded), GVF_DCF_STATUS_OK);
     CHECK_CLOSE(gale.theta_rad, bounded.theta_rad, 1e-6, 0.0);
-    wind.east_mps = 5.0f;
   }
+  /* No airspeed: no wind. */
+  wind.airspeed_mps = 0.0f;
+  CHECK_STATUS(gvf_dcf_set_wind(&state, &wind), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &windy), GVF_DCF_STATUS_OK);
+  CHECK(memcmp(&plain, &windy, sizeof(plain)) == 0, "no airspeed: the plain tick");
+  wind.airspeed_mps = 13.0f;
+  wind.east_mps = 5.0f;
+  CHECK_STATUS(gvf_dcf_set_wind(&state, &wind), GVF_DCF_STATUS_OK);
 
-  /* Refusals: nothing written. */
-  poison_sized(&untouched, sizeof(untouched), sizeof(untouched));
+  /* Refusals: nothing changed. */
+  memcpy(&before, &state, sizeof(state));
   {
     gvf_dcf_wind bad = wind;
     bad.north_mps = NAN;
-    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &bad, &untouched), GVF_DCF_STATUS_NOT_FINITE);
+    CHECK_STATUS(gvf_dcf_set_wind(&state, &bad), GVF_DCF_STATUS_NOT_FINITE);
     bad = wind;
     bad.airspeed_mps = -1.0f;
-    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &bad, &untouched), GVF_DCF_STATUS_OUT_OF_RANGE);
+    CHECK_STATUS(gvf_dcf_set_wind(&state, &bad), GVF_DCF_STATUS_OUT_OF_RANGE);
+    bad = wind;
+    bad.east_mps = 1001.0f;
+    CHECK_STATUS(gvf_dcf_set_wind(&state, &bad), GVF_DCF_STATUS_OUT_OF_RANGE);
     bad = wind;
     bad.struct_size = 4;
-    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &bad, &untouched), GVF_DCF_STATUS_STRUCT_SIZE);
-    CHECK_STATUS(gvf_dcf_step_wind(&state, &input, NULL, &untouched), GVF_DCF_STATUS_NULL_POINTER);
-    CHECK_STATUS(gvf_dcf_step_wind(NULL, &input, &wind, &untouched), GVF_DCF_STATUS_NULL_POINTER);
+    CHECK_STATUS(gvf_dcf_set_wind(&state, &bad), GVF_DCF_STATUS_STRUCT_SIZE);
+    CHECK_STATUS(gvf_dcf_set_wind(&state, NULL), GVF_DCF_STATUS_NULL_POINTER);
+    CHECK_STATUS(gvf_dcf_set_wind(NULL, &wind), GVF_DCF_STATUS_NULL_POINTER);
   }
-  CHECK(is_poisoned_sized(&untouched, sizeof(untouched)), "refused wind ticks wrote nothing");
   CHECK_STATUS(gvf_dcf_set_wind_bound(&state, 0.81f), GVF_DCF_STATUS_INVALID_CONFIG);
   CHECK_STATUS(gvf_dcf_set_wind_bound(&state, NAN), GVF_DCF_STATUS_NOT_FINITE);
+  CHECK(memcmp(&before, &state, sizeof(state)) == 0, "refused wind calls changed nothing");
   CHECK_STATUS(gvf_dcf_get_wind_bound(&state, NULL), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_get_wind(&state, &got, NULL), GVF_DCF_STATUS_NULL_POINTER);
+  got.struct_size = 4;
+  CHECK_STATUS(gvf_dcf_get_wind(&state, &got, &active), GVF_DCF_STATUS_STRUCT_SIZE);
+  poison_sized(&untouched, sizeof(untouched), sizeof(untouched));
+  input.vehicle.velocity_east_mps = NAN;
+  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &untouched), GVF_DCF_STATUS_NOT_FINITE);
+  input.vehicle.velocity_east_mps = -4.0f;
   CHECK_STATUS(gvf_dcf_set_ellipse(&state, 160.0f, 80.0f, 0.5f), GVF_DCF_STATUS_OK);
-  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &wind, &untouched), GVF_DCF_STATUS_SHAPE_MISMATCH);
-  CHECK(is_poisoned_sized(&untouched, sizeof(untouched)), "mismatch wrote nothing");
+  CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &untouched), GVF_DCF_STATUS_SHAPE_MISMATCH);
+  CHECK(is_poisoned_sized(&untouched, sizeof(untouched)), "refused wind ticks wrote nothing");
 }
 
 /* The link: a configured latency ages phases; the gate keeps out a late phase, twice, then takes it. */

@@ -19,7 +19,7 @@
 
 BOARDS        ?= netduinoplus2 mps2-an386
 PROGRAMS      ?= demo
-RUST_PROGRAMS ?= api_test closed_loop golden_ticks bench_step bench_ellipse link_circle link_glue
+RUST_PROGRAMS ?= api_test closed_loop golden_ticks bench_step bench_ellipse bench_wind link_circle link_glue
 REPO          := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))../..)
 RUST_LIB      ?= $(REPO)/target/thumbv7em-none-eabihf/release/libgvf_dcf.a
 INCLUDE       ?= $(REPO)/include

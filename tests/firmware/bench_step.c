@@ -30,6 +30,14 @@
 #define COS_ALPHA 0.87758256f
 #define BUDGET_INSN_0 450
 #define BUDGET_INSN_4 (450 + 4 * 40)
+#elif defined(BENCH_WIND)
+/* bench_wind.c: the wind tick, with the wind below and the airspeed unknown */
+#define BENCH_NAME "bench_wind"
+#define BENCH_CALL gvf_dcf_step_wind
+#define BUDGET_INSN_0 (350 + 60)
+#define BUDGET_INSN_4 (500 + 60)
+static const gvf_dcf_wind bench_wind = {
+    .struct_size = sizeof(gvf_dcf_wind), .east_mps = 4.7f, .north_mps = 1.7f, .airspeed_mps = 13.0f};
 #else
 #define BENCH_NAME "bench_step"
 #define BENCH_CALL gvf_dcf_step
@@ -103,6 +111,10 @@ static void setup(int neighbors, uint32_t now_ms)
     FW_CHECK_EQ("set_ellipse", gvf_dcf_set_ellipse(&state, ELLIPSE_A_M, ELLIPSE_B_M, ELLIPSE_ALPHA_RAD),
                 GVF_DCF_STATUS_OK);
 #endif
+#ifdef BENCH_WIND
+    FW_CHECK_EQ("set_wind_bound", gvf_dcf_set_wind_bound(&state, 0.5f), GVF_DCF_STATUS_OK);
+    FW_CHECK_EQ("set_wind", gvf_dcf_set_wind(&state, &bench_wind), GVF_DCF_STATUS_OK);
+#endif
     for (int j = 0; j < neighbors; j++) {
         uint8_t id = (uint8_t)(2 + j);
         FW_CHECK_EQ("register", gvf_dcf_register_neighbor(&state, id, 0.3f * (float)(j - 3)),
@@ -151,6 +163,8 @@ int main(void)
     make_inputs(now_ms);
 #ifdef BENCH_ELLIPSE
     printf("bench_ellipse on %s: instructions per gvf_dcf_step_ellipse call (160 m x 80 m, k = 2)\n", FW_BOARD);
+#elif defined(BENCH_WIND)
+    printf("bench_wind on %s: instructions per gvf_dcf_step_wind call (r = 80 m, k = 2, 5 m/s of wind)\n", FW_BOARD);
 #else
     printf("bench_step on %s: instructions per gvf_dcf_step call (r = 80 m, k = 2)\n", FW_BOARD);
 #endif
@@ -199,6 +213,19 @@ int main(void)
            (unsigned long)set_stack);
     fw_result("set_ellipse_insn", set_insn);
     fw_result("set_ellipse_stack_bytes", set_stack);
+#endif
+#ifdef BENCH_WIND
+    /* Setting the wind (the glue: once a second, when the estimate changes): once. */
+    uint32_t wind_stack = FW_STACK_DEPTH(gvf_dcf_set_wind(&state, &bench_wind));
+    FW_CHECK(!fw_stack_overflowed, "no stack overflow");
+    fw_icount_begin();
+    gvf_dcf_status wind_st = gvf_dcf_set_wind(&state, &bench_wind);
+    uint32_t wind_insn = fw_icount_end();
+    FW_CHECK_EQ("set_wind", wind_st, GVF_DCF_STATUS_OK);
+    printf("  gvf_dcf_set_wind: %lu instructions, %lu bytes of stack\n", (unsigned long)wind_insn,
+           (unsigned long)wind_stack);
+    fw_result("set_wind_insn", wind_insn);
+    fw_result("set_wind_stack_bytes", wind_stack);
 #endif
 
 #ifdef BENCH_CHECK_BUDGET
