@@ -82,6 +82,28 @@
 // Paparazzi's gravity constant (`GVF_GRAVITY`) `[m/s^2]`.
 #define GVF_DCF_GRAVITY_MPS2 9.806
 
+// Shortest forgetting time constant of the wind estimate `[s]`. Below it, the window at 20 Hz
+// holds fewer than 20 samples (and the estimate is ready only if `tau` spans most of a lap).
+#define GVF_DCF_WIND_MIN_TAU_S 1.0
+
+// Longest forgetting time constant of the wind estimate `[s]` (an hour: the wind is no
+// longer the same wind); at 20 Hz the per-sample share `dt / tau` is then 1.4e-5, still some two
+// hundred times the `f32` resolution (6e-8), so the updates are not rounded away.
+#define GVF_DCF_WIND_MAX_TAU_S 3600.0
+
+// The recommended forgetting time constant of the wind estimate `[s]`: one and a half laps of the
+// formation circle (40 s at 13 m/s on 80 m). Over one lap the weights then differ by
+// `exp(-40/60)`, a factor of two at most, so every heading counts; the estimate is ready about two
+// thirds of a lap after a reset (26 s); the noise is averaged over some 2,400 samples at 20 Hz;
+// and a wind that turns follows with a lag of `tau`: at 10 degrees a minute, 0.17 rad, so 0.86 m/s
+// of error on 5 m/s of wind (0.93 m/s at worst with the lap's ripple). A shorter `tau` follows
+// faster (40 s: 0.65 m/s) but weighs the headings of one lap more unevenly.
+#define GVF_DCF_WIND_DEFAULT_TAU_S 60.0
+
+// Longest time step between two ground-velocity samples of the wind estimate `[s]` (the step
+// must also be positive): ten seconds without a fix is a lost GPS, and a quarter of a lap.
+#define GVF_DCF_WIND_MAX_DT_S 10.0
+
 // A status code: `GVF_DCF_STATUS_OK` or one of the `GVF_DCF_STATUS_*` errors. A plain `int32_t`, so that
 // its size is the same on every target and with `-fshort-enums`.
 typedef int32_t gvf_dcf_status;
@@ -356,6 +378,36 @@ typedef struct gvf_dcf_state {
   // The phase gate (0: off; `gvf_dcf_set_link`) `[rad]`.
   float phase_gate_rad;
 } gvf_dcf_state;
+
+// An exponentially weighted Kasa circle fit of the ground velocity: the wind and the airspeed.
+//
+// Plain data (`f32` and `u32` fields, no padding): C holds it by value. Build it with
+// `gvf_dcf_wind_estimator_init`, feed it every navigation tick with
+// `gvf_dcf_wind_estimator_update` and read it with `gvf_dcf_wind_estimator_get`. From a state
+// built by `init` and fed only accepted input, every field stays finite; a state overwritten with
+// non-finite values is refused by `get` (`GVF_DCF_STATUS_OUT_OF_RANGE`).
+typedef struct gvf_dcf_wind_estimator {
+  // `1 / tau_s`, the forgetting rate `[1/s]`.
+  float rate_per_s;
+  // Decayed total weight of the samples (each weighs its `dt`): `tau_s` in steady state `[s]`.
+  float weight_s;
+  // Weighted mean of the ground velocity, east `[m/s]`.
+  float mean_east_mps;
+  // Weighted mean of the ground velocity, north `[m/s]`.
+  float mean_north_mps;
+  // Weighted covariance of the ground velocity, east-east `[m^2/s^2]`.
+  float cov_ee_m2ps2;
+  // Weighted covariance of the ground velocity, east-north `[m^2/s^2]`.
+  float cov_en_m2ps2;
+  // Weighted covariance of the ground velocity, north-north `[m^2/s^2]`.
+  float cov_nn_m2ps2;
+  // Weighted cross-covariance of the east ground velocity and `z = |g|^2` `[m^3/s^3]`.
+  float cov_ez_m3ps3;
+  // Weighted cross-covariance of the north ground velocity and `z = |g|^2` `[m^3/s^3]`.
+  float cov_nz_m3ps3;
+  // Samples accepted since the reset (saturating).
+  uint32_t samples;
+} gvf_dcf_wind_estimator;
 
 // Success; outputs were written.
 #define GVF_DCF_STATUS_OK 0
@@ -704,6 +756,42 @@ gvf_dcf_status gvf_dcf_set_wind_bound(struct gvf_dcf_state *state,
 // `state` is NULL or points to a readable `gvf_dcf_state`; `ratio_out` is NULL or writable.
 gvf_dcf_status gvf_dcf_get_wind_bound(const struct gvf_dcf_state *state,
                                       float *ratio_out);
+
+// Initialises `estimator_out`, an on-board wind estimate from the ground velocity alone (at
+// constant airspeed the ground velocities lie on a circle of radius the airspeed about the wind),
+// forgetting old samples with the time constant `tau_s` in `[GVF_DCF_WIND_MIN_TAU_S,
+// GVF_DCF_WIND_MAX_TAU_S]` (`GVF_DCF_WIND_DEFAULT_TAU_S`: 60 s, a lap and a half of the paper's
+// circle). Refused, and nothing written: `GVF_DCF_STATUS_NOT_FINITE`,
+// `GVF_DCF_STATUS_INVALID_CONFIG`.
+//
+// # Safety
+// `estimator_out` is NULL or points to writable memory for a `gvf_dcf_wind_estimator`.
+gvf_dcf_status gvf_dcf_wind_estimator_init(struct gvf_dcf_wind_estimator *estimator_out,
+                                           float tau_s);
+
+// Adds one ground-velocity sample (east, north) `[m/s]` taken `dt_s` after the previous one, in
+// `(0, GVF_DCF_WIND_MAX_DT_S]` `[s]` (the navigation period). Refused, and nothing changed:
+// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_OUT_OF_RANGE` (a component above 1000 m/s in
+// magnitude, `dt_s` outside its range).
+//
+// # Safety
+// `estimator` is NULL or points to a `gvf_dcf_wind_estimator` not accessed elsewhere during the
+// call.
+gvf_dcf_status gvf_dcf_wind_estimator_update(struct gvf_dcf_wind_estimator *estimator,
+                                             float velocity_east_mps,
+                                             float velocity_north_mps,
+                                             float dt_s);
+
+// Writes the estimated wind and airspeed to `wind_out` (its `struct_size` set: ready for
+// `gvf_dcf_set_wind`). `GVF_DCF_STATUS_NOT_READY` until the samples span enough headings (about
+// 230 degrees of a lap), `GVF_DCF_STATUS_OUT_OF_RANGE` for an estimator overwritten by hand or a
+// fit with no valid circle; nothing is written then.
+//
+// # Safety
+// `estimator` is NULL or points to a readable `gvf_dcf_wind_estimator`; `wind_out` is NULL or
+// points to a readable and writable `gvf_dcf_wind` whose `struct_size` is set.
+gvf_dcf_status gvf_dcf_wind_estimator_get(const struct gvf_dcf_wind_estimator *estimator,
+                                          struct gvf_dcf_wind *wind_out);
 
 // Sets how received phases are aged and checked: `latency_ms`, how long before its arrival a
 // phase was measured (at most `GVF_DCF_MAX_LATENCY_MS` and the configuration's timeout: the age,

@@ -30,6 +30,7 @@ use crate::curve::{CircleFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape, confinement
 use crate::error::Error;
 use crate::formation::{MAX_NEIGHBORS, NeighborInfo};
 use crate::math::sin_cos;
+use crate::wind_estimate::WindEstimator;
 
 /// A status code: `GVF_DCF_STATUS_OK` or one of the `GVF_DCF_STATUS_*` errors. A plain `int32_t`, so that
 /// its size is the same on every target and with `-fshort-enums`.
@@ -834,6 +835,81 @@ pub unsafe extern "C" fn gvf_dcf_get_wind_bound(
         state.check_initialized()?;
         // SAFETY: checked by out_ptr; writable per the contract.
         unsafe { write(out, state.wind_ratio_max()) };
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Initialises `estimator_out`, an on-board wind estimate from the ground velocity alone (at
+/// constant airspeed the ground velocities lie on a circle of radius the airspeed about the wind),
+/// forgetting old samples with the time constant `tau_s` in `[GVF_DCF_WIND_MIN_TAU_S,
+/// GVF_DCF_WIND_MAX_TAU_S]` (`GVF_DCF_WIND_DEFAULT_TAU_S`: 60 s, a lap and a half of the paper's
+/// circle). Refused, and nothing written: `GVF_DCF_STATUS_NOT_FINITE`,
+/// `GVF_DCF_STATUS_INVALID_CONFIG`.
+///
+/// # Safety
+/// `estimator_out` is NULL or points to writable memory for a `gvf_dcf_wind_estimator`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_wind_estimator_init(
+    estimator_out: *mut WindEstimator,
+    tau_s: f32,
+) -> gvf_dcf_status {
+    run(|| {
+        let out = out_ptr(estimator_out)?;
+        let estimator = WindEstimator::new(tau_s)?;
+        // SAFETY: checked by out_ptr; writable per the contract.
+        unsafe { write(out, estimator) };
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Adds one ground-velocity sample (east, north) `[m/s]` taken `dt_s` after the previous one, in
+/// `(0, GVF_DCF_WIND_MAX_DT_S]` `[s]` (the navigation period). Refused, and nothing changed:
+/// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_OUT_OF_RANGE` (a component above 1000 m/s in
+/// magnitude, `dt_s` outside its range).
+///
+/// # Safety
+/// `estimator` is NULL or points to a `gvf_dcf_wind_estimator` not accessed elsewhere during the
+/// call.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_wind_estimator_update(
+    estimator: *mut WindEstimator,
+    velocity_east_mps: f32,
+    velocity_north_mps: f32,
+    dt_s: f32,
+) -> gvf_dcf_status {
+    run(|| {
+        // SAFETY: per the contract; every bit pattern is a valid estimator (plain data).
+        unsafe { borrow_mut(estimator) }?.update(velocity_east_mps, velocity_north_mps, dt_s)?;
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Writes the estimated wind and airspeed to `wind_out` (its `struct_size` set: ready for
+/// `gvf_dcf_set_wind`). `GVF_DCF_STATUS_NOT_READY` until the samples span enough headings (about
+/// 230 degrees of a lap), `GVF_DCF_STATUS_OUT_OF_RANGE` for an estimator overwritten by hand or a
+/// fit with no valid circle; nothing is written then.
+///
+/// # Safety
+/// `estimator` is NULL or points to a readable `gvf_dcf_wind_estimator`; `wind_out` is NULL or
+/// points to a readable and writable `gvf_dcf_wind` whose `struct_size` is set.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_wind_estimator_get(
+    estimator: *const WindEstimator,
+    wind_out: *mut Wind,
+) -> gvf_dcf_status {
+    run(|| {
+        // SAFETY: readable and writable per the contract.
+        let out = unsafe { out_versioned(wind_out) }?;
+        // SAFETY: readable per the contract.
+        let estimate = unsafe { borrow(estimator) }?.estimate()?;
+        let wind = Wind {
+            struct_size: Wind::STRUCT_SIZE,
+            east_mps: estimate.east_mps,
+            north_mps: estimate.north_mps,
+            airspeed_mps: estimate.airspeed_mps,
+        };
+        // SAFETY: checked by out_versioned; writable per the contract.
+        unsafe { write(out, wind) };
         Ok(GVF_DCF_STATUS_OK)
     })
 }

@@ -8,8 +8,8 @@
 //! [`level_set`] (the curves as implicit functions), [`gvf`] (the tracking law; it states the frames
 //! and signs), [`curve`] (the families of closed curves a formation flies, and the confinement bound
 //! on them), [`formation`] (the neighbour table and the formation law) and [`controller`] (the
-//! per-tick entry point and the plain-data types it shares with C). [`ffi`] is the C ABI
-//! (`include/gvf_dcf.h`).
+//! per-tick entry point and the plain-data types it shares with C); [`wind_estimate`] fits the wind
+//! and the airspeed to the ground velocity. [`ffi`] is the C ABI (`include/gvf_dcf.h`).
 #![cfg_attr(not(feature = "std"), no_std)]
 #![deny(unsafe_code)]
 #![warn(missing_docs)]
@@ -23,6 +23,7 @@ pub mod gvf;
 pub mod level_set;
 pub mod math;
 pub mod versioned;
+pub mod wind_estimate;
 
 pub use controller::{
     Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Tracked, Vehicle,
@@ -31,6 +32,7 @@ pub use controller::{
 pub use curve::{CircleFamily, ClosedCurve};
 pub use error::Error;
 pub use formation::{MAX_NEIGHBORS, NeighborInfo};
+pub use wind_estimate::WindEstimator;
 
 /// The flight build has no unwinding and no panic path; should one ever be reached, stop here.
 #[cfg(not(feature = "std"))]

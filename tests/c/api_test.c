@@ -864,6 +864,52 @@ static void test_wind(void) {
   CHECK(is_poisoned_sized(&untouched, sizeof(untouched)), "refused wind ticks wrote nothing");
 }
 
+/* The on-board wind estimate: not ready on a straight line, the wind and the airspeed after most of a
+ * lap of a 13 m/s aircraft circling in 5 m/s of wind, handed to gvf_dcf_set_wind as it comes. */
+static void test_wind_estimator(void) {
+  gvf_dcf_wind_estimator estimator;
+  gvf_dcf_wind wind;
+  gvf_dcf_state state;
+  gvf_dcf_config config = default_config();
+  uint32_t active = 0;
+  const double pi = 3.14159265358979;
+  CHECK_STATUS(gvf_dcf_wind_estimator_init(&estimator, GVF_DCF_WIND_DEFAULT_TAU_S), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_wind_init(&wind), GVF_DCF_STATUS_OK);
+  for (int i = 0; i < 200; i++) {
+    CHECK_STATUS(gvf_dcf_wind_estimator_update(&estimator, 13.0f + 3.0f, -4.0f, 0.05f), GVF_DCF_STATUS_OK);
+  }
+  poison_sized(&wind, sizeof(wind), sizeof(wind));
+  CHECK_STATUS(gvf_dcf_wind_estimator_get(&estimator, &wind), GVF_DCF_STATUS_NOT_READY);
+  CHECK(is_poisoned_sized(&wind, sizeof(wind)), "not ready: nothing written");
+  CHECK_STATUS(gvf_dcf_wind_init(&wind), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_wind_estimator_init(&estimator, 60.0f), GVF_DCF_STATUS_OK);
+  for (int i = 0; i < 20 * 60; i++) {
+    double heading = 2.0 * pi * (double)i * 0.05 / 40.0;
+    float ve = (float)(13.0 * cos(heading) + 3.0), vn = (float)(13.0 * sin(heading) - 4.0);
+    CHECK_STATUS(gvf_dcf_wind_estimator_update(&estimator, ve, vn, 0.05f), GVF_DCF_STATUS_OK);
+  }
+  CHECK_STATUS(gvf_dcf_wind_estimator_get(&estimator, &wind), GVF_DCF_STATUS_OK);
+  CHECK_CLOSE(wind.east_mps, 3.0, 0.05, 0.0);
+  CHECK_CLOSE(wind.north_mps, -4.0, 0.05, 0.0);
+  CHECK_CLOSE(wind.airspeed_mps, 13.0, 0.05, 0.0);
+  CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_set_wind_bound(&state, 0.5f), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_set_wind(&state, &wind), GVF_DCF_STATUS_OK);
+  CHECK_STATUS(gvf_dcf_get_wind(&state, &wind, &active), GVF_DCF_STATUS_OK);
+  CHECK(active == 1, "the estimate flies");
+  /* Refusals. */
+  CHECK_STATUS(gvf_dcf_wind_estimator_init(&estimator, 0.5f), GVF_DCF_STATUS_INVALID_CONFIG);
+  CHECK_STATUS(gvf_dcf_wind_estimator_init(&estimator, NAN), GVF_DCF_STATUS_NOT_FINITE);
+  CHECK_STATUS(gvf_dcf_wind_estimator_init(NULL, 60.0f), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_wind_estimator_update(&estimator, NAN, 0.0f, 0.05f), GVF_DCF_STATUS_NOT_FINITE);
+  CHECK_STATUS(gvf_dcf_wind_estimator_update(&estimator, 0.0f, 0.0f, 0.0f), GVF_DCF_STATUS_OUT_OF_RANGE);
+  CHECK_STATUS(gvf_dcf_wind_estimator_update(&estimator, 2000.0f, 0.0f, 0.05f), GVF_DCF_STATUS_OUT_OF_RANGE);
+  CHECK_STATUS(gvf_dcf_wind_estimator_update(NULL, 0.0f, 0.0f, 0.05f), GVF_DCF_STATUS_NULL_POINTER);
+  CHECK_STATUS(gvf_dcf_wind_estimator_get(&estimator, NULL), GVF_DCF_STATUS_NULL_POINTER);
+  wind.struct_size = 4;
+  CHECK_STATUS(gvf_dcf_wind_estimator_get(&estimator, &wind), GVF_DCF_STATUS_STRUCT_SIZE);
+}
+
 /* The link: a configured latency ages phases; the gate keeps out a late phase, twice, then takes it. */
 static void test_link(void) {
   gvf_dcf_config config = default_config();
@@ -928,6 +974,7 @@ int main(void) {
   test_struct_size_refused();
   test_init_functions_refuse_null();
   test_wind();
+  test_wind_estimator();
   test_link();
   test_status_names();
   printf("api_test: %d failed checks\n", check_failures);
