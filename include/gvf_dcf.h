@@ -310,10 +310,10 @@ typedef struct gvf_dcf_wind {
   // `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
   // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
-  // Wind towards the east (where the air goes, as Paparazzi's
-  // `stateGetHorizontalWindspeed_f()->x`), at most 1000 in magnitude `[m/s]`.
+  // Wind towards the east (where the air goes), at most 1000 in magnitude: Paparazzi's
+  // `stateGetHorizontalWindspeed_f()->y` (that vector is north, east) `[m/s]`.
   float east_mps;
-  // Wind towards the north (`stateGetHorizontalWindspeed_f()->y`) `[m/s]`.
+  // Wind towards the north: `stateGetHorizontalWindspeed_f()->x` `[m/s]`.
   float north_mps;
   // True airspeed (`stateGetAirspeed_f()`, or `|ground velocity - wind|` without an airspeed
   // sensor), in `[0, 1000]`; below 1 m/s the wind is not used `[m/s]`.

@@ -577,10 +577,10 @@ pub struct Wind {
     /// `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
     /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
     pub struct_size: u32,
-    /// Wind towards the east (where the air goes, as Paparazzi's
-    /// `stateGetHorizontalWindspeed_f()->x`), at most 1000 in magnitude `[m/s]`.
+    /// Wind towards the east (where the air goes), at most 1000 in magnitude: Paparazzi's
+    /// `stateGetHorizontalWindspeed_f()->y` (that vector is north, east) `[m/s]`.
     pub east_mps: f32,
-    /// Wind towards the north (`stateGetHorizontalWindspeed_f()->y`) `[m/s]`.
+    /// Wind towards the north: `stateGetHorizontalWindspeed_f()->x` `[m/s]`.
     pub north_mps: f32,
     /// True airspeed (`stateGetAirspeed_f()`, or `|ground velocity - wind|` without an airspeed
     /// sensor), in `[0, 1000]`; below 1 m/s the wind is not used `[m/s]`.
@@ -1151,11 +1151,11 @@ impl State {
     }
 
     /// [`State::receive_phase`] through the phase gate: the neighbour's fresh record is predicted
-    /// forward at the rate of an aircraft at `speed_mps` on the nominal member (what the tick
-    /// predicts with: the ground speed, or the airspeed for the wind tick), and a phase further from
-    /// that than the gate is kept out ([`Error::PhaseGated`], the record stays; after
-    /// [`crate::formation::GATE_MAX_REJECTS`] in a row the next is taken). With the gate off, or
-    /// `speed_mps` 0 or not finite, no phase is gated.
+    /// forward at the rate of an aircraft at `speed_mps` (the ground speed) on the nominal member,
+    /// or, while a wind is set ([`State::wind_active`]), at the wind phase's rate as the wind tick
+    /// predicts; a phase further from that than the gate is kept out ([`Error::PhaseGated`], the
+    /// record stays; after [`crate::formation::GATE_MAX_REJECTS`] in a row the next is taken). With
+    /// the gate off, or `speed_mps` 0 or not finite, no phase is gated.
     pub fn receive_phase_gated(
         &mut self,
         sender_id: u8,
@@ -1164,6 +1164,12 @@ impl State {
         speed_mps: f32,
     ) -> Result<(), Error> {
         self.check_initialized()?;
+        // While a wind is set, phases advance at the wind phase's speed (the wind tick's prediction).
+        let speed_mps = if self.wind_on != 0 && speed_mps != 0.0 {
+            self.wind_phase.phase_speed_mps
+        } else {
+            speed_mps
+        };
         let rate = speed_mps * self.phase_rate_per_mps;
         let gate_rad = if rate.is_finite() && rate != 0.0 {
             self.phase_gate_rad

@@ -54,7 +54,7 @@ pub struct WindCircleFamily {
     /// `-sigma k / c0`: the lead's cosine term.
     pub(crate) cos_coefficient: f32,
     /// The speed at which the phase advances, `v_e = v (1 - k^2) / c0` `[m/s]`.
-    phase_speed_mps: f32,
+    pub(crate) phase_speed_mps: f32,
 }
 
 impl WindCircleFamily {

@@ -30,6 +30,8 @@ struct point waypoints[STUB_NB_WAYPOINT];
 
 struct EnuCoor_f stub_state_pos_enu;
 struct EnuCoor_f stub_state_speed_enu;
+struct FloatVect2 stub_state_wind_ne;
+float stub_state_airspeed;
 struct FloatEulers stub_state_eulers;
 
 struct stub_transport stub_tp;

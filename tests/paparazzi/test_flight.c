@@ -568,6 +568,117 @@ static void ellipse_formation(void)
   CHECK_EQ_INT(stub_info_count, infos + 1, "nothing more reported");
 }
 
+/* The wind: DCF_WIND_SOURCE 1 (Paparazzi's state) flies the wind tick with the state's wind (x north,
+ * y east), the phase is the library's time share; 2 (the on-board estimate) is not ready before most of
+ * a lap, then finds the model's wind from the ground velocity alone; 0 forgets it. The gate keeps a
+ * late DCF_THETA out and counts it. */
+static void wind_and_link(void)
+{
+  struct gvf_dcf_config config;
+  struct gvf_dcf_state ref;
+  struct gvf_dcf_tick_input input;
+  struct gvf_dcf_tick_output out;
+  struct gvf_dcf_wind wind;
+  uint32_t t0, active = 0;
+  uint16_t gated;
+  unsigned infos = stub_info_count;
+
+  stub_ap_mode = AP_MODE_AUTO2;
+  stub_ac.model.wind_east_mps = 4.0;
+  stub_ac.model.wind_north_mps = -3.0;
+  stub_state_wind_ne.x = -3.f; /* north */
+  stub_state_wind_ne.y = 4.f;  /* east */
+  stub_state_airspeed = (float)V_MPS;
+  gvf_dcf_pprz_SetWindSource(1.f);
+  CHECK_EQ_INT(dcf_control.wind_source, 1, "wind source: state");
+  t0 = stub_time_ms;
+  while (stub_time_ms - t0 < 60000u) {
+    CHECK_TRUE(distributed_circular(WP_CIRCLE), "distributed_circular keeps running");
+    stub_sim_advance(NAV_PERIOD_MS);
+  }
+  CHECK_TRUE(gvf_dcf_pprz.wind_active, "the wind tick flies");
+  CHECK_EQ_INT(gvf_dcf_pprz.step_status, GVF_DCF_STATUS_OK, "wind ticks accepted");
+  CHECK_NEAR(gvf_dcf_pprz.wind_east, 4.0, 0.0, "east from the state's y");
+  CHECK_NEAR(gvf_dcf_pprz.wind_north, -3.0, 0.0, "north from the state's x");
+  /* the phase sent is the library's wind phase, about the circle it tracks */
+  CHECK_EQ_INT(gvf_dcf_config_default(&config), GVF_DCF_STATUS_OK, "config_default");
+  CHECK_EQ_INT(gvf_dcf_get_config(&gvf_dcf_pprz_state, &config), GVF_DCF_STATUS_OK, "get_config");
+  CHECK_EQ_INT(gvf_dcf_init(&ref, AC_ID, &config), GVF_DCF_STATUS_OK, "reference init");
+  CHECK_EQ_INT(gvf_dcf_set_wind_bound(&ref, 0.5f), GVF_DCF_STATUS_OK, "reference bound");
+  gvf_dcf_wind_init(&wind);
+  wind.east_mps = 4.f;
+  wind.north_mps = -3.f;
+  wind.airspeed_mps = (float)V_MPS;
+  CHECK_EQ_INT(gvf_dcf_set_wind(&ref, &wind), GVF_DCF_STATUS_OK, "reference wind");
+  CHECK_TRUE(distributed_circular(WP_CIRCLE), "distributed_circular keeps running");
+  gvf_dcf_tick_input_init(&input);
+  gvf_dcf_tick_output_init(&out);
+  stub_reference_vehicle(&input.vehicle);
+  input.center_east_m = waypoints[WP_CIRCLE].x;
+  input.center_north_m = waypoints[WP_CIRCLE].y;
+  input.now_ms = stub_time_ms;
+  CHECK_EQ_INT(gvf_dcf_step_wind(&ref, &input, &out), GVF_DCF_STATUS_OK, "reference wind tick");
+  CHECK_NEAR(dcf_control.theta, out.theta_rad, 0.0, "the phase is the library's wind phase");
+  {
+    double dx = input.vehicle.position_east_m - input.center_east_m;
+    double dy = input.vehicle.position_north_m - input.center_north_m;
+    printf("wind phase %.4f rad, polar angle %.4f rad\n", (double)out.theta_rad, atan2(dy, dx));
+    CHECK_TRUE(fabs(wrap(out.theta_rad - atan2(dy, dx))) > 1e-3, "not the polar angle");
+  }
+
+  /* no airspeed sensor: |ground velocity - wind| */
+  stub_state_airspeed = 0.f;
+  gvf_dcf_pprz_SetWindSource(1.f);
+  CHECK_TRUE(distributed_circular(WP_CIRCLE), "distributed_circular keeps running");
+  CHECK_NEAR(gvf_dcf_pprz.airspeed, V_MPS, 0.05, "the airspeed from the ground velocity and the wind");
+  stub_state_airspeed = (float)V_MPS;
+
+  /* the on-board estimate: not ready at once, then the model's wind */
+  gvf_dcf_pprz_SetWindSource(2.f);
+  CHECK_TRUE(distributed_circular(WP_CIRCLE), "distributed_circular keeps running");
+  CHECK_EQ_INT(gvf_dcf_pprz.wind_status, GVF_DCF_STATUS_NOT_READY, "the estimate waits for a lap");
+  CHECK_TRUE(!gvf_dcf_pprz.wind_active, "plain tick until then");
+  t0 = stub_time_ms;
+  while (stub_time_ms - t0 < 120000u) {
+    CHECK_TRUE(distributed_circular(WP_CIRCLE), "distributed_circular keeps running");
+    stub_sim_advance(NAV_PERIOD_MS);
+  }
+  printf("on-board wind estimate: %.2f east, %.2f north, airspeed %.2f m/s\n", (double)gvf_dcf_pprz.wind_east,
+         (double)gvf_dcf_pprz.wind_north, (double)gvf_dcf_pprz.airspeed);
+  CHECK_EQ_INT(gvf_dcf_pprz.wind_status, GVF_DCF_STATUS_OK, "the estimate is ready");
+  CHECK_TRUE(gvf_dcf_pprz.wind_active, "the wind tick flies on the estimate");
+  CHECK_NEAR(gvf_dcf_pprz.wind_east, 4.0, 0.3, "estimated east");
+  CHECK_NEAR(gvf_dcf_pprz.wind_north, -3.0, 0.3, "estimated north");
+  CHECK_NEAR(gvf_dcf_pprz.airspeed, V_MPS, 0.3, "estimated airspeed");
+
+  /* the gate: a phase 3 s late (0.49 rad behind) is kept out and counted; the plain glue has it on */
+  gated = gvf_dcf_pprz.gated_thetas;
+  gvf_dcf_pprz_SetWindSource(0.f);
+  CHECK_TRUE(distributed_circular(WP_CIRCLE), "distributed_circular keeps running");
+  CHECK_TRUE(!gvf_dcf_pprz.wind_active, "source 0 forgets the wind");
+  CHECK_EQ_INT(gvf_dcf_get_wind(&gvf_dcf_pprz_state, &wind, &active), GVF_DCF_STATUS_OK, "get_wind");
+  CHECK_EQ_INT(active, 0, "no wind in the library");
+  CHECK_NEAR(dcf_control.gate, 0.35, 1e-6, "the default gate");
+  inject_theta(0, (float)neighbour_theta(stub_time_ms * 1e-3));
+  inject_theta(0, (float)neighbour_theta(stub_time_ms * 1e-3 - 3.0));
+  CHECK_EQ_INT(gvf_dcf_pprz.gated_thetas, gated + 1, "the late phase is counted");
+  gvf_dcf_pprz_SetGate(0.f);
+  CHECK_NEAR(dcf_control.gate, 0.0, 0.0, "gate off");
+  inject_theta(0, (float)neighbour_theta(stub_time_ms * 1e-3 - 3.0));
+  CHECK_EQ_INT(gvf_dcf_pprz.gated_thetas, gated + 1, "no gate, nothing kept out");
+  gvf_dcf_pprz_SetLatency(100.f);
+  CHECK_EQ_INT(dcf_control.latency, 100, "latency setting");
+  gvf_dcf_pprz_SetLatency(5000.f);
+  CHECK_EQ_INT(dcf_control.latency, 100, "a latency above the timeout is refused");
+  CHECK_EQ_INT(stub_info_count, infos + 1, "and reported");
+  gvf_dcf_pprz_SetWindSource(7.f);
+  CHECK_EQ_INT(dcf_control.wind_source, 0, "an unknown source is refused");
+  gvf_dcf_pprz_SetLatency(0.f);
+  gvf_dcf_pprz_SetGate(0.35f);
+  stub_ac.model.wind_east_mps = 0.0;
+  stub_ac.model.wind_north_mps = 0.0;
+}
+
 int main(void)
 {
   waypoints[WP_HOME].x = 0.f;
@@ -591,5 +702,7 @@ int main(void)
   standby_orbits();
   gvf_telemetry();
   ellipse_formation();
+  CHECK_TRUE(distributed_circular(WP_CIRCLE), "back on the circle");
+  wind_and_link();
   return check_summary("test_flight");
 }

@@ -47,6 +47,11 @@ staticlib/ folder, for the RUST_ARCH this module chooses from the board's float 
       <define name="ROLL_MAX" value="GVF_DCF_MAX_ROLL_RAD" unit="rad" description="roll limit inside the library; the glue also bounds with h_ctl_roll_max_setpoint"/>
       <define name="PREDICT_PHASE" value="1" description="1: predict each neighbour's phase forward by its age at the nominal rate -s v / r; 0: use it as received (upstream)"/>
       <define name="SEND_GVF_TELEMETRY" value="TRUE" description="send the GVF telemetry message while a flight-plan function of this module flies"/>
+      <define name="WIND_SOURCE" value="0" description="what the circle formation knows of the wind (gvf_dcf_step_wind: the phase becomes the share of the lap's time, so a spread formation holds in wind): 0 none (upstream's law), 1 Paparazzi's state (stateGetHorizontalWindspeed_f, stateGetAirspeed_f: a wind estimator or air-data module must fill them), 2 the library's on-board estimate from the ground velocity (ready after about 230 degrees of a lap). Every aircraft of a formation must use the same source"/>
+      <define name="WIND_RATIO_MAX" value="0.5" description="strongest wind accounted for, as a share of the airspeed, at most GVF_DCF_MAX_WIND_RATIO = 0.8 (a stronger one is scaled down to it); the confinement disc does not change"/>
+      <define name="WIND_TAU" value="60" unit="s" description="time constant of the on-board wind estimate (DCF_WIND_SOURCE 2)"/>
+      <define name="LINK_LATENCY" value="0" unit="ms" description="the link's latency: a DCF_THETA is aged as measured this long before it arrived (at most TIMEOUT)"/>
+      <define name="PHASE_GATE" value="0.35" unit="rad" description="a DCF_THETA further than this from the prediction of the neighbour's fresh record (a late or reordered message) is kept out, at most twice in a row; 0 turns the gate off"/>
     </section>
     <configure name="GVF_DCF_CRATE_DIR" value="$(PAPARAZZI_HOME)/sw/ext/gvf_dcf" description="folder of the gvf_dcf crate (this repository): include/gvf_dcf.h, staticlib/ (built by Paparazzi's cargo step) and target/$(RUST_ARCH)/release/libgvf_dcf.a"/>
     <configure name="GVF_DCF_RUST_ARCH" value="" description="Rust target of the library on ap; default from the board: thumbv7em-none-eabihf for USE_FPU=hard, thumbv7em-none-eabi (FPU on, floats passed in core registers) for USE_FPU=softfp, thumbv7m-none-eabi for a Cortex-M3"/>
@@ -62,6 +67,15 @@ staticlib/ folder, for the RUST_ARCH this module chooses from the board's float 
           <dl_setting var="dcf_control.ke" min="0" max="10" step="0.1" shortname="ke" header="gvf_dcf/gvf_dcf_pprz" handler="SetKe" param="DCF_KE"/>
           <dl_setting var="dcf_control.kn" min="0" max="10" step="0.1" shortname="kn" unit="1/s" header="gvf_dcf/gvf_dcf_pprz" handler="SetKn" param="DCF_KN"/>
           <dl_setting var="dcf_control.s" min="-1" max="1" step="2" shortname="direction" type="int8" values="CCW|_|CW" header="gvf_dcf/gvf_dcf_pprz" handler="SetS" param="DCF_S"/>
+          <dl_setting var="dcf_control.wind_source" min="0" max="2" step="1" shortname="wind" type="uint8" values="none|state|estimate" header="gvf_dcf/gvf_dcf_pprz" handler="SetWindSource" param="DCF_WIND_SOURCE"/>
+          <dl_setting var="dcf_control.latency" min="0" max="1500" step="10" shortname="Latency" unit="ms" type="uint16" header="gvf_dcf/gvf_dcf_pprz" handler="SetLatency" param="DCF_LINK_LATENCY"/>
+          <dl_setting var="dcf_control.gate" min="0" max="3.14" step="0.01" shortname="Gate" unit="rad" alt_unit="deg" alt_unit_coef="57.29578" header="gvf_dcf/gvf_dcf_pprz" handler="SetGate" param="DCF_PHASE_GATE"/>
+        </dl_settings>
+        <dl_settings name="Link">
+          <dl_setting var="gvf_dcf_pprz.gated_thetas" min="0" max="65535" step="1" shortname="gated" type="uint16"/>
+          <dl_setting var="gvf_dcf_pprz.unknown_thetas" min="0" max="65535" step="1" shortname="unknown" type="uint16"/>
+          <dl_setting var="gvf_dcf_pprz.wind_east" min="-30" max="30" step="0.1" shortname="wind east" unit="m/s"/>
+          <dl_setting var="gvf_dcf_pprz.wind_north" min="-30" max="30" step="0.1" shortname="wind north" unit="m/s"/>
         </dl_settings>
       </dl_settings>
     </dl_settings>

@@ -19,6 +19,7 @@
  * tree (PAPARAZZI_MODULES_PATH/modules/gvf_dcf/) */
 #include "gvf_dcf_pprz.h"
 
+#include <math.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -84,6 +85,37 @@
 #define DCF_PREDICT_PHASE 1
 #endif
 
+/* What the circle formation knows of the wind (gvf_dcf_step_wind): 0 none (gvf_dcf_step, upstream's
+ * law), 1 Paparazzi's state (stateGetHorizontalWindspeed_f and stateGetAirspeed_f: a wind estimator
+ * or air-data module must fill them), 2 the library's on-board estimate from the ground velocity */
+#ifndef DCF_WIND_SOURCE
+#define DCF_WIND_SOURCE 0
+#endif
+
+/* strongest wind accounted for, as a share of the airspeed (a stronger one is scaled down to it) */
+#ifndef DCF_WIND_RATIO_MAX
+#define DCF_WIND_RATIO_MAX 0.5f
+#endif
+
+/* time constant of the on-board wind estimate [s] */
+#ifndef DCF_WIND_TAU
+#define DCF_WIND_TAU GVF_DCF_WIND_DEFAULT_TAU_S
+#endif
+
+/* the link's latency: a DCF_THETA was measured this long before it arrived [ms] */
+#ifndef DCF_LINK_LATENCY
+#define DCF_LINK_LATENCY 0
+#endif
+
+/* a DCF_THETA further than this from its prediction (late or reordered) is kept out; 0 turns the gate
+ * off [rad] */
+#ifndef DCF_PHASE_GATE
+#define DCF_PHASE_GATE 0.35f
+#endif
+
+/* the wind handed to the library at most this often (its phase is computed once per change) [ms] */
+#define GVF_DCF_WIND_PERIOD_MS 1000
+
 /* Send the GVF telemetry message while one of the module's flight-plan functions flies (as the GVF
  * module does for its own trajectories: both stay silent when the other one flies). */
 #ifndef DCF_SEND_GVF_TELEMETRY
@@ -123,6 +155,12 @@ static bool ellipse_requested;
 static bool ellipse_refused;
 
 static uint32_t last_broadcast_ms;
+/* the on-board wind estimate (DCF_WIND_SOURCE 2), fed every formation tick */
+static struct gvf_dcf_wind_estimator wind_estimator;
+static uint32_t last_estimate_ms;
+static bool estimate_started;
+static uint32_t last_wind_ms;
+static bool wind_started;
 /* whether a flight-plan function of the module has flown since init (GVF telemetry) */
 static bool gvf_flown;
 static bool broadcast_started;
@@ -180,6 +218,14 @@ static void settings_from_config(void)
   dcf_control.ke = config.gain_ke;
   dcf_control.kn = config.gain_kn;
   dcf_control.s = (int8_t)config.direction;
+  {
+    uint32_t latency_ms = 0;
+    float gate_rad = 0.f;
+    if (gvf_dcf_get_link(&gvf_dcf_pprz_state, &latency_ms, &gate_rad) == GVF_DCF_STATUS_OK) {
+      dcf_control.latency = latency_ms > UINT16_MAX ? UINT16_MAX : (uint16_t)latency_ms;
+      dcf_control.gate = gate_rad;
+    }
+  }
 }
 
 /* Initialises `config` (struct_size included) and fills it with the library's current
@@ -439,6 +485,26 @@ void gvf_dcf_pprz_init(void)
   }
   circle_radius_m = config.radius_m;
   dcf_control.broadtime = DCF_BROADTIME;
+
+  estimate_started = false;
+  wind_started = false;
+  last_estimate_ms = 0;
+  last_wind_ms = 0;
+  if (gvf_dcf_wind_estimator_init(&wind_estimator, DCF_WIND_TAU) != GVF_DCF_STATUS_OK) {
+    report_refusal("airframe DCF_WIND_TAU", GVF_DCF_STATUS_INVALID_CONFIG);
+    gvf_dcf_wind_estimator_init(&wind_estimator, GVF_DCF_WIND_DEFAULT_TAU_S);
+  }
+  status = gvf_dcf_set_wind_bound(&gvf_dcf_pprz_state, DCF_WIND_RATIO_MAX);
+  if (status != GVF_DCF_STATUS_OK) {
+    gvf_dcf_pprz.refused_settings++;
+    report_refusal("airframe DCF_WIND_RATIO_MAX", status);
+  }
+  status = gvf_dcf_set_link(&gvf_dcf_pprz_state, DCF_LINK_LATENCY, DCF_PHASE_GATE);
+  if (status != GVF_DCF_STATUS_OK) {
+    gvf_dcf_pprz.refused_settings++;
+    report_refusal("airframe DCF_LINK_LATENCY/DCF_PHASE_GATE", status);
+  }
+  dcf_control.wind_source = DCF_WIND_SOURCE;
   gvf_dcf_pprz.step_status = GVF_DCF_STATUS_OK;
   gvf_dcf_pprz.radius_cmd = config.radius_m;
   settings_from_config();
@@ -457,6 +523,71 @@ void gvf_dcf_pprz_init(void)
 static bool same_request(const float *a, float x, float y, float z)
 {
   return same_float(a[0], x) && same_float(a[1], y) && same_float(a[2], z);
+}
+
+/* Feeds the on-board wind estimate (DCF_WIND_SOURCE 2) with the ground velocity, and hands the wind of
+ * dcf_control.wind_source to the library once a second. Returns whether the wind tick flies (a wind
+ * source is chosen and the library accounts for its wind): the aircraft without a wind use the plain
+ * tick. Ellipses are flown without the wind. */
+static bool follow_wind(const struct gvf_dcf_vehicle *vehicle, uint32_t now_ms)
+{
+  struct gvf_dcf_wind wind;
+  uint32_t active = 0;
+  gvf_dcf_status status = GVF_DCF_STATUS_OK;
+
+  if (dcf_control.wind_source == 2) {
+    uint32_t dt_ms = now_ms - last_estimate_ms;
+    if (estimate_started && dt_ms > 0 && dt_ms <= 1000) {
+      (void)gvf_dcf_wind_estimator_update(&wind_estimator, vehicle->velocity_east_mps,
+                                          vehicle->velocity_north_mps, (float)dt_ms * 0.001f);
+    }
+    estimate_started = true;
+    last_estimate_ms = now_ms;
+  }
+  if (dcf_control.wind_source == 0) {
+    if (gvf_dcf_pprz.wind_active) {
+      /* forget the wind: the gate predicts at the plain tick's rate again */
+      gvf_dcf_wind_init(&wind);
+      (void)gvf_dcf_set_wind(&gvf_dcf_pprz_state, &wind);
+    }
+    gvf_dcf_pprz.wind_active = false;
+    return false;
+  }
+  if (wind_started && (uint32_t)(now_ms - last_wind_ms) < GVF_DCF_WIND_PERIOD_MS) {
+    return gvf_dcf_pprz.wind_active;
+  }
+  wind_started = true;
+  last_wind_ms = now_ms;
+  gvf_dcf_wind_init(&wind);
+  if (dcf_control.wind_source == 1) {
+    struct FloatVect2 *w = stateGetHorizontalWindspeed_f(); /* x north, y east */
+    float airspeed = stateGetAirspeed_f();
+    wind.east_mps = w->y;
+    wind.north_mps = w->x;
+    if (!(airspeed >= 1.f)) {
+      /* no airspeed sensor: the air velocity is the ground velocity less the wind */
+      float ae = vehicle->velocity_east_mps - wind.east_mps, an = vehicle->velocity_north_mps - wind.north_mps;
+      airspeed = sqrtf(ae * ae + an * an);
+    }
+    wind.airspeed_mps = airspeed;
+  } else {
+    status = gvf_dcf_wind_estimator_get(&wind_estimator, &wind);
+  }
+  if (status == GVF_DCF_STATUS_OK) {
+    status = gvf_dcf_set_wind(&gvf_dcf_pprz_state, &wind);
+  }
+  if (status != GVF_DCF_STATUS_OK) {
+    /* not ready, or a wind the library refuses (NaN from a sensor): fly without it */
+    gvf_dcf_wind_init(&wind);
+    (void)gvf_dcf_set_wind(&gvf_dcf_pprz_state, &wind);
+  }
+  gvf_dcf_pprz.wind_status = status;
+  (void)gvf_dcf_get_wind(&gvf_dcf_pprz_state, &wind, &active);
+  gvf_dcf_pprz.wind_east = wind.east_mps;
+  gvf_dcf_pprz.wind_north = wind.north_mps;
+  gvf_dcf_pprz.airspeed = wind.airspeed_mps;
+  gvf_dcf_pprz.wind_active = active != 0;
+  return gvf_dcf_pprz.wind_active;
 }
 
 /* One formation tick on the state's shape (whatever the last change the library accepted made it):
@@ -478,9 +609,12 @@ static void formation_tick(uint8_t wp)
   input.now_ms = get_sys_time_msec();
 
   if (flying_shape() == GVF_DCF_SHAPE_ELLIPSE) {
+    gvf_dcf_pprz.wind_active = false;
     status = gvf_dcf_step_ellipse(&gvf_dcf_pprz_state, &input, &output);
     aspect = gvf_dcf_pprz.ellipse_b / gvf_dcf_pprz.ellipse_a;
     alpha = gvf_dcf_pprz.ellipse_alpha;
+  } else if (follow_wind(&input.vehicle, input.now_ms)) {
+    status = gvf_dcf_step_wind(&gvf_dcf_pprz_state, &input, &output);
   } else {
     status = gvf_dcf_step(&gvf_dcf_pprz_state, &input, &output);
   }
@@ -631,9 +765,14 @@ void gvf_dcf_pprz_parse_theta(uint8_t *buf)
 {
   uint8_t sender = SenderIdOfPprzMsg(buf);
   float theta = DL_DCF_THETA_theta(buf);
-  gvf_dcf_status status = gvf_dcf_receive_phase(&gvf_dcf_pprz_state, sender, theta, get_sys_time_msec());
+  /* the gate predicts at the ground speed (the library takes the wind phase's rate while a wind is set) */
+  float speed = stateGetHorizontalSpeedNorm_f();
+  gvf_dcf_status status =
+      gvf_dcf_receive_phase_gated(&gvf_dcf_pprz_state, sender, theta, get_sys_time_msec(), speed);
   if (status == GVF_DCF_STATUS_UNKNOWN_NEIGHBOR) {
     gvf_dcf_pprz.unknown_thetas++;
+  } else if (status == GVF_DCF_STATUS_PHASE_GATED) {
+    gvf_dcf_pprz.gated_thetas++;
   }
 }
 
@@ -696,6 +835,39 @@ void gvf_dcf_pprz_SetKe(float ke)
 void gvf_dcf_pprz_SetKn(float kn)
 {
   set_config_float(offsetof(struct gvf_dcf_config, gain_kn), kn, "setting kn");
+}
+
+void gvf_dcf_pprz_SetWindSource(float source)
+{
+  if (source > -0.5f && source < 2.5f) {
+    dcf_control.wind_source = (uint8_t)(source + 0.5f);
+    wind_started = false; /* hand the new source's wind over at the next tick */
+  } else {
+    gvf_dcf_pprz.refused_settings++;
+    report_refusal("setting wind source", GVF_DCF_STATUS_INVALID_CONFIG);
+  }
+}
+
+/* The link's latency and gate through the library (which refuses a latency above the timeout). */
+static void apply_link(float latency, float gate, const char *what)
+{
+  uint32_t latency_ms = (latency >= 0.f && latency < 4.0e9f) ? (uint32_t)(latency + 0.5f) : UINT32_MAX;
+  gvf_dcf_status status = gvf_dcf_set_link(&gvf_dcf_pprz_state, latency_ms, gate);
+  if (status != GVF_DCF_STATUS_OK) {
+    gvf_dcf_pprz.refused_settings++;
+    report_refusal(what, status);
+  }
+  settings_from_config();
+}
+
+void gvf_dcf_pprz_SetLatency(float latency)
+{
+  apply_link(latency, dcf_control.gate, "setting latency");
+}
+
+void gvf_dcf_pprz_SetGate(float gate)
+{
+  apply_link((float)dcf_control.latency, gate, "setting gate");
 }
 
 void gvf_dcf_pprz_SetS(float s)

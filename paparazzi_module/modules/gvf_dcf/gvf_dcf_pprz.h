@@ -35,6 +35,9 @@ struct GvfDcfControl {
   float ke;                 ///< GVF gain ke
   float kn;                 ///< GVF gain kn [1/s]
   int8_t s;                 ///< direction: +1 clockwise, -1 counter-clockwise
+  uint8_t wind_source;      ///< the circle formation's wind: 0 none, 1 Paparazzi's state, 2 on-board estimate
+  uint16_t latency;         ///< the link's latency: DCF_THETA is aged by it [ms]
+  float gate;               ///< a DCF_THETA further than this from its prediction is kept out (0: off) [rad]
 };
 
 extern struct GvfDcfControl dcf_control;
@@ -52,6 +55,12 @@ struct GvfDcfPprz {
   float ellipse_a;              ///< the formation ellipse the library flies: semi-axis a [m]
   float ellipse_b;              ///< semi-axis b [m]
   float ellipse_alpha;          ///< clockwise rotation [rad]
+  uint16_t gated_thetas;        ///< DCF_THETA kept out by the phase gate (late or reordered)
+  bool wind_active;             ///< the circle formation flies the wind tick (a wind is accounted for)
+  gvf_dcf_status wind_status;   ///< status of the last wind handed over (NOT_READY: the estimate waits for a lap)
+  float wind_east;              ///< the wind accounted for, towards the east [m/s]
+  float wind_north;             ///< towards the north [m/s]
+  float airspeed;               ///< the airspeed it was accounted for with [m/s]
 };
 
 extern struct GvfDcfPprz gvf_dcf_pprz;
@@ -98,5 +107,8 @@ extern void gvf_dcf_pprz_SetBroadtime(float broadtime);
 extern void gvf_dcf_pprz_SetKe(float ke);
 extern void gvf_dcf_pprz_SetKn(float kn);
 extern void gvf_dcf_pprz_SetS(float s);
+extern void gvf_dcf_pprz_SetWindSource(float source);
+extern void gvf_dcf_pprz_SetLatency(float latency);
+extern void gvf_dcf_pprz_SetGate(float gate);
 
 #endif /* GVF_DCF_PPRZ_H */

@@ -6,6 +6,11 @@
 #ifndef PPRZ_ALGEBRA_FLOAT_H
 #define PPRZ_ALGEBRA_FLOAT_H
 
+struct FloatVect2 {
+  float x;
+  float y;
+};
+
 struct FloatEulers {
   float phi;
   float theta;
