@@ -637,9 +637,9 @@ gvf_dcf_status gvf_dcf_receive_phase(struct gvf_dcf_state *state,
                                      uint32_t now_ms);
 
 // `gvf_dcf_receive_phase` through the phase gate of `gvf_dcf_set_link`: the neighbour's fresh
-// record is predicted forward at the rate of an aircraft at `speed_mps` on the nominal circle
-// (pass what the tick predicts with: the ground speed, or with `gvf_dcf_step_wind` the airspeed),
-// and a phase further from the prediction than the gate, such as a late or reordered message, is
+// record is predicted forward at the rate of an aircraft at `speed_mps` (the ground speed) on the
+// nominal circle, or, while a wind is set (`gvf_dcf_get_wind` says active), at the rate the wind
+// tick predicts with; a phase further from the prediction than the gate, such as a late or reordered message, is
 // kept out: `GVF_DCF_STATUS_PHASE_GATED`, the previous record stays (count these for telemetry).
 // After `GVF_DCF_GATE_MAX_REJECTS` in a row the next phase is taken. With the gate off, or
 // `speed_mps` 0, it is `gvf_dcf_receive_phase`.

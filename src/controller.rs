@@ -988,8 +988,12 @@ impl State {
         let shape = self.shape();
         check_shape(&shape, config.radius_m, config.gain_k, count)?;
         self.phase_rate_per_mps = config.phase_rate_per_mps(&shape);
+        if config.direction != self.config.direction {
+            // The wind's phase depends on the direction through its sign alone: no recomputation
+            // (which would link the wind's coefficients into every firmware that sets a config).
+            self.wind_phase.reverse();
+        }
         self.config = *config;
-        self.refresh_wind();
         Ok(())
     }
 
@@ -1237,7 +1241,7 @@ impl State {
         self.step_wind_checked(input, output)
     }
 
-    /// The wind tick (`gvf_dcf_step_wind`) once [`State::flying_bits`] has said 0 for circles.
+    /// The wind tick once [`State::flying_bits`] has said 0 for circles.
     #[inline(always)]
     pub(crate) fn step_wind_checked(
         &self,
@@ -1245,10 +1249,21 @@ impl State {
         output: &mut TickOutput,
     ) -> Result<Option<DegenerateKind>, Error> {
         if self.wind_on != 0 {
-            self.step_on(&self.wind_phase, input, output)
+            self.step_wind_phase_checked(input, output)
         } else {
             self.step_on(&CircleFamily, input, output)
         }
+    }
+
+    /// The wind tick with a wind set ([`State::wind_active`]), once [`State::flying_bits`] has
+    /// said 0 for circles (`gvf_dcf_step_wind`, which flies `gvf_dcf_step` itself without a wind).
+    #[inline(always)]
+    pub(crate) fn step_wind_phase_checked(
+        &self,
+        input: &TickInput,
+        output: &mut TickOutput,
+    ) -> Result<Option<DegenerateKind>, Error> {
+        self.step_on(&self.wind_phase, input, output)
     }
 
     /// 0 when the state is initialised and flies `shape`, anything else otherwise: one value to

@@ -639,6 +639,7 @@ pub unsafe extern "C" fn gvf_dcf_get_neighbor(
 /// `state` and `input` are NULL or point to readable values; `output_out` is NULL or points to a
 /// readable and writable `gvf_dcf_tick_output` whose `struct_size` is set, and overlaps neither.
 #[unsafe(no_mangle)]
+#[inline(never)]
 pub unsafe extern "C" fn gvf_dcf_step(
     state: *const State,
     input: *const TickInput,
@@ -708,7 +709,13 @@ unsafe fn step_with<const SHAPE: u32, const WIND: bool>(
         let degenerate = if SHAPE == SHAPE_ELLIPSE {
             state.step_ellipse_checked(input, out)
         } else if WIND {
-            state.step_wind_checked(input, out)
+            if !state.wind_active() {
+                // No wind: the circle tick itself, called (it is out of line), so that its code is
+                // linked once in a firmware that flies both.
+                // SAFETY: the pointers were checked above; forwarded from the contract.
+                return Ok(unsafe { gvf_dcf_step(state, input, output_out) });
+            }
+            state.step_wind_phase_checked(input, out)
         } else {
             state.step_circle_checked(input, out)
         }?;

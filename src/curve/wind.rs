@@ -96,6 +96,13 @@ impl WindCircleFamily {
         })
     }
 
+    /// The same wind for travel in the other direction: `sigma` changes sign, and with it the
+    /// lead's cosine term (the rest does not depend on the direction).
+    pub fn reverse(&mut self) {
+        self.sigma = -self.sigma;
+        self.cos_coefficient = -self.cos_coefficient;
+    }
+
     /// `|w| / v`.
     pub fn ratio(&self) -> f32 {
         self.ratio
