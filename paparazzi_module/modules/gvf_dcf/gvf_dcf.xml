@@ -73,7 +73,6 @@ staticlib/ folder, for the RUST_ARCH this module chooses from the board's float 
         </dl_settings>
         <dl_settings name="Link">
           <dl_setting var="gvf_dcf_pprz.gated_thetas" min="0" max="65535" step="1" shortname="gated" type="uint16"/>
-          <dl_setting var="gvf_dcf_pprz.unknown_thetas" min="0" max="65535" step="1" shortname="unknown" type="uint16"/>
           <dl_setting var="gvf_dcf_pprz.wind_east" min="-30" max="30" step="0.1" shortname="wind east" unit="m/s"/>
           <dl_setting var="gvf_dcf_pprz.wind_north" min="-30" max="30" step="0.1" shortname="wind north" unit="m/s"/>
         </dl_settings>
