@@ -4,6 +4,7 @@
  * outputs (bit for bit, else within 1e-5 relative or 1e-6 absolute).
  *
  * Output lines:  G <case> <tick> <field> <bits as 8 hex digits> <value %.9g>
+ * (plus "G <case> <tick> receive <status>" for the gated receptions of the wind cases)
  * Inputs are made from integers with one multiplication each (exact on every IEEE target, nothing
  * a compiler could contract into a fused multiply-add), so both builds see the same bits.
  * SPDX-License-Identifier: MIT OR Apache-2.0 */
@@ -13,7 +14,10 @@
 
 #include "gvf_dcf.h"
 
-#define N_CASES 24
+#define N_CASES 32
+/* cases from here on fly the wind tick (gvf_dcf_set_wind, gvf_dcf_step_wind) with a link latency and
+ * the phase gate (gvf_dcf_receive_phase_gated); the first ones are unchanged */
+#define FIRST_WIND_CASE 24
 #define N_TICKS 40
 
 static uint32_t rng;
@@ -30,6 +34,21 @@ static float uniform(int32_t lo, int32_t hi, float scale)
 }
 
 static unsigned failures;
+
+/* A wind of up to 8 m/s per component at 5 to 20 m/s of airspeed (beyond the bound at times: scaled). */
+static void set_random_wind(gvf_dcf_state *state, int c)
+{
+    gvf_dcf_wind wind;
+    gvf_dcf_wind_init(&wind);
+    wind.east_mps = uniform(-800, 800, 0.01f);
+    wind.north_mps = uniform(-800, 800, 0.01f);
+    wind.airspeed_mps = uniform(500, 2000, 0.01f);
+    gvf_dcf_status st = gvf_dcf_set_wind(state, &wind);
+    if (st != GVF_DCF_STATUS_OK) {
+        printf("FAIL case %d: set_wind: %s\n", c, gvf_dcf_status_name(st));
+        failures++;
+    }
+}
 
 static void put_f(int c, int t, const char *field, float v)
 {
@@ -72,6 +91,20 @@ int main(void)
                 failures++;
             }
         }
+        int windy = c >= FIRST_WIND_CASE;
+        if (windy) {
+            gvf_dcf_status st = gvf_dcf_set_wind_bound(&state, uniform(10, 80, 0.01f));
+            uint32_t latency_ms = next() % 300u;
+            float gate_rad = uniform(0, 500, 0.001f);
+            if (st == GVF_DCF_STATUS_OK) {
+                st = gvf_dcf_set_link(&state, latency_ms, gate_rad);
+            }
+            if (st != GVF_DCF_STATUS_OK) {
+                printf("FAIL case %d: wind bound or link: %s\n", c, gvf_dcf_status_name(st));
+                failures++;
+            }
+            set_random_wind(&state, c);
+        }
         int32_t cx_cm = 100 * (int32_t)uniform(-500, 500, 1.0f), cy_cm = 100 * (int32_t)uniform(-500, 500, 1.0f);
         float cx = (float)cx_cm * 0.01f, cy = (float)cy_cm * 0.01f;
         uint32_t now_ms = 4294960000u + next() % 10000u; /* wraps during some cases */
@@ -82,8 +115,17 @@ int main(void)
                     /* one draw per statement: argument evaluation order is unspecified in C */
                     float theta = uniform(-3141, 3141, 0.001f);
                     uint32_t sent_ms = now_ms - next() % 2000u;
-                    gvf_dcf_receive_phase(&state, (uint8_t)(2 + j), theta, sent_ms);
+                    if (windy) {
+                        float speed = uniform(0, 2000, 0.01f);
+                        gvf_dcf_status st = gvf_dcf_receive_phase_gated(&state, (uint8_t)(2 + j), theta, sent_ms, speed);
+                        printf("G %d %d receive %d\n", c, t, (int)st);
+                    } else {
+                        gvf_dcf_receive_phase(&state, (uint8_t)(2 + j), theta, sent_ms);
+                    }
                 }
+            }
+            if (windy && t % 10 == 9) {
+                set_random_wind(&state, c);
             }
             gvf_dcf_tick_input in;
             gvf_dcf_tick_input_init(&in);
@@ -97,7 +139,7 @@ int main(void)
             in.now_ms = now_ms;
             gvf_dcf_tick_output out;
             gvf_dcf_tick_output_init(&out);
-            gvf_dcf_status st = gvf_dcf_step(&state, &in, &out);
+            gvf_dcf_status st = windy ? gvf_dcf_step_wind(&state, &in, &out) : gvf_dcf_step(&state, &in, &out);
             put_u(c, t, "status", (uint32_t)st);
             put_f(c, t, "roll", out.gvf.roll_setpoint_rad);
             put_f(c, t, "error", out.gvf.error);
