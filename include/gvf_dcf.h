@@ -57,8 +57,9 @@
 // Largest aspect `b / a` accepted.
 #define GVF_DCF_MAX_ASPECT 20.0
 
-// Largest wind-to-airspeed ratio `|w| / v` the phase is shaped for (`gvf_dcf_set_wind_bound`):
-// below 1 for a circle to be flyable at all, and where the phase's expansion is within 0.1 degree.
+// Largest wind-to-airspeed ratio `|w| / v` the formation accounts for (`gvf_dcf_set_wind_bound`):
+// below 1 for a circle to be flyable at all, and where the offset circle's centre stays well inside
+// it (at `0.8 S` from the formation's centre).
 #define GVF_DCF_MAX_WIND_RATIO 0.8
 
 // Capacity of the neighbour table (the header's `GVF_DCF_MAX_NEIGHBORS`).
@@ -320,22 +321,15 @@ typedef struct gvf_dcf_wind {
   float airspeed_mps;
 } gvf_dcf_wind;
 
-// The circles about a centre in the wind `w` at airspeed `v`, with the time-share phase: its
-// coefficients, computed once when the wind is set (`gvf_dcf_set_wind`) and kept in the state, so
-// that the tick pays for the phase only. Plain data; every field 0 when no wind is set.
+// The circles about a centre offset across the wind `w` at airspeed `v`: the offset per metre of
+// radius and the phase's speed, computed once when the wind is set (`gvf_dcf_set_wind`) and kept in
+// the state. Plain data; every field 0 when no wind is set.
 typedef struct gvf_dcf_wind_phase {
-  // The wind's direction, a unit vector (ENU: east, north).
-  float wind_unit[2];
+  // The centre's offset from the formation's centre per metre of radius, `sigma (w_n, -w_e) / v`
+  // (ENU: east, north; `|.| = k`).
+  float shift_per_m[2];
   // `k = |w| / v`, in `(0, MAX_WIND_RATIO]`.
   float ratio;
-  // The sense of travel `sigma`: `+1` counter-clockwise, `-1` clockwise (`-s`).
-  float sigma;
-  // `1 / c0`.
-  float inv_c0;
-  // `A2 / (2 c0)`, `A4 / (4 c0)`, `A6 / (6 c0)`: the lead's sine terms.
-  float harmonics[3];
-  // `-sigma k / c0`: the lead's cosine term.
-  float cos_coefficient;
   // The speed at which the phase advances, `v_e = v (1 - k^2) / c0` `[m/s]`.
   float phase_speed_mps;
 } gvf_dcf_wind_phase;
@@ -370,7 +364,7 @@ typedef struct gvf_dcf_state {
   // Non-zero when `wind_phase` holds the phase of that wind (bounded, for the configured
   // direction); 0: the wind tick is the plain one.
   uint32_t wind_on;
-  // The wind tick's phase, from `wind`, the bound and the direction (every field 0 when off).
+  // The wind tick's circles, from `wind`, the bound and the direction (every field 0 when off).
   struct gvf_dcf_wind_phase wind_phase;
   // The configured link latency: a received phase was measured this long before it arrived
   // (`gvf_dcf_set_link`) `[ms]`.
@@ -695,12 +689,14 @@ gvf_dcf_status gvf_dcf_step_ellipse(const struct gvf_dcf_state *state,
                                     const struct gvf_dcf_tick_input *input,
                                     struct gvf_dcf_tick_output *output_out);
 
-// The wind-aware tick of a state flying circles: as `gvf_dcf_step` (the same circle of radius
-// `r + u` is tracked), but the phase (the formation's, and the one to send in `DCF_THETA`) is the
-// share of the lap's time in the wind of `gvf_dcf_set_wind`, which advances at the same rate at
-// every point of the circle, and neighbours are predicted at that rate. Without a wind (none
-// set, a bound of 0, an airspeed below 1 m/s) it is `gvf_dcf_step` exactly. Every aircraft of a
-// formation must fly this tick, with (nearly) the same wind. Refusals as `gvf_dcf_step`.
+// The wind-aware tick of a state flying circles: as `gvf_dcf_step`, but the circle of radius
+// `S = r + u` is flown with its centre moved by `(|w| / v) S` across the wind of
+// `gvf_dcf_set_wind` (`gvf_dcf_get_wind_center`), on which the phase (the polar angle about the
+// input's centre, as in calm air, sent in `DCF_THETA`) advances at nearly one rate all the way
+// round: a spread formation holds in wind. Neighbours are predicted at that rate's mean. Without a
+// wind (none set, a bound of 0, an airspeed below 1 m/s) it is `gvf_dcf_step` exactly. Every
+// aircraft of a formation must fly this tick, with (nearly) the same wind. The confinement disc is
+// `(r + pi k N)(1 + bound)`. Refusals as `gvf_dcf_step`.
 //
 // # Safety
 // As `gvf_dcf_step`.
@@ -741,8 +737,10 @@ gvf_dcf_status gvf_dcf_wind_init(struct gvf_dcf_wind *wind_out);
 
 // Sets the strongest wind `gvf_dcf_step_wind` accounts for, as a share of the airspeed
 // (`|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`; 0, the default, turns the wind off): a stronger
-// wind, such as an estimate gone wrong, is scaled down to it. The circles flown, and so the
-// confinement bound, do not change. Refused, and nothing changed: `GVF_DCF_STATUS_NOT_FINITE`,
+// wind, such as an estimate gone wrong, is scaled down to it. The circles are moved by up to
+// `bound S` across the wind, so the confinement disc (`gvf_dcf_get_confinement_radius`) grows to
+// `(r + pi k N)(1 + bound)`; the circles' radii, and so the bound `r - pi k N >= 1 m`, do not
+// change. Refused, and nothing changed: `GVF_DCF_STATUS_NOT_FINITE`,
 // `GVF_DCF_STATUS_INVALID_CONFIG`.
 //
 // # Safety
@@ -792,6 +790,19 @@ gvf_dcf_status gvf_dcf_wind_estimator_update(struct gvf_dcf_wind_estimator *esti
 // points to a readable and writable `gvf_dcf_wind` whose `struct_size` is set.
 gvf_dcf_status gvf_dcf_wind_estimator_get(const struct gvf_dcf_wind_estimator *estimator,
                                           struct gvf_dcf_wind *wind_out);
+
+// Writes the centre of the circle of radius `radius_m` that `gvf_dcf_step_wind` flies, as an
+// offset from the formation's centre (east, north) `[m]`: `(|w| / v) radius_m` across the wind,
+// `(0, 0)` without a wind. For telemetry (where the GCS draws the circle). Refused:
+// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_OUT_OF_RANGE` (a state overwritten by hand).
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `east_m_out` and `north_m_out` are NULL
+// or writable.
+gvf_dcf_status gvf_dcf_get_wind_center(const struct gvf_dcf_state *state,
+                                       float radius_m,
+                                       float *east_m_out,
+                                       float *north_m_out);
 
 // Sets how received phases are aged and checked: `latency_ms`, how long before its arrival a
 // phase was measured (at most `GVF_DCF_MAX_LATENCY_MS` and the configuration's timeout: the age,

@@ -8,7 +8,8 @@ use nalgebra::Vector2;
 
 use crate::curve::{
     CircleFamily, ClosedCurve, EllipseFamily, MAX_WIND_RATIO, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape,
-    WindCircleFamily, confinement_holds_with, confinement_margin_m, confinement_radius_m,
+    WindBound, WindCircleFamily, confinement_holds_with, confinement_margin_m,
+    confinement_radius_m,
 };
 use crate::error::Error;
 use crate::formation::{
@@ -720,7 +721,7 @@ pub struct State {
     /// Non-zero when `wind_phase` holds the phase of that wind (bounded, for the configured
     /// direction); 0: the wind tick is the plain one.
     wind_on: u32,
-    /// The wind tick's phase, from `wind`, the bound and the direction (every field 0 when off).
+    /// The wind tick's circles, from `wind`, the bound and the direction (every field 0 when off).
     wind_phase: WindCircleFamily,
     /// The configured link latency: a received phase was measured this long before it arrived
     /// (`gvf_dcf_set_link`) `[ms]`.
@@ -931,18 +932,26 @@ impl State {
 
     /// The radius of the confinement disc about the centre for `neighbors` neighbours on this
     /// state's shape and configuration: the largest distance from the centre of the largest member
-    /// the formation can command, `outer(r + pi k N)` `[m]`.
+    /// the formation can command, `outer(r + pi k N)`, times `1 + ratio_max` on circles with a wind
+    /// bound ([`State::set_wind_bound`]: the wind tick offsets them across the wind) `[m]`.
     pub fn confinement_radius_m(&self, neighbors: usize) -> Result<f32, Error> {
         self.check_initialized()?;
         if neighbors > MAX_NEIGHBORS {
             return Err(Error::OutOfRange);
         }
         let c = &self.config;
+        // Circles are flown offset across the wind (up to the bound): the disc grows by 1 + bound.
+        let ratio = if self.shape == SHAPE_CIRCLE {
+            self.wind_ratio_max
+        } else {
+            0.0
+        };
+        let bounded = WindBound {
+            curve: self.shape(),
+            ratio,
+        };
         Ok(confinement_radius_m(
-            &self.shape(),
-            c.radius_m,
-            c.gain_k,
-            neighbors,
+            &bounded, c.radius_m, c.gain_k, neighbors,
         ))
     }
 
@@ -1016,10 +1025,11 @@ impl State {
 
     /// The strongest wind the wind tick accounts for, as a share of the airspeed (`|w| / v`, in
     /// `[0, MAX_WIND_RATIO]`; 0, the default, turns it off): a stronger wind (a wind estimate gone
-    /// wrong, or a gale) is scaled down to it. The confinement bound does not change: the wind
-    /// tick flies the same circles, only its phase is the time share of the lap
-    /// ([`WindCircleFamily`]). Refused, and nothing changed: [`Error::NotFinite`],
-    /// [`Error::InvalidConfig`] (outside the range).
+    /// wrong, or a gale) is scaled down to it. The wind tick flies each circle of radius `S`
+    /// offset by up to `ratio_max S` across the wind ([`WindCircleFamily`]), so the confinement
+    /// disc is `(r + pi k N)(1 + ratio_max)` ([`State::confinement_radius_m`]); the circles
+    /// themselves, and so the bound `r - pi k N >= 1 m`, do not change. Refused, and nothing
+    /// changed: [`Error::NotFinite`], [`Error::InvalidConfig`] (outside the range).
     pub fn set_wind_bound(&mut self, ratio_max: f32) -> Result<(), Error> {
         self.check_initialized()?;
         if !ratio_max.is_finite() {
@@ -1061,6 +1071,24 @@ impl State {
     /// airspeed of at least 1 m/s).
     pub fn wind_active(&self) -> bool {
         self.wind_on != 0
+    }
+
+    /// The centre of the circle of radius `radius_m` that the wind tick flies, as an offset from
+    /// the formation's centre (`(0, 0)` without a wind) `[m]`: where the GCS should draw it.
+    pub fn wind_center_offset_m(&self, radius_m: f32) -> Result<Vector2<f32>, Error> {
+        self.check_initialized()?;
+        if !radius_m.is_finite() {
+            return Err(Error::NotFinite);
+        }
+        if self.wind_on == 0 {
+            return Ok(Vector2::new(0.0, 0.0));
+        }
+        let offset = self.wind_phase.center_offset_m(radius_m);
+        if all_finite(&[offset.x, offset.y]) {
+            Ok(offset)
+        } else {
+            Err(Error::OutOfRange)
+        }
     }
 
     /// The wind tick's phase from the stored wind, the bound and the direction.
@@ -1216,10 +1244,10 @@ impl State {
         self.step_on(&self.shape(), input, output)
     }
 
-    /// The wind-aware tick on circles: the circle of radius `r + u` is tracked as by
-    /// [`State::step`], but the phase (the formation's, and the one to send) is the share of the
-    /// lap's time in the wind of [`State::set_wind`] ([`WindCircleFamily`]), which advances at the
-    /// same rate at every point of the circle, and neighbours are predicted at that rate. Without
+    /// The wind-aware tick on circles: the circle of radius `S = r + u` is flown with its centre
+    /// offset by `(|w| / v) S` across the wind of [`State::set_wind`] ([`WindCircleFamily`]), on
+    /// which the phase (the polar angle about the input's centre, as in calm air) advances at
+    /// nearly one rate all the way round, and neighbours are predicted at that rate's mean. Without
     /// a wind (none set, a bound of 0, an airspeed below 1 m/s) it is [`State::step`] exactly.
     /// Every aircraft of the formation must fly it, with (nearly) the same wind. Refused as
     /// [`State::step`], and [`Error::ShapeMismatch`] on a state flying ellipses.
@@ -1455,31 +1483,33 @@ mod tests {
     }
 
     #[test]
-    fn given_wind_when_ticking_then_the_circle_is_the_same_and_the_phase_is_the_time_share() {
+    fn given_wind_when_ticking_then_the_circle_moves_across_the_wind_and_the_phase_is_polar() {
         let mut state = flying_state();
         state.set_wind_bound(0.5).expect("in range");
         state.set_wind(&wind(5.0, -1.0, 13.0)).expect("valid");
         assert_eq!(state.wind(), wind(5.0, -1.0, 13.0));
         let plain = state.step(&tick_input()).expect("flies").output;
         let windy = state.step_wind(&tick_input()).expect("flies").output;
-        let family = WindCircleFamily::new(Vector2::new(5.0, -1.0), 13.0, 1.0).expect("valid");
-        assert_eq!(windy.theta_rad, family.phase_rad(Vector2::new(70.0, 30.0)));
-        assert!(
-            (windy.theta_rad - plain.theta_rad).abs() > 0.01,
-            "the phase moved"
+        assert_eq!(
+            windy.theta_rad, plain.theta_rad,
+            "the polar angle, as in calm air"
         );
-        // The tracker flies the circle of the commanded radius (the radius moved with the phase).
+        // Clockwise (sigma = -1): the centre moves by (S / v)(-w_n, w_e) = (S / 13)(1, 5).
         let r = windy.radius_command_m;
-        let circle_error = (70.0f32 * 70.0 + 30.0 * 30.0) / (r * r) - 1.0;
-        assert!((windy.gvf.error - circle_error).abs() < 1e-6, "{windy:?}");
+        let c = Vector2::new(1.0f32, 5.0) * (r / 13.0);
+        let o = Vector2::new(70.0f32, 30.0) - c;
+        let circle_error = o.norm_squared() / (r * r) - 1.0;
+        assert!((windy.gvf.error - circle_error).abs() < 1e-5, "{windy:?}");
         // A gale is scaled down to the bound: 0.5 x 13 m/s from the same direction.
         state.set_wind(&wind(50.0, -10.0, 13.0)).expect("valid");
-        let bounded =
-            WindCircleFamily::new(Vector2::new(5.0, -1.0) * (6.5 / 26.0f32.sqrt()), 13.0, 1.0)
-                .expect("valid");
-        let out = state.step_wind(&tick_input()).expect("flies").output;
-        assert!((out.theta_rad - bounded.phase_rad(Vector2::new(70.0, 30.0))).abs() < 1e-5);
-        // The direction comes from the configuration, and follows it.
+        let family = state.wind_phase;
+        let expected = Vector2::new(1.0f32, 5.0) * (0.5 / 26.0f32.sqrt());
+        let shift = family.center_offset_m(1.0);
+        assert!(
+            (shift - expected).norm() < 1e-6,
+            "{shift:?} vs {expected:?}"
+        );
+        // The direction comes from the configuration, and follows it: the other side.
         state.set_wind(&wind(5.0, -1.0, 13.0)).expect("valid");
         let ccw = Config {
             direction: -1,
@@ -1487,8 +1517,13 @@ mod tests {
         };
         state.set_config(&ccw).expect("valid");
         let family = WindCircleFamily::new(Vector2::new(5.0, -1.0), 13.0, -1.0).expect("valid");
-        let out = state.step_wind(&tick_input()).expect("flies").output;
-        assert_eq!(out.theta_rad, family.phase_rad(Vector2::new(70.0, 30.0)));
+        assert_eq!(state.wind_phase, family);
+        // The disc grows with the bound: (80 + pi 10 1)(1 + 0.5).
+        let disc = state.confinement_radius_m(1).expect("valid");
+        assert!(
+            (disc - (80.0 + crate::math::PI * 10.0) * 1.5).abs() < 1e-3,
+            "{disc}"
+        );
     }
 
     #[test]
@@ -1543,7 +1578,7 @@ mod tests {
         assert_eq!(state.step_wind(&input), Err(Error::NotFinite));
         // A phase table overwritten with NaN: refused, not a NaN phase.
         let mut poisoned = state;
-        poisoned.wind_phase.cos_coefficient = f32::NAN;
+        poisoned.wind_phase.shift_per_m[0] = f32::NAN;
         assert_eq!(poisoned.step_wind(&tick_input()), Err(Error::OutOfRange));
         state.set_ellipse(160.0, 80.0, 0.5).expect("fits");
         assert_eq!(state.step_wind(&tick_input()), Err(Error::ShapeMismatch));

@@ -723,12 +723,14 @@ unsafe fn step_with<const SHAPE: u32, const WIND: bool>(
     })
 }
 
-/// The wind-aware tick of a state flying circles: as `gvf_dcf_step` (the same circle of radius
-/// `r + u` is tracked), but the phase (the formation's, and the one to send in `DCF_THETA`) is the
-/// share of the lap's time in the wind of `gvf_dcf_set_wind`, which advances at the same rate at
-/// every point of the circle, and neighbours are predicted at that rate. Without a wind (none
-/// set, a bound of 0, an airspeed below 1 m/s) it is `gvf_dcf_step` exactly. Every aircraft of a
-/// formation must fly this tick, with (nearly) the same wind. Refusals as `gvf_dcf_step`.
+/// The wind-aware tick of a state flying circles: as `gvf_dcf_step`, but the circle of radius
+/// `S = r + u` is flown with its centre moved by `(|w| / v) S` across the wind of
+/// `gvf_dcf_set_wind` (`gvf_dcf_get_wind_center`), on which the phase (the polar angle about the
+/// input's centre, as in calm air, sent in `DCF_THETA`) advances at nearly one rate all the way
+/// round: a spread formation holds in wind. Neighbours are predicted at that rate's mean. Without a
+/// wind (none set, a bound of 0, an airspeed below 1 m/s) it is `gvf_dcf_step` exactly. Every
+/// aircraft of a formation must fly this tick, with (nearly) the same wind. The confinement disc is
+/// `(r + pi k N)(1 + bound)`. Refusals as `gvf_dcf_step`.
 ///
 /// # Safety
 /// As `gvf_dcf_step`.
@@ -808,8 +810,10 @@ pub unsafe extern "C" fn gvf_dcf_wind_init(wind_out: *mut Wind) -> gvf_dcf_statu
 
 /// Sets the strongest wind `gvf_dcf_step_wind` accounts for, as a share of the airspeed
 /// (`|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`; 0, the default, turns the wind off): a stronger
-/// wind, such as an estimate gone wrong, is scaled down to it. The circles flown, and so the
-/// confinement bound, do not change. Refused, and nothing changed: `GVF_DCF_STATUS_NOT_FINITE`,
+/// wind, such as an estimate gone wrong, is scaled down to it. The circles are moved by up to
+/// `bound S` across the wind, so the confinement disc (`gvf_dcf_get_confinement_radius`) grows to
+/// `(r + pi k N)(1 + bound)`; the circles' radii, and so the bound `r - pi k N >= 1 m`, do not
+/// change. Refused, and nothing changed: `GVF_DCF_STATUS_NOT_FINITE`,
 /// `GVF_DCF_STATUS_INVALID_CONFIG`.
 ///
 /// # Safety
@@ -917,6 +921,34 @@ pub unsafe extern "C" fn gvf_dcf_wind_estimator_get(
         };
         // SAFETY: checked by out_versioned; writable per the contract.
         unsafe { write(out, wind) };
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Writes the centre of the circle of radius `radius_m` that `gvf_dcf_step_wind` flies, as an
+/// offset from the formation's centre (east, north) `[m]`: `(|w| / v) radius_m` across the wind,
+/// `(0, 0)` without a wind. For telemetry (where the GCS draws the circle). Refused:
+/// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_OUT_OF_RANGE` (a state overwritten by hand).
+///
+/// # Safety
+/// `state` is NULL or points to a readable `gvf_dcf_state`; `east_m_out` and `north_m_out` are NULL
+/// or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_get_wind_center(
+    state: *const State,
+    radius_m: f32,
+    east_m_out: *mut f32,
+    north_m_out: *mut f32,
+) -> gvf_dcf_status {
+    run(|| {
+        let (east_out, north_out) = (out_ptr(east_m_out)?, out_ptr(north_m_out)?);
+        // SAFETY: readable per the contract.
+        let offset = unsafe { borrow(state) }?.wind_center_offset_m(radius_m)?;
+        // SAFETY: checked by out_ptr; writable per the contract.
+        unsafe {
+            write(east_out, offset.x);
+            write(north_out, offset.y);
+        }
         Ok(GVF_DCF_STATUS_OK)
     })
 }

@@ -35,7 +35,7 @@ mod wind;
 
 pub use circle::CircleFamily;
 pub use ellipse::{ELLIPSE_TABLE_LEN, ELLIPSE_TABLE_NODES, EllipseFamily, MAX_ASPECT, MIN_ASPECT};
-pub use wind::{MAX_WIND_RATIO, WindCircleFamily};
+pub use wind::{MAX_WIND_RATIO, WindBound, WindCircleFamily};
 
 /// The shape value of a state flying circles (`gvf_dcf_init`, `gvf_dcf_set_circle`).
 pub const SHAPE_CIRCLE: u32 = 0;

@@ -1,26 +1,32 @@
-//! The circles in wind: the paper's circles, with the phase measured in time instead of angle.
+//! The circles in wind: each aircraft flies its circle of radius `S` offset across the wind, so that
+//! its polar angle about the formation's centre advances at (nearly) one rate all the way round.
 //!
-//! At constant airspeed `v` in a wind `w`, an aircraft flying a circle of radius `S` has the ground
-//! speed `v_t(theta) = w . t(theta) + sqrt(v^2 - (w . n(theta))^2)` along it (`t` the direction of
-//! travel, `n` the outward normal at polar angle `theta`). Aircraft at different polar angles
-//! therefore turn about the centre at different rates `v_t / S`, and a formation spread around the
-//! circle swings once a lap (48 degrees at 5 m/s in 13 m/s: the consensus on polar angles sees the
-//! wind as a disturbance it cannot reject).
+//! At constant airspeed `v` in a wind `w`, an aircraft flying a circle of radius `S` about the
+//! centre has the ground speed `v_t = w . t + sqrt(v^2 - (w . n)^2)` along it (`t` the direction of
+//! travel, `n` the outward normal): slow upwind, fast downwind, so aircraft at different points of
+//! the circle turn about the centre at different rates and a formation spread around the circle
+//! swings once a lap (48 degrees at 5 m/s in 13 m/s: the consensus on polar angles cannot reject a
+//! once-a-lap disturbance).
 //!
-//! This family keeps the circles and changes the phase: the phase of a point is the share of the
-//! lap's *time* spent reaching it, `tau(theta) = 2 pi t(theta) / T`. Every aircraft on a circle then
-//! advances its phase at the same rate `2 pi / T(S)` whatever its polar angle, exactly (the tangent
-//! of a circle is `t`), and `T(S)` is proportional to `S`: the formation law on these phases is the
-//! paper's with the speed `v_e = 2 pi S / T(S)`, so its convergence and its confinement bound
-//! (`r + pi k N`, circles flown as in calm air) hold unchanged in wind.
+//! To first order in `k = |w| / v`, the closed curve on which the polar angle advances uniformly is
+//! `rho(theta) = S (1 - sigma k sin(theta - theta_w))` (`sigma = +1` counter-clockwise travel, `-1`
+//! clockwise; `theta_w` the wind's direction): the circle of radius `S` whose centre is moved by
+//! `k S` across the wind, to the right of it for counter-clockwise travel (the slow, upwind side
+//! comes nearer the centre, the fast side goes farther). The member of size `S` of this family is
+//! that offset circle, tracked by the circle's closed-form law about its own centre; the phase is
+//! the polar angle about the formation's centre, as in calm air. No exact uniform curve exists
+//! beyond `k = 1/8` (the uniform-rate equation `sin(delta) (1 - delta') = 2 k cos(phi)` for the air
+//! heading `delta` has a focus where `cos(phi) = 0`; its series in `k` diverges), and the offset
+//! circle is what remains of it: over a lap the polar angle leads or lags the uniform one by at most
+//! 3.7 degrees at 5 m/s in 13 m/s and 1.2 degrees at 3 m/s (23 and 13 on the plain circle; the offset
+//! `k S` is the best of its family, measured from 0 to 3 `k S`).
 //!
-//! With `k = |w| / v` and `phi = theta - theta_w` the polar angle from the wind's direction,
-//! `1 / v_t = (sqrt(v^2 - |w|^2 cos^2 phi) + sigma |w| sin phi) / (v^2 - |w|^2)` (`sigma = +1`
-//! counter-clockwise, `-1` clockwise), so `d tau / d theta = (sqrt(1 - k^2 cos^2 phi) + sigma k
-//! sin phi) / c0` and `tau = theta + (A2 sin 2phi / 2 + A4 sin 4phi / 4 + A6 sin 6phi / 6 - sigma k
-//! cos phi) / c0`, where `sqrt(1 - k^2 cos^2 phi) = c0 + A2 cos 2phi + A4 cos 4phi + A6 cos 6phi +
-//! ...` is expanded to `k^8` (at the largest ratio accepted, 0.8, the phase is within 0.1 degree of
-//! the exact time share; at 0.38 within 3e-5 degree). `v_e = v (1 - k^2) / c0`.
+//! The phase advances at `2 pi / T` with `T = S int dtheta / v_t = 2 pi S v c0 / (v^2 - |w|^2)`,
+//! `c0` the mean of `sqrt(1 - k^2 cos^2 phi)` (its series in `k^2` to `k^8`, within 0.16 % at
+//! `k = 0.8`): the speed `v_e = v (1 - k^2) / c0` on `S` (neighbours are predicted with it). The
+//! farthest point of the member from the centre is `S (1 + k)`: the confinement disc grows by
+//! `1 + k` (`(r + pi k_f N)(1 + ratio_max)` for the wind bound `ratio_max`); the circle flown, and so
+//! the flyability bound `r - pi k_f N >= 1 m`, is the calm one's.
 //!
 //! Frames and signs are the library's ([`crate::gvf`]): ENU offsets from the centre `[m]`, the wind
 //! ENU (where the air goes) `[m/s]`, `s = +1` clockwise.
@@ -29,30 +35,24 @@ use nalgebra::Vector2;
 
 use super::{CircleFamily, ClosedCurve};
 use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics};
-use crate::math::{atan2, checked_div, sin_cos, sqrt, wrap_pi};
+use crate::math::{atan2, checked_div, sin_cos, sqrt};
 
-/// Largest wind-to-airspeed ratio `|w| / v` the phase is shaped for (`gvf_dcf_set_wind_bound`):
-/// below 1 for a circle to be flyable at all, and where the phase's expansion is within 0.1 degree.
+/// Largest wind-to-airspeed ratio `|w| / v` the formation accounts for (`gvf_dcf_set_wind_bound`):
+/// below 1 for a circle to be flyable at all, and where the offset circle's centre stays well inside
+/// it (at `0.8 S` from the formation's centre).
 pub const MAX_WIND_RATIO: f32 = 0.8;
 
-/// The circles about a centre in the wind `w` at airspeed `v`, with the time-share phase: its
-/// coefficients, computed once when the wind is set (`gvf_dcf_set_wind`) and kept in the state, so
-/// that the tick pays for the phase only. Plain data; every field 0 when no wind is set.
+/// The circles about a centre offset across the wind `w` at airspeed `v`: the offset per metre of
+/// radius and the phase's speed, computed once when the wind is set (`gvf_dcf_set_wind`) and kept in
+/// the state. Plain data; every field 0 when no wind is set.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WindCircleFamily {
-    /// The wind's direction, a unit vector (ENU: east, north).
-    wind_unit: [f32; 2],
+    /// The centre's offset from the formation's centre per metre of radius, `sigma (w_n, -w_e) / v`
+    /// (ENU: east, north; `|.| = k`).
+    pub(crate) shift_per_m: [f32; 2],
     /// `k = |w| / v`, in `(0, MAX_WIND_RATIO]`.
-    ratio: f32,
-    /// The sense of travel `sigma`: `+1` counter-clockwise, `-1` clockwise (`-s`).
-    sigma: f32,
-    /// `1 / c0`.
-    inv_c0: f32,
-    /// `A2 / (2 c0)`, `A4 / (4 c0)`, `A6 / (6 c0)`: the lead's sine terms.
-    harmonics: [f32; 3],
-    /// `-sigma k / c0`: the lead's cosine term.
-    pub(crate) cos_coefficient: f32,
+    pub(crate) ratio: f32,
     /// The speed at which the phase advances, `v_e = v (1 - k^2) / c0` `[m/s]`.
     pub(crate) phase_speed_mps: f32,
 }
@@ -67,40 +67,28 @@ impl WindCircleFamily {
             return None;
         }
         let speed = sqrt(wind_mps.norm_squared());
-        let inv_speed = checked_div(1.0, speed)?;
-        let k = speed * (1.0 / airspeed_mps);
+        checked_div(1.0, speed)?;
+        let inv_airspeed = 1.0 / airspeed_mps;
+        let k = speed * inv_airspeed;
         (k <= MAX_WIND_RATIO).then_some(())?;
         let k2 = k * k;
-        let k4 = k2 * k2;
-        // The cosine series of sqrt(1 - k^2 cos^2 phi) to k^8 (module doc), in Horner form in k^2,
-        // already divided by 2, 4 and 6 for the sine terms of the lead.
+        // The mean of sqrt(1 - k^2 cos^2 phi), to k^8, in Horner form in k^2.
         let c0 = 1.0
             + k2 * (-1.0 / 4.0
                 + k2 * (-3.0 / 64.0 + k2 * (-10.0 / 512.0 + k2 * (-175.0 / 16384.0))));
-        let h2 = k2
-            * (-1.0 / 8.0 + k2 * (-1.0 / 32.0 + k2 * (-15.0 / 1024.0 + k2 * (-140.0 / 16384.0))));
-        let h4 = k4 * (-1.0 / 256.0 + k2 * (-6.0 / 2048.0 + k2 * (-35.0 / 16384.0)));
-        let h6 = k4 * k2 * (-1.0 / 3072.0 + k2 * (-40.0 / 98304.0));
         // c0 >= 0.81 for k <= 0.8: nothing to guard.
-        let inv_c0 = 1.0 / c0;
         let sigma = if s > 0.0 { -1.0 } else { 1.0 };
-        let unit = wind_mps * inv_speed;
+        let shift = Vector2::new(wind_mps.y, -wind_mps.x) * (sigma * inv_airspeed);
         Some(WindCircleFamily {
-            wind_unit: [unit.x, unit.y],
+            shift_per_m: [shift.x, shift.y],
             ratio: k,
-            sigma,
-            inv_c0,
-            harmonics: [h2 * inv_c0, h4 * inv_c0, h6 * inv_c0],
-            cos_coefficient: -sigma * k * inv_c0,
-            phase_speed_mps: airspeed_mps * (1.0 - k2) * inv_c0,
+            phase_speed_mps: airspeed_mps * (1.0 - k2) / c0,
         })
     }
 
-    /// The same wind for travel in the other direction: `sigma` changes sign, and with it the
-    /// lead's cosine term (the rest does not depend on the direction).
+    /// The same wind for travel in the other direction: the offset moves to the other side.
     pub fn reverse(&mut self) {
-        self.sigma = -self.sigma;
-        self.cos_coefficient = -self.cos_coefficient;
+        self.shift_per_m = [-self.shift_per_m[0], -self.shift_per_m[1]];
     }
 
     /// `|w| / v`.
@@ -113,49 +101,36 @@ impl WindCircleFamily {
         self.phase_speed_mps
     }
 
-    /// `tau - theta` at the unit offset `n` (the time share's lead over the polar angle) `[rad]`.
+    /// The centre of the member of size `size_m`, as an offset from the formation's centre `[m]`.
     #[inline(always)]
-    fn phase_lead_rad(&self, n: Vector2<f32>) -> f32 {
-        let [wx, wy] = self.wind_unit;
-        let cos = n.x * wx + n.y * wy;
-        let sin = wx * n.y - wy * n.x;
-        let cos2 = cos * cos - sin * sin;
-        let sin2 = 2.0 * sin * cos;
-        let cos4 = cos2 * cos2 - sin2 * sin2;
-        let sin4 = 2.0 * sin2 * cos2;
-        let sin6 = sin4 * cos2 + cos4 * sin2;
-        let [h2, h4, h6] = self.harmonics;
-        h2 * sin2 + h4 * sin4 + h6 * sin6 + self.cos_coefficient * cos
+    pub fn center_offset_m(&self, size_m: f32) -> Vector2<f32> {
+        Vector2::new(self.shift_per_m[0], self.shift_per_m[1]) * size_m
     }
 }
 
 impl ClosedCurve for WindCircleFamily {
-    /// Kept in the state: a state overwritten by hand can hold NaN coefficients.
-    const PHASE_ALWAYS_FINITE: bool = false;
+    /// `atan2` of finite values is finite.
+    const PHASE_ALWAYS_FINITE: bool = true;
 
-    /// The time share `tau(theta)`, in `(-pi, pi]`; at the centre (no direction) the polar angle.
+    /// The polar angle about the formation's centre, as in calm air.
     #[inline(always)]
     fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
-        let theta = atan2(offset.y, offset.x);
-        match checked_div(1.0, sqrt(offset.norm_squared())) {
-            Some(inv_rho) => wrap_pi(theta + self.phase_lead_rad(offset * inv_rho)),
-            None => theta,
-        }
+        atan2(offset.y, offset.x)
     }
 
-    /// `S`: the phase advances at `v_e / S` ([`ClosedCurve::prediction_speed_mps`]).
+    /// `S`: the phase advances at `v_e / S` on average ([`ClosedCurve::prediction_speed_mps`]).
     #[inline(always)]
     fn metres_per_rad(&self, size_m: f32) -> f32 {
         size_m
     }
 
-    /// `v_e`: whatever the ground speed, the phase advances at `v_e / S`.
+    /// `v_e`: whatever the ground speed, the phase advances at `v_e / S` on average.
     #[inline(always)]
     fn prediction_speed_mps(&self, _ground_speed_mps: f32) -> f32 {
         self.phase_speed_mps
     }
 
-    /// The circle's law: the members are circles.
+    /// The circle's law about the member's own centre.
     #[inline(always)]
     fn track(
         &self,
@@ -165,39 +140,82 @@ impl ClosedCurve for WindCircleFamily {
         kinematics: &Kinematics,
         speed_mps: f32,
     ) -> Option<Result<GvfCommand, Degenerate>> {
-        CircleFamily.track(offset, size_m, gains, kinematics, speed_mps)
+        let own = offset - self.center_offset_m(size_m);
+        CircleFamily.track(own, size_m, gains, kinematics, speed_mps)
     }
 
+    /// `S (1 + k)`: the offset circle's farthest point.
     #[inline(always)]
     fn outer_radius_m(&self, size_m: f32) -> f32 {
-        size_m
+        size_m * (1.0 + self.ratio)
     }
 
+    /// `S`: the circle flown (its flyability); its nearest point to the centre is `S (1 - k)`.
     #[inline(always)]
     fn inner_radius_m(&self, size_m: f32) -> f32 {
         size_m
     }
 
-    /// The point of the circle at phase `phase_rad`: the polar angle solved from the time share by
-    /// Newton steps (plots and simulator starts, not the flight path).
+    /// The point of the offset circle at polar angle `phase_rad` about the formation's centre: the
+    /// ray's crossing with the circle, `t = c . n + sqrt(S^2 - (c x n)^2)` along the unit `n`.
     fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
-        let target = wrap_pi(phase_rad);
-        let mut theta = target;
-        for _ in 0..8 {
-            let (sin, cos) = sin_cos(theta);
-            let n = Vector2::new(cos, sin);
-            let residual = wrap_pi(theta + self.phase_lead_rad(n) - target);
-            // d tau / d theta = (sqrt(1 - k^2 cos^2 phi) + sigma k sin phi) / c0 >= (1 - k) / c0 > 0.
-            let [wx, wy] = self.wind_unit;
-            let cos_phi = n.x * wx + n.y * wy;
-            let sin_phi = wx * n.y - wy * n.x;
-            let slope = (sqrt(1.0 - self.ratio * self.ratio * cos_phi * cos_phi)
-                + self.sigma * self.ratio * sin_phi)
-                * self.inv_c0;
-            theta -= checked_div(residual, slope).unwrap_or(0.0);
-        }
-        let (sin, cos) = sin_cos(wrap_pi(theta));
-        Vector2::new(cos, sin) * size_m
+        let (sin, cos) = sin_cos(phase_rad);
+        let n = Vector2::new(cos, sin);
+        let c = self.center_offset_m(size_m);
+        let across = c.x * n.y - c.y * n.x;
+        let t = c.dot(&n) + sqrt((size_m * size_m - across * across).max(0.0));
+        n * t
+    }
+}
+
+/// A family whose confinement disc is designed for a wind of up to `ratio` times the airspeed: the
+/// farthest point of its members is `outer(S) (1 + ratio)` from the centre (the wind's offset
+/// circles, [`WindCircleFamily`]); every other method is the family's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindBound<C> {
+    /// The family flown.
+    pub curve: C,
+    /// The design bound `|w| / v`, in `[0, MAX_WIND_RATIO]`.
+    pub ratio: f32,
+}
+
+impl<C: ClosedCurve> ClosedCurve for WindBound<C> {
+    const PHASE_ALWAYS_FINITE: bool = C::PHASE_ALWAYS_FINITE;
+
+    fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
+        self.curve.phase_rad(offset)
+    }
+
+    fn metres_per_rad(&self, size_m: f32) -> f32 {
+        self.curve.metres_per_rad(size_m)
+    }
+
+    fn prediction_speed_mps(&self, ground_speed_mps: f32) -> f32 {
+        self.curve.prediction_speed_mps(ground_speed_mps)
+    }
+
+    fn track(
+        &self,
+        offset: Vector2<f32>,
+        size_m: f32,
+        gains: &GvfGains,
+        kinematics: &Kinematics,
+        speed_mps: f32,
+    ) -> Option<Result<GvfCommand, Degenerate>> {
+        self.curve
+            .track(offset, size_m, gains, kinematics, speed_mps)
+    }
+
+    fn outer_radius_m(&self, size_m: f32) -> f32 {
+        self.curve.outer_radius_m(size_m) * (1.0 + self.ratio)
+    }
+
+    fn inner_radius_m(&self, size_m: f32) -> f32 {
+        self.curve.inner_radius_m(size_m)
+    }
+
+    fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
+        self.curve.point_m(phase_rad, size_m)
     }
 }
 
@@ -205,7 +223,7 @@ impl ClosedCurve for WindCircleFamily {
 mod tests {
     use super::*;
     use crate::gvf::{Direction, normalize};
-    use crate::math::{GRAVITY_MPS2, PI};
+    use crate::math::{GRAVITY_MPS2, PI, wrap_pi};
 
     const AIRSPEED: f32 = 13.0;
     const RADIUS: f32 = 80.0;
@@ -219,41 +237,27 @@ mod tests {
         }
     }
 
-    /// The rates of a phase over the last lap and a half of a flight.
-    struct Rates {
-        min: f32,
-        max: f32,
+    /// What a flight of `family` in `wind` shows over its last lap and a half: how far the polar
+    /// angle leads or lags its mean rate (half the spread of `theta - Omega t`), the largest
+    /// distance from the formation's centre and the largest `|phi|` `[rad, m, -]`.
+    struct Lap {
+        polar_lead_rad: f32,
+        farthest_m: f32,
+        worst_phi: f32,
+        mean_rate_rad_s: f32,
     }
 
-    impl Rates {
-        fn new() -> Self {
-            Rates {
-                min: f32::INFINITY,
-                max: 0.0,
-            }
-        }
-        fn add(&mut self, rate: f32) {
-            self.min = self.min.min(rate);
-            self.max = self.max.max(rate);
-        }
-    }
-
-    /// A point-mass aircraft at constant airspeed in a constant wind, turning as the circle law's
-    /// roll set point commands (coordinated turn, no roll lag), for `seconds` at 20 Hz. Returns the
-    /// rates of the polar angle and of the family's phase over the last lap and a half, with the
-    /// largest `|phi|` there `[rad/s, rad/s, -]`.
-    fn fly(
-        family: &WindCircleFamily,
-        wind: Vector2<f32>,
-        direction: Direction,
-    ) -> (Rates, Rates, f32) {
+    /// A point-mass aircraft at constant airspeed in a constant wind, turning as the roll set point
+    /// commands (coordinated turn, no roll lag), for 400 s at 20 Hz.
+    fn fly(family: &impl ClosedCurve, wind: Vector2<f32>, direction: Direction) -> Lap {
         let dt = 0.05;
         let steps = (400.0 / dt) as usize;
-        let judged_from = steps - (1.5 * 2.0 * PI * RADIUS / AIRSPEED / dt) as usize;
+        let judged = (1.5 * 2.0 * PI * RADIUS / AIRSPEED / dt) as usize;
         let mut position = Vector2::new(150.0f32, -40.0);
         let mut heading = 1.0f32; // counter-clockwise from east
-        let (mut polar, mut phase, mut worst_phi) = (Rates::new(), Rates::new(), 0.0f32);
-        let mut last = (atan2(position.y, position.x), family.phase_rad(position));
+        let mut unwrapped = Vec::with_capacity(judged);
+        let mut last = atan2(position.y, position.x);
+        let (mut total, mut farthest_m, mut worst_phi) = (0.0f32, 0.0f32, 0.0f32);
         for step in 0..steps {
             let (sin, cos) = sin_cos(heading);
             let velocity = Vector2::new(cos, sin) * AIRSPEED + wind;
@@ -271,89 +275,115 @@ mod tests {
             let (sin_roll, cos_roll) = sin_cos(command.roll_setpoint_rad);
             heading -= GRAVITY_MPS2 * sin_roll / cos_roll / AIRSPEED * dt;
             position += velocity * dt;
-            let now = (atan2(position.y, position.x), family.phase_rad(position));
-            if step >= judged_from {
-                worst_phi = worst_phi.max(command.error.abs());
-                polar.add(wrap_pi(now.0 - last.0).abs() / dt);
-                phase.add(wrap_pi(now.1 - last.1).abs() / dt);
-            }
+            let now = atan2(position.y, position.x);
+            total += wrap_pi(now - last);
             last = now;
+            if step >= steps - judged {
+                unwrapped.push(total);
+                farthest_m = farthest_m.max(position.norm());
+                worst_phi = worst_phi.max(command.error.abs());
+            }
         }
-        (polar, phase, worst_phi)
+        // theta(t) against its straight-line fit: the lead over the uniform rate.
+        let n = unwrapped.len() as f32;
+        let rate = (unwrapped[unwrapped.len() - 1] - unwrapped[0]) / ((n - 1.0) * dt);
+        let residuals: Vec<f32> = unwrapped
+            .iter()
+            .enumerate()
+            .map(|(i, theta)| theta - unwrapped[0] - rate * i as f32 * dt)
+            .collect();
+        let (low, high) = residuals
+            .iter()
+            .fold((f32::INFINITY, f32::NEG_INFINITY), |(l, h), r| {
+                (l.min(*r), h.max(*r))
+            });
+        Lap {
+            polar_lead_rad: (high - low) / 2.0,
+            farthest_m,
+            worst_phi,
+            mean_rate_rad_s: rate.abs(),
+        }
     }
 
     #[test]
-    fn given_wind_when_flying_the_circle_then_its_phase_advances_at_one_rate() {
-        // 5 m/s at 13 m/s: the polar angle's rate swings by about +-38 %, the phase's must not.
-        // With 8.5 m/s (ratio 0.65) the ground speed reaches 21.5 m/s and the tracker lags the
-        // circle more (|phi| 0.04, so the rate moves by 2.6 %); the phase stays far more uniform
-        // than the polar angle (0.056 to 0.265 rad/s).
-        for (wind, direction, phi_max, spread) in [
-            (Vector2::new(5.0, 0.0), Direction::Clockwise, 0.02, 1.01),
-            (
-                Vector2::new(-3.0, 4.0),
-                Direction::CounterClockwise,
-                0.02,
-                1.01,
-            ),
-            (Vector2::new(0.0, -5.0), Direction::Clockwise, 0.02, 1.01),
-            (
-                Vector2::new(6.0, 6.0),
-                Direction::CounterClockwise,
-                0.05,
-                1.03,
-            ),
+    fn given_wind_when_flying_the_offset_circle_then_the_polar_angle_keeps_its_rate() {
+        // 5 m/s at 13 m/s: on the plain circle the polar angle leads and lags by about 23 degrees
+        // over a lap; on the offset circle by about 3.7 exactly on it (the model of the module
+        // doc), up to 5.2 as flown here (the tracker lags the circle a little).
+        for (wind, direction) in [
+            (Vector2::new(5.0, 0.0), Direction::Clockwise),
+            (Vector2::new(-3.0, 4.0), Direction::CounterClockwise),
+            (Vector2::new(0.0, -5.0), Direction::CounterClockwise),
         ] {
-            let s = direction.sign();
-            let family = WindCircleFamily::new(wind, AIRSPEED, s).expect("valid");
-            let (polar, phase, worst_phi) = fly(&family, wind, direction);
+            let family = WindCircleFamily::new(wind, AIRSPEED, direction.sign()).expect("valid");
+            let plain = fly(&CircleFamily, wind, direction);
+            let offset = fly(&family, wind, direction);
+            let (plain_deg, offset_deg) = (
+                plain.polar_lead_rad.to_degrees(),
+                offset.polar_lead_rad.to_degrees(),
+            );
+            assert!(
+                plain_deg > 18.0 && offset_deg < 6.0,
+                "{wind:?} {direction:?}: polar lead {plain_deg} deg on the circle, {offset_deg} offset"
+            );
+            assert!(offset.worst_phi < 0.03, "|phi| {}", offset.worst_phi);
+            let outer = family.outer_radius_m(RADIUS);
+            assert!(
+                offset.farthest_m <= outer * 1.01 && offset.farthest_m > RADIUS * 1.3,
+                "farthest {} m, outer {outer} m",
+                offset.farthest_m
+            );
+            // The window is not a whole number of laps, and the aircraft flies a little outside.
             let expected = family.phase_speed_mps() / RADIUS;
             assert!(
-                worst_phi < phi_max,
-                "{wind:?} {direction:?}: |phi| up to {worst_phi}"
-            );
-            assert!(
-                polar.max > 1.3 * polar.min,
-                "{wind:?}: the polar angle's rate in [{}, {}] should swing",
-                polar.min,
-                polar.max
-            );
-            assert!(
-                phase.max < spread * phase.min
-                    && phase.min > 0.97 * expected
-                    && phase.max < 1.01 * expected,
-                "{wind:?} {direction:?}: the phase's rate in [{}, {}] rad/s, v_e / r = {expected}",
-                phase.min,
-                phase.max
+                (offset.mean_rate_rad_s - expected).abs() < 0.03 * expected,
+                "mean rate {} vs v_e / r {expected}",
+                offset.mean_rate_rad_s
             );
         }
     }
 
     #[test]
-    fn given_the_phase_when_asking_its_point_then_the_phase_comes_back() {
+    fn given_the_phase_when_asking_its_point_then_the_phase_comes_back_on_the_circle() {
         for s in [1.0, -1.0] {
             let family = WindCircleFamily::new(Vector2::new(3.0, -4.0), 12.5, s).expect("valid");
+            let c = family.center_offset_m(RADIUS);
             for i in 0..72 {
                 let phase = (i as f32 * 5.0).to_radians() - PI + 0.01;
-                let back = family.phase_rad(family.point_m(phase, RADIUS));
+                let point = family.point_m(phase, RADIUS);
+                let back = family.phase_rad(point);
                 assert!(
                     wrap_pi(back - phase).abs() < 1e-4,
                     "s {s}: phase {phase} came back as {back}"
+                );
+                assert!(
+                    ((point - c).norm() - RADIUS).abs() < 1e-3,
+                    "on the offset circle"
                 );
             }
         }
     }
 
     #[test]
-    fn given_a_small_wind_when_taking_the_phase_then_it_is_near_the_polar_angle() {
-        let family = WindCircleFamily::new(Vector2::new(0.01, 0.0), 13.0, 1.0).expect("valid");
-        for i in 0..36 {
-            let theta = (i as f32 * 10.0).to_radians() - PI + 0.05;
-            let (sin, cos) = sin_cos(theta);
-            let phase = family.phase_rad(Vector2::new(cos, sin) * RADIUS);
-            assert!(wrap_pi(phase - theta).abs() < 1e-3, "{theta} -> {phase}");
-        }
-        assert!((family.phase_speed_mps() - 13.0).abs() < 1e-3);
+    fn the_offset_is_across_the_wind_on_the_slow_side() {
+        // Wind east, counter-clockwise: the north side flies upwind (slow), so the centre moves
+        // south, k S.
+        let family = WindCircleFamily::new(Vector2::new(5.0, 0.0), 13.0, -1.0).expect("valid");
+        let c = family.center_offset_m(RADIUS);
+        assert!(
+            c.x.abs() < 1e-6 && (c.y + RADIUS * 5.0 / 13.0).abs() < 1e-4,
+            "{c:?}"
+        );
+        let mut reversed = family;
+        reversed.reverse();
+        assert_eq!(
+            reversed,
+            WindCircleFamily::new(Vector2::new(5.0, 0.0), 13.0, 1.0).expect("valid")
+        );
+        assert!((family.outer_radius_m(RADIUS) - RADIUS * (1.0 + 5.0 / 13.0)).abs() < 1e-3);
+        assert_eq!(family.inner_radius_m(RADIUS), RADIUS);
+        let small = WindCircleFamily::new(Vector2::new(0.01, 0.0), 13.0, 1.0).expect("valid");
+        assert!((small.phase_speed_mps() - 13.0).abs() < 1e-3);
     }
 
     #[test]

@@ -21,7 +21,7 @@ _Static_assert(sizeof(gvf_dcf_ellipse_family) == 4 * (5 + 2 * GVF_DCF_ELLIPSE_TA
 _Static_assert(sizeof(gvf_dcf_state) == 68 + 16 * GVF_DCF_MAX_NEIGHBORS + sizeof(gvf_dcf_ellipse_family) +
                                             sizeof(gvf_dcf_wind) + 4 + sizeof(gvf_dcf_wind_phase),
                "state layout");
-_Static_assert(sizeof(gvf_dcf_wind_phase) == 40, "wind phase layout");
+_Static_assert(sizeof(gvf_dcf_wind_phase) == 16, "wind phase layout");
 _Static_assert(sizeof(gvf_dcf_wind) == 16, "wind layout");
 _Static_assert(sizeof(gvf_dcf_vehicle) == 20, "vehicle layout");
 _Static_assert(sizeof(gvf_dcf_tick_input) == 36, "tick input layout");
@@ -801,12 +801,25 @@ static void test_wind(void) {
   CHECK_STATUS(gvf_dcf_get_wind(&state, &got, &active), GVF_DCF_STATUS_OK);
   CHECK(active == 1, "active with a bound");
 
-  /* 5 m/s east at 13 m/s: the same circle (the radius command moved with the phase), another phase. */
+  /* 5 m/s east at 13 m/s, clockwise: the phase is the polar angle; the circle of the commanded
+   * radius S is centred (S / 13)(0, 5) away, across the wind on its slow side. */
   CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &windy), GVF_DCF_STATUS_OK);
-  CHECK(fabs(windy.theta_rad - plain.theta_rad) > 0.01, "phase %g vs %g", windy.theta_rad, plain.theta_rad);
+  CHECK_CLOSE(windy.theta_rad, plain.theta_rad, 0.0, 0.0);
   {
-    double r = windy.radius_command_m;
-    CHECK_CLOSE(windy.gvf.error, (70.0 * 70.0 + 30.0 * 30.0) / (r * r) - 1.0, 1e-6, 1e-5);
+    double r = windy.radius_command_m, ce = 0.0, cn = r * 5.0 / 13.0;
+    float east = -1.0f, north = -1.0f;
+    CHECK_CLOSE(windy.gvf.error, ((70.0 - ce) * (70.0 - ce) + (30.0 - cn) * (30.0 - cn)) / (r * r) - 1.0, 1e-6, 1e-4);
+    CHECK_STATUS(gvf_dcf_get_wind_center(&state, windy.radius_command_m, &east, &north), GVF_DCF_STATUS_OK);
+    CHECK_CLOSE(east, ce, 1e-4, 0.0);
+    CHECK_CLOSE(north, cn, 1e-4, 1e-6);
+    CHECK_STATUS(gvf_dcf_get_wind_center(&state, NAN, &east, &north), GVF_DCF_STATUS_NOT_FINITE);
+    CHECK_STATUS(gvf_dcf_get_wind_center(&state, 80.0f, NULL, &north), GVF_DCF_STATUS_NULL_POINTER);
+  }
+  /* the disc grows with the bound: (80 + pi 10)(1 + 0.5) with one neighbour */
+  {
+    float disc = 0.0f;
+    CHECK_STATUS(gvf_dcf_get_confinement_radius(&state, 1, &disc), GVF_DCF_STATUS_OK);
+    CHECK_CLOSE(disc, (80.0 + 3.14159265 * 10.0) * 1.5, 1e-3, 1e-6);
   }
   /* A gale from the same direction is scaled down to 0.5 x 13 m/s: 6.5 m/s east. */
   {

@@ -38,6 +38,7 @@
   X(gvf_dcf_set_ellipse)                     \
   X(gvf_dcf_step_ellipse)                    \
   X(gvf_dcf_get_wind)                        \
+  X(gvf_dcf_get_wind_center)                 \
   X(gvf_dcf_set_wind)                        \
   X(gvf_dcf_set_wind_bound)                  \
   X(gvf_dcf_step_wind)                       \

@@ -618,12 +618,27 @@ static void wind_and_link(void)
   input.center_north_m = waypoints[WP_CIRCLE].y;
   input.now_ms = stub_time_ms;
   CHECK_EQ_INT(gvf_dcf_step_wind(&ref, &input, &out), GVF_DCF_STATUS_OK, "reference wind tick");
-  CHECK_NEAR(dcf_control.theta, out.theta_rad, 0.0, "the phase is the library's wind phase");
+  CHECK_NEAR(dcf_control.theta, out.theta_rad, 0.0, "the phase is the library's");
   {
-    double dx = input.vehicle.position_east_m - input.center_east_m;
-    double dy = input.vehicle.position_north_m - input.center_north_m;
-    printf("wind phase %.4f rad, polar angle %.4f rad\n", (double)out.theta_rad, atan2(dy, dx));
-    CHECK_TRUE(fabs(wrap(out.theta_rad - atan2(dy, dx))) > 1e-3, "not the polar angle");
+    /* the circle flown is centred across the wind: clockwise in wind (4, -3), (S / v)(-w_n, w_e) */
+    double r = gvf_dcf_pprz.radius_cmd;
+    double ce = waypoints[WP_CIRCLE].x + r * 3.0 / V_MPS, cn = waypoints[WP_CIRCLE].y + r * 4.0 / V_MPS;
+    double dx = stub_ac.body.east_m - ce, dy = stub_ac.body.north_m - cn;
+    float p[5];
+    printf("wind: %.1f m from the moved centre (radius %.1f m), %.1f m from the waypoint\n", sqrt(dx * dx + dy * dy), r,
+           hypot(stub_ac.body.east_m - waypoints[WP_CIRCLE].x, stub_ac.body.north_m - waypoints[WP_CIRCLE].y));
+    CHECK_NEAR(sqrt(dx * dx + dy * dy), r, 0.05 * r, "on the circle moved across the wind");
+    float se = 0.f, sn = 0.f;
+    CHECK_EQ_INT(gvf_dcf_get_wind_center(&gvf_dcf_pprz_state, gvf_dcf_pprz.radius_cmd, &se, &sn), GVF_DCF_STATUS_OK,
+                 "get_wind_center");
+    CHECK_NEAR(waypoints[WP_CIRCLE].x + se, ce, 1e-3, "moved centre east");
+    CHECK_NEAR(waypoints[WP_CIRCLE].y + sn, cn, 1e-3, "moved centre north");
+    p[0] = waypoints[WP_CIRCLE].x + se;
+    p[1] = waypoints[WP_CIRCLE].y + sn;
+    p[2] = gvf_dcf_pprz.radius_cmd;
+    p[3] = gvf_dcf_pprz.radius_cmd;
+    p[4] = 0.f;
+    expect_gvf(&gvf_dcf_pprz_last.gvf, p, "GVF shows the moved circle");
   }
 
   /* no airspeed sensor: |ground velocity - wind| */

@@ -598,6 +598,9 @@ static void formation_tick(uint8_t wp)
   struct gvf_dcf_tick_input input;
   struct gvf_dcf_tick_output output;
   float aspect = 1.f, alpha = 0.f;
+  /* the centre of the orbit flown: the waypoint, or the circle's moved across the wind */
+  float shift_east = 0.f, shift_north = 0.f;
+  bool windy = false;
   gvf_dcf_status status;
 
   gvf_dcf_tick_input_init(&input);
@@ -614,6 +617,7 @@ static void formation_tick(uint8_t wp)
     aspect = gvf_dcf_pprz.ellipse_b / gvf_dcf_pprz.ellipse_a;
     alpha = gvf_dcf_pprz.ellipse_alpha;
   } else if (follow_wind(&input.vehicle, input.now_ms)) {
+    windy = true;
     status = gvf_dcf_step_wind(&gvf_dcf_pprz_state, &input, &output);
   } else {
     status = gvf_dcf_step(&gvf_dcf_pprz_state, &input, &output);
@@ -628,8 +632,11 @@ static void formation_tick(uint8_t wp)
   gvf_dcf_pprz_last = output;
   dcf_control.theta = output.theta_rad;
   gvf_dcf_pprz.radius_cmd = output.radius_command_m;
-  remember_ellipse(&output.gvf, input.center_east_m, input.center_north_m, output.radius_command_m,
-                   aspect * output.radius_command_m, alpha);
+  if (windy) {
+    (void)gvf_dcf_get_wind_center(&gvf_dcf_pprz_state, output.radius_command_m, &shift_east, &shift_north);
+  }
+  remember_ellipse(&output.gvf, input.center_east_m + shift_east, input.center_north_m + shift_north,
+                   output.radius_command_m, aspect * output.radius_command_m, alpha);
 
   if (fly(output.gvf.roll_setpoint_rad)) {
     if (!broadcast_started || (uint32_t)(input.now_ms - last_broadcast_ms) >= dcf_control.broadtime) {
