@@ -27,7 +27,7 @@ use serde::Serialize;
 use crate::graph::{Analysis, Eigenspace};
 use crate::scenario::Scenario;
 use crate::shape::Track;
-use crate::sim::{LinkStats, RunResult, Trace};
+use crate::sim::{LinkStats, RunResult, Trace, WindStats};
 
 /// A log-linear fit of the error norm.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -248,6 +248,30 @@ fn max_error_since(trace: &Trace, t0_s: f64) -> Option<f64> {
     )
 }
 
+/// Edge errors over the samples from `t0_s` on: the largest `|e|` and the RMS, of the true errors
+/// (`onboard = false`) or of the on-board ones where fresh (`true`); `None` when the run starts after
+/// `t0_s` or has no (fresh) sample there `[deg]`.
+fn late_errors(trace: &Trace, t0_s: f64, onboard: bool) -> Option<(f64, f64)> {
+    if trace.is_empty() || t0_s < trace.t[0] {
+        return None;
+    }
+    let first = trace.t.iter().position(|&t| t >= t0_s)?;
+    let (mut max, mut sum2, mut count) = (0.0f64, 0.0, 0usize);
+    for i in first..trace.len() {
+        let errors = if onboard {
+            trace.onboard_errors(i)
+        } else {
+            trace.errors(i)
+        };
+        for e in errors.iter().filter(|e| e.is_finite()) {
+            max = max.max(e.abs());
+            sum2 += e * e;
+            count += 1;
+        }
+    }
+    (count > 0).then(|| (max, (sum2 / count as f64).sqrt()))
+}
+
 /// `summary.json`.
 #[derive(Clone, Debug, Serialize)]
 pub struct Summary {
@@ -282,6 +306,14 @@ pub struct Summary {
     /// The largest edge error over the last [`LATE_WINDOW_S`] of the run (the steady state the
     /// spread formations are judged on); `null` for a shorter run `[deg]`.
     pub max_error_late_deg: Option<f64>,
+    /// The RMS of the edge errors over the same window; `null` for a shorter run `[deg]`.
+    pub rms_error_late_deg: Option<f64>,
+    /// The largest on-board edge error (as each edge's tail computes it, from its GPS position and
+    /// the phase it received, where fresh) over the same window: what the formation law acts on;
+    /// `null` for a shorter run `[deg]`.
+    pub max_onboard_error_late_deg: Option<f64>,
+    /// The RMS of the on-board edge errors over the same window `[deg]`.
+    pub rms_onboard_error_late_deg: Option<f64>,
     /// Largest distance from the centre of any aircraft, each measured from its own first entry into
     /// the confinement disc once its inbound leg ended; NaN (`null`) if an aircraft never entered `[m]`.
     pub max_distance_m: f64,
@@ -332,6 +364,13 @@ pub struct Summary {
     pub formation: Analysis,
     /// Link counters.
     pub link: LinkStats,
+    /// `[wind_aware] mode`: `off`, `true` or `onboard`.
+    pub wind_aware: &'static str,
+    /// The `Config::wind_ratio_max` the aircraft flew with (0 with `off`); the discs above are grown
+    /// by `1 + ratio`.
+    pub wind_ratio_max: f64,
+    /// Wind-aware counters (ticks on each law, the on-board estimate's readiness and errors).
+    pub wind: WindStats,
     /// Ticks the library refused.
     pub step_errors: u64,
     /// Ticks flown on the tracker's degenerate safe command.
@@ -521,12 +560,16 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         trace.errors(trace.len() - 1).to_vec()
     };
     let max_error_late_deg = max_error_since(trace, spec.duration_s - LATE_WINDOW_S);
+    let late = late_errors(trace, spec.duration_s - LATE_WINDOW_S, false);
+    let late_onboard = late_errors(trace, spec.duration_s - LATE_WINDOW_S, true);
+    // The wind-shaped tick flies `rho_d = (r + u) v_t / v`: the disc grows by `1 + ratio`.
+    let grow = scenario.wind_growth();
     let dist = |i: usize, a: usize| {
         let idx = i * n + a;
         (trace.east[idx] - center[0]).hypot(trace.north[idx] - center[1])
     };
     let dwell = spec.analysis.settle_dwell_s;
-    let disc = formation.confinement_radius_m;
+    let disc = formation.confinement_radius_m * grow;
     let len = trace.len();
     let ids = &scenario.formation.ids;
     let entered = (0..len).find(|&i| (0..n).all(|a| dist(i, a) <= disc));
@@ -574,7 +617,7 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     let confinement_per_aircraft_m: Vec<f64> = formation
         .neighbor_counts
         .iter()
-        .map(|&c| track.confinement_radius_m(r, k, c))
+        .map(|&c| track.confinement_radius_m(r, k, c) * grow)
         .collect();
     let max_distance_per_aircraft_m = (0..n)
         .map(|a| {
@@ -645,6 +688,9 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         started_in_band: settle.started_in_band,
         final_errors_deg,
         max_error_late_deg,
+        rms_error_late_deg: late.map(|l| l.1),
+        max_onboard_error_late_deg: late_onboard.map(|l| l.0),
+        rms_onboard_error_late_deg: late_onboard.map(|l| l.1),
         max_distance_m,
         max_distance_time_s: max_excursion.map(|e| e.time_s),
         max_distance_aircraft: max_excursion.map(|e| e.aircraft),
@@ -670,6 +716,9 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         fast_mode,
         formation,
         link: result.link,
+        wind_aware: spec.wind_aware.mode.as_str(),
+        wind_ratio_max: scenario.wind_ratio(),
+        wind: result.wind.clone(),
         step_errors: result.step_errors,
         degenerate_ticks: result.degenerate_ticks,
         nonfinite_outputs: result.nonfinite_outputs,
@@ -852,6 +901,16 @@ impl Summary {
             ),
             ("final errors", format!("[{}] deg", errors.join(", "))),
             (
+                "last 300 s: max / RMS",
+                format!(
+                    "{} / {} (true errors); on board {} / {}",
+                    opt(self.max_error_late_deg, 2, " deg"),
+                    opt(self.rms_error_late_deg, 2, " deg"),
+                    opt(self.max_onboard_error_late_deg, 2, " deg"),
+                    opt(self.rms_onboard_error_late_deg, 2, " deg"),
+                ),
+            ),
+            (
                 "max distance from centre",
                 match (self.max_distance_aircraft, self.max_distance_time_s) {
                     (Some(id), Some(t)) => format!(
@@ -872,10 +931,38 @@ impl Summary {
                 },
             ),
             (
+                "wind-aware",
+                format!(
+                    "{} (ratio {}; {} wind-shaped and {} plain ticks{})",
+                    self.wind_aware,
+                    self.wind_ratio_max,
+                    self.wind.wind_ticks,
+                    self.wind.plain_ticks,
+                    match (
+                        self.wind.estimate_error_rms_mps,
+                        self.wind
+                            .estimate_ready_s
+                            .iter()
+                            .flatten()
+                            .copied()
+                            .reduce(f64::max)
+                    ) {
+                        (Some(e), Some(ready)) =>
+                            format!("; estimate ready by {ready:.1} s, wind error RMS {e:.2} m/s"),
+                        _ => String::new(),
+                    }
+                ),
+            ),
+            (
                 "confinement disc",
                 format!(
-                    "{:.1} m ({} = {:.1} m {})",
+                    "{:.1} m{} ({} = {:.1} m {})",
                     self.confinement_radius_m,
+                    if self.wind_ratio_max > 0.0 {
+                        format!(" (x {:.2} for the wind)", 1.0 + self.wind_ratio_max)
+                    } else {
+                        String::new()
+                    },
                     if circle {
                         "r - pi k N"
                     } else {
@@ -924,8 +1011,12 @@ impl Summary {
             (
                 "link",
                 format!(
-                    "{} sent, {} lost, {} blacked out, {} delivered",
-                    self.link.sent, self.link.lost, self.link.blacked_out, self.link.delivered
+                    "{} sent, {} lost, {} blacked out, {} delivered, {} gated",
+                    self.link.sent,
+                    self.link.lost,
+                    self.link.blacked_out,
+                    self.link.delivered,
+                    self.link.gated
                 ),
             ),
             (

@@ -1,20 +1,40 @@
 //! Fault scenarios: the paper's flight under each radio and sensor fault (radio blackout, a silent
 //! aircraft, duplicated, reordered and late messages, the `u32` clock wrapping, an in-flight
-//! reconfiguration, a GPS glitch, a NaN position), judged on three properties: no aircraft leaves
-//! its confinement disc plus [`TRACKING_MARGIN_M`], the library never outputs a non-finite value,
-//! and the edge errors re-settle within the band after the fault ends.
+//! reconfiguration, a GPS glitch, a NaN position) and in the conditions of issue 13 (a strong wind,
+//! steady or turning and gusting, flown wind-aware with the true wind or the on-board estimate; a
+//! 200 ms link with reordering, compensated), judged on three properties: no aircraft leaves its
+//! confinement disc plus [`TRACKING_MARGIN_M`] (for the wind-aware rows the wind-grown disc
+//! `(r + pi k N)(1 + ratio)`), the library never outputs a non-finite value, and the edge errors
+//! re-settle within the band after the fault ends.
 
 use anyhow::Result;
 use rayon::prelude::*;
 
 use crate::analysis::{Summary, summarize};
-use crate::scenario::{GlitchSpec, LateSpec, NanSpec, ReconfigureSpec, Scenario};
+use crate::scenario::{GlitchSpec, LateSpec, NanSpec, ReconfigureSpec, Scenario, WindAwareMode};
 use crate::sim::{RunResult, simulate, wrap_pi};
 
 /// Extra distance allowed beyond an aircraft's own confinement disc `r + pi k |N_i|`: the tracker
 /// reaches its commanded circle asymptotically (overshoot on a step of the radius command) and the
 /// GPS error (3 m RMS in the paper's flight) moves the circle it flies `[m]`.
 pub const TRACKING_MARGIN_M: f64 = 10.0;
+
+/// The phase gate of the rows that use it (late messages, the compensated latency) `[deg]`: a late
+/// phase (2.5 s: about 23 degrees behind) is kept out, an honest one (a few degrees off its
+/// prediction after a lost message or two) is not.
+pub const PHASE_GATE_DEG: f64 = 10.0;
+
+/// The strong wind of the wind rows: 5 m/s at the paper's 13 m/s airspeed (|w| / v = 0.38) `[m/s]`.
+pub const STRONG_WIND_MPS: f64 = 5.0;
+
+/// The design bound `|w| / v` the wind rows configure (`wind_aware.ratio_max`).
+pub const WIND_RATIO_MAX: f64 = 0.4;
+
+/// The latency of the latency row `[ms]`, and its jitter (beyond the 500 ms broadcast period, so
+/// phases arrive out of order) `[ms]`.
+pub const LATENCY_MS: f64 = 200.0;
+/// See [`LATENCY_MS`].
+pub const LATENCY_JITTER_MS: f64 = 600.0;
 
 /// When the faults happen.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -164,6 +184,63 @@ pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
         probability: 0.1,
         delay_ms: 2500.0,
     });
+    c.scenario.spec.gains.phase_gate_deg = PHASE_GATE_DEG;
+    c.fault = format!("{} (phase gate {PHASE_GATE_DEG:.0} deg)", c.fault);
+    out.push(c);
+
+    // The library's configured latency ages each phase by the mean delay, the gate keeps out those
+    // overtaken by a newer one.
+    let mut c = case(
+        "latency",
+        format!(
+            "latency {LATENCY_MS:.0} ms + jitter {LATENCY_JITTER_MS:.0} ms (reordered), compensated {:.0} ms, gate {PHASE_GATE_DEG:.0} deg",
+            LATENCY_MS + LATENCY_JITTER_MS / 2.0
+        ),
+        vec![whole("")],
+        true,
+    );
+    c.scenario.spec.link.latency_ms = LATENCY_MS;
+    c.scenario.spec.link.jitter_ms = LATENCY_JITTER_MS;
+    c.scenario.spec.link.compensate_ms = (LATENCY_MS + LATENCY_JITTER_MS / 2.0) as u32;
+    c.scenario.spec.gains.phase_gate_deg = PHASE_GATE_DEG;
+    out.push(c);
+
+    let windy = |c: &mut FaultCase, mode: WindAwareMode| {
+        let spec = &mut c.scenario.spec;
+        spec.wind.speed_mps = STRONG_WIND_MPS;
+        spec.wind_aware.mode = mode;
+        spec.wind_aware.ratio_max = WIND_RATIO_MAX;
+    };
+    let mut c = case(
+        "wind",
+        format!("{STRONG_WIND_MPS:.0} m/s wind, wind-aware (true wind)"),
+        vec![whole("")],
+        true,
+    );
+    windy(&mut c, WindAwareMode::True);
+    out.push(c);
+
+    let mut c = case(
+        "wind-gusting",
+        format!(
+            "{STRONG_WIND_MPS:.0} m/s wind turning 6 deg/min, 1 m/s gusts (10 s), wind-aware (true wind)"
+        ),
+        vec![whole("")],
+        true,
+    );
+    windy(&mut c, WindAwareMode::True);
+    c.scenario.spec.wind.turn_deg_per_min = 6.0;
+    c.scenario.spec.wind.gust_std_mps = 1.0;
+    c.scenario.spec.wind.gust_time_constant_s = 10.0;
+    out.push(c);
+
+    let mut c = case(
+        "wind-onboard",
+        format!("{STRONG_WIND_MPS:.0} m/s wind, wind-aware (on-board estimate)"),
+        vec![whole("")],
+        true,
+    );
+    windy(&mut c, WindAwareMode::Onboard);
     out.push(c);
 
     let mut c = case(
@@ -462,6 +539,50 @@ pub fn notes(outcomes: &[Outcome], start: &str) -> String {
             o.result.faults.late,
             (2.5 * spec.aircraft.airspeed_mps / spec.circle.radius_m).to_degrees()
         ));
+    }
+    if let Some(o) = find("late") {
+        out.push_str(&format!(
+            "- With the phase gate ({PHASE_GATE_DEG:.0} deg) on that row: {} phases kept out (`PHASE_GATED`), {} delivered.\n",
+            o.result.link.gated, o.result.link.delivered
+        ));
+    }
+    if let Some(o) = find("latency") {
+        let c = &o.case.scenario.spec.link;
+        out.push_str(&format!(
+            "- Latency: every phase takes {:.0} ms to {:.0} ms; the aircraft are configured with `link_latency_ms` = {} (the mean), so a phase is aged from {} ms before its arrival, and the gate kept out {} phases (of {} delivered).\n",
+            c.latency_ms,
+            c.latency_ms + c.jitter_ms,
+            c.compensate_ms,
+            c.compensate_ms,
+            o.result.link.gated,
+            o.result.link.delivered
+        ));
+    }
+    for name in ["wind", "wind-gusting", "wind-onboard"] {
+        if let Some(o) = find(name) {
+            let w = &o.result.wind;
+            let estimate = match (w.estimate_error_rms_mps, w.estimate_error_max_mps) {
+                (Some(rms), Some(max)) => format!(
+                    "; the estimate was ready at {} s, its wind error {rms:.2} m/s RMS, {max:.2} m/s at most",
+                    w.estimate_ready_s
+                        .iter()
+                        .map(|r| r.map_or_else(|| "never".to_string(), |r| format!("{r:.0}")))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+                _ => String::new(),
+            };
+            out.push_str(&format!(
+                "- {}: disc (r + pi k N)(1 + {}) per aircraft, {} wind-shaped and {} plain ticks; largest error over the last 300 s {}{estimate}.\n",
+                o.case.fault,
+                o.summary.wind_ratio_max,
+                w.wind_ticks,
+                w.plain_ticks,
+                o.summary
+                    .max_error_late_deg
+                    .map_or_else(|| "n.a. (shorter run)".to_string(), |e| format!("{e:.1} deg"))
+            ));
+        }
     }
     if let Some(o) = find("reordering") {
         out.push_str(&format!(

@@ -6,6 +6,7 @@
 pub mod analysis;
 pub mod bench;
 pub mod faults;
+pub mod figures;
 pub mod graph;
 pub mod import;
 pub mod model;
@@ -16,3 +17,5 @@ pub mod scenario;
 pub mod shape;
 pub mod sim;
 pub mod sweep;
+pub mod wind;
+pub mod windfield;

@@ -10,7 +10,7 @@ use dcf_sim::analysis::summarize;
 use dcf_sim::graph::Formation;
 use dcf_sim::scenario::{Scenario, limits, within};
 use dcf_sim::shape::Track;
-use dcf_sim::{bench, faults, import, output, plot, sim, sweep};
+use dcf_sim::{bench, faults, figures, import, output, plot, sim, sweep};
 
 /// The GVF distributed circular formation in simulation (the gvf_dcf library in the loop).
 ///
@@ -77,6 +77,17 @@ enum Command {
     /// faults against outcomes (exit status 1 when a fault breaks confinement, outputs a
     /// non-finite value or never re-settles).
     Faults(RunOptions),
+    /// Fly the scenarios of issue 13 (built in: sim/scenarios/wind_*.toml and latency*.toml) and
+    /// print their figures against the targets: the spread in 5 m/s of wind, wind-aware, settles with
+    /// its largest error over the last 300 s at most 10 deg (goal 5), at most 15 deg on the on-board
+    /// wind estimate; the consensus no worse wind-aware; a 200 ms link with reordering, compensated,
+    /// within 2 deg of no delay on board (exit status 1 when a target is missed).
+    Wind {
+        /// Output folder: one folder per scenario with its plots, timeseries.csv and summary.json,
+        /// and figures.md with the table.
+        #[arg(short, long, value_name = "DIR", default_value = "out/wind")]
+        out: PathBuf,
+    },
     /// Measure simulated aircraft-ticks per second on one core.
     Bench,
     /// Judge and plot a flight recorded elsewhere (e.g. Paparazzi NPS): read a CSV in the
@@ -351,6 +362,43 @@ fn run_faults(options: &RunOptions) -> Result<bool> {
     Ok(ok)
 }
 
+fn run_wind(out: &Path) -> Result<bool> {
+    let scenarios = figures::scenarios()?;
+    println!(
+        "flying {} scenarios of issue 13 on {} threads",
+        scenarios.len(),
+        rayon::current_num_threads()
+    );
+    let t0 = Instant::now();
+    let flights = figures::fly(&scenarios)?;
+    println!("done in {:.1} s\n", t0.elapsed().as_secs_f64());
+    let rows = figures::figures(&flights);
+    let table = figures::table(&rows);
+    let notes = figures::notes(&flights);
+    println!("{table}\n{notes}");
+    for f in &flights {
+        output::write_all(
+            &out.join(&f.scenario.name),
+            &f.scenario,
+            &f.result.trace,
+            &f.summary,
+        )?;
+    }
+    let md = out.join("figures.md");
+    std::fs::write(&md, format!("{table}\n{notes}"))
+        .with_context(|| format!("cannot write {}", md.display()))?;
+    println!(
+        "wrote {} and {}/<scenario>/ (plots, timeseries.csv, summary.json)",
+        md.display(),
+        out.display()
+    );
+    let ok = rows.iter().all(|r| r.pass);
+    if !ok {
+        println!("FAIL: a figure misses its target (see the table)");
+    }
+    Ok(ok)
+}
+
 fn run_analyze(scenario: &Path, csv: &Path, out: &Path) -> Result<()> {
     let mut scenario = Scenario::load(scenario)?;
     let text =
@@ -421,6 +469,11 @@ fn main_inner(cli: Cli) -> Result<ExitCode> {
         } => run_sweep(&scenario, runs, &options)?,
         Command::Faults(options) => {
             if !run_faults(&options)? {
+                return Ok(ExitCode::from(1));
+            }
+        }
+        Command::Wind { out } => {
+            if !run_wind(&out)? {
                 return Ok(ExitCode::from(1));
             }
         }

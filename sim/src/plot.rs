@@ -929,8 +929,11 @@ impl Figure for Radius<'_> {
         let track = scenario.track();
         let sym = track.size_symbol();
         // The commands' bounds `size +- pi k max|N_i|` (a circle: the disc and the inner radius).
+        // The wind-shaped tick commands `(r + u) v_t / v`: the bounds widen by the wind ratio.
         let (lo, hi) =
             track.size_command_bounds_m(r, scenario.spec.gains.k, summary.formation.max_neighbors);
+        let ratio = scenario.wind_ratio();
+        let (lo, hi) = (lo * (1.0 - ratio), hi * (1.0 + ratio));
         let n = trace.aircraft;
         let (y0, y1) = (lo - 5.0, hi + 5.0);
         let (caption, y_desc, nominal) = match &scenario.spec.ellipse {

@@ -58,9 +58,12 @@ pub struct ScenarioFile {
     /// The radio link carrying the phases.
     #[serde(default)]
     pub link: LinkSpec,
-    /// Constant wind.
+    /// The wind: steady, slowly turning, gusting.
     #[serde(default)]
     pub wind: WindSpec,
+    /// What the aircraft know of the wind, and whether they fly the wind-shaped formation tick.
+    #[serde(default)]
+    pub wind_aware: WindAwareSpec,
     /// GPS errors.
     #[serde(default)]
     pub gps: GpsSpec,
@@ -250,6 +253,9 @@ pub struct GainsSpec {
     pub max_neighbors: u32,
     /// Predict neighbours' phases forward by their age.
     pub predict_phase: bool,
+    /// A received phase that contradicts the prediction from the neighbour's previous record by more
+    /// than this is kept out (`Error::PhaseGated`); 0 turns the gate off `[deg]`.
+    pub phase_gate_deg: f64,
 }
 
 impl Default for GainsSpec {
@@ -264,6 +270,8 @@ impl Default for GainsSpec {
             timeout_ms: config.timeout_ms,
             max_neighbors: config.max_neighbors,
             predict_phase: config.predict_phase != 0,
+            // The library's default: off.
+            phase_gate_deg: 0.0,
         }
     }
 }
@@ -297,6 +305,9 @@ pub struct LinkSpec {
     pub jitter_ms: f64,
     /// Windows `[[t1, t2], ..]` during which every radio is off `[s]`.
     pub blackouts_s: Vec<[f64; 2]>,
+    /// The link latency the aircraft are configured with (`Config::link_latency_ms`): a received
+    /// phase is aged as if measured that long before its arrival; 0 ages it from its arrival `[ms]`.
+    pub compensate_ms: u32,
 }
 
 impl Default for LinkSpec {
@@ -307,20 +318,97 @@ impl Default for LinkSpec {
             latency_ms: 50.0,
             jitter_ms: 0.0,
             blackouts_s: Vec::new(),
+            compensate_ms: 0,
         }
     }
 }
 
-/// `[wind]`: constant wind, meteorological convention.
-#[derive(Clone, Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// `[wind]`: the wind every aircraft meets (uniform in space), meteorological convention: a steady
+/// wind that may turn slowly, plus gusts.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct WindSpec {
-    /// Wind speed `[m/s]`.
-    #[serde(default)]
+    /// Steady wind speed `[m/s]`.
     pub speed_mps: f64,
-    /// Where it blows from, clockwise from north (180 = from the south) `[deg]`.
-    #[serde(default)]
+    /// Where it blows from at `t = 0`, clockwise from north (180 = from the south) `[deg]`.
     pub from_deg: f64,
+    /// The steady wind turns at this rate, clockwise seen from above (the direction it comes from
+    /// grows) `[deg/min]`.
+    pub turn_deg_per_min: f64,
+    /// Gusts: standard deviation of each axis (east, north) of a first-order Gauss-Markov process
+    /// added to the steady wind; 0 for none `[m/s]`.
+    pub gust_std_mps: f64,
+    /// Correlation time of the gusts `[s]`.
+    pub gust_time_constant_s: f64,
+}
+
+impl Default for WindSpec {
+    fn default() -> Self {
+        WindSpec {
+            speed_mps: 0.0,
+            from_deg: 0.0,
+            turn_deg_per_min: 0.0,
+            gust_std_mps: 0.0,
+            gust_time_constant_s: 10.0,
+        }
+    }
+}
+
+/// `[wind_aware] mode`: which formation tick the aircraft fly, and with what wind.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum WindAwareMode {
+    /// `State::step`: the wind is ignored (the spread formation swings once a lap).
+    #[default]
+    Off,
+    /// `State::step_wind` with the model's true wind and airspeed (plus `wind_noise_mps` and
+    /// `airspeed_noise_mps`).
+    True,
+    /// `State::step_wind` with each aircraft's own `WindEstimator`, fed the GPS ground velocity
+    /// (with `gps.velocity_noise_mps`); `State::step` until the estimate is ready.
+    Onboard,
+}
+
+impl WindAwareMode {
+    /// `off`, `true`, `onboard` (as in the scenario file).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            WindAwareMode::Off => "off",
+            WindAwareMode::True => "true",
+            WindAwareMode::Onboard => "onboard",
+        }
+    }
+}
+
+/// `[wind_aware]`.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct WindAwareSpec {
+    /// `"off"`, `"true"` or `"onboard"`.
+    pub mode: WindAwareMode,
+    /// `Config::wind_ratio_max`, the design bound of `|w| / v` in `[0, 0.8]`: the confinement disc
+    /// grows to `(r + pi k N)(1 + ratio)`; a stronger wind is scaled down to it. Used when `mode` is
+    /// not `off`.
+    pub ratio_max: f64,
+    /// Standard deviation of the white noise on the airspeed given to `step_wind` (`true`) `[m/s]`.
+    pub airspeed_noise_mps: f64,
+    /// Standard deviation of the white noise on each axis of the wind given to `step_wind`
+    /// (`true`) `[m/s]`.
+    pub wind_noise_mps: f64,
+    /// Time constant of the on-board `WindEstimator` (`onboard`) `[s]`.
+    pub estimator_tau_s: f64,
+}
+
+impl Default for WindAwareSpec {
+    fn default() -> Self {
+        WindAwareSpec {
+            mode: WindAwareMode::Off,
+            ratio_max: 0.4,
+            airspeed_noise_mps: 0.0,
+            wind_noise_mps: 0.0,
+            estimator_tau_s: 60.0,
+        }
+    }
 }
 
 /// `[gps]`: position errors as a first-order Gauss-Markov process, plus white velocity noise.
@@ -494,6 +582,22 @@ impl Scenario {
             )
             .unwrap_or_else(|| Track::circles(center_m)),
         }
+    }
+
+    /// The wind ratio the aircraft are configured with (`Config::wind_ratio_max`): `ratio_max` when
+    /// they fly the wind-shaped tick, 0 otherwise.
+    pub fn wind_ratio(&self) -> f64 {
+        if self.spec.wind_aware.mode == WindAwareMode::Off {
+            0.0
+        } else {
+            self.spec.wind_aware.ratio_max
+        }
+    }
+
+    /// The factor the wind-shaped tick grows the confinement disc by, `1 + ratio` (1 when the aircraft
+    /// ignore the wind).
+    pub fn wind_growth(&self) -> f64 {
+        1.0 + self.wind_ratio()
     }
 
     /// Aircraft ids, in formation row order.
@@ -714,6 +818,28 @@ impl Scenario {
             "m/s (below 90% of the airspeed)",
         )?;
         within("wind.from_deg", s.wind.from_deg, -360.0, 360.0, "deg")?;
+        within(
+            "wind.turn_deg_per_min",
+            s.wind.turn_deg_per_min,
+            -360.0,
+            360.0,
+            "deg/min",
+        )?;
+        within(
+            "wind.gust_std_mps",
+            s.wind.gust_std_mps,
+            0.0,
+            0.3 * s.aircraft.airspeed_mps,
+            "m/s (at most 30% of the airspeed)",
+        )?;
+        within(
+            "wind.gust_time_constant_s",
+            s.wind.gust_time_constant_s,
+            0.1,
+            10_000.0,
+            "s",
+        )?;
+        self.validate_wind_aware(n_max)?;
         within("gps.noise_m", s.gps.noise_m, 0.0, 1000.0, "m")?;
         within("gps.correlation_s", s.gps.correlation_s, 0.0, 10_000.0, "s")?;
         within(
@@ -751,6 +877,66 @@ impl Scenario {
             "s (at most duration_s)",
         )?;
         self.validate_faults()
+    }
+
+    fn validate_wind_aware(&self, n_max: usize) -> Result<()> {
+        let s = &self.spec;
+        let w = &s.wind_aware;
+        within(
+            "gains.phase_gate_deg",
+            s.gains.phase_gate_deg,
+            0.0,
+            180.0,
+            "deg (0 = off)",
+        )?;
+        if s.link.compensate_ms > 60_000 {
+            bail!(
+                "`link.compensate_ms`: expected at most 60000 ms, found {}",
+                s.link.compensate_ms
+            );
+        }
+        within("wind_aware.ratio_max", w.ratio_max, 0.0, 0.8, "(|w| / v)")?;
+        within(
+            "wind_aware.airspeed_noise_mps",
+            w.airspeed_noise_mps,
+            0.0,
+            0.3 * s.aircraft.airspeed_mps,
+            "m/s (at most 30% of the airspeed)",
+        )?;
+        within(
+            "wind_aware.wind_noise_mps",
+            w.wind_noise_mps,
+            0.0,
+            0.3 * s.aircraft.airspeed_mps,
+            "m/s (at most 30% of the airspeed)",
+        )?;
+        within(
+            "wind_aware.estimator_tau_s",
+            w.estimator_tau_s,
+            1.0,
+            10_000.0,
+            "s",
+        )?;
+        if w.mode == WindAwareMode::Off {
+            return Ok(());
+        }
+        if s.ellipse.is_some() {
+            bail!(
+                "`wind_aware.mode`: the wind-shaped tick flies circles only; expected \"off\" with `[ellipse]`, found \"{}\"",
+                w.mode.as_str()
+            );
+        }
+        let track = self.track();
+        let inner = track.confinement_inner_m(s.circle.radius_m, s.gains.k, n_max);
+        let shaped = inner * (1.0 - w.ratio_max);
+        if shaped < 1.0 {
+            bail!(
+                "`wind_aware.ratio_max`: (r - pi k max|N_i|)(1 - ratio) = {inner:.1} m x (1 - {}) = {shaped:.2} m; the library needs at least 1 m: expected a ratio below {:.3} or a smaller `gains.k`",
+                w.ratio_max,
+                1.0 - 1.0 / inner
+            );
+        }
+        Ok(())
     }
 
     fn validate_faults(&self) -> Result<()> {

@@ -14,8 +14,10 @@ use gvf_dcf::{Config, Error, State, TickInput, TickOutput, Tracked, Vehicle};
 use crate::graph::Formation;
 use crate::model::{Body, Params, roll_alpha};
 use crate::rng::Rng;
-use crate::scenario::{Scenario, StartSpec};
+use crate::scenario::{Scenario, StartSpec, WindAwareMode};
 use crate::shape::Track;
+use crate::wind::{self, Estimator, WindInput};
+use crate::windfield::WindField;
 
 /// Wraps an angle into `(-pi, pi]`.
 #[inline]
@@ -58,6 +60,13 @@ pub struct Aircraft {
     /// Next time this aircraft sends its phase `[s]`.
     next_send_s: f64,
     noise: Rng,
+    /// Noise on the wind and airspeed given to the wind-shaped tick (`[wind_aware]`, mode `true`).
+    aware_noise: Rng,
+    /// The on-board wind estimator (`[wind_aware]`, mode `onboard`).
+    estimator: Option<Estimator>,
+    /// The speed the phase gate predicts neighbours with: the airspeed given to the last
+    /// wind-shaped tick, else the GPS ground speed of the last tick `[m/s]`.
+    gate_speed_mps: f32,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -77,8 +86,31 @@ pub struct LinkStats {
     pub lost: u64,
     /// Dropped because a radio was off (blackout).
     pub blacked_out: u64,
-    /// Delivered to the library (`receive_phase` accepted).
+    /// Delivered to the library (`receive_phase_gated` accepted).
     pub delivered: u64,
+    /// Kept out by the library's phase gate (`Error::PhaseGated`: the phase contradicted the
+    /// prediction from the neighbour's previous record by more than `gains.phase_gate_deg`).
+    pub gated: u64,
+}
+
+/// What the wind-aware ticks did over a run (`[wind_aware]`).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct WindStats {
+    /// Aircraft-ticks flown on the wind-shaped tick (`State::step_wind`).
+    pub wind_ticks: u64,
+    /// Aircraft-ticks flown on the plain tick (`State::step`): all of them with `mode = "off"`,
+    /// those before the estimate is ready with `onboard`.
+    pub plain_ticks: u64,
+    /// For each aircraft, when its on-board estimate first was ready; `null` if never (or not
+    /// `onboard`) `[s]`.
+    pub estimate_ready_s: Vec<Option<f64>>,
+    /// RMS of `|estimated - true wind|` over the ticks flown on the estimate `[m/s]`; `null`
+    /// without them.
+    pub estimate_error_rms_mps: Option<f64>,
+    /// Largest `|estimated - true wind|` over those ticks `[m/s]`.
+    pub estimate_error_max_mps: Option<f64>,
+    /// RMS of the estimated minus the true airspeed over those ticks `[m/s]`.
+    pub airspeed_error_rms_mps: Option<f64>,
 }
 
 /// What the injected faults did over a run.
@@ -174,6 +206,8 @@ pub struct RunResult {
     pub nonfinite_outputs: u64,
     /// Fault counters.
     pub faults: FaultStats,
+    /// Wind-aware counters.
+    pub wind: WindStats,
 }
 
 /// An in-flight reconfiguration step, at a navigation tick.
@@ -223,8 +257,16 @@ pub struct Sim {
     /// The curves flown, about the formation's centre.
     track: Track,
     s: f64,
-    /// The aircraft model's parameters (airspeed, wind, roll lag and limit, step).
+    /// The aircraft model's parameters (airspeed, wind, roll lag and limit, step); the wind is
+    /// the wind field's at each tick.
     model: Params,
+    wind: WindField,
+    aware: WindAwareMode,
+    airspeed_noise: f64,
+    wind_noise: f64,
+    /// Sums behind the estimate's RMS errors: squared wind error, squared airspeed error, ticks,
+    /// largest wind error.
+    estimate_sums: (f64, f64, u64, f64),
     gps_a: f64,
     gps_b: f64,
     gps_noise: f64,
@@ -275,6 +317,12 @@ impl Sim {
             predict_phase: u32::from(spec.gains.predict_phase),
             ..Config::default()
         };
+        let config = wind::configure(
+            config,
+            scenario.wind_ratio() as f32,
+            spec.link.compensate_ms,
+            spec.gains.phase_gate_deg.to_radians() as f32,
+        );
         let s = f64::from(spec.circle.direction.sign());
         let track = scenario.track();
         let center = track.center_m;
@@ -347,6 +395,10 @@ impl Sim {
                     f64::INFINITY
                 },
                 noise,
+                aware_noise: Rng::new(spec.seed, 200 + i as u64),
+                estimator: (spec.wind_aware.mode == WindAwareMode::Onboard)
+                    .then(|| Estimator::new(spec.wind_aware.estimator_tau_s as f32)),
+                gate_speed_mps: spec.aircraft.airspeed_mps as f32,
             });
         }
         let mut neighbors = vec![Vec::new(); n];
@@ -368,8 +420,8 @@ impl Sim {
                 })?;
             neighbors[reg.aircraft].push(other);
         }
-        let wind_speed = spec.wind.speed_mps;
-        let from = spec.wind.from_deg.to_radians();
+        let wind = WindField::new(&spec.wind, spec.seed, dt_s);
+        let [wind_east_mps, wind_north_mps] = wind.at(0.0);
         let edges = edge_angles(formation);
         let tau = spec.aircraft.roll_time_constant_s;
         let edge_slots = find_edge_slots(&aircraft, formation);
@@ -418,12 +470,17 @@ impl Sim {
             s,
             model: Params {
                 airspeed_mps: spec.aircraft.airspeed_mps,
-                wind_east_mps: -wind_speed * from.sin(),
-                wind_north_mps: -wind_speed * from.cos(),
+                wind_east_mps,
+                wind_north_mps,
                 roll_alpha: roll_alpha(tau, dt_s),
                 roll_max_rad: spec.gains.roll_max_rad,
                 dt_s,
             },
+            wind,
+            aware: spec.wind_aware.mode,
+            airspeed_noise: spec.wind_aware.airspeed_noise_mps,
+            wind_noise: spec.wind_aware.wind_noise_mps,
+            estimate_sums: (0.0, 0.0, 0, 0.0),
             gps_a,
             gps_b: (1.0 - gps_a * gps_a).sqrt(),
             gps_noise: spec.gps.noise_m * core::f64::consts::FRAC_1_SQRT_2,
@@ -534,6 +591,7 @@ impl Sim {
             t.edge_error_deg.reserve(samples * self.edges.len());
             t.onboard_error_deg.reserve(samples * self.edges.len());
         }
+        result.wind.estimate_ready_s = vec![None; n];
         for step in 0..=self.steps {
             let t = step as f64 * self.dt_s;
             if record && step % self.record_every == 0 {
@@ -545,6 +603,13 @@ impl Sim {
             self.tick(t, &mut result);
         }
         result.ticks = self.steps;
+        let (wind2, air2, count, max) = self.estimate_sums;
+        if count > 0 {
+            let c = count as f64;
+            result.wind.estimate_error_rms_mps = Some((wind2 / c).sqrt());
+            result.wind.estimate_error_max_mps = Some(max);
+            result.wind.airspeed_error_rms_mps = Some((air2 / c).sqrt());
+        }
         result
     }
 
@@ -563,18 +628,26 @@ impl Sim {
                 if msg.arrival_s <= t {
                     self.pending.swap_remove(k);
                     let arrival_ms = self.clock_ms(msg.arrival_s);
-                    if self.aircraft[msg.to]
-                        .state
-                        .receive_phase(msg.from_id, msg.theta_rad, arrival_ms)
-                        .is_ok()
-                    {
-                        result.link.delivered += 1;
+                    let to = &mut self.aircraft[msg.to];
+                    match wind::receive_phase_gated(
+                        &mut to.state,
+                        msg.from_id,
+                        msg.theta_rad,
+                        arrival_ms,
+                        to.gate_speed_mps,
+                    ) {
+                        Ok(()) => result.link.delivered += 1,
+                        Err(Error::PhaseGated) => result.link.gated += 1,
+                        Err(_) => {}
                     }
                 } else {
                     k += 1;
                 }
             }
         }
+        let [wind_east, wind_north] = self.wind.at(t);
+        self.model.wind_east_mps = wind_east;
+        self.model.wind_north_mps = wind_north;
         let model = self.model;
         for i in 0..self.aircraft.len() {
             let ac = &mut self.aircraft[i];
@@ -622,11 +695,60 @@ impl Sim {
                 now_ms,
                 ..TickInput::default()
             };
-            let mut output = TickOutput::default();
-            let accepted = ac
-                .state
-                .step_into(&input, &mut output)
-                .map(|degenerate| Tracked { output, degenerate });
+            let plain = |state: &State| {
+                let mut output = TickOutput::default();
+                state
+                    .step_into(&input, &mut output)
+                    .map(|degenerate| Tracked { output, degenerate })
+            };
+            // What the aircraft believes of the wind and its airspeed, if it flies the wind-shaped
+            // tick this time.
+            let believed = match self.aware {
+                WindAwareMode::Off => None,
+                WindAwareMode::True => {
+                    let mut noisy = |sigma: f64| {
+                        if sigma > 0.0 {
+                            sigma * ac.aware_noise.normal()
+                        } else {
+                            0.0
+                        }
+                    };
+                    Some(WindInput {
+                        east_mps: (wind_east + noisy(self.wind_noise)) as f32,
+                        north_mps: (wind_north + noisy(self.wind_noise)) as f32,
+                        airspeed_mps: (model.airspeed_mps + noisy(self.airspeed_noise)) as f32,
+                    })
+                }
+                WindAwareMode::Onboard => ac.estimator.as_mut().and_then(|estimator| {
+                    estimator.update(ve as f32, vn as f32, self.dt_s as f32);
+                    let e = estimator.estimate().ok()?;
+                    let sums = &mut self.estimate_sums;
+                    let error = (f64::from(e.east_mps) - wind_east)
+                        .hypot(f64::from(e.north_mps) - wind_north);
+                    sums.0 += error * error;
+                    sums.1 += (f64::from(e.airspeed_mps) - model.airspeed_mps).powi(2);
+                    sums.2 += 1;
+                    sums.3 = sums.3.max(error);
+                    result.wind.estimate_ready_s[i].get_or_insert(t);
+                    Some(WindInput {
+                        east_mps: e.east_mps,
+                        north_mps: e.north_mps,
+                        airspeed_mps: e.airspeed_mps,
+                    })
+                }),
+            };
+            let accepted = match &believed {
+                Some(w) => {
+                    result.wind.wind_ticks += 1;
+                    ac.gate_speed_mps = w.airspeed_mps;
+                    wind::step_wind(&ac.state, &input, w)
+                }
+                None => {
+                    result.wind.plain_ticks += 1;
+                    ac.gate_speed_mps = ve.hypot(vn) as f32;
+                    plain(&ac.state)
+                }
+            };
             ac.last_step_ok = matches!(accepted, Ok(ref t) if t.output.is_finite());
             match accepted {
                 Ok(tracked) if !tracked.output.is_finite() => {
@@ -657,6 +779,7 @@ impl Sim {
             }
             ac.body.advance(&model, ac.roll_setpoint_rad);
         }
+        self.wind.advance();
         // Broadcast phases.
         for i in 0..self.aircraft.len() {
             // The glue sends right after an accepted tick only: after a refused one the broadcast
