@@ -19,7 +19,7 @@ fn help_for_the_tool_and_every_subcommand() {
     let out = dcf_sim(&["--help"]);
     assert!(out.status.success(), "{}", text(&out));
     let help = text(&out);
-    for command in ["paper", "run", "check", "sweep", "faults", "bench"] {
+    for command in ["paper", "run", "check", "sweep", "faults", "wind", "bench"] {
         assert!(help.contains(command), "{help}");
         let out = dcf_sim(&[command, "--help"]);
         assert!(out.status.success(), "{command} --help: {}", text(&out));
@@ -28,6 +28,7 @@ fn help_for_the_tool_and_every_subcommand() {
     assert!(text(&dcf_sim(&["check", "--help"])).contains("--airspeed"));
     assert!(text(&dcf_sim(&["sweep", "--help"])).contains("--runs"));
     assert!(text(&dcf_sim(&["help", "sweep"])).contains("--runs"));
+    assert!(text(&dcf_sim(&["wind", "--help"])).contains("--out"));
     // No command: the usage, and a failure status.
     let out = dcf_sim(&[]);
     assert!(!out.status.success());

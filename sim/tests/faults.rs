@@ -1,6 +1,8 @@
 //! Fault scenarios: the paper's flight under a radio blackout, a silent aircraft,
-//! duplicated, reordered and late messages, the `u32` clock wrapping, an in-flight reconfiguration
-//! through `DCF_REG_TABLE`, a GPS glitch and a NaN position. For each: no aircraft leaves its disc
+//! duplicated, reordered and late messages (gated), a 200 ms link with reordering (compensated), the
+//! `u32` clock wrapping, an in-flight reconfiguration through `DCF_REG_TABLE`, a GPS glitch, a NaN
+//! position, and a 5 m/s wind (steady, turning and gusting, on the on-board estimate) flown
+//! wind-aware. For each: no aircraft leaves its disc
 //! plus the tracking margin, no non-finite output, and the errors re-settle within +-10 degrees
 //! within a stated time after the fault ends.
 //!
@@ -64,7 +66,7 @@ fn outcome(name: &str) -> &'static Outcome {
 #[test]
 fn every_fault_keeps_confinement_finite_outputs_and_re_settles() {
     let outcomes = outcomes();
-    assert_eq!(outcomes.len(), 11);
+    assert_eq!(outcomes.len(), 15);
     for o in outcomes {
         let name = &o.case.name;
         assert!(
@@ -122,6 +124,34 @@ fn each_fault_really_happened() {
     assert!(outcome("late").result.faults.late > 100);
     // A late phase looks fresh: the on-board error jumps by about 2.5 s x v / r = 23 degrees.
     assert!(outcome("late").max_onboard_deviation_deg > 15.0);
+
+    // The gate keeps most late phases out (a 2.5 s old phase is about 23 degrees behind).
+    let late = outcome("late");
+    assert!(
+        late.result.link.gated > late.result.faults.late / 2,
+        "{} gated of {} late",
+        late.result.link.gated,
+        late.result.faults.late
+    );
+    // The wind rows fly the wind-shaped tick (the on-board row once its estimate is ready) and are
+    // judged in the wind-grown disc (r + pi k N)(1 + 0.4).
+    for name in ["wind", "wind-gusting", "wind-onboard"] {
+        let o = outcome(name);
+        assert!(o.result.wind.wind_ticks > 0, "{name}");
+        let own = 80.0 + 10.0 * core::f64::consts::PI;
+        assert!(
+            (o.worst_disc_m - own * 1.4).abs() < 1e-3
+                || (o.worst_disc_m - (own + 10.0 * core::f64::consts::PI) * 1.4).abs() < 1e-3,
+            "{name}: disc {}",
+            o.worst_disc_m
+        );
+    }
+    assert_eq!(outcome("wind").result.wind.plain_ticks, 0);
+    let onboard = &outcome("wind-onboard").result.wind;
+    assert!(
+        onboard.estimate_ready_s.iter().all(Option::is_some),
+        "{onboard:?}"
+    );
 
     let reconfigure = outcome("reconfigure");
     // Twice: three clears and the four registrations of the path's two edges.
