@@ -464,7 +464,12 @@ impl Figure for Trajectories<'_> {
         let mut entries = vec![
             entry(track.describe_m(r), &[dashed(BLACK, 3, 10, 6)]),
             entry(
-                if track.is_circle() {
+                if track.is_circle() && summary.wind_ratio_max > 0.0 {
+                    format!(
+                        "confinement disc (r + pi k N)(1 + {}) = {disc:.1} m (wind-aware)",
+                        summary.wind_ratio_max
+                    )
+                } else if track.is_circle() {
                     format!("confinement disc r + pi k N = {disc:.1} m")
                 } else {
                     format!(
@@ -474,6 +479,21 @@ impl Figure for Trajectories<'_> {
                 &[Mark::Fill(DISC.mix(0.15)), solid(DISC, 2)],
             ),
         ];
+        let wind = &scenario.spec.wind;
+        if wind.speed_mps > 0.0 || wind.gust_std_mps > 0.0 {
+            let mut text = format!("wind {} m/s from {} deg", wind.speed_mps, wind.from_deg);
+            if wind.turn_deg_per_min != 0.0 {
+                text.push_str(&format!(", turning {} deg/min", wind.turn_deg_per_min));
+            }
+            if wind.gust_std_mps > 0.0 {
+                text.push_str(&format!(
+                    ", gusts {} m/s ({} s)",
+                    wind.gust_std_mps, wind.gust_time_constant_s
+                ));
+            }
+            text.push_str(&format!("; wind-aware: {}", summary.wind_aware));
+            entries.push(entry(text, &[]));
+        }
         for a in 0..n {
             let own = summary.confinement_per_aircraft_m[a];
             let max = summary.max_distance_per_aircraft_m[a];
@@ -1008,9 +1028,15 @@ impl Figure for Radius<'_> {
         }
         let mut entries = vec![
             entry(
-                format!(
-                    "{sym} + pi k N = {hi:.1} m, {sym} - pi k N = {lo:.1} m (bounds of {sym} + u)"
-                ),
+                if ratio > 0.0 {
+                    format!(
+                        "(r + pi k N)(1 + {ratio}) = {hi:.1} m, (r - pi k N)(1 - {ratio}) = {lo:.1} m (bounds of the wind-shaped command)"
+                    )
+                } else {
+                    format!(
+                        "{sym} + pi k N = {hi:.1} m, {sym} - pi k N = {lo:.1} m (bounds of {sym} + u)"
+                    )
+                },
                 &[dashed(DISC, 2, 10, 6)],
             ),
             entry(nominal, &[dashed(BLACK, 1, 4, 4)]),
