@@ -248,21 +248,21 @@ fn max_error_since(trace: &Trace, t0_s: f64) -> Option<f64> {
     )
 }
 
-/// Edge errors over the samples from `t0_s` on: the largest `|e|` and the RMS, of the true errors
-/// (`onboard = false`) or of the on-board ones where fresh (`true`); `None` when the run starts after
-/// `t0_s` or has no (fresh) sample there `[deg]`.
-fn late_errors(trace: &Trace, t0_s: f64, onboard: bool) -> Option<(f64, f64)> {
+/// Edge errors over the samples from `t0_s` on: the largest `|e|` and the RMS of `series(i)` where
+/// finite (the on-board ones are NaN where stale); `None` when the run starts after `t0_s` or has
+/// no finite sample there `[deg]`.
+fn late_errors<'a>(
+    trace: &'a Trace,
+    t0_s: f64,
+    series: impl Fn(usize) -> &'a [f64],
+) -> Option<(f64, f64)> {
     if trace.is_empty() || t0_s < trace.t[0] {
         return None;
     }
     let first = trace.t.iter().position(|&t| t >= t0_s)?;
     let (mut max, mut sum2, mut count) = (0.0f64, 0.0, 0usize);
     for i in first..trace.len() {
-        let errors = if onboard {
-            trace.onboard_errors(i)
-        } else {
-            trace.errors(i)
-        };
+        let errors = series(i);
         for e in errors.iter().filter(|e| e.is_finite()) {
             max = max.max(e.abs());
             sum2 += e * e;
@@ -308,6 +308,12 @@ pub struct Summary {
     pub max_error_late_deg: Option<f64>,
     /// The RMS of the edge errors over the same window; `null` for a shorter run `[deg]`.
     pub rms_error_late_deg: Option<f64>,
+    /// The largest edge error over the same window in polar angles, whatever the law (the same as
+    /// `max_error_late_deg` unless wind-aware, whose errors are in the share of the lap's time in
+    /// the true wind); `null` for a shorter run `[deg]`.
+    pub max_polar_error_late_deg: Option<f64>,
+    /// Its RMS `[deg]`.
+    pub rms_polar_error_late_deg: Option<f64>,
     /// The largest on-board edge error (as each edge's tail computes it, from its GPS position and
     /// the phase it received, where fresh) over the same window: what the formation law acts on;
     /// `null` for a shorter run `[deg]`.
@@ -366,8 +372,8 @@ pub struct Summary {
     pub link: LinkStats,
     /// `[wind_aware] mode`: `off`, `true` or `onboard`.
     pub wind_aware: &'static str,
-    /// The `Config::wind_ratio_max` the aircraft flew with (0 with `off`); the discs above are grown
-    /// by `1 + ratio`.
+    /// The wind bound `|w| / v` the aircraft flew with (`State::set_wind_bound`; 0 with `off`). The
+    /// discs above are the calm ones: the wind-aware tick flies the same circles.
     pub wind_ratio_max: f64,
     /// Wind-aware counters (ticks on each law, the on-board estimate's readiness and errors).
     pub wind: WindStats,
@@ -560,16 +566,16 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         trace.errors(trace.len() - 1).to_vec()
     };
     let max_error_late_deg = max_error_since(trace, spec.duration_s - LATE_WINDOW_S);
-    let late = late_errors(trace, spec.duration_s - LATE_WINDOW_S, false);
-    let late_onboard = late_errors(trace, spec.duration_s - LATE_WINDOW_S, true);
-    // The wind-shaped tick flies `rho_d = (r + u) v_t / v`: the disc grows by `1 + ratio`.
-    let grow = scenario.wind_growth();
+    let t_late = spec.duration_s - LATE_WINDOW_S;
+    let late = late_errors(trace, t_late, |i| trace.errors(i));
+    let late_polar = late_errors(trace, t_late, |i| trace.polar_errors(i));
+    let late_onboard = late_errors(trace, t_late, |i| trace.onboard_errors(i));
     let dist = |i: usize, a: usize| {
         let idx = i * n + a;
         (trace.east[idx] - center[0]).hypot(trace.north[idx] - center[1])
     };
     let dwell = spec.analysis.settle_dwell_s;
-    let disc = formation.confinement_radius_m * grow;
+    let disc = formation.confinement_radius_m;
     let len = trace.len();
     let ids = &scenario.formation.ids;
     let entered = (0..len).find(|&i| (0..n).all(|a| dist(i, a) <= disc));
@@ -617,7 +623,7 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     let confinement_per_aircraft_m: Vec<f64> = formation
         .neighbor_counts
         .iter()
-        .map(|&c| track.confinement_radius_m(r, k, c) * grow)
+        .map(|&c| track.confinement_radius_m(r, k, c))
         .collect();
     let max_distance_per_aircraft_m = (0..n)
         .map(|a| {
@@ -689,6 +695,8 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         final_errors_deg,
         max_error_late_deg,
         rms_error_late_deg: late.map(|l| l.1),
+        max_polar_error_late_deg: late_polar.map(|l| l.0),
+        rms_polar_error_late_deg: late_polar.map(|l| l.1),
         max_onboard_error_late_deg: late_onboard.map(|l| l.0),
         rms_onboard_error_late_deg: late_onboard.map(|l| l.1),
         max_distance_m,
@@ -903,9 +911,18 @@ impl Summary {
             (
                 "last 300 s: max / RMS",
                 format!(
-                    "{} / {} (true errors); on board {} / {}",
+                    "{} / {} (true errors{}); on board {} / {}",
                     opt(self.max_error_late_deg, 2, " deg"),
                     opt(self.rms_error_late_deg, 2, " deg"),
+                    if self.wind_ratio_max > 0.0 {
+                        format!(
+                            ", in the wind's time-share phase; polar angles {} / {}",
+                            opt(self.max_polar_error_late_deg, 2, " deg"),
+                            opt(self.rms_polar_error_late_deg, 2, " deg")
+                        )
+                    } else {
+                        String::new()
+                    },
                     opt(self.max_onboard_error_late_deg, 2, " deg"),
                     opt(self.rms_onboard_error_late_deg, 2, " deg"),
                 ),
@@ -956,13 +973,8 @@ impl Summary {
             (
                 "confinement disc",
                 format!(
-                    "{:.1} m{} ({} = {:.1} m {})",
+                    "{:.1} m ({} = {:.1} m {})",
                     self.confinement_radius_m,
-                    if self.wind_ratio_max > 0.0 {
-                        format!(" (x {:.2} for the wind)", 1.0 + self.wind_ratio_max)
-                    } else {
-                        String::new()
-                    },
                     if circle {
                         "r - pi k N"
                     } else {

@@ -14,6 +14,16 @@
 //!   link without delay.
 //!
 //! The spread with the wind ignored is shown beside them (no target: the swing of the issue).
+//!
+//! One seed is one draw of the GPS noise, the losses and the starts, and the largest error over
+//! 300 s of one flight moves by a degree or two from draw to draw; so every scenario is flown with
+//! its file's seed and the next ones (`--seeds`, 32 by default), and each figure is judged on its
+//! mean over the seeds; the table gives the worst seed and how many seeds meet the target on their
+//! own beside it.
+//!
+//! The errors of a wind-aware run are measured in the phase its law holds: the share of the lap's
+//! time in the true wind (`gvf_dcf::curve::WindCircleFamily`, see `Trace::edge_error_deg`); the
+//! spread's polar-angle errors are shown beside them.
 
 use anyhow::Result;
 use rayon::prelude::*;
@@ -58,6 +68,10 @@ pub const ONBOARD_TARGET_DEG: f64 = 15.0;
 /// `[deg]`.
 pub const LATENCY_EXCESS_DEG: f64 = 2.0;
 
+/// Seeds per scenario unless told (`dcf-sim wind --seeds`): enough for the means to resolve the
+/// consensus's comparison (a few tenths of a degree; 8 seeds do not).
+pub const DEFAULT_SEEDS: u64 = 32;
+
 /// The built-in scenarios, parsed and checked.
 pub fn scenarios() -> Result<Vec<Scenario>> {
     SCENARIOS
@@ -69,7 +83,7 @@ pub fn scenarios() -> Result<Vec<Scenario>> {
 /// One flight of the figures.
 #[derive(Clone, Debug)]
 pub struct Flight {
-    /// The scenario.
+    /// The scenario (its `seed` is the flight's).
     pub scenario: Scenario,
     /// The run.
     pub result: RunResult,
@@ -82,9 +96,9 @@ pub struct Flight {
 pub enum Target {
     /// Shown only.
     None,
-    /// The run settles (`settle_status` is `settled`).
+    /// Every seed's run settles (`settle_status` is `settled`).
     Settles,
-    /// The value is at most this.
+    /// The mean over the seeds is at most this.
     AtMost(f64),
 }
 
@@ -95,7 +109,7 @@ pub struct Figure {
     pub what: String,
     /// The scenario(s) it comes from.
     pub scenarios: String,
-    /// The value (`None`: not measured, e.g. never settled) `[deg]` or `[s]`.
+    /// The judged value: the mean over the seeds (`None`: not measured) `[deg]`.
     pub value: Option<f64>,
     /// How it is shown.
     pub shown: String,
@@ -107,10 +121,20 @@ pub struct Figure {
     pub pass: bool,
 }
 
-/// Flies every scenario of [`SCENARIOS`] (in parallel).
-pub fn fly(scenarios: &[Scenario]) -> Result<Vec<Flight>> {
-    scenarios
-        .par_iter()
+/// Flies every scenario with its own seed and the `seeds - 1` after it (in parallel); the flights
+/// come out grouped by scenario, in seed order.
+pub fn fly(scenarios: &[Scenario], seeds: u64) -> Result<Vec<Flight>> {
+    let jobs: Vec<Scenario> = scenarios
+        .iter()
+        .flat_map(|s| {
+            (0..seeds.max(1)).map(move |k| {
+                let mut s = s.clone();
+                s.spec.seed = s.spec.seed.wrapping_add(k);
+                s
+            })
+        })
+        .collect();
+    jobs.par_iter()
         .map(|s| {
             let result = simulate(s, true)?;
             let summary = summarize(s, &result);
@@ -123,8 +147,53 @@ pub fn fly(scenarios: &[Scenario]) -> Result<Vec<Flight>> {
         .collect()
 }
 
-fn deg(v: Option<f64>) -> String {
-    v.map_or_else(|| "n.a.".to_string(), |v| format!("{v:.2} deg"))
+/// A figure's values over the seeds.
+#[derive(Clone, Debug, PartialEq)]
+struct Spread {
+    /// `(seed, value)`.
+    values: Vec<(u64, Option<f64>)>,
+}
+
+impl Spread {
+    fn of(flights: &[&Flight], value: impl Fn(&Flight) -> Option<f64>) -> Spread {
+        Spread {
+            values: flights
+                .iter()
+                .map(|f| (f.scenario.spec.seed, value(f)))
+                .collect(),
+        }
+    }
+
+    /// The mean, `None` when a seed has no value.
+    fn mean(&self) -> Option<f64> {
+        let v: Option<Vec<f64>> = self.values.iter().map(|(_, v)| *v).collect();
+        let v = v?;
+        (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+    }
+
+    /// The largest value and its seed.
+    fn worst(&self) -> Option<(u64, f64)> {
+        self.values
+            .iter()
+            .filter_map(|(s, v)| v.map(|v| (*s, v)))
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+    }
+
+    /// How many seeds' values are at most `limit(seed)`.
+    fn within(&self, limit: impl Fn(usize) -> Option<f64>) -> usize {
+        self.values
+            .iter()
+            .enumerate()
+            .filter(|(i, (_, v))| matches!((v, limit(*i)), (Some(v), Some(l)) if *v <= l))
+            .count()
+    }
+
+    fn describe(&self) -> String {
+        match (self.mean(), self.worst()) {
+            (Some(m), Some((seed, w))) => format!("{m:.2} deg (worst {w:.2}, seed {seed})"),
+            _ => "n.a.".to_string(),
+        }
+    }
 }
 
 fn at_most(value: Option<f64>, limit: f64) -> bool {
@@ -133,106 +202,173 @@ fn at_most(value: Option<f64>, limit: f64) -> bool {
 
 /// The figures from the flights of [`fly`].
 pub fn figures(flights: &[Flight]) -> Vec<Figure> {
-    let get = |name: &str| flights.iter().find(|f| f.scenario.name == name);
-    let late = |name: &str| get(name).and_then(|f| f.summary.max_error_late_deg);
-    let onboard = |name: &str| get(name).and_then(|f| f.summary.max_onboard_error_late_deg);
+    let runs = |name: &str| -> Vec<&Flight> {
+        flights.iter().filter(|f| f.scenario.name == name).collect()
+    };
+    let late = |f: &Flight| f.summary.max_error_late_deg;
     let window = LATE_WINDOW_S;
     let mut out = Vec::new();
-    if let Some(f) = get("wind_spread") {
-        let s = &f.summary;
+    let spread = runs("wind_spread");
+    if !spread.is_empty() {
+        let n = spread.len();
+        let settled = spread
+            .iter()
+            .filter(|f| f.summary.settle_status == SettleStatus::Settled)
+            .count();
+        let latest = spread
+            .iter()
+            .filter_map(|f| f.summary.settle_time_s.map(|t| (f.scenario.spec.seed, t)))
+            .max_by(|a, b| a.1.total_cmp(&b.1));
         out.push(Figure {
             what: "spread 120/120 in 5 m/s wind, wind-aware (true wind): settles within +-10 deg"
                 .into(),
             scenarios: "wind_spread".into(),
-            value: s.settle_time_s,
-            shown: match s.settle_time_s {
-                Some(t) => format!("at {t:.1} s"),
-                None => s.settle_status.as_str().to_string(),
-            },
-            target: Target::Settles,
-            target_text: "settled".into(),
-            pass: s.settle_status == SettleStatus::Settled,
-        });
-        let v = s.max_error_late_deg;
-        out.push(Figure {
-            what: format!("  largest error over the last {window:.0} s"),
-            scenarios: "wind_spread".into(),
-            value: v,
+            value: None,
             shown: format!(
-                "{}{}",
-                deg(v),
-                if at_most(v, SPREAD_GOAL_DEG) {
+                "{settled}/{n} seeds settle{}",
+                latest.map_or_else(String::new, |(seed, t)| format!(
+                    " (latest at {t:.1} s, seed {seed})"
+                ))
+            ),
+            target: Target::Settles,
+            target_text: "every seed settles".into(),
+            pass: settled == n,
+        });
+        let v = Spread::of(&spread, late);
+        let mean = v.mean();
+        out.push(Figure {
+            what: format!("  largest error over the last {window:.0} s (time-share phase)"),
+            scenarios: "wind_spread".into(),
+            value: mean,
+            shown: format!(
+                "{}; {}/{n} seeds <= {SPREAD_TARGET_DEG}, {}/{n} <= {SPREAD_GOAL_DEG}{}",
+                v.describe(),
+                v.within(|_| Some(SPREAD_TARGET_DEG)),
+                v.within(|_| Some(SPREAD_GOAL_DEG)),
+                if at_most(mean, SPREAD_GOAL_DEG) {
                     " (goal met)"
                 } else {
                     ""
                 }
             ),
             target: Target::AtMost(SPREAD_TARGET_DEG),
-            target_text: format!("<= {SPREAD_TARGET_DEG} deg (goal {SPREAD_GOAL_DEG})"),
-            pass: at_most(v, SPREAD_TARGET_DEG),
+            target_text: format!("mean <= {SPREAD_TARGET_DEG} deg (goal {SPREAD_GOAL_DEG})"),
+            pass: at_most(mean, SPREAD_TARGET_DEG),
+        });
+        let polar = Spread::of(&spread, |f| f.summary.max_polar_error_late_deg);
+        out.push(Figure {
+            what: format!("  the same in polar angles, last {window:.0} s"),
+            scenarios: "wind_spread".into(),
+            value: polar.mean(),
+            shown: polar.describe(),
+            target: Target::None,
+            target_text: "(shown: the law holds the time share, not the angle)".into(),
+            pass: true,
         });
     }
-    if get("wind_spread_off").is_some() {
-        let v = late("wind_spread_off");
+    let off = runs("wind_spread_off");
+    if !off.is_empty() {
+        let v = Spread::of(&off, late);
         out.push(Figure {
             what: format!("spread, wind ignored (today's step): largest error, last {window:.0} s"),
             scenarios: "wind_spread_off".into(),
-            value: v,
-            shown: deg(v),
+            value: v.mean(),
+            shown: v.describe(),
             target: Target::None,
             target_text: "(shown: the issue's swing)".into(),
             pass: true,
         });
     }
-    if get("wind_spread_onboard").is_some() {
-        let v = late("wind_spread_onboard");
+    let onboard = runs("wind_spread_onboard");
+    if !onboard.is_empty() {
+        let n = onboard.len();
+        let v = Spread::of(&onboard, late);
+        let mean = v.mean();
         out.push(Figure {
-            what: format!("spread, on-board wind estimate: largest error, last {window:.0} s"),
+            what: format!(
+                "spread, on-board wind estimate: largest error, last {window:.0} s (time-share phase)"
+            ),
             scenarios: "wind_spread_onboard".into(),
-            value: v,
-            shown: deg(v),
+            value: mean,
+            shown: format!(
+                "{}; {}/{n} seeds <= {ONBOARD_TARGET_DEG}",
+                v.describe(),
+                v.within(|_| Some(ONBOARD_TARGET_DEG))
+            ),
             target: Target::AtMost(ONBOARD_TARGET_DEG),
-            target_text: format!("<= {ONBOARD_TARGET_DEG} deg"),
-            pass: at_most(v, ONBOARD_TARGET_DEG),
+            target_text: format!("mean <= {ONBOARD_TARGET_DEG} deg"),
+            pass: at_most(mean, ONBOARD_TARGET_DEG),
         });
     }
-    if get("wind_consensus").is_some() && get("wind_consensus_off").is_some() {
-        let (aware, off) = (late("wind_consensus"), late("wind_consensus_off"));
+    let (aware, ignored) = (runs("wind_consensus"), runs("wind_consensus_off"));
+    if !aware.is_empty() && !ignored.is_empty() {
+        let n = aware.len().min(ignored.len());
+        let (a, o) = (Spread::of(&aware, late), Spread::of(&ignored, late));
+        let (am, om) = (a.mean(), o.mean());
         out.push(Figure {
             what: format!(
                 "consensus in 5 m/s wind: largest error, last {window:.0} s, wind-aware vs ignored"
             ),
             scenarios: "wind_consensus, wind_consensus_off".into(),
-            value: aware,
-            shown: format!("{} vs {}", deg(aware), deg(off)),
-            target: off.map_or(Target::None, Target::AtMost),
-            target_text: format!("<= the ignored run's ({})", deg(off)),
-            pass: matches!((aware, off), (Some(a), Some(o)) if a <= o),
+            value: am,
+            shown: format!(
+                "{} vs {}; {}/{n} seeds no worse",
+                a.describe(),
+                o.describe(),
+                a.within(|i| o.values.get(i).and_then(|v| v.1))
+            ),
+            target: om.map_or(Target::None, Target::AtMost),
+            target_text: "mean <= the ignored runs' mean".into(),
+            pass: matches!((am, om), (Some(a), Some(o)) if a <= o),
         });
     }
-    if get("latency").is_some() && get("latency_none").is_some() {
-        let (late_radio, none) = (onboard("latency"), onboard("latency_none"));
-        let limit = none.map(|n| n + LATENCY_EXCESS_DEG);
+    let (late_radio, no_delay) = (runs("latency"), runs("latency_none"));
+    if !late_radio.is_empty() && !no_delay.is_empty() {
+        let n = late_radio.len().min(no_delay.len());
+        let onboard_max = |f: &Flight| f.summary.max_onboard_error_late_deg;
+        let (a, b) = (
+            Spread::of(&late_radio, onboard_max),
+            Spread::of(&no_delay, onboard_max),
+        );
+        let (am, bm) = (a.mean(), b.mean());
+        let limit = bm.map(|b| b + LATENCY_EXCESS_DEG);
         out.push(Figure {
             what: format!(
                 "200 ms + reordering, compensated and gated: on-board error (largest, last {window:.0} s) vs no delay"
             ),
             scenarios: "latency, latency_none".into(),
-            value: late_radio,
-            shown: format!("{} vs {}", deg(late_radio), deg(none)),
-            target: limit.map_or(Target::None, Target::AtMost),
-            target_text: format!(
-                "<= the no-delay run's + {LATENCY_EXCESS_DEG} deg ({})",
-                deg(limit)
+            value: am,
+            shown: format!(
+                "{} vs {}; {}/{n} seeds within {LATENCY_EXCESS_DEG} deg",
+                a.describe(),
+                b.describe(),
+                a.within(|i| b
+                    .values
+                    .get(i)
+                    .and_then(|v| v.1)
+                    .map(|v| v + LATENCY_EXCESS_DEG))
             ),
-            pass: matches!((late_radio, limit), (Some(a), Some(l)) if a <= l),
+            target: limit.map_or(Target::None, Target::AtMost),
+            target_text: format!("mean <= the no-delay mean + {LATENCY_EXCESS_DEG} deg"),
+            pass: matches!((am, limit), (Some(a), Some(l)) if a <= l),
         });
-        let (a, b) = (late("latency"), late("latency_none"));
+        let rms = |f: &Flight| f.summary.rms_onboard_error_late_deg;
+        let (a, b) = (Spread::of(&late_radio, rms), Spread::of(&no_delay, rms));
+        out.push(Figure {
+            what: format!("  on-board error RMS, last {window:.0} s, with vs without delay"),
+            scenarios: "latency, latency_none".into(),
+            value: a.mean(),
+            shown: format!("{} vs {}", a.describe(), b.describe()),
+            target: Target::None,
+            target_text: "(shown)".into(),
+            pass: true,
+        });
+        let (a, b) = (Spread::of(&late_radio, late), Spread::of(&no_delay, late));
         out.push(Figure {
             what: format!("  true error (largest, last {window:.0} s), with vs without delay"),
             scenarios: "latency, latency_none".into(),
-            value: a,
-            shown: format!("{} vs {}", deg(a), deg(b)),
+            value: a.mean(),
+            shown: format!("{} vs {}", a.describe(), b.describe()),
             target: Target::None,
             target_text: "(shown)".into(),
             pass: true,
@@ -244,7 +380,9 @@ pub fn figures(flights: &[Flight]) -> Vec<Figure> {
 /// The table (Markdown) of the figures with their targets and PASS / FAIL.
 pub fn table(figures: &[Figure]) -> String {
     let mut out = String::new();
-    out.push_str("| figure | scenario | measured | target | result |\n");
+    out.push_str(
+        "| figure | scenario | measured: mean over the seeds (worst) | target | result |\n",
+    );
     out.push_str("|---|---|---|---|---|\n");
     for f in figures {
         out.push_str(&format!(
@@ -263,10 +401,19 @@ pub fn table(figures: &[Figure]) -> String {
     out
 }
 
-/// Notes under the table: the flights' conditions and what the wind-aware runs did.
+fn deg(v: Option<f64>) -> String {
+    v.map_or_else(|| "n.a.".to_string(), |v| format!("{v:.2} deg"))
+}
+
+/// Notes under the table: each scenario's conditions, and its file seed's flight.
 pub fn notes(flights: &[Flight]) -> String {
     let mut out = String::new();
+    let mut seen: Vec<&str> = Vec::new();
     for f in flights {
+        if seen.contains(&f.scenario.name.as_str()) {
+            continue;
+        }
+        seen.push(&f.scenario.name);
         let s = &f.summary;
         let spec = &f.scenario.spec;
         let w = &s.wind;
@@ -282,12 +429,13 @@ pub fn notes(flights: &[Flight]) -> String {
             _ => String::new(),
         };
         out.push_str(&format!(
-            "- {}: wind {} m/s, wind-aware {}{}, link {:.0}+{:.0} ms (compensated {} ms, gate {} deg), {} delivered, {} gated; {} / {} RMS (true, on board) over the last 300 s; max {:.1} m in the {:.1} m disc{}\n",
+            "- {} (seed {}): wind {} m/s, wind-aware {}{}, link {:.0}+{:.0} ms (compensated {} ms, gate {} deg), {} delivered, {} gated; last 300 s: largest {} (polar {}), RMS {}, on board RMS {}; max {:.1} m in the {:.1} m disc{}\n",
             s.scenario,
+            s.seed,
             spec.wind.speed_mps,
             s.wind_aware,
             if s.wind_ratio_max > 0.0 {
-                format!(" (ratio {})", s.wind_ratio_max)
+                format!(" (bound {})", s.wind_ratio_max)
             } else {
                 String::new()
             },
@@ -297,6 +445,8 @@ pub fn notes(flights: &[Flight]) -> String {
             spec.gains.phase_gate_deg,
             s.link.delivered,
             s.link.gated,
+            deg(s.max_error_late_deg),
+            deg(s.max_polar_error_late_deg),
             deg(s.rms_error_late_deg),
             deg(s.rms_onboard_error_late_deg),
             s.max_distance_m,

@@ -60,6 +60,9 @@ pub fn read_trace(scenario: &Scenario, text: &str) -> Result<Trace> {
     let error_cols: Vec<Option<usize>> = (0..edges.len())
         .map(|k| column(&head, &edge_name(k)))
         .collect();
+    let polar_cols: Vec<Option<usize>> = (0..edges.len())
+        .map(|k| column(&head, &format!("polar_{}", edge_name(k))))
+        .collect();
     let onboard_cols: Vec<Option<usize>> = (0..edges.len())
         .map(|k| column(&head, &format!("onboard_{}", edge_name(k))))
         .collect();
@@ -110,6 +113,11 @@ pub fn read_trace(scenario: &Scenario, text: &str) -> Result<Trace> {
                     .to_degrees(),
             };
             trace.edge_error_deg.push(err);
+            let polar = match polar_cols[k] {
+                Some(c) => cell(c)?,
+                None => err,
+            };
+            trace.polar_error_deg.push(polar);
         }
         for c in &onboard_cols {
             let v = match c {

@@ -87,6 +87,10 @@ enum Command {
         /// and figures.md with the table.
         #[arg(short, long, value_name = "DIR", default_value = "out/wind")]
         out: PathBuf,
+        /// Seeds per scenario: its file's seed and the ones after it; each figure is judged on its
+        /// mean over them (the folders hold the file seed's flights) [default: 32].
+        #[arg(long, value_name = "N", default_value_t = figures::DEFAULT_SEEDS, value_parser = clap::value_parser!(u64).range(1..=1000))]
+        seeds: u64,
     },
     /// Measure simulated aircraft-ticks per second on one core.
     Bench,
@@ -362,21 +366,26 @@ fn run_faults(options: &RunOptions) -> Result<bool> {
     Ok(ok)
 }
 
-fn run_wind(out: &Path) -> Result<bool> {
+fn run_wind(out: &Path, seeds: u64) -> Result<bool> {
     let scenarios = figures::scenarios()?;
     println!(
-        "flying {} scenarios of issue 13 on {} threads",
+        "flying {} scenarios of issue 13, {seeds} seeds each, on {} threads",
         scenarios.len(),
         rayon::current_num_threads()
     );
     let t0 = Instant::now();
-    let flights = figures::fly(&scenarios)?;
+    let flights = figures::fly(&scenarios, seeds)?;
     println!("done in {:.1} s\n", t0.elapsed().as_secs_f64());
     let rows = figures::figures(&flights);
     let table = figures::table(&rows);
     let notes = figures::notes(&flights);
     println!("{table}\n{notes}");
-    for f in &flights {
+    // The file seed's flight of each scenario.
+    for f in flights.iter().filter(|f| {
+        scenarios
+            .iter()
+            .any(|s| s.name == f.scenario.name && s.spec.seed == f.scenario.spec.seed)
+    }) {
         output::write_all(
             &out.join(&f.scenario.name),
             &f.scenario,
@@ -472,8 +481,8 @@ fn main_inner(cli: Cli) -> Result<ExitCode> {
                 return Ok(ExitCode::from(1));
             }
         }
-        Command::Wind { out } => {
-            if !run_wind(&out)? {
+        Command::Wind { out, seeds } => {
+            if !run_wind(&out, seeds)? {
                 return Ok(ExitCode::from(1));
             }
         }

@@ -36,6 +36,9 @@ pub fn csv(scenario: &Scenario, trace: &Trace) -> String {
             ids[e.head]
         );
     }
+    for (k, e) in scenario.formation.edges().iter().enumerate() {
+        let _ = write!(out, ",polar_e{}_{}_{}_deg", k + 1, ids[e.tail], ids[e.head]);
+    }
     out.push_str(",error_norm_deg\n");
     for i in 0..trace.len() {
         let _ = write!(out, "{:.2}", trace.t[i]);
@@ -61,6 +64,9 @@ pub fn csv(scenario: &Scenario, trace: &Trace) -> String {
             } else {
                 out.push(',');
             }
+        }
+        for e in trace.polar_errors(i) {
+            let _ = write!(out, ",{e:.3}");
         }
         let _ = writeln!(out, ",{:.3}", trace.error_norm(i));
     }

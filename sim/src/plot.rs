@@ -464,12 +464,7 @@ impl Figure for Trajectories<'_> {
         let mut entries = vec![
             entry(track.describe_m(r), &[dashed(BLACK, 3, 10, 6)]),
             entry(
-                if track.is_circle() && summary.wind_ratio_max > 0.0 {
-                    format!(
-                        "confinement disc (r + pi k N)(1 + {}) = {disc:.1} m (wind-aware)",
-                        summary.wind_ratio_max
-                    )
-                } else if track.is_circle() {
+                if track.is_circle() {
                     format!("confinement disc r + pi k N = {disc:.1} m")
                 } else {
                     format!(
@@ -949,11 +944,8 @@ impl Figure for Radius<'_> {
         let track = scenario.track();
         let sym = track.size_symbol();
         // The commands' bounds `size +- pi k max|N_i|` (a circle: the disc and the inner radius).
-        // The wind-shaped tick commands `(r + u) v_t / v`: the bounds widen by the wind ratio.
         let (lo, hi) =
             track.size_command_bounds_m(r, scenario.spec.gains.k, summary.formation.max_neighbors);
-        let ratio = scenario.wind_ratio();
-        let (lo, hi) = (lo * (1.0 - ratio), hi * (1.0 + ratio));
         let n = trace.aircraft;
         let (y0, y1) = (lo - 5.0, hi + 5.0);
         let (caption, y_desc, nominal) = match &scenario.spec.ellipse {
@@ -1028,15 +1020,9 @@ impl Figure for Radius<'_> {
         }
         let mut entries = vec![
             entry(
-                if ratio > 0.0 {
-                    format!(
-                        "(r + pi k N)(1 + {ratio}) = {hi:.1} m, (r - pi k N)(1 - {ratio}) = {lo:.1} m (bounds of the wind-shaped command)"
-                    )
-                } else {
-                    format!(
-                        "{sym} + pi k N = {hi:.1} m, {sym} - pi k N = {lo:.1} m (bounds of {sym} + u)"
-                    )
-                },
+                format!(
+                    "{sym} + pi k N = {hi:.1} m, {sym} - pi k N = {lo:.1} m (bounds of {sym} + u)"
+                ),
                 &[dashed(DISC, 2, 10, 6)],
             ),
             entry(nominal, &[dashed(BLACK, 1, 4, 4)]),

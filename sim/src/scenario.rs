@@ -254,7 +254,7 @@ pub struct GainsSpec {
     /// Predict neighbours' phases forward by their age.
     pub predict_phase: bool,
     /// A received phase that contradicts the prediction from the neighbour's previous record by more
-    /// than this is kept out (`Error::PhaseGated`); 0 turns the gate off `[deg]`.
+    /// than this is kept out (`Error::PhaseGated`, `State::set_link`); 0 turns the gate off `[deg]`.
     pub phase_gate_deg: f64,
 }
 
@@ -305,8 +305,8 @@ pub struct LinkSpec {
     pub jitter_ms: f64,
     /// Windows `[[t1, t2], ..]` during which every radio is off `[s]`.
     pub blackouts_s: Vec<[f64; 2]>,
-    /// The link latency the aircraft are configured with (`Config::link_latency_ms`): a received
-    /// phase is aged as if measured that long before its arrival; 0 ages it from its arrival `[ms]`.
+    /// The link latency the aircraft are configured with (`State::set_link`): a received phase is
+    /// aged as if measured that long before its arrival; 0 ages it from its arrival `[ms]`.
     pub compensate_ms: u32,
 }
 
@@ -386,9 +386,8 @@ impl WindAwareMode {
 pub struct WindAwareSpec {
     /// `"off"`, `"true"` or `"onboard"`.
     pub mode: WindAwareMode,
-    /// `Config::wind_ratio_max`, the design bound of `|w| / v` in `[0, 0.8]`: the confinement disc
-    /// grows to `(r + pi k N)(1 + ratio)`; a stronger wind is scaled down to it. Used when `mode` is
-    /// not `off`.
+    /// The wind bound `|w| / v` in `[0, 0.8]` (`State::set_wind_bound`): a stronger wind is scaled
+    /// down to it. Used when `mode` is not `off`.
     pub ratio_max: f64,
     /// Standard deviation of the white noise on the airspeed given to `step_wind` (`true`) `[m/s]`.
     pub airspeed_noise_mps: f64,
@@ -584,20 +583,14 @@ impl Scenario {
         }
     }
 
-    /// The wind ratio the aircraft are configured with (`Config::wind_ratio_max`): `ratio_max` when
-    /// they fly the wind-shaped tick, 0 otherwise.
+    /// The wind bound the aircraft are configured with (`State::set_wind_bound`): `ratio_max` when
+    /// they fly the wind-aware tick, 0 otherwise.
     pub fn wind_ratio(&self) -> f64 {
         if self.spec.wind_aware.mode == WindAwareMode::Off {
             0.0
         } else {
             self.spec.wind_aware.ratio_max
         }
-    }
-
-    /// The factor the wind-shaped tick grows the confinement disc by, `1 + ratio` (1 when the aircraft
-    /// ignore the wind).
-    pub fn wind_growth(&self) -> f64 {
-        1.0 + self.wind_ratio()
     }
 
     /// Aircraft ids, in formation row order.
@@ -839,7 +832,7 @@ impl Scenario {
             10_000.0,
             "s",
         )?;
-        self.validate_wind_aware(n_max)?;
+        self.validate_wind_aware()?;
         within("gps.noise_m", s.gps.noise_m, 0.0, 1000.0, "m")?;
         within("gps.correlation_s", s.gps.correlation_s, 0.0, 10_000.0, "s")?;
         within(
@@ -879,7 +872,7 @@ impl Scenario {
         self.validate_faults()
     }
 
-    fn validate_wind_aware(&self, n_max: usize) -> Result<()> {
+    fn validate_wind_aware(&self) -> Result<()> {
         let s = &self.spec;
         let w = &s.wind_aware;
         within(
@@ -889,13 +882,21 @@ impl Scenario {
             180.0,
             "deg (0 = off)",
         )?;
-        if s.link.compensate_ms > 60_000 {
+        let latency_max = crate::wind::MAX_LATENCY_MS.min(s.gains.timeout_ms);
+        if s.link.compensate_ms > latency_max {
             bail!(
-                "`link.compensate_ms`: expected at most 60000 ms, found {}",
+                "`link.compensate_ms`: expected at most {latency_max} ms (the library's {} ms and `gains.timeout_ms`), found {}",
+                crate::wind::MAX_LATENCY_MS,
                 s.link.compensate_ms
             );
         }
-        within("wind_aware.ratio_max", w.ratio_max, 0.0, 0.8, "(|w| / v)")?;
+        within(
+            "wind_aware.ratio_max",
+            w.ratio_max,
+            0.0,
+            f64::from(crate::wind::MAX_WIND_RATIO),
+            "(|w| / v)",
+        )?;
         within(
             "wind_aware.airspeed_noise_mps",
             w.airspeed_noise_mps,
@@ -917,23 +918,10 @@ impl Scenario {
             10_000.0,
             "s",
         )?;
-        if w.mode == WindAwareMode::Off {
-            return Ok(());
-        }
-        if s.ellipse.is_some() {
+        if w.mode != WindAwareMode::Off && s.ellipse.is_some() {
             bail!(
                 "`wind_aware.mode`: the wind-shaped tick flies circles only; expected \"off\" with `[ellipse]`, found \"{}\"",
                 w.mode.as_str()
-            );
-        }
-        let track = self.track();
-        let inner = track.confinement_inner_m(s.circle.radius_m, s.gains.k, n_max);
-        let shaped = inner * (1.0 - w.ratio_max);
-        if shaped < 1.0 {
-            bail!(
-                "`wind_aware.ratio_max`: (r - pi k max|N_i|)(1 - ratio) = {inner:.1} m x (1 - {}) = {shaped:.2} m; the library needs at least 1 m: expected a ratio below {:.3} or a smaller `gains.k`",
-                w.ratio_max,
-                1.0 - 1.0 / inner
             );
         }
         Ok(())

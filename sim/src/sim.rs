@@ -9,7 +9,7 @@
 //! as the Paparazzi glue does.
 
 use anyhow::{Context, Result, anyhow};
-use gvf_dcf::{Config, Error, State, TickInput, TickOutput, Tracked, Vehicle};
+use gvf_dcf::{Config, Error, State, TickInput, TickOutput, Vehicle};
 
 use crate::graph::Formation;
 use crate::model::{Body, Params, roll_alpha};
@@ -149,9 +149,14 @@ pub struct Trace {
     pub radius_command: Vec<f64>,
     /// Roll `[rad]`.
     pub roll: Vec<f64>,
-    /// True edge errors `e_k = wrap(wrap(theta_tail - theta_head) - s angle_k)`, `edges` per sample
-    /// `[deg]`.
+    /// True edge errors `e_k = wrap(wrap(theta_tail - theta_head) - s angle_k)`, `edges` per sample,
+    /// in the phase the aircraft's law holds, from the true positions: the polar angle, or for a
+    /// wind-aware run (`[wind_aware]` not `off`) the share of the lap's time in the true wind at the
+    /// true airspeed (the library's `WindCircleFamily`) `[deg]`.
     pub edge_error_deg: Vec<f64>,
+    /// The same errors in polar angles, whatever the law (equal to `edge_error_deg` unless
+    /// wind-aware) `[deg]`.
+    pub polar_error_deg: Vec<f64>,
     /// The same error as the edge's tail computes it on board (GPS positions, received phases); NaN
     /// while the head's phase is stale `[deg]`.
     pub onboard_error_deg: Vec<f64>,
@@ -174,6 +179,11 @@ impl Trace {
     /// Edge errors of sample `i`.
     pub fn errors(&self, i: usize) -> &[f64] {
         &self.edge_error_deg[i * self.edges..(i + 1) * self.edges]
+    }
+
+    /// Polar-angle edge errors of sample `i`.
+    pub fn polar_errors(&self, i: usize) -> &[f64] {
+        &self.polar_error_deg[i * self.edges..(i + 1) * self.edges]
     }
 
     /// On-board edge errors of sample `i` (NaN where stale).
@@ -317,12 +327,6 @@ impl Sim {
             predict_phase: u32::from(spec.gains.predict_phase),
             ..Config::default()
         };
-        let config = wind::configure(
-            config,
-            scenario.wind_ratio() as f32,
-            spec.link.compensate_ms,
-            spec.gains.phase_gate_deg.to_radians() as f32,
-        );
         let s = f64::from(spec.circle.direction.sign());
         let track = scenario.track();
         let center = track.center_m;
@@ -371,9 +375,35 @@ impl Sim {
         let mut aircraft = Vec::with_capacity(n);
         for (i, &(east_m, north_m, heading_rad)) in starts.iter().enumerate() {
             let id = formation.ids[i];
-            let state = State::new_on(track.curve.shape(), id, &config).map_err(|e| {
+            let mut state = State::new_on(track.curve.shape(), id, &config).map_err(|e| {
                 anyhow!("aircraft {id}: the library refused the configuration: {e:?}")
             })?;
+            wind::configure(
+                &mut state,
+                scenario.wind_ratio() as f32,
+                spec.link.compensate_ms,
+                spec.gains.phase_gate_deg.to_radians() as f32,
+            )
+            .map_err(|e| {
+                anyhow!(
+                    "aircraft {id}: the library refused the wind bound {} or the link settings ({} ms, gate {} deg): {e:?}",
+                    scenario.wind_ratio(),
+                    spec.link.compensate_ms,
+                    spec.gains.phase_gate_deg
+                )
+            })?;
+            let estimator = if spec.wind_aware.mode == WindAwareMode::Onboard {
+                Some(
+                    Estimator::new(spec.wind_aware.estimator_tau_s as f32).map_err(|e| {
+                        anyhow!(
+                            "aircraft {id}: the library refused the estimator's time constant {} s: {e:?}",
+                            spec.wind_aware.estimator_tau_s
+                        )
+                    })?,
+                )
+            } else {
+                None
+            };
             let mut noise = Rng::new(spec.seed, 100 + i as u64);
             let sigma = spec.gps.noise_m * core::f64::consts::FRAC_1_SQRT_2;
             let gps_error = [sigma * noise.normal(), sigma * noise.normal()];
@@ -396,8 +426,7 @@ impl Sim {
                 },
                 noise,
                 aware_noise: Rng::new(spec.seed, 200 + i as u64),
-                estimator: (spec.wind_aware.mode == WindAwareMode::Onboard)
-                    .then(|| Estimator::new(spec.wind_aware.estimator_tau_s as f32)),
+                estimator,
                 gate_speed_mps: spec.aircraft.airspeed_mps as f32,
             });
         }
@@ -573,6 +602,22 @@ impl Sim {
         self.track.phase_rad(a.body.east_m, a.body.north_m)
     }
 
+    /// True phase of aircraft `i` at `t_s` in the phase its law holds: for a wind-aware run the share
+    /// of the lap's time in the true wind at the true airspeed, else the polar angle `[rad]`.
+    pub fn law_phase(&self, i: usize, t_s: f64) -> f64 {
+        if self.aware == WindAwareMode::Off {
+            return self.true_phase(i);
+        }
+        let a = &self.aircraft[i];
+        let c = self.track.center_m;
+        wind::wind_phase_rad(
+            [a.body.east_m - c[0], a.body.north_m - c[1]],
+            self.wind.at(t_s),
+            self.model.airspeed_mps,
+            self.s,
+        )
+    }
+
     /// Runs the whole scenario; `record` keeps the time series.
     pub fn run(mut self, record: bool) -> RunResult {
         let mut result = RunResult::default();
@@ -589,6 +634,7 @@ impl Sim {
             t.roll.reserve(samples * n);
             t.fresh_neighbors.reserve(samples * n);
             t.edge_error_deg.reserve(samples * self.edges.len());
+            t.polar_error_deg.reserve(samples * self.edges.len());
             t.onboard_error_deg.reserve(samples * self.edges.len());
         }
         result.wind.estimate_ready_s = vec![None; n];
@@ -695,12 +741,6 @@ impl Sim {
                 now_ms,
                 ..TickInput::default()
             };
-            let plain = |state: &State| {
-                let mut output = TickOutput::default();
-                state
-                    .step_into(&input, &mut output)
-                    .map(|degenerate| Tracked { output, degenerate })
-            };
             // What the aircraft believes of the wind and its airspeed, if it flies the wind-shaped
             // tick this time.
             let believed = match self.aware {
@@ -720,7 +760,8 @@ impl Sim {
                     })
                 }
                 WindAwareMode::Onboard => ac.estimator.as_mut().and_then(|estimator| {
-                    estimator.update(ve as f32, vn as f32, self.dt_s as f32);
+                    // A refused sample (a NaN or absurd velocity) is left out, as on board.
+                    let _ = estimator.update(ve as f32, vn as f32, self.dt_s as f32);
                     let e = estimator.estimate().ok()?;
                     let sums = &mut self.estimate_sums;
                     let error = (f64::from(e.east_mps) - wind_east)
@@ -737,32 +778,35 @@ impl Sim {
                     })
                 }),
             };
+            let mut output = TickOutput::default();
             let accepted = match &believed {
                 Some(w) => {
                     result.wind.wind_ticks += 1;
                     ac.gate_speed_mps = w.airspeed_mps;
-                    wind::step_wind(&ac.state, &input, w)
+                    wind::step_wind_into(&ac.state, &input, w, &mut output)
                 }
                 None => {
                     result.wind.plain_ticks += 1;
                     ac.gate_speed_mps = ve.hypot(vn) as f32;
-                    plain(&ac.state)
+                    ac.state
+                        .step_into(&input, &mut output)
+                        .map(|degenerate| degenerate.is_some())
                 }
             };
-            ac.last_step_ok = matches!(accepted, Ok(ref t) if t.output.is_finite());
+            ac.last_step_ok = matches!(accepted, Ok(_) if output.is_finite());
             match accepted {
-                Ok(tracked) if !tracked.output.is_finite() => {
+                Ok(_) if !output.is_finite() => {
                     // Never flown: counted, and the previous command is kept.
                     result.nonfinite_outputs += 1;
                 }
-                Ok(tracked) => {
-                    if tracked.degenerate.is_some() {
+                Ok(degenerate) => {
+                    if degenerate {
                         result.degenerate_ticks += 1;
                     }
-                    ac.roll_setpoint_rad = f64::from(tracked.output.gvf.roll_setpoint_rad);
-                    ac.radius_command_m = f64::from(tracked.output.radius_command_m);
-                    ac.theta_rad = tracked.output.theta_rad;
-                    let out = &tracked.output;
+                    ac.roll_setpoint_rad = f64::from(output.gvf.roll_setpoint_rad);
+                    ac.radius_command_m = f64::from(output.radius_command_m);
+                    ac.theta_rad = output.theta_rad;
+                    let out = &output;
                     ac.fresh_neighbors = out.neighbor_fresh_mask.count_ones() as u8;
                     for (slot, e) in ac.onboard_errors_rad.iter_mut().enumerate() {
                         *e = if out.neighbor_fresh_mask & (1 << slot) != 0 {
@@ -854,7 +898,14 @@ impl Sim {
         for &(tail, head, angle) in &self.edges {
             let e =
                 wrap_pi(wrap_pi(self.true_phase(tail) - self.true_phase(head)) - self.s * angle);
-            trace.edge_error_deg.push(e.to_degrees());
+            trace.polar_error_deg.push(e.to_degrees());
+            if self.aware == WindAwareMode::Off {
+                trace.edge_error_deg.push(e.to_degrees());
+            } else {
+                let (a, b) = (self.law_phase(tail, t), self.law_phase(head, t));
+                let e = wrap_pi(wrap_pi(a - b) - self.s * angle);
+                trace.edge_error_deg.push(e.to_degrees());
+            }
         }
         for (&(tail, _, _), &slot) in self.edges.iter().zip(&self.edge_slots) {
             trace

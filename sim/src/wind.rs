@@ -1,14 +1,19 @@
-//! The one place the simulator meets the library's wind and latency API (issue 13): the wind-shaped
-//! formation tick `State::step_wind`, the gated phase reception `State::receive_phase_gated`, the
-//! on-board `WindEstimator` and the new `Config` fields. Everything else in the simulator calls these
-//! functions, so a change of the library's names is a change here only.
-//!
-//! PLACEHOLDER until the API is on main: the wind-shaped tick falls back to `State::step`, the gated
-//! reception to `State::receive_phase`, and the estimator is never ready.
+//! The one place the simulator meets the library's wind and latency API (issue 13): the wind-aware
+//! formation tick `State::step_wind_into`, the state's wind bound and link settings
+//! (`State::set_wind_bound`, `State::set_link`), the gated phase reception
+//! `State::receive_phase_gated`, the on-board `WindEstimator`, and the wind-phase circles
+//! `curve::WindCircleFamily` the true errors of a wind-aware run are measured on. Everything else in
+//! the simulator calls these functions, so a change of the library's names is a change here only.
 
-use gvf_dcf::{Config, Error, State, TickInput, TickOutput, Tracked};
+use gvf_dcf::controller::Wind;
+use gvf_dcf::curve::{ClosedCurve, WindCircleFamily};
+use gvf_dcf::{Error, State, TickInput, TickOutput};
+use nalgebra::Vector2;
 
-/// What the aircraft believes of the wind and its airspeed, for [`step_wind`].
+pub use gvf_dcf::controller::MAX_LATENCY_MS;
+pub use gvf_dcf::curve::MAX_WIND_RATIO;
+
+/// What the aircraft believes of the wind and its airspeed, for [`step_wind_into`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WindInput {
     /// Wind towards the east `[m/s]`.
@@ -19,24 +24,35 @@ pub struct WindInput {
     pub airspeed_mps: f32,
 }
 
-/// The configuration with the issue-13 fields: the wind ratio bound, the configured link latency and
-/// the phase gate.
+/// Sets the state's wind bound (`|w| / v`, 0 = off) and link handling (the configured latency, the
+/// phase gate; 0 = off).
 pub fn configure(
-    config: Config,
-    _wind_ratio_max: f32,
-    _link_latency_ms: u32,
-    _phase_gate_rad: f32,
-) -> Config {
-    config
+    state: &mut State,
+    wind_ratio_max: f32,
+    link_latency_ms: u32,
+    phase_gate_rad: f32,
+) -> Result<(), Error> {
+    state.set_wind_bound(wind_ratio_max)?;
+    state.set_link(link_latency_ms, phase_gate_rad)
 }
 
-/// The wind-shaped formation tick (circles only).
-pub fn step_wind(
+/// The wind-aware formation tick (circles only), writing `output` on success; returns whether the
+/// output is the degenerate case's safe command.
+pub fn step_wind_into(
     state: &State,
     input: &TickInput,
-    _wind: &WindInput,
-) -> Result<Tracked<TickOutput>, Error> {
-    state.step(input)
+    wind: &WindInput,
+    output: &mut TickOutput,
+) -> Result<bool, Error> {
+    let wind = Wind {
+        east_mps: wind.east_mps,
+        north_mps: wind.north_mps,
+        airspeed_mps: wind.airspeed_mps,
+        ..Wind::default()
+    };
+    state
+        .step_wind_into(input, &wind, output)
+        .map(|degenerate| degenerate.is_some())
 }
 
 /// Stores a neighbour's phase through the gate; `speed_mps` is the speed the gate predicts with.
@@ -45,9 +61,22 @@ pub fn receive_phase_gated(
     sender_id: u8,
     theta_rad: f32,
     now_ms: u32,
-    _speed_mps: f32,
+    speed_mps: f32,
 ) -> Result<(), Error> {
-    state.receive_phase(sender_id, theta_rad, now_ms)
+    state.receive_phase_gated(sender_id, theta_rad, now_ms, speed_mps)
+}
+
+/// The phase the wind-aware tick gives the point at `offset_m` (east, north) from the centre in the
+/// wind `wind_mps` (towards east, north) at `airspeed_mps`, travelling in the direction `s` (`+1`
+/// clockwise): the share of the lap's time (`WindCircleFamily`); the polar angle when there is no
+/// wind to account for `[rad]`.
+pub fn wind_phase_rad(offset_m: [f64; 2], wind_mps: [f64; 2], airspeed_mps: f64, s: f64) -> f64 {
+    let offset = Vector2::new(offset_m[0] as f32, offset_m[1] as f32);
+    let wind = Vector2::new(wind_mps[0] as f32, wind_mps[1] as f32);
+    match WindCircleFamily::new(wind, airspeed_mps as f32, s as f32) {
+        Some(family) => f64::from(family.phase_rad(offset)),
+        None => offset_m[1].atan2(offset_m[0]),
+    }
 }
 
 /// An on-board wind estimate.
@@ -62,6 +91,8 @@ pub struct Estimate {
 }
 
 /// The on-board wind estimator, fed the ground velocity only.
+///
+/// PLACEHOLDER until the library's `WindEstimator` is on main: never ready.
 #[derive(Clone, Debug)]
 pub struct Estimator {
     _tau_s: f32,
@@ -69,12 +100,19 @@ pub struct Estimator {
 
 impl Estimator {
     /// An estimator of time constant `tau_s`.
-    pub fn new(tau_s: f32) -> Self {
-        Estimator { _tau_s: tau_s }
+    pub fn new(tau_s: f32) -> Result<Self, Error> {
+        Ok(Estimator { _tau_s: tau_s })
     }
 
     /// One ground-velocity sample, `dt_s` after the previous one.
-    pub fn update(&mut self, _vel_east_mps: f32, _vel_north_mps: f32, _dt_s: f32) {}
+    pub fn update(
+        &mut self,
+        _vel_east_mps: f32,
+        _vel_north_mps: f32,
+        _dt_s: f32,
+    ) -> Result<(), Error> {
+        Ok(())
+    }
 
     /// The estimate, or `Err(Error::NotReady)` until enough headings were seen.
     pub fn estimate(&self) -> Result<Estimate, Error> {

@@ -133,25 +133,17 @@ fn each_fault_really_happened() {
         late.result.link.gated,
         late.result.faults.late
     );
-    // The wind rows fly the wind-shaped tick (the on-board row once its estimate is ready) and are
-    // judged in the wind-grown disc (r + pi k N)(1 + 0.4).
-    for name in ["wind", "wind-gusting", "wind-onboard"] {
+    // The wind rows fly the wind-aware tick and are judged in the calm discs r + pi k |N_i| (the
+    // wind-aware tick flies the same circles).
+    for name in ["wind", "wind-gusting"] {
         let o = outcome(name);
+        assert_eq!(o.result.wind.plain_ticks, 0, "{name}");
         assert!(o.result.wind.wind_ticks > 0, "{name}");
-        let own = 80.0 + 10.0 * core::f64::consts::PI;
-        assert!(
-            (o.worst_disc_m - own * 1.4).abs() < 1e-3
-                || (o.worst_disc_m - (own + 10.0 * core::f64::consts::PI) * 1.4).abs() < 1e-3,
-            "{name}: disc {}",
-            o.worst_disc_m
+        assert_eq!(
+            o.summary.confinement_per_aircraft_m, none.summary.confinement_per_aircraft_m,
+            "{name}"
         );
     }
-    assert_eq!(outcome("wind").result.wind.plain_ticks, 0);
-    let onboard = &outcome("wind-onboard").result.wind;
-    assert!(
-        onboard.estimate_ready_s.iter().all(Option::is_some),
-        "{onboard:?}"
-    );
 
     let reconfigure = outcome("reconfigure");
     // Twice: three clears and the four registrations of the path's two edges.
