@@ -950,7 +950,7 @@ impl Summary {
             (
                 "wind-aware",
                 format!(
-                    "{} (ratio {}; {} wind-shaped and {} plain ticks{})",
+                    "{} (ratio {}; {} wind-aware and {} plain ticks{})",
                     self.wind_aware,
                     self.wind_ratio_max,
                     self.wind.wind_ticks,

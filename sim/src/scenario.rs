@@ -61,7 +61,7 @@ pub struct ScenarioFile {
     /// The wind: steady, slowly turning, gusting.
     #[serde(default)]
     pub wind: WindSpec,
-    /// What the aircraft know of the wind, and whether they fly the wind-shaped formation tick.
+    /// What the aircraft know of the wind, and whether they fly the wind-aware formation tick.
     #[serde(default)]
     pub wind_aware: WindAwareSpec,
     /// GPS errors.
@@ -920,7 +920,7 @@ impl Scenario {
         )?;
         if w.mode != WindAwareMode::Off && s.ellipse.is_some() {
             bail!(
-                "`wind_aware.mode`: the wind-shaped tick flies circles only; expected \"off\" with `[ellipse]`, found \"{}\"",
+                "`wind_aware.mode`: the wind-aware tick flies circles only; expected \"off\" with `[ellipse]`, found \"{}\"",
                 w.mode.as_str()
             );
         }

@@ -60,14 +60,21 @@ pub struct Aircraft {
     /// Next time this aircraft sends its phase `[s]`.
     next_send_s: f64,
     noise: Rng,
-    /// Noise on the wind and airspeed given to the wind-shaped tick (`[wind_aware]`, mode `true`).
+    /// Noise on the wind and airspeed given to the wind-aware tick (`[wind_aware]`, mode `true`).
     aware_noise: Rng,
     /// The on-board wind estimator (`[wind_aware]`, mode `onboard`).
     estimator: Option<Estimator>,
     /// The speed the phase gate predicts neighbours with: the airspeed given to the last
-    /// wind-shaped tick, else the GPS ground speed of the last tick `[m/s]`.
+    /// wind-aware tick, else the GPS ground speed of the last tick `[m/s]`.
     gate_speed_mps: f32,
+    /// Next time the wind-aware aircraft gives its state the wind (`State::set_wind`), every
+    /// [`WIND_UPDATE_S`] as the glue does `[s]`.
+    next_wind_s: f64,
 }
+
+/// How often a wind-aware aircraft gives the library its wind (`State::set_wind`), as the Paparazzi
+/// glue does `[s]`.
+pub const WIND_UPDATE_S: f64 = 1.0;
 
 #[derive(Clone, Copy, Debug)]
 struct Message {
@@ -96,8 +103,10 @@ pub struct LinkStats {
 /// What the wind-aware ticks did over a run (`[wind_aware]`).
 #[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct WindStats {
-    /// Aircraft-ticks flown on the wind-shaped tick (`State::step_wind`).
+    /// Aircraft-ticks flown on the wind-aware tick (`State::step_wind`).
     pub wind_ticks: u64,
+    /// Winds the library refused (`State::set_wind`; the previous one stays).
+    pub refused_winds: u64,
     /// Aircraft-ticks flown on the plain tick (`State::step`): all of them with `mode = "off"`,
     /// those before the estimate is ready with `onboard`.
     pub plain_ticks: u64,
@@ -428,6 +437,7 @@ impl Sim {
                 aware_noise: Rng::new(spec.seed, 200 + i as u64),
                 estimator,
                 gate_speed_mps: spec.aircraft.airspeed_mps as f32,
+                next_wind_s: 0.0,
             });
         }
         let mut neighbors = vec![Vec::new(); n];
@@ -741,10 +751,12 @@ impl Sim {
                 now_ms,
                 ..TickInput::default()
             };
-            // What the aircraft believes of the wind and its airspeed, if it flies the wind-shaped
+            // What the aircraft believes of the wind and its airspeed, if it flies the wind-aware
             // tick this time.
+            let due = t + 1e-9 >= ac.next_wind_s;
             let believed = match self.aware {
                 WindAwareMode::Off => None,
+                WindAwareMode::True if !due => Some(None),
                 WindAwareMode::True => {
                     let mut noisy = |sigma: f64| {
                         if sigma > 0.0 {
@@ -753,11 +765,11 @@ impl Sim {
                             0.0
                         }
                     };
-                    Some(WindInput {
+                    Some(Some(WindInput {
                         east_mps: (wind_east + noisy(self.wind_noise)) as f32,
                         north_mps: (wind_north + noisy(self.wind_noise)) as f32,
                         airspeed_mps: (model.airspeed_mps + noisy(self.airspeed_noise)) as f32,
-                    })
+                    }))
                 }
                 WindAwareMode::Onboard => ac.estimator.as_mut().and_then(|estimator| {
                     // A refused sample (a NaN or absurd velocity) is left out, as on board.
@@ -770,20 +782,27 @@ impl Sim {
                     sums.1 += (f64::from(e.airspeed_mps) - model.airspeed_mps).powi(2);
                     sums.2 += 1;
                     sums.3 = sums.3.max(error);
+                    let first = result.wind.estimate_ready_s[i].is_none();
                     result.wind.estimate_ready_s[i].get_or_insert(t);
-                    Some(WindInput {
+                    Some((due || first).then_some(WindInput {
                         east_mps: e.east_mps,
                         north_mps: e.north_mps,
                         airspeed_mps: e.airspeed_mps,
-                    })
+                    }))
                 }),
             };
             let mut output = TickOutput::default();
             let accepted = match &believed {
-                Some(w) => {
+                Some(update) => {
+                    if let Some(w) = update {
+                        ac.next_wind_s = t + WIND_UPDATE_S;
+                        ac.gate_speed_mps = w.airspeed_mps;
+                        if wind::set_wind(&mut ac.state, w).is_err() {
+                            result.wind.refused_winds += 1;
+                        }
+                    }
                     result.wind.wind_ticks += 1;
-                    ac.gate_speed_mps = w.airspeed_mps;
-                    wind::step_wind_into(&ac.state, &input, w, &mut output)
+                    wind::step_wind_into(&ac.state, &input, &mut output)
                 }
                 None => {
                     result.wind.plain_ticks += 1;
@@ -793,7 +812,7 @@ impl Sim {
                         .map(|degenerate| degenerate.is_some())
                 }
             };
-            ac.last_step_ok = matches!(accepted, Ok(_) if output.is_finite());
+            ac.last_step_ok = accepted.is_ok() && output.is_finite();
             match accepted {
                 Ok(_) if !output.is_finite() => {
                     // Never flown: counted, and the previous command is kept.

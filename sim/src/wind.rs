@@ -1,6 +1,6 @@
 //! The one place the simulator meets the library's wind and latency API (issue 13): the wind-aware
-//! formation tick `State::step_wind_into`, the state's wind bound and link settings
-//! (`State::set_wind_bound`, `State::set_link`), the gated phase reception
+//! formation tick `State::step_wind_into` on the wind of `State::set_wind`, the state's wind bound
+//! and link settings (`State::set_wind_bound`, `State::set_link`), the gated phase reception
 //! `State::receive_phase_gated`, the on-board `WindEstimator`, and the wind-phase circles
 //! `curve::WindCircleFamily` the true errors of a wind-aware run are measured on. Everything else in
 //! the simulator calls these functions, so a change of the library's names is a change here only.
@@ -13,7 +13,7 @@ use nalgebra::Vector2;
 pub use gvf_dcf::controller::MAX_LATENCY_MS;
 pub use gvf_dcf::curve::MAX_WIND_RATIO;
 
-/// What the aircraft believes of the wind and its airspeed, for [`step_wind_into`].
+/// What the aircraft believes of the wind and its airspeed, for [`set_wind`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct WindInput {
     /// Wind towards the east `[m/s]`.
@@ -36,22 +36,26 @@ pub fn configure(
     state.set_link(link_latency_ms, phase_gate_rad)
 }
 
-/// The wind-aware formation tick (circles only), writing `output` on success; returns whether the
-/// output is the degenerate case's safe command.
-pub fn step_wind_into(
-    state: &State,
-    input: &TickInput,
-    wind: &WindInput,
-    output: &mut TickOutput,
-) -> Result<bool, Error> {
-    let wind = Wind {
+/// Gives the state the wind its wind-aware tick accounts for, until the next call (the glue: once a
+/// second).
+pub fn set_wind(state: &mut State, wind: &WindInput) -> Result<(), Error> {
+    state.set_wind(&Wind {
         east_mps: wind.east_mps,
         north_mps: wind.north_mps,
         airspeed_mps: wind.airspeed_mps,
         ..Wind::default()
-    };
+    })
+}
+
+/// The wind-aware formation tick (circles only) on the wind last given by [`set_wind`], writing
+/// `output` on success; returns whether the output is the degenerate case's safe command.
+pub fn step_wind_into(
+    state: &State,
+    input: &TickInput,
+    output: &mut TickOutput,
+) -> Result<bool, Error> {
     state
-        .step_wind_into(input, &wind, output)
+        .step_wind_into(input, output)
         .map(|degenerate| degenerate.is_some())
 }
 

@@ -161,7 +161,7 @@ fn the_gate_keeps_late_phases_out_and_counts_them() {
 }
 
 #[test]
-fn in_calm_air_the_wind_shaped_tick_flies_todays_step() {
+fn in_calm_air_the_wind_aware_tick_flies_todays_step() {
     // Zero wind: `step_wind` is `step` exactly, so the flights are the same sample for sample.
     let calm = |mode: WindAwareMode| {
         let mut s = Scenario::paper();
