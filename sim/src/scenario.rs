@@ -914,8 +914,8 @@ impl Scenario {
         within(
             "wind_aware.estimator_tau_s",
             w.estimator_tau_s,
-            1.0,
-            10_000.0,
+            f64::from(crate::wind::ESTIMATOR_TAU_S.0),
+            f64::from(crate::wind::ESTIMATOR_TAU_S.1),
             "s",
         )?;
         if w.mode != WindAwareMode::Off && s.ellipse.is_some() {

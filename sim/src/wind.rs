@@ -84,42 +84,15 @@ pub fn wind_phase_rad(offset_m: [f64; 2], wind_mps: [f64; 2], airspeed_mps: f64,
 }
 
 /// An on-board wind estimate.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Estimate {
-    /// Wind towards the east `[m/s]`.
-    pub east_mps: f32,
-    /// Wind towards the north `[m/s]`.
-    pub north_mps: f32,
-    /// Airspeed `[m/s]`.
-    pub airspeed_mps: f32,
-}
+pub type Estimate = gvf_dcf::wind_estimate::WindEstimate;
 
-/// The on-board wind estimator, fed the ground velocity only.
-///
-/// PLACEHOLDER until the library's `WindEstimator` is on main: never ready.
-#[derive(Clone, Debug)]
-pub struct Estimator {
-    _tau_s: f32,
-}
+/// The library's on-board wind estimator, fed the ground velocity only: `new(tau_s)`,
+/// `update(vel_east, vel_north, dt_s)`, `estimate()` (`Err(Error::NotReady)` until enough headings
+/// were seen).
+pub type Estimator = gvf_dcf::WindEstimator;
 
-impl Estimator {
-    /// An estimator of time constant `tau_s`.
-    pub fn new(tau_s: f32) -> Result<Self, Error> {
-        Ok(Estimator { _tau_s: tau_s })
-    }
-
-    /// One ground-velocity sample, `dt_s` after the previous one.
-    pub fn update(
-        &mut self,
-        _vel_east_mps: f32,
-        _vel_north_mps: f32,
-        _dt_s: f32,
-    ) -> Result<(), Error> {
-        Ok(())
-    }
-
-    /// The estimate, or `Err(Error::NotReady)` until enough headings were seen.
-    pub fn estimate(&self) -> Result<Estimate, Error> {
-        Err(Error::NotReady)
-    }
-}
+/// The estimator's time constants the library accepts `[s]`.
+pub const ESTIMATOR_TAU_S: (f32, f32) = (
+    gvf_dcf::wind_estimate::WIND_MIN_TAU_S,
+    gvf_dcf::wind_estimate::WIND_MAX_TAU_S,
+);

@@ -135,9 +135,16 @@ fn each_fault_really_happened() {
     );
     // The wind rows fly the wind-aware tick and are judged in the calm discs r + pi k |N_i| (the
     // wind-aware tick flies the same circles).
-    for name in ["wind", "wind-gusting"] {
+    let onboard = &outcome("wind-onboard").result.wind;
+    assert!(
+        onboard.estimate_ready_s.iter().all(Option::is_some),
+        "{onboard:?}"
+    );
+    for name in ["wind", "wind-gusting", "wind-onboard"] {
         let o = outcome(name);
-        assert_eq!(o.result.wind.plain_ticks, 0, "{name}");
+        if name != "wind-onboard" {
+            assert_eq!(o.result.wind.plain_ticks, 0, "{name}");
+        }
         assert!(o.result.wind.wind_ticks > 0, "{name}");
         assert_eq!(
             o.summary.confinement_per_aircraft_m, none.summary.confinement_per_aircraft_m,

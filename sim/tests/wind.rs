@@ -86,7 +86,6 @@ fn a_late_radio_costs_at_most_two_degrees_on_board() {
 }
 
 #[test]
-#[ignore = "the library's WindEstimator is not on main yet: the on-board runs fly the plain tick"]
 fn the_onboard_estimate_holds_the_spread_within_fifteen_degrees() {
     assert_met("spread, on-board wind estimate");
 }
@@ -115,7 +114,6 @@ fn the_spread_target_fails_with_the_wind_ignored() {
 }
 
 #[test]
-#[ignore = "the library's WindEstimator is not on main yet: the estimate is never ready"]
 fn the_onboard_estimate_gets_ready_and_is_close() {
     let f = flight("wind_spread_onboard");
     let w = &f.result.wind;
