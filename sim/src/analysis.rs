@@ -27,7 +27,7 @@ use serde::Serialize;
 use crate::graph::{Analysis, Eigenspace};
 use crate::scenario::Scenario;
 use crate::shape::Track;
-use crate::sim::{LinkStats, RunResult, Trace};
+use crate::sim::{LinkStats, RunResult, Trace, WindStats};
 
 /// A log-linear fit of the error norm.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -248,6 +248,30 @@ fn max_error_since(trace: &Trace, t0_s: f64) -> Option<f64> {
     )
 }
 
+/// Edge errors over the samples from `t0_s` on: the largest `|e|` and the RMS of `series(i)` where
+/// finite (the on-board ones are NaN where stale); `None` when the run starts after `t0_s` or has
+/// no finite sample there `[deg]`.
+fn late_errors<'a>(
+    trace: &'a Trace,
+    t0_s: f64,
+    series: impl Fn(usize) -> &'a [f64],
+) -> Option<(f64, f64)> {
+    if trace.is_empty() || t0_s < trace.t[0] {
+        return None;
+    }
+    let first = trace.t.iter().position(|&t| t >= t0_s)?;
+    let (mut max, mut sum2, mut count) = (0.0f64, 0.0, 0usize);
+    for i in first..trace.len() {
+        let errors = series(i);
+        for e in errors.iter().filter(|e| e.is_finite()) {
+            max = max.max(e.abs());
+            sum2 += e * e;
+            count += 1;
+        }
+    }
+    (count > 0).then(|| (max, (sum2 / count as f64).sqrt()))
+}
+
 /// `summary.json`.
 #[derive(Clone, Debug, Serialize)]
 pub struct Summary {
@@ -282,6 +306,20 @@ pub struct Summary {
     /// The largest edge error over the last [`LATE_WINDOW_S`] of the run (the steady state the
     /// spread formations are judged on); `null` for a shorter run `[deg]`.
     pub max_error_late_deg: Option<f64>,
+    /// The RMS of the edge errors over the same window; `null` for a shorter run `[deg]`.
+    pub rms_error_late_deg: Option<f64>,
+    /// The largest edge error over the same window in polar angles, whatever the law (the same as
+    /// `max_error_late_deg` unless wind-aware, whose errors are in the share of the lap's time in
+    /// the true wind); `null` for a shorter run `[deg]`.
+    pub max_polar_error_late_deg: Option<f64>,
+    /// Its RMS `[deg]`.
+    pub rms_polar_error_late_deg: Option<f64>,
+    /// The largest on-board edge error (as each edge's tail computes it, from its GPS position and
+    /// the phase it received, where fresh) over the same window: what the formation law acts on;
+    /// `null` for a shorter run `[deg]`.
+    pub max_onboard_error_late_deg: Option<f64>,
+    /// The RMS of the on-board edge errors over the same window `[deg]`.
+    pub rms_onboard_error_late_deg: Option<f64>,
     /// Largest distance from the centre of any aircraft, each measured from its own first entry into
     /// the confinement disc once its inbound leg ended; NaN (`null`) if an aircraft never entered `[m]`.
     pub max_distance_m: f64,
@@ -332,6 +370,13 @@ pub struct Summary {
     pub formation: Analysis,
     /// Link counters.
     pub link: LinkStats,
+    /// `[wind_aware] mode`: `off`, `true` or `onboard`.
+    pub wind_aware: &'static str,
+    /// The wind bound `|w| / v` the aircraft flew with (`State::set_wind_bound`; 0 with `off`). The
+    /// discs above are the calm ones: the wind-aware tick flies the same circles.
+    pub wind_ratio_max: f64,
+    /// Wind-aware counters (ticks on each law, the on-board estimate's readiness and errors).
+    pub wind: WindStats,
     /// Ticks the library refused.
     pub step_errors: u64,
     /// Ticks flown on the tracker's degenerate safe command.
@@ -521,6 +566,10 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         trace.errors(trace.len() - 1).to_vec()
     };
     let max_error_late_deg = max_error_since(trace, spec.duration_s - LATE_WINDOW_S);
+    let t_late = spec.duration_s - LATE_WINDOW_S;
+    let late = late_errors(trace, t_late, |i| trace.errors(i));
+    let late_polar = late_errors(trace, t_late, |i| trace.polar_errors(i));
+    let late_onboard = late_errors(trace, t_late, |i| trace.onboard_errors(i));
     let dist = |i: usize, a: usize| {
         let idx = i * n + a;
         (trace.east[idx] - center[0]).hypot(trace.north[idx] - center[1])
@@ -645,6 +694,11 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         started_in_band: settle.started_in_band,
         final_errors_deg,
         max_error_late_deg,
+        rms_error_late_deg: late.map(|l| l.1),
+        max_polar_error_late_deg: late_polar.map(|l| l.0),
+        rms_polar_error_late_deg: late_polar.map(|l| l.1),
+        max_onboard_error_late_deg: late_onboard.map(|l| l.0),
+        rms_onboard_error_late_deg: late_onboard.map(|l| l.1),
         max_distance_m,
         max_distance_time_s: max_excursion.map(|e| e.time_s),
         max_distance_aircraft: max_excursion.map(|e| e.aircraft),
@@ -670,6 +724,9 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         fast_mode,
         formation,
         link: result.link,
+        wind_aware: spec.wind_aware.mode.as_str(),
+        wind_ratio_max: scenario.wind_ratio(),
+        wind: result.wind.clone(),
         step_errors: result.step_errors,
         degenerate_ticks: result.degenerate_ticks,
         nonfinite_outputs: result.nonfinite_outputs,
@@ -852,6 +909,25 @@ impl Summary {
             ),
             ("final errors", format!("[{}] deg", errors.join(", "))),
             (
+                "last 300 s: max / RMS",
+                format!(
+                    "{} / {} (true errors{}); on board {} / {}",
+                    opt(self.max_error_late_deg, 2, " deg"),
+                    opt(self.rms_error_late_deg, 2, " deg"),
+                    if self.wind_ratio_max > 0.0 {
+                        format!(
+                            ", in the wind's time-share phase; polar angles {} / {}",
+                            opt(self.max_polar_error_late_deg, 2, " deg"),
+                            opt(self.rms_polar_error_late_deg, 2, " deg")
+                        )
+                    } else {
+                        String::new()
+                    },
+                    opt(self.max_onboard_error_late_deg, 2, " deg"),
+                    opt(self.rms_onboard_error_late_deg, 2, " deg"),
+                ),
+            ),
+            (
                 "max distance from centre",
                 match (self.max_distance_aircraft, self.max_distance_time_s) {
                     (Some(id), Some(t)) => format!(
@@ -870,6 +946,29 @@ impl Summary {
                     ),
                     None => "n.a. (not settled)".to_string(),
                 },
+            ),
+            (
+                "wind-aware",
+                format!(
+                    "{} (ratio {}; {} wind-aware and {} plain ticks{})",
+                    self.wind_aware,
+                    self.wind_ratio_max,
+                    self.wind.wind_ticks,
+                    self.wind.plain_ticks,
+                    match (
+                        self.wind.estimate_error_rms_mps,
+                        self.wind
+                            .estimate_ready_s
+                            .iter()
+                            .flatten()
+                            .copied()
+                            .reduce(f64::max)
+                    ) {
+                        (Some(e), Some(ready)) =>
+                            format!("; estimate ready by {ready:.1} s, wind error RMS {e:.2} m/s"),
+                        _ => String::new(),
+                    }
+                ),
             ),
             (
                 "confinement disc",
@@ -924,8 +1023,12 @@ impl Summary {
             (
                 "link",
                 format!(
-                    "{} sent, {} lost, {} blacked out, {} delivered",
-                    self.link.sent, self.link.lost, self.link.blacked_out, self.link.delivered
+                    "{} sent, {} lost, {} blacked out, {} delivered, {} gated",
+                    self.link.sent,
+                    self.link.lost,
+                    self.link.blacked_out,
+                    self.link.delivered,
+                    self.link.gated
                 ),
             ),
             (

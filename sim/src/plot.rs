@@ -474,6 +474,21 @@ impl Figure for Trajectories<'_> {
                 &[Mark::Fill(DISC.mix(0.15)), solid(DISC, 2)],
             ),
         ];
+        let wind = &scenario.spec.wind;
+        if wind.speed_mps > 0.0 || wind.gust_std_mps > 0.0 {
+            let mut text = format!("wind {} m/s from {} deg", wind.speed_mps, wind.from_deg);
+            if wind.turn_deg_per_min != 0.0 {
+                text.push_str(&format!(", turning {} deg/min", wind.turn_deg_per_min));
+            }
+            if wind.gust_std_mps > 0.0 {
+                text.push_str(&format!(
+                    ", gusts {} m/s ({} s)",
+                    wind.gust_std_mps, wind.gust_time_constant_s
+                ));
+            }
+            text.push_str(&format!("; wind-aware: {}", summary.wind_aware));
+            entries.push(entry(text, &[]));
+        }
         for a in 0..n {
             let own = summary.confinement_per_aircraft_m[a];
             let max = summary.max_distance_per_aircraft_m[a];

@@ -9,13 +9,15 @@
 //! as the Paparazzi glue does.
 
 use anyhow::{Context, Result, anyhow};
-use gvf_dcf::{Config, Error, State, TickInput, TickOutput, Tracked, Vehicle};
+use gvf_dcf::{Config, Error, State, TickInput, TickOutput, Vehicle};
 
 use crate::graph::Formation;
 use crate::model::{Body, Params, roll_alpha};
 use crate::rng::Rng;
-use crate::scenario::{Scenario, StartSpec};
+use crate::scenario::{Scenario, StartSpec, WindAwareMode};
 use crate::shape::Track;
+use crate::wind::{self, Estimator, WindInput};
+use crate::windfield::WindField;
 
 /// Wraps an angle into `(-pi, pi]`.
 #[inline]
@@ -58,7 +60,21 @@ pub struct Aircraft {
     /// Next time this aircraft sends its phase `[s]`.
     next_send_s: f64,
     noise: Rng,
+    /// Noise on the wind and airspeed given to the wind-aware tick (`[wind_aware]`, mode `true`).
+    aware_noise: Rng,
+    /// The on-board wind estimator (`[wind_aware]`, mode `onboard`).
+    estimator: Option<Estimator>,
+    /// The speed the phase gate predicts neighbours with: the airspeed given to the last
+    /// wind-aware tick, else the GPS ground speed of the last tick `[m/s]`.
+    gate_speed_mps: f32,
+    /// Next time the wind-aware aircraft gives its state the wind (`State::set_wind`), every
+    /// [`WIND_UPDATE_S`] as the glue does `[s]`.
+    next_wind_s: f64,
 }
+
+/// How often a wind-aware aircraft gives the library its wind (`State::set_wind`), as the Paparazzi
+/// glue does `[s]`.
+pub const WIND_UPDATE_S: f64 = 1.0;
 
 #[derive(Clone, Copy, Debug)]
 struct Message {
@@ -77,8 +93,33 @@ pub struct LinkStats {
     pub lost: u64,
     /// Dropped because a radio was off (blackout).
     pub blacked_out: u64,
-    /// Delivered to the library (`receive_phase` accepted).
+    /// Delivered to the library (`receive_phase_gated` accepted).
     pub delivered: u64,
+    /// Kept out by the library's phase gate (`Error::PhaseGated`: the phase contradicted the
+    /// prediction from the neighbour's previous record by more than `gains.phase_gate_deg`).
+    pub gated: u64,
+}
+
+/// What the wind-aware ticks did over a run (`[wind_aware]`).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct WindStats {
+    /// Aircraft-ticks flown on the wind-aware tick (`State::step_wind`).
+    pub wind_ticks: u64,
+    /// Winds the library refused (`State::set_wind`; the previous one stays).
+    pub refused_winds: u64,
+    /// Aircraft-ticks flown on the plain tick (`State::step`): all of them with `mode = "off"`,
+    /// those before the estimate is ready with `onboard`.
+    pub plain_ticks: u64,
+    /// For each aircraft, when its on-board estimate first was ready; `null` if never (or not
+    /// `onboard`) `[s]`.
+    pub estimate_ready_s: Vec<Option<f64>>,
+    /// RMS of `|estimated - true wind|` over the ticks flown on the estimate `[m/s]`; `null`
+    /// without them.
+    pub estimate_error_rms_mps: Option<f64>,
+    /// Largest `|estimated - true wind|` over those ticks `[m/s]`.
+    pub estimate_error_max_mps: Option<f64>,
+    /// RMS of the estimated minus the true airspeed over those ticks `[m/s]`.
+    pub airspeed_error_rms_mps: Option<f64>,
 }
 
 /// What the injected faults did over a run.
@@ -117,9 +158,14 @@ pub struct Trace {
     pub radius_command: Vec<f64>,
     /// Roll `[rad]`.
     pub roll: Vec<f64>,
-    /// True edge errors `e_k = wrap(wrap(theta_tail - theta_head) - s angle_k)`, `edges` per sample
-    /// `[deg]`.
+    /// True edge errors `e_k = wrap(wrap(theta_tail - theta_head) - s angle_k)`, `edges` per sample,
+    /// in the phase the aircraft's law holds, from the true positions: the polar angle, or for a
+    /// wind-aware run (`[wind_aware]` not `off`) the share of the lap's time in the true wind at the
+    /// true airspeed (the library's `WindCircleFamily`) `[deg]`.
     pub edge_error_deg: Vec<f64>,
+    /// The same errors in polar angles, whatever the law (equal to `edge_error_deg` unless
+    /// wind-aware) `[deg]`.
+    pub polar_error_deg: Vec<f64>,
     /// The same error as the edge's tail computes it on board (GPS positions, received phases); NaN
     /// while the head's phase is stale `[deg]`.
     pub onboard_error_deg: Vec<f64>,
@@ -142,6 +188,11 @@ impl Trace {
     /// Edge errors of sample `i`.
     pub fn errors(&self, i: usize) -> &[f64] {
         &self.edge_error_deg[i * self.edges..(i + 1) * self.edges]
+    }
+
+    /// Polar-angle edge errors of sample `i`.
+    pub fn polar_errors(&self, i: usize) -> &[f64] {
+        &self.polar_error_deg[i * self.edges..(i + 1) * self.edges]
     }
 
     /// On-board edge errors of sample `i` (NaN where stale).
@@ -174,6 +225,8 @@ pub struct RunResult {
     pub nonfinite_outputs: u64,
     /// Fault counters.
     pub faults: FaultStats,
+    /// Wind-aware counters.
+    pub wind: WindStats,
 }
 
 /// An in-flight reconfiguration step, at a navigation tick.
@@ -223,8 +276,16 @@ pub struct Sim {
     /// The curves flown, about the formation's centre.
     track: Track,
     s: f64,
-    /// The aircraft model's parameters (airspeed, wind, roll lag and limit, step).
+    /// The aircraft model's parameters (airspeed, wind, roll lag and limit, step); the wind is
+    /// the wind field's at each tick.
     model: Params,
+    wind: WindField,
+    aware: WindAwareMode,
+    airspeed_noise: f64,
+    wind_noise: f64,
+    /// Sums behind the estimate's RMS errors: squared wind error, squared airspeed error, ticks,
+    /// largest wind error.
+    estimate_sums: (f64, f64, u64, f64),
     gps_a: f64,
     gps_b: f64,
     gps_noise: f64,
@@ -323,9 +384,35 @@ impl Sim {
         let mut aircraft = Vec::with_capacity(n);
         for (i, &(east_m, north_m, heading_rad)) in starts.iter().enumerate() {
             let id = formation.ids[i];
-            let state = State::new_on(track.curve.shape(), id, &config).map_err(|e| {
+            let mut state = State::new_on(track.curve.shape(), id, &config).map_err(|e| {
                 anyhow!("aircraft {id}: the library refused the configuration: {e:?}")
             })?;
+            wind::configure(
+                &mut state,
+                scenario.wind_ratio() as f32,
+                spec.link.compensate_ms,
+                spec.gains.phase_gate_deg.to_radians() as f32,
+            )
+            .map_err(|e| {
+                anyhow!(
+                    "aircraft {id}: the library refused the wind bound {} or the link settings ({} ms, gate {} deg): {e:?}",
+                    scenario.wind_ratio(),
+                    spec.link.compensate_ms,
+                    spec.gains.phase_gate_deg
+                )
+            })?;
+            let estimator = if spec.wind_aware.mode == WindAwareMode::Onboard {
+                Some(
+                    Estimator::new(spec.wind_aware.estimator_tau_s as f32).map_err(|e| {
+                        anyhow!(
+                            "aircraft {id}: the library refused the estimator's time constant {} s: {e:?}",
+                            spec.wind_aware.estimator_tau_s
+                        )
+                    })?,
+                )
+            } else {
+                None
+            };
             let mut noise = Rng::new(spec.seed, 100 + i as u64);
             let sigma = spec.gps.noise_m * core::f64::consts::FRAC_1_SQRT_2;
             let gps_error = [sigma * noise.normal(), sigma * noise.normal()];
@@ -347,6 +434,10 @@ impl Sim {
                     f64::INFINITY
                 },
                 noise,
+                aware_noise: Rng::new(spec.seed, 200 + i as u64),
+                estimator,
+                gate_speed_mps: spec.aircraft.airspeed_mps as f32,
+                next_wind_s: 0.0,
             });
         }
         let mut neighbors = vec![Vec::new(); n];
@@ -368,8 +459,8 @@ impl Sim {
                 })?;
             neighbors[reg.aircraft].push(other);
         }
-        let wind_speed = spec.wind.speed_mps;
-        let from = spec.wind.from_deg.to_radians();
+        let wind = WindField::new(&spec.wind, spec.seed, dt_s);
+        let [wind_east_mps, wind_north_mps] = wind.at(0.0);
         let edges = edge_angles(formation);
         let tau = spec.aircraft.roll_time_constant_s;
         let edge_slots = find_edge_slots(&aircraft, formation);
@@ -418,12 +509,17 @@ impl Sim {
             s,
             model: Params {
                 airspeed_mps: spec.aircraft.airspeed_mps,
-                wind_east_mps: -wind_speed * from.sin(),
-                wind_north_mps: -wind_speed * from.cos(),
+                wind_east_mps,
+                wind_north_mps,
                 roll_alpha: roll_alpha(tau, dt_s),
                 roll_max_rad: spec.gains.roll_max_rad,
                 dt_s,
             },
+            wind,
+            aware: spec.wind_aware.mode,
+            airspeed_noise: spec.wind_aware.airspeed_noise_mps,
+            wind_noise: spec.wind_aware.wind_noise_mps,
+            estimate_sums: (0.0, 0.0, 0, 0.0),
             gps_a,
             gps_b: (1.0 - gps_a * gps_a).sqrt(),
             gps_noise: spec.gps.noise_m * core::f64::consts::FRAC_1_SQRT_2,
@@ -516,6 +612,22 @@ impl Sim {
         self.track.phase_rad(a.body.east_m, a.body.north_m)
     }
 
+    /// True phase of aircraft `i` at `t_s` in the phase its law holds: for a wind-aware run the share
+    /// of the lap's time in the true wind at the true airspeed, else the polar angle `[rad]`.
+    pub fn law_phase(&self, i: usize, t_s: f64) -> f64 {
+        if self.aware == WindAwareMode::Off {
+            return self.true_phase(i);
+        }
+        let a = &self.aircraft[i];
+        let c = self.track.center_m;
+        wind::wind_phase_rad(
+            [a.body.east_m - c[0], a.body.north_m - c[1]],
+            self.wind.at(t_s),
+            self.model.airspeed_mps,
+            self.s,
+        )
+    }
+
     /// Runs the whole scenario; `record` keeps the time series.
     pub fn run(mut self, record: bool) -> RunResult {
         let mut result = RunResult::default();
@@ -532,8 +644,10 @@ impl Sim {
             t.roll.reserve(samples * n);
             t.fresh_neighbors.reserve(samples * n);
             t.edge_error_deg.reserve(samples * self.edges.len());
+            t.polar_error_deg.reserve(samples * self.edges.len());
             t.onboard_error_deg.reserve(samples * self.edges.len());
         }
+        result.wind.estimate_ready_s = vec![None; n];
         for step in 0..=self.steps {
             let t = step as f64 * self.dt_s;
             if record && step % self.record_every == 0 {
@@ -545,6 +659,13 @@ impl Sim {
             self.tick(t, &mut result);
         }
         result.ticks = self.steps;
+        let (wind2, air2, count, max) = self.estimate_sums;
+        if count > 0 {
+            let c = count as f64;
+            result.wind.estimate_error_rms_mps = Some((wind2 / c).sqrt());
+            result.wind.estimate_error_max_mps = Some(max);
+            result.wind.airspeed_error_rms_mps = Some((air2 / c).sqrt());
+        }
         result
     }
 
@@ -563,18 +684,26 @@ impl Sim {
                 if msg.arrival_s <= t {
                     self.pending.swap_remove(k);
                     let arrival_ms = self.clock_ms(msg.arrival_s);
-                    if self.aircraft[msg.to]
-                        .state
-                        .receive_phase(msg.from_id, msg.theta_rad, arrival_ms)
-                        .is_ok()
-                    {
-                        result.link.delivered += 1;
+                    let to = &mut self.aircraft[msg.to];
+                    match wind::receive_phase_gated(
+                        &mut to.state,
+                        msg.from_id,
+                        msg.theta_rad,
+                        arrival_ms,
+                        to.gate_speed_mps,
+                    ) {
+                        Ok(()) => result.link.delivered += 1,
+                        Err(Error::PhaseGated) => result.link.gated += 1,
+                        Err(_) => {}
                     }
                 } else {
                     k += 1;
                 }
             }
         }
+        let [wind_east, wind_north] = self.wind.at(t);
+        self.model.wind_east_mps = wind_east;
+        self.model.wind_north_mps = wind_north;
         let model = self.model;
         for i in 0..self.aircraft.len() {
             let ac = &mut self.aircraft[i];
@@ -622,25 +751,81 @@ impl Sim {
                 now_ms,
                 ..TickInput::default()
             };
+            // What the aircraft believes of the wind and its airspeed, if it flies the wind-aware
+            // tick this time.
+            let due = t + 1e-9 >= ac.next_wind_s;
+            let believed = match self.aware {
+                WindAwareMode::Off => None,
+                WindAwareMode::True if !due => Some(None),
+                WindAwareMode::True => {
+                    let mut noisy = |sigma: f64| {
+                        if sigma > 0.0 {
+                            sigma * ac.aware_noise.normal()
+                        } else {
+                            0.0
+                        }
+                    };
+                    Some(Some(WindInput {
+                        east_mps: (wind_east + noisy(self.wind_noise)) as f32,
+                        north_mps: (wind_north + noisy(self.wind_noise)) as f32,
+                        airspeed_mps: (model.airspeed_mps + noisy(self.airspeed_noise)) as f32,
+                    }))
+                }
+                WindAwareMode::Onboard => ac.estimator.as_mut().and_then(|estimator| {
+                    // A refused sample (a NaN or absurd velocity) is left out, as on board.
+                    let _ = estimator.update(ve as f32, vn as f32, self.dt_s as f32);
+                    let e = estimator.estimate().ok()?;
+                    let sums = &mut self.estimate_sums;
+                    let error = (f64::from(e.east_mps) - wind_east)
+                        .hypot(f64::from(e.north_mps) - wind_north);
+                    sums.0 += error * error;
+                    sums.1 += (f64::from(e.airspeed_mps) - model.airspeed_mps).powi(2);
+                    sums.2 += 1;
+                    sums.3 = sums.3.max(error);
+                    let first = result.wind.estimate_ready_s[i].is_none();
+                    result.wind.estimate_ready_s[i].get_or_insert(t);
+                    Some((due || first).then_some(WindInput {
+                        east_mps: e.east_mps,
+                        north_mps: e.north_mps,
+                        airspeed_mps: e.airspeed_mps,
+                    }))
+                }),
+            };
             let mut output = TickOutput::default();
-            let accepted = ac
-                .state
-                .step_into(&input, &mut output)
-                .map(|degenerate| Tracked { output, degenerate });
-            ac.last_step_ok = matches!(accepted, Ok(ref t) if t.output.is_finite());
+            let accepted = match &believed {
+                Some(update) => {
+                    if let Some(w) = update {
+                        ac.next_wind_s = t + WIND_UPDATE_S;
+                        ac.gate_speed_mps = w.airspeed_mps;
+                        if wind::set_wind(&mut ac.state, w).is_err() {
+                            result.wind.refused_winds += 1;
+                        }
+                    }
+                    result.wind.wind_ticks += 1;
+                    wind::step_wind_into(&ac.state, &input, &mut output)
+                }
+                None => {
+                    result.wind.plain_ticks += 1;
+                    ac.gate_speed_mps = ve.hypot(vn) as f32;
+                    ac.state
+                        .step_into(&input, &mut output)
+                        .map(|degenerate| degenerate.is_some())
+                }
+            };
+            ac.last_step_ok = accepted.is_ok() && output.is_finite();
             match accepted {
-                Ok(tracked) if !tracked.output.is_finite() => {
+                Ok(_) if !output.is_finite() => {
                     // Never flown: counted, and the previous command is kept.
                     result.nonfinite_outputs += 1;
                 }
-                Ok(tracked) => {
-                    if tracked.degenerate.is_some() {
+                Ok(degenerate) => {
+                    if degenerate {
                         result.degenerate_ticks += 1;
                     }
-                    ac.roll_setpoint_rad = f64::from(tracked.output.gvf.roll_setpoint_rad);
-                    ac.radius_command_m = f64::from(tracked.output.radius_command_m);
-                    ac.theta_rad = tracked.output.theta_rad;
-                    let out = &tracked.output;
+                    ac.roll_setpoint_rad = f64::from(output.gvf.roll_setpoint_rad);
+                    ac.radius_command_m = f64::from(output.radius_command_m);
+                    ac.theta_rad = output.theta_rad;
+                    let out = &output;
                     ac.fresh_neighbors = out.neighbor_fresh_mask.count_ones() as u8;
                     for (slot, e) in ac.onboard_errors_rad.iter_mut().enumerate() {
                         *e = if out.neighbor_fresh_mask & (1 << slot) != 0 {
@@ -657,6 +842,7 @@ impl Sim {
             }
             ac.body.advance(&model, ac.roll_setpoint_rad);
         }
+        self.wind.advance();
         // Broadcast phases.
         for i in 0..self.aircraft.len() {
             // The glue sends right after an accepted tick only: after a refused one the broadcast
@@ -731,7 +917,14 @@ impl Sim {
         for &(tail, head, angle) in &self.edges {
             let e =
                 wrap_pi(wrap_pi(self.true_phase(tail) - self.true_phase(head)) - self.s * angle);
-            trace.edge_error_deg.push(e.to_degrees());
+            trace.polar_error_deg.push(e.to_degrees());
+            if self.aware == WindAwareMode::Off {
+                trace.edge_error_deg.push(e.to_degrees());
+            } else {
+                let (a, b) = (self.law_phase(tail, t), self.law_phase(head, t));
+                let e = wrap_pi(wrap_pi(a - b) - self.s * angle);
+                trace.edge_error_deg.push(e.to_degrees());
+            }
         }
         for (&(tail, _, _), &slot) in self.edges.iter().zip(&self.edge_slots) {
             trace
