@@ -573,7 +573,7 @@ impl Scenario {
     pub fn track(&self) -> Track {
         let center_m = self.spec.circle.center_m;
         match &self.spec.ellipse {
-            None => Track::circles(center_m),
+            None => Track::circles(center_m).with_wind_ratio(self.wind_ratio()),
             Some(e) => Track::ellipses(
                 center_m,
                 e.b_m / self.spec.circle.radius_m,

@@ -38,6 +38,10 @@ pub struct Track {
     pub center_m: [f64; 2],
     /// The shape.
     pub curve: Curve,
+    /// The wind bound the circles are flown with (`State::set_wind_bound`; 0 without the wind
+    /// tick): the wind tick moves each circle of radius `S` by up to `ratio S` across the wind, so
+    /// the confinement disc grows by `1 + ratio`.
+    pub wind_ratio: f64,
 }
 
 impl Track {
@@ -46,6 +50,7 @@ impl Track {
         Track {
             center_m,
             curve: Curve::Circle(CircleFamily),
+            wind_ratio: 0.0,
         }
     }
 
@@ -55,7 +60,17 @@ impl Track {
         Some(Track {
             center_m,
             curve: Curve::Ellipse(EllipseFamily::new(aspect as f32, alpha_rad as f32)?),
+            wind_ratio: 0.0,
         })
+    }
+
+    /// These circles flown by the wind tick with the wind bound `ratio` (ellipses are flown
+    /// without the wind: unchanged).
+    pub fn with_wind_ratio(mut self, ratio: f64) -> Self {
+        if self.is_circle() {
+            self.wind_ratio = ratio;
+        }
+        self
     }
 
     /// `true` for circles (the size is the radius `r`), `false` for ellipses (the size is the
@@ -152,8 +167,12 @@ impl Track {
     /// The library's confinement disc for `neighbors` neighbours: the outer radius of the largest
     /// member the formation can command `[m]`.
     pub fn confinement_radius_m(&self, size_m: f64, gain_k: f64, neighbors: usize) -> f64 {
+        let bounded = curve::WindBound {
+            curve: self.curve.shape(),
+            ratio: self.wind_ratio as f32,
+        };
         f64::from(curve::confinement_radius_m(
-            &self.curve.shape(),
+            &bounded,
             size_m as f32,
             gain_k as f32,
             neighbors,
