@@ -309,8 +309,8 @@ pub struct Summary {
     /// The RMS of the edge errors over the same window; `null` for a shorter run `[deg]`.
     pub rms_error_late_deg: Option<f64>,
     /// The largest edge error over the same window in polar angles, whatever the law (the same as
-    /// `max_error_late_deg` unless wind-aware, whose errors are in the share of the lap's time in
-    /// the true wind); `null` for a shorter run `[deg]`.
+    /// `max_error_late_deg`: the wind-aware law's phase is the polar angle too); `null` for a
+    /// shorter run `[deg]`.
     pub max_polar_error_late_deg: Option<f64>,
     /// Its RMS `[deg]`.
     pub rms_polar_error_late_deg: Option<f64>,
@@ -914,15 +914,7 @@ impl Summary {
                     "{} / {} (true errors{}); on board {} / {}",
                     opt(self.max_error_late_deg, 2, " deg"),
                     opt(self.rms_error_late_deg, 2, " deg"),
-                    if self.wind_ratio_max > 0.0 {
-                        format!(
-                            ", in the wind's time-share phase; polar angles {} / {}",
-                            opt(self.max_polar_error_late_deg, 2, " deg"),
-                            opt(self.rms_polar_error_late_deg, 2, " deg")
-                        )
-                    } else {
-                        String::new()
-                    },
+                    String::new(),
                     opt(self.max_onboard_error_late_deg, 2, " deg"),
                     opt(self.rms_onboard_error_late_deg, 2, " deg"),
                 ),

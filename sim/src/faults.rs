@@ -3,11 +3,9 @@
 //! reconfiguration, a GPS glitch, a NaN position) and in the conditions of issue 13 (a strong wind,
 //! steady or turning and gusting, flown wind-aware with the true wind or the on-board estimate; a
 //! 200 ms link with reordering, compensated), judged on three properties: no aircraft leaves its
-//! confinement disc `r + pi k |N_i|` plus [`TRACKING_MARGIN_M`] (the wind-aware rows too: the
-//! wind-aware tick flies the same circles, only its phase changes), the library never outputs a
-//! non-finite value, and the edge errors re-settle within the band after the fault ends (for the
-//! wind-aware rows, the errors of the phase their law holds: the share of the lap's time in the
-//! true wind).
+//! confinement disc `r + pi k |N_i|` (times `1 + bound` for the wind-aware rows, whose circles move
+//! across the wind) plus [`TRACKING_MARGIN_M`], the library never outputs a non-finite value, and
+//! the edge errors re-settle within the band after the fault ends.
 
 use anyhow::Result;
 use rayon::prelude::*;
@@ -575,7 +573,7 @@ pub fn notes(outcomes: &[Outcome], start: &str) -> String {
                 _ => String::new(),
             };
             out.push_str(&format!(
-                "- {}: wind bound {}, the calm disc r + pi k |N_i| (the wind-aware tick flies the same circles), {} wind-aware and {} plain ticks; errors in the share of the lap's time in the true wind: largest over the last 300 s {} (in polar angles {}){estimate}.\n",
+                "- {}: wind bound {}, the disc (r + pi k |N_i|)(1 + bound) (the wind tick moves each circle across the wind), {} wind-aware and {} plain ticks; largest error over the last 300 s {}{estimate}.\n",
                 o.case.fault,
                 o.summary.wind_ratio_max,
                 w.wind_ticks,
@@ -583,9 +581,6 @@ pub fn notes(outcomes: &[Outcome], start: &str) -> String {
                 o.summary
                     .max_error_late_deg
                     .map_or_else(|| "n.a. (shorter run)".to_string(), |e| format!("{e:.1} deg")),
-                o.summary
-                    .max_polar_error_late_deg
-                    .map_or_else(|| "n.a.".to_string(), |e| format!("{e:.1} deg"))
             ));
         }
     }

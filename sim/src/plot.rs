@@ -464,7 +464,12 @@ impl Figure for Trajectories<'_> {
         let mut entries = vec![
             entry(track.describe_m(r), &[dashed(BLACK, 3, 10, 6)]),
             entry(
-                if track.is_circle() {
+                if track.is_circle() && track.wind_ratio > 0.0 {
+                    format!(
+                        "confinement disc (r + pi k N)(1 + {}) = {disc:.1} m",
+                        track.wind_ratio
+                    )
+                } else if track.is_circle() {
                     format!("confinement disc r + pi k N = {disc:.1} m")
                 } else {
                     format!(

@@ -573,7 +573,17 @@ impl Scenario {
     pub fn track(&self) -> Track {
         let center_m = self.spec.circle.center_m;
         match &self.spec.ellipse {
-            None => Track::circles(center_m).with_wind_ratio(self.wind_ratio()),
+            None => {
+                let wind = crate::windfield::WindField::new(&self.spec.wind, self.spec.seed, 1.0)
+                    .steady_mps(0.0);
+                Track::circles(center_m)
+                    .with_wind_ratio(self.wind_ratio())
+                    .with_wind_shift(
+                        wind,
+                        self.spec.aircraft.airspeed_mps,
+                        f64::from(self.spec.circle.direction.sign()),
+                    )
+            }
             Some(e) => Track::ellipses(
                 center_m,
                 e.b_m / self.spec.circle.radius_m,

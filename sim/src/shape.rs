@@ -42,6 +42,9 @@ pub struct Track {
     /// tick): the wind tick moves each circle of radius `S` by up to `ratio S` across the wind, so
     /// the confinement disc grows by `1 + ratio`.
     pub wind_ratio: f64,
+    /// Where the wind tick moves the circle of radius 1 m in the steady wind at `t = 0` (east,
+    /// north; 0 without it): what the plots draw as the target circle `[m/m]`.
+    pub wind_shift_per_m: [f64; 2],
 }
 
 impl Track {
@@ -51,6 +54,7 @@ impl Track {
             center_m,
             curve: Curve::Circle(CircleFamily),
             wind_ratio: 0.0,
+            wind_shift_per_m: [0.0; 2],
         }
     }
 
@@ -61,6 +65,7 @@ impl Track {
             center_m,
             curve: Curve::Ellipse(EllipseFamily::new(aspect as f32, alpha_rad as f32)?),
             wind_ratio: 0.0,
+            wind_shift_per_m: [0.0; 2],
         })
     }
 
@@ -69,6 +74,30 @@ impl Track {
     pub fn with_wind_ratio(mut self, ratio: f64) -> Self {
         if self.is_circle() {
             self.wind_ratio = ratio;
+        }
+        self
+    }
+
+    /// These circles as the wind tick flies them in the steady wind `wind_mps` (towards east,
+    /// north) at `airspeed_mps` in the direction `s` (`+1` clockwise), the wind bounded by the
+    /// track's ratio: moved across the wind (the plots' target circle).
+    pub fn with_wind_shift(mut self, wind_mps: [f64; 2], airspeed_mps: f64, s: f64) -> Self {
+        let (speed, limit) = (
+            wind_mps[0].hypot(wind_mps[1]),
+            self.wind_ratio * airspeed_mps,
+        );
+        let scale = if speed > limit && speed > 0.0 {
+            limit / speed
+        } else {
+            1.0
+        };
+        let wind = Vector2::new((wind_mps[0] * scale) as f32, (wind_mps[1] * scale) as f32);
+        if let (true, Some(family)) = (
+            self.is_circle(),
+            gvf_dcf::curve::WindCircleFamily::new(wind, airspeed_mps as f32, s as f32),
+        ) {
+            let c = family.center_offset_m(1.0);
+            self.wind_shift_per_m = [f64::from(c.x), f64::from(c.y)];
         }
         self
     }
@@ -108,6 +137,10 @@ impl Track {
     /// 160 m x 80 m, turned 30 deg clockwise".
     pub fn describe_m(&self, size_m: f64) -> String {
         match &self.curve {
+            Curve::Circle(_) if self.wind_shift_per_m != [0.0; 2] => format!(
+                "target circle r = {size_m} m, moved {:.1} m across the wind",
+                self.wind_shift_per_m[0].hypot(self.wind_shift_per_m[1]) * size_m
+            ),
             Curve::Circle(_) => format!("target circle r = {size_m} m"),
             Curve::Ellipse(e) => format!(
                 "target ellipse {size_m} m x {} m, turned {:.0} deg clockwise",
@@ -128,10 +161,11 @@ impl Track {
 
     /// The closed polyline of the member of size `size_m` (361 points) `[m]`.
     pub fn outline_m(&self, size_m: f64) -> Vec<(f64, f64)> {
+        let [se, sn] = self.wind_shift_per_m;
         (0..=360)
             .map(|d| {
                 let p = self.point_m(f64::from(d).to_radians(), size_m);
-                (p[0], p[1])
+                (p[0] + se * size_m, p[1] + sn * size_m)
             })
             .collect()
     }

@@ -159,9 +159,8 @@ pub struct Trace {
     /// Roll `[rad]`.
     pub roll: Vec<f64>,
     /// True edge errors `e_k = wrap(wrap(theta_tail - theta_head) - s angle_k)`, `edges` per sample,
-    /// in the phase the aircraft's law holds, from the true positions: the polar angle, or for a
-    /// wind-aware run (`[wind_aware]` not `off`) the share of the lap's time in the true wind at the
-    /// true airspeed (the library's `WindCircleFamily`) `[deg]`.
+    /// in the phase the aircraft's law holds (the polar angle, the wind-aware law's too: the
+    /// library's `WindCircleFamily`), from the true positions `[deg]`.
     pub edge_error_deg: Vec<f64>,
     /// The same errors in polar angles, whatever the law (equal to `edge_error_deg` unless
     /// wind-aware) `[deg]`.
@@ -612,8 +611,8 @@ impl Sim {
         self.track.phase_rad(a.body.east_m, a.body.north_m)
     }
 
-    /// True phase of aircraft `i` at `t_s` in the phase its law holds: for a wind-aware run the share
-    /// of the lap's time in the true wind at the true airspeed, else the polar angle `[rad]`.
+    /// True phase of aircraft `i` at `t_s` in the phase its law holds (for a wind-aware run the
+    /// library's `WindCircleFamily` in the true wind, whose phase is the polar angle) `[rad]`.
     pub fn law_phase(&self, i: usize, t_s: f64) -> f64 {
         if self.aware == WindAwareMode::Off {
             return self.true_phase(i);

@@ -72,8 +72,8 @@ pub fn receive_phase_gated(
 
 /// The phase the wind-aware tick gives the point at `offset_m` (east, north) from the centre in the
 /// wind `wind_mps` (towards east, north) at `airspeed_mps`, travelling in the direction `s` (`+1`
-/// clockwise): the share of the lap's time (`WindCircleFamily`); the polar angle when there is no
-/// wind to account for `[rad]`.
+/// clockwise): `WindCircleFamily`'s phase, the polar angle (its circles move across the wind, its
+/// phase does not) `[rad]`.
 pub fn wind_phase_rad(offset_m: [f64; 2], wind_mps: [f64; 2], airspeed_mps: f64, s: f64) -> f64 {
     let offset = Vector2::new(offset_m[0] as f32, offset_m[1] as f32);
     let wind = Vector2::new(wind_mps[0] as f32, wind_mps[1] as f32);

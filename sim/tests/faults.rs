@@ -26,6 +26,9 @@ const SETTLE_WITH_A_SILENT_AIRCRAFT_S: f64 = 100.0;
 /// Reordering (1.5 s of jitter) biases the errors by the mean delay and adds noise: they wander
 /// close to the band edge (in the 500 s `dcf-sim faults` flight they touch 10.9 degrees) `[s]`.
 const SETTLE_WITH_REORDERING_S: f64 = 120.0;
+/// The on-board wind estimate is ready only after most of a lap (about 60 s here); until then the
+/// aircraft fly the plain tick in 5 m/s of wind `[s]`.
+const SETTLE_ON_AN_ONBOARD_ESTIMATE_S: f64 = 120.0;
 
 fn timeline() -> Timeline {
     Timeline {
@@ -81,6 +84,7 @@ fn every_fault_keeps_confinement_finite_outputs_and_re_settles() {
             "reconfigure" => SETTLE_AFTER_RECONFIGURATION_S,
             "reordering" => SETTLE_WITH_REORDERING_S,
             "silent" => SETTLE_WITH_A_SILENT_AIRCRAFT_S,
+            "wind-onboard" => SETTLE_ON_AN_ONBOARD_ESTIMATE_S,
             _ => SETTLE_AFTER_FAULT_S,
         };
         for (judge, settle) in o.case.judges.iter().zip(&o.settle_after_s) {
@@ -133,8 +137,8 @@ fn each_fault_really_happened() {
         late.result.link.gated,
         late.result.faults.late
     );
-    // The wind rows fly the wind-aware tick and are judged in the calm discs r + pi k |N_i| (the
-    // wind-aware tick flies the same circles).
+    // The wind rows fly the wind-aware tick and are judged in the discs grown by 1 + bound (the
+    // wind tick moves each circle across the wind by up to bound x its radius).
     let onboard = &outcome("wind-onboard").result.wind;
     assert!(
         onboard.estimate_ready_s.iter().all(Option::is_some),
@@ -146,10 +150,15 @@ fn each_fault_really_happened() {
             assert_eq!(o.result.wind.plain_ticks, 0, "{name}");
         }
         assert!(o.result.wind.wind_ticks > 0, "{name}");
-        assert_eq!(
-            o.summary.confinement_per_aircraft_m, none.summary.confinement_per_aircraft_m,
-            "{name}"
-        );
+        let grown: Vec<f64> = none
+            .summary
+            .confinement_per_aircraft_m
+            .iter()
+            .map(|d| d * (1.0 + o.summary.wind_ratio_max))
+            .collect();
+        for (a, b) in o.summary.confinement_per_aircraft_m.iter().zip(&grown) {
+            assert!((a - b).abs() < 1e-3, "{name}: {a} vs {b}");
+        }
     }
 
     let reconfigure = outcome("reconfigure");

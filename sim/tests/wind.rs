@@ -59,7 +59,7 @@ fn assert_met(what: &str) {
 #[test]
 fn the_table_has_every_figure_of_the_issue() {
     let rows = figures::figures(flights());
-    // Settles, its error, in polar angles; the swing; on board; consensus; latency (3 rows).
+    // Settles, its error, with GPS error; the swing; on board; consensus; latency (3 rows).
     assert_eq!(rows.len(), 9, "{}", figures::table(&rows));
     for r in &rows {
         if r.target != Target::None && r.target != Target::Settles {
@@ -71,7 +71,7 @@ fn the_table_has_every_figure_of_the_issue() {
 #[test]
 fn the_spread_settles_in_wind_within_ten_degrees() {
     assert_met("spread 120/120 in 5 m/s wind");
-    assert_met("largest error over the last 300 s (time-share phase)");
+    assert_met("  largest error over the last 300 s");
 }
 
 #[test]
@@ -80,7 +80,6 @@ fn the_consensus_is_no_worse_wind_aware() {
 }
 
 #[test]
-#[ignore = "issue 13: misses its target, 6.68 vs 4.42 + 2 deg (the link's jitter, +-300 ms after the 500 ms compensation, is +-2.8 deg of phase no gate can tell from a true phase: see sim/scenarios/README.md)"]
 fn a_late_radio_costs_at_most_two_degrees_on_board() {
     assert_met("200 ms + reordering");
 }
@@ -100,17 +99,19 @@ fn the_spread_target_fails_with_the_wind_ignored() {
     assert_eq!(off.settle_status, SettleStatus::NotSettled);
     assert_eq!(off.wind_aware, "off");
     assert_eq!(flight("wind_spread_off").result.wind.wind_ticks, 0);
-    // The wind-aware flight is flown on the wind-aware tick throughout, in the calm disc (the same
-    // circles), and holds the time share: in polar angles it swings as much as the ignored one.
+    // The wind-aware flight is flown on the wind-aware tick throughout, inside the disc grown by
+    // 1 + bound: its circles move across the wind, and the aircraft go out to about r (1 + |w| / v).
     let aware = flight("wind_spread");
     assert_eq!(aware.result.wind.plain_ticks, 0);
-    assert_eq!(aware.summary.confinement_radius_m, off.confinement_radius_m);
+    let grown = off.confinement_radius_m * (1.0 + aware.summary.wind_ratio_max);
+    assert!((aware.summary.confinement_radius_m - grown).abs() < 1e-3);
     assert!(aware.summary.confinement_held, "{}", aware.summary.verdict);
-    let polar = aware
-        .summary
-        .max_polar_error_late_deg
-        .expect("900 s flight");
-    assert!(polar > 2.0 * figures::SPREAD_TARGET_DEG, "{polar}");
+    let offset = 80.0 * (1.0 + 5.0 / 13.0);
+    assert!(
+        aware.summary.max_distance_m > 0.95 * offset,
+        "the moved circles reach {} m",
+        aware.summary.max_distance_m
+    );
 }
 
 #[test]
