@@ -71,7 +71,7 @@ fn the_table_has_every_figure_of_the_issue() {
 #[test]
 fn the_spread_settles_in_wind_within_ten_degrees() {
     assert_met("spread 120/120 in 5 m/s wind");
-    assert_met("  largest error over the last 300 s");
+    assert_met("largest error over the last 300 s");
 }
 
 #[test]
@@ -209,8 +209,8 @@ fn error_of(extra: &str) -> String {
 fn the_wind_and_latency_keys_parse_and_explain_their_errors() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/latency.toml");
     let s = Scenario::load(std::path::Path::new(path)).expect("loads");
-    assert_eq!(s.spec.link.compensate_ms, 500);
-    assert_eq!(s.spec.gains.phase_gate_deg, 10.0);
+    assert_eq!(s.spec.link.compensate_ms, 225);
+    assert_eq!(s.spec.gains.phase_gate_deg, 5.0);
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/scenarios/wind_spread_onboard.toml"
