@@ -4,7 +4,7 @@
  * outputs (bit for bit, else within 1e-5 relative or 1e-6 absolute).
  *
  * Output lines:  G <case> <tick> <field> <bits as 8 hex digits> <value %.9g>
- * (plus "G <case> <tick> receive <status>" for the gated receptions of the wind cases)
+ * (plus "G <case> <tick> receive<slot> <status> <status>" for the gated receptions of the wind cases)
  * Inputs are made from integers with one multiplication each (exact on every IEEE target, nothing
  * a compiler could contract into a fused multiply-add), so both builds see the same bits.
  * SPDX-License-Identifier: MIT OR Apache-2.0 */
@@ -118,7 +118,7 @@ int main(void)
                     if (windy) {
                         float speed = uniform(0, 2000, 0.01f);
                         gvf_dcf_status st = gvf_dcf_receive_phase_gated(&state, (uint8_t)(2 + j), theta, sent_ms, speed);
-                        printf("G %d %d receive %d\n", c, t, (int)st);
+                        printf("G %d %d receive%d %08x %d\n", c, t, j, (unsigned)st, (int)st);
                     } else {
                         gvf_dcf_receive_phase(&state, (uint8_t)(2 + j), theta, sent_ms);
                     }
