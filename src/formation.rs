@@ -61,6 +61,17 @@ pub struct Neighbor {
     received_ms: u32,
 }
 
+impl Neighbor {
+    /// Takes the wrapped phase `theta_rad` measured at `measured_ms` as the neighbour's record.
+    #[inline(always)]
+    fn store(&mut self, theta_rad: f32, measured_ms: u32) {
+        self.theta_rad = theta_rad;
+        self.received_ms = measured_ms;
+        self.has_phase = 1;
+        self.gated_in_row = 0;
+    }
+}
+
 /// What the formation knows of one neighbour, for telemetry.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -192,21 +203,24 @@ impl NeighborTable {
         Ok(())
     }
 
-    /// Stores the phase `theta_rad` that neighbour `id` sent, measured at `measured_ms` (its arrival
-    /// time less the link latency), with no gate.
-    pub fn receive_phase(&mut self, id: u8, theta_rad: f32, measured_ms: u32) -> Result<(), Error> {
+    /// The slot of neighbour `id`, for a finite received phase: [`Error::NotFinite`],
+    /// [`Error::UnknownNeighbor`] otherwise.
+    #[inline(always)]
+    fn receiving_slot(&mut self, id: u8, theta_rad: f32) -> Result<&mut Neighbor, Error> {
         if !theta_rad.is_finite() {
             return Err(Error::NotFinite);
         }
-        let slot = self
-            .slots
+        self.slots
             .iter_mut()
             .find(|slot| id != 0 && slot.id == id)
-            .ok_or(Error::UnknownNeighbor)?;
-        slot.theta_rad = wrap_pi(theta_rad);
-        slot.received_ms = measured_ms;
-        slot.has_phase = 1;
-        slot.gated_in_row = 0;
+            .ok_or(Error::UnknownNeighbor)
+    }
+
+    /// Stores the phase `theta_rad` that neighbour `id` sent, measured at `measured_ms` (its arrival
+    /// time less the link latency), with no gate.
+    pub fn receive_phase(&mut self, id: u8, theta_rad: f32, measured_ms: u32) -> Result<(), Error> {
+        self.receiving_slot(id, theta_rad)?
+            .store(wrap_pi(theta_rad), measured_ms);
         Ok(())
     }
 
@@ -222,14 +236,7 @@ impl NeighborTable {
         now_ms: u32,
         params: &ReceiveParams,
     ) -> Result<(), Error> {
-        if !theta_rad.is_finite() {
-            return Err(Error::NotFinite);
-        }
-        let slot = self
-            .slots
-            .iter_mut()
-            .find(|slot| id != 0 && slot.id == id)
-            .ok_or(Error::UnknownNeighbor)?;
+        let slot = self.receiving_slot(id, theta_rad)?;
         let theta_rad = wrap_pi(theta_rad);
         let measured_ms = now_ms.wrapping_sub(params.latency_ms);
         let gated = params.gate_rad > 0.0
@@ -245,10 +252,7 @@ impl NeighborTable {
                 return Err(Error::PhaseGated);
             }
         }
-        slot.theta_rad = theta_rad;
-        slot.received_ms = measured_ms;
-        slot.has_phase = 1;
-        slot.gated_in_row = 0;
+        slot.store(theta_rad, measured_ms);
         Ok(())
     }
 
