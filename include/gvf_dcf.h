@@ -719,7 +719,8 @@ gvf_dcf_status gvf_dcf_set_wind(struct gvf_dcf_state *state,
 
 // Copies the wind last set (`gvf_dcf_set_wind`, as given) to `wind_out`, and writes 1 to
 // `active_out` when the wind tick accounts for it (a bound above 0, an airspeed of at least
-// 1 m/s), else 0.
+// 1 m/s), else 0. `GVF_DCF_STATUS_OUT_OF_RANGE` (nothing written) for a state overwritten by
+// hand with a wind `gvf_dcf_set_wind` would refuse.
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `wind_out` is NULL or points to a
@@ -748,7 +749,8 @@ gvf_dcf_status gvf_dcf_wind_init(struct gvf_dcf_wind *wind_out);
 gvf_dcf_status gvf_dcf_set_wind_bound(struct gvf_dcf_state *state,
                                       float ratio_max);
 
-// Writes the wind bound of `gvf_dcf_set_wind_bound` to `ratio_out`.
+// Writes the wind bound of `gvf_dcf_set_wind_bound` to `ratio_out` (`GVF_DCF_STATUS_OUT_OF_RANGE`
+// for a state overwritten by hand with a bound outside its range).
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `ratio_out` is NULL or writable.
@@ -817,7 +819,8 @@ gvf_dcf_status gvf_dcf_set_link(struct gvf_dcf_state *state,
                                 uint32_t latency_ms,
                                 float phase_gate_rad);
 
-// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`.
+// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`
+// (`GVF_DCF_STATUS_OUT_OF_RANGE` for a state overwritten by hand with values outside their ranges).
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `latency_ms_out` and

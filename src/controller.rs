@@ -623,14 +623,8 @@ impl Wind {
     /// down to it): `None` when there is no wind to account for (no wind, `ratio_max` 0, or an
     /// airspeed below 1 m/s), the plain circles' phase then applying exactly.
     fn family(&self, ratio_max: f32, s: f32) -> Option<WindCircleFamily> {
-        let mut wind = Vector2::new(self.east_mps, self.north_mps);
-        let limit_mps = ratio_max * self.airspeed_mps;
-        let speed_sq = wind.norm_squared();
-        if speed_sq > limit_mps * limit_mps {
-            // |w| > limit >= 0: the division is by more than the limit, itself checked.
-            wind *= checked_div(limit_mps, crate::math::sqrt(speed_sq)).unwrap_or(0.0);
-        }
-        WindCircleFamily::new(wind, self.airspeed_mps, s)
+        let wind = Vector2::new(self.east_mps, self.north_mps);
+        WindCircleFamily::bounded(wind, self.airspeed_mps, s, ratio_max)
     }
 }
 
@@ -942,7 +936,7 @@ impl State {
         let c = &self.config;
         // Circles are flown offset across the wind (up to the bound): the disc grows by 1 + bound.
         let ratio = if self.shape == SHAPE_CIRCLE {
-            self.wind_ratio_max
+            self.checked_wind_ratio_max()?
         } else {
             0.0
         };
@@ -1109,6 +1103,40 @@ impl State {
     /// The wind bound `|w| / v` the formation is designed for ([`State::set_wind_bound`]).
     pub fn wind_ratio_max(&self) -> f32 {
         self.wind_ratio_max
+    }
+
+    /// [`State::wind_ratio_max`], refused ([`Error::OutOfRange`]) outside the range of
+    /// [`State::set_wind_bound`] (only a state overwritten by hand holds one): the C getters and
+    /// the confinement disc pass on no such value.
+    pub(crate) fn checked_wind_ratio_max(&self) -> Result<f32, Error> {
+        let ratio = self.wind_ratio_max;
+        if in_range(ratio, 0.0, MAX_WIND_RATIO) {
+            Ok(ratio)
+        } else {
+            Err(Error::OutOfRange)
+        }
+    }
+
+    /// [`State::wind`] with this version's `struct_size`, refused ([`Error::OutOfRange`]) when it
+    /// is a wind [`State::set_wind`] would refuse (a state overwritten by hand).
+    pub(crate) fn checked_wind(&self) -> Result<Wind, Error> {
+        let wind = Wind {
+            struct_size: Wind::STRUCT_SIZE,
+            ..self.wind
+        };
+        wind.validate().map_err(|_| Error::OutOfRange)?;
+        Ok(wind)
+    }
+
+    /// [`State::link_latency_ms`] and [`State::phase_gate_rad`], refused ([`Error::OutOfRange`])
+    /// outside the ranges of [`State::set_link`] (a state overwritten by hand).
+    pub(crate) fn checked_link(&self) -> Result<(u32, f32), Error> {
+        let (latency_ms, gate_rad) = (self.link_latency_ms, self.phase_gate_rad);
+        if latency_ms <= MAX_LATENCY_MS && in_range(gate_rad, 0.0, crate::math::PI) {
+            Ok((latency_ms, gate_rad))
+        } else {
+            Err(Error::OutOfRange)
+        }
     }
 
     /// Sets the link's handling: `latency_ms`, how long before its arrival a received phase was
@@ -1590,6 +1618,33 @@ mod tests {
         assert_eq!(state.set_wind_bound(-0.1), Err(Error::InvalidConfig));
         assert_eq!(state.set_wind_bound(f32::NAN), Err(Error::NotFinite));
         assert_eq!(state.wind_ratio_max(), 0.5);
+    }
+
+    #[test]
+    fn given_a_gale_at_the_largest_bound_when_setting_it_then_the_wind_is_accounted_for() {
+        // Scaling the wind vector down to the bound gave a ratio an ulp above it about one time
+        // in two, which at MAX_WIND_RATIO refused the wind (the fuzzer's finding).
+        let mut state = flying_state();
+        state.set_wind_bound(MAX_WIND_RATIO).expect("in range");
+        for i in 0..200 {
+            let angle = i as f32 * 0.0314;
+            let gale = wind(40.0 * angle.cos(), 40.0 * angle.sin(), 13.0 + i as f32 * 0.01);
+            state.set_wind(&gale).expect("valid");
+            assert!(state.wind_active(), "{gale:?}");
+            assert_eq!(state.wind_phase.ratio(), MAX_WIND_RATIO);
+        }
+    }
+
+    #[test]
+    fn a_state_overwritten_with_values_out_of_range_gives_them_to_no_one() {
+        let mut state = flying_state();
+        state.wind_ratio_max = 1.0e30;
+        assert_eq!(state.confinement_radius_m(1), Err(Error::OutOfRange));
+        assert_eq!(state.checked_wind_ratio_max(), Err(Error::OutOfRange));
+        state.wind.east_mps = f32::NAN;
+        assert_eq!(state.checked_wind(), Err(Error::OutOfRange));
+        state.phase_gate_rad = -1.0;
+        assert_eq!(state.checked_link(), Err(Error::OutOfRange));
     }
 
     #[test]

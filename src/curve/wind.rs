@@ -63,14 +63,29 @@ impl WindCircleFamily {
     /// airspeed is at least 1 m/s (below it the ratio means nothing), the wind is at least the
     /// epsilon and at most `MAX_WIND_RATIO v`, and every value finite.
     pub fn new(wind_mps: Vector2<f32>, airspeed_mps: f32, s: f32) -> Option<Self> {
+        Self::bounded(wind_mps, airspeed_mps, s, f32::INFINITY)
+    }
+
+    /// [`WindCircleFamily::new`] for the wind taken as at most `ratio_max` times the airspeed
+    /// (`gvf_dcf_set_wind_bound`): a stronger wind keeps its direction and gets the ratio
+    /// `ratio_max` itself (`None` when that is 0). The ratio is bounded, not the wind vector scaled:
+    /// the ratio of a scaled vector rounds above the bound about one time in two, which at the
+    /// largest bound refused the wind (found by fuzzing).
+    pub fn bounded(
+        wind_mps: Vector2<f32>,
+        airspeed_mps: f32,
+        s: f32,
+        ratio_max: f32,
+    ) -> Option<Self> {
         if !(airspeed_mps >= 1.0 && airspeed_mps.is_finite()) {
             return None;
         }
         let speed = sqrt(wind_mps.norm_squared());
-        checked_div(1.0, speed)?;
+        let inv_speed = checked_div(1.0, speed)?;
         let inv_airspeed = 1.0 / airspeed_mps;
-        let k = speed * inv_airspeed;
-        (k <= MAX_WIND_RATIO).then_some(())?;
+        // NaN fails both tests.
+        let k = (speed * inv_airspeed).min(ratio_max);
+        (k <= MAX_WIND_RATIO && k > 0.0).then_some(())?;
         let k2 = k * k;
         // The mean of sqrt(1 - k^2 cos^2 phi), to k^8, in Horner form in k^2.
         let c0 = 1.0
@@ -78,7 +93,7 @@ impl WindCircleFamily {
                 + k2 * (-3.0 / 64.0 + k2 * (-10.0 / 512.0 + k2 * (-175.0 / 16384.0))));
         // c0 >= 0.81 for k <= 0.8: nothing to guard.
         let sigma = if s > 0.0 { -1.0 } else { 1.0 };
-        let shift = Vector2::new(wind_mps.y, -wind_mps.x) * (sigma * inv_airspeed);
+        let shift = Vector2::new(wind_mps.y, -wind_mps.x) * (sigma * inv_speed * k);
         Some(WindCircleFamily {
             shift_per_m: [shift.x, shift.y],
             ratio: k,
