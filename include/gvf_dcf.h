@@ -58,7 +58,7 @@
 #define GVF_DCF_MAX_ASPECT 20.0
 
 // Largest wind-to-airspeed ratio `|w| / v` the phase is shaped for (`gvf_dcf_set_wind_bound`):
-// below 1 for a circle to be flyable at all, and where the phase's expansion is within 0.1 degree.
+// below 1 for a circle to be flyable at all, and where the phase's expansion is within 0.2 degree.
 #define GVF_DCF_MAX_WIND_RATIO 0.8
 
 // Capacity of the neighbour table (the header's `GVF_DCF_MAX_NEIGHBORS`).
@@ -723,7 +723,8 @@ gvf_dcf_status gvf_dcf_set_wind(struct gvf_dcf_state *state,
 
 // Copies the wind last set (`gvf_dcf_set_wind`, as given) to `wind_out`, and writes 1 to
 // `active_out` when the wind tick accounts for it (a bound above 0, an airspeed of at least
-// 1 m/s), else 0.
+// 1 m/s), else 0. `GVF_DCF_STATUS_OUT_OF_RANGE`, and nothing written, for a state overwritten
+// by hand that holds a wind `gvf_dcf_set_wind` refuses.
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `wind_out` is NULL or points to a
@@ -750,7 +751,9 @@ gvf_dcf_status gvf_dcf_wind_init(struct gvf_dcf_wind *wind_out);
 gvf_dcf_status gvf_dcf_set_wind_bound(struct gvf_dcf_state *state,
                                       float ratio_max);
 
-// Writes the wind bound of `gvf_dcf_set_wind_bound` to `ratio_out`.
+// Writes the wind bound of `gvf_dcf_set_wind_bound` to `ratio_out`
+// (`GVF_DCF_STATUS_OUT_OF_RANGE`, and nothing written, for a state overwritten by hand that holds
+// a bound outside its range).
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `ratio_out` is NULL or writable.
@@ -806,7 +809,9 @@ gvf_dcf_status gvf_dcf_set_link(struct gvf_dcf_state *state,
                                 uint32_t latency_ms,
                                 float phase_gate_rad);
 
-// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`.
+// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`
+// (`GVF_DCF_STATUS_OUT_OF_RANGE`, and nothing written, for a state overwritten by hand that holds
+// a latency above `GVF_DCF_MAX_LATENCY_MS` or a gate outside `[0, pi]`).
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `latency_ms_out` and

@@ -622,14 +622,8 @@ impl Wind {
     /// down to it): `None` when there is no wind to account for (no wind, `ratio_max` 0, or an
     /// airspeed below 1 m/s), the plain circles' phase then applying exactly.
     fn family(&self, ratio_max: f32, s: f32) -> Option<WindCircleFamily> {
-        let mut wind = Vector2::new(self.east_mps, self.north_mps);
-        let limit_mps = ratio_max * self.airspeed_mps;
-        let speed_sq = wind.norm_squared();
-        if speed_sq > limit_mps * limit_mps {
-            // |w| > limit >= 0: the division is by more than the limit, itself checked.
-            wind *= checked_div(limit_mps, crate::math::sqrt(speed_sq)).unwrap_or(0.0);
-        }
-        WindCircleFamily::new(wind, self.airspeed_mps, s)
+        let wind = Vector2::new(self.east_mps, self.north_mps);
+        WindCircleFamily::bounded(wind, self.airspeed_mps, s, ratio_max)
     }
 }
 
@@ -1107,6 +1101,36 @@ impl State {
     /// The phase gate `[rad]` (0: off; [`State::set_link`]).
     pub fn phase_gate_rad(&self) -> f32 {
         self.phase_gate_rad
+    }
+
+    /// [`State::wind`] (with this version's `struct_size`), refused ([`Error::OutOfRange`]) when
+    /// it is a wind [`State::set_wind`] would refuse: only a state overwritten by hand holds one,
+    /// and the C getter passes on no NaN (as `gvf_dcf_get_neighbor` does not).
+    pub(crate) fn checked_wind(&self) -> Result<Wind, Error> {
+        let wind = Wind {
+            struct_size: Wind::STRUCT_SIZE,
+            ..self.wind
+        };
+        wind.validate().map_err(|_| Error::OutOfRange)?;
+        Ok(wind)
+    }
+
+    /// [`State::wind_ratio_max`], refused ([`Error::OutOfRange`]) outside the range of
+    /// [`State::set_wind_bound`] (a state overwritten by hand).
+    pub(crate) fn checked_wind_ratio_max(&self) -> Result<f32, Error> {
+        let ratio = self.wind_ratio_max;
+        in_range(ratio, 0.0, MAX_WIND_RATIO)
+            .then_some(ratio)
+            .ok_or(Error::OutOfRange)
+    }
+
+    /// [`State::link_latency_ms`] and [`State::phase_gate_rad`], refused ([`Error::OutOfRange`])
+    /// outside the ranges of [`State::set_link`] (a state overwritten by hand).
+    pub(crate) fn checked_link(&self) -> Result<(u32, f32), Error> {
+        let (latency_ms, gate_rad) = (self.link_latency_ms, self.phase_gate_rad);
+        (latency_ms <= MAX_LATENCY_MS && in_range(gate_rad, 0.0, crate::math::PI))
+            .then_some((latency_ms, gate_rad))
+            .ok_or(Error::OutOfRange)
     }
 
     /// Forgets every neighbour.

@@ -757,7 +757,8 @@ pub unsafe extern "C" fn gvf_dcf_set_wind(state: *mut State, wind: *const Wind) 
 
 /// Copies the wind last set (`gvf_dcf_set_wind`, as given) to `wind_out`, and writes 1 to
 /// `active_out` when the wind tick accounts for it (a bound above 0, an airspeed of at least
-/// 1 m/s), else 0.
+/// 1 m/s), else 0. `GVF_DCF_STATUS_OUT_OF_RANGE`, and nothing written, for a state overwritten
+/// by hand that holds a wind `gvf_dcf_set_wind` refuses.
 ///
 /// # Safety
 /// `state` is NULL or points to a readable `gvf_dcf_state`; `wind_out` is NULL or points to a
@@ -776,10 +777,7 @@ pub unsafe extern "C" fn gvf_dcf_get_wind(
         // SAFETY: readable per the contract.
         let state = unsafe { borrow(state) }?;
         state.check_initialized()?;
-        let wind = Wind {
-            struct_size: Wind::STRUCT_SIZE,
-            ..state.wind()
-        };
+        let wind = state.checked_wind()?;
         // SAFETY: checked by out_versioned and out_ptr; writable per the contract.
         unsafe {
             write(out, wind);
@@ -819,7 +817,9 @@ pub unsafe extern "C" fn gvf_dcf_set_wind_bound(
     })
 }
 
-/// Writes the wind bound of `gvf_dcf_set_wind_bound` to `ratio_out`.
+/// Writes the wind bound of `gvf_dcf_set_wind_bound` to `ratio_out`
+/// (`GVF_DCF_STATUS_OUT_OF_RANGE`, and nothing written, for a state overwritten by hand that holds
+/// a bound outside its range).
 ///
 /// # Safety
 /// `state` is NULL or points to a readable `gvf_dcf_state`; `ratio_out` is NULL or writable.
@@ -833,8 +833,9 @@ pub unsafe extern "C" fn gvf_dcf_get_wind_bound(
         // SAFETY: readable per the contract.
         let state = unsafe { borrow(state) }?;
         state.check_initialized()?;
+        let ratio = state.checked_wind_ratio_max()?;
         // SAFETY: checked by out_ptr; writable per the contract.
-        unsafe { write(out, state.wind_ratio_max()) };
+        unsafe { write(out, ratio) };
         Ok(GVF_DCF_STATUS_OK)
     })
 }
@@ -936,7 +937,9 @@ pub unsafe extern "C" fn gvf_dcf_set_link(
     })
 }
 
-/// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`.
+/// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`
+/// (`GVF_DCF_STATUS_OUT_OF_RANGE`, and nothing written, for a state overwritten by hand that holds
+/// a latency above `GVF_DCF_MAX_LATENCY_MS` or a gate outside `[0, pi]`).
 ///
 /// # Safety
 /// `state` is NULL or points to a readable `gvf_dcf_state`; `latency_ms_out` and
@@ -952,10 +955,11 @@ pub unsafe extern "C" fn gvf_dcf_get_link(
         // SAFETY: readable per the contract.
         let state = unsafe { borrow(state) }?;
         state.check_initialized()?;
+        let (latency_ms, gate_rad) = state.checked_link()?;
         // SAFETY: checked by out_ptr; writable per the contract.
         unsafe {
-            write(latency_out, state.link_latency_ms());
-            write(gate_out, state.phase_gate_rad());
+            write(latency_out, latency_ms);
+            write(gate_out, gate_rad);
         }
         Ok(GVF_DCF_STATUS_OK)
     })

@@ -298,7 +298,11 @@ impl WindEstimator {
         let off_north = self.mean_north_mps - north_mps;
         let airspeed_sq = trace + off_east * off_east + off_north * off_north;
         let wind_sq = east_mps * east_mps + north_mps * north_mps;
-        if !all_finite(&[east_mps, north_mps, wind_sq, airspeed_sq]) || wind_sq >= airspeed_sq {
+        // Below the airspeed by more than the rounding of the squares, the sum and the square root
+        // (about 4 ulps): the wind and the airspeed returned are then a valid circle exactly.
+        if !all_finite(&[east_mps, north_mps, wind_sq, airspeed_sq])
+            || wind_sq >= airspeed_sq * WIND_BELOW_AIRSPEED
+        {
             return Err(Error::OutOfRange);
         }
         // airspeed_sq >= trace >= MIN_SPREAD^2 > 0.
@@ -325,6 +329,13 @@ impl WindEstimator {
             && det >= (0.25 * KAPPA) * trace * trace
     }
 }
+
+/// The largest `|w|^2 / v^2` in `f32` that [`WindEstimator::estimate`] returns, `1 - 4 epsilon`:
+/// with `|w|^2 < v^2` compared in `f32` alone, a wind within an ulp of the airspeed came back
+/// with `|w| >= v` exactly (the fit gave 7.9999995 m/s of wind at 7.9999995 m/s of airspeed; the
+/// fuzz harness's `finding_estimate_wind_as_fast_as_the_airspeed`). The rounding of `|w|^2`, of
+/// `v^2` and of the square root that gives `v` is within `4 epsilon / 2` relative.
+const WIND_BELOW_AIRSPEED: f32 = 1.0 - 4.0 * f32::EPSILON;
 
 /// Why [`WindEstimator::update`] refused a sample (the cold path of its one range test).
 #[cold]

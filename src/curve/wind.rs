@@ -19,8 +19,9 @@
 //! counter-clockwise, `-1` clockwise), so `d tau / d theta = (sqrt(1 - k^2 cos^2 phi) + sigma k
 //! sin phi) / c0` and `tau = theta + (A2 sin 2phi / 2 + A4 sin 4phi / 4 + A6 sin 6phi / 6 - sigma k
 //! cos phi) / c0`, where `sqrt(1 - k^2 cos^2 phi) = c0 + A2 cos 2phi + A4 cos 4phi + A6 cos 6phi +
-//! ...` is expanded to `k^8` (at the largest ratio accepted, 0.8, the phase is within 0.1 degree of
-//! the exact time share; at 0.38 within 3e-5 degree). `v_e = v (1 - k^2) / c0`.
+//! ...` is expanded to `k^8` (at the largest ratio accepted, 0.8, the phase is within 0.2 degree of
+//! the exact time share, 0.18 at worst; 0.1 degree up to `k = 0.76`; at 0.38 within 3e-5 degree).
+//! `v_e = v (1 - k^2) / c0`.
 //!
 //! Frames and signs are the library's ([`crate::gvf`]): ENU offsets from the centre `[m]`, the wind
 //! ENU (where the air goes) `[m/s]`, `s = +1` clockwise.
@@ -32,7 +33,7 @@ use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics};
 use crate::math::{atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
 /// Largest wind-to-airspeed ratio `|w| / v` the phase is shaped for (`gvf_dcf_set_wind_bound`):
-/// below 1 for a circle to be flyable at all, and where the phase's expansion is within 0.1 degree.
+/// below 1 for a circle to be flyable at all, and where the phase's expansion is within 0.2 degree.
 pub const MAX_WIND_RATIO: f32 = 0.8;
 
 /// The circles about a centre in the wind `w` at airspeed `v`, with the time-share phase: its
@@ -63,12 +64,32 @@ impl WindCircleFamily {
     /// airspeed is at least 1 m/s (below it the ratio means nothing), the wind is at least the
     /// epsilon and at most `MAX_WIND_RATIO v`, and every value finite.
     pub fn new(wind_mps: Vector2<f32>, airspeed_mps: f32, s: f32) -> Option<Self> {
+        Self::bounded(wind_mps, airspeed_mps, s, f32::INFINITY)
+    }
+
+    /// [`WindCircleFamily::new`] for the wind taken as at most `ratio_max` times the airspeed
+    /// (`gvf_dcf_set_wind_bound`): a stronger wind keeps its direction and has the ratio
+    /// `ratio_max` exactly, and is no wind when `ratio_max` times the airspeed is below the
+    /// epsilon (a bound of 0). The ratio is bounded, not the wind vector scaled down to the bound:
+    /// the ratio of the scaled vector rounds above the bound about one time in two, which at the
+    /// largest bound, `MAX_WIND_RATIO`, refused the wind and turned the wind tick into the plain one.
+    pub fn bounded(
+        wind_mps: Vector2<f32>,
+        airspeed_mps: f32,
+        s: f32,
+        ratio_max: f32,
+    ) -> Option<Self> {
         if !(airspeed_mps >= 1.0 && airspeed_mps.is_finite()) {
             return None;
         }
         let speed = sqrt(wind_mps.norm_squared());
         let inv_speed = checked_div(1.0, speed)?;
-        let k = speed * (1.0 / airspeed_mps);
+        let mut k = speed * (1.0 / airspeed_mps);
+        if k > ratio_max {
+            // The bounded wind, ratio_max v, below the epsilon is no wind.
+            checked_div(1.0, ratio_max * airspeed_mps)?;
+            k = ratio_max;
+        }
         (k <= MAX_WIND_RATIO).then_some(())?;
         let k2 = k * k;
         let k4 = k2 * k2;
