@@ -1,8 +1,8 @@
 //! Writes the seed corpus: `cargo +nightly run --example seeds -- [CORPUS_DIR]` (default `corpus`,
-//! relative to fuzz/). Each seed is checked to decode back to its calls.
+//! relative to fuzz/). Each seed is checked to decode back to its calls and to pass the harness.
 use std::path::PathBuf;
 
-use gvf_dcf_fuzz::{Harness, decode_ops, encode_ops, seeds};
+use gvf_dcf_fuzz::{Harness, decode_ops, encode_ops, run_raw_state, seeds};
 
 fn main() {
     let dir = PathBuf::from(std::env::args().nth(1).unwrap_or_else(|| "corpus".into()));
@@ -25,15 +25,15 @@ fn main() {
             bytes.len()
         );
     }
-    // raw_state: [flags][state bytes][calls] (src/seeds.rs says which).
-    for (name, flags, state, ops) in seeds::raw_states() {
-        let mut bytes = vec![flags];
-        bytes.extend_from_slice(&state);
-        bytes.extend_from_slice(&encode_ops(&ops));
-        std::fs::write(raw.join(format!("seed_{name}")), &bytes).expect("write seed");
+    // raw_state: [flags][state bytes][estimator bytes, with flags bit 1][calls].
+    for seed in seeds::raw_states() {
+        let bytes = seed.bytes();
+        run_raw_state(&bytes, usize::MAX);
+        std::fs::write(raw.join(format!("seed_{}", seed.name)), &bytes).expect("write seed");
         println!(
-            "raw_state/seed_{name}: {} calls, {} bytes",
-            ops.len(),
+            "raw_state/seed_{}: {} calls, {} bytes",
+            seed.name,
+            seed.ops.len(),
             bytes.len()
         );
     }

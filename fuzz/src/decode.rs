@@ -224,11 +224,13 @@ pub enum Kind {
     GvfOutput,
     /// `gvf_dcf_neighbor_info_init`.
     NeighborInfo,
+    /// `gvf_dcf_wind_init` (index 7: added after the first seven, whose indices stay).
+    Wind,
 }
 
 impl Kind {
     /// Every kind, in the order of their encoding.
-    pub const ALL: [Kind; 7] = [
+    pub const ALL: [Kind; 8] = [
         Kind::Config,
         Kind::GvfParams,
         Kind::Ellipse,
@@ -236,6 +238,7 @@ impl Kind {
         Kind::TickOutput,
         Kind::GvfOutput,
         Kind::NeighborInfo,
+        Kind::Wind,
     ];
 }
 
@@ -568,7 +571,138 @@ impl<'a> Arbitrary<'a> for Axis {
     }
 }
 
-/// The arguments of a tick (`gvf_dcf_step`, `gvf_dcf_step_ellipse`).
+/// A float argument with a documented range `[0, limit]` (the wind bound, the phase gate, the
+/// estimator's time step), so that the fuzzer meets the range and its ends often: a share of the
+/// limit, the limits themselves and one ulp either side, or any [`F`]. One tag byte: 0..=0x7F a
+/// share (the next byte over 200: up to 1.275 times the limit), 0x80..=0x9F a special value (the
+/// next byte), 0xA0..=0xFF an [`F`] (what [`encode`] writes).
+fn bounded(u: &mut Unstructured<'_>, limit: f32) -> Result<f32> {
+    let tag: u8 = u.arbitrary()?;
+    Ok(match tag {
+        0..=0x7F => limit * (f32::from(u.arbitrary::<u8>()?) / 200.0),
+        0x80..=0x9F => {
+            let specials = [
+                0.0,
+                -0.0,
+                limit,
+                limit.next_up(),
+                limit.next_down(),
+                f32::from_bits(1),
+                -f32::from_bits(1),
+                0.5 * limit,
+            ];
+            specials[usize::from(u.arbitrary::<u8>()?) % specials.len()]
+        }
+        _ => F::arbitrary(u)?.0,
+    })
+}
+
+/// The bound of `gvf_dcf_set_wind_bound`, `|w| / v` in `[0, GVF_DCF_MAX_WIND_RATIO]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ratio(pub F);
+
+impl<'a> Arbitrary<'a> for Ratio {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        Ok(Ratio(F(bounded(u, gvf_dcf::curve::MAX_WIND_RATIO)?)))
+    }
+}
+
+/// The phase gate of `gvf_dcf_set_link`, in `[0, pi]` `[rad]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gate(pub F);
+
+impl<'a> Arbitrary<'a> for Gate {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        Ok(Gate(F(bounded(u, PI)?)))
+    }
+}
+
+/// The time step of `gvf_dcf_wind_estimator_update`, in `(0, GVF_DCF_WIND_MAX_DT_S]` `[s]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dt(pub F);
+
+impl<'a> Arbitrary<'a> for Dt {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        Ok(Dt(F(bounded(u, gvf_dcf::wind_estimate::WIND_MAX_DT_S)?)))
+    }
+}
+
+/// The latency of `gvf_dcf_set_link` `[ms]`: a value, or the configuration's timeout (the bound
+/// when it is below `GVF_DCF_MAX_LATENCY_MS`) or one more.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Latency {
+    /// This value.
+    Value(U),
+    /// The timeout of the state's configuration (as `gvf_dcf_get_config` reads it; 1500 when it
+    /// cannot).
+    Timeout,
+    /// That timeout plus one.
+    TimeoutPlus1,
+}
+
+impl<'a> Arbitrary<'a> for Latency {
+    fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
+        let tag: u8 = u.arbitrary()?;
+        Ok(match tag {
+            0..=0xBF => {
+                // Often within GVF_DCF_MAX_LATENCY_MS (10 s) and its end.
+                match tag % 4 {
+                    0 => Latency::Value(U(u32::from(u.arbitrary::<u16>()?) % 10_002)),
+                    1 => Latency::Value(U(
+                        [0, 1, 9_999, 10_000, 10_001][usize::from(u.arbitrary::<u8>()?) % 5]
+                    )),
+                    _ => Latency::Value(u.arbitrary()?),
+                }
+            }
+            0xC0..=0xDF => Latency::Timeout,
+            _ => Latency::TimeoutPlus1,
+        })
+    }
+}
+
+/// A wind as `gvf_dcf_set_wind` takes it (and as the estimator laps fly it).
+#[derive(Clone, Copy, Debug, PartialEq, Arbitrary)]
+pub struct WindIn {
+    /// `east_mps`.
+    pub east: F,
+    /// `north_mps`.
+    pub north: F,
+    /// `airspeed_mps`.
+    pub airspeed: F,
+}
+
+impl WindIn {
+    /// The C struct (its `struct_size` this version's).
+    pub fn to_wind(self) -> Wind {
+        Wind {
+            east_mps: self.east.0,
+            north_mps: self.north.0,
+            airspeed_mps: self.airspeed.0,
+            ..Wind::default()
+        }
+    }
+}
+
+/// One or more laps of ground-velocity samples for the wind estimator (a harness call that makes
+/// `count` calls of `gvf_dcf_wind_estimator_update`): an aircraft at `airspeed` in the wind
+/// (`east`, `north`), its heading (clockwise from north) starting at `heading` and turning by
+/// `turn` per sample, every sample `dt` after the previous one. Noise-free: the samples lie on
+/// the circle the estimator fits, so its estimate is known.
+#[derive(Clone, Copy, Debug, PartialEq, Arbitrary)]
+pub struct LapIn {
+    /// The wind and the airspeed.
+    pub wind: WindIn,
+    /// `dt_s` of every sample.
+    pub dt: Dt,
+    /// The first heading `[rad]`.
+    pub heading: F,
+    /// The turn per sample `[rad]`.
+    pub turn: F,
+    /// The number of samples.
+    pub count: u8,
+}
+
+/// The arguments of a tick (`gvf_dcf_step`, `gvf_dcf_step_ellipse`, `gvf_dcf_step_wind`).
 #[derive(Clone, Copy, Debug, PartialEq, Arbitrary)]
 pub struct TickArgs {
     /// `state`.
@@ -779,11 +913,105 @@ pub enum Op {
         /// `radius_out`.
         out: Ptr,
     },
+    /// `gvf_dcf_set_wind`.
+    SetWind {
+        /// `state`.
+        state: Ptr,
+        /// `*wind`.
+        wind: WindIn,
+        /// `wind` (and its `struct_size`).
+        wind_ptr: Buf,
+    },
+    /// `gvf_dcf_get_wind`.
+    GetWind {
+        /// `state`.
+        state: Ptr,
+        /// `wind_out` (and its `struct_size`).
+        out: Buf,
+        /// `active_out`.
+        active_out: Ptr,
+    },
+    /// `gvf_dcf_set_wind_bound`.
+    SetWindBound {
+        /// `state`.
+        state: Ptr,
+        /// `ratio_max`.
+        ratio: Ratio,
+    },
+    /// `gvf_dcf_get_wind_bound`.
+    GetWindBound {
+        /// `state`.
+        state: Ptr,
+        /// `ratio_out`.
+        out: Ptr,
+    },
+    /// `gvf_dcf_step_wind` (the arguments of `gvf_dcf_step`).
+    StepWind(TickArgs),
+    /// `gvf_dcf_set_link`.
+    SetLink {
+        /// `state`.
+        state: Ptr,
+        /// `latency_ms`.
+        latency: Latency,
+        /// `phase_gate_rad`.
+        gate: Gate,
+    },
+    /// `gvf_dcf_get_link`.
+    GetLink {
+        /// `state`.
+        state: Ptr,
+        /// `latency_ms_out`.
+        latency_out: Ptr,
+        /// `phase_gate_rad_out`.
+        gate_out: Ptr,
+    },
+    /// `gvf_dcf_receive_phase_gated`.
+    ReceiveGated {
+        /// `state`.
+        state: Ptr,
+        /// `sender_id`.
+        id: Id,
+        /// `theta_rad`.
+        theta: F,
+        /// `now_ms`.
+        time: Time,
+        /// `speed_mps`.
+        speed: F,
+    },
+    /// `gvf_dcf_wind_estimator_init` (on the harness's one estimator).
+    EstimatorInit {
+        /// `estimator_out`.
+        out: Ptr,
+        /// `tau_s`.
+        tau: F,
+    },
+    /// `gvf_dcf_wind_estimator_update`.
+    EstimatorUpdate {
+        /// `estimator`.
+        estimator: Ptr,
+        /// `velocity_east_mps`.
+        east: F,
+        /// `velocity_north_mps`.
+        north: F,
+        /// `dt_s`.
+        dt: Dt,
+    },
+    /// `gvf_dcf_wind_estimator_get`.
+    EstimatorGet {
+        /// `estimator`.
+        estimator: Ptr,
+        /// `wind_out` (and its `struct_size`).
+        out: Buf,
+    },
+    /// `gvf_dcf_wind_estimator_update` `count` times on the samples of a lap (see [`LapIn`]).
+    EstimatorLap(LapIn),
 }
 
 /// Number of [`Op`] kinds (the tag byte is taken modulo this). Tags 0..=15 are the calls of the
-/// first corpus and keep their meaning; new calls take the next tags.
-pub const OP_KINDS: u8 = 21;
+/// first corpus, 16..=20 the ellipse calls, 21..=32 the wind and link calls; each keeps its
+/// meaning, and new calls take the next tags (the seeds encode tags below `OP_KINDS`, so they
+/// decode the same whatever it grows to).
+pub const OP_KINDS: u8 = 33;
 
 impl<'a> Arbitrary<'a> for Op {
     fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
@@ -888,11 +1116,62 @@ impl<'a> Arbitrary<'a> for Op {
                 out: u.arbitrary()?,
             },
             19 => Op::StepEllipse(u.arbitrary()?),
-            _ => Op::StateConfinement {
+            20 => Op::StateConfinement {
                 state: u.arbitrary()?,
                 neighbors: u.arbitrary()?,
                 out: u.arbitrary()?,
             },
+            21 => Op::SetWind {
+                state: u.arbitrary()?,
+                wind: u.arbitrary()?,
+                wind_ptr: u.arbitrary()?,
+            },
+            22 => Op::GetWind {
+                state: u.arbitrary()?,
+                out: u.arbitrary()?,
+                active_out: u.arbitrary()?,
+            },
+            23 => Op::SetWindBound {
+                state: u.arbitrary()?,
+                ratio: u.arbitrary()?,
+            },
+            24 => Op::GetWindBound {
+                state: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            25 => Op::StepWind(u.arbitrary()?),
+            26 => Op::SetLink {
+                state: u.arbitrary()?,
+                latency: u.arbitrary()?,
+                gate: u.arbitrary()?,
+            },
+            27 => Op::GetLink {
+                state: u.arbitrary()?,
+                latency_out: u.arbitrary()?,
+                gate_out: u.arbitrary()?,
+            },
+            28 => Op::ReceiveGated {
+                state: u.arbitrary()?,
+                id: u.arbitrary()?,
+                theta: u.arbitrary()?,
+                time: u.arbitrary()?,
+                speed: u.arbitrary()?,
+            },
+            29 => Op::EstimatorInit {
+                out: u.arbitrary()?,
+                tau: u.arbitrary()?,
+            },
+            30 => Op::EstimatorUpdate {
+                estimator: u.arbitrary()?,
+                east: u.arbitrary()?,
+                north: u.arbitrary()?,
+                dt: u.arbitrary()?,
+            },
+            31 => Op::EstimatorGet {
+                estimator: u.arbitrary()?,
+                out: u.arbitrary()?,
+            },
+            _ => Op::EstimatorLap(u.arbitrary()?),
         })
     }
 }

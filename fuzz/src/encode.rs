@@ -141,6 +141,26 @@ impl Encoder {
             }
         }
     }
+    /// A [`Ratio`], [`Gate`] or [`Dt`]: the tag of an [`F`], then the [`F`].
+    fn bounded(&mut self, v: F) {
+        self.u8(0xFF);
+        self.f(v);
+    }
+    fn latency(&mut self, v: Latency) {
+        match v {
+            Latency::Value(n) => {
+                self.u8(2);
+                self.uval(n);
+            }
+            Latency::Timeout => self.u8(0xC0),
+            Latency::TimeoutPlus1 => self.u8(0xE0),
+        }
+    }
+    fn wind(&mut self, w: &WindIn) {
+        self.f(w.east);
+        self.f(w.north);
+        self.f(w.airspeed);
+    }
     fn tick_args(&mut self, a: &TickArgs) {
         self.ptr(a.state);
         self.vehicle(&a.vehicle);
@@ -346,6 +366,104 @@ impl Encoder {
                 self.ptr(state);
                 self.uval(neighbors);
                 self.ptr(out);
+            }
+            Op::SetWind {
+                state,
+                wind,
+                wind_ptr,
+            } => {
+                self.u8(21);
+                self.ptr(state);
+                self.wind(&wind);
+                self.buf(wind_ptr);
+            }
+            Op::GetWind {
+                state,
+                out,
+                active_out,
+            } => {
+                self.u8(22);
+                self.ptr(state);
+                self.buf(out);
+                self.ptr(active_out);
+            }
+            Op::SetWindBound { state, ratio } => {
+                self.u8(23);
+                self.ptr(state);
+                self.bounded(ratio.0);
+            }
+            Op::GetWindBound { state, out } => {
+                self.u8(24);
+                self.ptr(state);
+                self.ptr(out);
+            }
+            Op::StepWind(args) => {
+                self.u8(25);
+                self.tick_args(&args);
+            }
+            Op::SetLink {
+                state,
+                latency,
+                gate,
+            } => {
+                self.u8(26);
+                self.ptr(state);
+                self.latency(latency);
+                self.bounded(gate.0);
+            }
+            Op::GetLink {
+                state,
+                latency_out,
+                gate_out,
+            } => {
+                self.u8(27);
+                self.ptr(state);
+                self.ptr(latency_out);
+                self.ptr(gate_out);
+            }
+            Op::ReceiveGated {
+                state,
+                id,
+                theta,
+                time,
+                speed,
+            } => {
+                self.u8(28);
+                self.ptr(state);
+                self.id(id);
+                self.f(theta);
+                self.time(time);
+                self.f(speed);
+            }
+            Op::EstimatorInit { out, tau } => {
+                self.u8(29);
+                self.ptr(out);
+                self.f(tau);
+            }
+            Op::EstimatorUpdate {
+                estimator,
+                east,
+                north,
+                dt,
+            } => {
+                self.u8(30);
+                self.ptr(estimator);
+                self.f(east);
+                self.f(north);
+                self.bounded(dt.0);
+            }
+            Op::EstimatorGet { estimator, out } => {
+                self.u8(31);
+                self.ptr(estimator);
+                self.buf(out);
+            }
+            Op::EstimatorLap(lap) => {
+                self.u8(32);
+                self.wind(&lap.wind);
+                self.bounded(lap.dt.0);
+                self.f(lap.heading);
+                self.f(lap.turn);
+                self.u8(lap.count);
             }
         }
     }

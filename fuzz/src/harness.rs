@@ -1,5 +1,6 @@
 //! The harness: each call made through `gvf_dcf::ffi` exactly as C would, and the contract checked
-//! after it against a shadow model of the state.
+//! after it against a shadow model of the state. The wind, link and wind-estimator calls are in
+//! [`wind`].
 
 use super::*;
 
@@ -10,10 +11,59 @@ struct Model {
     /// The configuration; `radius_m` is the size of the nominal member of `shape` (the radius, or
     /// the ellipse's semi-axis `a`).
     config: Config,
-    /// Registered neighbours in slot order, with the time of their last phase.
-    neighbors: Vec<(u8, Option<u32>)>,
+    /// Registered neighbours in slot order.
+    neighbors: Vec<Nbr>,
     /// The family flown: circles after `init` and `set_circle`, ellipses after `set_ellipse`.
     shape: ShapeModel,
+    /// The wind last set (`gvf_dcf_set_wind`, with this version's `struct_size`; no wind after
+    /// `init`).
+    wind: Wind,
+    /// The wind bound (`gvf_dcf_set_wind_bound`; 0 after `init`).
+    wind_bound: f32,
+    /// The link latency `[ms]` and the phase gate `[rad]` (`gvf_dcf_set_link`; 0 after `init`).
+    latency_ms: u32,
+    gate_rad: f32,
+}
+
+impl Model {
+    /// The state `gvf_dcf_init` makes: no neighbours, circles, no wind, no latency, no gate.
+    fn new(own_id: u8, config: Config) -> Self {
+        Model {
+            own_id,
+            config,
+            neighbors: Vec::new(),
+            shape: ShapeModel::Circle,
+            wind: Wind::default(),
+            wind_bound: 0.0,
+            latency_ms: 0,
+            gate_rad: 0.0,
+        }
+    }
+
+    /// The slot of neighbour `id` (never for id 0).
+    fn slot(&self, id: u8) -> Option<usize> {
+        self.neighbors.iter().position(|n| id != 0 && n.id == id)
+    }
+}
+
+/// A registered neighbour as the model knows it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Nbr {
+    id: u8,
+    /// When its last phase was measured (its arrival less the link latency), once one came.
+    received: Option<u32>,
+    /// Phases in a row the phase gate kept out since the last one taken.
+    gated: u8,
+}
+
+impl Nbr {
+    fn new(id: u8) -> Self {
+        Nbr {
+            id,
+            received: None,
+            gated: 0,
+        }
+    }
 }
 
 /// The family of curves a state flies, as the model knows it.
@@ -65,8 +115,8 @@ struct EllipseModel {
     /// The clockwise rotation as passed `[rad]`.
     alpha: f32,
     /// `2 pi s(E) / L` at `REF_STEPS` equal steps of the eccentric angle `E` from `-pi` to `pi`,
-    /// for the arc length `s` from the point at `E = -pi` and the perimeter `L`.
-    phase: std::cell::OnceCell<Vec<f64>>,
+    /// for the arc length `s` from the point at `E = -pi` and the perimeter `L`; and `L` for `a = 1`.
+    phase: std::cell::OnceCell<(Vec<f64>, f64)>,
 }
 
 impl EllipseModel {
@@ -80,6 +130,15 @@ impl EllipseModel {
 
     /// The phase table (Simpson's rule on each step, on `ds/dE = sqrt(sin^2 E + q^2 cos^2 E)`).
     fn phase_table(&self) -> &[f64] {
+        &self.tables().0
+    }
+
+    /// The perimeter of the member of semi-axis `a = 1` `[m]`.
+    fn unit_perimeter(&self) -> f64 {
+        self.tables().1
+    }
+
+    fn tables(&self) -> &(Vec<f64>, f64) {
         use std::f64::consts::{PI, TAU};
         self.phase.get_or_init(|| {
             let q = self.aspect;
@@ -101,7 +160,7 @@ impl EllipseModel {
             for p in &mut phase {
                 *p *= TAU / total;
             }
-            phase
+            (phase, total)
         })
     }
 
@@ -149,6 +208,15 @@ pub struct Harness {
     known_uninit: bool,
     clock: u32,
     scratch: Box<Scratch>,
+    /// The caller's one `gvf_dcf_wind_estimator` (all zero at first, as a C `static`).
+    estimator: WindEstimator,
+    /// What the harness knows of its samples.
+    estimator_model: EstimatorModel,
+    /// The time-share phase of the last wind the wind tick flew (the model's, in `f64`).
+    time_share: std::cell::RefCell<Option<Rc<TimeShare>>>,
+    /// The calls made and the statuses they gave, by the call's name (for the seeds' tests).
+    #[cfg(test)]
+    seen: std::cell::RefCell<std::collections::BTreeSet<(String, i32)>>,
 }
 
 fn fail(op: &Op, what: std::fmt::Arguments) -> ! {
@@ -162,6 +230,11 @@ macro_rules! ensure {
         }
     };
 }
+
+// After the macro: the module uses it.
+mod wind;
+
+use wind::{EstimatorModel, TimeShare};
 
 /// The bytes of a plain-data value (every type of the C ABI is `#[repr(C)]` without implicit padding:
 /// the header's `_Static_assert`s on the sizes and tests/c/api_test.c say so).
@@ -231,7 +304,7 @@ fn refusal(checks: &[Check]) -> Option<i32> {
     })
 }
 
-const DOCUMENTED: std::ops::RangeInclusive<i32> = GVF_DCF_STATUS_OK..=GVF_DCF_STATUS_SHAPE_MISMATCH;
+const DOCUMENTED: std::ops::RangeInclusive<i32> = GVF_DCF_STATUS_OK..=GVF_DCF_STATUS_PHASE_GATED;
 
 fn written(status: i32) -> bool {
     status == GVF_DCF_STATUS_OK || status == GVF_DCF_STATUS_DEGENERATE
@@ -352,9 +425,38 @@ fn outcomes(checks: &[(Option<bool>, i32)]) -> Vec<i32> {
     statuses
 }
 
-/// The tick function for a shape (`gvf_dcf_step` or `gvf_dcf_step_ellipse`).
+/// A tick function (`gvf_dcf_step`, `gvf_dcf_step_ellipse`, `gvf_dcf_step_wind`).
 type TickFn =
     unsafe extern "C" fn(*const State, *const TickInput, *mut TickOutput) -> gvf_dcf_status;
+
+/// Which tick a call makes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum TickKind {
+    /// `gvf_dcf_step`.
+    Circle,
+    /// `gvf_dcf_step_ellipse`.
+    Ellipse,
+    /// `gvf_dcf_step_wind` (circles, with the wind's time-share phase).
+    Wind,
+}
+
+impl TickKind {
+    /// The shape the state must fly for it.
+    fn shape(self) -> u32 {
+        match self {
+            TickKind::Circle | TickKind::Wind => SHAPE_CIRCLE,
+            TickKind::Ellipse => SHAPE_ELLIPSE,
+        }
+    }
+
+    fn function(self) -> TickFn {
+        match self {
+            TickKind::Circle => gvf_dcf_step,
+            TickKind::Ellipse => gvf_dcf_step_ellipse,
+            TickKind::Wind => gvf_dcf_step_wind,
+        }
+    }
+}
 
 fn gvf_params_valid(p: &GvfParams) -> bool {
     in_range(p.gain_ke, 0.0, 100.0)
@@ -445,7 +547,30 @@ impl Harness {
             known_uninit: true,
             clock: 0,
             scratch: Box::new(Scratch([SENTINEL; 512])),
+            // SAFETY: all-zero bytes are a valid gvf_dcf_wind_estimator (plain data).
+            estimator: unsafe { std::mem::zeroed() },
+            estimator_model: EstimatorModel::ZEROED,
+            time_share: std::cell::RefCell::new(None),
+            #[cfg(test)]
+            seen: Default::default(),
         }
+    }
+
+    /// Makes the harness's wind estimator hold `bytes` (an estimator overwritten by hand; the
+    /// rest, if `bytes` is short, stays zero): only the model-free checks apply to it until a
+    /// successful `gvf_dcf_wind_estimator_init`.
+    pub fn with_raw_estimator(mut self, bytes: &[u8]) -> Self {
+        let n = bytes.len().min(size_of::<WindEstimator>());
+        // SAFETY: any byte pattern is a valid gvf_dcf_wind_estimator (plain data); n is within it.
+        unsafe {
+            std::ptr::copy_nonoverlapping(
+                bytes.as_ptr(),
+                (&mut self.estimator as *mut WindEstimator).cast::<u8>(),
+                n,
+            );
+        }
+        self.estimator_model = EstimatorModel::UNKNOWN;
+        self
     }
 
     /// A harness whose state holds `bytes` (a corrupted or foreign state); with `magic` its first
@@ -546,6 +671,12 @@ impl Harness {
     /// rules (the first failing check of `checks` gives its status), and the state left unchanged
     /// by a refusal.
     fn common(&self, op: &Op, status: i32, checks: &[Check], before: &State, mutating: bool) {
+        #[cfg(test)]
+        {
+            let name = format!("{op:?}");
+            let name = name.split([' ', '(', '{']).next().unwrap_or_default();
+            self.seen.borrow_mut().insert((name.to_string(), status));
+        }
         ensure!(
             op,
             DOCUMENTED.contains(&status),
@@ -601,8 +732,24 @@ impl Harness {
                 status != GVF_DCF_STATUS_NOT_INITIALIZED,
                 "initialised state reported NOT_INITIALIZED"
             );
+        } else {
+            // A raw state: the library's own word on its magic (no call but init changes it).
+            let init = self.initialised();
+            ensure!(
+                op,
+                (status == GVF_DCF_STATUS_NOT_INITIALIZED) != init,
+                "status {status} on a state get_shape calls {}",
+                if init { "initialised" } else { "uninitialised" }
+            );
         }
         self.model.is_some()
+    }
+
+    /// `true` when the library takes the state for initialised (its magic: `get_shape` reads it).
+    fn initialised(&self) -> bool {
+        let mut kind: u32 = sentinel();
+        // SAFETY: valid pointers to live values.
+        unsafe { gvf_dcf_get_shape(&self.state, &mut kind) != GVF_DCF_STATUS_NOT_INITIALIZED }
     }
 
     /// Checks the whole model against what the library reports (after every call, in model mode).
@@ -666,6 +813,7 @@ impl Harness {
             "get_shape gave {st} and shape {shape}, expected {}",
             model.shape.kind()
         );
+        self.verify_wind_model(op, &model);
         ensure!(
             op,
             bytes_of(&before) == bytes_of(&self.state),
@@ -721,13 +869,9 @@ impl Harness {
                     }
                 }
                 if st == GVF_DCF_STATUS_OK {
-                    // A new state flies circles, whatever the old one flew.
-                    self.model = Some(Model {
-                        own_id: own,
-                        config: c,
-                        neighbors: Vec::new(),
-                        shape: ShapeModel::Circle,
-                    });
+                    // A new state flies circles without wind, latency or gate, whatever the old
+                    // one did.
+                    self.model = Some(Model::new(own, c));
                     self.known_uninit = false;
                 }
             }
@@ -766,13 +910,18 @@ impl Harness {
                         "set_config gave {st}, expected {expected}"
                     );
                 } else {
-                    // The order of State::set_config: the table's size, the nominal member of the
-                    // state's shape, then the confinement on it.
+                    // The order of State::set_config: the table's size, the link latency within
+                    // the timeout, the nominal member of the state's shape, then the confinement
+                    // on it.
                     let f = model.shape.inner_factor();
                     let expected = outcomes(&[
                         (
                             Some(n <= c.max_neighbors as usize),
                             GVF_DCF_STATUS_TABLE_FULL,
+                        ),
+                        (
+                            Some(c.timeout_ms >= model.latency_ms),
+                            GVF_DCF_STATUS_INVALID_CONFIG,
                         ),
                         (
                             nominal_flyable(f, c.radius_m),
@@ -870,11 +1019,14 @@ impl Harness {
                 self.common(op, st, &[Check::Ptr(state)], &before, true);
                 if self.check_init_status(op, st, state == Ptr::Valid) {
                     let m = self.model.as_mut().expect("model mode");
-                    let slot = m.neighbors.iter_mut().find(|(n, _)| id != 0 && *n == id);
+                    // Aged by the link latency: measured that long before it arrived.
+                    let measured = now.wrapping_sub(m.latency_ms);
+                    let slot = m.neighbors.iter_mut().find(|n| id != 0 && n.id == id);
                     match (theta.0.is_finite(), slot) {
                         (true, Some(slot)) => {
                             ensure!(op, st == GVF_DCF_STATUS_OK, "phase refused: {st}");
-                            slot.1 = Some(now);
+                            slot.received = Some(measured);
+                            slot.gated = 0;
                         }
                         (true, None) => {
                             ensure!(op, st == GVF_DCF_STATUS_UNKNOWN_NEIGHBOR, "gave {st}")
@@ -891,7 +1043,7 @@ impl Harness {
                     }
                 }
             }
-            Op::Step(args) | Op::StepEllipse(args) => {
+            Op::Step(args) | Op::StepEllipse(args) | Op::StepWind(args) => {
                 let TickArgs {
                     state,
                     vehicle,
@@ -901,11 +1053,20 @@ impl Harness {
                     input_ptr,
                     out,
                 } = args;
-                let (shape, tick): (u32, TickFn) = if matches!(op, Op::Step(_)) {
-                    (SHAPE_CIRCLE, gvf_dcf_step)
-                } else {
-                    (SHAPE_ELLIPSE, gvf_dcf_step_ellipse)
+                let kind = match op {
+                    Op::Step(_) => TickKind::Circle,
+                    Op::StepEllipse(_) => TickKind::Ellipse,
+                    _ => TickKind::Wind,
                 };
+                let (shape, tick) = (kind.shape(), kind.function());
+                // The wind tick without a wind (none set, a bound of 0, an airspeed below 1 m/s;
+                // as the library says, which the model checks) must be the plain tick bit for bit,
+                // refusals included: made first on the same arguments, into a copy of the output.
+                let plain_twin = kind == TickKind::Wind
+                    && match self.read_wind() {
+                        Some((_, active)) => active == 0,
+                        None => !self.initialised(),
+                    };
                 let now = self.time(time);
                 let mut input = TickInput {
                     vehicle: vehicle.to_vehicle(),
@@ -916,11 +1077,27 @@ impl Harness {
                 };
                 let mut o: TickOutput = out_value(out);
                 let start = o;
+                let mut twin = o;
                 let sp = self.state_ptr(state);
                 let ip = self.buf_arg(input_ptr, &mut input);
+                let twin_status = if plain_twin {
+                    let tp = self.arg(out.ptr(), &mut twin);
+                    // SAFETY: as above.
+                    Some(unsafe { gvf_dcf_step(sp, ip, tp) })
+                } else {
+                    None
+                };
                 let op_ = self.arg(out.ptr(), &mut o);
                 // SAFETY: as above.
                 let st = unsafe { tick(sp, ip, op_) };
+                if let Some(twin_status) = twin_status {
+                    ensure!(
+                        op,
+                        twin_status == st && bytes_of(&twin) == bytes_of(&o),
+                        "the wind tick without a wind gave {st} and {o:?}, the plain tick \
+                         {twin_status} and {twin:?}"
+                    );
+                }
                 // The three pointers at once, then both sizes.
                 let checks = [
                     Check::Ptr(state),
@@ -939,7 +1116,7 @@ impl Harness {
                     self.check_init_status(op, st, valid_ptrs);
                 }
                 if written(st) {
-                    self.check_step_output(op, st, &input, &o, shape);
+                    self.check_step_output(op, st, &input, &o, kind);
                 }
             }
             Op::Count { state, out } => {
@@ -996,7 +1173,7 @@ impl Harness {
                     let i = index.0 as usize;
                     if i >= MAX_NEIGHBORS {
                         ensure!(op, st == GVF_DCF_STATUS_OUT_OF_RANGE, "gave {st}");
-                    } else if let Some(&(id, received)) = m.neighbors.get(i) {
+                    } else if let Some(&Nbr { id, received, .. }) = m.neighbors.get(i) {
                         ensure!(op, st == GVF_DCF_STATUS_OK, "gave {st}");
                         ensure!(op, o.id == id, "slot {i} holds {}, expected {id}", o.id);
                         let age = received.map_or(u32::MAX, |r| now.wrapping_sub(r));
@@ -1443,7 +1620,20 @@ impl Harness {
                 Kind::NeighborInfo => {
                     self.init_zeroed(op, out, gvf_dcf_neighbor_info_init, &before, |_| {})
                 }
+                // No wind, the airspeed unknown (0).
+                Kind::Wind => self.init_zeroed(op, out, gvf_dcf_wind_init, &before, |_| {}),
             },
+            Op::SetWind { .. }
+            | Op::GetWind { .. }
+            | Op::SetWindBound { .. }
+            | Op::GetWindBound { .. }
+            | Op::SetLink { .. }
+            | Op::GetLink { .. }
+            | Op::ReceiveGated { .. }
+            | Op::EstimatorInit { .. }
+            | Op::EstimatorUpdate { .. }
+            | Op::EstimatorGet { .. }
+            | Op::EstimatorLap(_) => self.run_wind(op, &before),
         }
     }
 
@@ -1515,7 +1705,7 @@ impl Harness {
         };
         let bad_id = id == 0 || id == m.own_id;
         let finite = sigma_rad.is_finite();
-        let known = m.neighbors.iter().any(|&(n, _)| n == id);
+        let known = m.neighbors.iter().any(|n| n.id == id);
         let n = m.neighbors.len();
         let room = n < (m.config.max_neighbors as usize).min(MAX_NEIGHBORS);
         let expected: &[i32] = match (bad_id, finite) {
@@ -1539,7 +1729,7 @@ impl Harness {
             "registering {id} (sigma {sigma_rad}) with {n} neighbours gave {st}, expected {expected:?}"
         );
         if st == GVF_DCF_STATUS_OK && !known {
-            m.neighbors.push((id, None));
+            m.neighbors.push(Nbr::new(id));
         }
     }
 
@@ -1627,9 +1817,16 @@ impl Harness {
         ok.then_some((config, kind))
     }
 
-    /// The documented properties of a tick's output (`shape`: the one the tick was for, which
-    /// the state flies since it succeeded).
-    fn check_step_output(&self, op: &Op, st: i32, input: &TickInput, o: &TickOutput, shape: u32) {
+    /// The documented properties of a tick's output (`kind`: the tick made; the state flies its
+    /// shape since it succeeded).
+    fn check_step_output(
+        &self,
+        op: &Op,
+        st: i32,
+        input: &TickInput,
+        o: &TickOutput,
+        kind: TickKind,
+    ) {
         // The configuration and the neighbour count, from the library itself (the model, where
         // there is one, has already been checked against them).
         let mut config: Config = out_value(Buf::OK);
@@ -1752,7 +1949,7 @@ impl Harness {
         if let Some(m) = &self.model {
             // Freshness slot by slot; the commanded radius r + u, clamped.
             for i in 0..MAX_NEIGHBORS {
-                let received = m.neighbors.get(i).and_then(|&(_, r)| r);
+                let received = m.neighbors.get(i).and_then(|n| n.received);
                 let age = received.map_or(u32::MAX, |r| input.now_ms.wrapping_sub(r));
                 let expect_fresh = received.is_some() && age <= config.timeout_ms;
                 let fresh = o.neighbor_fresh_mask & (1 << i) != 0;
@@ -1781,7 +1978,10 @@ impl Harness {
             );
         }
         let v = &input.vehicle;
-        if shape == SHAPE_ELLIPSE {
+        if kind == TickKind::Wind && self.check_wind_phase(op, input, o) {
+            return;
+        }
+        if kind == TickKind::Ellipse {
             // The phase on the ellipse (the share of its perimeter), where the model knows it.
             let Some(ShapeModel::Ellipse(e)) = self.model.as_ref().map(|m| &m.shape) else {
                 return;
@@ -1838,15 +2038,39 @@ mod tests {
         }
     }
 
-    /// The `raw_state` seeds as `examples/seeds.rs` writes them.
+    /// The `raw_state` seeds as `examples/seeds.rs` writes them, through the target's own entry.
     #[test]
     fn raw_states_pass_the_harness() {
-        for (name, flags, state, ops) in crate::seeds::raw_states() {
-            assert_eq!(state.len(), size_of::<State>(), "seed {name}");
-            let mut h = Harness::with_raw_state(&state, flags & 1 != 0);
-            for op in &ops {
-                h.run(op);
-            }
+        for seed in crate::seeds::raw_states() {
+            assert_eq!(seed.state.len(), size_of::<State>(), "seed {}", seed.name);
+            let estimator = if seed.flags & 2 != 0 {
+                size_of::<WindEstimator>()
+            } else {
+                0
+            };
+            assert_eq!(seed.estimator.len(), estimator, "seed {}", seed.name);
+            crate::run_raw_state(&seed.bytes(), usize::MAX);
+        }
+    }
+
+    /// The committed corpus is what `examples/seeds.rs` writes from `src/seeds.rs`, byte for byte
+    /// (so the seeds the tests check are the ones the fuzzers start from).
+    #[test]
+    fn committed_corpus_is_the_seeds() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("corpus");
+        for (name, ops) in crate::seeds::all() {
+            let path = dir.join("api_sequence").join(format!("seed_{name}"));
+            let file = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            assert!(
+                file == encode_ops(&ops),
+                "{} is not the seed",
+                path.display()
+            );
+        }
+        for seed in crate::seeds::raw_states() {
+            let path = dir.join("raw_state").join(format!("seed_{}", seed.name));
+            let file = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            assert!(file == seed.bytes(), "{} is not the seed", path.display());
         }
     }
 
@@ -1886,6 +2110,54 @@ mod tests {
                 h.run(op);
             }
             eprintln!("seed {name}: {} calls", ops.len());
+        }
+    }
+
+    /// The wind, link and estimator seeds reach the outcomes their checks are about: the gate
+    /// keeping a phase out, the estimate not ready and ready, the wind tick flying (with the wind
+    /// on and off) and refused, every refusal of the new calls.
+    #[test]
+    fn wind_seeds_reach_their_outcomes() {
+        let mut seen = std::collections::BTreeSet::new();
+        for (name, ops) in crate::seeds::all() {
+            if ![
+                "wind_flight",
+                "wind_refusals",
+                "link_gate",
+                "wind_estimator",
+            ]
+            .contains(&name)
+            {
+                continue;
+            }
+            let mut h = Harness::new();
+            for op in &ops {
+                h.run(op);
+            }
+            seen.extend(h.seen.take());
+        }
+        eprintln!("{seen:?}");
+        let expected: &[(&str, &[i32])] = &[
+            ("SetWind", &[0, 1, 2, 3, 5, 13]),
+            ("GetWind", &[0, 1, 5, 13]),
+            ("SetWindBound", &[0, 1, 2, 4, 5]),
+            ("GetWindBound", &[0, 1, 5]),
+            ("StepWind", &[0, 1, 2, 3, 5, 11, 13, 14]),
+            ("SetLink", &[0, 1, 2, 4, 5]),
+            ("GetLink", &[0, 1, 5]),
+            ("ReceiveGated", &[0, 1, 2, 5, 9, 16]),
+            ("EstimatorInit", &[0, 1, 2, 4]),
+            ("EstimatorUpdate", &[0, 1, 2, 3]),
+            ("EstimatorGet", &[0, 1, 13, 15]),
+            ("SetConfig", &[0, 4]),
+        ];
+        for &(call, statuses) in expected {
+            for &status in statuses {
+                assert!(
+                    seen.contains(&(call.to_string(), status)),
+                    "no seed makes {call} return {status}"
+                );
+            }
         }
     }
 
@@ -1957,9 +2229,27 @@ mod tests {
             },
         ];
         let mut bytes = state_after(&made);
-        // The ellipse's phase and slope tables: the last 2 x 65 floats of the state.
+        // The ellipse's phase and slope tables: the 2 x 65 floats before the wind's and the
+        // link's fields (the bound, the wind, its flag and phase, the latency and the gate: all
+        // zero here, as init left them).
+        let tail = 4 + size_of::<Wind>() + 4 + size_of::<gvf_dcf::curve::WindCircleFamily>() + 8;
         let n = bytes.len();
-        bytes[n - 2 * 65 * 4..].fill(0xFF);
+        let table = n - tail - 2 * gvf_dcf::curve::ELLIPSE_TABLE_NODES * 4..n - tail;
+        let circle = state_after(&made[..1]);
+        assert_eq!(
+            bytes[n - tail..],
+            circle[n - tail..],
+            "the tail is not init's"
+        );
+        assert!(
+            bytes[table.clone()]
+                .chunks(4)
+                .zip(circle[table.clone()].chunks(4))
+                .skip(1)
+                .all(|(e, c)| e != c),
+            "not the tables"
+        );
+        bytes[table].fill(0xFF);
         Harness::with_raw_state(&bytes, false).run(&tick_at(150.0, 10.0));
     }
 
@@ -1973,5 +2263,101 @@ mod tests {
             state: Ptr::Valid,
             radius: F(80.0),
         });
+    }
+
+    // Library findings of the wind calls (fixed), kept as regression tests: each failed on the
+    // check it violated.
+
+    /// A gale at the largest bound (`set_wind_bound(0.8)`, 20 m/s at 13 m/s) was scaled down to
+    /// the bound as a vector, whose ratio rounded to 0.80000001 > `GVF_DCF_MAX_WIND_RATIO`: the
+    /// wind was refused and turned off (`get_wind` said inactive, `gvf_dcf_step_wind` flew the
+    /// plain tick) instead of being accounted for at the bound. About one wind in two above the
+    /// bound did so at 0.8.
+    #[test]
+    fn finding_wind_at_the_largest_bound_turned_off() {
+        let mut h = Harness::new();
+        for op in [
+            Op::Init {
+                state: Ptr::Valid,
+                own: Id::Small(1),
+                config: ConfigIn::default_config(),
+                config_ptr: Buf::OK,
+            },
+            Op::SetWindBound {
+                state: Ptr::Valid,
+                ratio: Ratio(F(0.8)),
+            },
+            Op::SetWind {
+                state: Ptr::Valid,
+                wind: WindIn {
+                    east: F(20.0),
+                    north: F(-3.0),
+                    airspeed: F(13.0),
+                },
+                wind_ptr: Buf::OK,
+            },
+        ] {
+            h.run(&op);
+        }
+    }
+
+    /// Samples on the circle of a wind as fast as the airspeed (8 m/s at 8 m/s: the circle
+    /// through the origin; 192 samples, 19 laps of 10, with the shortest time constant):
+    /// `gvf_dcf_wind_estimator_get` returned OK with (7.9999995, 6.05e-8)
+    /// m/s of wind at 7.9999995 m/s of airspeed, `|w| >= v` (the test `|w|^2 < v^2` was made in
+    /// `f32` on the squares, before the square root that gives `v`).
+    #[test]
+    fn finding_estimate_wind_as_fast_as_the_airspeed() {
+        let mut h = Harness::new();
+        for op in [
+            Op::EstimatorInit {
+                out: Ptr::Valid,
+                tau: F(1.0),
+            },
+            Op::EstimatorLap(LapIn {
+                wind: WindIn {
+                    east: F(8.0),
+                    north: F(0.0),
+                    airspeed: F(8.0),
+                },
+                dt: Dt(F(0.05)),
+                heading: F(0.3),
+                turn: F(std::f32::consts::TAU / 10.0),
+                count: 192,
+            }),
+            Op::EstimatorGet {
+                estimator: Ptr::Valid,
+                out: Buf::OK,
+            },
+        ] {
+            h.run(&op);
+        }
+    }
+
+    /// A corrupted state (every byte 0xFF, with the magic): `gvf_dcf_get_wind`,
+    /// `gvf_dcf_get_wind_bound` and `gvf_dcf_get_link` returned OK with NaN (and a latency of
+    /// 4294967295 ms) copied from the state; they now refuse a stored value their setter refuses
+    /// (OUT_OF_RANGE, as `gvf_dcf_get_neighbor` refuses a slot with non-finite angles).
+    #[test]
+    fn finding_getters_pass_on_nan_from_a_corrupted_state() {
+        let mut h = Harness::with_raw_state(&[0xFF; size_of::<State>()], true);
+        for op in [
+            Op::GetWind {
+                state: Ptr::Valid,
+                out: Buf::OK,
+                active_out: Ptr::Valid,
+            },
+            Op::GetWindBound {
+                state: Ptr::Valid,
+                out: Ptr::Valid,
+            },
+            Op::GetLink {
+                state: Ptr::Valid,
+                latency_out: Ptr::Valid,
+                gate_out: Ptr::Valid,
+            },
+        ] {
+            h.run(&op);
+        }
     }
 }

@@ -2,7 +2,7 @@
 //! the `arbitrary` crate), an encoder that mirrors it (for the seed corpus), and a harness that makes
 //! each call through `gvf_dcf::ffi` exactly as C would and checks the documented contract after it:
 //!
-//! - every status is one of the documented `GVF_DCF_STATUS_*` values 0..=14;
+//! - every status is one of the documented `GVF_DCF_STATUS_*` values 0..=16;
 //! - outputs are written only on OK (and DEGENERATE, with the safe command): on any other status every
 //!   output buffer still holds what the caller left in it (sentinel bytes and the `struct_size` the
 //!   input chose), and the state is byte for byte unchanged; a written output carries this version's
@@ -18,7 +18,14 @@
 //!   table, the configuration, the shape flown and the clock says which): the confinement bound,
 //!   the tick that may be called (`gvf_dcf_step` or `gvf_dcf_step_ellipse`, else
 //!   `GVF_DCF_STATUS_SHAPE_MISMATCH`) and the phase follow the shape `gvf_dcf_set_ellipse` or
-//!   `gvf_dcf_set_circle` set.
+//!   `gvf_dcf_set_circle` set;
+//! - the wind and the link (`src/harness/wind.rs`): the getters give what the setters set;
+//!   `gvf_dcf_step_wind` without a wind is `gvf_dcf_step` bit for bit, and with one its phase is
+//!   the documented time share of the lap (within the series' error); received phases are aged
+//!   by the latency; the phase gate keeps out exactly the phases the model says (two in a row at
+//!   most) and a phase kept out changes nothing but the gate's count; the wind estimator refuses
+//!   exactly the invalid samples, is ready only after 20, and gives a finite wind slower than
+//!   the airspeed, the true one on noise-free laps, that `gvf_dcf_set_wind` accepts.
 //!
 //! A violated check panics, which libFuzzer reports as a crash with the input that caused it.
 #![allow(unsafe_code)]
@@ -31,8 +38,10 @@ use std::mem::{MaybeUninit, size_of};
 use arbitrary::{Arbitrary, Result, Unstructured};
 use std::rc::Rc;
 
+use gvf_dcf::controller::Wind;
 use gvf_dcf::curve::{MAX_ASPECT, MIN_ASPECT, SHAPE_CIRCLE, SHAPE_ELLIPSE};
 use gvf_dcf::ffi::*;
+use gvf_dcf::wind_estimate::WindEstimator;
 use gvf_dcf::{
     Config, EllipseParams, GvfOutput, GvfParams, MAX_NEIGHBORS, NeighborInfo, State, TickInput,
     TickOutput, Vehicle, Versioned,
@@ -53,3 +62,23 @@ pub mod seeds;
 pub use decode::*;
 pub use encode::*;
 pub use harness::*;
+
+/// The `raw_state` target's input: byte 0 holds flags (bit 0: force the "initialised" magic; bit
+/// 1: a wind estimator overwritten by hand follows the state), then the bytes of a
+/// `gvf_dcf_state` (a corrupted or foreign state), then (with bit 1) those of a
+/// `gvf_dcf_wind_estimator`, then the calls (at most `limit`).
+pub fn run_raw_state(data: &[u8], limit: usize) {
+    let Some((&flags, rest)) = data.split_first() else {
+        return;
+    };
+    let (state, rest) = rest.split_at(rest.len().min(size_of::<State>()));
+    let mut harness = Harness::with_raw_state(state, flags & 1 != 0);
+    let ops = if flags & 2 != 0 {
+        let (estimator, ops) = rest.split_at(rest.len().min(size_of::<WindEstimator>()));
+        harness = harness.with_raw_estimator(estimator);
+        ops
+    } else {
+        rest
+    };
+    harness.run_bytes(ops, limit);
+}
