@@ -935,13 +935,14 @@ impl State {
         }
         let c = &self.config;
         // Circles are flown offset across the wind (up to the bound): the disc grows by 1 + bound.
-        let ratio = if self.shape == SHAPE_CIRCLE {
+        let shape = self.shape();
+        let ratio = if shape.kind() == SHAPE_CIRCLE {
             self.checked_wind_ratio_max()?
         } else {
             0.0
         };
         let bounded = WindBound {
-            curve: self.shape(),
+            curve: shape,
             ratio,
         };
         Ok(confinement_radius_m(
@@ -1225,7 +1226,7 @@ impl State {
     ) -> Result<(), Error> {
         self.check_initialized()?;
         // While a wind is set, phases advance at the wind phase's speed (the wind tick's prediction).
-        let speed_mps = if self.wind_on != 0 && speed_mps != 0.0 {
+        let speed_mps = if self.wind_on != 0 && speed_mps != 0.0 && speed_mps.is_finite() {
             self.wind_phase.phase_speed_mps
         } else {
             speed_mps
@@ -1628,7 +1629,11 @@ mod tests {
         state.set_wind_bound(MAX_WIND_RATIO).expect("in range");
         for i in 0..200 {
             let angle = i as f32 * 0.0314;
-            let gale = wind(40.0 * angle.cos(), 40.0 * angle.sin(), 13.0 + i as f32 * 0.01);
+            let gale = wind(
+                40.0 * angle.cos(),
+                40.0 * angle.sin(),
+                13.0 + i as f32 * 0.01,
+            );
             state.set_wind(&gale).expect("valid");
             assert!(state.wind_active(), "{gale:?}");
             assert_eq!(state.wind_phase.ratio(), MAX_WIND_RATIO);
