@@ -525,6 +525,17 @@ static bool same_request(const float *a, float x, float y, float z)
   return same_float(a[0], x) && same_float(a[1], y) && same_float(a[2], z);
 }
 
+/* Makes the library forget the wind (the gate predicts at the plain tick's rate again) and hands the
+ * wind over at the next wind tick. */
+static void forget_wind(void)
+{
+  struct gvf_dcf_wind wind;
+  gvf_dcf_wind_init(&wind);
+  (void)gvf_dcf_set_wind(&gvf_dcf_pprz_state, &wind);
+  gvf_dcf_pprz.wind_active = false;
+  wind_started = false;
+}
+
 /* Feeds the on-board wind estimate (DCF_WIND_SOURCE 2) with the ground velocity, and hands the wind of
  * dcf_control.wind_source to the library once a second. Returns whether the wind tick flies (a wind
  * source is chosen and the library accounts for its wind): the aircraft without a wind use the plain
@@ -546,11 +557,8 @@ static bool follow_wind(const struct gvf_dcf_vehicle *vehicle, uint32_t now_ms)
   }
   if (dcf_control.wind_source == 0) {
     if (gvf_dcf_pprz.wind_active) {
-      /* forget the wind: the gate predicts at the plain tick's rate again */
-      gvf_dcf_wind_init(&wind);
-      (void)gvf_dcf_set_wind(&gvf_dcf_pprz_state, &wind);
+      forget_wind();
     }
-    gvf_dcf_pprz.wind_active = false;
     return false;
   }
   if (wind_started && (uint32_t)(now_ms - last_wind_ms) < GVF_DCF_WIND_PERIOD_MS) {
@@ -612,7 +620,10 @@ static void formation_tick(uint8_t wp)
   input.now_ms = get_sys_time_msec();
 
   if (flying_shape() == GVF_DCF_SHAPE_ELLIPSE) {
-    gvf_dcf_pprz.wind_active = false;
+    if (gvf_dcf_pprz.wind_active) {
+      /* ellipses fly without the wind: the gate must not predict at the wind tick's rate */
+      forget_wind();
+    }
     status = gvf_dcf_step_ellipse(&gvf_dcf_pprz_state, &input, &output);
     aspect = gvf_dcf_pprz.ellipse_b / gvf_dcf_pprz.ellipse_a;
     alpha = gvf_dcf_pprz.ellipse_alpha;
