@@ -2346,6 +2346,15 @@ mod tests {
     /// 4294967295 ms) copied from the state; they now refuse a stored value their setter refuses
     /// (OUT_OF_RANGE, as `gvf_dcf_get_neighbor` refuses a slot with non-finite angles).
     #[test]
+    fn harness_finding_gate_with_a_wind_at_the_epsilon() {
+        // The long api_sequence run (2.39 million executions) stopped on the harness itself: with
+        // a wind at the epsilon the model could not say which rate the gate predicts at, and
+        // expected a status anyway. The library was right; the model now accepts both outcomes.
+        let data = include_bytes!("../regressions/api_sequence_gate_at_epsilon_wind");
+        Harness::new().run_bytes(data, 512);
+    }
+
+    #[test]
     fn finding_getters_pass_on_nan_from_a_corrupted_state() {
         let mut h = Harness::with_raw_state(&[0xFF; size_of::<State>()], true);
         for op in [

@@ -958,7 +958,9 @@ impl Harness {
         // wind tick does, whatever finite, non-zero speed it is given.
         let mut relative = 1e-4;
         let speed = match wind_effect(&m.wind, m.wind_bound) {
-            None => return None,
+            // A wind at the epsilon: whether the library accounts for it (and so the rate it
+            // predicts at) is too close to call.
+            None => return Some(vec![GVF_DCF_STATUS_OK, GVF_DCF_STATUS_PHASE_GATED]),
             Some(Some(effect)) if speed != 0.0 && speed.is_finite() => {
                 let k2 = effect.k * effect.k;
                 let n = 2000;
