@@ -458,7 +458,7 @@ typedef struct gvf_dcf_wind_estimator {
 // Nothing was written.
 #define GVF_DCF_STATUS_SHAPE_MISMATCH 14
 
-// The on-board wind estimate (`gvf_dcf_wind_estimate_get`) has not yet seen the ground velocity
+// The on-board wind estimate (`gvf_dcf_wind_estimator_get`) has not yet seen the ground velocity
 // over enough headings to give a wind. Nothing was written.
 #define GVF_DCF_STATUS_NOT_READY 15
 

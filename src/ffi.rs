@@ -76,7 +76,7 @@ pub const GVF_DCF_STATUS_STRUCT_SIZE: gvf_dcf_status = 13;
 /// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`).
 /// Nothing was written.
 pub const GVF_DCF_STATUS_SHAPE_MISMATCH: gvf_dcf_status = 14;
-/// The on-board wind estimate (`gvf_dcf_wind_estimate_get`) has not yet seen the ground velocity
+/// The on-board wind estimate (`gvf_dcf_wind_estimator_get`) has not yet seen the ground velocity
 /// over enough headings to give a wind. Nothing was written.
 pub const GVF_DCF_STATUS_NOT_READY: gvf_dcf_status = 15;
 /// A neighbour's phase contradicts the prediction from its previous one by more than the
