@@ -1005,13 +1005,24 @@ pub enum Op {
     },
     /// `gvf_dcf_wind_estimator_update` `count` times on the samples of a lap (see [`LapIn`]).
     EstimatorLap(LapIn),
+    /// `gvf_dcf_get_wind_center`.
+    GetWindCenter {
+        /// `state`.
+        state: Ptr,
+        /// `radius_m`.
+        radius: F,
+        /// `east_m_out`.
+        east_out: Ptr,
+        /// `north_m_out`.
+        north_out: Ptr,
+    },
 }
 
 /// Number of [`Op`] kinds (the tag byte is taken modulo this). Tags 0..=15 are the calls of the
-/// first corpus, 16..=20 the ellipse calls, 21..=32 the wind and link calls; each keeps its
+/// first corpus, 16..=20 the ellipse calls, 21..=33 the wind and link calls; each keeps its
 /// meaning, and new calls take the next tags (the seeds encode tags below `OP_KINDS`, so they
 /// decode the same whatever it grows to).
-pub const OP_KINDS: u8 = 33;
+pub const OP_KINDS: u8 = 34;
 
 impl<'a> Arbitrary<'a> for Op {
     fn arbitrary(u: &mut Unstructured<'a>) -> Result<Self> {
@@ -1171,7 +1182,13 @@ impl<'a> Arbitrary<'a> for Op {
                 estimator: u.arbitrary()?,
                 out: u.arbitrary()?,
             },
-            _ => Op::EstimatorLap(u.arbitrary()?),
+            32 => Op::EstimatorLap(u.arbitrary()?),
+            _ => Op::GetWindCenter {
+                state: u.arbitrary()?,
+                radius: u.arbitrary()?,
+                east_out: u.arbitrary()?,
+                north_out: u.arbitrary()?,
+            },
         })
     }
 }

@@ -465,6 +465,18 @@ impl Encoder {
                 self.f(lap.turn);
                 self.u8(lap.count);
             }
+            Op::GetWindCenter {
+                state,
+                radius,
+                east_out,
+                north_out,
+            } => {
+                self.u8(33);
+                self.ptr(state);
+                self.f(radius);
+                self.ptr(east_out);
+                self.ptr(north_out);
+            }
         }
     }
 }

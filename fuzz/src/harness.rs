@@ -1640,7 +1640,8 @@ impl Harness {
             | Op::EstimatorInit { .. }
             | Op::EstimatorUpdate { .. }
             | Op::EstimatorGet { .. }
-            | Op::EstimatorLap(_) => self.run_wind(op, &before),
+            | Op::EstimatorLap(_)
+            | Op::GetWindCenter { .. } => self.run_wind(op, &before),
         }
     }
 
@@ -2149,6 +2150,7 @@ mod tests {
             ("GetWind", &[0, 1, 5, 13]),
             ("SetWindBound", &[0, 1, 2, 4, 5]),
             ("GetWindBound", &[0, 1, 5]),
+            ("GetWindCenter", &[0, 1, 2, 5]),
             ("StepWind", &[0, 1, 2, 3, 5, 11, 13, 14]),
             ("SetLink", &[0, 1, 2, 4, 5]),
             ("GetLink", &[0, 1, 5]),

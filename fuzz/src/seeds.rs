@@ -989,6 +989,19 @@ const GET_WIND: Op = Op::GetWind {
 
 const GET_WIND_BOUND: Op = Op::GetWindBound { state: V, out: V };
 
+fn wind_center(radius_m: f32) -> Op {
+    wind_center_with(V, radius_m, V, V)
+}
+
+fn wind_center_with(state: Ptr, radius_m: f32, east_out: Ptr, north_out: Ptr) -> Op {
+    Op::GetWindCenter {
+        state,
+        radius: F(radius_m),
+        east_out,
+        north_out,
+    }
+}
+
 const GET_LINK: Op = Op::GetLink {
     state: V,
     latency_out: V,
@@ -1055,8 +1068,10 @@ pub fn wind_flight() -> Vec<Op> {
         register(3, -TAU / 3.0),
         GET_WIND,
         GET_WIND_BOUND,
+        wind_center(80.0),
         set_wind(5.0, -1.0, 13.0),
         GET_WIND,
+        wind_center(80.0),
         step_wind(on_circle(0.3, 80.0), Time::Advance(50)),
         set_wind_bound(0.5),
         GET_WIND,
@@ -1082,6 +1097,9 @@ pub fn wind_flight() -> Vec<Op> {
         set_wind_bound(0.8),
         set_wind(20.0, -3.0, 13.0),
         GET_WIND,
+        wind_center(80.0),
+        wind_center(-1.0e-40),
+        wind_center(f32::MAX),
     ]);
     for i in 0..12 {
         let at = i as f32 * TAU / 12.0 - 3.0;
@@ -1090,12 +1108,14 @@ pub fn wind_flight() -> Vec<Op> {
     ops.extend([
         set_wind(0.0, 0.0, 13.0),
         GET_WIND,
+        wind_center(80.0),
         step_wind(on_circle(0.1, 80.0), Time::Advance(50)),
         set_wind(5.0, 0.0, 0.5),
         step_wind(on_circle(0.2, 80.0), Time::Advance(50)),
         set_wind(-4.0, 7.0, 15.0),
         set_config(with(|c| c.direction = Dir(-1))),
         GET_WIND,
+        wind_center(85.0),
         step_wind(on_circle(-1.0, 85.0), Time::Advance(50)),
         set_wind_bound(0.0),
         GET_WIND,
@@ -1131,7 +1151,14 @@ pub fn wind_refusals() -> Vec<Op> {
         set_link(0, 0.1),
         step_wind(on_circle(0.0, 80.0), Time::Same),
         receive_gated(2, 0.0, Time::Same, 13.0),
+        wind_center(f32::NAN),
         init(1, ConfigIn::default_config()),
+        // Both outputs, then the state, then the radius.
+        wind_center_with(V, 80.0, Ptr::Null, V),
+        wind_center_with(Ptr::Null, f32::NAN, V, Ptr::Misaligned),
+        wind_center_with(Ptr::Misaligned, 80.0, V, V),
+        wind_center(f32::NAN),
+        wind_center(f32::NEG_INFINITY),
         set_wind_with(Ptr::Null, B),
         set_wind_with(V, Buf::Null),
         set_wind_with(V, Buf::Misaligned),

@@ -1,6 +1,6 @@
-//! The wind, link and wind-estimator calls (tags 21..=32) and their checks: the wind of the wind
+//! The wind, link and wind-estimator calls (tags 21..=33) and their checks: the wind of the wind
 //! tick and its bound (`gvf_dcf_set_wind`, `gvf_dcf_get_wind`, `gvf_dcf_set_wind_bound`,
-//! `gvf_dcf_get_wind_bound`, `gvf_dcf_step_wind`), the late-radio link (`gvf_dcf_set_link`,
+//! `gvf_dcf_get_wind_bound`, `gvf_dcf_step_wind`, `gvf_dcf_get_wind_center`), the late-radio link (`gvf_dcf_set_link`,
 //! `gvf_dcf_get_link`, `gvf_dcf_receive_phase_gated`) and the on-board wind estimate
 //! (`gvf_dcf_wind_estimator_init`, `_update`, `_get`).
 
@@ -722,8 +722,115 @@ impl Harness {
                 self.common(op, GVF_DCF_STATUS_OK, &[], before, false);
             }
             Op::EstimatorGet { estimator, out } => self.get_estimate(op, before, estimator, out),
+            Op::GetWindCenter {
+                state,
+                radius,
+                east_out,
+                north_out,
+            } => self.get_wind_center(op, before, state, radius.0, [east_out, north_out]),
             _ => unreachable!("not a wind call: {op:?}"),
         }
+    }
+
+    /// `gvf_dcf_get_wind_center`: both outputs, then the state, then its magic and a finite
+    /// radius; written only on success, finite, `(0, 0)` while the wind tick accounts for no wind,
+    /// and with a model the centre [`Harness::check_wind_phase`] checks the wind tick against:
+    /// `sigma k S (w_n, -w_e) / |w|` for `S = radius_m`.
+    fn get_wind_center(
+        &mut self,
+        op: &Op,
+        before: &State,
+        state: Ptr,
+        radius: f32,
+        outs: [Ptr; 2],
+    ) {
+        let (mut east, mut north): (f32, f32) = (sentinel(), sentinel());
+        let sp = self.state_ptr(state);
+        let ep = self.arg(outs[0], &mut east);
+        let np = self.arg(outs[1], &mut north);
+        // SAFETY: valid, NULL or misaligned pointers: the library checks them.
+        let st = unsafe { gvf_dcf_get_wind_center(sp, radius, ep, np) };
+        let checks = [Check::Ptr(outs[0]), Check::Ptr(outs[1]), Check::Ptr(state)];
+        self.common(op, st, &checks, before, false);
+        ensure!(
+            op,
+            [
+                GVF_DCF_STATUS_OK,
+                GVF_DCF_STATUS_NULL_POINTER,
+                GVF_DCF_STATUS_NOT_FINITE,
+                GVF_DCF_STATUS_NOT_INITIALIZED,
+                GVF_DCF_STATUS_OUT_OF_RANGE,
+            ]
+            .contains(&st),
+            "get_wind_center gave {st}"
+        );
+        if st != GVF_DCF_STATUS_OK {
+            ensure!(
+                op,
+                is_sentinel(&east) && is_sentinel(&north),
+                "get_wind_center wrote ({east}, {north}) on {st}"
+            );
+        }
+        let valid = refusal(&checks).is_none();
+        if valid && self.initialised() {
+            // OUT_OF_RANGE only for a state overwritten by hand (checked just below otherwise).
+            let expected: &[i32] = if radius.is_finite() {
+                &[GVF_DCF_STATUS_OK, GVF_DCF_STATUS_OUT_OF_RANGE]
+            } else {
+                &[GVF_DCF_STATUS_NOT_FINITE]
+            };
+            ensure!(
+                op,
+                expected.contains(&st),
+                "get_wind_center({radius}) gave {st}, expected {expected:?}"
+            );
+        }
+        if self.check_init_status(op, st, valid) && radius.is_finite() {
+            ensure!(
+                op,
+                st == GVF_DCF_STATUS_OK,
+                "get_wind_center({radius}) gave {st} on a state the harness made"
+            );
+        }
+        if st != GVF_DCF_STATUS_OK {
+            return;
+        }
+        ensure!(
+            op,
+            east.is_finite() && north.is_finite(),
+            "get_wind_center wrote ({east}, {north})"
+        );
+        if self.read_wind().is_some_and(|(_, active)| active == 0) {
+            ensure!(
+                op,
+                east.to_bits() == 0 && north.to_bits() == 0,
+                "get_wind_center wrote ({east}, {north}) without a wind"
+            );
+        }
+        let Some(m) = &self.model else {
+            return;
+        };
+        let Some(effect) = wind_effect(&m.wind, m.wind_bound) else {
+            return;
+        };
+        let (ce, cn) = match effect {
+            None => (0.0, 0.0),
+            Some(effect) => {
+                // The sense of travel sigma: +1 counter-clockwise, the direction s +1 clockwise.
+                let sigma = if m.config.direction > 0 { -1.0 } else { 1.0 };
+                let s = f64::from(radius);
+                let [ue, un] = effect.unit;
+                (sigma * effect.k * s * un, -sigma * effect.k * s * ue)
+            }
+        };
+        // The f32 direction, ratio and product: a few ulps of k |S| (and of a subnormal).
+        let allowed = 1e-5 * ce.hypot(cn) + 1e-44;
+        ensure!(
+            op,
+            (f64::from(east) - ce).abs() <= allowed && (f64::from(north) - cn).abs() <= allowed,
+            "get_wind_center({radius}) gave ({east}, {north}), the moved circle's centre is \
+             ({ce}, {cn})"
+        );
     }
 
     /// The harness's estimator as a call takes it (or NULL, or misaligned).
