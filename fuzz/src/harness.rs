@@ -2357,6 +2357,16 @@ mod tests {
     }
 
     #[test]
+    fn harness_finding_wind_center_with_a_subnormal_ratio() {
+        // The raw_state run on the new call stopped at once on the harness itself: with a bound of
+        // a few 1e-45 the centre's move per metre is subnormal, rounds to 0 in f32, and the
+        // model's tolerance had no room for that rounding times the radius. The library was
+        // right; the tolerance now grows with the radius by a few subnormals per metre.
+        let data = include_bytes!("../regressions/raw_state_wind_center_subnormal_ratio");
+        crate::run_raw_state(data, 512);
+    }
+
+    #[test]
     fn finding_getters_pass_on_nan_from_a_corrupted_state() {
         let mut h = Harness::with_raw_state(&[0xFF; size_of::<State>()], true);
         for op in [

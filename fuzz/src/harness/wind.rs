@@ -823,8 +823,10 @@ impl Harness {
                 (sigma * effect.k * s * un, -sigma * effect.k * s * ue)
             }
         };
-        // The f32 direction, ratio and product: a few ulps of k |S| (and of a subnormal).
-        let allowed = 1e-5 * ce.hypot(cn) + 1e-44;
+        // The f32 direction, ratio and product: a few ulps of k |S|, and where the centre's move
+        // per metre is subnormal (a ratio near 1e-45), a few of the smallest subnormals per metre.
+        let subnormal = f64::from(f32::from_bits(1));
+        let allowed = 1e-5 * ce.hypot(cn) + 4.0 * subnormal * (1.0 + f64::from(radius).abs());
         ensure!(
             op,
             (f64::from(east) - ce).abs() <= allowed && (f64::from(north) - cn).abs() <= allowed,
