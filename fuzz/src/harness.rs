@@ -2357,13 +2357,24 @@ mod tests {
     }
 
     #[test]
-    fn harness_finding_wind_center_with_a_subnormal_ratio() {
-        // The raw_state run on the new call stopped at once on the harness itself: with a bound of
-        // a few 1e-45 the centre's move per metre is subnormal, rounds to 0 in f32, and the
-        // model's tolerance had no room for that rounding times the radius. The library was
-        // right; the tolerance now grows with the radius by a few subnormals per metre.
-        let data = include_bytes!("../regressions/raw_state_wind_center_subnormal_ratio");
-        crate::run_raw_state(data, 512);
+    fn harness_findings_wind_center_with_a_subnormal_ratio() {
+        // The runs on the new call stopped three times on the harness itself: with a bound of a
+        // few 1e-45 the centre's move per metre, `w (k / |w|)`, is subnormal and rounds to a
+        // few bits in f32 (to 0 in the first), and the model's tolerance had no room for that
+        // rounding times `|w|` and the radius. The library was right (the centre moves by less
+        // than 1e-30 m); the tolerance now has that room.
+        crate::run_raw_state(
+            include_bytes!("../regressions/raw_state_wind_center_subnormal_ratio"),
+            512,
+        );
+        crate::run_raw_state(
+            include_bytes!("../regressions/raw_state_wind_center_subnormal_ratio_2"),
+            512,
+        );
+        Harness::new().run_bytes(
+            include_bytes!("../regressions/api_sequence_wind_center_subnormal_ratio"),
+            512,
+        );
     }
 
     #[test]

@@ -823,10 +823,13 @@ impl Harness {
                 (sigma * effect.k * s * un, -sigma * effect.k * s * ue)
             }
         };
-        // The f32 direction, ratio and product: a few ulps of k |S|, and where the centre's move
-        // per metre is subnormal (a ratio near 1e-45), a few of the smallest subnormals per metre.
+        // The library computes `w (k / |w|) S` in f32: a few ulps of the result, and where `k /
+        // |w|` or its product with `w` is subnormal (a bound near 1e-45), the smallest
+        // subnormal's rounding times `|w|` and `|S|` (the centre moves by less than 1e-30 m then).
         let subnormal = f64::from(f32::from_bits(1));
-        let allowed = 1e-5 * ce.hypot(cn) + 4.0 * subnormal * (1.0 + f64::from(radius).abs());
+        let w = f64::from(m.wind.east_mps).abs() + f64::from(m.wind.north_mps).abs();
+        let allowed =
+            1e-5 * ce.hypot(cn) + 4.0 * subnormal * (1.0 + f64::from(radius).abs()) * (1.0 + w);
         ensure!(
             op,
             (f64::from(east) - ce).abs() <= allowed && (f64::from(north) - cn).abs() <= allowed,
