@@ -17,18 +17,21 @@ use crate::math::sin_cos;
 /// refuses the shape instead.
 pub const MIN_AXIS_M: f32 = 1.0;
 
-/// `1 / r^2` for a radius or semi-axis `r` in `[1, inf)` (at least [`MIN_AXIS_M`]) (`r^2 >= 1`: nothing to guard); `None` for anything
-/// else, NaN included.
+/// `true` for a radius or semi-axis `[m]` that can be flown: from [`MIN_AXIS_M`] up to infinity
+/// (excluded); negative values, NaN and infinity fail.
 #[inline(always)]
-pub fn inverse_square(radius_m: f32) -> Option<f32> {
+pub fn is_flyable_axis(radius_m: f32) -> bool {
     // The bit patterns of the floats from MIN_AXIS_M up to infinity (excluded) are one contiguous
     // range; negative values and NaN fall outside it: one unsigned comparison.
     let above_one = radius_m.to_bits().wrapping_sub(MIN_AXIS_M.to_bits());
-    if above_one < f32::INFINITY.to_bits() - MIN_AXIS_M.to_bits() {
-        Some(1.0 / (radius_m * radius_m))
-    } else {
-        None
-    }
+    above_one < f32::INFINITY.to_bits() - MIN_AXIS_M.to_bits()
+}
+
+/// `1 / r^2` for a radius or semi-axis `r` in `[1, inf)` (at least [`MIN_AXIS_M`]: `r^2 >= 1`,
+/// nothing to guard); `None` for anything else, NaN included ([`is_flyable_axis`]).
+#[inline(always)]
+pub fn inverse_square(radius_m: f32) -> Option<f32> {
+    is_flyable_axis(radius_m).then(|| 1.0 / (radius_m * radius_m))
 }
 
 /// The implicit function of a level set evaluated at one point.

@@ -2357,6 +2357,18 @@ mod tests {
     }
 
     #[test]
+    fn finding_ellipse_tick_gave_an_infinite_radius_command() {
+        // The raw_state run on fd8f489 (5.29 million executions): a state overwritten by hand
+        // with a huge gain flying an ellipse made `gvf_dcf_step_ellipse` return OK with an
+        // infinite radius command and formation term (the circle's tracker refused the infinite
+        // member, the ellipse's did not). The ellipse's tracker now refuses it: OUT_OF_RANGE.
+        crate::run_raw_state(
+            include_bytes!("../regressions/raw_state_ellipse_infinite_radius"),
+            512,
+        );
+    }
+
+    #[test]
     fn harness_findings_wind_center_with_a_subnormal_ratio() {
         // The runs on the new call stopped three times on the harness itself: with a bound of a
         // few 1e-45 the centre's move per metre, `w (k / |w|)`, is subnormal and rounds to a

@@ -21,7 +21,7 @@ use nalgebra::Vector2;
 
 use super::ClosedCurve;
 use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics, Normalized, track_with_velocity};
-use crate::level_set::{AlignedEllipse, MIN_AXIS_M, to_ellipse_axes};
+use crate::level_set::{AlignedEllipse, is_flyable_axis, to_ellipse_axes};
 use crate::math::{PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
 /// Intervals of the arc-length table over a full turn of the eccentric angle.
@@ -220,9 +220,11 @@ impl ClosedCurve for EllipseFamily {
         speed_mps: f32,
     ) -> Option<Result<GvfCommand, Degenerate>> {
         // Flyable by the same f32 expression the configuration was accepted with (min(a, b) >= 1 m:
-        // a command clamped to its bound equals the accepted one exactly); NaN fails. It implies
-        // a >= 1 m (the inner radius is at most a).
-        let flyable = self.inner_radius_m(size_m) >= MIN_AXIS_M;
+        // a command clamped to its bound equals the accepted one exactly); NaN fails, and so does
+        // an infinite size (a state overwritten by hand with a huge gain commands one; it left the
+        // library as the radius command until fuzzing found it). It implies a >= 1 m (the inner
+        // radius is at most a) and a finite a (the inner radius is a finite share of it).
+        let flyable = is_flyable_axis(self.inner_radius_m(size_m));
         if !flyable {
             return None;
         }
@@ -408,10 +410,21 @@ mod tests {
                 && (got.error - expected.error).abs() < 1e-5,
             "{got:?} vs {expected:?}"
         );
+        // Too small, not a number, or infinite (a state overwritten by hand with a huge gain
+        // commands an infinite size: found by fuzzing raw states): no member to fly.
+        for size_m in [0.5, 1.9, f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            assert!(
+                family
+                    .track(Vector2::zeros(), size_m, &gains, &kinematics, 0.0)
+                    .is_none(),
+                "size {size_m} was flown"
+            );
+        }
         assert!(
             family
-                .track(Vector2::zeros(), 0.5, &gains, &kinematics, 0.0)
-                .is_none()
+                .track(Vector2::zeros(), f32::MAX, &gains, &kinematics, 0.0)
+                .is_some(),
+            "the largest finite size is a member"
         );
     }
 }
