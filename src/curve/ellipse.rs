@@ -222,8 +222,8 @@ impl ClosedCurve for EllipseFamily {
         // Flyable by the same f32 expression the configuration was accepted with (min(a, b) >= 1 m:
         // a command clamped to its bound equals the accepted one exactly); NaN fails, and so does
         // an infinite size (a state overwritten by hand with a huge gain commands one; it left the
-        // library as the radius command until fuzzing found it). It implies a >= 1 m (the inner
-        // radius is at most a) and a finite a (the inner radius is a finite share of it).
+        // library as the radius command until fuzzing found it). It implies a >= 1 m and a finite
+        // a: the inner radius is a times min(1, aspect), with the aspect in (0, inf).
         let flyable = is_flyable_axis(self.inner_radius_m(size_m));
         if !flyable {
             return None;
