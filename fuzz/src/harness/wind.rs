@@ -1,8 +1,8 @@
 //! The wind, link and wind-estimator calls (tags 21..=33) and their checks: the wind of the wind
 //! tick and its bound (`gvf_dcf_set_wind`, `gvf_dcf_get_wind`, `gvf_dcf_set_wind_bound`,
-//! `gvf_dcf_get_wind_bound`, `gvf_dcf_step_wind`, `gvf_dcf_get_wind_center`), the late-radio link (`gvf_dcf_set_link`,
-//! `gvf_dcf_get_link`, `gvf_dcf_receive_phase_gated`) and the on-board wind estimate
-//! (`gvf_dcf_wind_estimator_init`, `_update`, `_get`).
+//! `gvf_dcf_get_wind_bound`, `gvf_dcf_step_wind`, `gvf_dcf_get_wind_center`), the late-radio link
+//! (`gvf_dcf_set_link`, `gvf_dcf_get_link`, `gvf_dcf_receive_phase_gated`) and the on-board wind
+//! estimate (`gvf_dcf_wind_estimator_init`, `_update`, `_get`).
 
 use super::*;
 
@@ -95,6 +95,18 @@ pub(in crate::harness) fn wind_effect(wind: &Wind, bound: f32) -> Option<Option<
         unit: [e / speed, n / speed],
         k: (speed / v).min(f64::from(bound)),
     }))
+}
+
+/// The centre (east, north) of the member of size `size_m` the wind tick flies, from the formation's
+/// centre `[m]`: `sigma k S (w_n, -w_e) / |w|`, moved across the wind to its slow side.
+fn moved_center(m: &Model, effect: &Effect, size_m: f64) -> (f64, f64) {
+    // The sense of travel sigma: +1 counter-clockwise, the direction s +1 clockwise.
+    let sigma = if m.config.direction > 0 { -1.0 } else { 1.0 };
+    let [ue, un] = effect.unit;
+    (
+        sigma * effect.k * size_m * un,
+        -sigma * effect.k * size_m * ue,
+    )
 }
 
 /// The smallest angle between two angles `[rad]`.
@@ -226,11 +238,8 @@ impl Harness {
         let Some(Some(effect)) = wind_effect(&m.wind, m.wind_bound) else {
             return true;
         };
-        // The sense of travel sigma: +1 counter-clockwise, the direction s +1 clockwise.
-        let sigma = if m.config.direction > 0 { -1.0 } else { 1.0 };
         let size = f64::from(o.radius_command_m);
-        let [ue, un] = effect.unit;
-        let (ce, cn) = (sigma * effect.k * size * un, -sigma * effect.k * size * ue);
+        let (ce, cn) = moved_center(m, &effect, size);
         let (de, dn) = (f64::from(ox) - ce, f64::from(oy) - cn);
         let expected = (de * de + dn * dn) / (size * size) - 1.0;
         // f32 offsets and the centre's move (a few ulps of the larger of |o| and S) in a value
@@ -813,16 +822,7 @@ impl Harness {
         let Some(effect) = wind_effect(&m.wind, m.wind_bound) else {
             return;
         };
-        let (ce, cn) = match effect {
-            None => (0.0, 0.0),
-            Some(effect) => {
-                // The sense of travel sigma: +1 counter-clockwise, the direction s +1 clockwise.
-                let sigma = if m.config.direction > 0 { -1.0 } else { 1.0 };
-                let s = f64::from(radius);
-                let [ue, un] = effect.unit;
-                (sigma * effect.k * s * un, -sigma * effect.k * s * ue)
-            }
-        };
+        let (ce, cn) = effect.map_or((0.0, 0.0), |e| moved_center(m, &e, f64::from(radius)));
         // The library computes `w (k / |w|) S` in f32: a few ulps of the result, and where `k /
         // |w|` or its product with `w` is subnormal (a bound near 1e-45), the smallest
         // subnormal's rounding times `|w|` and `|S|` (the centre moves by less than 1e-30 m then).
