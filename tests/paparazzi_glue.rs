@@ -15,6 +15,13 @@ const GLUE: &str = "paparazzi_module/modules/gvf_dcf/gvf_dcf_pprz.c";
 const STUBS: &str = "tests/paparazzi/pprz_stub.c";
 /// Strong definitions of the GVF module's globals: linked only into the "GVF module loaded" variant.
 const GVF_MODULE: &str = "tests/paparazzi/gvf_module_stub.c";
+/// Paparazzi's gvf_common module, in whichever layout the include path gives its header.
+const GVF_COMMON: &str = "tests/paparazzi/gvf_common_stub.c";
+/// The headers of Paparazzi's GVF layout since 2025 (gvf_common's low-level control, gvf_classic's
+/// `nav/nav_ellipse.h`), put ahead of the older layout's on the include path.
+const GVF2025_INCLUDES: &str = "tests/paparazzi/include-gvf2025";
+/// What Paparazzi's fixed-wing firmware makefile defines.
+const FIXED_WING: &str = "-DFIXEDWING_FIRMWARE=1";
 const STX: u8 = 0x99;
 const CLASS_TELEMETRY: u8 = 1;
 const MSG_DCF_THETA: u8 = 254;
@@ -109,7 +116,23 @@ fn include_flags() -> Vec<String> {
 
 /// Builds `sources` with the stubs and the glue, runs the program and returns what it printed.
 fn build_and_run(name: &str, sources: &[&str], defines: &[&str]) -> String {
-    let mut flags = include_flags();
+    build_and_run_in(name, sources, defines, &[])
+}
+
+/// As `build_and_run`, with `first_includes` ahead of the stubs on the include path (the headers of
+/// another Paparazzi layout).
+fn build_and_run_in(
+    name: &str,
+    sources: &[&str],
+    defines: &[&str],
+    first_includes: &[&str],
+) -> String {
+    let mut flags: Vec<String> = first_includes
+        .iter()
+        .map(|dir| format!("-I{}", support::repo_path(dir).display()))
+        .collect();
+    flags.extend(include_flags());
+    flags.push(FIXED_WING.to_string());
     flags.extend(defines.iter().map(|d| d.to_string()));
     let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
     let mut all = sources.to_vec();
@@ -421,6 +444,7 @@ fn glue_compiles_without_periodic_telemetry_and_with_upstream_broad_time() {
         command
             .args(support::C_FLAGS)
             .args(include_flags())
+            .arg(FIXED_WING)
             .arg(format!("-I{}", support::repo_path("include").display()))
             .args(defines)
             .arg("-c")
@@ -434,4 +458,105 @@ fn glue_compiles_without_periodic_telemetry_and_with_upstream_broad_time() {
             String::from_utf8_lossy(&output.stderr)
         );
     }
+}
+
+/// tests/paparazzi/test_gvf_common.c in one GVF layout: `layout_2025` puts the 2025 headers first;
+/// `gvf_module` links the GVF module too.
+fn gvf_common_program(layout_2025: bool, gvf_module: bool) -> String {
+    let mut sources = vec!["tests/paparazzi/test_gvf_common.c", GVF_COMMON];
+    if gvf_module {
+        sources.push(GVF_MODULE);
+    }
+    let mut defines = vec![
+        "-DAC_ID=2",
+        "-DPERIODIC_TELEMETRY=1",
+        "-DSTUB_GVF_COMMON=1",
+        if gvf_module {
+            "-DSTUB_GVF_MODULE=1"
+        } else {
+            "-DSTUB_GVF_MODULE=0"
+        },
+    ];
+    let mut first = vec![];
+    if layout_2025 {
+        defines.push("-DSTUB_GVF_LAYOUT_2025");
+        first.push(GVF2025_INCLUDES);
+    }
+    let name = format!(
+        "pprz_glue_gvf_common_{}{}",
+        if layout_2025 { "2025" } else { "older" },
+        if gvf_module { "_gvf_module" } else { "" }
+    );
+    let stdout = build_and_run_in(&name, &sources, &defines, &first);
+    assert!(
+        stdout.contains("test_gvf_common: all checks passed"),
+        "{stdout}"
+    );
+    stdout
+}
+
+#[test]
+fn older_gvf_layout_the_glue_flies_the_roll_and_keeps_gvf_common_current() {
+    let stdout = gvf_common_program(false, false);
+    assert!(
+        stdout.contains("layout: gvf_common without the low-level control"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn gvf_layout_since_2025_the_roll_flies_through_gvf_common_with_its_roll_gain() {
+    let stdout = gvf_common_program(true, false);
+    assert!(
+        stdout.contains("layout: gvf_common with the low-level control"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn gvf_layout_since_2025_with_gvf_classic_its_gains_are_followed() {
+    gvf_common_program(true, true);
+}
+
+/// Compiles the glue as Paparazzi's rover firmware would (`include-rover` first, `ROVER_FIRMWARE`),
+/// with `first_includes` ahead; returns the compiler's success and its messages.
+fn compile_for_rover(name: &str, first_includes: &[&str], defines: &[&str]) -> (bool, String) {
+    let out = support::scratch_dir("c-programs").join(format!("gvf_dcf_pprz_rover_{name}.o"));
+    let mut command = support::c_compiler().to_command();
+    command.args(support::C_FLAGS);
+    for dir in first_includes.iter().chain(&["tests/paparazzi/include-rover"]) {
+        command.arg(format!("-I{}", support::repo_path(dir).display()));
+    }
+    command
+        .args(include_flags())
+        .arg(format!("-I{}", support::repo_path("include").display()))
+        .args(["-DROVER_FIRMWARE=1", "-DAC_ID=41", "-DPERIODIC_TELEMETRY=1"])
+        .args(defines)
+        .arg("-c")
+        .arg(support::repo_path(GLUE))
+        .arg("-o")
+        .arg(&out);
+    let output = command.output().expect("run the C compiler");
+    (
+        output.status.success(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn rover_glue_compiles_on_both_gvf_layouts_and_refuses_a_rover_without_gvf_common() {
+    let (ok, messages) = compile_for_rover("older", &[], &["-DSTUB_GVF_COMMON=1"]);
+    assert!(ok, "older layout: {messages}");
+    let (ok, messages) = compile_for_rover(
+        "2025",
+        &[GVF2025_INCLUDES],
+        &["-DSTUB_GVF_COMMON=1", "-DSTUB_GVF_LAYOUT_2025"],
+    );
+    assert!(ok, "2025 layout: {messages}");
+    let (ok, messages) = compile_for_rover("no_gvf_common", &[], &["-DSTUB_GVF_COMMON=0"]);
+    assert!(!ok, "a rover without gvf_common compiled");
+    assert!(
+        messages.contains("add the module gvf_common to the airframe"),
+        "{messages}"
+    );
 }

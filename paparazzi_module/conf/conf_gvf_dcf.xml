@@ -42,7 +42,9 @@
    settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml"
    gui_color="green"
   />
-  <!-- with Paparazzi's GVF module loaded too (its standby ellipse; the formation follows its direction and gains) -->
+  <!-- with Paparazzi's GVF module loaded too (its standby ellipse; the formation follows its direction and
+       gains), on Paparazzi before the 2025 GVF refactor (gvf_module); DCF_NPS_GVF_CLASSIC below is the
+       same on today's Paparazzi (gvf_classic). Build the one your tree has. -->
   <aircraft
    name="DCF_NPS_GVF"
    ac_id="24"
@@ -52,6 +54,19 @@
    flight_plan="flight_plans/gvf_dcf/dcf_formation_gvf_module.xml"
    settings="settings/fixedwing_basic.xml settings/nps.xml"
    settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml modules/gvf_module.xml~GVF~"
+   gui_color="yellow"
+  />
+  <!-- with gvf_classic, Paparazzi since the 2025 GVF refactor: the roll flies through gvf_common (its
+       k_roll) and the GVF tab is gvf_classic's -->
+  <aircraft
+   name="DCF_NPS_GVF_CLASSIC"
+   ac_id="25"
+   airframe="airframes/gvf_dcf/gvf_dcf_apogee.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_fixedwing.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_formation_gvf_classic.xml"
+   settings="settings/fixedwing_basic.xml settings/nps.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml modules/gvf_classic.xml~GVF~"
    gui_color="yellow"
   />
   <!-- real firmware, target ap: Apogee 1.0 (ChibiOS, softfp) -->
@@ -77,5 +92,64 @@
    settings="settings/fixedwing_basic.xml"
    settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml"
    gui_color="purple"
+  />
+  <!-- three steering rovers (nps target: fdm_rover; each with its own uplink port,
+       make AIRCRAFT=DCF_ROVER_41 MODEM_PORT_IN=4341 nps.compile), the same on every Paparazzi -->
+  <aircraft
+   name="DCF_ROVER_41"
+   ac_id="41"
+   airframe="airframes/gvf_dcf/gvf_dcf_rover.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_rover.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_rover.xml"
+   settings="settings/rover_basic.xml settings/nps.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_rover_steering.xml~SR Guidance~ modules/imu_common.xml modules/nav_rover_base.xml modules/gvf_dcf.xml"
+   gui_color="blue"
+  />
+  <aircraft
+   name="DCF_ROVER_42"
+   ac_id="42"
+   airframe="airframes/gvf_dcf/gvf_dcf_rover.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_rover.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_rover.xml"
+   settings="settings/rover_basic.xml settings/nps.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_rover_steering.xml~SR Guidance~ modules/imu_common.xml modules/nav_rover_base.xml modules/gvf_dcf.xml"
+   gui_color="orange"
+  />
+  <aircraft
+   name="DCF_ROVER_43"
+   ac_id="43"
+   airframe="airframes/gvf_dcf/gvf_dcf_rover.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_rover.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_rover.xml"
+   settings="settings/rover_basic.xml settings/nps.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_rover_steering.xml~SR Guidance~ modules/imu_common.xml modules/nav_rover_base.xml modules/gvf_dcf.xml"
+   gui_color="green"
+  />
+  <!-- real rover firmware, target ap: Apogee 1.0 (ChibiOS, softfp) -->
+  <aircraft
+   name="DCF_ROVER_AP"
+   ac_id="44"
+   airframe="airframes/gvf_dcf/gvf_dcf_rover.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_rover.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_rover.xml"
+   settings="settings/rover_basic.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_rover_steering.xml~SR Guidance~ modules/imu_common.xml modules/nav_rover_base.xml modules/gvf_dcf.xml"
+   gui_color="red"
+  />
+  <!-- NPS, with a C module that calls the C math library (digital_cam_common) besides gvf_dcf -->
+  <aircraft
+   name="DCF_NPS_LIBM"
+   ac_id="26"
+   airframe="airframes/gvf_dcf/gvf_dcf_nps_libm.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_fixedwing.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_formation.xml"
+   settings="settings/fixedwing_basic.xml settings/nps.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml"
+   gui_color="white"
   />
 </conf>

@@ -80,7 +80,11 @@ staticlib/ folder, for the RUST_ARCH this module chooses from the board's float 
     </dl_settings>
   </settings>
   <dep>
+    <!-- gvf_common is not required: a fixed-wing aircraft flies without it (then the glue flies the
+         library's roll set point); when it is loaded (by gvf_classic or gvf_module, or by the airframe,
+         as a rover must: its steering reads the turn rate there) it is initialised first -->
     <conflicts>distributed_circular_formation</conflicts>
+    <recommends>gvf_common</recommends>
   </dep>
   <header>
     <file name="gvf_dcf_pprz.h"/>
@@ -88,7 +92,7 @@ staticlib/ folder, for the RUST_ARCH this module chooses from the board's float 
   <init fun="gvf_dcf_pprz_init()"/>
   <datalink message="DCF_REG_TABLE" fun="gvf_dcf_pprz_parse_reg_table(buf)"/>
   <datalink message="DCF_THETA" fun="gvf_dcf_pprz_parse_theta(buf)" class="telemetry"/>
-  <makefile target="ap|nps" firmware="fixedwing">
+  <makefile target="ap|nps">
     <configure name="GVF_DCF_CRATE_DIR" default="$(PAPARAZZI_HOME)/sw/ext/gvf_dcf"/>
     <include name="$(GVF_DCF_CRATE_DIR)/include"/>
     <file name="gvf_dcf_pprz.c"/>
@@ -101,13 +105,13 @@ RUST_MODULES += $(GVF_DCF_CRATE_DIR)/staticlib
 RUST_DIRS += $(GVF_DCF_CRATE_DIR)/target/$(RUST_ARCH)/release
     </raw>
   </makefile>
-  <makefile target="nps" firmware="fixedwing">
+  <makefile target="nps">
     <raw>
 # -lm after the library: it calls sqrtf
 RUST_LIBS += -lgvf_dcf -lm
     </raw>
   </makefile>
-  <makefile target="ap" firmware="fixedwing" cond="ifeq ($(ARCH), chibios)">
+  <makefile target="ap" cond="ifeq ($(ARCH), chibios)">
     <raw>
 # The library's float ABI must be the board's: a hard-float archive in a softfp image would pass
 # floats in the wrong registers, and ChibiOS links with --no-warn-mismatch, which hides it.
@@ -133,7 +137,7 @@ RUST_ARCH := $(GVF_DCF_RUST_ARCH)
 RUST_LIBS += -l:libm.a -l:libc.a -lgcc -lgvf_dcf -lm
     </raw>
   </makefile>
-  <makefile target="ap" firmware="fixedwing" cond="ifneq ($(ARCH), chibios)">
+  <makefile target="ap" cond="ifneq ($(ARCH), chibios)">
     <raw>
 $(error gvf_dcf: the Rust library is linked on ChibiOS boards only (Paparazzi links RUST_LIBS in Makefile.chibios and Makefile.nps), not on ARCH=$(ARCH))
     </raw>

@@ -9,10 +9,23 @@
 /**
  * @file modules/gvf_dcf/gvf_dcf_pprz.c
  *
- * Fixed-wing glue of the gvf_dcf Rust library. Every navigation tick `distributed_circular()` reads
- * the state estimate, hands plain values to `gvf_dcf_step()` and, in AUTO2 only, flies the roll set
- * point it returns. All the mathematics is in the library; this file only moves data between
+ * Paparazzi glue of the gvf_dcf Rust library, for fixed-wing aircraft and rovers. Every navigation
+ * tick `distributed_circular()` reads the state estimate, hands plain values to `gvf_dcf_step()` and, in
+ * AUTO2 only, flies the command it returns: the roll set point of a fixed-wing aircraft, the turn rate
+ * a rover's steering follows. All the mathematics is in the library; this file only moves data between
  * Paparazzi and the library.
+ *
+ * One file for both GVF layouts of Paparazzi, chosen at compile time from the headers of the modules
+ * the aircraft loads (generated/modules.h includes them; nothing for the user to set):
+ *  - gvf_common with its low-level control (gvf_low_level_control_2D, gvf_c_ctrl, gvf_c_params.k_roll:
+ *    Paparazzi since the 2025 GVF refactor, where the GVF module is gvf_classic): the command is flown
+ *    through it, as the GVF module's own trajectories are, and gvf_c_ctrl.omega and gvf_c_info stay
+ *    current;
+ *  - gvf_common without it (the older layout, GVF module gvf_module): the glue flies the library's roll
+ *    set point itself and keeps gvf_c_omega.omega and gvf_c_info current;
+ *  - no gvf_common (a fixed-wing aircraft without any GVF module): the library's roll set point.
+ * When a GVF module is loaded (gvf_module or gvf_classic: gvf.h and the ellipse header among the
+ * loaded headers), the formation flies its direction and ellipse gains, as upstream's DCF does.
  */
 
 /* the header beside this file: found both in a Paparazzi tree (sw/airborne/modules/gvf_dcf/) and out of
@@ -24,15 +37,51 @@
 #include <string.h>
 
 #include "generated/airframe.h"
+/* the headers of every module the aircraft loads: which GVF layout the tree has, and whether a GVF
+ * module is loaded (their include guards GVF_COMMON_H, GVF_H, GVF_ELLIPSE_H) */
+#include "generated/modules.h"
 #include "state.h"
 #include "autopilot.h"
-#include "firmwares/fixedwing/stabilization/stabilization_attitude.h"
-#include "firmwares/fixedwing/autopilot_firmware.h"
-#include "modules/nav/common_nav.h"
 #include "mcu_periph/sys_time.h"
 #include "modules/datalink/downlink.h"
 #include "pprzlink/dl_protocol.h"
-#include "modules/guidance/gvf/trajectories/gvf_ellipse.h"
+
+#if defined(ROVER_FIRMWARE)
+#include "firmwares/rover/navigation.h"
+#elif defined(FIXEDWING_FIRMWARE)
+#include "firmwares/fixedwing/stabilization/stabilization_attitude.h"
+#include "firmwares/fixedwing/autopilot_firmware.h"
+#include "modules/nav/common_nav.h"
+#else
+#error "gvf_dcf: the module flies fixed-wing aircraft (firmware fixedwing) and rovers (firmware rover)"
+#endif
+
+/* gvf_common's low-level control (Paparazzi's GVF layout since 2025) defines gvf_setNavMode; the
+ * older gvf_common holds the command only (gvf_c_omega). */
+#if defined(GVF_COMMON_H) && defined(gvf_setNavMode)
+#define GVF_DCF_LOW_LEVEL_IN_GVF_COMMON 1
+#else
+#define GVF_DCF_LOW_LEVEL_IN_GVF_COMMON 0
+#endif
+#if defined(GVF_H) && defined(GVF_ELLIPSE_H)
+#define GVF_DCF_FOLLOWS_GVF_MODULE 1
+#else
+#define GVF_DCF_FOLLOWS_GVF_MODULE 0
+#endif
+
+#if defined(ROVER_FIRMWARE)
+#if !defined(GVF_COMMON_H)
+#error "gvf_dcf: a rover's steering reads its turn rate from gvf_common: add the module gvf_common to the airframe"
+#endif
+/* the rover airframe's AUTOPILOT section names its AUTO2 mode (upstream's rover examples: AP_MODE_NAV) */
+#ifdef MODE_AUTO2
+#define GVF_DCF_AUTO2 MODE_AUTO2
+#else
+#define GVF_DCF_AUTO2 AP_MODE_NAV
+#endif
+#else
+#define GVF_DCF_AUTO2 AP_MODE_AUTO2
+#endif
 
 /* Airframe defines (section prefix DCF_), upstream names and defaults. */
 #ifndef DCF_MAX_NEIGHBORS
@@ -128,11 +177,11 @@
 /* GVF telemetry: trajectory kind of an ellipse (upstream GVF numbering) */
 #define GVF_DCF_TRAJ_ELLIPSE 1
 
-/* The GVF module (gvf_module) is optional. When it is loaded, its direction and ellipse gains are
- * the ones the formation flies, as with upstream's DCF (which tracks its circle through the GVF
- * module's ellipse). Weak references: their address is NULL when the GVF module is not linked. */
-extern gvf_con gvf_control __attribute__((weak));
-extern gvf_ell_par gvf_ellipse_par __attribute__((weak));
+/* A rover's course is its heading (psi), whatever its speed: below this speed the glue hands the
+ * library this speed along the heading, so that the course stays defined when it stops [m/s] */
+#ifndef DCF_ROVER_MIN_SPEED
+#define DCF_ROVER_MIN_SPEED 0.1f
+#endif
 
 #define GVF_DCF_DECIDEG_PER_RAD (1800.f / 3.14159265358979f)
 
@@ -257,15 +306,13 @@ static bool same_float(float a, float b)
  * reported once (not every tick) and the previous configuration stays. */
 static void follow_gvf_module(void)
 {
+#if GVF_DCF_FOLLOWS_GVF_MODULE
   static float refused_ke, refused_kn;
   static int8_t refused_s;
   static bool refused;
   struct gvf_dcf_config config;
   gvf_dcf_status status;
 
-  if (&gvf_control == NULL || &gvf_ellipse_par == NULL) {
-    return;
-  }
   current_config(&config);
   if (config.gain_ke == gvf_ellipse_par.ke && config.gain_kn == gvf_ellipse_par.kn &&
       config.direction == gvf_control.s) {
@@ -288,17 +335,33 @@ static void follow_gvf_module(void)
     report_refusal("GVF module gains", status);
   }
   settings_from_config();
+#endif
 }
 
 static void read_vehicle(struct gvf_dcf_vehicle *vehicle)
 {
   struct EnuCoor_f *pos = stateGetPositionEnu_f();
-  struct EnuCoor_f *vel = stateGetSpeedEnu_f();
   struct FloatEulers *att = stateGetNedToBodyEulers_f();
   vehicle->position_east_m = pos->x;
   vehicle->position_north_m = pos->y;
-  vehicle->velocity_east_mps = vel->x;
-  vehicle->velocity_north_mps = vel->y;
+#if defined(ROVER_FIRMWARE)
+  {
+    /* a rover drives where it points: its course is its heading (as gvf_common takes it), which stays
+     * meaningful when it is slow or stopped, where the direction of the ground velocity is noise */
+    float speed = stateGetHorizontalSpeedNorm_f();
+    if (!(speed >= DCF_ROVER_MIN_SPEED)) {
+      speed = DCF_ROVER_MIN_SPEED;
+    }
+    vehicle->velocity_east_mps = speed * sinf(att->psi);
+    vehicle->velocity_north_mps = speed * cosf(att->psi);
+  }
+#else
+  {
+    struct EnuCoor_f *vel = stateGetSpeedEnu_f();
+    vehicle->velocity_east_mps = vel->x;
+    vehicle->velocity_north_mps = vel->y;
+  }
+#endif
   vehicle->pitch_rad = att->theta;
 }
 
@@ -313,16 +376,52 @@ static void gvf_params(struct gvf_dcf_gvf_params *params)
   params->roll_max_rad = config.roll_max_rad;
 }
 
-/* In AUTO2 only: fly the roll set point. */
-static bool fly(float roll_setpoint)
+/* Flies the tracker's command in AUTO2 and keeps gvf_common's command and information current in every
+ * mode (as the GVF module's trajectories do). `kappa` is the curvature of the orbit flown, as gvf_common
+ * holds it [1/m]. Returns whether the autopilot is in AUTO2. */
+static bool fly(const struct gvf_dcf_gvf_output *gvf, float kappa)
 {
-  if (autopilot_get_mode() != AP_MODE_AUTO2) {
-    return false;
+  bool auto2 = autopilot_get_mode() == GVF_DCF_AUTO2;
+#if defined(GVF_COMMON_H)
+  gvf_c_info.kappa = kappa;
+  gvf_c_info.ori_err = gvf->heading_error;
+#else
+  (void)kappa;
+#endif
+#if GVF_DCF_LOW_LEVEL_IN_GVF_COMMON
+  /* gvf_common flies the turn rate: a fixed-wing aircraft's roll -k_roll atan(omega v / g / cos theta)
+   * bounded by h_ctl_roll_max_setpoint in AUTO2, a rover's steering through gvf_c_ctrl.omega */
+  gvf_low_level_control_2D(gvf->omega_rad_s);
+#if defined(ROVER_FIRMWARE)
+  if (auto2) {
+    gvf_setNavMode(GVF_MODE_CIRCLE);
   }
-  BoundAbs(roll_setpoint, h_ctl_roll_max_setpoint);
-  h_ctl_roll_setpoint = roll_setpoint;
-  lateral_mode = LATERAL_MODE_ROLL;
-  return true;
+#endif
+#else
+#if defined(GVF_COMMON_H)
+  gvf_c_omega.omega = gvf->omega_rad_s;
+#endif
+#if defined(ROVER_FIRMWARE)
+  if (auto2) {
+    nav.mode = NAV_MODE_CIRCLE;
+  }
+#else
+  if (auto2) {
+    float roll_setpoint = gvf->roll_setpoint_rad;
+    BoundAbs(roll_setpoint, h_ctl_roll_max_setpoint);
+    h_ctl_roll_setpoint = roll_setpoint;
+    lateral_mode = LATERAL_MODE_ROLL;
+  }
+#endif
+#endif
+  return auto2;
+}
+
+/* The curvature of a circle of radius `radius_m` flown as gvf_classic computes it from the level set's
+ * gradient and Hessian (negative whatever the direction) [1/m]. */
+static float circle_kappa(float radius_m)
+{
+  return radius_m > GVF_DCF_EPSILON ? -1.f / radius_m : 0.f;
 }
 
 static void remember_ellipse(const struct gvf_dcf_gvf_output *out, float xc, float yc, float a,
@@ -606,6 +705,7 @@ static void formation_tick(uint8_t wp)
   struct gvf_dcf_tick_input input;
   struct gvf_dcf_tick_output output;
   float aspect = 1.f, alpha = 0.f;
+  bool on_ellipse = false;
   /* the centre of the orbit flown: the waypoint, or the circle's moved across the wind */
   float shift_east = 0.f, shift_north = 0.f;
   bool windy = false;
@@ -615,8 +715,8 @@ static void formation_tick(uint8_t wp)
   gvf_dcf_tick_output_init(&output);
   follow_gvf_module();
   read_vehicle(&input.vehicle);
-  input.center_east_m = waypoints[wp].x;
-  input.center_north_m = waypoints[wp].y;
+  input.center_east_m = WaypointX(wp);
+  input.center_north_m = WaypointY(wp);
   input.now_ms = get_sys_time_msec();
 
   if (flying_shape() == GVF_DCF_SHAPE_ELLIPSE) {
@@ -625,6 +725,7 @@ static void formation_tick(uint8_t wp)
       forget_wind();
     }
     status = gvf_dcf_step_ellipse(&gvf_dcf_pprz_state, &input, &output);
+    on_ellipse = true;
     aspect = gvf_dcf_pprz.ellipse_b / gvf_dcf_pprz.ellipse_a;
     alpha = gvf_dcf_pprz.ellipse_alpha;
   } else if (follow_wind(&input.vehicle, input.now_ms)) {
@@ -649,7 +750,9 @@ static void formation_tick(uint8_t wp)
   remember_ellipse(&output.gvf, input.center_east_m + shift_east, input.center_north_m + shift_north,
                    output.radius_command_m, aspect * output.radius_command_m, alpha);
 
-  if (fly(output.gvf.roll_setpoint_rad)) {
+  /* the curvature of the commanded circle; an ellipse's varies along it, and the library does not
+   * export the level set's curvature at the aircraft: 0 there */
+  if (fly(&output.gvf, on_ellipse ? 0.f : circle_kappa(output.radius_command_m))) {
     if (!broadcast_started || (uint32_t)(input.now_ms - last_broadcast_ms) >= dcf_control.broadtime) {
       broadcast_started = true;
       last_broadcast_ms = input.now_ms;
@@ -708,8 +811,8 @@ bool gvf_dcf_circle_wp(uint8_t wp, float radius)
   struct gvf_dcf_gvf_params params;
   struct gvf_dcf_vehicle vehicle;
   struct gvf_dcf_gvf_output output;
-  float xc = waypoints[wp].x;
-  float yc = waypoints[wp].y;
+  float xc = WaypointX(wp);
+  float yc = WaypointY(wp);
   gvf_dcf_status status;
 
   gvf_dcf_gvf_output_init(&output);
@@ -723,7 +826,7 @@ bool gvf_dcf_circle_wp(uint8_t wp, float radius)
     return true;
   }
   remember_ellipse(&output, xc, yc, radius, radius, 0.f);
-  fly(output.roll_setpoint_rad);
+  (void)fly(&output, circle_kappa(radius));
   return true;
 }
 
@@ -740,8 +843,8 @@ bool gvf_dcf_ellipse_wp(uint8_t wp, float a, float b, float alpha)
   follow_gvf_module();
   gvf_params(&params);
   read_vehicle(&vehicle);
-  ellipse.center_east_m = waypoints[wp].x;
-  ellipse.center_north_m = waypoints[wp].y;
+  ellipse.center_east_m = WaypointX(wp);
+  ellipse.center_north_m = WaypointY(wp);
   ellipse.a_m = a;
   ellipse.b_m = b;
   ellipse.alpha_rad = alpha;
@@ -752,7 +855,7 @@ bool gvf_dcf_ellipse_wp(uint8_t wp, float a, float b, float alpha)
     return true;
   }
   remember_ellipse(&output, ellipse.center_east_m, ellipse.center_north_m, a, b, alpha);
-  fly(output.roll_setpoint_rad);
+  (void)fly(&output, 0.f); /* an ellipse's curvature varies along it: 0, as on the formation's */
   return true;
 }
 

@@ -3,7 +3,8 @@
   The example flight plan (dcf_formation.xml) for an airframe that also loads Paparazzi's GVF module, as
   upstream DCF users' airframes do: the standby orbit is the GVF module's ellipse, and the formation
   flies the GVF module's direction and ellipse gains (the GVF tab's "direction", "ell_ke", "ell_kn").
-  SPDX-License-Identifier: MIT OR Apache-2.0
+  This is for Paparazzi before the 2025 GVF refactor (gvf_module, gvf_ellipse_wp); on today's Paparazzi
+  (gvf_classic, nav_gvf_ellipse_wp) use dcf_formation_gvf_classic.xml. SPDX-License-Identifier: MIT OR Apache-2.0
 -->
 <flight_plan name="gvf_dcf formation, GVF module standby" lat0="43.46223" lon0="1.27289" max_dist_from_home="1000" ground_alt="185" security_height="25" alt="260">
   <waypoints>

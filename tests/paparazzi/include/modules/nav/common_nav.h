@@ -14,4 +14,7 @@ struct point {
 
 extern struct point waypoints[];
 
+#define WaypointX(_wp) (waypoints[_wp].x)
+#define WaypointY(_wp) (waypoints[_wp].y)
+
 #endif
