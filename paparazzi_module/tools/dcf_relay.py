@@ -36,6 +36,12 @@ Example (three aircraft built with MODEM_PORT_IN 4321, 4322, 4323; see paparazzi
       --formation paparazzi_module/conf/formations/dcf_paper_3ac.json \\
       --takeoff 25,40,55 --loss 0.3 --blackout 200:220 --duration 600 --record flight.jsonl
 
+Rovers (--vehicle rover, the rover firmware): the block comes from ROTORCRAFT_NAV_STATUS, the
+recording keeps ROTORCRAFT_FP, ROVER_STATUS and GPS_INT instead of the fixed-wing messages, and
+--poll-setting sr_delta (with --settings, the aircraft's generated settings.xml) asks for the
+steering angle with GET_SETTING every --poll-s: no telemetry message carries it. There is no
+take-off: --takeoff-block "Start engine" --climbed-block Standby --standby-block Standby.
+
 SPDX-License-Identifier: MIT OR Apache-2.0
 """
 
@@ -58,6 +64,12 @@ GROUND_ID = 0
 BROADCAST_IDS = (0, 255)
 RECORDED = ("NAVIGATION", "GPS", "GVF", "DCF", "DESIRED", "INFO_MSG", "PPRZ_MODE", "ESTIMATOR",
             "ATTITUDE", "DATALINK_REPORT")
+# a rover (rover firmware) reports its block in ROTORCRAFT_NAV_STATUS, its position and speed in
+# ROTORCRAFT_FP (and GPS_INT), its autopilot mode in ROVER_STATUS; DL_VALUE answers GET_SETTING
+RECORDED_ROVER = ("ROTORCRAFT_FP", "ROTORCRAFT_NAV_STATUS", "ROVER_STATUS", "GPS_INT", "GVF", "DCF",
+                  "INFO_MSG", "DL_VALUE", "DATALINK_REPORT")
+# the message carrying the current block (field cur_block), per vehicle kind
+BLOCK_MESSAGE = {"fixedwing": "NAVIGATION", "rover": "ROTORCRAFT_NAV_STATUS"}
 
 
 class RelayError(Exception):
@@ -135,6 +147,16 @@ def block_names(path):
         return re.findall(r'"((?:[^"\\]|\\.)*)"', m.group(1))
     root = ET.fromstring(text)
     return [b.get("name") for b in root.iter("block")]
+
+
+def setting_index(path, name):
+    """Index of a setting (by shortname or var) in an aircraft's generated settings.xml
+    (var/aircrafts/<AC>/settings.xml): the index of DL_SETTING, GET_SETTING and DL_VALUE."""
+    root = ET.parse(path).getroot()
+    for i, s in enumerate(root.iter("dl_setting")):
+        if name in (s.get("shortname"), s.get("var")):
+            return i
+    raise RelayError("%s: no setting %r" % (path, name))
 
 
 def parse_windows(values):
@@ -241,6 +263,16 @@ class Relay:
             self.ids, self.topology, self.angles = ids, [], []
             self.nei = {i: set(ids) - {i} for i in ids}
         self.blocks = block_names(args.flight_plan) if args.flight_plan else []
+        self.recorded = RECORDED_ROVER if args.vehicle == "rover" else RECORDED
+        self.block_message = BLOCK_MESSAGE[args.vehicle]
+        self.poll = []             # setting indices asked for with GET_SETTING every --poll-s
+        self.poll_names = {}
+        if args.poll_setting:
+            if not args.settings:
+                raise RelayError("--poll-setting needs --settings (the generated settings.xml)")
+            self.poll = [setting_index(args.settings, n) for n in args.poll_setting]
+        self.poll_names = dict(zip(args.poll_setting, self.poll))
+        self.polls = 0
         self.link = Link(args.loss, args.latency_ms, args.jitter_ms, args.late_p, args.late_ms,
                          parse_windows(args.blackout), args.seed)
         self.takeoff = [float(x) for x in args.takeoff.split(",")] if args.takeoff else []
@@ -333,7 +365,7 @@ class Relay:
             if ac is None:
                 continue
             ac.heard += 1
-            if msg.name not in RECORDED and msg.name not in self.args.record_extra:
+            if msg.name not in self.recorded and msg.name not in self.args.record_extra:
                 continue
             try:
                 f = msg.decode(fr.payload)
@@ -341,7 +373,7 @@ class Relay:
                 self.bad_frames += 1
                 continue
             self.log({"t": round(now, 3), "ac": fr.sender, "m": msg.name, "f": f})
-            if msg.name == "NAVIGATION":
+            if msg.name == self.block_message:
                 b = f["cur_block"]
                 if b != ac.block:
                     ac.block = b
@@ -396,7 +428,7 @@ class Relay:
             climbed = self.block_id(a.climbed_block)
             standby = self.block_id(a.standby_block)
             for ac in order:
-                if ac.block == climbed and now - ac.last_block_sent > a.retry_s:
+                if climbed != standby and ac.block == climbed and now - ac.last_block_sent > a.retry_s:
                     self.say(now, "aircraft %d climbed: to %s" % (ac.id, a.standby_block))
                     self.send_block(now, ac, a.standby_block)
                 if ac.block == standby:
@@ -404,9 +436,14 @@ class Relay:
                         ac.in_standby_since = now
                 else:
                     ac.in_standby_since = None
-            if (a.formation and all(ac.in_standby_since is not None for ac in order)
+            if (all(ac.in_standby_since is not None for ac in order)
                     and now - max(ac.in_standby_since for ac in order) >= a.standby_s):
-                self.phase = "register"
+                if a.formation:
+                    self.phase = "register"
+                else:
+                    # no formation to register: a standby flight, done after --standby-s in standby
+                    self.say(now, "every aircraft %.0f s in %s: done" % (a.standby_s, a.standby_block))
+                    self.done = True
         if self.phase == "register":
             if self.reg_sent_at is None or now - self.reg_sent_at > a.retry_s:
                 if self.reg_tries >= 5:
@@ -464,9 +501,10 @@ class Relay:
         self.t0 = time.monotonic()
         wall_limit = self.t0 + a.max_wall
         next_ping = self.t0
+        next_poll = self.t0
         self.event(0.0, "start", aircraft={ac.id: list(ac.addr) for ac in self.aircraft.values()},
                    time_factor=self.tf, blocks=self.blocks, ids=self.ids, topology=self.topology,
-                   angles_ddeg=self.angles)
+                   angles_ddeg=self.angles, vehicle=a.vehicle, poll_settings=self.poll_names)
         self.say(0.0, "listening on %s:%d for %s" % (a.listen_host, a.listen, sorted(self.aircraft)))
         try:
             while not self.done:
@@ -489,6 +527,14 @@ class Relay:
                     _, _, target, raw = heapq.heappop(self.queue)
                     self.uplink(self.aircraft[target], raw)
                 quiet = self.mission(wall)
+                if self.poll and wall >= next_poll:
+                    next_poll = wall + a.poll_s / self.tf
+                    if not quiet:
+                        for ac in self.aircraft.values():
+                            for idx in self.poll:
+                                self.uplink(ac, self.messages.frame("datalink", "GET_SETTING", GROUND_ID, ac.id,
+                                                                    index=idx, ac_id=ac.id))
+                                self.polls += 1
                 if wall >= next_ping:
                     next_ping = wall + a.ping_s / self.tf
                     if not quiet:
@@ -502,7 +548,8 @@ class Relay:
         now = self.now() if self.t0 is not None else 0.0
         stats = {
             "theta_frames_heard": self.theta_in, "theta_per_link": self.theta_stats,
-            "link": self.link.stats, "pings": self.pings, "bad_frames": self.bad_frames,
+            "link": self.link.stats, "pings": self.pings, "setting_polls": self.polls,
+            "vehicle": self.args.vehicle, "bad_frames": self.bad_frames,
             "unknown_frames": self.unknown_frames, "registration_tries": self.reg_tries,
             "info_msgs": [{"ac": i, "msg": m} for i, m in self.info],
             "blocks_seen": {ac.id: ac.blocks_seen for ac in self.aircraft.values()},
@@ -543,6 +590,14 @@ def parser():
     p.add_argument("--blackout", action="append", default=[], metavar="START:END",
                    help="every radio off (no phases, no uplink) from START to END seconds after the formation switch")
     p.add_argument("--seed", type=int, default=0, help="seed of the losses and delays")
+    p.add_argument("--vehicle", choices=sorted(BLOCK_MESSAGE), default="fixedwing",
+                   help="fixedwing (NAVIGATION, GPS, DESIRED) or rover (ROTORCRAFT_NAV_STATUS, ROTORCRAFT_FP, "
+                   "ROVER_STATUS, GPS_INT): the messages recorded and the one that carries the block")
+    p.add_argument("--settings", help="the aircraft's generated settings.xml (for --poll-setting)")
+    p.add_argument("--poll-setting", action="append", default=[], metavar="NAME",
+                   help="ask every aircraft for this setting (shortname or var) with GET_SETTING every --poll-s; "
+                   "the DL_VALUE answers are recorded (e.g. sr_delta, a rover's steering angle in deg)")
+    p.add_argument("--poll-s", type=float, default=0.5, help="GET_SETTING period (simulated s)")
     p.add_argument("--takeoff", help="take-off time of each aircraft (in --aircraft order), e.g. 25,40,55")
     p.add_argument("--holding-block", default="Holding point")
     p.add_argument("--takeoff-block", default="Takeoff")
