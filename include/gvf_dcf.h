@@ -691,9 +691,10 @@ gvf_dcf_status gvf_dcf_step_ellipse(const struct gvf_dcf_state *state,
 
 // The wind-aware tick of a state flying circles: as `gvf_dcf_step`, but the circle of radius
 // `S = r + u` is flown with its centre moved by `(|w| / v) S` across the wind of
-// `gvf_dcf_set_wind` (`gvf_dcf_get_wind_center`), on which the phase (the polar angle about the
-// input's centre, as in calm air, sent in `DCF_THETA`) advances at nearly one rate all the way
-// round: a spread formation holds in wind. Neighbours are predicted at that rate's mean. Without a
+// `gvf_dcf_set_wind` (`gvf_dcf_get_wind_center`), towards the side the aircraft flies downwind (its
+// fast side; the slow, upwind side comes nearer the input's centre), on which the phase (the polar
+// angle about the input's centre, as in calm air, sent in `DCF_THETA`) advances at nearly one rate
+// all the way round: a spread formation holds in wind. Neighbours are predicted at that rate's mean. Without a
 // wind (none set, a bound of 0, an airspeed below 1 m/s) it is `gvf_dcf_step` exactly. Every
 // aircraft of a formation must fly this tick, with (nearly) the same wind. The confinement disc is
 // `(r + pi k N)(1 + bound)`. Refusals as `gvf_dcf_step`.
@@ -795,7 +796,7 @@ gvf_dcf_status gvf_dcf_wind_estimator_get(const struct gvf_dcf_wind_estimator *e
 
 // Writes the centre of the circle of radius `radius_m` that `gvf_dcf_step_wind` flies, as an
 // offset from the formation's centre (east, north) `[m]`: `(|w| / v) radius_m` across the wind,
-// `(0, 0)` without a wind. For telemetry (where the GCS draws the circle). Refused:
+// towards the side the aircraft flies downwind, `(0, 0)` without a wind. For telemetry (where the GCS draws the circle). Refused:
 // `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_OUT_OF_RANGE` (a state overwritten by hand).
 //
 // # Safety

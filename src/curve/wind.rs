@@ -380,9 +380,10 @@ mod tests {
     }
 
     #[test]
-    fn the_offset_is_across_the_wind_on_the_slow_side() {
-        // Wind east, counter-clockwise: the north side flies upwind (slow), so the centre moves
-        // south, k S.
+    fn the_offset_is_across_the_wind_towards_the_fast_downwind_side() {
+        // Wind east, counter-clockwise: the north side flies upwind (slow), the south side downwind
+        // (fast), so the centre moves south, towards the fast side, k S: the slow side comes nearer
+        // the formation's centre.
         let family = WindCircleFamily::new(Vector2::new(5.0, 0.0), 13.0, -1.0).expect("valid");
         let c = family.center_offset_m(RADIUS);
         assert!(

@@ -802,7 +802,7 @@ static void test_wind(void) {
   CHECK(active == 1, "active with a bound");
 
   /* 5 m/s east at 13 m/s, clockwise: the phase is the polar angle; the circle of the commanded
-   * radius S is centred (S / 13)(0, 5) away, across the wind on its slow side. */
+   * radius S is centred (S / 13)(0, 5) away, across the wind, towards the north, where it flies downwind (its fast side). */
   CHECK_STATUS(gvf_dcf_step_wind(&state, &input, &windy), GVF_DCF_STATUS_OK);
   CHECK_CLOSE(windy.theta_rad, plain.theta_rad, 0.0, 0.0);
   {

@@ -98,7 +98,7 @@ pub(in crate::harness) fn wind_effect(wind: &Wind, bound: f32) -> Option<Option<
 }
 
 /// The centre (east, north) of the member of size `size_m` the wind tick flies, from the formation's
-/// centre `[m]`: `sigma k S (w_n, -w_e) / |w|`, moved across the wind to its slow side.
+/// centre `[m]`: `sigma k S (w_n, -w_e) / |w|`, moved across the wind towards its fast (downwind) side.
 fn moved_center(m: &Model, effect: &Effect, size_m: f64) -> (f64, f64) {
     // The sense of travel sigma: +1 counter-clockwise, the direction s +1 clockwise.
     let sigma = if m.config.direction > 0 { -1.0 } else { 1.0 };
@@ -1242,7 +1242,7 @@ mod tests {
 
     /// The wind tick around the 80 m circle at 13 m/s in 4.94 m/s of wind (k = 0.38): the phase
     /// is the plain tick's polar angle, and the aircraft on the circle moved k r across the wind,
-    /// on its slow side, has no level-set error (the check the fuzz model makes).
+    /// towards its fast side, has no level-set error (the check the fuzz model makes).
     #[test]
     fn wind_tick_is_polar_on_the_moved_circle() {
         let mut state = zeroed_state();
