@@ -524,7 +524,10 @@ fn compile_for_rover(name: &str, first_includes: &[&str], defines: &[&str]) -> (
     let out = support::scratch_dir("c-programs").join(format!("gvf_dcf_pprz_rover_{name}.o"));
     let mut command = support::c_compiler().to_command();
     command.args(support::C_FLAGS);
-    for dir in first_includes.iter().chain(&["tests/paparazzi/include-rover"]) {
+    for dir in first_includes
+        .iter()
+        .chain(&["tests/paparazzi/include-rover"])
+    {
         command.arg(format!("-I{}", support::repo_path(dir).display()));
     }
     command
