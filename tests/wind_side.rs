@@ -43,7 +43,10 @@ fn clockwise_in_an_east_wind_the_circle_moves_north_to_the_fast_downwind_side() 
     let state = windy_state(1);
     let c = state.wind_center_offset_m(RADIUS_M).expect("wind active");
     let expected = RADIUS_M * 5.0 / 13.0;
-    println!("centre: actual ({:.3}, {:.3}) m, expected (0.000, {expected:.3}) m", c.x, c.y);
+    println!(
+        "centre: actual ({:.3}, {:.3}) m, expected (0.000, {expected:.3}) m",
+        c.x, c.y
+    );
     assert!(c.x.abs() < 1e-4 && (c.y - expected).abs() < 1e-3, "{c:?}");
     // the side the centre moved to is flown with the wind (east): the fast side
     let t = travel_at((c.x, c.y), 1.0);
@@ -55,7 +58,10 @@ fn counter_clockwise_the_circle_moves_south_which_is_then_the_fast_downwind_side
     let state = windy_state(-1);
     let c = state.wind_center_offset_m(RADIUS_M).expect("wind active");
     let expected = -RADIUS_M * 5.0 / 13.0;
-    println!("centre: actual ({:.3}, {:.3}) m, expected (0.000, {expected:.3}) m", c.x, c.y);
+    println!(
+        "centre: actual ({:.3}, {:.3}) m, expected (0.000, {expected:.3}) m",
+        c.x, c.y
+    );
     assert!(c.x.abs() < 1e-4 && (c.y - expected).abs() < 1e-3, "{c:?}");
     let t = travel_at((c.x, c.y), -1.0);
     assert!(t.0 > 0.99, "travel there {t:?}");
