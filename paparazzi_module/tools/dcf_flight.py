@@ -36,11 +36,24 @@ def wrap(a):
     return a - math.pi
 
 
+# Paparazzi's fixed-point units (math/pprz_algebra_int.h): positions INT32_POS_FRAC 8, speeds
+# INT32_SPEED_FRAC 19
+POS_M_PER_UNIT = 1.0 / (1 << 8)
+SPEED_MPS_PER_UNIT = 1.0 / (1 << 19)
+
+
 def airframe_params(path):
-    """The DCF section and the roll limit of an airframe XML (defaults of the module otherwise)."""
+    """The DCF section and the roll limit of an airframe XML (defaults of the module otherwise);
+    for a rover also the steering guidance's MAX_DELTA and DRIVE_SHAFT_DISTANCE."""
     p = {"RADIUS": 80.0, "GAIN_K": 10.0, "KE": 1.0, "KN": 1.0, "S": 1.0, "TIMEOUT": 1500.0,
-         "BROADTIME": 200.0, "MAX_NEIGHBORS": 4.0, "ROLL_MAX_SETPOINT": 35.0, "NOMINAL_AIRSPEED": 13.0}
+         "BROADTIME": 200.0, "MAX_NEIGHBORS": 4.0, "ROLL_MAX_SETPOINT": 35.0, "NOMINAL_AIRSPEED": 13.0,
+         "MAX_DELTA": 15.0, "DRIVE_SHAFT_DISTANCE": 0.25}
     root = ET.parse(path).getroot()
+    for mod in root.iter("module"):
+        if mod.get("name") == "guidance" and mod.get("type") == "rover_steering":
+            for d in mod.findall("define"):
+                if d.get("name") in ("MAX_DELTA", "DRIVE_SHAFT_DISTANCE"):
+                    p[d.get("name")] = float(d.get("value"))
     for sec in root.iter("section"):
         prefix = sec.get("prefix") or ""
         for d in sec.findall("define"):
@@ -118,6 +131,64 @@ def regular_times(received, period, window=41):
     return out
 
 
+class Telemetry:
+    """What export needs from one vehicle's recorded messages, whichever firmware sent them:
+    positions (m, east and north of the local frame), the current block, ground speeds (m/s),
+    altitudes above the ground (m, fixed-wing only) and the set point judged against a limit (deg:
+    the fixed-wing's roll set point of DESIRED, the rover's steering angle sr_delta)."""
+
+    def __init__(self, msgs, vehicle, ground_alt=0.0, steering_index=None):
+        self.vehicle = vehicle
+        if vehicle == "rover":
+            fp = msgs.get("ROTORCRAFT_FP", [])
+            self.pos = [(t, f["east"] * POS_M_PER_UNIT, f["north"] * POS_M_PER_UNIT) for t, f in fp]
+            self.speed = [(t, math.hypot(f["veast"], f["vnorth"]) * SPEED_MPS_PER_UNIT) for t, f in fp]
+            self.block = [(t, f["cur_block"]) for t, f in msgs.get("ROTORCRAFT_NAV_STATUS", [])]
+            self.alt = []
+            self.setpoint = [(t, f["value"]) for t, f in msgs.get("DL_VALUE", [])
+                             if steering_index is not None and f["index"] == steering_index]
+        else:
+            nav = msgs.get("NAVIGATION", [])
+            self.pos = [(t, f["pos_x"], f["pos_y"]) for t, f in nav]
+            gps = msgs.get("GPS", [])
+            self.speed = [(t, f["speed"] / 100.0) for t, f in gps]
+            self.block = [(t, f["cur_block"]) for t, f in nav]
+            self.alt = [(t, f["alt"] / 1000.0 - ground_alt) for t, f in gps]
+            self.setpoint = [(t, math.degrees(f["roll"])) for t, f in msgs.get("DESIRED", [])]
+
+
+# the period of each vehicle kind's position message (NAVIGATION, ROTORCRAFT_FP) in its telemetry
+POSITION_PERIOD_S = {"fixedwing": 0.5, "rover": 0.25}
+
+
+def motion_slotted_times(received, xy, speeds, period, window=41, min_speed_mps=0.2):
+    """Send times of a periodic position message that also carries the speed (a rover's
+    ROTORCRAFT_FP), from the relay's reception times. Consecutive messages are `period` apart in
+    the vehicle's time, or a multiple of it when some were lost: the distance driven between them
+    over the speed says how many periods, where reception times cannot (NPS sends in bursts: two
+    messages at once, then none for 0.4 s, which regular_times' nearest slot splits the wrong way
+    half of the time, 0.25 s off, 3 degrees of phase at 13 deg/s). Standing still (below
+    min_speed_mps) the reception times count. The grid's offset is the minimum of the receptions'
+    offsets over the `window` messages around each one: a message is never received before it was sent,
+    and a median of offsets that come in two groups (the burst's first and second message) would
+    flip between them."""
+    slots = []
+    k = 0
+    for i, t in enumerate(received):
+        if i > 0:
+            v = 0.5 * (speeds[i] + speeds[i - 1])
+            if v >= min_speed_mps:
+                d = math.hypot(xy[i][0] - xy[i - 1][0], xy[i][1] - xy[i - 1][1])
+                gap = int(round(d / (v * period)))
+            else:
+                gap = int(round((t - received[i - 1]) / period))
+            k += max(1, gap)
+        slots.append(k)
+    offsets = [t - k * period for t, k in zip(received, slots)]
+    half = window // 2
+    return [min(offsets[max(0, i - half):i + half + 1]) + k * period for i, k in enumerate(slots)]
+
+
 def export(args):
     af = airframe_params(args.airframe)
     ground = flight_plan_ground_alt(args.flight_plan)
@@ -138,6 +209,13 @@ def export(args):
         if i not in series and str(i) not in series:
             raise FlightError("no telemetry from aircraft %d" % i)
     ser = {i: series.get(i) or series.get(str(i)) for i in ids}
+    vehicle = args.vehicle or start.get("vehicle", "fixedwing")
+    steering_index = (start.get("poll_settings") or {}).get("sr_delta")
+    if vehicle == "rover" and steering_index is None:
+        raise FlightError("%s: a rover flight needs the steering angle (dcf_relay.py --poll-setting sr_delta)"
+                          % args.record)
+    tel = {i: Telemetry(ser[i], vehicle, ground, steering_index) for i in ids}
+    nav_period = args.nav_period or POSITION_PERIOD_S[vehicle]
 
     # the formation centre: GVF p[0], p[1] while flying the formation block
     centres = []
@@ -152,10 +230,15 @@ def export(args):
 
     nav = {}
     for i in ids:
-        n = ser[i].get("NAVIGATION", [])
-        nav[i] = (regular_times([t for t, _ in n], args.nav_period),
-                  [f["pos_x"] - cx for _, f in n], [f["pos_y"] - cy for _, f in n],
-                  [f["cur_block"] for _, f in n])
+        n = tel[i].pos
+        if not n:
+            raise FlightError("no position telemetry from aircraft %d" % i)
+        if vehicle == "rover":
+            times = motion_slotted_times([t for t, _, _ in n], [(x, y) for _, x, y in n],
+                                         [v for _, v in tel[i].speed], nav_period)
+        else:
+            times = regular_times([t for t, _, _ in n], nav_period)
+        nav[i] = (times, [x - cx for _, x, _ in n], [y - cy for _, _, y in n])
     t_end = min(nav[i][0][-1] for i in ids)
     duration = min(args.duration, t_end - t_sw) if args.duration else t_end - t_sw
     if duration < 60:
@@ -172,13 +255,18 @@ def export(args):
         return smp, [t for t, _ in smp]
 
     gvf = {i: lookup(i, "GVF", t_sw) for i in ids}
-    des = {i: lookup(i, "DESIRED", t_sw - 5) for i in ids}
+    des = {}
+    for i in ids:
+        smp = [(t, v) for t, v in tel[i].setpoint if t >= t_sw - 5]
+        des[i] = (smp, [t for t, _ in smp])
     dcf = {i: lookup(i, "DCF", t_sw) for i in ids}
     timeout = af["TIMEOUT"]
 
     head = ["t_s"]
     for i in ids:
         head += ["east_%d_m" % i, "north_%d_m" % i, "distance_%d_m" % i, "radius_cmd_%d_m" % i, "roll_%d_deg" % i]
+        if vehicle == "rover":
+            head.append("steering_%d_deg" % i)
     for k, (a, b, _) in enumerate(edges):
         head.append("e%d_%d_%d_deg" % (k + 1, ids[a], ids[b]))
     for k, (a, b, _) in enumerate(edges):
@@ -191,7 +279,7 @@ def export(args):
         t = t_sw + step * dt
         pos = {}
         for i in ids:
-            ts, xs, ys, _ = nav[i]
+            ts, xs, ys = nav[i]
             x, y = interp(ts, xs, t), interp(ts, ys, t)
             if x is None or y is None:
                 pos = None
@@ -205,8 +293,12 @@ def export(args):
             g = last_before(*gvf[i], t)
             r = g["p"][2] if g else af["RADIUS"]
             d = last_before(*des[i], t)
-            roll = math.degrees(d["roll"]) if d else 0.0
-            row += ["%.2f" % x, "%.2f" % y, "%.2f" % math.hypot(x, y), "%.2f" % r, "%.2f" % roll]
+            sp = d if d is not None else 0.0
+            if vehicle == "rover":
+                # a rover does not roll: roll 0, and its steering angle in a column of its own
+                row += ["%.2f" % x, "%.2f" % y, "%.2f" % math.hypot(x, y), "%.2f" % r, "0.00", "%.2f" % sp]
+            else:
+                row += ["%.2f" % x, "%.2f" % y, "%.2f" % math.hypot(x, y), "%.2f" % r, "%.2f" % sp]
         phase = {i: math.atan2(pos[i][1], pos[i][0]) for i in ids}
         errs = []
         for a, b, ang in edges:
@@ -241,27 +333,25 @@ def export(args):
     per = {}
     speeds = []
     for i in ids:
-        n = ser[i]["NAVIGATION"]
+        n = tel[i].block
         seen = []
-        for _, fl in n:
-            if not seen or seen[-1] != fl["cur_block"]:
-                seen.append(fl["cur_block"])
-        # the first NAVIGATION in the formation block after the switch, and any later one elsewhere
-        k0 = next((k for k, (t, fl) in enumerate(n) if t >= t_sw and fl["cur_block"] == fblock), None)
+        for _, b in n:
+            if not seen or seen[-1] != b:
+                seen.append(b)
+        # the first block report in the formation block after the switch, and any later one elsewhere
+        k0 = next((k for k, (t, b) in enumerate(n) if t >= t_sw and b == fblock), None)
         entry = n[k0][0] - t_sw if k0 is not None else None
-        left = [] if k0 is None else [round(t - t_sw, 1) for t, fl in n[k0 + 1:]
-                                      if t <= t_sw + duration and fl["cur_block"] != fblock]
-        gps = [(t, fl) for t, fl in ser[i].get("GPS", []) if t_sw <= t <= t_sw + duration]
-        sp = [fl["speed"] / 100.0 for _, fl in gps]
+        left = [] if k0 is None else [round(t - t_sw, 1) for t, b in n[k0 + 1:]
+                                      if t <= t_sw + duration and b != fblock]
+        sp = [v for t, v in tel[i].speed if t_sw <= t <= t_sw + duration]
         speeds += sp
-        alt = [fl["alt"] / 1000.0 - ground for _, fl in gps]
-        roll_all = [abs(math.degrees(fl["roll"])) for t, fl in ser[i].get("DESIRED", [])]
-        roll_form = [abs(math.degrees(fl["roll"])) for t, fl in ser[i].get("DESIRED", [])
-                     if t_sw <= t <= t_sw + duration]
-        n_form = sum(1 for t, _ in n if t_sw <= t <= t_sw + duration)
-        # NAVIGATION comes every 0.5 s of the aircraft's simulated time: its count over the window
-        # against the relay's clock tells whether NPS kept the time factor
-        pacing = n_form * 0.5 / duration
+        alt = [v for t, v in tel[i].alt if t_sw <= t <= t_sw + duration]
+        roll_all = [abs(v) for t, v in tel[i].setpoint]
+        roll_form = [abs(v) for t, v in tel[i].setpoint if t_sw <= t <= t_sw + duration]
+        n_form = sum(1 for t, _, _ in tel[i].pos if t_sw <= t <= t_sw + duration)
+        # the position message comes every nav_period s of the aircraft's simulated time: its count
+        # over the window against the relay's clock tells whether NPS kept the time factor
+        pacing = n_form * nav_period / duration
         radii = [fl["p"][2] for t, fl in ser[i].get("GVF", []) if t_sw + 2 <= t <= t_sw + duration]
         per[str(i)] = {
             "blocks_seen": [blocks[b] if b < len(blocks) else str(b) for b in seen],
@@ -271,20 +361,23 @@ def export(args):
             "altitude_above_ground_m": {"mean": round(statistics.mean(alt), 2), "min": round(min(alt), 2),
                                         "max": round(max(alt), 2)} if alt else None,
             "ground_speed_mps": {"mean": round(statistics.mean(sp), 3), "min": min(sp), "max": max(sp)} if sp else None,
-            "roll_setpoint_max_deg": round(max(roll_all), 2) if roll_all else None,
-            "roll_setpoint_max_in_formation_deg": round(max(roll_form), 2) if roll_form else None,
+            ("steering_max_deg" if vehicle == "rover" else "roll_setpoint_max_deg"):
+                round(max(roll_all), 2) if roll_all else None,
+            ("steering_max_in_formation_deg" if vehicle == "rover" else "roll_setpoint_max_in_formation_deg"):
+                round(max(roll_form), 2) if roll_form else None,
+            "setpoint_samples_in_formation": len(roll_form),
             "radius_command_m": {"min": round(min(radii), 2), "max": round(max(radii), 2)} if radii else None,
             "pacing": round(pacing, 4),
         }
-    speed = statistics.mean(speeds) if speeds else af["NOMINAL_AIRSPEED"]
+    speed = statistics.mean(speeds) if speeds else (1.5 if vehicle == "rover" else af["NOMINAL_AIRSPEED"])
     info = stats.get("info_msgs", [])
     flight = {
-        "ids": ids, "time_factor": start.get("time_factor"), "formation_switch_s": t_sw,
+        "ids": ids, "topology": topology, "angles_ddeg": angles, "vehicle": vehicle, "time_factor": start.get("time_factor"), "formation_switch_s": t_sw,
         "duration_s": duration, "center_m": [cx, cy], "ground_alt_m": ground,
         "predict_phase": args.predict_phase, "airframe": af, "aircraft": per,
         "mean_ground_speed_mps": round(speed, 3),
         "info_msgs": info, "refusals": [m for m in info if "refused" in m.get("msg", "")],
-        "relay": {k: stats.get(k) for k in ("theta_frames_heard", "link", "pings", "bad_frames",
+        "relay": {k: stats.get(k) for k in ("theta_frames_heard", "link", "pings", "setting_polls", "bad_frames",
                                              "unknown_frames", "registration_tries", "theta_per_link",
                                              "block_requests")},
         "link": {"loss": sw.get("loss"), "latency_ms": sw.get("latency_ms"), "jitter_ms": sw.get("jitter_ms"),
@@ -298,12 +391,21 @@ def export(args):
     first = rows[0]
     positions, headings = [], []
     for i in ids:
-        ts, xs, ys, _ = nav[i]
+        ts, xs, ys = nav[i]
         x0, y0 = interp(ts, xs, t_sw), interp(ts, ys, t_sw)
         x1, y1 = interp(ts, xs, t_sw + 1.0), interp(ts, ys, t_sw + 1.0)
         positions.append([round(x0, 2), round(y0, 2)])
         headings.append(round(math.degrees(math.atan2(x1 - x0, y1 - y0)) % 360.0, 2))
     del first
+    id_list = ", ".join(str(i) for i in ids)
+    if vehicle == "rover":
+        # dcf-sim's rover: NPS's kinematic bicycle under the steering guidance, at the measured speed
+        vehicle_toml = ('[vehicle]\nkind = "rover"\nspeed_mps = %.3f\nmax_steering_deg = %.2f\nwheelbase_m = %.3f\n\n'
+                        '[aircraft]\nids = [%s]\n' % (speed, af["MAX_DELTA"], af["DRIVE_SHAFT_DISTANCE"], id_list))
+        roll_toml = ""
+    else:
+        vehicle_toml = "[aircraft]\nids = [%s]\nairspeed_mps = %.3f\nroll_time_constant_s = 0.5\n" % (id_list, speed)
+        roll_toml = "roll_max_rad = %.4f\n" % math.radians(af["ROLL_MAX_SETPOINT"])
     bl = ", ".join("[%.1f, %.1f]" % (a, b) for a, b in (sw.get("blackouts") or []))
     toml = """# The NPS formation flight of dcf_relay.py (%s) as a dcf-sim scenario: same radius, gain,
 # gains, roll limit, measured ground speed, phase rate (DCF_BROADTIME), loss, latency and blackouts,
@@ -314,11 +416,7 @@ seed = %d
 navigation_hz = 20.0
 record_hz = %.1f
 
-[aircraft]
-ids = [%s]
-airspeed_mps = %.3f
-roll_time_constant_s = 0.5
-
+%s
 [start]
 mode = "positions"
 positions_m = [%s]
@@ -333,8 +431,7 @@ direction = "%s"
 k = %.3f
 ke = %.3f
 kn = %.3f
-roll_max_rad = %.4f
-timeout_ms = %d
+%stimeout_ms = %d
 max_neighbors = %d
 predict_phase = %s
 
@@ -349,10 +446,10 @@ latency_ms = %.1f
 jitter_ms = %.1f
 blackouts_s = [%s]
 """ % (os.path.basename(args.record), args.name, math.floor(duration * 10) / 10, args.seed, args.hz,
-       ", ".join(str(i) for i in ids), speed,
+       vehicle_toml,
        ", ".join("[%.2f, %.2f]" % tuple(p) for p in positions), ", ".join("%.2f" % h for h in headings),
        af["RADIUS"], "clockwise" if s > 0 else "counter_clockwise",
-       af["GAIN_K"], af["KE"], af["KN"], math.radians(af["ROLL_MAX_SETPOINT"]), int(af["TIMEOUT"]),
+       af["GAIN_K"], af["KE"], af["KN"], roll_toml, int(af["TIMEOUT"]),
        int(af["MAX_NEIGHBORS"]), "true" if args.predict_phase else "false",
        ", ".join("[%s]" % ", ".join(str(int(v)) for v in r) for r in topology),
        ", ".join(str(a) for a in angles),
@@ -426,6 +523,25 @@ def smoothed_settle_time(csv_path, band_deg, dwell_s, window_s=5.0):
     return start
 
 
+def saturated_share(csv_path, limit_deg, t_from):
+    """Share of the samples from t_from on in which some rover's steering (steering_ID_deg) is at
+    its bound (within 0.05 deg of limit_deg); None without such samples."""
+    if t_from is None:
+        return None
+    n = hit = 0
+    with open(csv_path) as f:
+        head = f.readline().strip().split(",")
+        cols = [k for k, h in enumerate(head) if h.startswith("steering_") and h.endswith("_deg")]
+        if not cols:
+            return None
+        for line in f:
+            v = line.strip().split(",")
+            if float(v[0]) >= t_from:
+                n += 1
+                hit += any(abs(float(v[k])) >= limit_deg - 0.05 for k in cols)
+    return hit / n if n else None
+
+
 def check(args):
     failures = []
     lines = []
@@ -437,7 +553,6 @@ def check(args):
 
     nps = load_json(os.path.join(args.nps, "summary.json"))
     flight = load_json(os.path.join(args.nps, "flight.json"))
-    sim = load_json(os.path.join(args.sim, "summary.json"))
     band = nps["band_deg"]
     for i, a in flight["aircraft"].items():
         verdict(a["formation_entry_s"] is not None and a["formation_entry_s"] < 10 and a["left_formation_samples"] == 0,
@@ -455,13 +570,48 @@ def check(args):
             % (nps["max_distance_m"] if nps["max_distance_m"] is not None else float("nan"),
                nps["max_distance_aircraft"], nps["max_distance_time_s"] or float("nan"),
                nps["confinement_radius_m"]))
-    limit = flight["airframe"]["ROLL_MAX_SETPOINT"]
-    worst = max(a["roll_setpoint_max_deg"] for a in flight["aircraft"].values())
-    verdict(worst <= limit + 0.05, "roll set points within +-%g deg (max %.2f deg over the flight)" % (limit, worst))
+    rover = flight.get("vehicle") == "rover"
+    af = flight["airframe"]
+    if rover:
+        limit = af["MAX_DELTA"]
+        worst = max(a["steering_max_deg"] or 0.0 for a in flight["aircraft"].values())
+        n_sp = min(a["setpoint_samples_in_formation"] for a in flight["aircraft"].values())
+        verdict(n_sp > 0 and worst <= limit + 0.05,
+                "steering within +-%g deg (max %.2f deg over the flight, %d samples per rover in formation at least)"
+                % (limit, worst, n_sp))
+        share = saturated_share(os.path.join(args.nps, "timeseries.csv"), limit, ts if settled else None)
+        verdict(share is not None and share <= args.max_saturated_share,
+                "steering at its bound on %s of the samples after settling (allowed %.0f %%)"
+                % ("%.1f %%" % (100 * share) if share is not None else "n.a.", 100 * args.max_saturated_share))
+    else:
+        limit = af["ROLL_MAX_SETPOINT"]
+        worst = max(a["roll_setpoint_max_deg"] for a in flight["aircraft"].values())
+        verdict(worst <= limit + 0.05, "roll set points within +-%g deg (max %.2f deg over the flight)" % (limit, worst))
+    topo = flight.get("topology")
+    if rover and topo:
+        # each vehicle's commanded radius within r +- pi k N_i (N_i its neighbour count): the
+        # bound the confinement disc r + pi k max N_i comes from
+        r, k = af["RADIUS"], af["GAIN_K"]
+        for row, i in zip(topo, flight["ids"]):
+            n_i = sum(1 for x in row if x != 0)
+            lo, hi = r - math.pi * k * n_i, r + math.pi * k * n_i
+            rc = flight["aircraft"][str(i)]["radius_command_m"]
+            verdict(rc is not None and lo - 0.01 <= rc["min"] and rc["max"] <= hi + 0.01,
+                    "aircraft %s: commanded radius %s m within [%.2f, %.2f] m (r -+ pi k N, N = %d)"
+                    % (i, "%.2f to %.2f" % (rc["min"], rc["max"]) if rc else "n.a.", lo, hi, n_i))
     verdict(not flight["refusals"], "no INFO_MSG refusal (%d INFO_MSG in all)" % len(flight["info_msgs"]))
     pace = [a["pacing"] for a in flight["aircraft"].values()]
     verdict(all(abs(p - 1.0) <= 0.02 for p in pace),
             "NPS kept the time factor: simulated/relay time %s" % ", ".join("%.3f" % p for p in pace))
+    if not args.sim:
+        lines.append("dcf_flight: --   no dcf-sim flight given (--sim): settle time and decay rate not compared")
+        for line in lines:
+            print(line)
+        if failures:
+            print("dcf_flight: %s: %d check(s) failed" % (args.nps, len(failures)), file=sys.stderr)
+            return 1
+        return 0
+    sim = load_json(os.path.join(args.sim, "summary.json"))
     # against dcf-sim's flight of the same formation: settle times of the 5 s averaged errors (see
     # smoothed_settle_time; the raw errors are judged above)
     dwell = nps.get("settle_dwell_s", 60.0)
@@ -509,14 +659,19 @@ def main(argv=None):
     e.add_argument("--formation-block", default="DCF formation")
     e.add_argument("--predict-phase", type=int, choices=(0, 1), default=1)
     e.add_argument("--duration", type=float, default=0.0, help="seconds after the switch to keep (default all)")
-    e.add_argument("--nav-period", type=float, default=0.5, help="NAVIGATION period of the telemetry (s)")
+    e.add_argument("--vehicle", choices=sorted(POSITION_PERIOD_S),
+                   help="fixedwing or rover (default: the relay's --vehicle, in the recording)")
+    e.add_argument("--nav-period", type=float, default=None,
+                   help="period of the position message (s; default NAVIGATION 0.5, ROTORCRAFT_FP 0.25)")
     e.add_argument("--hz", type=float, default=2.0, help="rate of the CSV (default 2: the telemetry's)")
     e.add_argument("--name", default="nps", help="scenario name")
     e.add_argument("--seed", type=int, default=1, help="seed of the dcf-sim scenario")
     e.add_argument("--out", required=True)
     c = sub.add_parser("check", help="assert a flight's properties against dcf-sim's flight")
     c.add_argument("--nps", required=True, help="folder with summary.json (dcf-sim analyze), flight.json, timeseries.csv")
-    c.add_argument("--sim", required=True, help="folder with dcf-sim's summary.json of scenario.toml")
+    c.add_argument("--sim", help="folder with dcf-sim's summary.json of scenario.toml (without it: no comparison)")
+    c.add_argument("--max-saturated-share", type=float, default=0.05,
+                   help="rovers: largest share of the samples after settling with the steering at its bound")
     c.add_argument("--settle-band", type=band, default=(0.5, 2.0), metavar="LOW:HIGH",
                    help="allowed ratio of the settle times, NPS / dcf-sim")
     c.add_argument("--rate-band", type=band, default=(0.5, 2.0), metavar="LOW:HIGH",

@@ -27,10 +27,25 @@ MESSAGES = """<protocol>
   <message name="DCF" id="40"><field name="table" type="int16[]"/><field name="errors" type="int16[]"/></message>
   <message name="INFO_MSG" id="215"><field name="msg" type="char[]"/></message>
   <message name="DCF_THETA" id="254"><field name="theta" type="float"/></message>
+  <message name="DL_VALUE" id="31"><field name="index" type="uint8"/><field name="value" type="float"/></message>
+  <message name="ROTORCRAFT_FP" id="147">
+   <field name="east" type="int32"/><field name="north" type="int32"/><field name="up" type="int32"/>
+   <field name="veast" type="int32"/><field name="vnorth" type="int32"/><field name="vup" type="int32"/>
+   <field name="phi" type="int32"/><field name="theta" type="int32"/><field name="psi" type="int32"/>
+   <field name="carrot_east" type="int32"/><field name="carrot_north" type="int32"/>
+   <field name="carrot_up" type="int32"/><field name="carrot_psi" type="int32"/>
+   <field name="thrust" type="int32"/><field name="flight_time" type="uint16"/>
+  </message>
+  <message name="ROTORCRAFT_NAV_STATUS" id="159">
+   <field name="block_time" type="uint16"/><field name="stage_time" type="uint16"/>
+   <field name="dist_home" type="float"/><field name="dist_wp" type="float"/>
+   <field name="cur_block" type="uint8"/><field name="cur_stage" type="uint8"/><field name="horizontal_mode" type="uint8"/>
+  </message>
  </msg_class>
  <msg_class name="datalink" id="2">
   <message name="BLOCK" id="5"><field name="block_id" type="uint8"/><field name="ac_id" type="uint8"/></message>
   <message name="PING" id="8"/>
+  <message name="GET_SETTING" id="16"><field name="index" type="uint8"/><field name="ac_id" type="uint8"/></message>
   <message name="DCF_REG_TABLE" id="158">
    <field name="ac_id" type="uint8"/><field name="nei_id" type="uint8"/><field name="desired_sigma" type="int16"/>
   </message>
@@ -185,6 +200,138 @@ class RelayTest(Files):
         stats = [x for x in lines if x.get("event") == "stats"][0]
         self.assertEqual(stats["theta_frames_heard"], 2)
         self.assertEqual(stats["link"]["delivered"], 3)
+
+
+SETTINGS = """<settings><dl_settings><dl_settings NAME="a">
+ <dl_setting var="rover_speed" min="0" max="5" step="0.1"/>
+ <dl_setting var="autopilot_mode_ap" shortname="ap" min="0" max="4" step="1"/>
+</dl_settings><dl_settings NAME="SR Guidance">
+ <dl_setting var="guidance_control.cmd.delta" shortname="sr_delta" min="-15" max="15" step="0.1"/>
+</dl_settings></dl_settings></settings>"""
+
+
+class RoverRelayTest(Files):
+    """A rover: its block from ROTORCRAFT_NAV_STATUS, its telemetry recorded, its steering polled."""
+
+    def test_rover_block_recording_and_setting_polls(self):
+        settings = os.path.join(self.dir, "settings.xml")
+        with open(settings, "w") as f:
+            f.write(SETTINGS)
+        self.assertEqual(dcf_relay.setting_index(settings, "sr_delta"), 2)
+        self.assertEqual(dcf_relay.setting_index(settings, "rover_speed"), 0)
+        with self.assertRaises(dcf_relay.RelayError):
+            dcf_relay.setting_index(settings, "no_such_setting")
+        fp_xml = os.path.join(self.dir, "fp.xml")
+        with open(fp_xml, "w") as f:
+            f.write('<flight_plan><blocks><block name="Wait GPS"/><block name="Holding point"/>'
+                    '<block name="Start engine"/><block name="Standby"/><block name="DCF formation"/>'
+                    '</blocks></flight_plan>')
+        listen = free_port()
+        rover = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        rover.bind(("127.0.0.1", 0))
+        rover.settimeout(0.05)
+        record = os.path.join(self.dir, "rec.jsonl")
+        args = dcf_relay.parser().parse_args(
+            ["--messages", self.messages_path, "--listen", str(listen), "--flight-plan", fp_xml,
+             "--vehicle", "rover", "--settings", settings, "--poll-setting", "sr_delta", "--poll-s", "1",
+             "--takeoff", "0", "--takeoff-block", "Start engine", "--climbed-block", "Standby",
+             "--standby-block", "Standby", "--standby-s", "3", "--time-factor", "10", "--max-wall", "20",
+             "--record", record, "--ping-s", "100", "--aircraft", "41:%d" % rover.getsockname()[1]])
+        relay = dcf_relay.Relay(args)
+        th = threading.Thread(target=relay.run)
+        th.start()
+        tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        time.sleep(0.1)
+
+        def status(block):
+            return self.messages.frame("telemetry", "ROTORCRAFT_NAV_STATUS", 41, 0, block_time=0, stage_time=0,
+                                       dist_home=0.0, dist_wp=0.0, cur_block=block, cur_stage=0, horizontal_mode=0)
+        fp = self.messages.frame("telemetry", "ROTORCRAFT_FP", 41, 0, east=256 * 3, north=-256 * 2, up=0,
+                                 veast=1 << 19, vnorth=0, vup=0, phi=0, theta=0, psi=0, carrot_east=0,
+                                 carrot_north=0, carrot_up=0, carrot_psi=0, thrust=0, flight_time=0)
+        nav = self.messages.frame("telemetry", "NAVIGATION", 41, 0, cur_block=4, cur_stage=0, pos_x=1.0, pos_y=2.0)
+        got = []
+        block = 1
+        end = time.time() + 3
+        while th.is_alive() and time.time() < end:
+            tx.sendto(status(block) + fp + nav, ("127.0.0.1", listen))
+            try:
+                frames, _ = split_frames(rover.recv(4096))
+            except socket.timeout:
+                continue
+            for fr in frames:
+                m = self.messages.lookup(fr)
+                f = m.decode(fr.payload)
+                got.append((m.name, f))
+                if m.name == "BLOCK" and f["block_id"] == 2:
+                    block = 3          # "Start engine" derouted to "Standby"
+        th.join(5)
+        self.assertFalse(th.is_alive())
+        names = [n for n, _ in got]
+        self.assertIn(("BLOCK", {"block_id": 2, "ac_id": 41}), got)                # start engine, no take-off
+        self.assertNotIn(("BLOCK", {"block_id": 3, "ac_id": 41}), got)             # Standby not sent again
+        self.assertIn(("GET_SETTING", {"index": 2, "ac_id": 41}), got)
+        self.assertGreater(names.count("GET_SETTING"), 0)
+        with open(record) as f:
+            lines = [json.loads(x) for x in f]
+        recorded = {x["m"] for x in lines if "m" in x}
+        self.assertEqual(recorded, {"ROTORCRAFT_NAV_STATUS", "ROTORCRAFT_FP"})   # no fixed-wing NAVIGATION
+        start = [x for x in lines if x.get("event") == "start"][0]
+        self.assertEqual((start["vehicle"], start["poll_settings"]), ("rover", {"sr_delta": 2}))
+        stats = [x for x in lines if x.get("event") == "stats"][0]
+        self.assertEqual(stats["blocks_seen"], {"41": [1, 3]})
+        self.assertGreater(stats["setting_polls"], 0)
+
+
+class RoverFlightToolsTest(unittest.TestCase):
+    def test_rover_telemetry_in_metres_and_degrees(self):
+        msgs = {"ROTORCRAFT_FP": [(1.0, {"east": 256 * 3 + 128, "north": -256 * 2, "veast": 3 << 18,
+                                          "vnorth": 1 << 19})],
+                "ROTORCRAFT_NAV_STATUS": [(1.2, {"cur_block": 5})],
+                "DL_VALUE": [(1.3, {"index": 16, "value": -4.5}), (1.3, {"index": 2, "value": 2.0})]}
+        tel = dcf_flight.Telemetry(msgs, "rover", steering_index=16)
+        self.assertEqual(tel.pos, [(1.0, 3.5, -2.0)])
+        self.assertAlmostEqual(tel.speed[0][1], math.hypot(1.5, 1.0))
+        self.assertEqual(tel.block, [(1.2, 5)])
+        self.assertEqual(tel.setpoint, [(1.3, -4.5)])   # sr_delta only, in degrees as sent
+        self.assertEqual(tel.alt, [])
+        fw = dcf_flight.Telemetry({"NAVIGATION": [(2.0, {"pos_x": 1.0, "pos_y": 2.0, "cur_block": 4})],
+                                   "GPS": [(2.0, {"speed": 1300, "alt": 215000})],
+                                   "DESIRED": [(2.0, {"roll": math.radians(20.0)})]}, "fixedwing", 185.0)
+        self.assertEqual((fw.pos, fw.block, fw.speed), ([(2.0, 1.0, 2.0)], [(2.0, 4)], [(2.0, 13.0)]))
+        self.assertAlmostEqual(fw.alt[0][1], 30.0)
+        self.assertAlmostEqual(fw.setpoint[0][1], 20.0)
+
+    def test_rover_messages_get_their_sending_times_back_from_the_distance_driven(self):
+        # NPS's bursts: pairs of messages at once, then 0.5 s of nothing; 1.8 m/s, one message lost
+        period, v = 0.25, 1.8
+        sent = [10.0 + period * k for k in range(400)]
+        xy = [(v * t, 0.0) for t in sent]
+        got = [sent[k - k % 2 + 1] + 0.02 for k in range(400)]
+        for lst in (sent, xy, got):
+            del lst[250]
+        times = dcf_flight.motion_slotted_times(got, xy, [v] * len(got), period)
+        off = sorted(a - b for a, b in zip(times, sent))[len(sent) // 2]
+        self.assertTrue(all(abs(a - b - off) < 1e-6 for a, b in zip(times, sent)))
+        nearest = dcf_flight.regular_times(got, period)
+        off = sorted(a - b for a, b in zip(nearest, sent))[len(sent) // 2]
+        self.assertLess(sum(1 for a, b in zip(nearest, sent) if abs(a - b - off) < 0.05), 0.9 * len(sent))
+
+    def test_rover_airframe_parameters(self):
+        here = os.path.dirname(os.path.abspath(__file__))
+        af = dcf_flight.airframe_params(os.path.join(here, "..", "conf", "airframes", "gvf_dcf", "gvf_dcf_rover.xml"))
+        self.assertEqual((af["RADIUS"], af["GAIN_K"], af["MAX_DELTA"], af["DRIVE_SHAFT_DISTANCE"]), (8.0, 0.5, 15.0, 0.25))
+
+    def test_saturated_share_and_a_band_that_fails(self):
+        d = tempfile.mkdtemp()
+        csv = os.path.join(d, "timeseries.csv")
+        with open(csv, "w") as f:
+            f.write("t_s,steering_41_deg,steering_42_deg\n")
+            for k in range(100):
+                f.write("%.1f,%.2f,%.2f\n" % (k, 15.0 if k in (60, 61) else 2.0, -3.0))
+        self.assertAlmostEqual(dcf_flight.saturated_share(csv, 15.0, 50.0), 2 / 50)
+        self.assertEqual(dcf_flight.saturated_share(csv, 15.0, 70.0), 0.0)
+        self.assertIsNone(dcf_flight.saturated_share(csv, 15.0, None))   # never settled
 
 
 class FlightToolsTest(unittest.TestCase):

@@ -13,6 +13,7 @@ pub mod model;
 pub mod output;
 pub mod plot;
 pub mod rng;
+pub mod rover;
 pub mod scenario;
 pub mod shape;
 pub mod sim;

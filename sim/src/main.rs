@@ -176,15 +176,11 @@ fn run_one(mut scenario: Scenario, options: &RunOptions) -> Result<()> {
         &scenario.track(),
         spec.circle.radius_m,
         spec.gains.k,
-        spec.aircraft.airspeed_mps,
+        scenario.speed_mps(),
     );
     println!("formation of {}:", scenario.name);
     for line in analysis
-        .report(
-            spec.circle.radius_m,
-            spec.gains.k,
-            spec.aircraft.airspeed_mps,
-        )
+        .report(spec.circle.radius_m, spec.gains.k, scenario.speed_mps())
         .lines()
     {
         println!("  {line}");
@@ -255,7 +251,7 @@ fn check(
         let (r, k, v) = (
             radius.unwrap_or(s.spec.circle.radius_m),
             gain.unwrap_or(s.spec.gains.k),
-            airspeed.unwrap_or(s.spec.aircraft.airspeed_mps),
+            airspeed.unwrap_or(s.speed_mps()),
         );
         let track = s.track();
         (s.formation, r, k, v, track)

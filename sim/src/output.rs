@@ -10,12 +10,14 @@ use crate::plot;
 use crate::scenario::Scenario;
 use crate::sim::Trace;
 
-/// The CSV of the time series: time, then per aircraft position, distance, radius command and roll,
-/// then per edge the error, then the error norm.
+/// The CSV of the time series: time, then per aircraft position, distance, radius command and roll
+/// (for a rover, then its steering command before the bound and its steering angle), then per edge
+/// the error, then the error norm.
 pub fn csv(scenario: &Scenario, trace: &Trace) -> String {
     let c = scenario.spec.circle.center_m;
     let ids = &scenario.formation.ids;
     let n = trace.aircraft;
+    let steering = !trace.steering.is_empty();
     let mut out = String::with_capacity(trace.len() * (n * 60 + trace.edges * 10 + 20));
     out.push_str("t_s");
     for id in ids {
@@ -23,6 +25,9 @@ pub fn csv(scenario: &Scenario, trace: &Trace) -> String {
             out,
             ",east_{id}_m,north_{id}_m,distance_{id}_m,radius_cmd_{id}_m,roll_{id}_deg"
         );
+        if steering {
+            let _ = write!(out, ",steering_cmd_{id}_deg,steering_{id}_deg");
+        }
     }
     for (k, e) in scenario.formation.edges().iter().enumerate() {
         let _ = write!(out, ",e{}_{}_{}_deg", k + 1, ids[e.tail], ids[e.head]);
@@ -54,6 +59,14 @@ pub fn csv(scenario: &Scenario, trace: &Trace) -> String {
                 trace.radius_command[k],
                 trace.roll[k].to_degrees()
             );
+            if steering {
+                let _ = write!(
+                    out,
+                    ",{:.3},{:.3}",
+                    trace.steering_demand[k].to_degrees(),
+                    trace.steering[k].to_degrees()
+                );
+            }
         }
         for e in trace.errors(i) {
             let _ = write!(out, ",{e:.3}");

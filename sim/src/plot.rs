@@ -1,7 +1,8 @@
 //! The plots, each written twice: SVG and, beside it, PNG (plotters' SVG and bitmap backends; the
 //! PNG's text is drawn with the DejaVu Sans subset in `sim/assets/`). Trajectories from above, edge
 //! errors with the +-band (full range and zoomed), error norm on a log scale with the predicted and
-//! fitted decay, radius commands, and the sweep's histogram of settle times.
+//! fitted decay, radius commands, a rover's steering commands against their bound, and the sweep's
+//! histogram of settle times.
 //!
 //! Every figure keeps its legend in a panel of its own beside the data, draws legend samples in the
 //! style of their series (dashed where the series is dashed), and uses the Okabe-Ito palette, which
@@ -311,7 +312,8 @@ fn blackout_entry(scenario: &Scenario) -> Option<Entry> {
     })
 }
 
-/// Writes the four plots of a run into `dir`; returns the files written (SVG and PNG each).
+/// Writes the four plots of a run into `dir` (five for rovers: their steering too); returns the
+/// files written (SVG and PNG each).
 pub fn write_run_plots(
     dir: &Path,
     scenario: &Scenario,
@@ -328,6 +330,9 @@ pub fn write_run_plots(
     files.extend(save(&Errors(&run), &dir.join("errors.svg"))?);
     files.extend(save(&Decay(&run), &dir.join("decay.svg"))?);
     files.extend(save(&Radius(&run), &dir.join("radius.svg"))?);
+    if !trace.steering.is_empty() && summary.steering.is_some() {
+        files.extend(save(&Steering(&run), &dir.join("steering.svg"))?);
+    }
     Ok(files)
 }
 
@@ -344,6 +349,15 @@ impl Run<'_> {
 
     fn id(&self, a: usize) -> u8 {
         self.scenario.formation.ids[a]
+    }
+
+    /// What the vehicles are called in legends.
+    fn noun(&self) -> &'static str {
+        if self.scenario.rover().is_some() {
+            "rover"
+        } else {
+            "aircraft"
+        }
     }
 
     fn edge_label(&self, k: usize) -> String {
@@ -499,7 +513,8 @@ impl Figure for Trajectories<'_> {
             let max = summary.max_distance_per_aircraft_m[a];
             entries.push(entry(
                 format!(
-                    "aircraft {}: max {} m after entering, own disc {own:.1} m",
+                    "{} {}: max {} m after entering, own disc {own:.1} m",
+                    self.0.noun(),
                     self.0.id(a),
                     if max.is_finite() {
                         format!("{max:.1}")
@@ -512,17 +527,24 @@ impl Figure for Trajectories<'_> {
         }
         entries.push(entry("start (id beside)", &[Mark::Ring(BLACK)]));
         entries.push(entry(
-            "end (smaller dot for each later aircraft: concentric when together)",
+            format!(
+                "end (smaller dot for each later {}: concentric when together)",
+                self.0.noun()
+            ),
             &[Mark::Dot(RGBColor(160, 160, 160))],
         ));
         entries.push(entry("centre", &[Mark::Cross(BLACK)]));
         entries.push(entry(
             match (summary.max_distance_aircraft, summary.max_distance_time_s) {
                 (Some(id), Some(t)) => format!(
-                    "farthest after entering the disc: {:.1} m (aircraft {id}, t = {t:.1} s)",
-                    summary.max_distance_m
+                    "farthest after entering the disc: {:.1} m ({} {id}, t = {t:.1} s)",
+                    summary.max_distance_m,
+                    self.0.noun()
                 ),
-                _ => "an aircraft never entered the disc".to_string(),
+                _ => match self.0.noun() {
+                    "rover" => "a rover never entered the disc".to_string(),
+                    _ => "an aircraft never entered the disc".to_string(),
+                },
             },
             &[],
         ));
@@ -648,8 +670,9 @@ impl Figure for Errors<'_> {
             ));
             entries.push(entry(
                 format!(
-                    "e{} on board (aircraft {tail}'s view; gaps: phase stale)",
-                    k + 1
+                    "e{} on board ({} {tail}'s view; gaps: phase stale)",
+                    k + 1,
+                    self.0.noun()
                 ),
                 &[solid(colour(k), 1)],
             ));
@@ -1035,7 +1058,8 @@ impl Figure for Radius<'_> {
         for a in 0..n {
             entries.push(entry(
                 format!(
-                    "aircraft {} ({} neighbour(s))",
+                    "{} {} ({} neighbour(s))",
+                    self.0.noun(),
                     self.0.id(a),
                     summary.formation.neighbor_counts[a]
                 ),
@@ -1049,6 +1073,196 @@ impl Figure for Radius<'_> {
             ),
             &[Mark::Cross(BLACK)],
         ));
+        entries.extend(blackout_entry(scenario));
+        legend(&side, "legend", &entries)
+    }
+}
+
+/// A rover's steering over time: the command the guidance computed from the turn rate before
+/// `BoundDelta` (thin), the wheels' angle (thick, within the bound), the bound `+-MAX_DELTA` and the
+/// steady angle on the nominal circle; the full range above, zoomed to the bound below.
+struct Steering<'a>(&'a Run<'a>);
+
+impl Steering<'_> {
+    fn panel<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        caption: &str,
+        lim: f64,
+    ) -> Result<()> {
+        let Run {
+            scenario,
+            trace,
+            summary,
+        } = self.0;
+        let Some(st) = &summary.steering else {
+            return Ok(());
+        };
+        let t_end = self.0.t_end();
+        let limit = st.max_steering_deg;
+        let steady = (st.wheelbase_m / scenario.spec.circle.radius_m)
+            .atan()
+            .to_degrees()
+            * f64::from(scenario.spec.circle.direction.sign());
+        let mut chart = ChartBuilder::on(area)
+            .caption(caption, (FAMILY, 20))
+            .margin(12)
+            .x_label_area_size(42)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..t_end, -lim..lim)
+            .map_err(err)?;
+        mesh(&mut chart, "time [s]", "steering angle [deg]")?;
+        shade_blackouts(&mut chart, scenario, -lim, lim)?;
+        let inside = limit.min(lim);
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [(0.0, -inside), (t_end, inside)],
+                BAND.mix(0.10).filled(),
+            )))
+            .map_err(err)?;
+        for y in [-limit, limit] {
+            if y.abs() > lim {
+                continue;
+            }
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(0.0, y), (t_end, y)],
+                    10,
+                    6,
+                    DISC.stroke_width(2),
+                ))
+                .map_err(err)?;
+        }
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(0.0, steady), (t_end, steady)],
+                4,
+                4,
+                BLACK.stroke_width(1),
+            ))
+            .map_err(err)?;
+        let n = trace.aircraft;
+        for a in 0..n {
+            let col = colour(a);
+            // About one sample per pixel, each step a path of its own: the bitmap backend joins a
+            // thick polyline's segments with mitres, which spike where the angle steps.
+            let every = (trace.len() / 1200).max(1);
+            let wheels: Vec<(f64, f64)> = (0..trace.len())
+                .step_by(every)
+                .map(|i| (trace.t[i], trace.steering[i * n + a].to_degrees()))
+                .collect();
+            for seg in clip(&wheels, -lim, lim, f64::INFINITY) {
+                chart
+                    .draw_series(
+                        seg.windows(2).map(|w| {
+                            PathElement::new(vec![w[0], w[1]], col.mix(0.45).stroke_width(4))
+                        }),
+                    )
+                    .map_err(err)?;
+            }
+        }
+        for a in 0..n {
+            let demand: Vec<(f64, f64)> = (0..trace.len())
+                .map(|i| (trace.t[i], trace.steering_demand[i * n + a].to_degrees()))
+                .collect();
+            for seg in clip(&demand, -lim, lim, f64::INFINITY) {
+                chart
+                    .draw_series(LineSeries::new(seg, colour(a).stroke_width(1)))
+                    .map_err(err)?;
+            }
+        }
+        if let Some(ts) = summary.settle_time_s {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(ts, -lim), (ts, lim)],
+                    8,
+                    5,
+                    BLACK.stroke_width(2),
+                ))
+                .map_err(err)?;
+        }
+        Ok(())
+    }
+}
+
+impl Figure for Steering<'_> {
+    fn size(&self) -> (u32, u32) {
+        (1150 + LEGEND_W, 800)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
+        let Run {
+            scenario,
+            trace,
+            summary,
+        } = self.0;
+        let Some(st) = &summary.steering else {
+            return Ok(());
+        };
+        let (area, side) = root.split_horizontally(1150);
+        let (top, bottom) = area.split_vertically(400);
+        let full = trace
+            .steering_demand
+            .iter()
+            .fold(1.1 * st.max_steering_deg, |m, d| {
+                m.max(1.08 * d.to_degrees().abs())
+            });
+        self.panel(
+            &top,
+            &format!(
+                "{}: steering commands (before the bound) and wheel angles",
+                scenario.name
+            ),
+            full.min(90.0),
+        )?;
+        // Down to the angles that fly the commanded circles, r +- pi k N.
+        let zoom = (2.0 * st.smallest_circle_steering_deg).ceil().max(2.0);
+        self.panel(
+            &bottom,
+            &format!(
+                "zoomed to +-{zoom} deg (the circle r - pi k N = {:.2} m is flown at {:.1} deg)",
+                st.smallest_commanded_radius_m, st.smallest_circle_steering_deg
+            ),
+            zoom,
+        )?;
+        let mut entries = vec![
+            entry(
+                format!(
+                    "+-MAX_DELTA = {} deg: the steering bound (tightest turn L / tan = {:.2} m)",
+                    st.max_steering_deg, st.min_turn_radius_m
+                ),
+                &[Mark::Fill(BAND.mix(0.2)), dashed(DISC, 2, 10, 6)],
+            ),
+            entry(
+                format!(
+                    "steady angle on r = {} m: atan(L / r), L = {} m",
+                    scenario.spec.circle.radius_m, st.wheelbase_m
+                ),
+                &[dashed(BLACK, 1, 4, 4)],
+            ),
+        ];
+        for a in 0..trace.aircraft {
+            entries.push(entry(
+                format!(
+                    "rover {}: command -atan(omega L / v), max {:.1} deg, bounded on {:.1} % of ticks",
+                    self.0.id(a),
+                    st.max_command_per_rover_deg[a],
+                    100.0 * st.clamped_share_per_rover[a]
+                ),
+                &[solid(colour(a), 1)],
+            ));
+            entries.push(entry(
+                format!("rover {}: wheels (bounded)", self.0.id(a)),
+                &[Mark::Line(colour(a).mix(0.45), 4, None)],
+            ));
+        }
+        if let Some(ts) = summary.settle_time_s {
+            entries.push(entry(
+                format!("settled at {ts:.1} s"),
+                &[dashed(BLACK, 2, 8, 5)],
+            ));
+        }
+        entries.push(entry(st.phrase(), &[]));
         entries.extend(blackout_entry(scenario));
         legend(&side, "legend", &entries)
     }

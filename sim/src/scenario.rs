@@ -1,5 +1,5 @@
-//! Scenario files (TOML): aircraft, starts, circle, gains, formation, link, wind, GPS, analysis,
-//! faults.
+//! Scenario files (TOML): vehicles (fixed-wing aircraft or rovers), aircraft ids, starts, circle,
+//! gains, formation, link, wind, GPS, analysis, faults.
 //!
 //! Every key is documented in `sim/scenarios/README.md`; unknown keys are refused so that a typo is
 //! an error, not a silently ignored setting. The formation is either inline (`topology`,
@@ -37,7 +37,10 @@ pub struct ScenarioFile {
     /// How often the time series is recorded `[Hz]`.
     #[serde(default = "defaults::record_hz")]
     pub record_hz: f64,
-    /// The aircraft.
+    /// What flies: fixed-wing aircraft (the default) or rovers.
+    #[serde(default)]
+    pub vehicle: VehicleSpec,
+    /// The aircraft (their ids; the fixed-wing model's airspeed and roll lag).
     #[serde(default)]
     pub aircraft: AircraftSpec,
     /// Where they start.
@@ -106,6 +109,8 @@ pub mod limits {
     pub const GAIN_K: (f64, f64) = (0.0, 1000.0);
     /// `aircraft.airspeed_mps`, `check --airspeed` `[m/s]`.
     pub const AIRSPEED_MPS: (f64, f64) = (1.0, 100.0);
+    /// `vehicle.speed_mps` of a rover: from the steering guidance's `MIN_SPEED` `[m/s]`.
+    pub const ROVER_SPEED_MPS: (f64, f64) = (crate::rover::MIN_SPEED_MPS, 30.0);
 }
 
 /// Checks that `value` is finite and within `low..=high`; `key` names it and `unit` follows the
@@ -136,6 +141,99 @@ impl Default for AircraftSpec {
             airspeed_mps: 13.0,
             roll_time_constant_s: 0.5,
         }
+    }
+}
+
+/// `[vehicle] kind`: which model every vehicle of the formation follows.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum VehicleKind {
+    /// A fixed-wing aircraft at constant airspeed in coordinated turns, drifting with the wind
+    /// (`model/aircraft_model.h`; `[aircraft] airspeed_mps`, `roll_time_constant_s`).
+    #[default]
+    FixedWing,
+    /// A car-like rover, Paparazzi's NPS rover (`nps_fdm_rover.c`) under its steering guidance
+    /// (`rover_guidance_steering.c`): a kinematic bicycle at constant ground speed with bounded
+    /// steering ([`crate::rover`]).
+    Rover,
+}
+
+impl VehicleKind {
+    /// `fixed_wing`, `rover` (as in the scenario file).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            VehicleKind::FixedWing => "fixed_wing",
+            VehicleKind::Rover => "rover",
+        }
+    }
+}
+
+/// `[vehicle]`: the kind, and the rover's keys (refused with a fixed-wing).
+#[derive(Clone, Debug, Default, Deserialize, PartialEq)]
+#[serde(default, deny_unknown_fields)]
+pub struct VehicleSpec {
+    /// `"fixed_wing"` (default) or `"rover"`.
+    pub kind: VehicleKind,
+    /// The rover's constant ground speed (default 1.5) `[m/s]`.
+    pub speed_mps: Option<f64>,
+    /// The rover's steering limit, the airframe's `MAX_DELTA` (default 15) `[deg]`.
+    pub max_steering_deg: Option<f64>,
+    /// The rover's distance between its axles, the airframe's `DRIVE_SHAFT_DISTANCE` (default
+    /// 0.25) `[m]`.
+    pub wheelbase_m: Option<f64>,
+    /// Time constant of the first-order lag of the wheels behind the steering command (default 0:
+    /// none, as in NPS) `[s]`.
+    pub steering_time_constant_s: Option<f64>,
+}
+
+/// A rover's model parameters, defaults filled in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RoverSpec {
+    /// Constant ground speed `[m/s]`.
+    pub speed_mps: f64,
+    /// Steering limit `MAX_DELTA` `[deg]`.
+    pub max_steering_deg: f64,
+    /// Drive-shaft distance `L` `[m]`.
+    pub wheelbase_m: f64,
+    /// Steering lag (0: none) `[s]`.
+    pub steering_time_constant_s: f64,
+}
+
+impl RoverSpec {
+    /// The defaults: the NPS rover example's airframe (`rover_steering.xml`: `MAX_DELTA` 15 deg,
+    /// `DRIVE_SHAFT_DISTANCE` 0.25 m) driving at 1.5 m/s, its wheels following the command at once.
+    pub const DEFAULT: RoverSpec = RoverSpec {
+        speed_mps: 1.5,
+        max_steering_deg: 15.0,
+        wheelbase_m: 0.25,
+        steering_time_constant_s: 0.0,
+    };
+
+    /// The tightest turn's radius, `L / tan(MAX_DELTA)` `[m]`.
+    pub fn min_turn_radius_m(&self) -> f64 {
+        self.wheelbase_m / self.max_steering_deg.to_radians().tan()
+    }
+
+    /// The fastest turn, `v tan(MAX_DELTA) / L` `[rad/s]`.
+    pub fn max_turn_rate_rad_s(&self) -> f64 {
+        self.speed_mps / self.min_turn_radius_m()
+    }
+}
+
+impl VehicleSpec {
+    /// The rover's parameters, defaults filled in; `None` for a fixed-wing.
+    pub fn rover(&self) -> Option<RoverSpec> {
+        (self.kind == VehicleKind::Rover).then(|| {
+            let d = RoverSpec::DEFAULT;
+            RoverSpec {
+                speed_mps: self.speed_mps.unwrap_or(d.speed_mps),
+                max_steering_deg: self.max_steering_deg.unwrap_or(d.max_steering_deg),
+                wheelbase_m: self.wheelbase_m.unwrap_or(d.wheelbase_m),
+                steering_time_constant_s: self
+                    .steering_time_constant_s
+                    .unwrap_or(d.steering_time_constant_s),
+            }
+        })
     }
 }
 
@@ -580,7 +678,7 @@ impl Scenario {
                     .with_wind_ratio(self.wind_ratio())
                     .with_wind_shift(
                         wind,
-                        self.spec.aircraft.airspeed_mps,
+                        self.speed_mps(),
                         f64::from(self.spec.circle.direction.sign()),
                     )
             }
@@ -601,6 +699,20 @@ impl Scenario {
         } else {
             self.spec.wind_aware.ratio_max
         }
+    }
+
+    /// The vehicles' speed `v`: the fixed-wing's airspeed (`aircraft.airspeed_mps`) or the rover's
+    /// ground speed (`vehicle.speed_mps`) `[m/s]`.
+    pub fn speed_mps(&self) -> f64 {
+        match self.spec.vehicle.rover() {
+            Some(rover) => rover.speed_mps,
+            None => self.spec.aircraft.airspeed_mps,
+        }
+    }
+
+    /// The rover's parameters; `None` for fixed-wing aircraft.
+    pub fn rover(&self) -> Option<RoverSpec> {
+        self.spec.vehicle.rover()
     }
 
     /// Aircraft ids, in formation row order.
@@ -645,6 +757,9 @@ impl Scenario {
     pub fn from_toml_str(text: &str, origin: &str, base: Option<&Path>) -> Result<Scenario> {
         let spec: ScenarioFile = toml::from_str(text)
             .map_err(|e| anyhow::anyhow!("{origin}: {}", e.to_string().trim_end()))?;
+        if spec.vehicle.kind == VehicleKind::Rover {
+            refuse_fixed_wing_keys(text).with_context(|| origin.to_string())?;
+        }
         let formation = resolve_formation(&spec, base).with_context(|| origin.to_string())?;
         let name = spec.name.clone().unwrap_or_else(|| "scenario".to_string());
         let scenario = Scenario {
@@ -813,6 +928,7 @@ impl Scenario {
                 );
             }
         }
+        self.validate_vehicle()?;
         within(
             "wind.speed_mps",
             s.wind.speed_mps,
@@ -880,6 +996,69 @@ impl Scenario {
             "s (at most duration_s)",
         )?;
         self.validate_faults()
+    }
+
+    /// `[vehicle]`: the rover's keys in their ranges, none of them with a fixed-wing, and no wind
+    /// with a rover.
+    fn validate_vehicle(&self) -> Result<()> {
+        let s = &self.spec;
+        let v = &s.vehicle;
+        let Some(rover) = v.rover() else {
+            for (key, given) in [
+                ("speed_mps", v.speed_mps.is_some()),
+                ("max_steering_deg", v.max_steering_deg.is_some()),
+                ("wheelbase_m", v.wheelbase_m.is_some()),
+                (
+                    "steering_time_constant_s",
+                    v.steering_time_constant_s.is_some(),
+                ),
+            ] {
+                if given {
+                    bail!(
+                        "`vehicle.{key}`: a rover key; expected `vehicle.kind = \"rover\"` with it, found \"{}\" (a fixed-wing flies `aircraft.airspeed_mps`)",
+                        v.kind.as_str()
+                    );
+                }
+            }
+            return Ok(());
+        };
+        within(
+            "vehicle.speed_mps",
+            rover.speed_mps,
+            limits::ROVER_SPEED_MPS.0,
+            limits::ROVER_SPEED_MPS.1,
+            "m/s",
+        )?;
+        within(
+            "vehicle.max_steering_deg",
+            rover.max_steering_deg,
+            1.0,
+            60.0,
+            "deg",
+        )?;
+        within("vehicle.wheelbase_m", rover.wheelbase_m, 0.01, 10.0, "m")?;
+        within(
+            "vehicle.steering_time_constant_s",
+            rover.steering_time_constant_s,
+            0.0,
+            10.0,
+            "s",
+        )?;
+        let w = &s.wind;
+        if w.speed_mps != 0.0 || w.gust_std_mps != 0.0 {
+            bail!(
+                "`wind`: a rover (`vehicle.kind = \"rover\"`) is a ground vehicle: the wind does not carry it, and the simulator does not model its drag; expected no wind (`wind.speed_mps` and `wind.gust_std_mps` 0), found {} m/s with gusts of {} m/s",
+                w.speed_mps,
+                w.gust_std_mps
+            );
+        }
+        if s.wind_aware.mode != WindAwareMode::Off {
+            bail!(
+                "`wind_aware.mode`: the wind-aware tick is for aircraft in wind; expected \"off\" with a rover, found \"{}\"",
+                s.wind_aware.mode.as_str()
+            );
+        }
+        Ok(())
     }
 
     fn validate_wind_aware(&self) -> Result<()> {
@@ -1041,6 +1220,24 @@ impl Scenario {
         }
         Ok(())
     }
+}
+
+/// The `[aircraft]` keys of the fixed-wing model, which a rover would silently ignore: refused in
+/// a rover's file (`text` parsed already, so it is valid TOML).
+fn refuse_fixed_wing_keys(text: &str) -> Result<()> {
+    let table: toml::Table = text.parse()?;
+    let aircraft = table.get("aircraft").and_then(toml::Value::as_table);
+    for (key, rover_key) in [
+        ("airspeed_mps", "`vehicle.speed_mps`"),
+        ("roll_time_constant_s", "`vehicle.steering_time_constant_s`"),
+    ] {
+        if aircraft.is_some_and(|a| a.contains_key(key)) {
+            bail!(
+                "`aircraft.{key}`: a fixed-wing key; a rover (`vehicle.kind = \"rover\"`) does not fly it: use {rover_key}"
+            );
+        }
+    }
+    Ok(())
 }
 
 fn positive(key: &str, value: f64, expected: &str) -> Result<()> {

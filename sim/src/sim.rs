@@ -1,7 +1,9 @@
-//! The simulation: constant-airspeed unicycles in coordinated turns, each running the library's
-//! per-tick entry point (`State::step`) at the navigation rate, exchanging phases over a lossy radio
-//! link. Frames are the library's: ENU metres, headings clockwise from north, roll positive right wing
-//! down (a right turn, clockwise seen from above).
+//! The simulation: constant-airspeed unicycles in coordinated turns (or rovers: kinematic bicycles
+//! at constant speed with bounded steering, [`crate::rover`]), each running the library's per-tick
+//! entry point (`State::step`) at the navigation rate, exchanging phases over a lossy radio link.
+//! Frames are the library's: ENU metres, headings clockwise from north, roll positive right wing
+//! down (a right turn, clockwise seen from above), a rover's steering angle positive turning
+//! clockwise.
 //!
 //! Faults (`[faults]` of the scenario) are injected here: silent aircraft, duplicated and late
 //! messages, a wrapping clock, in-flight reconfiguration through `DCF_REG_TABLE`, GPS glitches and
@@ -14,6 +16,7 @@ use gvf_dcf::{Config, Error, State, TickInput, TickOutput, Vehicle};
 use crate::graph::Formation;
 use crate::model::{Body, Params, roll_alpha};
 use crate::rng::Rng;
+use crate::rover::{Rover, RoverParams, bound_steering, steering_demand_rad};
 use crate::scenario::{Scenario, StartSpec, WindAwareMode};
 use crate::shape::Track;
 use crate::wind::{self, Estimator, WindInput};
@@ -32,17 +35,74 @@ pub fn wrap_pi(a: f64) -> f64 {
     a
 }
 
-/// One simulated aircraft.
+/// What moves: a fixed-wing aircraft (the aircraft model, [`crate::model`]) or a rover
+/// ([`crate::rover`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Airframe {
+    /// Position, heading and roll of a fixed-wing aircraft.
+    FixedWing(Body),
+    /// Position, heading and steering angle of a rover.
+    Rover(Rover),
+}
+
+impl Airframe {
+    /// Position east `[m]`.
+    pub fn east_m(&self) -> f64 {
+        match self {
+            Airframe::FixedWing(b) => b.east_m,
+            Airframe::Rover(r) => r.east_m,
+        }
+    }
+
+    /// Position north `[m]`.
+    pub fn north_m(&self) -> f64 {
+        match self {
+            Airframe::FixedWing(b) => b.north_m,
+            Airframe::Rover(r) => r.north_m,
+        }
+    }
+
+    /// Heading, clockwise from north `[rad]`.
+    pub fn heading_rad(&self) -> f64 {
+        match self {
+            Airframe::FixedWing(b) => b.heading_rad(),
+            Airframe::Rover(r) => r.heading_rad(),
+        }
+    }
+
+    /// Roll, positive right wing down (0 for a rover) `[rad]`.
+    pub fn roll_rad(&self) -> f64 {
+        match self {
+            Airframe::FixedWing(b) => b.roll_rad,
+            Airframe::Rover(_) => 0.0,
+        }
+    }
+
+    /// The rover, if this is one.
+    pub fn rover(&self) -> Option<&Rover> {
+        match self {
+            Airframe::FixedWing(_) => None,
+            Airframe::Rover(r) => Some(r),
+        }
+    }
+}
+
+/// One simulated aircraft (or rover).
 #[derive(Clone, Debug)]
 pub struct Aircraft {
     /// Id.
     pub id: u8,
     /// The library's controller state (what the autopilot holds).
     pub state: State,
-    /// The true position, heading and roll (the aircraft model, [`crate::model`]).
-    pub body: Body,
+    /// The true position, heading and roll or steering angle.
+    pub body: Airframe,
     /// Roll set point of the last tick `[rad]`.
     pub roll_setpoint_rad: f64,
+    /// A rover's steering command of the last tick as the guidance computed it from the turn rate,
+    /// before `BoundDelta` (0 for an aircraft) `[rad]`.
+    pub steering_demand_rad: f64,
+    /// The same command bounded to `+-MAX_DELTA`: what the wheels are steered to `[rad]`.
+    pub steering_command_rad: f64,
     /// Radius command of the last tick `[m]`.
     pub radius_command_m: f64,
     /// Phase reported by the last tick (from the GPS position) `[rad]`.
@@ -122,6 +182,21 @@ pub struct WindStats {
     pub airspeed_error_rms_mps: Option<f64>,
 }
 
+/// What the rovers' steering did over a run, tick by tick (`[vehicle] kind = "rover"`).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct SteeringStats {
+    /// For each rover, the accepted ticks that computed a new steering command.
+    pub commands: Vec<u64>,
+    /// For each rover, those whose command exceeded `+-MAX_DELTA` and was bounded.
+    pub clamped: Vec<u64>,
+    /// For each rover, the largest `|delta|` commanded, before the bound `[rad]`.
+    pub max_demand_rad: Vec<f64>,
+    /// For each rover, when it was commanded `[s]`.
+    pub max_demand_time_s: Vec<f64>,
+    /// For each rover, its largest turn rate `|v tan(delta) / L|` over the run `[rad/s]`.
+    pub max_turn_rate_rad_s: Vec<f64>,
+}
+
 /// What the injected faults did over a run.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
 pub struct FaultStats {
@@ -158,6 +233,11 @@ pub struct Trace {
     pub radius_command: Vec<f64>,
     /// Roll `[rad]`.
     pub roll: Vec<f64>,
+    /// A rover's steering command before `BoundDelta`, `aircraft` per sample; empty for aircraft
+    /// `[rad]`.
+    pub steering_demand: Vec<f64>,
+    /// A rover's steering angle (the wheels), `aircraft` per sample; empty for aircraft `[rad]`.
+    pub steering: Vec<f64>,
     /// True edge errors `e_k = wrap(wrap(theta_tail - theta_head) - s angle_k)`, `edges` per sample,
     /// in the phase the aircraft's law holds (the polar angle, the wind-aware law's too: the
     /// library's `WindCircleFamily`), from the true positions `[deg]`.
@@ -226,6 +306,8 @@ pub struct RunResult {
     pub faults: FaultStats,
     /// Wind-aware counters.
     pub wind: WindStats,
+    /// The rovers' steering; `None` for aircraft.
+    pub steering: Option<SteeringStats>,
 }
 
 /// An in-flight reconfiguration step, at a navigation tick.
@@ -276,8 +358,10 @@ pub struct Sim {
     track: Track,
     s: f64,
     /// The aircraft model's parameters (airspeed, wind, roll lag and limit, step); the wind is
-    /// the wind field's at each tick.
+    /// the wind field's at each tick. A rover's ground velocity is its speed along its heading.
     model: Params,
+    /// The rover model's parameters; `None` for aircraft.
+    rover: Option<RoverParams>,
     wind: WindField,
     aware: WindAwareMode,
     airspeed_noise: f64,
@@ -415,11 +499,18 @@ impl Sim {
             let mut noise = Rng::new(spec.seed, 100 + i as u64);
             let sigma = spec.gps.noise_m * core::f64::consts::FRAC_1_SQRT_2;
             let gps_error = [sigma * noise.normal(), sigma * noise.normal()];
+            let body = if scenario.rover().is_some() {
+                Airframe::Rover(Rover::new(east_m, north_m, heading_rad))
+            } else {
+                Airframe::FixedWing(Body::new(east_m, north_m, heading_rad))
+            };
             aircraft.push(Aircraft {
                 id,
                 state,
-                body: Body::new(east_m, north_m, heading_rad),
+                body,
                 roll_setpoint_rad: 0.0,
+                steering_demand_rad: 0.0,
+                steering_command_rad: 0.0,
                 radius_command_m: r,
                 theta_rad: 0.0,
                 onboard_errors_rad: [f32::NAN; gvf_dcf::MAX_NEIGHBORS],
@@ -435,7 +526,7 @@ impl Sim {
                 noise,
                 aware_noise: Rng::new(spec.seed, 200 + i as u64),
                 estimator,
-                gate_speed_mps: spec.aircraft.airspeed_mps as f32,
+                gate_speed_mps: scenario.speed_mps() as f32,
                 next_wind_s: 0.0,
             });
         }
@@ -506,8 +597,17 @@ impl Sim {
             record_every: (spec.navigation_hz / spec.record_hz).round().max(1.0) as u64,
             track,
             s,
+            rover: scenario.rover().map(|r| {
+                RoverParams::new(
+                    r.speed_mps,
+                    r.max_steering_deg,
+                    r.wheelbase_m,
+                    r.steering_time_constant_s,
+                    dt_s,
+                )
+            }),
             model: Params {
-                airspeed_mps: spec.aircraft.airspeed_mps,
+                airspeed_mps: scenario.speed_mps(),
                 wind_east_mps,
                 wind_north_mps,
                 roll_alpha: roll_alpha(tau, dt_s),
@@ -608,7 +708,7 @@ impl Sim {
     /// True phase of aircraft `i` on the curve `[rad]` (the tick's phase of the true position).
     pub fn true_phase(&self, i: usize) -> f64 {
         let a = &self.aircraft[i];
-        self.track.phase_rad(a.body.east_m, a.body.north_m)
+        self.track.phase_rad(a.body.east_m(), a.body.north_m())
     }
 
     /// True phase of aircraft `i` at `t_s` in the phase its law holds (for a wind-aware run the
@@ -620,16 +720,34 @@ impl Sim {
         let a = &self.aircraft[i];
         let c = self.track.center_m;
         wind::wind_phase_rad(
-            [a.body.east_m - c[0], a.body.north_m - c[1]],
+            [a.body.east_m() - c[0], a.body.north_m() - c[1]],
             self.wind.at(t_s),
             self.model.airspeed_mps,
             self.s,
         )
     }
 
+    /// The counters [`Sim::tick`] adds to, sized for these aircraft, all zero, and an empty time
+    /// series (what [`Sim::run`] starts from; a caller ticking by hand starts from it too).
+    pub fn new_result(&self) -> RunResult {
+        let n = self.aircraft.len();
+        let mut result = RunResult::default();
+        result.wind.estimate_ready_s = vec![None; n];
+        if self.rover.is_some() {
+            result.steering = Some(SteeringStats {
+                commands: vec![0; n],
+                clamped: vec![0; n],
+                max_demand_rad: vec![0.0; n],
+                max_demand_time_s: vec![0.0; n],
+                max_turn_rate_rad_s: vec![0.0; n],
+            });
+        }
+        result
+    }
+
     /// Runs the whole scenario; `record` keeps the time series.
     pub fn run(mut self, record: bool) -> RunResult {
-        let mut result = RunResult::default();
+        let mut result = self.new_result();
         let n = self.aircraft.len();
         if record {
             let samples = (self.steps / self.record_every + 1) as usize;
@@ -641,12 +759,15 @@ impl Sim {
             t.north.reserve(samples * n);
             t.radius_command.reserve(samples * n);
             t.roll.reserve(samples * n);
+            if self.rover.is_some() {
+                t.steering_demand.reserve(samples * n);
+                t.steering.reserve(samples * n);
+            }
             t.fresh_neighbors.reserve(samples * n);
             t.edge_error_deg.reserve(samples * self.edges.len());
             t.polar_error_deg.reserve(samples * self.edges.len());
             t.onboard_error_deg.reserve(samples * self.edges.len());
         }
-        result.wind.estimate_ready_s = vec![None; n];
         for step in 0..=self.steps {
             let t = step as f64 * self.dt_s;
             if record && step % self.record_every == 0 {
@@ -706,7 +827,12 @@ impl Sim {
         let model = self.model;
         for i in 0..self.aircraft.len() {
             let ac = &mut self.aircraft[i];
-            let [mut ve, mut vn] = ac.body.ground_velocity_mps(&model);
+            let [mut ve, mut vn] = match &ac.body {
+                Airframe::FixedWing(body) => body.ground_velocity_mps(&model),
+                Airframe::Rover(rover) => {
+                    rover.ground_velocity_mps(self.rover.as_ref().expect("a rover's parameters"))
+                }
+            };
             if self.gps_noise > 0.0 {
                 ac.gps_error[0] =
                     self.gps_a * ac.gps_error[0] + self.gps_b * self.gps_noise * ac.noise.normal();
@@ -718,8 +844,8 @@ impl Sim {
                 vn += self.vel_noise * ac.noise.normal();
             }
             let (mut east, mut north) = (
-                ac.body.east_m + ac.gps_error[0],
-                ac.body.north_m + ac.gps_error[1],
+                ac.body.east_m() + ac.gps_error[0],
+                ac.body.north_m() + ac.gps_error[1],
             );
             ac.last_glitched = false;
             for &(a, first, end, offset) in &self.glitches {
@@ -822,6 +948,26 @@ impl Sim {
                         result.degenerate_ticks += 1;
                     }
                     ac.roll_setpoint_rad = f64::from(output.gvf.roll_setpoint_rad);
+                    if let Some(p) = &self.rover {
+                        // The steering guidance: the turn rate at the measured ground speed.
+                        let demand = steering_demand_rad(
+                            f64::from(output.gvf.omega_rad_s),
+                            ve.hypot(vn),
+                            p.wheelbase_m,
+                        );
+                        ac.steering_demand_rad = demand;
+                        ac.steering_command_rad = bound_steering(demand, p.max_steering_rad);
+                        if let Some(stats) = result.steering.as_mut() {
+                            stats.commands[i] += 1;
+                            if demand.abs() > p.max_steering_rad {
+                                stats.clamped[i] += 1;
+                            }
+                            if demand.abs() > stats.max_demand_rad[i] {
+                                stats.max_demand_rad[i] = demand.abs();
+                                stats.max_demand_time_s[i] = t;
+                            }
+                        }
+                    }
                     ac.radius_command_m = f64::from(output.radius_command_m);
                     ac.theta_rad = output.theta_rad;
                     let out = &output;
@@ -839,7 +985,17 @@ impl Sim {
                     result.step_errors += 1;
                 }
             }
-            ac.body.advance(&model, ac.roll_setpoint_rad);
+            match &mut ac.body {
+                Airframe::FixedWing(body) => body.advance(&model, ac.roll_setpoint_rad),
+                Airframe::Rover(rover) => {
+                    let p = self.rover.as_ref().expect("a rover's parameters");
+                    rover.advance(p, ac.steering_command_rad);
+                    if let Some(stats) = result.steering.as_mut() {
+                        let rate = rover.turn_rate_rad_s(p).abs();
+                        stats.max_turn_rate_rad_s[i] = stats.max_turn_rate_rad_s[i].max(rate);
+                    }
+                }
+            }
         }
         self.wind.advance();
         // Broadcast phases.
@@ -907,10 +1063,14 @@ impl Sim {
     fn record(&self, t: f64, trace: &mut Trace) {
         trace.t.push(t);
         for ac in &self.aircraft {
-            trace.east.push(ac.body.east_m);
-            trace.north.push(ac.body.north_m);
+            trace.east.push(ac.body.east_m());
+            trace.north.push(ac.body.north_m());
             trace.radius_command.push(ac.radius_command_m);
-            trace.roll.push(ac.body.roll_rad);
+            trace.roll.push(ac.body.roll_rad());
+            if let Some(rover) = ac.body.rover() {
+                trace.steering_demand.push(ac.steering_demand_rad);
+                trace.steering.push(rover.steering_rad);
+            }
             trace.fresh_neighbors.push(ac.fresh_neighbors);
         }
         for &(tail, head, angle) in &self.edges {

@@ -230,7 +230,7 @@ pub fn sweep(
         &scenario.track(),
         spec.circle.radius_m,
         spec.gains.k,
-        spec.aircraft.airspeed_mps,
+        scenario.speed_mps(),
     );
     Ok(SweepSummary {
         scenario: scenario.name.clone(),

@@ -171,26 +171,33 @@ fn held_sigma(sim: &Sim, id: u8, nei: u8) -> f64 {
 
 #[test]
 fn the_module_formation_file_flies_the_same_in_the_simulator() {
-    // The Paparazzi module's example formation: the path 1-2-3 in consensus.
+    // The Paparazzi module's example formation: the path of its example aircraft (their AC_IDs) in
+    // consensus.
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../paparazzi_module/conf/formations/dcf_paper_3ac.json"
     );
     let file =
         Formation::from_upstream_json(&std::fs::read_to_string(path).expect("reads")).unwrap();
+    let ids = file.formation.ids.clone();
+    assert_eq!(ids.len(), 3, "{ids:?}");
     let mut s = Scenario::paper();
+    s.spec.aircraft.ids = Some(ids.clone());
     s.formation = file.formation;
     s.validate().expect("valid");
     let sim = Sim::new(&s).expect("registers");
-    for (id, nei) in [(1, 2), (2, 1), (2, 3), (3, 2)] {
+    let (a, b, c) = (ids[0], ids[1], ids[2]);
+    for (id, nei) in [(a, b), (b, a), (b, c), (c, b)] {
         assert_eq!(
             held_sigma(&sim, id, nei),
             0.0,
             "aircraft {id}, neighbour {nei}"
         );
     }
-    // And the paper's scenario is that formation.
-    assert_eq!(s.formation, Scenario::paper().formation);
+    // And the paper's scenario is that formation: the same graph and angles, its aircraft renamed.
+    let paper = Scenario::paper().formation;
+    assert_eq!(s.formation.b, paper.b);
+    assert_eq!(s.formation.angles_ddeg, paper.angles_ddeg);
 }
 
 #[test]

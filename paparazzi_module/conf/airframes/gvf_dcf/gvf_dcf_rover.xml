@@ -28,6 +28,10 @@
       <module name="fdm" type="rover"/>
       <define name="NPS_BYPASS_AHRS" value="TRUE"/>
       <define name="NPS_BYPASS_INS" value="TRUE"/>
+      <!-- NPS steps its fdm every 1 / SYS_TIME_FREQUENCY s, and fdm_rover integrates each step over a fixed
+           1 ms (nps_fdm_rover.c: curr_dt = 0.001): at the default 2 x PERIODIC_FREQUENCY = 200 Hz the
+           simulated rover would cover a fifth of the speed it reports. 1 kHz makes the two agree. -->
+      <define name="SYS_TIME_FREQUENCY" value="1000"/>
     </target>
 
     <configure name="PERIODIC_FREQUENCY" value="100"/>
