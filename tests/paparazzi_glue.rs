@@ -461,8 +461,8 @@ fn glue_compiles_without_periodic_telemetry_and_with_upstream_broad_time() {
 }
 
 /// tests/paparazzi/test_gvf_common.c in one GVF layout: `layout_2025` puts the 2025 headers first;
-/// `gvf_module` links the GVF module too.
-fn gvf_common_program(layout_2025: bool, gvf_module: bool) -> String {
+/// `gvf_module` links the GVF module too. Checks that the program passed and saw that layout.
+fn gvf_common_program(layout_2025: bool, gvf_module: bool) {
     let mut sources = vec!["tests/paparazzi/test_gvf_common.c", GVF_COMMON];
     if gvf_module {
         sources.push(GVF_MODULE);
@@ -488,29 +488,26 @@ fn gvf_common_program(layout_2025: bool, gvf_module: bool) -> String {
         if gvf_module { "_gvf_module" } else { "" }
     );
     let stdout = build_and_run_in(&name, &sources, &defines, &first);
+    let layout = if layout_2025 {
+        "layout: gvf_common with the low-level control"
+    } else {
+        "layout: gvf_common without the low-level control"
+    };
+    assert!(stdout.contains(layout), "{stdout}");
     assert!(
         stdout.contains("test_gvf_common: all checks passed"),
         "{stdout}"
     );
-    stdout
 }
 
 #[test]
 fn older_gvf_layout_the_glue_flies_the_roll_and_keeps_gvf_common_current() {
-    let stdout = gvf_common_program(false, false);
-    assert!(
-        stdout.contains("layout: gvf_common without the low-level control"),
-        "{stdout}"
-    );
+    gvf_common_program(false, false);
 }
 
 #[test]
 fn gvf_layout_since_2025_the_roll_flies_through_gvf_common_with_its_roll_gain() {
-    let stdout = gvf_common_program(true, false);
-    assert!(
-        stdout.contains("layout: gvf_common with the low-level control"),
-        "{stdout}"
-    );
+    gvf_common_program(true, false);
 }
 
 #[test]

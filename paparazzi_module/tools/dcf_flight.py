@@ -542,6 +542,16 @@ def saturated_share(csv_path, limit_deg, t_from):
     return hit / n if n else None
 
 
+def report(lines, failures, where):
+    """Prints the check lines; returns the exit status (1 when a check failed, said on stderr)."""
+    for line in lines:
+        print(line)
+    if failures:
+        print("dcf_flight: %s: %d check(s) failed" % (where, len(failures)), file=sys.stderr)
+        return 1
+    return 0
+
+
 def check(args):
     failures = []
     lines = []
@@ -605,12 +615,7 @@ def check(args):
             "NPS kept the time factor: simulated/relay time %s" % ", ".join("%.3f" % p for p in pace))
     if not args.sim:
         lines.append("dcf_flight: --   no dcf-sim flight given (--sim): settle time and decay rate not compared")
-        for line in lines:
-            print(line)
-        if failures:
-            print("dcf_flight: %s: %d check(s) failed" % (args.nps, len(failures)), file=sys.stderr)
-            return 1
-        return 0
+        return report(lines, failures, args.nps)
     sim = load_json(os.path.join(args.sim, "summary.json"))
     # against dcf-sim's flight of the same formation: settle times of the 5 s averaged errors (see
     # smoothed_settle_time; the raw errors are judged above)
@@ -631,12 +636,7 @@ def check(args):
     verdict(ok, "decay rate %s 1/s against dcf-sim's %s 1/s (predicted k v lambda / r^2 = %.4f): ratio %s, band [%g, %g]"
             % ("%.4f" % m if m is not None else "none", "%.4f" % ms if ms is not None else "none",
                nps["predicted_rate_per_s"], "%.2f" % (m / ms) if m and ms else "n.a.", lo, hi))
-    for line in lines:
-        print(line)
-    if failures:
-        print("dcf_flight: %s: %d check(s) failed" % (args.nps, len(failures)), file=sys.stderr)
-        return 1
-    return 0
+    return report(lines, failures, args.nps)
 
 
 def band(text):

@@ -255,6 +255,16 @@ void pprzlink_msg_send_DCF_THETA(struct pprzlink_msg *msg, float *_theta)
 /* ------------------------------------------------------------ simulated aircraft */
 struct stub_aircraft stub_ac;
 
+void stub_example_waypoints(void)
+{
+  waypoints[WP_HOME].x = 0.f;
+  waypoints[WP_HOME].y = 0.f;
+  waypoints[WP_CIRCLE].x = 30.f;
+  waypoints[WP_CIRCLE].y = -20.f;
+  waypoints[WP_STDBY].x = 70.f;
+  waypoints[WP_STDBY].y = -10.f;
+}
+
 void stub_sim_reset(double x, double y, double course, double speed)
 {
   memset(&stub_ac, 0, sizeof(stub_ac));

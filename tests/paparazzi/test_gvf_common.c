@@ -157,12 +157,7 @@ static void follows_gvf_classic(void)
 
 int main(void)
 {
-  waypoints[WP_HOME].x = 0.f;
-  waypoints[WP_HOME].y = 0.f;
-  waypoints[WP_CIRCLE].x = 30.f;
-  waypoints[WP_CIRCLE].y = -20.f;
-  waypoints[WP_STDBY].x = 70.f;
-  waypoints[WP_STDBY].y = -10.f;
+  stub_example_waypoints();
 
   stub_time_ms = 1000;
   gvf_dcf_pprz_init();

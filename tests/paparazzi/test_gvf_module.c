@@ -307,12 +307,7 @@ static void airframe_gains_without_the_gvf_module(void)
 
 int main(void)
 {
-  waypoints[WP_HOME].x = 0.f;
-  waypoints[WP_HOME].y = 0.f;
-  waypoints[WP_CIRCLE].x = 30.f;
-  waypoints[WP_CIRCLE].y = -20.f;
-  waypoints[WP_STDBY].x = 70.f;
-  waypoints[WP_STDBY].y = -10.f;
+  stub_example_waypoints();
 
   stub_time_ms = 1000;
   gvf_dcf_pprz_init();
