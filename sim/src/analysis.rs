@@ -5,11 +5,16 @@
 //! `+-band_deg` that reaches the end of the run and lasts at least `settle_dwell_s`; a run in the band
 //! from its first sample to its end is reported as such, not as settled at 0 s.
 //!
-//! Confinement: for each aircraft, from its own first entry into the disc, once the inbound leg
-//! that brought it in has ended (its first local minimum of distance after the entry: on that leg the
-//! distance only falls from the disc's edge, so it cannot break the bound, and including it would
-//! pin the maximum to the disc radius). An aircraft that leaves the disc later must move outward and
-//! is counted. Separately, the same maximum after the settle time.
+//! Confinement, as the paper promises it: (a) every radius command of aircraft `i` within
+//! `[r - pi k N_i, r + pi k N_i]`, always; (b) the farthest distance from the centre of each aircraft
+//! once it has joined ([`join_index`]): an aircraft that comes from outside the disc joins at its
+//! first entry, once the inbound leg that brought it in has ended (its first local minimum of
+//! distance after the entry: on that leg the distance only falls from the disc's edge, so it cannot
+//! break the bound, and including it would pin the maximum to the disc radius); one that starts
+//! inside joins when it reaches its commanded curve. An aircraft that leaves the disc after joining
+//! must move outward and is counted. `confinement_held` is (a) and (b). (c) Separately, the start
+//! excursion: how far an aircraft that starts inside the disc flies before joining (one heading out
+//! turns back beyond the disc's edge), reported, not judged. And the maximum after the settle time.
 //!
 //! Steering (rovers only): the largest steering angle the guidance commanded before bounding it to
 //! `+-MAX_DELTA`, and the share of ticks on which it was bounded ([`SteeringSummary`]).
@@ -232,6 +237,48 @@ pub fn confinement_start(len: usize, disc_m: f64, dist: impl Fn(usize) -> f64) -
         i += 1;
     }
     Some(i)
+}
+
+/// Index at which an aircraft joins the formation against `disc_m` (its confinement is measured
+/// from there on); `None` if it never does. One that starts outside the disc joins where
+/// [`confinement_start`] says (its entry, past the inbound leg). One that starts inside it was put
+/// there, it did not enter: it joins at its first sample within the tolerance of its commanded
+/// curve (`on_curve(i)`) that does not move away from the centre (the next sample no farther out),
+/// so that a start near the circle heading out does not count as joined. `dist(i)` is its distance
+/// at sample `i`.
+pub fn join_index(
+    len: usize,
+    disc_m: f64,
+    dist: impl Fn(usize) -> f64,
+    on_curve: impl Fn(usize) -> bool,
+) -> Option<usize> {
+    if len == 0 {
+        return None;
+    }
+    if dist(0) > disc_m {
+        return confinement_start(len, disc_m, dist);
+    }
+    (0..len).find(|&i| on_curve(i) && (i + 1 == len || dist(i + 1) <= dist(i)))
+}
+
+/// Slack on the bound of the radius commands, `r +- pi k N_i`: the library computes them in `f32`
+/// and an imported CSV holds them to the centimetre `[m]`.
+pub const RADIUS_COMMAND_TOLERANCE_M: f64 = 0.01;
+
+/// The radius (size) commands of one aircraft against the bound `r +- pi k N_i` (`summary.json`'s
+/// `radius_commands`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RadiusCommands {
+    /// Aircraft id.
+    pub aircraft: u8,
+    /// `r - pi k N_i`, `r + pi k N_i` `[m]`.
+    pub bounds_m: [f64; 2],
+    /// The smallest and largest finite command over the whole run; `null` if none `[m]`.
+    pub range_m: Option<[f64; 2]>,
+    /// How far the farthest command lies beyond the bound (negative: inside, by that much) `[m]`.
+    pub excess_m: f64,
+    /// Every finite command within the bound, give or take [`RADIUS_COMMAND_TOLERANCE_M`].
+    pub held: bool,
 }
 
 /// The last stretch of a run whose largest edge error the summary reports `[s]`.
@@ -487,8 +534,10 @@ pub struct Summary {
     pub max_onboard_error_late_deg: Option<f64>,
     /// The RMS of the on-board edge errors over the same window `[deg]`.
     pub rms_onboard_error_late_deg: Option<f64>,
-    /// Largest distance from the centre of any aircraft, each measured from its own first entry into
-    /// the confinement disc once its inbound leg ended; NaN (`null`) if an aircraft never entered `[m]`.
+    /// Largest distance from the centre of any aircraft, each measured from when it joined
+    /// (`confinement_from_per_aircraft_s`: its entry into the confinement disc once its inbound leg
+    /// ended, or for one that starts inside, its arrival on its commanded curve); NaN (`null`) if an
+    /// aircraft never joined `[m]`.
     pub max_distance_m: f64,
     /// When that largest distance was reached; `null` if not measured `[s]`.
     pub max_distance_time_s: Option<f64>,
@@ -496,20 +545,35 @@ pub struct Summary {
     pub max_distance_aircraft: Option<u8>,
     /// `confinement_radius_m - max_distance_m`: negative when the disc was left `[m]`.
     pub confinement_margin_m: f64,
-    /// Every aircraft entered the disc and none went beyond it afterwards.
+    /// `radius_commands_held`, and every aircraft joined and none went beyond the disc afterwards.
     pub confinement_held: bool,
-    /// Each aircraft's first entry into the confinement disc; `null` if never `[s]`.
+    /// Every aircraft's radius commands stayed within its own `r +- pi k N_i`, the whole run.
+    pub radius_commands_held: bool,
+    /// Each aircraft's radius commands against its bound.
+    pub radius_commands: Vec<RadiusCommands>,
+    /// Each aircraft's first entry into the confinement disc (the first sample for one that starts
+    /// inside); `null` if never `[s]`.
     pub entered_disc_per_aircraft_s: Vec<Option<f64>>,
-    /// When each aircraft's confinement measurement starts: the end of its inbound leg after
-    /// entering the disc; `null` if never `[s]`.
+    /// Each aircraft started inside the confinement disc.
+    pub started_inside_disc_per_aircraft: Vec<bool>,
+    /// When each aircraft joined, and its confinement measurement starts: the end of its inbound leg
+    /// after entering the disc, or for one that starts inside, its arrival on its commanded curve;
+    /// `null` if never `[s]`.
     pub confinement_from_per_aircraft_s: Vec<Option<f64>>,
+    /// The farthest distance from the centre, before joining, of the aircraft that started inside
+    /// the disc (one heading out flies beyond it before it turns back): reported, not judged; `null`
+    /// when none started inside.
+    pub start_excursion: Option<Excursion>,
+    /// Its distance alone; `null` when no aircraft started inside the disc `[m]`.
+    pub start_excursion_m: Option<f64>,
     /// The largest distance from the centre from the settle time on (for each aircraft not before
     /// its confinement measurement starts); `null` when not settled.
     pub max_distance_after_settle: Option<Excursion>,
     /// Its distance alone, `null` when not settled `[m]`.
     pub max_distance_after_settle_m: Option<f64>,
-    /// For each aircraft, the largest distance after its own first entry into its own disc
-    /// `r + pi k |N_i|`, once its inbound leg ended; NaN (`null`) if it never entered `[m]`.
+    /// For each aircraft, the largest distance after it joined against its own disc
+    /// `r + pi k |N_i|` (its entry once its inbound leg ended, or its arrival on its curve for a start
+    /// inside); NaN (`null`) if it never joined `[m]`.
     pub max_distance_per_aircraft_m: Vec<f64>,
     /// Each aircraft's own disc `r + pi k |N_i|` `[m]`.
     pub confinement_per_aircraft_m: Vec<f64>,
@@ -776,10 +840,53 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     let entered_disc: Vec<Option<usize>> = (0..n)
         .map(|a| (0..len).find(|&i| dist(i, a) <= disc))
         .collect();
-    let confinement_from: Vec<Option<usize>> = (0..n)
-        .map(|a| confinement_start(len, disc, |i| dist(i, a)))
-        .collect();
+    let tolerance = spec.analysis.on_circle_tolerance_m;
+    let on_curve = |i: usize, a: usize| {
+        let idx = i * n + a;
+        track
+            .distance_to_member_m(trace.east[idx], trace.north[idx], trace.radius_command[idx])
+            .abs()
+            <= tolerance
+    };
+    let joined =
+        |a: usize, disc_m: f64| join_index(len, disc_m, |i| dist(i, a), |i| on_curve(i, a));
+    let confinement_from: Vec<Option<usize>> = (0..n).map(|a| joined(a, disc)).collect();
     let max_excursion = largest(&confinement_from);
+    let started_inside: Vec<bool> = (0..n).map(|a| len > 0 && dist(0, a) <= disc).collect();
+    // Before joining, for the aircraft that started inside (never joined: the whole run).
+    let mut start_excursion: Option<Excursion> = None;
+    for a in (0..n).filter(|&a| started_inside[a]) {
+        for i in 0..confinement_from[a].unwrap_or(len) {
+            let d = dist(i, a);
+            if start_excursion.is_none_or(|b| d > b.distance_m) {
+                start_excursion = Some(Excursion {
+                    distance_m: d,
+                    time_s: trace.t[i],
+                    aircraft: ids[a],
+                });
+            }
+        }
+    }
+    let radius_commands: Vec<RadiusCommands> = (0..n)
+        .map(|a| {
+            let (lo, hi) = track.size_command_bounds_m(r, k, formation.neighbor_counts[a]);
+            let range = (0..len)
+                .map(|i| trace.radius_command[i * n + a])
+                .filter(|c| c.is_finite())
+                .fold(None, |acc: Option<[f64; 2]>, c| {
+                    Some(acc.map_or([c, c], |[l, h]| [l.min(c), h.max(c)]))
+                });
+            let excess_m = range.map_or(f64::NEG_INFINITY, |[l, h]| (lo - l).max(h - hi));
+            RadiusCommands {
+                aircraft: ids[a],
+                bounds_m: [lo, hi],
+                range_m: range,
+                excess_m,
+                held: excess_m <= RADIUS_COMMAND_TOLERANCE_M,
+            }
+        })
+        .collect();
+    let radius_commands_held = radius_commands.iter().all(|c| c.held);
     let max_distance_m = max_excursion.map_or(f64::NAN, |e| e.distance_m);
     // From the settle time, and not before every aircraft's confinement measurement started.
     let after_settle = settle.settle_time_s.and_then(|ts| {
@@ -798,7 +905,7 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     let max_distance_per_aircraft_m = (0..n)
         .map(|a| {
             let own = confinement_per_aircraft_m[a];
-            match confinement_start(len, own, |i| dist(i, a)) {
+            match joined(a, own) {
                 Some(e) => (e..len).map(|i| dist(i, a)).fold(0.0, f64::max),
                 None => f64::NAN,
             }
@@ -873,8 +980,16 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         max_distance_time_s: max_excursion.map(|e| e.time_s),
         max_distance_aircraft: max_excursion.map(|e| e.aircraft),
         confinement_margin_m: disc - max_distance_m,
-        confinement_held: max_excursion.is_some() && max_distance_m <= disc,
+        confinement_held: radius_commands_held
+            && max_excursion.is_some()
+            && confinement_from.iter().all(Option::is_some)
+            && max_distance_m <= disc,
+        radius_commands_held,
+        radius_commands,
         entered_disc_per_aircraft_s: entered_disc.iter().map(|e| e.map(|i| trace.t[i])).collect(),
+        started_inside_disc_per_aircraft: started_inside,
+        start_excursion,
+        start_excursion_m: start_excursion.map(|e| e.distance_m),
         confinement_from_per_aircraft_s: confinement_from
             .iter()
             .map(|e| e.map(|i| trace.t[i]))
@@ -989,9 +1104,19 @@ impl Summary {
             }
         };
         let disc = self.confinement_radius_m;
+        let bad_command = self.radius_commands.iter().find(|c| !c.held);
         let confinement = match (self.max_distance_aircraft, self.max_distance_time_s) {
+            _ if bad_command.is_some() => {
+                let c = bad_command.expect("a command out of its bound");
+                let [lo, hi] = c.bounds_m;
+                let [min, max] = c.range_m.unwrap_or([f64::NAN; 2]);
+                format!(
+                    "confinement BROKEN: aircraft {} commanded radii from {min:.2} m to {max:.2} m, {:.2} m beyond its [{lo:.2}, {hi:.2}] m (r +- pi k N_i)",
+                    c.aircraft, c.excess_m
+                )
+            }
             (Some(id), Some(t)) if self.confinement_held => format!(
-                "confinement held: max {:.1} m (aircraft {id}, t = {t:.1} s), {:.1} m inside the {disc:.1} m disc{}",
+                "confinement held: max {:.1} m after joining (aircraft {id}, t = {t:.1} s), {:.1} m inside the {disc:.1} m disc, radius commands within r +- pi k N_i{}",
                 self.max_distance_m,
                 self.confinement_margin_m,
                 self.max_distance_after_settle_m
@@ -999,22 +1124,36 @@ impl Summary {
                     .unwrap_or_default()
             ),
             (Some(id), Some(t)) => format!(
-                "confinement BROKEN: aircraft {id} at {:.1} m (t = {t:.1} s), {:.1} m beyond the {disc:.1} m disc",
+                "confinement BROKEN: aircraft {id} at {:.1} m after joining (t = {t:.1} s), {:.1} m beyond the {disc:.1} m disc",
                 self.max_distance_m, -self.confinement_margin_m
             ),
             _ => {
                 let never: Vec<String> = self
                     .ids
                     .iter()
-                    .zip(&self.entered_disc_per_aircraft_s)
+                    .zip(&self.confinement_from_per_aircraft_s)
                     .filter(|(_, e)| e.is_none())
                     .map(|(id, _)| id.to_string())
                     .collect();
                 format!(
-                    "confinement NOT MEASURED: aircraft {} never entered the {disc:.1} m disc",
+                    "confinement NOT MEASURED: aircraft {} never joined (entered the {disc:.1} m disc, or reached its curve from inside it)",
                     never.join(", ")
                 )
             }
+        };
+        let confinement = match self.start_excursion {
+            Some(e) => format!(
+                "{confinement}; start excursion (inside the disc at the start, before joining; not judged): {:.1} m (aircraft {}, t = {:.1} s){}",
+                e.distance_m,
+                e.aircraft,
+                e.time_s,
+                if e.distance_m > disc {
+                    ", beyond the disc"
+                } else {
+                    ""
+                }
+            ),
+            None => confinement,
         };
         let rate = self.rate_phrase();
         let late = self
@@ -1102,12 +1241,46 @@ impl Summary {
                 "max distance from centre",
                 match (self.max_distance_aircraft, self.max_distance_time_s) {
                     (Some(id), Some(t)) => format!(
-                        "{:.1} m (aircraft {id} at {t:.1} s; from each aircraft's entry into the disc, inbound leg left out)",
+                        "{:.1} m (aircraft {id} at {t:.1} s; from each aircraft's joining: its entry into the disc, inbound leg left out, or its curve reached from inside)",
                         self.max_distance_m
                     ),
-                    _ => "not measured (an aircraft never entered the disc)".to_string(),
+                    _ => "not measured (an aircraft never joined)".to_string(),
                 },
             ),
+            (
+                "  start excursion",
+                match self.start_excursion {
+                    Some(e) => format!(
+                        "{:.1} m (aircraft {} at {:.1} s, started inside the disc, before joining; not judged)",
+                        e.distance_m, e.aircraft, e.time_s
+                    ),
+                    None => "none (no aircraft started inside the disc)".to_string(),
+                },
+            ),
+            ("radius commands", {
+                let worst = self
+                    .radius_commands
+                    .iter()
+                    .max_by(|a, b| a.excess_m.total_cmp(&b.excess_m));
+                match worst {
+                    Some(c) => format!(
+                        "{} (r +- pi k N_i, the whole run; worst aircraft {}: {} in [{:.2}, {:.2}] m)",
+                        if self.radius_commands_held {
+                            "within their bounds"
+                        } else {
+                            "OUT OF their bounds"
+                        },
+                        c.aircraft,
+                        c.range_m.map_or_else(
+                            || "none".to_string(),
+                            |[l, h]| format!("{l:.2} .. {h:.2} m")
+                        ),
+                        c.bounds_m[0],
+                        c.bounds_m[1]
+                    ),
+                    None => "none".to_string(),
+                }
+            }),
             (
                 "  after settling",
                 match self.max_distance_after_settle {
@@ -1153,9 +1326,9 @@ impl Summary {
                     },
                     self.formation.inner_radius_m,
                     if self.formation.confinement_ok {
-                        "> 0"
+                        format!(">= {} m", crate::graph::MIN_FLYABLE_M)
                     } else {
-                        "<= 0 !"
+                        format!("< {} m !", crate::graph::MIN_FLYABLE_M)
                     }
                 ),
             ),

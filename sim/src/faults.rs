@@ -10,7 +10,7 @@
 use anyhow::Result;
 use rayon::prelude::*;
 
-use crate::analysis::{Summary, summarize};
+use crate::analysis::{SettleStatus, Settling, Summary, settling, summarize};
 use crate::scenario::{GlitchSpec, LateSpec, NanSpec, ReconfigureSpec, Scenario, WindAwareMode};
 use crate::sim::{RunResult, simulate, wrap_pi};
 
@@ -345,8 +345,14 @@ pub struct Outcome {
     pub worst_distance_m: f64,
     /// Its own disc `r + pi k |N_i|` `[m]`.
     pub worst_disc_m: f64,
-    /// For each judge: time from its start until the errors stay in the band to its end; `None`
-    /// if they are out of the band at its end `[s]`.
+    /// For each judge, judged as `dcf-sim run` judges a flight ([`settling`]: the final stretch
+    /// within the band reaching the window's end and lasting the scenario's `settle_dwell_s`, or the
+    /// whole window when shorter; a fault that lasts the whole flight is the run's own
+    /// `settle_status`).
+    pub settling: Vec<Settling>,
+    /// For each judge: time from its start until the errors stay in the band to its end (0 when
+    /// they never left it); `None` when not settled (out of the band at its end, or back in it for
+    /// less than the dwell) `[s]`.
     pub settle_after_s: Vec<Option<f64>>,
     /// Largest difference between an edge error as its tail computes it on board and the true one
     /// (GPS, latency, stale or late phases), where the on-board one is fresh, from the first time
@@ -360,9 +366,17 @@ impl Outcome {
         self.worst_distance_m - self.worst_disc_m
     }
 
-    /// No aircraft beyond its disc plus the margin after entering it.
+    /// Every radius command within `r +- pi k N_i`, and no aircraft beyond its disc plus the margin
+    /// after joining.
     pub fn confined(&self) -> bool {
-        self.excess_m() <= TRACKING_MARGIN_M
+        self.summary.radius_commands_held && self.excess_m() <= TRACKING_MARGIN_M
+    }
+
+    /// Every judge settled (or its errors never left the band).
+    pub fn settled(&self) -> bool {
+        self.settling
+            .iter()
+            .all(|s| s.status != SettleStatus::NotSettled)
     }
 }
 
@@ -384,32 +398,40 @@ pub fn run_case(case: &FaultCase) -> Result<Outcome> {
         }
     }
     let band = scenario.spec.analysis.band_deg;
-    let settle_after_s = case
+    let dwell = scenario.spec.analysis.settle_dwell_s;
+    let judged: Vec<(Settling, Option<f64>)> = case
         .judges
         .iter()
         .map(|j| {
+            if case.whole_flight {
+                // The run's own verdict, as `dcf-sim run` gives it.
+                let s = Settling {
+                    status: summary.settle_status,
+                    settle_time_s: summary.settle_time_s,
+                    band_entry_s: summary.band_entry_s,
+                    started_in_band: summary.started_in_band,
+                };
+                return (s, s.settle_time_s.map(|t| t - j.from_s));
+            }
             let window: Vec<usize> = (0..trace.len())
                 .filter(|&i| trace.t[i] >= j.from_s - 1e-9 && trace.t[i] < j.to_s - 1e-9)
                 .collect();
-            let inside = |i: usize| trace.errors(i).iter().all(|e| e.abs() <= band);
-            let mut first = None;
-            for (k, &i) in window.iter().enumerate().rev() {
-                if inside(i) {
-                    first = Some(k);
-                } else {
-                    break;
-                }
-            }
-            // 0 when the errors never left the band in the window.
-            first.map(|k| {
-                if k == 0 {
-                    0.0
-                } else {
-                    trace.t[window[k]] - j.from_s
-                }
-            })
+            let t: Vec<f64> = window.iter().map(|&i| trace.t[i]).collect();
+            let inside = |k: usize| trace.errors(window[k]).iter().all(|e| e.abs() <= band);
+            // The dwell, or the whole window when it is shorter; a stretch from the window's first
+            // sample means the errors never left the band (0).
+            let span = t.last().zip(t.first()).map_or(0.0, |(l, f)| l - f);
+            let s = settling(&t, inside, dwell.min(span), 0);
+            let after = match s.status {
+                SettleStatus::InBandFromStart => Some(0.0),
+                SettleStatus::Settled => s.settle_time_s.map(|ts| ts - j.from_s),
+                SettleStatus::NotSettled => None,
+            };
+            (s, after)
         })
         .collect();
+    let settle_after_s = judged.iter().map(|(_, a)| *a).collect();
+    let settling = judged.into_iter().map(|(s, _)| s).collect();
     // From the first time every aircraft is on its commanded circle (before, the phase prediction
     // at the nominal rate -s v / r is off for an aircraft still far out).
     let tolerance = scenario.spec.analysis.on_circle_tolerance_m;
@@ -438,6 +460,7 @@ pub fn run_case(case: &FaultCase) -> Result<Outcome> {
         worst_aircraft: worst.0,
         worst_distance_m: worst.1,
         worst_disc_m: worst.2,
+        settling,
         settle_after_s,
         max_onboard_deviation_deg: max_dev,
         result,
@@ -454,7 +477,7 @@ pub fn run_all(cases: &[FaultCase]) -> Result<Vec<Outcome>> {
 pub fn table(outcomes: &[Outcome]) -> String {
     let mut out = String::new();
     out.push_str(
-        "| fault | worst aircraft: max distance after entering its disc (inbound leg left out) / disc + margin | non-finite outputs | refused ticks | re-settled within +-10 deg after the fault ended | final errors (deg) | on-board minus true error, max (deg) |\n",
+        "| fault | worst aircraft: max distance after joining its disc (inbound leg left out) / disc + margin | non-finite outputs | refused ticks | re-settled within +-10 deg after the fault ended | final errors (deg) | on-board minus true error, max (deg) |\n",
     );
     out.push_str("|---|---|---|---|---|---|---|\n");
     for o in outcomes {
@@ -463,12 +486,18 @@ pub fn table(outcomes: &[Outcome]) -> String {
             .case
             .judges
             .iter()
-            .zip(&o.settle_after_s)
-            .map(|(j, s)| {
-                let when = match s {
-                    Some(s) if o.case.whole_flight => format!("at {s:.1} s (fault all flight)"),
-                    Some(s) => format!("{s:.1} s after {:.1} s", j.from_s),
-                    None => "never".into(),
+            .zip(o.settle_after_s.iter().zip(&o.settling))
+            .map(|(j, (s, judged))| {
+                let dwell = o.case.scenario.spec.analysis.settle_dwell_s;
+                let when = match (s, judged.band_entry_s) {
+                    (Some(s), _) if o.case.whole_flight => format!("at {s:.1} s (fault all flight)"),
+                    (Some(s), _) => format!("{s:.1} s after {:.1} s", j.from_s),
+                    (None, Some(entry)) => format!(
+                        "NOT settled: in the band from {entry:.1} s, {:.1} s before the end ({:.0} s), less than the {dwell:.0} s dwell",
+                        j.to_s - entry,
+                        j.to_s
+                    ),
+                    (None, None) => "NOT settled: out of the band at the end".into(),
                 };
                 if j.label.is_empty() {
                     when

@@ -91,6 +91,11 @@ pub struct Registration {
 /// Eigenvalues of `B^T B` closer than this are taken as one (a repeated eigenvalue).
 pub const EIGEN_TOLERANCE: f64 = 1e-6;
 
+/// The smallest radius (semi-axis) the library's tracker flies, `gvf_dcf::level_set::MIN_AXIS_M`:
+/// the confinement condition is `inner(r - pi k max|N_i|) >= MIN_FLYABLE_M` (the paper's `> 0`,
+/// tightened) `[m]`.
+pub const MIN_FLYABLE_M: f64 = gvf_dcf::level_set::MIN_AXIS_M as f64;
+
 /// One eigenspace of `B^T B`: an error mode of the linearised formation dynamics
 /// `de/dt = -(k v / (r L)) B^T B e`, which decays at `k v lambda / (r L)`.
 #[derive(Clone, Debug, PartialEq)]
@@ -145,9 +150,10 @@ pub struct Analysis {
     pub max_neighbors: usize,
     /// Radius of the confinement disc `r + pi k max|N_i|` `[m]`.
     pub confinement_radius_m: f64,
-    /// Smallest radius command `r - pi k max|N_i|`; the paper needs it positive `[m]`.
+    /// Smallest radius command `r - pi k max|N_i|`; the paper needs it positive, the library at least
+    /// [`MIN_FLYABLE_M`] `[m]`.
     pub inner_radius_m: f64,
-    /// `r - pi k max|N_i| > 0`.
+    /// `r - pi k max|N_i| >= MIN_FLYABLE_M` (the library's `confinement_holds`).
     pub confinement_ok: bool,
 }
 
@@ -227,9 +233,11 @@ impl Analysis {
             self.confinement_radius_m,
             self.inner_radius_m,
             if self.confinement_ok {
-                "> 0: ok"
+                format!(">= {MIN_FLYABLE_M} m (the smallest radius the tracker flies): ok")
             } else {
-                "<= 0: FAILS (the radius command could be negative)"
+                format!(
+                    "< {MIN_FLYABLE_M} m (the smallest radius the tracker flies): FAILS (the radius command could fall below it)"
+                )
             },
         )
     }

@@ -1,16 +1,85 @@
 //! `dcf-sim`: the command line. See `dcf-sim --help` and `dcf-sim <command> --help`.
 
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
-use dcf_sim::analysis::summarize;
+use dcf_sim::analysis::{SettleStatus, summarize};
 use dcf_sim::graph::Formation;
 use dcf_sim::scenario::{Scenario, limits, within};
 use dcf_sim::shape::Track;
 use dcf_sim::{bench, faults, figures, import, output, plot, sim, sweep};
+
+/// `println!` that ends the process quietly when standard output is closed (`dcf-sim paper | head
+/// -1`): with the status a shell gives a process killed by `SIGPIPE`, 141, and no panic.
+macro_rules! out {
+    ($($arg:tt)*) => {
+        say(format_args!($($arg)*))
+    };
+}
+
+/// The exit status of a process whose reader went away (128 + `SIGPIPE`).
+const EXIT_CLOSED_PIPE: i32 = 141;
+
+fn say(args: std::fmt::Arguments) {
+    let mut stdout = std::io::stdout().lock();
+    if let Err(e) = writeln!(stdout, "{args}").and_then(|()| stdout.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(EXIT_CLOSED_PIPE);
+        }
+        eprintln!("error: cannot write to standard output: {e}");
+        std::process::exit(1);
+    }
+}
+
+/// Exit statuses of `paper`, `run`, `sweep` and `faults` (see `--help`): the verdict, for scripts.
+mod status {
+    /// Settled (or in the band from the start) and confined.
+    pub const OK: u8 = 0;
+    /// Bad input, or the run could not be made (a file, a scenario, the output folder).
+    pub const ERROR: u8 = 1;
+    /// Not settled (a sweep: some run; faults: some fault did not re-settle).
+    pub const NOT_SETTLED: u8 = 3;
+    /// Confinement broken: a radius command out of `r +- pi k N_i`, or an aircraft beyond the disc
+    /// after joining (or never joining); wins over [`NOT_SETTLED`].
+    pub const CONFINEMENT_BROKEN: u8 = 4;
+    /// The library output a NaN or infinity; wins over the others.
+    pub const NON_FINITE: u8 = 5;
+}
+
+/// The status of a verdict: the worst of its failures.
+fn verdict_status(settled: bool, confined: bool, finite: bool) -> u8 {
+    if !finite {
+        status::NON_FINITE
+    } else if !confined {
+        status::CONFINEMENT_BROKEN
+    } else if !settled {
+        status::NOT_SETTLED
+    } else {
+        status::OK
+    }
+}
+
+/// The process's exit code for `status`, saying why on standard error unless it is 0; `0` anyway
+/// with `--report-only`.
+fn exit_with(code: u8, report_only: bool) -> ExitCode {
+    let why = match code {
+        status::NOT_SETTLED => "not settled",
+        status::CONFINEMENT_BROKEN => "confinement broken",
+        status::NON_FINITE => "a non-finite output",
+        _ => return ExitCode::from(code),
+    };
+    if report_only {
+        eprintln!("dcf-sim: verdict {why} (status {code}); --report-only: exit status 0");
+        ExitCode::SUCCESS
+    } else {
+        eprintln!("dcf-sim: exit status {code}: {why} (--report-only exits 0)");
+        ExitCode::from(code)
+    }
+}
 
 /// The GVF distributed circular formation in simulation (the gvf_dcf library in the loop).
 ///
@@ -26,7 +95,14 @@ use dcf_sim::{bench, faults, figures, import, output, plot, sim, sweep};
     after_help = "Outputs go to --out DIR (default out/<scenario>): timeseries.csv, summary.json, and \
                   trajectories, errors, decay and radius plots as SVG and PNG (sweep: \
                   sweep_summary.json and settle_histogram.svg/.png). Scenario keys: \
-                  sim/scenarios/README.md."
+                  sim/scenarios/README.md.\n\nExit status of paper, run, sweep and faults: 0 settled (or within the \
+                  band from the start) and confined; 1 bad input or a failed run (file, scenario, output); 2 a usage \
+                  error (unknown option, bad value); 3 not settled (sweep: some run; faults: some fault did not \
+                  re-settle for the dwell); 4 confinement broken (a radius command outside r +- pi k N_i, or an \
+                  aircraft beyond the disc after joining, or never joining; wins over 3); 5 a non-finite library \
+                  output (wins over both). The reason goes to standard error. --report-only exits 0 whatever the \
+                  verdict once the run itself worked. check and wind exit 1 on FAIL; a closed standard output \
+                  (`| head`) ends the process quietly with status 141."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -35,9 +111,11 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Fly the paper's flight (the built-in scenario: 3 aircraft, 600 s) and plot it.
+    /// Fly the paper's flight (the built-in scenario: 3 aircraft, 600 s) and plot it (exit status 3
+    /// when not settled, 4 when the confinement broke: see `dcf-sim --help`).
     Paper(RunOptions),
-    /// Fly any scenario file (TOML; see sim/scenarios/README.md for its keys) and plot it.
+    /// Fly any scenario file (TOML; see sim/scenarios/README.md for its keys) and plot it (exit
+    /// status 3 when not settled, 4 when the confinement broke: see `dcf-sim --help`).
     Run {
         /// The scenario file (TOML). A formation JSON goes into a scenario's
         /// `[formation] file = ".."`, or to `dcf-sim check`.
@@ -47,7 +125,7 @@ enum Command {
         options: RunOptions,
     },
     /// Analyse a formation: cycles, eigenvalues of B^T B, predicted rate, confinement disc (exit
-    /// status 1 when the graph has a cycle or r - pi k max|N_i| <= 0).
+    /// status 1 when the graph has a cycle or r - pi k max|N_i| is below the 1 m the tracker flies).
     Check {
         /// A formation JSON (the ground script's file), a scenario TOML, or `paper`.
         #[arg(value_name = "FORMATION.json|SCENARIO.toml|paper")]
@@ -62,7 +140,8 @@ enum Command {
         #[arg(long, value_name = "V", value_parser = airspeed_mps, allow_negative_numbers = true)]
         airspeed: Option<f64>,
     },
-    /// Run N seeded variations of a scenario in parallel on all cores, and count how many settle.
+    /// Run N seeded variations of a scenario in parallel on all cores, and count how many settle
+    /// (exit status 3 when a run does not settle, 4 when one breaks the confinement).
     Sweep {
         /// The scenario file (TOML), or `paper` for the built-in one.
         #[arg(value_name = "SCENARIO.toml|paper")]
@@ -74,8 +153,9 @@ enum Command {
         options: RunOptions,
     },
     /// Fly the paper's flight (500 s) under each radio and sensor fault, and print a table of
-    /// faults against outcomes (exit status 1 when a fault breaks confinement, outputs a
-    /// non-finite value or never re-settles).
+    /// faults against outcomes, each judged as `run` judges a flight (exit status 3 when a fault does
+    /// not re-settle within the band for the settling dwell, 4 when it breaks the confinement, 5 when
+    /// the library outputs a non-finite value).
     Faults(RunOptions),
     /// Fly the scenarios of issue 13 (built in: sim/scenarios/wind_*.toml and latency*.toml) and
     /// print their figures against the targets: the spread in 5 m/s of wind, wind-aware, settles with
@@ -121,6 +201,10 @@ struct RunOptions {
     /// Seed of every random draw (the scenario's by default; a sweep's first seed).
     #[arg(long, value_name = "N")]
     seed: Option<u64>,
+    /// Exit 0 whatever the verdict once the run itself worked (without it: 3 not settled, 4
+    /// confinement broken, 5 a non-finite output; see `dcf-sim --help`).
+    #[arg(long)]
+    report_only: bool,
 }
 
 fn number(s: &str) -> Result<f64, String> {
@@ -167,7 +251,7 @@ fn load(arg: &str) -> Result<Scenario> {
     }
 }
 
-fn run_one(mut scenario: Scenario, options: &RunOptions) -> Result<()> {
+fn run_one(mut scenario: Scenario, options: &RunOptions) -> Result<u8> {
     if let Some(seed) = options.seed {
         scenario.spec.seed = seed;
     }
@@ -178,12 +262,13 @@ fn run_one(mut scenario: Scenario, options: &RunOptions) -> Result<()> {
         spec.gains.k,
         scenario.speed_mps(),
     );
-    println!("formation of {}:", scenario.name);
+    out!("formation of {}:", scenario.name);
+    out!("  {}", angles_line(&scenario.formation));
     for line in analysis
         .report(spec.circle.radius_m, spec.gains.k, scenario.speed_mps())
         .lines()
     {
-        println!("  {line}");
+        out!("  {line}");
     }
     if analysis.cycles > 0 {
         eprintln!(
@@ -199,20 +284,45 @@ fn run_one(mut scenario: Scenario, options: &RunOptions) -> Result<()> {
         .clone()
         .unwrap_or_else(|| Path::new("out").join(&scenario.name));
     let files = output::write_all(&out, &scenario, &result.trace, &summary)?;
-    println!(
+    out!(
         "\nsimulated {} aircraft for {:.0} s ({} ticks each) in {:.3} s",
         scenario.ids().len(),
         scenario.spec.duration_s,
         result.ticks,
         sim_s
     );
-    println!("\nsummary:\n{}", summary.table());
-    println!("wrote:");
+    out!("\nsummary:\n{}", summary.table());
+    out!("wrote:");
     for f in files {
-        println!("  {}", f.display());
+        out!("  {}", f.display());
     }
-    println!("\n{}", summary.verdict);
-    Ok(())
+    out!("\n{}", summary.verdict);
+    Ok(verdict_status(
+        summary.settle_status != SettleStatus::NotSettled,
+        summary.confinement_held,
+        summary.nonfinite_outputs == 0,
+    ))
+}
+
+/// The desired angles as sent (tenths of a degree) and in degrees, edge by edge.
+fn angles_line(formation: &Formation) -> String {
+    let angles: Vec<String> = formation
+        .edges()
+        .iter()
+        .map(|e| {
+            format!(
+                "{}-{}: {} ddeg = {} deg",
+                formation.ids[e.tail],
+                formation.ids[e.head],
+                e.angle_ddeg,
+                e.angle_deg()
+            )
+        })
+        .collect();
+    format!(
+        "desired angles (tenths of a degree, as sent): {}",
+        angles.join(", ")
+    )
 }
 
 fn check(
@@ -257,46 +367,30 @@ fn check(
         (s.formation, r, k, v, track)
     };
     let analysis = formation.analyse(&track, r, k, v);
-    println!(
+    out!(
         "formation {file} (ids {:?}), r = {r} m, k = {k}, v = {v} m/s",
         formation.ids
     );
-    let angles: Vec<String> = formation
-        .edges()
-        .iter()
-        .map(|e| {
-            format!(
-                "{}-{}: {} ddeg = {} deg",
-                formation.ids[e.tail],
-                formation.ids[e.head],
-                e.angle_ddeg,
-                e.angle_deg()
-            )
-        })
-        .collect();
-    println!(
-        "  desired angles (tenths of a degree, as sent): {}",
-        angles.join(", ")
-    );
+    out!("  {}", angles_line(&formation));
     for line in analysis.report(r, k, v).lines() {
-        println!("  {line}");
+        out!("  {line}");
     }
     let ok = analysis.passes();
-    println!("{}", if ok { "OK" } else { "FAIL" });
+    out!("{}", if ok { "OK" } else { "FAIL" });
     Ok(ok)
 }
 
-fn run_sweep(scenario: &str, runs: usize, options: &RunOptions) -> Result<()> {
+fn run_sweep(scenario: &str, runs: usize, options: &RunOptions) -> Result<u8> {
     let scenario = load(scenario)?;
     let first = options.seed.unwrap_or(scenario.spec.seed);
-    println!(
+    out!(
         "sweeping {} over {runs} seeds on {} threads",
         scenario.name,
         rayon::current_num_threads()
     );
     let t0 = Instant::now();
     let summary = sweep::sweep(&scenario, runs, first, true)?;
-    println!(
+    out!(
         "done in {:.1} s\n{}",
         t0.elapsed().as_secs_f64(),
         summary.table()
@@ -306,21 +400,25 @@ fn run_sweep(scenario: &str, runs: usize, options: &RunOptions) -> Result<()> {
         .clone()
         .unwrap_or_else(|| Path::new("out").join(format!("{}-sweep", scenario.name)));
     summary.write(&out)?;
-    println!(
+    out!(
         "wrote {}/sweep_summary.json and settle_histogram.svg/.png",
         out.display()
     );
-    Ok(())
+    Ok(verdict_status(
+        summary.not_settled_runs == 0,
+        summary.confinement_broken_runs == 0,
+        summary.nonfinite_runs == 0,
+    ))
 }
 
-fn run_faults(options: &RunOptions) -> Result<bool> {
+fn run_faults(options: &RunOptions) -> Result<u8> {
     let mut base = Scenario::paper();
     if let Some(seed) = options.seed {
         base.spec.seed = seed;
     }
     let timeline = faults::Timeline::paper();
     let cases = faults::cases(&base, &timeline);
-    println!(
+    out!(
         "flying the paper's scenario ({:.0} s, seed {}) under {} faults on {} threads",
         timeline.duration_s,
         base.spec.seed,
@@ -329,9 +427,9 @@ fn run_faults(options: &RunOptions) -> Result<bool> {
     );
     let t0 = Instant::now();
     let outcomes = faults::run_all(&cases)?;
-    println!("done in {:.1} s\n", t0.elapsed().as_secs_f64());
-    println!("{}", faults::table(&outcomes));
-    println!(
+    out!("done in {:.1} s\n", t0.elapsed().as_secs_f64());
+    out!("{}", faults::table(&outcomes));
+    out!(
         "{}",
         faults::notes(&outcomes, "from random starts 150 m to 400 m out")
     );
@@ -347,35 +445,35 @@ fn run_faults(options: &RunOptions) -> Result<bool> {
             &o.summary,
         )?;
     }
-    println!(
+    out!(
         "wrote {}/<fault>/ (plots, timeseries.csv, summary.json)",
         out.display()
     );
-    let ok = outcomes.iter().all(|o| {
-        o.confined()
-            && o.result.nonfinite_outputs == 0
-            && o.settle_after_s.iter().all(Option::is_some)
-    });
-    if !ok {
-        println!("FAIL: a fault broke a property (see the table)");
+    let code = outcomes
+        .iter()
+        .map(|o| verdict_status(o.settled(), o.confined(), o.result.nonfinite_outputs == 0))
+        .max()
+        .unwrap_or(status::OK);
+    if code != status::OK {
+        out!("FAIL: a fault broke a property (see the table)");
     }
-    Ok(ok)
+    Ok(code)
 }
 
 fn run_wind(out: &Path, seeds: u64) -> Result<bool> {
     let scenarios = figures::scenarios()?;
-    println!(
+    out!(
         "flying {} scenarios of issue 13, {seeds} seeds each, on {} threads",
         scenarios.len(),
         rayon::current_num_threads()
     );
     let t0 = Instant::now();
     let flights = figures::fly(&scenarios, seeds)?;
-    println!("done in {:.1} s\n", t0.elapsed().as_secs_f64());
+    out!("done in {:.1} s\n", t0.elapsed().as_secs_f64());
     let rows = figures::figures(&flights);
     let table = figures::table(&rows);
     let notes = figures::notes(&flights);
-    println!("{table}\n{notes}");
+    out!("{table}\n{notes}");
     // The file seed's flight of each scenario.
     for f in flights.iter().filter(|f| {
         scenarios
@@ -392,14 +490,14 @@ fn run_wind(out: &Path, seeds: u64) -> Result<bool> {
     let md = out.join("figures.md");
     std::fs::write(&md, format!("{table}\n{notes}"))
         .with_context(|| format!("cannot write {}", md.display()))?;
-    println!(
+    out!(
         "wrote {} and {}/<scenario>/ (plots, timeseries.csv, summary.json)",
         md.display(),
         out.display()
     );
     let ok = rows.iter().all(|r| r.pass);
     if !ok {
-        println!("FAIL: a figure misses its target (see the table)");
+        out!("FAIL: a figure misses its target (see the table)");
     }
     Ok(ok)
 }
@@ -422,29 +520,29 @@ fn run_analyze(scenario: &Path, csv: &Path, out: &Path) -> Result<()> {
         .with_context(|| format!("cannot write {}", json_path.display()))?;
     let plots = plot::write_run_plots(out, &scenario, &result.trace, &summary)
         .with_context(|| format!("cannot draw the plots in {}", out.display()))?;
-    println!(
+    out!(
         "analysed {} samples of {} aircraft from {}",
         result.trace.len(),
         scenario.ids().len(),
         csv.display()
     );
-    println!("\nsummary:\n{}", summary.table());
-    println!("wrote:\n  {}", json_path.display());
+    out!("\nsummary:\n{}", summary.table());
+    out!("wrote:\n  {}", json_path.display());
     for f in plots {
-        println!("  {}", f.display());
+        out!("  {}", f.display());
     }
-    println!("\n{}", summary.verdict);
+    out!("\n{}", summary.verdict);
     Ok(())
 }
 
 fn run_bench() -> Result<()> {
     let report = bench::run(1.0)?;
-    println!("one core, release build:");
-    println!(
+    out!("one core, release build:");
+    out!(
         "  throughput (8 aircraft, 3000 s, no recording): {:.2} million aircraft-ticks/s",
         report.ticks_per_s / 1e6
     );
-    println!(
+    out!(
         "  paper scenario (3 aircraft, 600 s at 20 Hz): {:.4} s simulation ({:.2} million aircraft-ticks/s), {:.4} s with recording and analysis",
         report.paper_sim_s,
         report.paper_ticks_per_s / 1e6,
@@ -455,8 +553,18 @@ fn run_bench() -> Result<()> {
 
 fn main_inner(cli: Cli) -> Result<ExitCode> {
     match cli.command {
-        Command::Paper(options) => run_one(Scenario::paper(), &options)?,
-        Command::Run { scenario, options } => run_one(Scenario::load(&scenario)?, &options)?,
+        Command::Paper(options) => {
+            return Ok(exit_with(
+                run_one(Scenario::paper(), &options)?,
+                options.report_only,
+            ));
+        }
+        Command::Run { scenario, options } => {
+            return Ok(exit_with(
+                run_one(Scenario::load(&scenario)?, &options)?,
+                options.report_only,
+            ));
+        }
         Command::Check {
             file,
             radius,
@@ -471,11 +579,14 @@ fn main_inner(cli: Cli) -> Result<ExitCode> {
             scenario,
             runs,
             options,
-        } => run_sweep(&scenario, runs, &options)?,
+        } => {
+            return Ok(exit_with(
+                run_sweep(&scenario, runs, &options)?,
+                options.report_only,
+            ));
+        }
         Command::Faults(options) => {
-            if !run_faults(&options)? {
-                return Ok(ExitCode::from(1));
-            }
+            return Ok(exit_with(run_faults(&options)?, options.report_only));
         }
         Command::Wind { out, seeds } => {
             if !run_wind(&out, seeds)? {
@@ -495,7 +606,7 @@ fn main() -> ExitCode {
         Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e:#}");
-            ExitCode::from(1)
+            ExitCode::from(status::ERROR)
         }
     }
 }

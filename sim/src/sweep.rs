@@ -23,8 +23,9 @@ pub struct SweepRun {
     pub settle_status: SettleStatus,
     /// Start of the final stretch within the band, however short; `null` if out at the end `[s]`.
     pub band_entry_s: Option<f64>,
-    /// Largest distance from the centre, from each aircraft's entry into the disc (inbound leg
-    /// left out); NaN (`null`) if an aircraft never entered `[m]`.
+    /// Largest distance from the centre, from each aircraft's joining (its entry into the disc,
+    /// inbound leg left out, or its curve reached from inside); NaN (`null`) if an aircraft never
+    /// joined `[m]`.
     pub max_distance_m: f64,
     /// Aircraft (id) that reached it.
     pub max_distance_aircraft: Option<u8>,
@@ -32,8 +33,14 @@ pub struct SweepRun {
     pub max_distance_time_s: Option<f64>,
     /// The largest distance from the settle time on; `null` when not settled `[m]`.
     pub max_distance_after_settle_m: Option<f64>,
-    /// Every aircraft entered the disc and none left it.
+    /// Every radius command within `r +- pi k N_i`, every aircraft joined and none left the disc
+    /// afterwards.
     pub confinement_held: bool,
+    /// Every radius command within `r +- pi k N_i`.
+    pub radius_commands_held: bool,
+    /// The farthest distance before joining of the aircraft that started inside the disc; `null`
+    /// when none did (reported, not judged) `[m]`.
+    pub start_excursion_m: Option<f64>,
     /// Fitted rate of the error norm `[1/s]`.
     pub measured_rate_per_s: Option<f64>,
     /// The slowest mode's measured / predicted rate; `null` when it is not excited enough.
@@ -46,6 +53,8 @@ pub struct SweepRun {
     pub judged_rate_ratio: Option<f64>,
     /// Largest final edge error `[deg]`.
     pub final_max_error_deg: f64,
+    /// Accepted ticks whose output held a NaN or infinity (must be 0).
+    pub nonfinite_outputs: u64,
 }
 
 /// Distribution of settle times over the runs that settled `[s]`.
@@ -113,17 +122,30 @@ pub struct SweepSummary {
     pub settle_dwell_s: f64,
     /// Settle times of the runs that settled `[s]`.
     pub settle_time_s: Option<Distribution>,
-    /// Worst distance from the centre over all runs (each from its aircraft's entry into the disc,
-    /// inbound leg left out); NaN (`null`) if an aircraft of some run never entered `[m]`.
+    /// Worst distance from the centre over all runs (each from its aircraft's joining); NaN
+    /// (`null`) if an aircraft of some run never joined `[m]`.
     pub worst_distance_m: f64,
     /// The seed of that run.
     pub worst_distance_seed: Option<u64>,
     /// Worst distance after settling over the settled runs `[m]`.
     pub worst_distance_after_settle_m: Option<f64>,
-    /// Runs in which an aircraft left the disc or never entered it.
+    /// Runs whose confinement broke: a radius command out of `r +- pi k N_i`, an aircraft that left
+    /// the disc after joining or never joined.
     pub confinement_broken_runs: usize,
+    /// Their seeds.
+    pub confinement_broken_seeds: Vec<u64>,
+    /// Runs with an aircraft that started inside the disc and flew beyond it before joining
+    /// (reported, not judged).
+    pub start_excursion_beyond_disc_runs: usize,
+    /// The farthest start excursion over the runs (see `SweepRun::start_excursion_m`); `null` when no
+    /// aircraft of any run started inside the disc `[m]`.
+    pub worst_start_excursion_m: Option<f64>,
+    /// The seed of that run.
+    pub worst_start_excursion_seed: Option<u64>,
     /// The confinement disc `[m]`.
     pub confinement_radius_m: f64,
+    /// Runs in which the library output a NaN or infinity (must be 0).
+    pub nonfinite_runs: usize,
     /// Predicted rate `[1/s]`.
     pub predicted_rate_per_s: f64,
     /// Median measured rate of the error norm `[1/s]`.
@@ -181,6 +203,8 @@ pub fn sweep(
                 max_distance_time_s: summary.max_distance_time_s,
                 max_distance_after_settle_m: summary.max_distance_after_settle_m,
                 confinement_held: summary.confinement_held,
+                radius_commands_held: summary.radius_commands_held,
+                start_excursion_m: summary.start_excursion_m,
                 measured_rate_per_s: summary.measured_rate_per_s,
                 slow_rate_ratio: summary.slow_mode.rate_ratio,
                 fast_rate_ratio: summary.fast_mode.as_ref().and_then(|m| m.rate_ratio),
@@ -190,6 +214,7 @@ pub fn sweep(
                     .final_errors_deg
                     .iter()
                     .fold(0.0, |m, e| m.max(e.abs())),
+                nonfinite_outputs: summary.nonfinite_outputs,
             })
         })
         .collect();
@@ -214,6 +239,10 @@ pub fn sweep(
             _ => a.max_distance_m.total_cmp(&b.max_distance_m),
         }
     });
+    let worst_start = per_run
+        .iter()
+        .filter_map(|r| r.start_excursion_m.map(|d| (d, r.seed)))
+        .max_by(|a, b| a.0.total_cmp(&b.0));
     let mut rates: Vec<f64> = per_run
         .iter()
         .filter_map(|r| r.measured_rate_per_s)
@@ -254,7 +283,22 @@ pub fn sweep(
             .filter_map(|r| r.max_distance_after_settle_m)
             .reduce(f64::max),
         confinement_broken_runs: per_run.iter().filter(|r| !r.confinement_held).count(),
+        confinement_broken_seeds: per_run
+            .iter()
+            .filter(|r| !r.confinement_held)
+            .map(|r| r.seed)
+            .collect(),
+        start_excursion_beyond_disc_runs: per_run
+            .iter()
+            .filter(|r| {
+                r.start_excursion_m
+                    .is_some_and(|d| d > analysis.confinement_radius_m)
+            })
+            .count(),
+        worst_start_excursion_m: worst_start.map(|w| w.0),
+        worst_start_excursion_seed: worst_start.map(|w| w.1),
         confinement_radius_m: analysis.confinement_radius_m,
+        nonfinite_runs: per_run.iter().filter(|r| r.nonfinite_outputs > 0).count(),
         predicted_rate_per_s: analysis.predicted_rate_per_s,
         median_measured_rate_per_s: (!rates.is_empty()).then(|| quantile(&rates, 0.5)),
         slow_mode_measured_runs: slow_ratios.len(),
@@ -295,7 +339,7 @@ impl SweepSummary {
         };
         let worst = match self.worst_distance_seed {
             Some(seed) if self.worst_distance_m.is_finite() => format!(
-                "{:.1} m (seed {seed}; confinement disc {:.1} m, {} run(s) broke it){}",
+                "{:.1} m after joining (seed {seed}; confinement disc {:.1} m, {} run(s) broke it){}",
                 self.worst_distance_m,
                 self.confinement_radius_m,
                 self.confinement_broken_runs,
@@ -304,12 +348,41 @@ impl SweepSummary {
                     .unwrap_or_default()
             ),
             Some(seed) => {
-                format!("not measured: an aircraft of seed {seed} never entered the disc")
+                format!("not measured: an aircraft of seed {seed} never joined")
             }
             None => "n.a.".to_string(),
         };
+        let broken = if self.confinement_broken_seeds.is_empty() {
+            String::new()
+        } else {
+            let shown: Vec<String> = self
+                .confinement_broken_seeds
+                .iter()
+                .take(10)
+                .map(u64::to_string)
+                .collect();
+            format!(
+                "\n  broken in seeds  {}{}",
+                shown.join(", "),
+                if self.confinement_broken_seeds.len() > 10 {
+                    ", ..."
+                } else {
+                    ""
+                }
+            )
+        };
+        let start = match (
+            self.worst_start_excursion_m,
+            self.worst_start_excursion_seed,
+        ) {
+            (Some(d), Some(seed)) => format!(
+                "{d:.1} m at most (seed {seed}), beyond the disc in {} run(s): aircraft that started inside the disc, before joining (not judged)",
+                self.start_excursion_beyond_disc_runs
+            ),
+            _ => "none (no aircraft started inside the disc)".to_string(),
+        };
         format!(
-            "  runs             {} (seeds {}..={})\n  settled          {} ({:.1} %; within +-band for at least {} s to the end)\n  not settled      {}{seeds}\n  in band at start {}\n  settle times     {dist}\n  worst distance   {worst}\n  rate             predicted {:.5} 1/s, median measured {} (error norm)\n  modes            slowest measured in {} run(s), median measured / predicted {}; judged (slowest, else fastest) median {}\n",
+            "  runs             {} (seeds {}..={})\n  settled          {} ({:.1} %; within +-band for at least {} s to the end)\n  not settled      {}{seeds}\n  in band at start {}\n  settle times     {dist}\n  worst distance   {worst}{broken}\n  start excursion  {start}\n  rate             predicted {:.5} 1/s, median measured {} (error norm)\n  modes            slowest measured in {} run(s), median measured / predicted {}; judged (slowest, else fastest) median {}\n",
             self.runs,
             self.first_seed,
             self.first_seed + self.runs.saturating_sub(1) as u64,

@@ -158,3 +158,147 @@ fn a_run_ends_with_a_one_line_verdict() {
     assert!(dir.join("trajectories.png").exists());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A scenario file in a fresh folder: the paper's flight with `extra` TOML keys.
+fn scenario_file(name: &str, toml: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("dcf-sim-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{name}.toml"));
+    std::fs::write(
+        &path,
+        format!(
+            "name = \"{name}\"\n{toml}\n[formation]\nfile = \"{SCENARIOS}paper_formation.json\"\n"
+        ),
+    )
+    .unwrap();
+    path
+}
+
+/// `dcf-sim run FILE --out DIR/out ARGS`: the exit code and the output.
+fn run_file(path: &std::path::Path, args: &[&str]) -> (Option<i32>, String) {
+    let out_dir = path.with_extension("out");
+    let mut all = vec![
+        "run",
+        path.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ];
+    all.extend_from_slice(args);
+    let out = dcf_sim(&all);
+    (out.status.code(), text(&out))
+}
+
+#[test]
+fn the_exit_status_says_not_settled_and_confinement_broken() {
+    // The paper's flight cut at 150 s: in the band from about 105 s, less than the 60 s dwell.
+    let short = scenario_file("short", "duration_s = 150.0");
+    let (code, t) = run_file(&short, &[]);
+    assert_eq!(code, Some(3), "{t}");
+    assert!(
+        t.contains("NOT settled") && t.contains("exit status 3: not settled"),
+        "{t}"
+    );
+    let (code, t) = run_file(&short, &["--report-only"]);
+    assert_eq!(code, Some(0), "{t}");
+    assert!(t.contains("NOT settled"), "{t}");
+    // A 0.2 rad roll limit in 4 m/s of wind leaves the disc: 4, whether settled or not.
+    let wide = scenario_file(
+        "wide",
+        "duration_s = 300.0\n[gains]\nroll_max_rad = 0.2\n[wind]\nspeed_mps = 4.0",
+    );
+    let (code, t) = run_file(&wide, &[]);
+    assert_eq!(code, Some(4), "{t}");
+    assert!(t.contains("confinement BROKEN"), "{t}");
+    assert_eq!(run_file(&wide, &["--report-only"]).0, Some(0));
+    // A sweep with runs that do not settle: 3 (--report-only: 0).
+    let out_dir = short.with_extension("sweep");
+    let sweep = |extra: &[&str]| {
+        let mut args = vec![
+            "sweep",
+            short.to_str().unwrap(),
+            "--runs",
+            "2",
+            "--out",
+            out_dir.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        dcf_sim(&args)
+    };
+    let out = sweep(&[]);
+    assert_eq!(out.status.code(), Some(3), "{}", text(&out));
+    assert_eq!(sweep(&["--report-only"]).status.code(), Some(0));
+    // Bad input stays 1.
+    assert_eq!(
+        run_file(&short.with_extension("missing.toml"), &[]).0,
+        Some(1)
+    );
+    for p in [short, wide] {
+        std::fs::remove_dir_all(p.parent().unwrap()).ok();
+    }
+    // Every code is in the help.
+    let help = text(&dcf_sim(&["--help"]));
+    for w in ["3 not settled", "4 confinement broken", "--report-only"] {
+        assert!(help.contains(w), "{help}");
+    }
+}
+
+#[test]
+fn run_prints_the_desired_angles_in_degrees() {
+    // 120 written where tenths are expected: 12 degrees, and the run says so.
+    let path = scenario_file("tenths", "duration_s = 60.0\n[aircraft]\nids = [1, 2, 3]");
+    let text_of = std::fs::read_to_string(&path).unwrap();
+    let inline = text_of.replace(
+        &format!("file = \"{SCENARIOS}paper_formation.json\""),
+        "topology = [[1, 0], [-1, 1], [0, -1]]\ndesired_angles_ddeg = [120, -120]",
+    );
+    std::fs::write(&path, inline).unwrap();
+    let (code, t) = run_file(&path, &["--report-only"]);
+    assert_eq!(code, Some(0), "{t}");
+    assert!(
+        t.contains("1-2: 120 ddeg = 12 deg, 2-3: -120 ddeg = -12 deg"),
+        "{t}"
+    );
+    std::fs::remove_dir_all(path.parent().unwrap()).ok();
+}
+
+#[test]
+fn a_closed_standard_output_ends_the_run_quietly() {
+    use std::io::{BufRead, BufReader};
+    use std::process::{Command, Stdio};
+    let dir = std::env::temp_dir().join(format!("dcf-sim-pipe-{}", std::process::id()));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_dcf-sim"))
+        .args(["paper", "--out", dir.to_str().unwrap()])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("starts");
+    // `| head -1`: read one line, then close the pipe.
+    let mut first = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    assert!(first.starts_with("formation of paper"), "{first}");
+    let out = child.wait_with_output().expect("ends");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(
+        matches!(out.status.code(), Some(0 | 141)),
+        "{:?}: {stderr}",
+        out.status
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn check_prints_the_threshold_it_uses() {
+    // k = 7.92 on the star (4 neighbours at the centre): r - pi k 4 = 0.47 m, positive but below
+    // the 1 m the tracker flies, which is the threshold.
+    let json = format!("{SCENARIOS}star5_formation.json");
+    let out = dcf_sim(&["check", &json, "--radius", "100", "--gain", "7.92"]);
+    let t = text(&out);
+    assert_eq!(out.status.code(), Some(1), "{t}");
+    assert!(t.contains("r - pi k N = 0.5 m < 1 m"), "{t}");
+    assert!(!t.contains("<= 0"), "{t}");
+    let out = dcf_sim(&["check", &json, "--radius", "100", "--gain", "5"]);
+    assert!(text(&out).contains(">= 1 m"), "{}", text(&out));
+}

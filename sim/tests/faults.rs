@@ -13,7 +13,10 @@
 
 use std::sync::OnceLock;
 
-use dcf_sim::faults::{Outcome, TRACKING_MARGIN_M, Timeline, cases, notes, run_all, table};
+use dcf_sim::analysis::SettleStatus;
+use dcf_sim::faults::{
+    Outcome, TRACKING_MARGIN_M, Timeline, cases, notes, run_all, run_case, table,
+};
 use dcf_sim::scenario::{Scenario, StartSpec};
 
 /// Settling allowed after a fault ends (or, for a fault that lasts the whole flight, from the
@@ -30,12 +33,15 @@ const SETTLE_WITH_REORDERING_S: f64 = 120.0;
 /// aircraft fly the plain tick in 5 m/s of wind `[s]`.
 const SETTLE_ON_AN_ONBOARD_ESTIMATE_S: f64 = 120.0;
 
+/// Each reconfiguration window lasts long enough to settle (up to
+/// [`SETTLE_AFTER_RECONFIGURATION_S`]) and then hold the settling dwell (60 s), as `dcf-sim run`
+/// judges a flight.
 fn timeline() -> Timeline {
     Timeline {
-        duration_s: 240.0,
+        duration_s: 300.0,
         wrap_s: 60.0,
         blackout_s: [60.0, 90.0],
-        reconfigure_s: [70.0, 160.0],
+        reconfigure_s: [40.0, 170.0],
         reconfigure_gap_s: 5.0,
         reconfigure_angle_ddeg: 200,
         glitch_s: 100.0,
@@ -87,10 +93,11 @@ fn every_fault_keeps_confinement_finite_outputs_and_re_settles() {
             "wind-onboard" => SETTLE_ON_AN_ONBOARD_ESTIMATE_S,
             _ => SETTLE_AFTER_FAULT_S,
         };
+        assert!(o.settled(), "{name}: {:?}", o.settling);
         for (judge, settle) in o.case.judges.iter().zip(&o.settle_after_s) {
             let settle = settle.unwrap_or_else(|| {
                 panic!(
-                    "{name} {}: out of the band at {:.0} s",
+                    "{name} {}: not settled by {:.0} s (out of the band, or in it for less than the dwell)",
                     judge.label, judge.to_s
                 )
             });
@@ -296,4 +303,39 @@ fn the_faults_section_parses_and_explains_its_errors() {
             );
         }
     }
+}
+
+#[test]
+fn a_fault_is_judged_as_a_run_is_judged() {
+    // A fault that lasts the whole flight carries the run's own verdict.
+    for o in outcomes().iter().filter(|o| o.case.whole_flight) {
+        assert_eq!(
+            o.settling[0].status, o.summary.settle_status,
+            "{}",
+            o.case.name
+        );
+        assert_eq!(o.settling[0].settle_time_s, o.summary.settle_time_s);
+    }
+    // A window too short for the dwell after the errors come back is not settled: the
+    // reconfiguration of a 240 s flight, back in the band less than 60 s before each window ends.
+    let short = Timeline {
+        duration_s: 240.0,
+        reconfigure_s: [70.0, 160.0],
+        ..timeline()
+    };
+    let mut base = Scenario::paper();
+    base.spec.start = StartSpec::OnCircle {
+        phases_deg: vec![110.0, 90.0, 70.0],
+    };
+    let case = cases(&base, &short)
+        .into_iter()
+        .find(|c| c.name == "reconfigure")
+        .expect("the reconfiguration");
+    let o = run_case(&case).expect("runs");
+    assert!(!o.settled(), "{:?}", o.settling);
+    for (s, after) in o.settling.iter().zip(&o.settle_after_s) {
+        assert_eq!(s.status, SettleStatus::NotSettled);
+        assert!(s.band_entry_s.is_some() && after.is_none(), "{s:?}");
+    }
+    assert!(table(std::slice::from_ref(&o)).contains("NOT settled: in the band from"));
 }

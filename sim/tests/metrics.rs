@@ -319,3 +319,69 @@ fn every_plot_is_written_as_svg_and_png() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_start_inside_the_disc_heading_out_is_an_excursion_not_a_broken_confinement() {
+    // star5 with seed 7: an aircraft starts inside the 162.8 m disc heading out and flies to about
+    // 250 m before it turns back and joins. The old metric, which measured it from its first sample
+    // inside the disc, called the confinement broken.
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/star5.toml");
+    let mut s = Scenario::load(Path::new(path)).expect("loads");
+    s.spec.seed = 7;
+    s.spec.duration_s = 300.0;
+    let result = simulate(&s, true).expect("runs");
+    let summary = summarize(&s, &result);
+    let disc = summary.confinement_radius_m;
+    let e = summary.start_excursion.expect("an aircraft starts inside");
+    assert!(e.distance_m > disc + 50.0, "{e:?} vs disc {disc}");
+    assert_eq!(summary.start_excursion_m, Some(e.distance_m));
+    let a = s.formation.index_of(e.aircraft).expect("known id");
+    assert!(summary.started_inside_disc_per_aircraft[a]);
+    let joined = summary.confinement_from_per_aircraft_s[a].expect("joins");
+    assert!(e.time_s < joined, "{e:?}, joined at {joined}");
+    // After joining, every aircraft stays well inside: held, with the excursion reported apart.
+    assert!(summary.max_distance_m < disc, "{}", summary.verdict);
+    assert!(summary.radius_commands_held && summary.confinement_held);
+    assert!(
+        summary.verdict.contains("confinement held") && summary.verdict.contains("start excursion"),
+        "{}",
+        summary.verdict
+    );
+    // The old measurement (from the first sample inside, past an inbound leg) does break the disc
+    // for that aircraft: the new one is not blind, it starts later.
+    let trace = &result.trace;
+    let n = trace.aircraft;
+    let dist = |i: usize| trace.east[i * n + a].hypot(trace.north[i * n + a]);
+    let old = dcf_sim::analysis::confinement_start(trace.len(), disc, dist).expect("inside");
+    let old_max = (old..trace.len()).map(dist).fold(0.0, f64::max);
+    assert!(old_max > disc, "{old_max}");
+}
+
+#[test]
+fn a_radius_command_beyond_r_plus_pi_k_n_breaks_the_confinement() {
+    let s = paper_with(|s| s.spec.duration_s = 200.0);
+    let mut result = simulate(&s, true).expect("runs");
+    let held = summarize(&s, &result);
+    assert!(held.radius_commands_held && held.confinement_held);
+    for c in &held.radius_commands {
+        let [lo, hi] = c.bounds_m;
+        let [min, max] = c.range_m.expect("commands");
+        assert!(lo <= min && max <= hi, "{c:?}");
+    }
+    // Aircraft 1 (one neighbour: r + pi k = 111.4 m) commanded 0.5 m more, once, while the aircraft
+    // itself stays where it was: the distance alone would not see it.
+    let n = result.trace.aircraft;
+    let hi = held.radius_commands[0].bounds_m[1];
+    result.trace.radius_command[100 * n] = hi + 0.5;
+    let broken = summarize(&s, &result);
+    assert!(!broken.radius_commands_held && !broken.confinement_held);
+    assert!(broken.max_distance_m < broken.confinement_radius_m);
+    assert!((broken.radius_commands[0].excess_m - 0.5).abs() < 1e-3);
+    assert!(
+        broken
+            .verdict
+            .contains("confinement BROKEN: aircraft 1 commanded radii"),
+        "{}",
+        broken.verdict
+    );
+}
