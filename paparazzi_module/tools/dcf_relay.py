@@ -11,6 +11,10 @@ ground segment forwards it between simulated aircraft. This relay does:
     sender's neighbours in the formation for a broadcast (receiver 0 or 255), unchanged, to that
     aircraft's uplink port (its MODEM_PORT_IN), with configurable loss, delay, jitter (reordering),
     late messages and blackout windows (simulated time);
+  * checks the formation before it sends anything (`dcf-sim check` with the aircraft it knows,
+    --allow-cycles, --altitude-separation-m, --radius, --gain, --min-distance-m passed through):
+    a cycle, a disconnected graph, ids that are not the aircraft, r - pi k N < 1 m or two
+    aircraft at one altitude on close targets refuse the flight (exit status 1, with the reasons);
   * plays the ground script: sends the DCF_REG_TABLE messages of a formation JSON as upstream's
     dcfInitTables.py does (a clear, nei_id = 0, to every aircraft, then for each edge both ends get
     the other as neighbour with desired_sigma = B[end][edge] x angle, in tenths of a degree), checks
@@ -52,8 +56,11 @@ import os
 import random
 import re
 import select
+import shutil
 import socket
+import subprocess
 import sys
+import tempfile
 import time
 import xml.etree.ElementTree as ET
 
@@ -81,8 +88,8 @@ class RelayError(Exception):
 def load_formation(path, aircraft_ids, mapping=None):
     """The formation JSON of the ground script: ids, topology (incidence matrix, a row per aircraft,
     a column per edge), desired_intervehicle_angles (tenths of a degree, one per edge). Returns
-    (ids, topology, angles) with ids mapped onto the aircraft's AC_IDs: through `mapping`
-    ({json_id: ac_id}), else as they are when all of them fly, else in the order of the aircraft."""
+    (ids, topology, angles) with ids as AC_IDs: through `mapping` ({json_id: ac_id}) when given,
+    else as they are, and then every id must be one of `aircraft_ids` (never remapped silently)."""
     with open(path) as f:
         data = json.load(f)
     ids = [int(i) for i in data["ids"]]
@@ -106,11 +113,87 @@ def load_formation(path, aircraft_ids, mapping=None):
         if missing:
             raise RelayError("--map gives no aircraft for formation ids %s" % missing)
         ids = [mapping[i] for i in ids]
-    elif not set(ids) <= set(aircraft_ids):
-        if len(ids) > len(aircraft_ids):
-            raise RelayError("the formation has %d aircraft, the relay knows %d" % (len(ids), len(aircraft_ids)))
-        ids = list(aircraft_ids[:len(ids)])
+    extra = [i for i in ids if i not in aircraft_ids]
+    if extra:
+        absent = [a for a in aircraft_ids if a not in ids]
+        raise RelayError(
+            "%s: formation ids %s are not among the aircraft %s (extra in the formation: %s%s); "
+            "fix: write the aircraft's AC_IDs in the file's ids, or map them explicitly with --map "
+            "(e.g. --map %s)"
+            % (path, ids, list(aircraft_ids), extra,
+               "; aircraft missing from the formation: %s" % absent if absent else "",
+               ",".join("%d=%d" % (a, b) for a, b in zip(ids, absent)) or "1=21,2=22"))
     return ids, topology, angles
+
+
+# ------------------------------------------------------------------------------------ the check
+
+REPO = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+
+
+def dcf_sim_command(path=None):
+    """The command that runs dcf-sim: `path` when given, else the newest of the repository's built
+    target/release/dcf-sim and target/debug/dcf-sim, else `cargo run` of the repository's
+    dcf-sim."""
+    if path:
+        if not os.access(path, os.X_OK):
+            raise RelayError("--dcf-sim %s: not an executable" % path)
+        return [path]
+    targets = [os.environ.get("CARGO_TARGET_DIR") or os.path.join(REPO, "target")]
+    built = [os.path.join(t, kind, "dcf-sim") for t in targets for kind in ("release", "debug")]
+    built = [b for b in built if os.access(b, os.X_OK)]
+    if built:
+        return [max(built, key=os.path.getmtime)]
+    manifest = os.path.join(REPO, "Cargo.toml")
+    if os.path.exists(manifest) and shutil.which("cargo"):
+        return ["cargo", "run", "--quiet", "--manifest-path", manifest, "-p", "dcf-sim", "--bin", "dcf-sim", "--"]
+    raise RelayError("no dcf-sim to check the formation with: build it (cargo build --release -p dcf-sim "
+                     "in %s) or give its path with --dcf-sim" % REPO)
+
+
+def check_options(args):
+    """The `dcf-sim check` options of the parsed `args` (a relay's or dcf_register's)."""
+    out = []
+    if args.allow_cycles:
+        out.append("--allow-cycles")
+    for flag, value in (("--altitude-separation-m", args.altitude_separation_m), ("--radius", args.radius),
+                        ("--gain", args.gain), ("--min-distance-m", args.min_distance_m)):
+        if value is not None:
+            out += [flag, str(value)]
+    if getattr(args, "vehicle", None) == "rover":
+        out += ["--vehicle", "rover"]
+    return out
+
+
+def check_formation(formation_path, ids, aircraft_ids, options, dcf_sim=None):
+    """Runs `dcf-sim check` on the formation as it will be registered (its ids replaced by `ids`,
+    the AC_IDs, the rest of the file kept) with `--aircraft` the aircraft ids and `options`.
+    Returns the check's output; raises RelayError with the refusals when it refuses."""
+    with open(formation_path) as f:
+        data = json.load(f)
+    data["ids"] = list(ids)
+    tmp = tempfile.NamedTemporaryFile("w", suffix=".json", prefix="dcf_formation_", delete=False)
+    try:
+        with tmp:
+            json.dump(data, tmp)
+        cmd = dcf_sim_command(dcf_sim) + ["check", tmp.name, "--aircraft", ",".join(str(i) for i in aircraft_ids)]
+        cmd += options
+        try:
+            done = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+        except OSError as e:
+            raise RelayError("cannot run %s: %s (give dcf-sim's path with --dcf-sim)" % (cmd[0], e))
+    finally:
+        os.unlink(tmp.name)
+    shown = " ".join(["dcf-sim check", formation_path] + cmd[cmd.index("--aircraft"):])
+    if done.returncode == 0:
+        return done.stdout
+    if done.returncode == 1 and "REFUSED" in done.stdout:
+        reasons = [line for line in done.stdout.splitlines()
+                   if line.startswith(("REFUSED", "  fix:", "note:"))]
+        raise RelayError("the formation check refused %s (%s):\n%s" % (formation_path, shown, "\n".join(reasons)))
+    hint = " (an old dcf-sim? rebuild it: cargo build -p dcf-sim)" if done.returncode == 2 else ""
+    raise RelayError("the formation check failed (%s, exit status %d)%s:\n%s"
+                     % (shown, done.returncode, hint, (done.stderr or done.stdout).strip()))
 
 
 def registrations(ids, topology, angles):
@@ -255,9 +338,11 @@ class Relay:
                 mapping[int(a)] = int(b)
         if args.formation:
             self.ids, self.topology, self.angles = load_formation(args.formation, ids, mapping)
-            unknown = [i for i in self.ids if i not in self.aircraft]
-            if unknown:
-                raise RelayError("formation aircraft %s have no --aircraft port" % unknown)
+            # checked before anything is sent: no DCF_REG_TABLE for a formation the check refuses
+            report = check_formation(args.formation, self.ids, ids, check_options(args), args.dcf_sim)
+            self.check_report = report
+            print("dcf_relay: formation %s checked: %s" % (args.formation, report.strip().splitlines()[-1]),
+                  flush=True)
             self.nei = neighbours(self.ids, self.topology)
         else:
             self.ids, self.topology, self.angles = ids, [], []
@@ -568,6 +653,20 @@ class Relay:
                     100.0 * s["lost"] / max(1, total - s["blackout"]), s["blackout"]))
 
 
+def add_check_arguments(p):
+    """The options passed to `dcf-sim check` (the relay's and dcf_register's)."""
+    g = p.add_argument_group("formation check (dcf-sim check, before any DCF_REG_TABLE)")
+    g.add_argument("--dcf-sim", metavar="PATH", help="the dcf-sim binary (default: the repository's "
+                   "target/release or target/debug/dcf-sim, the newer, else cargo run)")
+    g.add_argument("--allow-cycles", action="store_true", help="register a graph with cycles anyway")
+    g.add_argument("--altitude-separation-m", metavar="M,M,..", help="each aircraft's altitude in --aircraft "
+                   "order, e.g. 0,2,5 (default: all at one altitude)")
+    g.add_argument("--radius", type=float, help="r [m] (default: the file's, else 80, the module's DCF_RADIUS)")
+    g.add_argument("--gain", type=float, help="k [m/rad] (default: the file's, else 10, DCF_GAIN_K)")
+    g.add_argument("--min-distance-m", type=float, help="closest two settled targets at one altitude may be "
+                   "(default: 10, rovers 3)")
+
+
 def parser():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -581,7 +680,9 @@ def parser():
     p.add_argument("--listen-host", default="127.0.0.1")
     p.add_argument("--time-factor", type=float, default=1.0, help="simsitl's --time_factor (default 1)")
     p.add_argument("--formation", help="formation JSON of the ground script (ids, topology, desired_intervehicle_angles in tenths of a degree)")
-    p.add_argument("--map", help="formation ids to AC_IDs, e.g. 1=21,2=22,3=23 (default: as they are, else in --aircraft order)")
+    p.add_argument("--map", help="formation ids to AC_IDs, e.g. 1=21,2=22,3=23 (default: as they are; ids that "
+                   "are not among the aircraft are refused)")
+    add_check_arguments(p)
     p.add_argument("--loss", type=float, default=0.0, help="probability that a DCF_THETA delivery is lost")
     p.add_argument("--latency-ms", type=float, default=0.0, help="delay of every delivery (simulated ms)")
     p.add_argument("--jitter-ms", type=float, default=0.0, help="extra uniform delay; longer than the broadcast period reorders")

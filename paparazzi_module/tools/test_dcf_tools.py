@@ -7,6 +7,7 @@ import json
 import math
 import os
 import socket
+import subprocess
 import sys
 import tempfile
 import threading
@@ -15,6 +16,7 @@ import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import dcf_flight  # noqa: E402
+import dcf_register  # noqa: E402
 import dcf_relay  # noqa: E402
 from pprz_frames import Messages, pack_frame, split_frames  # noqa: E402
 
@@ -103,14 +105,28 @@ class FramesTest(Files):
 
 class GroundScriptTest(Files):
     def test_registrations_are_those_of_dcfinittables(self):
-        ids, topo, angles = dcf_relay.load_formation(self.formation_path, [21, 22, 23])
-        self.assertEqual(ids, [21, 22, 23])   # mapped in --aircraft order
+        ids, topo, angles = dcf_relay.load_formation(self.formation_path, [1, 2, 3])
+        self.assertEqual(ids, [1, 2, 3])
+        ids, topo, angles = dcf_relay.load_formation(self.formation_path, [21, 22, 23], {1: 21, 2: 22, 3: 23})
+        self.assertEqual(ids, [21, 22, 23])
         regs = dcf_relay.registrations(ids, topo, angles)
         self.assertEqual(regs[:3], [(21, 0, 0), (22, 0, 0), (23, 0, 0)])
         self.assertEqual(regs[3:], [(21, 22, 900), (22, 21, -900), (22, 23, -450), (23, 22, 450)])
         self.assertEqual(dcf_relay.neighbours(ids, topo), {21: {22}, 22: {21, 23}, 23: {22}})
         ids, _, _ = dcf_relay.load_formation(self.formation_path, [7, 8, 9], {1: 9, 2: 8, 3: 7})
         self.assertEqual(ids, [9, 8, 7])
+
+    def test_ids_that_are_not_the_aircraft_are_refused_not_remapped(self):
+        with self.assertRaises(dcf_relay.RelayError) as e:
+            dcf_relay.load_formation(self.formation_path, [21, 22, 23])
+        text = str(e.exception)
+        self.assertIn("extra in the formation: [1, 2, 3]", text)
+        self.assertIn("aircraft missing from the formation: [21, 22, 23]", text)
+        self.assertIn("--map 1=21,2=22,3=23", text)
+        with self.assertRaises(dcf_relay.RelayError):
+            dcf_relay.load_formation(self.formation_path, [1, 2, 4])
+        ids, _, _ = dcf_relay.load_formation(self.formation_path, [1, 2, 3, 4])   # a spare aircraft
+        self.assertEqual(ids, [1, 2, 3])
 
     def test_bad_formations_are_refused(self):
         bad = dict(FORMATION, topology=[[1, 0], [1, 1], [0, -1]])
@@ -132,6 +148,134 @@ class GroundScriptTest(Files):
         with open(h, "w") as f:
             f.write('#define FP_BLOCKS { \\\n "A" , \\\n "B c" , \\\n}\n')
         self.assertEqual(dcf_relay.block_names(h), ["A", "B c"])
+
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PAPER = os.path.join(HERE, "..", "conf", "formations", "dcf_paper_3ac.json")
+ROVERS = os.path.join(HERE, "..", "conf", "formations", "dcf_rover_3.json")
+RING = {"ids": [21, 22, 23, 24], "topology": [[1, 0, 0, -1], [-1, 1, 0, 0], [0, -1, 1, 0], [0, 0, -1, 1]],
+        "desired_intervehicle_angles": [900, 900, 900, 900], "gain": 5}
+
+
+class FormationCheckTest(Files):
+    """The relay and dcf_register run `dcf-sim check` (the repository's, built or through cargo) before
+    any DCF_REG_TABLE, and refuse with its reasons."""
+
+    def relay_args(self, formation, aircraft, extra=()):
+        return dcf_relay.parser().parse_args(
+            ["--messages", self.messages_path, "--listen", str(free_port()), "--formation", formation]
+            + sum((["--aircraft", "%d:%d" % (ac, free_port())] for ac in aircraft), []) + list(extra))
+
+    def ring_path(self):
+        path = os.path.join(self.dir, "ring.json")
+        with open(path, "w") as f:
+            json.dump(RING, f)
+        return path
+
+    def test_the_example_flights_pass_with_their_options(self):
+        # the paper flight: 30 / 32 / 35 m (DCF_ALT_SEP 0, 2, 5), r 80, k 10
+        report = dcf_relay.check_formation(PAPER, [21, 22, 23], [21, 22, 23],
+                                           ["--altitude-separation-m", "0,2,5"])
+        self.assertTrue(report.endswith("OK\n"), report)
+        # the rover flight: r 8, k 0.5 from the file, one altitude, the rovers' 3 m
+        relay = dcf_relay.Relay(self.relay_args(ROVERS, [41, 42, 43], ["--vehicle", "rover"]))
+        self.assertIn("minimum 3 m", relay.check_report)
+        relay.rx.close()
+        relay.tx.close()
+        with self.assertRaises(dcf_relay.RelayError) as e:
+            dcf_relay.Relay(self.relay_args(PAPER, [21, 22, 23], ["--altitude-separation-m", "0,0,0"]))
+        self.assertIn("REFUSED (separation): aircraft 21 and 22", str(e.exception))
+        self.assertIn("fix:", str(e.exception))
+
+    def test_a_ring_is_refused_before_anything_is_sent_unless_cycles_are_allowed(self):
+        ring = self.ring_path()
+        listen = free_port()
+        ac = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        ac.bind(("127.0.0.1", 0))
+        ac.settimeout(0.2)
+        argv = ["--messages", self.messages_path, "--listen", str(listen), "--formation", ring,
+                "--duration", "1", "--max-wall", "5", "--aircraft", "21:%d" % ac.getsockname()[1]]
+        argv += sum((["--aircraft", "%d:%d" % (i, free_port())] for i in (22, 23, 24)), [])
+        self.assertEqual(dcf_relay.main(argv), 1)
+        with self.assertRaises(socket.timeout):
+            ac.recv(4096)                      # nothing reached the aircraft
+        with self.assertRaises(dcf_relay.RelayError) as e:
+            dcf_relay.Relay(dcf_relay.parser().parse_args(argv))
+        self.assertIn("REFUSED (cycle)", str(e.exception))
+        self.assertIn("--allow-cycles", str(e.exception))
+        relay = dcf_relay.Relay(dcf_relay.parser().parse_args(argv + ["--allow-cycles"]))
+        self.assertIn("note: --allow-cycles", relay.check_report)
+        relay.rx.close()
+        relay.tx.close()
+        ac.close()
+
+    def test_options_reach_the_check(self):
+        # a fake dcf-sim that records its arguments and refuses
+        fake = os.path.join(self.dir, "fake-dcf-sim")
+        with open(fake, "w") as f:
+            f.write("#!/bin/sh\necho \"$@\" > %s/args\necho 'REFUSED (confinement): told so'\n"
+                    "echo '  fix: obey'\necho FAIL\nexit 1\n" % self.dir)
+        os.chmod(fake, 0o755)
+        with self.assertRaises(dcf_relay.RelayError) as e:
+            dcf_relay.Relay(self.relay_args(self.formation_path, [21, 22, 23], [
+                "--map", "1=21,2=22,3=23", "--dcf-sim", fake, "--allow-cycles", "--altitude-separation-m", "0,2,5",
+                "--radius", "60", "--gain", "4", "--min-distance-m", "12", "--vehicle", "rover"]))
+        self.assertIn("REFUSED (confinement): told so\n  fix: obey", str(e.exception))
+        with open(os.path.join(self.dir, "args")) as f:
+            args = f.read().split()
+        self.assertEqual(args[0], "check")
+        self.assertEqual(args[2:], ["--aircraft", "21,22,23", "--allow-cycles", "--altitude-separation-m", "0,2,5",
+                                    "--radius", "60.0", "--gain", "4.0", "--min-distance-m", "12.0",
+                                    "--vehicle", "rover"])
+
+    def test_dcf_register_prints_the_checked_registrations(self):
+        import contextlib
+        import io
+        out, err = io.StringIO(), io.StringIO()
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            rc = dcf_register.main(["--formation", PAPER, "--aircraft", "21,22,23",
+                                    "--altitude-separation-m", "0,2,5", "--send", "print"])
+        self.assertEqual(rc, 0, err.getvalue())
+        lines = [x for x in out.getvalue().splitlines() if not x.startswith("#")]
+        self.assertEqual(lines, ["21 0 0", "22 0 0", "23 0 0", "21 22 0", "22 21 0", "22 23 0", "23 22 0"])
+        self.assertIn("OK", err.getvalue())
+        # a ring: refused without --allow-cycles, nothing printed
+        ring = self.ring_path()
+        out, err = io.StringIO(), io.StringIO()
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            rc = dcf_register.main(["--formation", ring, "--aircraft", "21,22,23,24"])
+        self.assertEqual((rc, out.getvalue()), (1, ""))
+        self.assertIn("REFUSED (cycle)", err.getvalue())
+        out, err = io.StringIO(), io.StringIO()
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            rc = dcf_register.main(["--formation", ring, "--aircraft", "21,22,23,24", "--allow-cycles"])
+        self.assertEqual(rc, 0, err.getvalue())
+        self.assertEqual(len(out.getvalue().splitlines()), 1 + 4 + 8)
+        # ids that are not the aircraft
+        self.assertEqual(subprocess.run([sys.executable, os.path.join(HERE, "dcf_register.py"), "--formation",
+                                         self.formation_path, "--aircraft", "21,22,23"],
+                                        stdout=subprocess.PIPE, stderr=subprocess.PIPE).returncode, 1)
+
+    def test_dcf_register_without_an_ivy_binding_says_what_to_do(self):
+        import contextlib
+        import io
+        saved = {k: sys.modules.get(k) for k in ("pprzlink", "pprzlink.ivy")}
+        sys.modules["pprzlink"] = None        # the import fails, whatever is installed
+        sys.modules["pprzlink.ivy"] = None
+        err = io.StringIO()
+        try:
+            with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
+                rc = dcf_register.main(["--formation", PAPER, "--aircraft", "21,22,23",
+                                        "--altitude-separation-m", "0,2,5", "--send", "ivy"])
+        finally:
+            for k, v in saved.items():
+                if v is None:
+                    sys.modules.pop(k, None)
+                else:
+                    sys.modules[k] = v
+        self.assertEqual(rc, 1)
+        self.assertIn("--send print", err.getvalue())
+        self.assertIn("ivy-python", err.getvalue())
 
 
 class LinkTest(unittest.TestCase):
@@ -164,7 +308,7 @@ class RelayTest(Files):
         record = os.path.join(self.dir, "rec.jsonl")
         args = dcf_relay.parser().parse_args(
             ["--messages", self.messages_path, "--listen", str(listen), "--formation", self.formation_path,
-             "--time-factor", "10", "--duration", "6", "--max-wall", "20", "--record", record, "--ping-s", "100"]
+             "--map", "1=21,2=22,3=23", "--time-factor", "10", "--duration", "6", "--max-wall", "20", "--record", record, "--ping-s", "100"]
             + sum((["--aircraft", "%d:%d" % (ac, s.getsockname()[1])] for ac, s in socks.items()), []))
         relay = dcf_relay.Relay(args)
         th = threading.Thread(target=relay.run)

@@ -12,6 +12,7 @@ pub mod import;
 pub mod model;
 pub mod output;
 pub mod plot;
+pub mod preflight;
 pub mod rng;
 pub mod rover;
 pub mod scenario;

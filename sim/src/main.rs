@@ -9,9 +9,9 @@ use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use dcf_sim::analysis::{SettleStatus, summarize};
 use dcf_sim::graph::Formation;
-use dcf_sim::scenario::{Scenario, limits, within};
+use dcf_sim::scenario::{Scenario, VehicleKind, limits, within};
 use dcf_sim::shape::Track;
-use dcf_sim::{bench, faults, figures, import, output, plot, sim, sweep};
+use dcf_sim::{bench, faults, figures, import, output, plot, preflight, sim, sweep};
 
 /// `println!` that ends the process quietly when standard output is closed (`dcf-sim paper | head
 /// -1`): with the status a shell gives a process killed by `SIGPIPE`, 141, and no panic.
@@ -101,7 +101,8 @@ fn exit_with(code: u8, report_only: bool) -> ExitCode {
                   re-settle for the dwell); 4 confinement broken (a radius command outside r +- pi k N_i, or an \
                   aircraft beyond the disc after joining, or never joining; wins over 3); 5 a non-finite library \
                   output (wins over both). The reason goes to standard error. --report-only exits 0 whatever the \
-                  verdict once the run itself worked. check and wind exit 1 on FAIL; a closed standard output \
+                  verdict once the run itself worked. check exits 1 when it refuses the formation (2 on a usage \
+                  error), wind 1 on FAIL; a closed standard output \
                   (`| head`) ends the process quietly with status 141."
 )]
 struct Cli {
@@ -124,8 +125,12 @@ enum Command {
         #[command(flatten)]
         options: RunOptions,
     },
-    /// Analyse a formation: cycles, eigenvalues of B^T B, predicted rate, confinement disc (exit
-    /// status 1 when the graph has a cycle or r - pi k max|N_i| is below the 1 m the tracker flies).
+    /// Analyse a formation and check it before it flies: cycles, eigenvalues of B^T B, predicted
+    /// rate, confinement disc; refused (exit status 1, one line per refusal, each followed by its
+    /// fix) for a cycle (unless --allow-cycles), a disconnected graph, ids that are not the
+    /// --aircraft, r - pi k N_i below the 1 m the tracker flies, or two aircraft at the same
+    /// altitude whose settled targets come closer than --min-distance-m. Exit status 2: a usage
+    /// error.
     Check {
         /// A formation JSON (the ground script's file), a scenario TOML, or `paper`.
         #[arg(value_name = "FORMATION.json|SCENARIO.toml|paper")]
@@ -139,6 +144,8 @@ enum Command {
         /// Airspeed v [m/s] (default: the scenario's, else 13).
         #[arg(long, value_name = "V", value_parser = airspeed_mps, allow_negative_numbers = true)]
         airspeed: Option<f64>,
+        #[command(flatten)]
+        preflight: PreflightArgs,
     },
     /// Run N seeded variations of a scenario in parallel on all cores, and count how many settle
     /// (exit status 3 when a run does not settle, 4 when one breaks the confinement).
@@ -192,6 +199,29 @@ enum Command {
     },
 }
 
+/// What `check` is told about the flight beyond the formation.
+#[derive(Args, Debug)]
+struct PreflightArgs {
+    /// Register a graph with cycles anyway (prints why cycles can trap).
+    #[arg(long)]
+    allow_cycles: bool,
+    /// The AC_IDs that fly, e.g. 21,22,23: every formation id must be one of them.
+    #[arg(long, value_name = "ID,ID,..", value_parser = aircraft_ids)]
+    aircraft: Option<IdList>,
+    /// The altitude of each aircraft [m], in the order of --aircraft (else of the formation's
+    /// ids), e.g. 0,2,5 [default: all at one altitude].
+    #[arg(long, value_name = "M,M,..", value_parser = altitudes_m, allow_negative_numbers = true)]
+    altitude_separation_m: Option<NumberList>,
+    /// Closest two aircraft at the same altitude (within 1 m) may be once settled [m] [default:
+    /// 10 for fixed-wing aircraft, 3 for rovers].
+    #[arg(long, value_name = "M", value_parser = min_distance_m)]
+    min_distance_m: Option<f64>,
+    /// What flies, for the default --min-distance-m [default: a scenario's `[vehicle] kind`, else
+    /// fixed-wing].
+    #[arg(long, value_name = "KIND", value_parser = ["fixed-wing", "rover"])]
+    vehicle: Option<String>,
+}
+
 /// Where the results go and which seed flies.
 #[derive(Args, Debug)]
 struct RunOptions {
@@ -229,6 +259,52 @@ fn gain_k(s: &str) -> Result<f64, String> {
 
 fn airspeed_mps(s: &str) -> Result<f64, String> {
     ranged(s, "--airspeed", limits::AIRSPEED_MPS, "m/s")
+}
+
+/// A comma-separated list of AC_IDs (one option value).
+#[derive(Clone, Debug)]
+struct IdList(Vec<u8>);
+
+/// A comma-separated list of numbers (one option value).
+#[derive(Clone, Debug)]
+struct NumberList(Vec<f64>);
+
+fn aircraft_ids(s: &str) -> Result<IdList, String> {
+    let mut ids: Vec<u8> = Vec::new();
+    for part in s.split(',') {
+        let id = match part.trim().parse::<u8>() {
+            Ok(id) if id >= 1 => id,
+            _ => {
+                return Err(format!(
+                    "expected AC_IDs from 1 to 255 separated by commas (e.g. 21,22,23), found `{part}`"
+                ));
+            }
+        };
+        if ids.contains(&id) {
+            return Err(format!("aircraft {id} is given twice"));
+        }
+        ids.push(id);
+    }
+    Ok(IdList(ids))
+}
+
+fn altitudes_m(s: &str) -> Result<NumberList, String> {
+    s.split(',')
+        .map(|part| match part.trim().parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v),
+            _ => Err(format!(
+                "expected one altitude in metres per aircraft, separated by commas (e.g. 0,2,5), found `{part}`"
+            )),
+        })
+        .collect::<Result<Vec<f64>, String>>()
+        .map(NumberList)
+}
+
+fn min_distance_m(s: &str) -> Result<f64, String> {
+    match number(s)? {
+        v if v.is_finite() && (0.0..=10_000.0).contains(&v) => Ok(v),
+        v => Err(format!("expected a distance from 0 to 10000 m, found {v}")),
+    }
 }
 
 /// Largest sweep.
@@ -325,16 +401,27 @@ fn angles_line(formation: &Formation) -> String {
     )
 }
 
+/// What `check` found.
+enum CheckOutcome {
+    /// The formation may fly.
+    Passed,
+    /// Refused: the reasons are printed.
+    Refused,
+    /// The options do not fit the formation (exit status 2).
+    Usage(String),
+}
+
 fn check(
     file: &str,
     radius: Option<f64>,
     gain: Option<f64>,
     airspeed: Option<f64>,
-) -> Result<bool> {
+    pre: &PreflightArgs,
+) -> Result<CheckOutcome> {
     let is_json = Path::new(file)
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("json"));
-    let (formation, r, k, v, track) = if is_json {
+    let (formation, r, k, v, track, direction, rover) = if is_json {
         let text = std::fs::read_to_string(file).with_context(|| format!("cannot read {file}"))?;
         let parsed = Formation::from_upstream_json(&text).with_context(|| file.to_string())?;
         let r = radius.or(parsed.radius_m).unwrap_or(80.0);
@@ -355,6 +442,8 @@ fn check(
             k,
             airspeed.unwrap_or(13.0),
             Track::circles([0.0, 0.0]),
+            1.0,
+            false,
         )
     } else {
         let s = load(file)?;
@@ -364,7 +453,36 @@ fn check(
             airspeed.unwrap_or(s.speed_mps()),
         );
         let track = s.track();
-        (s.formation, r, k, v, track)
+        let direction = f64::from(s.spec.circle.direction.sign());
+        let rover = s.spec.vehicle.kind == VehicleKind::Rover;
+        (s.formation, r, k, v, track, direction, rover)
+    };
+    let rover = pre.vehicle.as_deref().map_or(rover, |v| v == "rover");
+    let aircraft = pre.aircraft.as_ref().map(|a| a.0.clone());
+    let altitudes = pre.altitude_separation_m.as_ref().map(|a| a.0.clone());
+    if let Some(alt) = &altitudes {
+        let (what, count) = match &aircraft {
+            Some(a) => ("--aircraft", a.len()),
+            None => ("the formation's ids", formation.ids.len()),
+        };
+        if alt.len() != count {
+            return Ok(CheckOutcome::Usage(format!(
+                "--altitude-separation-m: expected one altitude per aircraft of {what} ({count}), found {}",
+                alt.len()
+            )));
+        }
+    }
+    let options = preflight::Options {
+        allow_cycles: pre.allow_cycles,
+        aircraft,
+        altitudes_m: altitudes,
+        min_distance_m: pre.min_distance_m.unwrap_or(if rover {
+            preflight::MIN_DISTANCE_ROVER_M
+        } else {
+            preflight::MIN_DISTANCE_FIXED_WING_M
+        }),
+        direction,
+        rover,
     };
     let analysis = formation.analyse(&track, r, k, v);
     out!(
@@ -375,9 +493,30 @@ fn check(
     for line in analysis.report(r, k, v).lines() {
         out!("  {line}");
     }
-    let ok = analysis.passes();
-    out!("{}", if ok { "OK" } else { "FAIL" });
-    Ok(ok)
+    let verdict = preflight::check(&formation, &analysis, &track, r, k, &options);
+    let altitudes = match &options.altitudes_m {
+        Some(a) => format!("altitudes {a:?} m"),
+        None => "all at one altitude".to_string(),
+    };
+    out!(
+        "  separation: {altitudes}, minimum {} m between the settled targets of two aircraft within {} m of altitude",
+        options.min_distance_m,
+        preflight::SAME_ALTITUDE_M
+    );
+    for note in &verdict.notes {
+        out!("note: {note}");
+    }
+    for refusal in &verdict.refusals {
+        out!("REFUSED ({}): {}", refusal.kind, refusal.problem);
+        out!("  fix: {}", refusal.fix);
+    }
+    if verdict.refusals.is_empty() {
+        out!("OK");
+        Ok(CheckOutcome::Passed)
+    } else {
+        out!("FAIL: {} refusal(s)", verdict.refusals.len());
+        Ok(CheckOutcome::Refused)
+    }
 }
 
 fn run_sweep(scenario: &str, runs: usize, options: &RunOptions) -> Result<u8> {
@@ -570,11 +709,15 @@ fn main_inner(cli: Cli) -> Result<ExitCode> {
             radius,
             gain,
             airspeed,
-        } => {
-            if !check(&file, radius, gain, airspeed)? {
-                return Ok(ExitCode::from(1));
+            preflight,
+        } => match check(&file, radius, gain, airspeed, &preflight)? {
+            CheckOutcome::Passed => {}
+            CheckOutcome::Refused => return Ok(ExitCode::from(1)),
+            CheckOutcome::Usage(why) => {
+                eprintln!("error: {why}");
+                return Ok(ExitCode::from(2));
             }
-        }
+        },
         Command::Sweep {
             scenario,
             runs,

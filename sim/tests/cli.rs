@@ -302,3 +302,223 @@ fn check_prints_the_threshold_it_uses() {
     let out = dcf_sim(&["check", &json, "--radius", "100", "--gain", "5"]);
     assert!(text(&out).contains(">= 1 m"), "{}", text(&out));
 }
+
+const FORMATIONS: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../paparazzi_module/conf/formations/"
+);
+
+/// `dcf-sim check ARGS`: the exit code and everything printed.
+fn check(args: &[&str]) -> (Option<i32>, String) {
+    let mut all = vec!["check"];
+    all.extend_from_slice(args);
+    let out = dcf_sim(&all);
+    let t = text(&out);
+    assert!(!t.contains("panicked"), "{args:?} panicked:\n{t}");
+    (out.status.code(), t)
+}
+
+/// A formation JSON in a fresh folder.
+fn formation_file(name: &str, json: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("dcf-sim-check-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{name}.json"));
+    std::fs::write(&path, json).unwrap();
+    path
+}
+
+/// The lines of a refused check: each `REFUSED (kind)` followed by its `fix:` line.
+fn refusal_kinds(t: &str) -> Vec<String> {
+    let lines: Vec<&str> = t.lines().collect();
+    let mut kinds = Vec::new();
+    for (i, line) in lines.iter().enumerate() {
+        if let Some(rest) = line.strip_prefix("REFUSED (") {
+            assert!(
+                lines.get(i + 1).is_some_and(|l| l.starts_with("  fix: ")),
+                "a refusal without its fix:\n{t}"
+            );
+            kinds.push(rest.split(')').next().unwrap_or_default().to_string());
+        }
+    }
+    kinds
+}
+
+#[test]
+fn check_refuses_a_ring_unless_cycles_are_allowed() {
+    let ring = formation_file(
+        "ring",
+        r#"{"ids": [1, 2, 3, 4], "topology": [[1, 0, 0, -1], [-1, 1, 0, 0], [0, -1, 1, 0], [0, 0, -1, 1]],
+            "desired_intervehicle_angles": [900, 900, 900, 900]}"#,
+    );
+    let path = ring.to_str().unwrap();
+    let (code, t) = check(&[path, "--gain", "5"]);
+    assert_eq!(code, Some(1), "{t}");
+    assert_eq!(refusal_kinds(&t), ["cycle"], "{t}");
+    assert!(
+        t.contains("closed by edge(s) 4 (4-1)") && t.contains("pass --allow-cycles"),
+        "{t}"
+    );
+    // The report stays.
+    assert!(
+        t.contains("eigenvalues of B^T B") && t.ends_with("FAIL: 1 refusal(s)\n"),
+        "{t}"
+    );
+    let (code, t) = check(&[path, "--gain", "5", "--allow-cycles"]);
+    assert_eq!(code, Some(0), "{t}");
+    assert!(
+        t.contains("note: --allow-cycles") && t.contains("\"all together\" equilibrium"),
+        "{t}"
+    );
+    assert!(t.ends_with("OK\n"), "{t}");
+    std::fs::remove_dir_all(ring.parent().unwrap()).ok();
+}
+
+#[test]
+fn check_refuses_a_disconnected_graph() {
+    let apart = formation_file(
+        "apart",
+        r#"{"ids": [1, 2, 3, 4], "topology": [[1, 0], [-1, 0], [0, 1], [0, -1]],
+            "desired_intervehicle_angles": [900, 900]}"#,
+    );
+    let (code, t) = check(&[
+        apart.to_str().unwrap(),
+        "--altitude-separation-m",
+        "0,0,5,5",
+    ]);
+    assert_eq!(code, Some(1), "{t}");
+    assert_eq!(refusal_kinds(&t), ["disconnected"], "{t}");
+    assert!(
+        t.contains("2 components [1, 2] [3, 4]") && t.contains("between aircraft 1 and 3"),
+        "{t}"
+    );
+    std::fs::remove_dir_all(apart.parent().unwrap()).ok();
+}
+
+#[test]
+fn check_refuses_ids_that_are_not_the_aircraft() {
+    let paper = format!("{FORMATIONS}dcf_paper_3ac.json");
+    let (code, t) = check(&[
+        &paper,
+        "--aircraft",
+        "21,22,24",
+        "--altitude-separation-m",
+        "0,2,5",
+    ]);
+    assert_eq!(code, Some(1), "{t}");
+    assert_eq!(refusal_kinds(&t), ["ids"], "{t}");
+    assert!(
+        t.contains("extra in the formation: 23; aircraft missing from the formation: 24"),
+        "{t}"
+    );
+    // An aircraft beyond the formation is said, not refused.
+    let (code, t) = check(&[
+        &paper,
+        "--aircraft",
+        "21,22,23,24",
+        "--altitude-separation-m",
+        "0,2,5,8",
+    ]);
+    assert_eq!(code, Some(0), "{t}");
+    assert!(
+        t.contains("note: aircraft 24 are not in the formation"),
+        "{t}"
+    );
+    // Bad lists are usage errors: status 2.
+    let (code, t) = check(&[&paper, "--aircraft", "21,x"]);
+    assert_eq!(code, Some(2), "{t}");
+    assert!(t.contains("expected AC_IDs from 1 to 255"), "{t}");
+    let (code, t) = check(&[&paper, "--aircraft", "21,21,23"]);
+    assert_eq!(code, Some(2), "{t}");
+    assert!(t.contains("aircraft 21 is given twice"), "{t}");
+    let (code, t) = check(&[
+        &paper,
+        "--aircraft",
+        "21,22,23",
+        "--altitude-separation-m",
+        "0,2",
+    ]);
+    assert_eq!(code, Some(2), "{t}");
+    assert!(
+        t.contains("expected one altitude per aircraft of --aircraft (3), found 2"),
+        "{t}"
+    );
+}
+
+#[test]
+fn check_refuses_a_confinement_below_one_metre_with_the_gain_and_radius_that_fit() {
+    let star = format!("{SCENARIOS}star5_formation.json");
+    let (code, t) = check(&[&star, "--radius", "100", "--gain", "10"]);
+    assert_eq!(code, Some(1), "{t}");
+    assert_eq!(refusal_kinds(&t), ["confinement"], "{t}");
+    // N = 4 at the centre: k <= (100 - 1) / (4 pi) = 7.878, r >= 1 + 40 pi = 126.66.
+    assert!(t.contains("aircraft 10 (N = 4): -25.7 m"), "{t}");
+    assert!(
+        t.contains("k <= 7.878") && t.contains("r >= 126.67 m"),
+        "{t}"
+    );
+    // The file's own gain and radius are the defaults, the options win over them.
+    let rover = format!("{FORMATIONS}dcf_rover_3.json");
+    let (code, t) = check(&[&rover, "--vehicle", "rover", "--gain", "2"]);
+    assert_eq!(code, Some(1), "{t}");
+    assert!(
+        t.contains("r = 8 m, k = 2") && t.contains("aircraft 42 (N = 2)"),
+        "{t}"
+    );
+}
+
+#[test]
+fn check_refuses_aircraft_at_one_altitude_on_close_targets() {
+    // The paper's formation: a path with 0 / 0 angles, all three on one target point; it flies
+    // only because the example flies them at 30 / 32 / 35 m.
+    let paper = format!("{FORMATIONS}dcf_paper_3ac.json");
+    let ids = ["--aircraft", "21,22,23"];
+    let (code, t) = check(&[&paper, ids[0], ids[1], "--altitude-separation-m", "0,2,5"]);
+    assert_eq!(code, Some(0), "{t}");
+    assert!(t.ends_with("OK\n"), "{t}");
+    let (code, t) = check(&[&paper, ids[0], ids[1], "--altitude-separation-m", "0,0,0"]);
+    assert_eq!(code, Some(1), "{t}");
+    assert_eq!(refusal_kinds(&t), ["separation"; 3], "{t}");
+    assert!(
+        t.contains("aircraft 21 and 22 fly at the same altitude") && t.contains("come 0.0 m apart"),
+        "{t}"
+    );
+    assert!(
+        t.contains("--altitude-separation-m (one altitude per aircraft"),
+        "{t}"
+    );
+    // Without altitudes all fly at one: refused as well; 0.5 m apart is one altitude.
+    assert_eq!(check(&[&paper, ids[0], ids[1]]).0, Some(1));
+    let (code, t) = check(&[&paper, ids[0], ids[1], "--altitude-separation-m", "0,0.5,5"]);
+    assert_eq!((code, refusal_kinds(&t).len()), (Some(1), 1), "{t}");
+    // The rovers: 60 degrees on 8 m, 8 m between neighbours: passes the rovers' 3 m, not the
+    // fixed-wing 10 m, nor an explicit 9 m.
+    let rover = format!("{FORMATIONS}dcf_rover_3.json");
+    let rovers = ["--aircraft", "41,42,43"];
+    let (code, t) = check(&[&rover, rovers[0], rovers[1], "--vehicle", "rover"]);
+    assert_eq!(code, Some(0), "{t}");
+    assert!(
+        t.contains("r = 8 m, k = 0.5") && t.contains("minimum 3 m"),
+        "{t}"
+    );
+    let (code, t) = check(&[&rover, rovers[0], rovers[1]]);
+    assert_eq!(code, Some(1), "{t}");
+    assert_eq!(refusal_kinds(&t), ["separation"; 2], "{t}");
+    assert!(
+        t.contains("come 8.0 m apart, closer than the minimum 10 m"),
+        "{t}"
+    );
+    let (code, t) = check(&[
+        &rover,
+        rovers[0],
+        rovers[1],
+        "--vehicle",
+        "rover",
+        "--min-distance-m",
+        "9",
+    ]);
+    assert_eq!(code, Some(1), "{t}");
+    assert!(t.contains("at least 68.5 deg apart"), "{t}");
+    // A rover scenario takes its kind from the file.
+    let (code, t) = check(&[&format!("{SCENARIOS}rover3.toml")]);
+    assert_eq!(code, Some(0), "{t}");
+}

@@ -284,7 +284,12 @@ fn the_check_command_fails_on_a_cycle_and_passes_the_paper() {
     assert_eq!(out.status.code(), Some(1), "{text}");
     assert!(text.contains("cycle") && text.contains("FAIL"), "{text}");
     let out = std::process::Command::new(exe)
-        .args(["check", &format!("{dir}paper_formation.json")])
+        .args([
+            "check",
+            &format!("{dir}paper_formation.json"),
+            "--altitude-separation-m",
+            "0,2,5",
+        ])
         .output()
         .unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
