@@ -140,7 +140,7 @@
    settings_modules="modules/ahrs_float_dcm.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_rover_steering.xml~SR Guidance~ modules/imu_common.xml modules/nav_rover_base.xml modules/gvf_dcf.xml"
    gui_color="red"
   />
-  <!-- NPS, with a C module that calls the C math library (digital_cam_common) besides gvf_dcf -->
+  <!-- NPS, with a C module that calls the C math library (digital_cam_gpio: dc.c calls fmodf) besides gvf_dcf -->
   <aircraft
    name="DCF_NPS_LIBM"
    ac_id="26"

@@ -7,9 +7,11 @@
 #   PAPARAZZI_HOME     a Paparazzi tree of your own (read only: work happens in a copy). Without it,
 #                      the fixture beside the clone (../shared/paparazzi-src/paparazzi) is used when
 #                      it is there.
-#   PAPARAZZI_FIXTURE  the folder holding ivy-c/, ivy-ocaml/, patches/ and pprzlink-master/ (default
-#                      ../shared/paparazzi-src when it exists). Ivy is built from there only when it
-#                      is not installed already (pkg-config ivy-glib, ocamlfind ivy).
+#   PAPARAZZI_FIXTURE  the folder holding ivy-c/, ivy-ocaml/, patches/, pprzlink-master/ and
+#                      overlay-gvf2025/ (default ../shared/paparazzi-src when it exists). Ivy is built
+#                      from there only when it is not installed already (pkg-config ivy-glib,
+#                      ocamlfind ivy).
+#   CI                 CI=true: a missing tree (or overlay, or message set) is a failure, not a skip.
 
 pprz_repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 
@@ -35,13 +37,32 @@ step() {
 pmake() { (cd "$tree" && PAPARAZZI_SRC="$tree" PAPARAZZI_HOME="$tree" make "$@"); }
 pprz_die() { pprz_log "error: $*"; exit 1; }
 
-# Sets PPRZ_SRC_TREE (the tree to copy) and PPRZ_FIXTURE (may be empty). Returns 1 when there is no
-# tree at all (the caller decides whether that is a skip or an error).
+# CI=true (or 1, yes): the Paparazzi steps must run, so what they need missing is a failure.
+pprz_ci() { case "${CI:-}" in true | TRUE | True | 1 | yes) return 0 ;; *) return 1 ;; esac; }
+
+# pprz_missing WHAT: something a step needs is not there. Under CI: prints FAILED and exits 1;
+# otherwise prints SKIPPED and returns (the caller exits 0 or goes on without that part).
+pprz_missing() {
+    if pprz_ci; then
+        echo "$pprz_tool: FAILED: $* (CI=true: this must not be skipped; set PAPARAZZI_HOME or PAPARAZZI_FIXTURE)" >&2
+        exit 1
+    fi
+    echo "$pprz_tool: SKIPPED: $*"
+}
+
+# Sets PPRZ_SRC_TREE (the tree to copy), PPRZ_FIXTURE (may be empty), PPRZ_LAYOUT (its GVF layout,
+# see pprz_layout) and PPRZ_OVERLAY (the fixture's overlay-gvf2025 folder, or empty). Returns 1 when
+# there is no tree at all (the caller says SKIPPED, or FAILED under CI: pprz_missing).
 pprz_find_tree() {
     local shared="$pprz_repo/../shared/paparazzi-src"
     PPRZ_FIXTURE="${PAPARAZZI_FIXTURE:-}"
     if [ -z "$PPRZ_FIXTURE" ] && [ -d "$shared" ]; then PPRZ_FIXTURE=$(cd "$shared" && pwd); fi
+    PPRZ_OVERLAY=""
+    if [ -n "$PPRZ_FIXTURE" ] && [ -f "$PPRZ_FIXTURE/overlay-gvf2025/apply.sh" ]; then
+        PPRZ_OVERLAY=$(cd "$PPRZ_FIXTURE/overlay-gvf2025" && pwd)
+    fi
     if [ -n "${PAPARAZZI_HOME:-}" ]; then
+        [ -d "$PAPARAZZI_HOME" ] || pprz_die "PAPARAZZI_HOME=$PAPARAZZI_HOME is not a folder"
         PPRZ_SRC_TREE=$(cd "$PAPARAZZI_HOME" && pwd)
     elif [ -n "$PPRZ_FIXTURE" ] && [ -d "$PPRZ_FIXTURE/paparazzi" ]; then
         PPRZ_SRC_TREE="$PPRZ_FIXTURE/paparazzi"
@@ -50,6 +71,26 @@ pprz_find_tree() {
     fi
     [ -f "$PPRZ_SRC_TREE/Makefile.ac" ] && [ -d "$PPRZ_SRC_TREE/sw/airborne" ] ||
         pprz_die "$PPRZ_SRC_TREE is not a Paparazzi tree (no Makefile.ac or sw/airborne)"
+    PPRZ_LAYOUT=$(pprz_layout "$PPRZ_SRC_TREE")
+}
+
+# The GVF layout of a tree: gvf2025 after upstream's 2025 GVF refactor (conf/modules/gvf_classic.xml:
+# gvf_classic and gvf_common, guidance/trajectories, nav_gvf_*), 2024 before it (gvf_module).
+pprz_layout() { # tree
+    if [ -f "$1/conf/modules/gvf_classic.xml" ]; then echo gvf2025; else echo 2024; fi
+}
+pprz_layout_name() { # 2024|gvf2025
+    case "$1" in
+        gvf2025) echo "post-2025 GVF (conf/modules/gvf_classic.xml: gvf_classic, gvf_common, nav_gvf_*)" ;;
+        *) echo "2024 GVF (conf/modules/gvf_module.xml)" ;;
+    esac
+}
+
+# One line per path under each folder (path, type, size, mtime, mode, link target), sorted: two
+# listings that differ show that something was written under the folders.
+pprz_tree_listing() { # dir...
+    local d
+    for d in "$@"; do find "$d" -printf '%p\t%y\t%s\t%T@\t%m\t%l\n'; done | LC_ALL=C sort
 }
 
 # Debian packages of Paparazzi's generators, NPS and the ChibiOS ap build.
@@ -129,14 +170,16 @@ pprz_restore_symlinks() { # dir
 }
 
 # A scratch copy of the tree at $1 (without its var/ and .git), with Paparazzi's OCaml libraries,
-# generators and static headers built. $2: optional messages.xml to install as conf/messages.xml.
-pprz_scratch_tree() { # dest [messages.xml]
-    local dest=$1 messages=${2:-}
+# generators and static headers built. $2: optional messages.xml to install as conf/messages.xml;
+# $3: optional overlay folder (overlay-gvf2025) whose apply.sh is run on the copy first.
+pprz_scratch_tree() { # dest [messages.xml] [overlay]
+    local dest=$1 messages=${2:-} overlay=${3:-}
     rm -rf "$dest"; mkdir -p "$dest"
     tar -C "$PPRZ_SRC_TREE" --exclude=./var --exclude=./.git -cf - . | tar -C "$dest" -xf -
     chmod -R u+w "$dest"
     pprz_restore_symlinks "$dest"
-    [ -n "$messages" ] && cp "$messages" "$dest/conf/messages.xml"
+    if [ -n "$overlay" ]; then bash "$overlay/apply.sh" "$dest"; fi
+    if [ -n "$messages" ]; then cp "$messages" "$dest/conf/messages.xml"; fi
     (
         cd "$dest"
         export PAPARAZZI_SRC="$dest" PAPARAZZI_HOME="$dest"

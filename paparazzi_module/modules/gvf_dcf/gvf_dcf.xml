@@ -107,8 +107,11 @@ RUST_DIRS += $(GVF_DCF_CRATE_DIR)/target/$(RUST_ARCH)/release
   </makefile>
   <makefile target="nps">
     <raw>
-# -lm after the library: it calls sqrtf
-RUST_LIBS += -lgvf_dcf -lm
+# NPS links with g++, whose driver takes every -lm out of its place and puts libm after -lstdc++,
+# behind this library: the C code's fmodf, sqrtf... then come from the archive's compiler_builtins
+# copies (fmodf's member also needs a rust_eh_personality that nothing defines). -Wl,-lm reaches the
+# linker where it stands, ahead of the library; -lm after it: it calls sqrtf.
+RUST_LIBS += -Wl,-lm -lgvf_dcf -lm
     </raw>
   </makefile>
   <makefile target="ap" cond="ifeq ($(ARCH), chibios)">

@@ -1,8 +1,8 @@
 <!DOCTYPE airframe SYSTEM "../airframe.dtd">
 <!--
   The example airframe (gvf_dcf_apogee.xml), NPS only, with a C module that calls the C math library
-  besides gvf_dcf: digital_cam_common (the common part of every digital_cam_* camera module), whose
-  dc.c calls fmodf. The Rust archive carries its own copies of some C math functions; this aircraft
+  besides gvf_dcf: digital_cam_gpio, a camera on a GPIO, whose common part (digital_cam_common, dc.c)
+  calls fmodf. The Rust archive carries its own copies of some C math functions; this aircraft
   checks that the C code still links glibc's (scripts/paparazzi-check, DCF_NPS_LIBM).
   SPDX-License-Identifier: MIT OR Apache-2.0
 -->
@@ -33,8 +33,10 @@
     <!-- the crate is looked for at $(PAPARAZZI_HOME)/sw/ext/gvf_dcf; elsewhere, add
          <configure name="GVF_DCF_CRATE_DIR" value="/path/to/gvf_dcf"/> here or pass it to make -->
     <module name="gvf_dcf"/>
-    <!-- a C libm user: dc.c calls fmodf -->
-    <module name="digital_cam_common"/>
+    <!-- a C libm user: a camera on a GPIO; its common part, dc.c, calls fmodf -->
+    <module name="digital_cam_gpio">
+      <define name="DC_SHUTTER_GPIO" value="GPIOC,GPIO12"/>
+    </module>
   </firmware>
 
   <servos>
