@@ -303,6 +303,74 @@ fn shade_blackouts<DB: DrawingBackend>(
     Ok(())
 }
 
+/// The band `-half..half` over `0..t_end`, filled in the band's green at `alpha`.
+fn fill_band<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    t_end: f64,
+    half: f64,
+    alpha: f64,
+) -> Result<()> {
+    chart
+        .draw_series(std::iter::once(Rectangle::new(
+            [(0.0, -half), (t_end, half)],
+            BAND.mix(alpha).filled(),
+        )))
+        .map_err(err)?;
+    Ok(())
+}
+
+/// A figure's data area (`1150` px wide) split at `top_h` into a panel above and one below, and
+/// the legend's panel beside them.
+fn two_panels<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    top_h: u32,
+) -> (
+    DrawingArea<DB, Shift>,
+    DrawingArea<DB, Shift>,
+    DrawingArea<DB, Shift>,
+) {
+    let (area, side) = root.split_horizontally(1150);
+    let (top, bottom) = area.split_vertically(top_h);
+    (top, bottom, side)
+}
+
+/// A dashed level at `y` across `0..t_end` (`dash` on, `gap` off `[px]`).
+fn level_line<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    t_end: f64,
+    y: f64,
+    dash: u32,
+    gap: u32,
+    style: ShapeStyle,
+) -> Result<()> {
+    chart
+        .draw_series(DashedLineSeries::new(
+            [(0.0, y), (t_end, y)],
+            dash,
+            gap,
+            style,
+        ))
+        .map_err(err)?;
+    Ok(())
+}
+
+/// `points` drawn as lines within `-lim..lim`, broken where they jump by more than `jump` (see
+/// [`clip`]).
+fn draw_clipped<DB: DrawingBackend>(
+    chart: &mut Chart<'_, DB>,
+    points: &[(f64, f64)],
+    lim: f64,
+    jump: f64,
+    style: ShapeStyle,
+) -> Result<()> {
+    for seg in clip(points, -lim, lim, jump) {
+        chart
+            .draw_series(LineSeries::new(seg, style))
+            .map_err(err)?;
+    }
+    Ok(())
+}
+
 fn blackout_entry(scenario: &Scenario) -> Option<Entry> {
     (!scenario.spec.link.blackouts_s.is_empty()).then(|| {
         entry(
@@ -369,6 +437,37 @@ impl Run<'_> {
             self.id(e.head),
             e.angle_deg()
         )
+    }
+
+    /// A panel over the run's time by `-lim..lim` (the errors' and the steering's).
+    fn time_chart<'b, DB: DrawingBackend>(
+        &self,
+        area: &'b DrawingArea<DB, Shift>,
+        caption: &str,
+        lim: f64,
+    ) -> Result<Chart<'b, DB>> {
+        ChartBuilder::on(area)
+            .caption(caption, (FAMILY, 20))
+            .margin(12)
+            .x_label_area_size(42)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..self.t_end(), -lim..lim)
+            .map_err(err)
+    }
+
+    /// The settle time, dashed across a `-lim..lim` panel, when the run settled.
+    fn settle_line<DB: DrawingBackend>(&self, chart: &mut Chart<'_, DB>, lim: f64) -> Result<()> {
+        if let Some(ts) = self.summary.settle_time_s {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(ts, -lim), (ts, lim)],
+                    8,
+                    5,
+                    BLACK.stroke_width(2),
+                ))
+                .map_err(err)?;
+        }
+        Ok(())
     }
 }
 
@@ -572,23 +671,12 @@ impl Errors<'_> {
         } = self.0;
         let t_end = self.0.t_end();
         let band = summary.band_deg;
-        let mut chart = ChartBuilder::on(area)
-            .caption(caption, (FAMILY, 20))
-            .margin(12)
-            .x_label_area_size(42)
-            .y_label_area_size(60)
-            .build_cartesian_2d(0.0..t_end, -lim..lim)
-            .map_err(err)?;
+        let mut chart = self.0.time_chart(area, caption, lim)?;
         mesh_style(&mut chart, "time [s]", "error [deg]")
             .y_labels(if lim > 100.0 { 13 } else { 9 })
             .draw()
             .map_err(err)?;
-        chart
-            .draw_series(std::iter::once(Rectangle::new(
-                [(0.0, -band), (t_end, band)],
-                BAND.mix(0.15).filled(),
-            )))
-            .map_err(err)?;
+        fill_band(&mut chart, t_end, band, 0.15)?;
         for y in [-band, band] {
             chart
                 .draw_series(LineSeries::new(
@@ -599,39 +687,25 @@ impl Errors<'_> {
         }
         shade_blackouts(&mut chart, scenario, -lim, lim)?;
         for k in 0..trace.edges {
-            let col = colour(k);
             let truth: Vec<(f64, f64)> = (0..trace.len())
                 .map(|i| (trace.t[i], trace.errors(i)[k]))
                 .collect();
-            for seg in clip(&truth, -lim, lim, 180.0) {
-                chart
-                    .draw_series(LineSeries::new(seg, col.mix(0.45).stroke_width(5)))
-                    .map_err(err)?;
-            }
+            draw_clipped(
+                &mut chart,
+                &truth,
+                lim,
+                180.0,
+                colour(k).mix(0.45).stroke_width(5),
+            )?;
         }
         // The on-board view on top, thin, so it stays visible over the true error.
         for k in 0..trace.edges {
-            let col = colour(k);
             let onboard: Vec<(f64, f64)> = (0..trace.len())
                 .map(|i| (trace.t[i], trace.onboard_errors(i)[k]))
                 .collect();
-            for seg in clip(&onboard, -lim, lim, 180.0) {
-                chart
-                    .draw_series(LineSeries::new(seg, col.stroke_width(1)))
-                    .map_err(err)?;
-            }
+            draw_clipped(&mut chart, &onboard, lim, 180.0, colour(k).stroke_width(1))?;
         }
-        if let Some(ts) = summary.settle_time_s {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    [(ts, -lim), (ts, lim)],
-                    8,
-                    5,
-                    BLACK.stroke_width(2),
-                ))
-                .map_err(err)?;
-        }
-        Ok(())
+        self.0.settle_line(&mut chart, lim)
     }
 }
 
@@ -646,8 +720,7 @@ impl Figure for Errors<'_> {
             trace,
             summary,
         } = self.0;
-        let (area, side) = root.split_horizontally(1150);
-        let (top, bottom) = area.split_vertically(380);
+        let (top, bottom, side) = two_panels(root, 380);
         self.panel(
             &top,
             &format!(
@@ -812,8 +885,7 @@ impl Figure for Decay<'_> {
             trace,
             summary,
         } = self.0;
-        let (area, side) = root.split_horizontally(1150);
-        let (upper, lower) = area.split_vertically(DECAY_PANEL_H);
+        let (upper, lower, side) = two_panels(root, DECAY_PANEL_H);
         let track = scenario.track();
         let (formula, mode_formula) = if track.is_circle() {
             ("k v lambda_min / r^2", "k v lambda / r^2")
@@ -1001,23 +1073,9 @@ impl Figure for Radius<'_> {
         mesh(&mut chart, "time [s]", &y_desc)?;
         shade_blackouts(&mut chart, scenario, y0, y1)?;
         for y in [hi, lo] {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    [(0.0, y), (t_end, y)],
-                    10,
-                    6,
-                    DISC.stroke_width(2),
-                ))
-                .map_err(err)?;
+            level_line(&mut chart, t_end, y, 10, 6, DISC.stroke_width(2))?;
         }
-        chart
-            .draw_series(DashedLineSeries::new(
-                [(0.0, r), (t_end, r)],
-                4,
-                4,
-                BLACK.stroke_width(1),
-            ))
-            .map_err(err)?;
+        level_line(&mut chart, t_end, r, 4, 4, BLACK.stroke_width(1))?;
         let mut timeouts = 0usize;
         for a in 0..n {
             let col = colour(a);
@@ -1104,43 +1162,17 @@ impl Steering<'_> {
             .atan()
             .to_degrees()
             * f64::from(scenario.spec.circle.direction.sign());
-        let mut chart = ChartBuilder::on(area)
-            .caption(caption, (FAMILY, 20))
-            .margin(12)
-            .x_label_area_size(42)
-            .y_label_area_size(60)
-            .build_cartesian_2d(0.0..t_end, -lim..lim)
-            .map_err(err)?;
+        let mut chart = self.0.time_chart(area, caption, lim)?;
         mesh(&mut chart, "time [s]", "steering angle [deg]")?;
         shade_blackouts(&mut chart, scenario, -lim, lim)?;
-        let inside = limit.min(lim);
-        chart
-            .draw_series(std::iter::once(Rectangle::new(
-                [(0.0, -inside), (t_end, inside)],
-                BAND.mix(0.10).filled(),
-            )))
-            .map_err(err)?;
+        fill_band(&mut chart, t_end, limit.min(lim), 0.10)?;
         for y in [-limit, limit] {
             if y.abs() > lim {
                 continue;
             }
-            chart
-                .draw_series(DashedLineSeries::new(
-                    [(0.0, y), (t_end, y)],
-                    10,
-                    6,
-                    DISC.stroke_width(2),
-                ))
-                .map_err(err)?;
+            level_line(&mut chart, t_end, y, 10, 6, DISC.stroke_width(2))?;
         }
-        chart
-            .draw_series(DashedLineSeries::new(
-                [(0.0, steady), (t_end, steady)],
-                4,
-                4,
-                BLACK.stroke_width(1),
-            ))
-            .map_err(err)?;
+        level_line(&mut chart, t_end, steady, 4, 4, BLACK.stroke_width(1))?;
         let n = trace.aircraft;
         for a in 0..n {
             let col = colour(a);
@@ -1165,23 +1197,15 @@ impl Steering<'_> {
             let demand: Vec<(f64, f64)> = (0..trace.len())
                 .map(|i| (trace.t[i], trace.steering_demand[i * n + a].to_degrees()))
                 .collect();
-            for seg in clip(&demand, -lim, lim, f64::INFINITY) {
-                chart
-                    .draw_series(LineSeries::new(seg, colour(a).stroke_width(1)))
-                    .map_err(err)?;
-            }
+            draw_clipped(
+                &mut chart,
+                &demand,
+                lim,
+                f64::INFINITY,
+                colour(a).stroke_width(1),
+            )?;
         }
-        if let Some(ts) = summary.settle_time_s {
-            chart
-                .draw_series(DashedLineSeries::new(
-                    [(ts, -lim), (ts, lim)],
-                    8,
-                    5,
-                    BLACK.stroke_width(2),
-                ))
-                .map_err(err)?;
-        }
-        Ok(())
+        self.0.settle_line(&mut chart, lim)
     }
 }
 
@@ -1199,8 +1223,7 @@ impl Figure for Steering<'_> {
         let Some(st) = &summary.steering else {
             return Ok(());
         };
-        let (area, side) = root.split_horizontally(1150);
-        let (top, bottom) = area.split_vertically(400);
+        let (top, bottom, side) = two_panels(root, 400);
         let full = trace
             .steering_demand
             .iter()

@@ -308,6 +308,16 @@ pub fn sweep(
     })
 }
 
+/// The first ten of `seeds`, comma-separated, with `, ...` when there are more.
+fn seed_list(seeds: &[u64]) -> String {
+    let shown: Vec<String> = seeds.iter().take(10).map(u64::to_string).collect();
+    format!(
+        "{}{}",
+        shown.join(", "),
+        if seeds.len() > 10 { ", ..." } else { "" }
+    )
+}
+
 impl SweepSummary {
     /// The terminal report.
     pub fn table(&self) -> String {
@@ -321,21 +331,7 @@ impl SweepSummary {
         let seeds = if self.not_settled_seeds.is_empty() {
             String::new()
         } else {
-            let shown: Vec<String> = self
-                .not_settled_seeds
-                .iter()
-                .take(10)
-                .map(u64::to_string)
-                .collect();
-            format!(
-                " (seeds {}{})",
-                shown.join(", "),
-                if self.not_settled_seeds.len() > 10 {
-                    ", ..."
-                } else {
-                    ""
-                }
-            )
+            format!(" (seeds {})", seed_list(&self.not_settled_seeds))
         };
         let worst = match self.worst_distance_seed {
             Some(seed) if self.worst_distance_m.is_finite() => format!(
@@ -355,20 +351,9 @@ impl SweepSummary {
         let broken = if self.confinement_broken_seeds.is_empty() {
             String::new()
         } else {
-            let shown: Vec<String> = self
-                .confinement_broken_seeds
-                .iter()
-                .take(10)
-                .map(u64::to_string)
-                .collect();
             format!(
-                "\n  broken in seeds  {}{}",
-                shown.join(", "),
-                if self.confinement_broken_seeds.len() > 10 {
-                    ", ..."
-                } else {
-                    ""
-                }
+                "\n  broken in seeds  {}",
+                seed_list(&self.confinement_broken_seeds)
             )
         };
         let start = match (

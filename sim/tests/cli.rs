@@ -130,16 +130,14 @@ fn files_of_the_wrong_kind_or_with_unknown_keys_are_explained() {
 
 #[test]
 fn check_reports_the_angles_as_sent_and_the_verdict() {
-    let json = format!("{SCENARIOS}star5_formation.json");
-    let out = dcf_sim(&["check", &json, "--radius", "100", "--gain", "5"]);
-    let t = text(&out);
-    assert!(out.status.success(), "{t}");
+    let (code, t) = check_star5("5");
+    assert_eq!(code, Some(0), "{t}");
     assert!(t.contains("10-11: 720 ddeg = 72 deg"), "{t}");
     assert!(t.contains("10-13: -1440 ddeg = -144 deg"), "{t}");
     // k = 10 breaks the star's confinement: r - pi k 4 < 0.
-    let out = dcf_sim(&["check", &json, "--radius", "100", "--gain", "10"]);
-    assert_eq!(out.status.code(), Some(1), "{}", text(&out));
-    assert!(text(&out).contains("FAIL"));
+    let (code, t) = check_star5("10");
+    assert_eq!(code, Some(1), "{t}");
+    assert!(t.contains("FAIL"));
 }
 
 #[test]
@@ -293,14 +291,18 @@ fn a_closed_standard_output_ends_the_run_quietly() {
 fn check_prints_the_threshold_it_uses() {
     // k = 7.92 on the star (4 neighbours at the centre): r - pi k 4 = 0.47 m, positive but below
     // the 1 m the tracker flies, which is the threshold.
-    let json = format!("{SCENARIOS}star5_formation.json");
-    let out = dcf_sim(&["check", &json, "--radius", "100", "--gain", "7.92"]);
-    let t = text(&out);
-    assert_eq!(out.status.code(), Some(1), "{t}");
+    let (code, t) = check_star5("7.92");
+    assert_eq!(code, Some(1), "{t}");
     assert!(t.contains("r - pi k N = 0.5 m < 1 m"), "{t}");
     assert!(!t.contains("<= 0"), "{t}");
-    let out = dcf_sim(&["check", &json, "--radius", "100", "--gain", "5"]);
-    assert!(text(&out).contains(">= 1 m"), "{}", text(&out));
+    let (_, t) = check_star5("5");
+    assert!(t.contains(">= 1 m"), "{t}");
+}
+
+/// `dcf-sim check` of the example star of five on a circle of 100 m with the gain `k`.
+fn check_star5(k: &str) -> (Option<i32>, String) {
+    let json = format!("{SCENARIOS}star5_formation.json");
+    check(&[&json, "--radius", "100", "--gain", k])
 }
 
 const FORMATIONS: &str = concat!(

@@ -11,6 +11,8 @@
 //! edge instead of 150 m to 400 m out, and the faults come sooner. `cargo test -p dcf-sim --test
 //! faults -- --nocapture` prints the table; `dcf-sim faults` prints the full-length one.
 
+mod common;
+
 use std::sync::OnceLock;
 
 use dcf_sim::analysis::SettleStatus;
@@ -18,6 +20,8 @@ use dcf_sim::faults::{
     Outcome, TRACKING_MARGIN_M, Timeline, cases, notes, run_all, run_case, table,
 };
 use dcf_sim::scenario::{Scenario, StartSpec};
+
+use common::{assert_refusals, path3, refusal};
 
 /// Settling allowed after a fault ends (or, for a fault that lasts the whole flight, from the
 /// start) `[s]`.
@@ -218,13 +222,7 @@ fn a_refused_tick_keeps_the_previous_command() {
 }
 
 fn error_of(faults: &str) -> String {
-    let text = format!(
-        "[aircraft]\nids = [1, 2, 3]\n[formation]\ntopology = [[1, 0], [-1, 1], [0, -1]]\ndesired_angles_ddeg = [0, 0]\n[faults]\n{faults}\n"
-    );
-    format!(
-        "{:#}",
-        Scenario::from_toml_str(&text, "bad.toml", None).expect_err("must be refused")
-    )
+    refusal(&format!("{}[faults]\n{faults}\n", path3([1, 2, 3], [0, 0])))
 }
 
 #[test]
@@ -294,15 +292,7 @@ fn the_faults_section_parses_and_explains_its_errors() {
             &["`faults.nan_positions[0].id`", "found 9"],
         ),
     ];
-    for (faults, wanted) in cases {
-        let message = error_of(faults);
-        for w in *wanted {
-            assert!(
-                message.contains(w),
-                "message for {faults:?} lacks {w:?}:\n{message}"
-            );
-        }
-    }
+    assert_refusals(cases, error_of);
 }
 
 #[test]

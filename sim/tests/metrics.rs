@@ -2,6 +2,8 @@
 //! aircraft, and the written outputs: each test checks a figure that a broken metric would get
 //! wrong.
 
+mod common;
+
 use std::path::Path;
 
 use dcf_sim::analysis::{SettleStatus, summarize};
@@ -10,11 +12,10 @@ use dcf_sim::scenario::{Scenario, StartSpec};
 use dcf_sim::sim::{Sim, simulate};
 use dcf_sim::sweep::sweep;
 
+use common::edited;
+
 fn paper_with(edit: impl FnOnce(&mut Scenario)) -> Scenario {
-    let mut s = Scenario::paper();
-    edit(&mut s);
-    s.validate().expect("valid scenario");
-    s
+    edited(Scenario::paper(), edit)
 }
 
 #[test]

@@ -2,45 +2,29 @@
 //! flying the formation through the same library call as the aircraft. Each test checks what a
 //! wrong sign, a missing bound or a broken metric would get wrong.
 
-use std::path::Path;
+mod common;
 
 use dcf_sim::analysis::{SettleStatus, summarize};
 use dcf_sim::scenario::{Direction, Scenario, StartSpec, VehicleKind};
 use dcf_sim::sim::{RunResult, Sim, simulate, wrap_pi};
 
+use common::{assert_refusals, edited, example, path3, refusal};
+
 fn rover3() -> Scenario {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/rover3.toml");
-    Scenario::load(Path::new(path)).expect("rover3.toml loads")
+    example("rover3.toml")
 }
 
 fn rover3_with(edit: impl FnOnce(&mut Scenario)) -> Scenario {
-    let mut s = rover3();
-    edit(&mut s);
-    s.validate().expect("valid scenario");
-    s
+    edited(rover3(), edit)
 }
 
-fn error_of(toml: &str) -> String {
-    let base = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"));
+/// Three rovers on the path 31-32-33, 60 degrees per edge, on a circle of 8 m with k = 0.5.
+fn rovers() -> String {
     format!(
-        "{:#}",
-        Scenario::from_toml_str(toml, "bad.toml", Some(base)).expect_err("must be refused")
+        "[vehicle]\nkind = \"rover\"\n{}[circle]\nradius_m = 8.0\n[gains]\nk = 0.5\n",
+        path3([31, 32, 33], [600, 600])
     )
 }
-
-const ROVERS: &str = r#"
-[vehicle]
-kind = "rover"
-[aircraft]
-ids = [31, 32, 33]
-[circle]
-radius_m = 8.0
-[gains]
-k = 0.5
-[formation]
-topology = [[1, 0], [-1, 1], [0, -1]]
-desired_angles_ddeg = [600, 600]
-"#;
 
 #[test]
 fn given_rovers_on_their_circle_at_their_angles_when_driving_then_they_stay_on_it() {
@@ -280,22 +264,23 @@ fn given_the_rover3_scenario_when_run_then_it_settles_confined_within_its_steeri
 
 #[test]
 fn given_a_rover_file_when_it_has_wind_or_fixed_wing_keys_then_it_is_refused_clearly() {
-    assert!(Scenario::from_toml_str(ROVERS, "good.toml", None).is_ok());
+    let rovers = rovers();
+    assert!(Scenario::from_toml_str(&rovers, "good.toml", None).is_ok());
     let cases: &[(&str, &[&str])] = &[
         (
-            &format!("{ROVERS}[wind]\nspeed_mps = 2.0\nfrom_deg = 180.0\n"),
+            &format!("{rovers}[wind]\nspeed_mps = 2.0\nfrom_deg = 180.0\n"),
             &["`wind`", "rover", "ground vehicle", "found 2 m/s"],
         ),
         (
-            &format!("{ROVERS}[wind]\ngust_std_mps = 0.5\n"),
+            &format!("{rovers}[wind]\ngust_std_mps = 0.5\n"),
             &["`wind`", "rover", "gusts of 0.5 m/s"],
         ),
         (
-            &format!("{ROVERS}[wind_aware]\nmode = \"true\"\n"),
+            &format!("{rovers}[wind_aware]\nmode = \"true\"\n"),
             &["`wind_aware.mode`", "rover"],
         ),
         (
-            &ROVERS.replace(
+            &rovers.replace(
                 "ids = [31, 32, 33]",
                 "ids = [31, 32, 33]\nairspeed_mps = 13.0",
             ),
@@ -306,36 +291,28 @@ fn given_a_rover_file_when_it_has_wind_or_fixed_wing_keys_then_it_is_refused_cle
             ],
         ),
         (
-            &ROVERS.replace("kind = \"rover\"", "kind = \"rover\"\nwheel_base_m = 0.3"),
+            &rovers.replace("kind = \"rover\"", "kind = \"rover\"\nwheel_base_m = 0.3"),
             &["unknown field `wheel_base_m`", "wheelbase_m"],
         ),
         (
-            &ROVERS.replace("kind = \"rover\"", "kind = \"boat\""),
+            &rovers.replace("kind = \"rover\"", "kind = \"boat\""),
             &["unknown variant `boat`", "fixed_wing", "rover"],
         ),
         (
-            &ROVERS.replace(
+            &rovers.replace(
                 "kind = \"rover\"",
                 "kind = \"rover\"\nmax_steering_deg = 90.0",
             ),
             &["`vehicle.max_steering_deg`", "from 1 to 60"],
         ),
         (
-            &ROVERS.replace("kind = \"rover\"", "kind = \"rover\"\nspeed_mps = 0.0"),
+            &rovers.replace("kind = \"rover\"", "kind = \"rover\"\nspeed_mps = 0.0"),
             &["`vehicle.speed_mps`", "from 0.2 to 30"],
         ),
         (
-            &ROVERS.replace("kind = \"rover\"", "kind = \"fixed_wing\"\nspeed_mps = 1.5"),
+            &rovers.replace("kind = \"rover\"", "kind = \"fixed_wing\"\nspeed_mps = 1.5"),
             &["`vehicle.speed_mps`", "a rover key", "\"fixed_wing\""],
         ),
     ];
-    for (text, wanted) in cases {
-        let message = error_of(text);
-        for w in *wanted {
-            assert!(
-                message.contains(w),
-                "message for\n{text}\nlacks {w:?}:\n{message}"
-            );
-        }
-    }
+    assert_refusals(cases, refusal);
 }

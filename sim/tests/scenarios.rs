@@ -1,11 +1,15 @@
 //! End-to-end checks of the simulator against the paper: settling, convergence rate, confinement,
 //! cycles and the error messages of bad scenario files.
 
+mod common;
+
 use dcf_sim::analysis::{Mode, SettleStatus, summarize};
 use dcf_sim::graph::Formation;
 use dcf_sim::scenario::{Scenario, StartSpec};
 use dcf_sim::shape::Track;
 use dcf_sim::sim::simulate;
+
+use common::{assert_refusals, path3, refusal};
 
 /// Extra distance allowed beyond an aircraft's confinement disc: the tracker converges to its
 /// commanded circle asymptotically (overshoot on a step of the radius command) and the GPS error
@@ -333,66 +337,52 @@ fn scenarios_can_use_the_ground_script_json() {
     );
 }
 
-fn error_of(toml: &str) -> String {
-    let base = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios"));
-    format!(
-        "{:#}",
-        Scenario::from_toml_str(toml, "bad.toml", Some(base)).expect_err("must be refused")
-    )
-}
-
-const GOOD: &str = r#"
-[aircraft]
-ids = [1, 2, 3]
-[formation]
-topology = [[1, 0], [-1, 1], [0, -1]]
-desired_angles_ddeg = [0, 0]
-"#;
-
 #[test]
 fn a_minimal_file_is_accepted() {
-    let s = Scenario::from_toml_str(GOOD, "good.toml", None).expect("valid");
+    let s = Scenario::from_toml_str(&path3([1, 2, 3], [0, 0]), "good.toml", None).expect("valid");
     assert_eq!(s.spec.circle.radius_m, 80.0);
 }
 
 #[test]
 fn bad_scenario_files_give_clear_errors() {
+    let good = path3([1, 2, 3], [0, 0]);
     let cases: &[(&str, &[&str])] = &[
         (
             "[aircraft]\nids = [1, 2]\n",
             &["bad.toml", "missing field `formation`"],
         ),
         (
-            &format!("{GOOD}[circle]\nradius_m = \"eighty\"\n"),
+            &format!("{good}[circle]\nradius_m = \"eighty\"\n"),
             &[
                 "radius_m",
                 "invalid type: string \"eighty\"",
                 "expected f64",
-                "line 8",
+                // The seventh line of the file: `radius_m = "eighty"`.
+                "line 7",
             ],
         ),
         (
-            &format!("{GOOD}[circle]\nradus_m = 80\n"),
+            &format!("{good}[circle]\nradus_m = 80\n"),
             &["unknown field `radus_m`", "radius_m"],
         ),
         (
-            &format!("{GOOD}[start]\nmode = \"teleport\"\n"),
+            &format!("{good}[start]\nmode = \"teleport\"\n"),
             &["unknown variant `teleport`", "random", "on_circle"],
         ),
         (
-            &format!("{GOOD}[gains]\nk = 20.0\n"),
+            &format!("{good}[gains]\nk = 20.0\n"),
             &["`gains.k`", "expected k below"],
         ),
         (
-            &format!("{GOOD}[link]\nloss = 1.5\n"),
+            &format!("{good}[link]\nloss = 1.5\n"),
             &["`link.loss`", "from 0 to 1", "1.5"],
         ),
         (
-            &format!("{GOOD}[link]\nblackouts_s = [[50.0, 10.0]]\n"),
+            &format!("{good}[link]\nblackouts_s = [[50.0, 10.0]]\n"),
             &["`link.blackouts_s[0]`", "start < end"],
         ),
         (
-            &format!("{GOOD}[start]\nmode = \"on_circle\"\nphases_deg = [0, 1]\n"),
+            &format!("{good}[start]\nmode = \"on_circle\"\nphases_deg = [0, 1]\n"),
             &["`start.phases_deg`", "one entry per aircraft (3), found 2"],
         ),
         (
@@ -420,7 +410,7 @@ fn bad_scenario_files_give_clear_errors() {
             &["`formation.desired_angles_ddeg`", "-1800 to 1800"],
         ),
         (
-            &format!("{GOOD}[analysis]\nsettle_dwell_s = 700\n"),
+            &format!("{good}[analysis]\nsettle_dwell_s = 700\n"),
             &["`analysis.settle_dwell_s`", "at most duration_s"],
         ),
         (
@@ -436,15 +426,7 @@ fn bad_scenario_files_give_clear_errors() {
             &["aircraft 10 has 4 neighbours", "`gains.max_neighbors`"],
         ),
     ];
-    for (text, wanted) in cases {
-        let message = error_of(text);
-        for w in *wanted {
-            assert!(
-                message.contains(w),
-                "message for\n{text}\nlacks {w:?}:\n{message}"
-            );
-        }
-    }
+    assert_refusals(cases, refusal);
 }
 
 /// The ellipse scenarios fly through the same curve abstraction as the circle: the phase is the

@@ -6,12 +6,16 @@
 //! spread's target), and the `[wind]`, `[wind_aware]`, `[link] compensate_ms` and
 //! `[gains] phase_gate_deg` keys.
 
+mod common;
+
 use std::sync::OnceLock;
 
 use dcf_sim::analysis::SettleStatus;
 use dcf_sim::figures::{self, Figure, Flight, Target};
 use dcf_sim::scenario::{LateSpec, Scenario, StartSpec, WindAwareMode};
 use dcf_sim::sim::simulate;
+
+use common::{assert_refusals, path3, refusal};
 
 fn flights() -> &'static [Flight] {
     static FLIGHTS: OnceLock<Vec<Flight>> = OnceLock::new();
@@ -196,13 +200,7 @@ fn gusts_and_turning_repeat_per_seed_and_change_the_flight() {
 }
 
 fn error_of(extra: &str) -> String {
-    let text = format!(
-        "[aircraft]\nids = [1, 2, 3]\n[formation]\ntopology = [[1, 0], [-1, 1], [0, -1]]\ndesired_angles_ddeg = [0, 0]\n{extra}\n"
-    );
-    format!(
-        "{:#}",
-        Scenario::from_toml_str(&text, "bad.toml", None).expect_err("must be refused")
-    )
+    refusal(&format!("{}{extra}\n", path3([1, 2, 3], [0, 0])))
 }
 
 #[test]
@@ -264,15 +262,7 @@ fn the_wind_and_latency_keys_parse_and_explain_their_errors() {
             &["`gains.phase_gate_deg`", "0 = off"],
         ),
     ];
-    for (extra, wanted) in cases {
-        let message = error_of(extra);
-        for w in *wanted {
-            assert!(
-                message.contains(w),
-                "message for {extra:?} lacks {w:?}:\n{message}"
-            );
-        }
-    }
+    assert_refusals(cases, error_of);
 }
 
 #[test]
