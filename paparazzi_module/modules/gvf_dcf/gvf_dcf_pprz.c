@@ -421,7 +421,7 @@ static bool fly(const struct gvf_dcf_gvf_output *gvf, float kappa)
  * gradient and Hessian (negative whatever the direction) [1/m]. */
 static float circle_kappa(float radius_m)
 {
-  return radius_m > GVF_DCF_EPSILON ? -1.f / radius_m : 0.f;
+  return radius_m > (float)GVF_DCF_EPSILON ? -1.f / radius_m : 0.f;
 }
 
 static void remember_ellipse(const struct gvf_dcf_gvf_output *out, float xc, float yc, float a,
