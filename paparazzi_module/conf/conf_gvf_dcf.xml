@@ -42,12 +42,68 @@
    settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml"
    gui_color="green"
   />
+  <!-- five more with the same flight plan: formations of up to 8 aircraft in NPS (scripts/paparazzi-flight) -->
+  <aircraft
+   name="DCF_NPS_24"
+   ac_id="24"
+   airframe="airframes/gvf_dcf/gvf_dcf_apogee.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_fixedwing.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_formation.xml"
+   settings="settings/fixedwing_basic.xml settings/nps.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml"
+   gui_color="yellow"
+  />
+  <aircraft
+   name="DCF_NPS_25"
+   ac_id="25"
+   airframe="airframes/gvf_dcf/gvf_dcf_apogee.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_fixedwing.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_formation.xml"
+   settings="settings/fixedwing_basic.xml settings/nps.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml"
+   gui_color="cyan"
+  />
+  <aircraft
+   name="DCF_NPS_26"
+   ac_id="26"
+   airframe="airframes/gvf_dcf/gvf_dcf_apogee.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_fixedwing.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_formation.xml"
+   settings="settings/fixedwing_basic.xml settings/nps.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml"
+   gui_color="magenta"
+  />
+  <aircraft
+   name="DCF_NPS_27"
+   ac_id="27"
+   airframe="airframes/gvf_dcf/gvf_dcf_apogee.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_fixedwing.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_formation.xml"
+   settings="settings/fixedwing_basic.xml settings/nps.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml"
+   gui_color="brown"
+  />
+  <aircraft
+   name="DCF_NPS_28"
+   ac_id="28"
+   airframe="airframes/gvf_dcf/gvf_dcf_apogee.xml"
+   radio="radios/cockpitSX.xml"
+   telemetry="telemetry/gvf_dcf/gvf_dcf_fixedwing.xml"
+   flight_plan="flight_plans/gvf_dcf/dcf_formation.xml"
+   settings="settings/fixedwing_basic.xml settings/nps.xml"
+   settings_modules="modules/ahrs_float_dcm.xml modules/electrical.xml modules/gps.xml modules/gps_ublox.xml modules/guidance_full_pid_fw.xml modules/imu_common.xml modules/nav_basic_fw.xml modules/stabilization_adaptive_fw.xml modules/gvf_dcf.xml"
+   gui_color="grey"
+  />
   <!-- with Paparazzi's GVF module loaded too (its standby ellipse; the formation follows its direction and
        gains), on Paparazzi before the 2025 GVF refactor (gvf_module); DCF_NPS_GVF_CLASSIC below is the
        same on today's Paparazzi (gvf_classic). Build the one your tree has. -->
   <aircraft
    name="DCF_NPS_GVF"
-   ac_id="24"
+   ac_id="34"
    airframe="airframes/gvf_dcf/gvf_dcf_apogee.xml"
    radio="radios/cockpitSX.xml"
    telemetry="telemetry/gvf_dcf/gvf_dcf_fixedwing.xml"
@@ -60,7 +116,7 @@
        k_roll) and the GVF tab is gvf_classic's -->
   <aircraft
    name="DCF_NPS_GVF_CLASSIC"
-   ac_id="25"
+   ac_id="35"
    airframe="airframes/gvf_dcf/gvf_dcf_apogee.xml"
    radio="radios/cockpitSX.xml"
    telemetry="telemetry/gvf_dcf/gvf_dcf_fixedwing.xml"
@@ -143,7 +199,7 @@
   <!-- NPS, with a C module that calls the C math library (digital_cam_gpio: dc.c calls fmodf) besides gvf_dcf -->
   <aircraft
    name="DCF_NPS_LIBM"
-   ac_id="26"
+   ac_id="36"
    airframe="airframes/gvf_dcf/gvf_dcf_nps_libm.xml"
    radio="radios/cockpitSX.xml"
    telemetry="telemetry/gvf_dcf/gvf_dcf_fixedwing.xml"

@@ -10,6 +10,8 @@
           `dcf-sim analyze scenario.toml --csv timeseries.csv --out DIR` then writes summary.json
           and the plots; `dcf-sim run scenario.toml` flies the same flight in dcf-sim.
   check   asserts a flight's properties and compares it with dcf-sim's flight (see --help).
+  plan    the aircraft, altitude separations and take-off times of an NPS formation flight
+          (scripts/paparazzi-flight): checked against the formation and conf.xml, as shell lines.
 
 Only the Python standard library is needed. SPDX-License-Identifier: MIT OR Apache-2.0
 """
@@ -189,6 +191,48 @@ def motion_slotted_times(received, xy, speeds, period, window=41, min_speed_mps=
     return [min(offsets[max(0, i - half):i + half + 1]) + k * period for i, k in enumerate(slots)]
 
 
+def components(ids, topology):
+    """Connected components of the formation graph (rows `ids`, an edge a column), each a list of
+    ids in `ids` order, ordered by their first id's place."""
+    parent = {i: i for i in ids}
+
+    def root(i):
+        while parent[i] != i:
+            i = parent[i]
+        return i
+    for e in range(len(topology[0]) if topology else 0):
+        a, b = [ids[r] for r in range(len(ids)) if topology[r][e] != 0]
+        parent[root(a)] = root(b)
+    groups = {}
+    for i in ids:
+        groups.setdefault(root(i), []).append(i)
+    return sorted(groups.values(), key=lambda g: ids.index(g[0]))
+
+
+def survivors(ids, topology, angles, killed, keep=None):
+    """The formation without the `killed` aircraft and their edges, cut to the component `keep` (a
+    list of ids; default: the survivors, which must then be connected). Returns (ids, topology,
+    angles)."""
+    alive = [i for i in ids if i not in killed]
+    edges = [e for e in range(len(angles))
+             if all(ids[r] not in killed for r in range(len(ids)) if topology[r][e] != 0)]
+    rows = {i: [topology[ids.index(i)][e] for e in edges] for i in alive}
+    comps = components(alive, [rows[i] for i in alive])
+    if keep is None:
+        if len(comps) > 1:
+            raise FlightError("stopping aircraft %s disconnected the formation into %d components (%s): "
+                              "judge each with --ids"
+                              % (sorted(killed), len(comps), "; ".join(",".join(map(str, c)) for c in comps)))
+        keep = comps[0]
+    keep = [int(i) for i in keep]
+    if sorted(keep) not in [sorted(c) for c in comps]:
+        raise FlightError("--ids %s is not a component of the surviving formation (components: %s)"
+                          % (",".join(map(str, keep)), "; ".join(",".join(map(str, c)) for c in comps)))
+    keep = [i for i in alive if i in keep]
+    cols = [k for k, e in enumerate(edges) if any(rows[i][k] != 0 for i in keep)]
+    return keep, [[rows[i][k] for k in cols] for i in keep], [angles[edges[k]] for k in cols]
+
+
 def export(args):
     af = airframe_params(args.airframe)
     ground = flight_plan_ground_alt(args.flight_plan)
@@ -203,6 +247,15 @@ def export(args):
     topology = sw["topology"]
     angles = sw["angles_ddeg"]
     t_sw = sw["t"]
+    # aircraft stopped in flight (dcf_relay.py --kill): the survivors are judged from the last stop
+    kills = [e for e in events if e["event"] == "kill"]
+    killed = sorted(e["ac"] for e in kills)
+    t0 = t_sw + max(e["t_formation"] for e in kills) if kills else t_sw
+    keep = [int(x) for x in args.ids.split(",")] if args.ids else None
+    if kills or keep:
+        ids, topology, angles = survivors(ids, topology, angles, killed, keep)
+        if len(ids) < 2:
+            raise FlightError("aircraft %s alone: no inter-vehicle error to judge" % ids)
     fblock = blocks.index(args.formation_block)
     s = 1.0 if af["S"] >= 0 else -1.0
     for i in ids:
@@ -240,9 +293,10 @@ def export(args):
             times = regular_times([t for t, _, _ in n], nav_period)
         nav[i] = (times, [x - cx for _, x, _ in n], [y - cy for _, _, y in n])
     t_end = min(nav[i][0][-1] for i in ids)
-    duration = min(args.duration, t_end - t_sw) if args.duration else t_end - t_sw
+    duration = min(args.duration - (t0 - t_sw), t_end - t0) if args.duration else t_end - t0
     if duration < 60:
-        raise FlightError("only %.0f s recorded after the formation switch" % duration)
+        raise FlightError("only %.0f s recorded after the formation switch%s" % (
+            duration, " and the last aircraft stopped" if kills else ""))
     dt = 1.0 / args.hz
     edges = []
     for k in range(len(angles)):
@@ -276,7 +330,7 @@ def export(args):
     rows = []
     n_steps = int(math.floor(duration / dt + 1e-9)) + 1
     for step in range(n_steps):
-        t = t_sw + step * dt
+        t = t0 + step * dt
         pos = {}
         for i in ids:
             ts, xs, ys = nav[i]
@@ -342,17 +396,17 @@ def export(args):
         k0 = next((k for k, (t, b) in enumerate(n) if t >= t_sw and b == fblock), None)
         entry = n[k0][0] - t_sw if k0 is not None else None
         left = [] if k0 is None else [round(t - t_sw, 1) for t, b in n[k0 + 1:]
-                                      if t <= t_sw + duration and b != fblock]
-        sp = [v for t, v in tel[i].speed if t_sw <= t <= t_sw + duration]
+                                      if t <= t0 + duration and b != fblock]
+        sp = [v for t, v in tel[i].speed if t0 <= t <= t0 + duration]
         speeds += sp
-        alt = [v for t, v in tel[i].alt if t_sw <= t <= t_sw + duration]
+        alt = [v for t, v in tel[i].alt if t0 <= t <= t0 + duration]
         roll_all = [abs(v) for t, v in tel[i].setpoint]
-        roll_form = [abs(v) for t, v in tel[i].setpoint if t_sw <= t <= t_sw + duration]
-        n_form = sum(1 for t, _, _ in tel[i].pos if t_sw <= t <= t_sw + duration)
+        roll_form = [abs(v) for t, v in tel[i].setpoint if t0 <= t <= t0 + duration]
+        n_form = sum(1 for t, _, _ in tel[i].pos if t0 <= t <= t0 + duration)
         # the position message comes every nav_period s of the aircraft's simulated time: its count
         # over the window against the relay's clock tells whether NPS kept the time factor
         pacing = n_form * nav_period / duration
-        radii = [fl["p"][2] for t, fl in ser[i].get("GVF", []) if t_sw + 2 <= t <= t_sw + duration]
+        radii = [fl["p"][2] for t, fl in ser[i].get("GVF", []) if max(t_sw + 2, t0) <= t <= t0 + duration]
         per[str(i)] = {
             "blocks_seen": [blocks[b] if b < len(blocks) else str(b) for b in seen],
             "formation_entry_s": entry,
@@ -374,6 +428,8 @@ def export(args):
     flight = {
         "ids": ids, "topology": topology, "angles_ddeg": angles, "vehicle": vehicle, "time_factor": start.get("time_factor"), "formation_switch_s": t_sw,
         "duration_s": duration, "center_m": [cx, cy], "ground_alt_m": ground,
+        "killed": [{"ac": e["ac"], "t_formation_s": e["t_formation"]} for e in kills],
+        "judged_from_s": round(t0 - t_sw, 3),
         "predict_phase": args.predict_phase, "airframe": af, "aircraft": per,
         "mean_ground_speed_mps": round(speed, 3),
         "info_msgs": info, "refusals": [m for m in info if "refused" in m.get("msg", "")],
@@ -392,8 +448,8 @@ def export(args):
     positions, headings = [], []
     for i in ids:
         ts, xs, ys = nav[i]
-        x0, y0 = interp(ts, xs, t_sw), interp(ts, ys, t_sw)
-        x1, y1 = interp(ts, xs, t_sw + 1.0), interp(ts, ys, t_sw + 1.0)
+        x0, y0 = interp(ts, xs, t0), interp(ts, ys, t0)
+        x1, y1 = interp(ts, xs, t0 + 1.0), interp(ts, ys, t0 + 1.0)
         positions.append([round(x0, 2), round(y0, 2)])
         headings.append(round(math.degrees(math.atan2(x1 - x0, y1 - y0)) % 360.0, 2))
     del first
@@ -406,7 +462,10 @@ def export(args):
     else:
         vehicle_toml = "[aircraft]\nids = [%s]\nairspeed_mps = %.3f\nroll_time_constant_s = 0.5\n" % (id_list, speed)
         roll_toml = "roll_max_rad = %.4f\n" % math.radians(af["ROLL_MAX_SETPOINT"])
-    bl = ", ".join("[%.1f, %.1f]" % (a, b) for a, b in (sw.get("blackouts") or []))
+    # the blackouts on the clock of the judged window (from the last stop with --kill)
+    shift = t0 - t_sw
+    bl = ", ".join("[%.1f, %.1f]" % (max(0.0, a - shift), b - shift) for a, b in (sw.get("blackouts") or [])
+                   if b - shift > 0)
     toml = """# The NPS formation flight of dcf_relay.py (%s) as a dcf-sim scenario: same radius, gain,
 # gains, roll limit, measured ground speed, phase rate (DCF_BROADTIME), loss, latency and blackouts,
 # starting where the NPS aircraft were at the formation switch (positions relative to the centre).
@@ -568,7 +627,9 @@ def check(args):
         verdict(a["formation_entry_s"] is not None and a["formation_entry_s"] < 10 and a["left_formation_samples"] == 0,
                 "aircraft %s entered the formation block %.1f s after the switch and stayed in it"
                 % (i, a["formation_entry_s"] if a["formation_entry_s"] is not None else float("nan")))
-    settled = nps["settle_status"] == "settled"
+    # in_band_from_start: within the band from the first sample to the end (after a --kill, the
+    # survivors may not have left it): settled, with nothing to settle from
+    settled = nps["settle_status"] in ("settled", "in_band_from_start")
     ts = nps["settle_time_s"]
     after = max_error_after(os.path.join(args.nps, "timeseries.csv"), ts) if settled else float("nan")
     verdict(settled and after <= band,
@@ -617,6 +678,13 @@ def check(args):
         lines.append("dcf_flight: --   no dcf-sim flight given (--sim): settle time and decay rate not compared")
         return report(lines, failures, args.nps)
     sim = load_json(os.path.join(args.sim, "summary.json"))
+    if nps["settle_status"] == "in_band_from_start" or sim["settle_status"] == "in_band_from_start":
+        # nothing converged: no settle time or decay rate to compare; both must have stayed in the band
+        both = nps["settle_status"] == sim["settle_status"] == "in_band_from_start"
+        verdict(both, "settle time: NPS %s, dcf-sim %s (both must be within +-%g deg from the start when "
+                "one is; settle time and decay rate not compared then)"
+                % (nps["settle_status"], sim["settle_status"], band))
+        return report(lines, failures, args.nps)
     # against dcf-sim's flight of the same formation: settle times of the 5 s averaged errors (see
     # smoothed_settle_time; the raw errors are judged above)
     dwell = nps.get("settle_dwell_s", 60.0)
@@ -637,6 +705,121 @@ def check(args):
             % ("%.4f" % m if m is not None else "none", "%.4f" % ms if ms is not None else "none",
                nps["predicted_rate_per_s"], "%.2f" % (m / ms) if m and ms else "n.a.", lo, hi))
     return report(lines, failures, args.nps)
+
+
+# ------------------------------------------------------------------------------------ plan
+
+FORMATION_PLAN = "flight_plans/gvf_dcf/dcf_formation.xml"
+MIN_AIRCRAFT, MAX_AIRCRAFT = 2, 8
+
+
+def default_alt_sep(n):
+    """Altitude above the formation altitude of each of n aircraft (m): 0, 2, 5, 7, 10, 12, 15, 17,
+    alternately 2 and 3 m apart, the paper's 0, 2, 5 for three aircraft."""
+    return [5 * (k // 2) + 2 * (k % 2) for k in range(n)]
+
+
+def default_takeoff(n):
+    """Take-off time of each of n aircraft (s): every 15 s from 25 s, the paper's 25, 40, 55 for three."""
+    return [25 + 15 * k for k in range(n)]
+
+
+def number_list(text, what, kind=float):
+    try:
+        return [kind(x) for x in text.split(",")]
+    except ValueError:
+        raise FlightError("%s %r: expected comma-separated numbers" % (what, text))
+
+
+def formation_aircraft(conf_path):
+    """{ac_id: name} of the conf.xml's NPS formation aircraft: DCF_NPS_<id> entries with the
+    formation flight plan (dcf_formation.xml)."""
+    out = {}
+    for a in ET.parse(conf_path).getroot().iter("aircraft"):
+        name, ac = a.get("name", ""), int(a.get("ac_id", "0"))
+        if name == "DCF_NPS_%d" % ac and a.get("flight_plan") == FORMATION_PLAN:
+            out[ac] = name
+    return out
+
+
+def plan(formation_path, conf_path, aircraft=None, alt_sep=None, takeoff=None, kill=None):
+    """The flight's aircraft (AC_IDs, take-off order), the formation's ids mapped onto them, each
+    aircraft's altitude separation (m) and take-off time (s). `aircraft`, `alt_sep`, `takeoff`:
+    comma-separated text or None (the formation's ids; default_alt_sep; default_takeoff). `kill`:
+    AC_IDs stopped in flight (comma-separated or None); the formation left must keep at least two
+    aircraft together. Also returns the components left ("components", lists of AC_IDs)."""
+    with open(formation_path) as f:
+        data = json.load(f)
+    ids = [int(i) for i in data["ids"]]
+    acs = number_list(aircraft, "--aircraft", int) if aircraft else list(ids)
+    if not MIN_AIRCRAFT <= len(acs) <= MAX_AIRCRAFT:
+        raise FlightError("%d aircraft (%s): the NPS flight flies %d to %d"
+                          % (len(acs), ",".join(map(str, acs)), MIN_AIRCRAFT, MAX_AIRCRAFT))
+    if len(set(acs)) != len(acs):
+        raise FlightError("--aircraft %s: an aircraft twice" % ",".join(map(str, acs)))
+    known = formation_aircraft(conf_path)
+    unknown = [a for a in acs if a not in known]
+    if unknown:
+        raise FlightError("aircraft %s: not NPS formation aircraft of %s (those are %s: DCF_NPS_<id> with %s)"
+                          % (unknown, conf_path, ",".join(map(str, sorted(known))), FORMATION_PLAN))
+    if len(ids) != len(acs):
+        raise FlightError("%s has %d aircraft (ids %s), --aircraft gives %d (%s)"
+                          % (formation_path, len(ids), ids, len(acs), ",".join(map(str, acs))))
+    mapping = {} if ids == acs else dict(zip(ids, acs))
+    if mapping and sorted(ids) == sorted(acs):
+        # the same aircraft in another take-off order: no renaming needed
+        mapping = {}
+    sep = number_list(alt_sep, "--alt-sep") if alt_sep else default_alt_sep(len(acs))
+    tko = number_list(takeoff, "--takeoff") if takeoff else default_takeoff(len(acs))
+    for name, v in (("--alt-sep", sep), ("--takeoff", tko)):
+        if len(v) != len(acs):
+            raise FlightError("%s has %d values for %d aircraft" % (name, len(v), len(acs)))
+    if any(t < 0 for t in tko) or any(b <= a for a, b in zip(tko, tko[1:])):
+        raise FlightError("--takeoff %s: times must be increasing from 0" % ",".join("%g" % t for t in tko))
+    if any(abs(x) > 100 for x in sep):
+        raise FlightError("--alt-sep: more than 100 m from the formation altitude")
+    killed = number_list(kill, "--kill", int) if kill else []
+    bad = [k for k in killed if k not in acs]
+    if bad:
+        raise FlightError("--kill %s: not among the aircraft %s" % (bad, ",".join(map(str, acs))))
+    as_ac = dict(zip(ids, acs)) if mapping else {i: i for i in ids}
+    topo = [[int(round(float(x))) for x in row] for row in data["topology"]]
+    angles = data.get("desired_intervehicle_angles", [0] * (len(topo[0]) if topo else 0))
+    ac_ids = [as_ac[i] for i in ids]
+    alive = [i for i in ac_ids if i not in killed]
+    edges = [e for e in range(len(angles)) if all(ac_ids[r] not in killed for r in range(len(ids)) if topo[r][e] != 0)]
+    comps = components(alive, [[topo[ac_ids.index(i)][e] for e in edges] for i in alive])
+    if killed and not any(len(c) >= 2 for c in comps):
+        raise FlightError("--kill %s leaves no two aircraft linked (%s): nothing to judge"
+                          % (",".join(map(str, killed)), "; ".join(",".join(map(str, c)) for c in comps)))
+    return {"aircraft": acs, "map": mapping, "alt_sep": sep, "takeoff": tko, "components": comps}
+
+
+def components_cmd(args):
+    _, events = read_record(args.record)
+    sw = next((e for e in events if e["event"] == "formation_switch"), None)
+    if sw is None:
+        raise FlightError("%s: no formation_switch event" % args.record)
+    killed = {e["ac"] for e in events if e["event"] == "kill"}
+    ids = sw["ids"]
+    edges = [e for e in range(len(sw["angles_ddeg"]))
+             if all(ids[r] not in killed for r in range(len(ids)) if sw["topology"][r][e] != 0)]
+    alive = [i for i in ids if i not in killed]
+    for c in components(alive, [[sw["topology"][ids.index(i)][e] for e in edges] for i in alive]):
+        print(",".join(map(str, c)))
+    return 0
+
+
+def plan_cmd(args):
+    p = plan(args.formation, args.conf, args.aircraft, args.alt_sep, args.takeoff, args.kill)
+    g = lambda v: "%g" % v
+    print("aircraft=(%s)" % " ".join(map(str, p["aircraft"])))
+    print("alt_sep=(%s)" % " ".join(map(g, p["alt_sep"])))
+    print("takeoff=%s" % ",".join(map(g, p["takeoff"])))
+    print("formation_map=%s" % ",".join("%d=%d" % kv for kv in sorted(p["map"].items())))
+    if args.kill:
+        print("components_left=(%s)" % " ".join(",".join(map(str, c)) for c in p["components"]))
+    return 0
 
 
 def band(text):
@@ -666,7 +849,11 @@ def main(argv=None):
     e.add_argument("--hz", type=float, default=2.0, help="rate of the CSV (default 2: the telemetry's)")
     e.add_argument("--name", default="nps", help="scenario name")
     e.add_argument("--seed", type=int, default=1, help="seed of the dcf-sim scenario")
+    e.add_argument("--ids", help="judge only these aircraft, a component of the formation left after "
+                   "dcf_relay.py --kill (default: the survivors, when they are connected)")
     e.add_argument("--out", required=True)
+    k = sub.add_parser("components", help="the formation left after the recorded --kill: a line per component")
+    k.add_argument("--record", required=True, help="dcf_relay.py --record file")
     c = sub.add_parser("check", help="assert a flight's properties against dcf-sim's flight")
     c.add_argument("--nps", required=True, help="folder with summary.json (dcf-sim analyze), flight.json, timeseries.csv")
     c.add_argument("--sim", help="folder with dcf-sim's summary.json of scenario.toml (without it: no comparison)")
@@ -676,10 +863,21 @@ def main(argv=None):
                    help="allowed ratio of the settle times, NPS / dcf-sim")
     c.add_argument("--rate-band", type=band, default=(0.5, 2.0), metavar="LOW:HIGH",
                    help="allowed ratio of the measured decay rates, NPS / dcf-sim")
+    q = sub.add_parser("plan", help="the aircraft, altitude separations and take-offs of an NPS flight")
+    q.add_argument("--formation", required=True, help="formation JSON (ids, topology, angles)")
+    q.add_argument("--conf", required=True, help="conf.xml with the NPS formation aircraft (conf_gvf_dcf.xml)")
+    q.add_argument("--aircraft", help="AC_IDs in take-off order, e.g. 21,22,23,24 (default: the formation's ids)")
+    q.add_argument("--alt-sep", help="m above the formation altitude per aircraft (default 0,2,5,7,10,..)")
+    q.add_argument("--takeoff", help="take-off times (s) per aircraft (default 25,40,55,70,..)")
+    q.add_argument("--kill", help="AC_IDs stopped in flight (dcf_relay.py --kill), comma-separated")
     args = p.parse_args(argv)
     try:
+        if args.cmd == "plan":
+            return plan_cmd(args)
+        if args.cmd == "components":
+            return components_cmd(args)
         return export(args) if args.cmd == "export" else check(args)
-    except (FlightError, OSError, KeyError, ValueError) as err:
+    except (FlightError, OSError, KeyError, ValueError, ET.ParseError) as err:
         print("dcf_flight: error: %s" % err, file=sys.stderr)
         return 1
 

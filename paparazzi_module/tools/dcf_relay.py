@@ -20,10 +20,14 @@ ground segment forwards it between simulated aircraft. This relay does:
     the other as neighbour with desired_sigma = B[end][edge] x angle, in tenths of a degree), checks
     them in the DCF telemetry and sends them again when an aircraft missed one;
   * switches flight-plan blocks (BLOCK): take-off of each aircraft at its own time, the standby
-    orbit after the climb, the formation block, and any block at a given time;
+    orbit after the climb, the formation block, and any block at a given time; block ids come from
+    each aircraft's own flight plan (--flight-plan ID=PATH), and plans whose blocks differ are
+    refused;
   * keeps each aircraft's datalink alive with a PING every --ping-s seconds (the formation block
     leaves for standby after 30 s without uplink);
-  * records the telemetry it hears (JSON lines) for `dcf_flight.py export`.
+  * records the telemetry it hears (JSON lines) for `dcf_flight.py export`;
+  * --kill ID@T: stops that aircraft's simsitl (its pid from --pids) T s after the formation switch,
+    as an aircraft lost in flight; the relay then leaves it out (no PING, no DCF_THETA to it).
 
 Times are simulated seconds: the relay's clock runs at --time-factor times the wall clock (start
 every simsitl with the same --time_factor, and the relay just before them). NPS keeps its simulated
@@ -56,6 +60,7 @@ import os
 import random
 import re
 import select
+import signal
 import shutil
 import socket
 import subprocess
@@ -232,6 +237,48 @@ def block_names(path):
     return [b.get("name") for b in root.iter("block")]
 
 
+def flight_plan_blocks(specs, aircraft_ids):
+    """The block names every aircraft flies by, from --flight-plan values: PATH (every aircraft's
+    plan) or ID=PATH (that aircraft's own plan; the aircraft without one take the PATH one). The
+    relay sends BLOCK by id, so every aircraft must have the same blocks in the same order: plans
+    that differ are refused, naming the first block that differs. [] without any plan."""
+    if not specs:
+        return []
+    if isinstance(specs, str):
+        specs = [specs]
+    common, own = None, {}
+    for spec in specs:
+        m = re.match(r"^(\d+)=(.+)$", spec)
+        if m:
+            ac = int(m.group(1))
+            if ac not in aircraft_ids:
+                raise RelayError("--flight-plan %s: aircraft %d is not among the aircraft %s" % (spec, ac, aircraft_ids))
+            if ac in own:
+                raise RelayError("--flight-plan: two flight plans for aircraft %d" % ac)
+            own[ac] = m.group(2)
+        elif common is not None:
+            raise RelayError("--flight-plan: two flight plans for every aircraft (%s, %s); give ID=PATH for "
+                             "an aircraft's own plan" % (common, spec))
+        else:
+            common = spec
+    missing = [i for i in aircraft_ids if i not in own]
+    if missing and common is None:
+        raise RelayError("--flight-plan: no flight plan for aircraft %s (give PATH for every aircraft or ID=PATH "
+                         "for each)" % missing)
+    plans = [(i, own.get(i, common)) for i in aircraft_ids]
+    lists = [(i, path, block_names(path)) for i, path in plans]
+    i0, p0, b0 = lists[0]
+    for i, path, b in lists[1:]:
+        if b != b0:
+            k = next((k for k in range(min(len(b), len(b0))) if b[k] != b0[k]), min(len(b), len(b0)))
+            raise RelayError(
+                "the flight plans differ: aircraft %d's (%s) has block %d %r where aircraft %d's (%s) has %r; "
+                "the relay switches blocks by id, so every aircraft must fly the same flight plan "
+                "(the formation aircraft DCF_NPS_21..28 all fly dcf_formation.xml)"
+                % (i, path, k, b[k] if k < len(b) else "(none)", i0, p0, b0[k] if k < len(b0) else "(none)"))
+    return b0
+
+
 def setting_index(path, name):
     """Index of a setting (by shortname or var) in an aircraft's generated settings.xml
     (var/aircrafts/<AC>/settings.xml): the index of DL_SETTING, GET_SETTING and DL_VALUE."""
@@ -240,6 +287,35 @@ def setting_index(path, name):
         if name in (s.get("shortname"), s.get("var")):
             return i
     raise RelayError("%s: no setting %r" % (path, name))
+
+
+def parse_kills(values, aircraft_ids):
+    """--kill ID@T values: [(T, ID)] sorted by time (T simulated s after the formation switch)."""
+    out = []
+    for v in values:
+        m = re.match(r"^(\d+)@(\d+(?:\.\d*)?)$", v)
+        if not m:
+            raise RelayError("--kill %s: expected AC_ID@T (T: seconds after the formation switch)" % v)
+        ac, t = int(m.group(1)), float(m.group(2))
+        if ac not in aircraft_ids:
+            raise RelayError("--kill %s: aircraft %d is not among the aircraft %s" % (v, ac, list(aircraft_ids)))
+        if any(a == ac for _, a in out):
+            raise RelayError("--kill: aircraft %d given twice" % ac)
+        out.append((t, ac))
+    if out and len(out) >= len(aircraft_ids) - 1:
+        raise RelayError("--kill: %d of %d aircraft stopped leaves no formation" % (len(out), len(aircraft_ids)))
+    return sorted(out)
+
+
+def read_pids(path):
+    """{ac_id: pid} of a --pids file (lines "AC_ID PID")."""
+    out = {}
+    with open(path) as f:
+        for line in f:
+            if line.strip():
+                a, b = line.split()
+                out[int(a)] = int(b)
+    return out
 
 
 def parse_windows(values):
@@ -313,6 +389,7 @@ class Aircraft:
         self.block_requests = 0
         self.in_standby_since = None
         self.heard = 0
+        self.dead = False          # stopped by --kill
 
 
 class Relay:
@@ -347,7 +424,7 @@ class Relay:
         else:
             self.ids, self.topology, self.angles = ids, [], []
             self.nei = {i: set(ids) - {i} for i in ids}
-        self.blocks = block_names(args.flight_plan) if args.flight_plan else []
+        self.blocks = flight_plan_blocks(args.flight_plan, list(self.aircraft))
         self.recorded = RECORDED_ROVER if args.vehicle == "rover" else RECORDED
         self.block_message = BLOCK_MESSAGE[args.vehicle]
         self.poll = []             # setting indices asked for with GET_SETTING every --poll-s
@@ -361,6 +438,9 @@ class Relay:
         self.link = Link(args.loss, args.latency_ms, args.jitter_ms, args.late_p, args.late_ms,
                          parse_windows(args.blackout), args.seed)
         self.takeoff = [float(x) for x in args.takeoff.split(",")] if args.takeoff else []
+        self.kills = [[t, ac, False] for t, ac in parse_kills(args.kill, list(self.aircraft))]
+        if self.kills and not args.pids:
+            raise RelayError("--kill needs --pids (the file of each aircraft's simsitl pid)")
         self.switches = []
         for s in args.switch_at:
             t, name = s.split(":", 1)
@@ -481,6 +561,8 @@ class Relay:
         else:
             targets = []
         for t in targets:
+            if self.aircraft[t].dead:
+                continue
             key = "%d->%d" % (fr.sender, t)
             st = self.theta_stats.setdefault(key, {"sent": 0, "delivered": 0})
             st["sent"] += 1
@@ -566,6 +648,10 @@ class Relay:
                     sw[2] = True
                     for ac in order:
                         self.send_block(now, ac, sw[1])
+            for k in self.kills:
+                if not k[2] and tform >= k[0]:
+                    k[2] = True
+                    self.kill(now, k[1], tform)
             for w in self.link.blackouts:
                 key = ("blackout", w)
                 if w[0] <= tform and key not in self.__dict__.setdefault("_said", set()):
@@ -578,6 +664,18 @@ class Relay:
             # no flight plan: a plain relay (routing by the formation's neighbours) for --duration s
             self.done = True
         return quiet
+
+    def kill(self, now, ac_id, tform):
+        pids = read_pids(self.args.pids)
+        if ac_id not in pids:
+            raise RelayError("--kill: no pid for aircraft %d in %s" % (ac_id, self.args.pids))
+        try:
+            os.kill(pids[ac_id], signal.SIGTERM)
+        except OSError as e:
+            raise RelayError("--kill: cannot stop aircraft %d (pid %d): %s" % (ac_id, pids[ac_id], e))
+        self.aircraft[ac_id].dead = True
+        self.say(now, "aircraft %d stopped (--kill), %.1f s after the switch" % (ac_id, tform))
+        self.event(now, "kill", ac=ac_id, t_formation=round(tform, 3))
 
     # -------------------------------------------------------------------- main loop
 
@@ -616,6 +714,8 @@ class Relay:
                     next_poll = wall + a.poll_s / self.tf
                     if not quiet:
                         for ac in self.aircraft.values():
+                            if ac.dead:
+                                continue
                             for idx in self.poll:
                                 self.uplink(ac, self.messages.frame("datalink", "GET_SETTING", GROUND_ID, ac.id,
                                                                     index=idx, ac_id=ac.id))
@@ -624,6 +724,8 @@ class Relay:
                     next_ping = wall + a.ping_s / self.tf
                     if not quiet:
                         for ac in self.aircraft.values():
+                            if ac.dead:
+                                continue
                             self.uplink(ac, self.messages.frame("datalink", "PING", GROUND_ID, ac.id))
                             self.pings += 1
         finally:
@@ -672,8 +774,10 @@ def parser():
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
                                 epilog="Times are simulated seconds; see the module's README, 'Try it in simulation'.")
     p.add_argument("--messages", required=True, help="messages.xml of the tree (var/messages.xml after the build)")
-    p.add_argument("--flight-plan", help="flight-plan XML or generated flight_plan.h (block names and ids); "
-                   "without it the relay only forwards phases and pings for --duration s")
+    p.add_argument("--flight-plan", action="append", default=[], metavar="[ID=]PATH",
+                   help="flight-plan XML or generated flight_plan.h (block names and ids); ID=PATH: that "
+                   "aircraft's own plan (repeat; plans whose blocks differ are refused); "
+                   "without any the relay only forwards phases and pings for --duration s")
     p.add_argument("--aircraft", action="append", default=[], required=True, metavar="ID:PORT[:HOST]",
                    help="an aircraft and its uplink port (its MODEM_PORT_IN); repeat per aircraft, in take-off order")
     p.add_argument("--listen", type=int, default=4242, help="telemetry port (MODEM_PORT_OUT, default 4242)")
@@ -713,6 +817,9 @@ def parser():
     p.add_argument("--retry-s", type=float, default=3.0, help="resend a BLOCK or the tables after this long")
     p.add_argument("--max-wall", type=float, default=600.0, help="give up after this many wall-clock seconds")
     p.add_argument("--record", help="JSON lines of the telemetry heard and the relay's events")
+    p.add_argument("--kill", action="append", default=[], metavar="AC_ID@T",
+                   help="stop that aircraft's simsitl T s after the formation switch (needs --pids); repeat")
+    p.add_argument("--pids", help="file of the simsitl pids, a line \"AC_ID PID\" each (read at the kill)")
     p.add_argument("--record-extra", action="append", default=[], help="record this message too")
     return p
 

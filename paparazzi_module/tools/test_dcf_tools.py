@@ -149,6 +149,26 @@ class GroundScriptTest(Files):
             f.write('#define FP_BLOCKS { \\\n "A" , \\\n "B c" , \\\n}\n')
         self.assertEqual(dcf_relay.block_names(h), ["A", "B c"])
 
+    def test_each_aircraft_flight_plan_read_and_differing_plans_refused(self):
+        a = os.path.join(self.dir, "a.xml")
+        b = os.path.join(self.dir, "b.xml")
+        c = os.path.join(self.dir, "c.xml")
+        for path, names in ((a, "XY"), (b, "XY"), (c, "XZ")):
+            with open(path, "w") as f:
+                f.write("<flight_plan><blocks>%s</blocks></flight_plan>"
+                        % "".join('<block name="%s"/>' % n for n in names))
+        self.assertEqual(dcf_relay.flight_plan_blocks([], [1, 2]), [])
+        self.assertEqual(dcf_relay.flight_plan_blocks([a], [1, 2]), ["X", "Y"])
+        self.assertEqual(dcf_relay.flight_plan_blocks(["1=" + a, "2=" + b], [1, 2]), ["X", "Y"])
+        self.assertEqual(dcf_relay.flight_plan_blocks([a, "2=" + b], [1, 2]), ["X", "Y"])
+        with self.assertRaises(dcf_relay.RelayError) as e:
+            dcf_relay.flight_plan_blocks(["1=" + a, "2=" + c], [1, 2])
+        self.assertIn("the flight plans differ: aircraft 2's", str(e.exception))
+        self.assertIn("block 1 'Z' where aircraft 1's", str(e.exception))
+        for bad in (["1=" + a], ["3=" + a, a], [a, b], ["1=" + a, "1=" + b, "2=" + b]):
+            with self.assertRaises(dcf_relay.RelayError):
+                dcf_relay.flight_plan_blocks(bad, [1, 2])
+
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PAPER = os.path.join(HERE, "..", "conf", "formations", "dcf_paper_3ac.json")
@@ -345,6 +365,52 @@ class RelayTest(Files):
         self.assertEqual(stats["theta_frames_heard"], 2)
         self.assertEqual(stats["link"]["delivered"], 3)
 
+    def test_kill_stops_the_aircraft_at_its_time_and_leaves_it_out(self):
+        with self.assertRaises(dcf_relay.RelayError):
+            dcf_relay.parse_kills(["22"], [21, 22, 23])
+        with self.assertRaises(dcf_relay.RelayError):
+            dcf_relay.parse_kills(["24@10"], [21, 22, 23])
+        with self.assertRaises(dcf_relay.RelayError):
+            dcf_relay.parse_kills(["21@10", "22@20"], [21, 22, 23])   # one left: no formation
+        self.assertEqual(dcf_relay.parse_kills(["23@20", "22@10.5"], [21, 22, 23, 24]), [(10.5, 22), (20.0, 23)])
+        socks = {}
+        for ac in (21, 22, 23):
+            sk = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            sk.bind(("127.0.0.1", 0))
+            sk.settimeout(0.05)
+            socks[ac] = sk
+        base = ["--messages", self.messages_path, "--listen", str(free_port()), "--formation", self.formation_path,
+                "--map", "1=21,2=22,3=23", "--kill", "22@50"] + sum(
+                    (["--aircraft", "%d:%d" % (ac, sk.getsockname()[1])] for ac, sk in socks.items()), [])
+        with self.assertRaises(dcf_relay.RelayError):
+            dcf_relay.Relay(dcf_relay.parser().parse_args(base))      # no --pids
+        victim = subprocess.Popen(["sleep", "30"])
+        pids = os.path.join(self.dir, "pids")
+        with open(pids, "w") as f:
+            f.write("21 1\n22 %d\n23 1\n" % victim.pid)
+        record = os.path.join(self.dir, "kill.jsonl")
+        relay = dcf_relay.Relay(dcf_relay.parser().parse_args(base + ["--pids", pids, "--record", record]))
+        relay.t0 = time.monotonic()
+        relay.t_switch = 0.0
+        relay.phase = "formation"
+        relay.mission(relay.t0 + 49.0)
+        self.assertIsNone(victim.poll())                              # not yet
+        relay.mission(relay.t0 + 50.5)
+        self.assertEqual(victim.wait(5), -15)                         # SIGTERM at 50 s
+        self.assertTrue(relay.aircraft[22].dead)
+        self.assertFalse(relay.aircraft[21].dead)
+        fr, _ = split_frames(self.messages.frame("telemetry", "DCF_THETA", 21, 0, theta=0.5))
+        relay.forward_theta(fr[0], time.monotonic(), 60.0)
+        self.assertEqual([t for _, _, t, _ in relay.queue], [])      # 21's only neighbour is 22: gone
+        relay.finish()
+        relay.rx.close()
+        relay.tx.close()
+        for sk in socks.values():
+            sk.close()
+        with open(record) as f:
+            kills = [json.loads(x) for x in f if '"kill"' in x]
+        self.assertEqual([(k["ac"], k["t_formation"]) for k in kills], [(22, 50.5)])
+
 
 SETTINGS = """<settings><dl_settings><dl_settings NAME="a">
  <dl_setting var="rover_speed" min="0" max="5" step="0.1"/>
@@ -507,6 +573,142 @@ class FlightToolsTest(unittest.TestCase):
         here = os.path.dirname(os.path.abspath(__file__))
         af = dcf_flight.airframe_params(os.path.join(here, "..", "conf", "airframes", "gvf_dcf", "gvf_dcf_apogee.xml"))
         self.assertEqual((af["RADIUS"], af["GAIN_K"], af["ROLL_MAX_SETPOINT"], af["BROADTIME"]), (80.0, 10.0, 35.0, 200.0))
+
+
+class SurvivorsTest(unittest.TestCase):
+    """dcf_flight.py: the formation judged after dcf_relay.py --kill."""
+    PATH = ([21, 22, 23, 24], [[1, 0, 0], [-1, 1, 0], [0, -1, 1], [0, 0, -1]], [900, 450, -300])
+
+    def test_components(self):
+        ids, topo, _ = self.PATH
+        self.assertEqual(dcf_flight.components(ids, topo), [[21, 22, 23, 24]])
+        self.assertEqual(dcf_flight.components([1, 2, 3], [[], [], []]), [[1], [2], [3]])
+
+    def test_an_end_of_the_path_lost_leaves_a_connected_formation(self):
+        ids, topo, angles = dcf_flight.survivors(*self.PATH, killed=[24])
+        self.assertEqual((ids, topo, angles), ([21, 22, 23], [[1, 0], [-1, 1], [0, -1]], [900, 450]))
+        ids, topo, angles = dcf_flight.survivors(*self.PATH, killed=[21])
+        self.assertEqual((ids, topo, angles), ([22, 23, 24], [[1, 0], [-1, 1], [0, -1]], [450, -300]))
+
+    def test_a_middle_aircraft_lost_splits_the_formation_and_each_part_is_judged(self):
+        with self.assertRaises(dcf_flight.FlightError) as e:
+            dcf_flight.survivors(*self.PATH, killed=[22])
+        self.assertIn("disconnected the formation into 2 components (21; 23,24)", str(e.exception))
+        ids, topo, angles = dcf_flight.survivors(*self.PATH, killed=[22], keep=[24, 23])
+        self.assertEqual((ids, topo, angles), ([23, 24], [[1], [-1]], [-300]))
+        self.assertEqual(dcf_flight.survivors(*self.PATH, killed=[22], keep=[21])[0], [21])
+        with self.assertRaises(dcf_flight.FlightError):
+            dcf_flight.survivors(*self.PATH, killed=[22], keep=[21, 23])   # not a component
+        # a ring keeps its survivors together
+        ring = ([1, 2, 3, 4], [[1, 0, 0, -1], [-1, 1, 0, 0], [0, -1, 1, 0], [0, 0, -1, 1]], [900] * 4)
+        ids, topo, angles = dcf_flight.survivors(*ring, killed=[2])
+        self.assertEqual((ids, angles), ([1, 3, 4], [900, 900]))
+
+    def test_components_command_reads_the_recorded_kill(self):
+        d = tempfile.mkdtemp()
+        rec = os.path.join(d, "r.jsonl")
+        ids, topo, angles = self.PATH
+        with open(rec, "w") as f:
+            f.write(json.dumps({"t": 1, "event": "formation_switch", "ids": ids, "topology": topo,
+                                "angles_ddeg": angles}) + "\n")
+            f.write(json.dumps({"t": 9, "event": "kill", "ac": 23, "t_formation": 8}) + "\n")
+        out = subprocess.run([sys.executable, os.path.join(HERE, "dcf_flight.py"), "components", "--record", rec],
+                             stdout=subprocess.PIPE, universal_newlines=True, check=True).stdout
+        self.assertEqual(out, "21,22\n24\n")
+
+    def write_flight(self, d, status, settle, errors, rate=0.02):
+        os.makedirs(d, exist_ok=True)
+        with open(os.path.join(d, "summary.json"), "w") as f:
+            json.dump({"band_deg": 10, "settle_status": status, "settle_time_s": settle, "final_errors_deg": [errors[-1]],
+                       "confinement_held": True, "max_distance_m": 90.0, "max_distance_aircraft": 23,
+                       "max_distance_time_s": 5.0, "confinement_radius_m": 111.4, "measured_rate_per_s": rate,
+                       "predicted_rate_per_s": 0.02, "settle_dwell_s": 60.0}, f)
+        with open(os.path.join(d, "flight.json"), "w") as f:
+            json.dump({"ids": [23, 24], "topology": [[1], [-1]], "vehicle": "fixedwing", "refusals": [], "info_msgs": [],
+                       "airframe": {"ROLL_MAX_SETPOINT": 35.0},
+                       "aircraft": {str(i): {"formation_entry_s": 0.2, "left_formation_samples": 0,
+                                             "roll_setpoint_max_deg": 30.0, "pacing": 1.0} for i in (23, 24)}}, f)
+        with open(os.path.join(d, "timeseries.csv"), "w") as f:
+            f.write("t_s,e1_23_24_deg\n")
+            for k, e in enumerate(errors):
+                f.write("%.1f,%.3f\n" % (k * 0.5, e))
+
+    def test_check_of_survivors_that_never_left_the_band(self):
+        d = tempfile.mkdtemp()
+        calm = [3.0] * 400
+        self.write_flight(os.path.join(d, "nps"), "in_band_from_start", 0.0, calm)
+        self.write_flight(os.path.join(d, "sim"), "in_band_from_start", 0.0, calm)
+        argv = ["check", "--nps", os.path.join(d, "nps"), "--sim", os.path.join(d, "sim")]
+        self.assertEqual(dcf_flight.main(argv), 0)
+        # dcf-sim's twin converged from outside the band while NPS did not leave it: a discrepancy
+        self.write_flight(os.path.join(d, "sim"), "settled", 40.0, [30.0] * 80 + [3.0] * 320)
+        self.assertEqual(dcf_flight.main(argv), 1)
+        # NPS left the band after all: not settled
+        self.write_flight(os.path.join(d, "sim"), "in_band_from_start", 0.0, calm)
+        self.write_flight(os.path.join(d, "nps"), "not_settled", None, calm[:300] + [20.0] * 100)
+        self.assertEqual(dcf_flight.main(argv), 1)
+
+
+CONF = os.path.join(HERE, "..", "conf", "conf_gvf_dcf.xml")
+PATH4 = os.path.join(HERE, "..", "conf", "formations", "dcf_path_4ac.json")
+
+
+class FlightPlanTest(unittest.TestCase):
+    """dcf_flight.py plan: what scripts/paparazzi-flight flies."""
+
+    def test_eight_formation_aircraft_with_one_flight_plan(self):
+        known = dcf_flight.formation_aircraft(CONF)
+        self.assertEqual(sorted(known), list(range(21, 29)))
+        import xml.etree.ElementTree as ET
+        ids = [int(a.get("ac_id")) for a in ET.parse(CONF).getroot().iter("aircraft")]
+        self.assertEqual(len(ids), len(set(ids)))
+
+    def test_defaults_are_the_papers_for_three(self):
+        p = dcf_flight.plan(PAPER, CONF)
+        self.assertEqual((p["aircraft"], p["map"], p["alt_sep"], p["takeoff"]), ([21, 22, 23], {}, [0, 2, 5], [25, 40, 55]))
+        p = dcf_flight.plan(PATH4, CONF, "21,22,23,24")
+        self.assertEqual((p["alt_sep"], p["takeoff"]), ([0, 2, 5, 7], [25, 40, 55, 70]))
+        self.assertEqual(dcf_flight.default_alt_sep(8), [0, 2, 5, 7, 10, 12, 15, 17])
+        self.assertTrue(all(b - a >= 2 for a, b in zip(dcf_flight.default_alt_sep(8), dcf_flight.default_alt_sep(8)[1:])))
+        p = dcf_flight.plan(PAPER, CONF, "26,27,28", "0,3,6", "10,30,50")
+        self.assertEqual((p["map"], p["alt_sep"], p["takeoff"]), ({21: 26, 22: 27, 23: 28}, [0, 3, 6], [10, 30, 50]))
+        self.assertEqual(dcf_flight.plan(PAPER, CONF, "23,21,22")["map"], {})   # only the order differs
+
+    def test_refusals(self):
+        for aircraft, sep, tko, what in (
+                ("21", None, None, "the NPS flight flies 2 to 8"),
+                ("21,22,35", None, None, "not NPS formation aircraft"),
+                ("21,22,31", None, None, "not NPS formation aircraft"),   # DCF_APOGEE: not NPS
+                ("21,22,22", None, None, "an aircraft twice"),
+                ("21,22,23,24", None, None, "has 3 aircraft"),
+                (None, "0,2", None, "2 values for 3 aircraft"),
+                (None, None, "25,20,55", "increasing"),
+                (None, "0,x,2", None, "comma-separated numbers")):
+            with self.assertRaises(dcf_flight.FlightError) as e:
+                dcf_flight.plan(PAPER, CONF, aircraft, sep, tko)
+            self.assertIn(what, str(e.exception))
+
+    def test_kill_must_leave_two_aircraft_linked(self):
+        p = dcf_flight.plan(PATH4, CONF, kill="22")
+        self.assertEqual(p["components"], [[21], [23, 24]])
+        self.assertEqual(dcf_flight.plan(PATH4, CONF, kill="24")["components"], [[21, 22, 23]])
+        with self.assertRaises(dcf_flight.FlightError) as e:
+            dcf_flight.plan(PAPER, CONF, kill="22")
+        self.assertIn("leaves no two aircraft linked (21; 23)", str(e.exception))
+        with self.assertRaises(dcf_flight.FlightError):
+            dcf_flight.plan(PAPER, CONF, kill="24")
+        # mapped ids: the kill names the AC_ID flown
+        self.assertEqual(dcf_flight.plan(PAPER, CONF, "26,27,28", kill="28")["components"], [[26, 27]])
+
+    def test_plan_command_prints_shell_lines(self):
+        out = subprocess.run([sys.executable, os.path.join(HERE, "dcf_flight.py"), "plan", "--formation", PATH4,
+                              "--conf", CONF], stdout=subprocess.PIPE, universal_newlines=True, check=True).stdout
+        self.assertEqual(out, "aircraft=(21 22 23 24)\nalt_sep=(0 2 5 7)\ntakeoff=25,40,55,70\nformation_map=\n")
+        bad = subprocess.run([sys.executable, os.path.join(HERE, "dcf_flight.py"), "plan", "--formation", PATH4,
+                              "--conf", CONF, "--aircraft", "21,22,23,34"], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, universal_newlines=True)
+        self.assertEqual(bad.returncode, 1)
+        self.assertIn("aircraft [34]", bad.stderr)
 
 
 if __name__ == "__main__":

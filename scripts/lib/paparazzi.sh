@@ -213,3 +213,54 @@ pprz_install_module() { # in-tree|out-of-tree tree
     fi
     echo "installed $1"
 }
+
+# pprz_free_ports N: N distinct ports, free for UDP and TCP on every address right now (a bind without
+# SO_REUSEADDR fails on a port that a simsitl, a relay or an Ivy agent holds, even with their
+# SO_REUSEADDR/SO_REUSEPORT), one a line, from a random start in 20000-29999 (below Linux's ephemeral
+# range, away from the fixed 42xx/43xx ports of the other scripts). pprz_ports_free PORT...: 0 when
+# every one is still free.
+pprz_free_ports() { # n
+    python3 - "$1" <<'PY'
+import random, socket, sys
+n = int(sys.argv[1])
+def free(p):
+    for kind in (socket.SOCK_DGRAM, socket.SOCK_STREAM):
+        s = socket.socket(socket.AF_INET, kind)
+        try:
+            s.bind(("0.0.0.0", p))
+        except OSError:
+            return False
+        finally:
+            s.close()
+    return True
+start = random.SystemRandom().randrange(20000, 30000)
+got = []
+for k in range(10000):
+    p = 20000 + (start - 20000 + k) % 10000
+    if free(p):
+        got.append(p)
+        if len(got) == n:
+            break
+if len(got) < n:
+    sys.exit("no %d free ports in 20000-29999" % n)
+print("\n".join(map(str, got)))
+PY
+}
+pprz_ports_free() { # port...
+    python3 - "$@" <<'PY'
+import socket, sys
+busy = []
+for p in map(int, sys.argv[1:]):
+    for kind in (socket.SOCK_DGRAM, socket.SOCK_STREAM):
+        s = socket.socket(socket.AF_INET, kind)
+        try:
+            s.bind(("0.0.0.0", p))
+        except OSError:
+            busy.append(p)
+            break
+        finally:
+            s.close()
+if busy:
+    sys.exit("ports taken since they were chosen: %s" % ", ".join(map(str, busy)))
+PY
+}
