@@ -439,24 +439,10 @@ fn glue_compiles_without_periodic_telemetry_and_with_upstream_broad_time() {
         ),
     ];
     for (name, defines) in configurations {
-        let out = support::scratch_dir("c-programs").join(format!("gvf_dcf_pprz_{name}.o"));
-        let mut command = support::c_compiler().to_command();
-        command
-            .args(support::C_FLAGS)
-            .args(include_flags())
-            .arg(FIXED_WING)
-            .arg(format!("-I{}", support::repo_path("include").display()))
-            .args(defines)
-            .arg("-c")
-            .arg(support::repo_path(GLUE))
-            .arg("-o")
-            .arg(&out);
-        let output = command.output().expect("run the C compiler");
-        assert!(
-            output.status.success(),
-            "{name}: {}",
-            String::from_utf8_lossy(&output.stderr)
-        );
+        let mut flags = vec![FIXED_WING];
+        flags.extend_from_slice(defines);
+        let (ok, messages) = compile_glue(name, &[], &flags);
+        assert!(ok, "{name}: {messages}");
     }
 }
 
@@ -515,23 +501,19 @@ fn gvf_layout_since_2025_with_gvf_classic_its_gains_are_followed() {
     gvf_common_program(true, true);
 }
 
-/// Compiles the glue as Paparazzi's rover firmware would (`include-rover` first, `ROVER_FIRMWARE`),
-/// with `first_includes` ahead; returns the compiler's success and its messages.
-fn compile_for_rover(name: &str, first_includes: &[&str], defines: &[&str]) -> (bool, String) {
-    let out = support::scratch_dir("c-programs").join(format!("gvf_dcf_pprz_rover_{name}.o"));
+/// Compiles the glue alone (`-c`) with `first_includes` ahead of the stubs and `flags`; returns the
+/// compiler's success and its messages.
+fn compile_glue(name: &str, first_includes: &[&str], flags: &[&str]) -> (bool, String) {
+    let out = support::scratch_dir("c-programs").join(format!("gvf_dcf_pprz_{name}.o"));
     let mut command = support::c_compiler().to_command();
     command.args(support::C_FLAGS);
-    for dir in first_includes
-        .iter()
-        .chain(&["tests/paparazzi/include-rover"])
-    {
+    for dir in first_includes {
         command.arg(format!("-I{}", support::repo_path(dir).display()));
     }
     command
         .args(include_flags())
         .arg(format!("-I{}", support::repo_path("include").display()))
-        .args(["-DROVER_FIRMWARE=1", "-DAC_ID=41", "-DPERIODIC_TELEMETRY=1"])
-        .args(defines)
+        .args(flags)
         .arg("-c")
         .arg(support::repo_path(GLUE))
         .arg("-o")
@@ -541,6 +523,16 @@ fn compile_for_rover(name: &str, first_includes: &[&str], defines: &[&str]) -> (
         output.status.success(),
         String::from_utf8_lossy(&output.stderr).into_owned(),
     )
+}
+
+/// Compiles the glue as Paparazzi's rover firmware would (`include-rover` after `first_includes`,
+/// `ROVER_FIRMWARE`).
+fn compile_for_rover(name: &str, first_includes: &[&str], defines: &[&str]) -> (bool, String) {
+    let mut includes = first_includes.to_vec();
+    includes.push("tests/paparazzi/include-rover");
+    let mut flags = vec!["-DROVER_FIRMWARE=1", "-DAC_ID=41", "-DPERIODIC_TELEMETRY=1"];
+    flags.extend_from_slice(defines);
+    compile_glue(&format!("rover_{name}"), &includes, &flags)
 }
 
 #[test]

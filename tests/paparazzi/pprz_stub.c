@@ -255,7 +255,7 @@ void pprzlink_msg_send_DCF_THETA(struct pprzlink_msg *msg, float *_theta)
 /* ------------------------------------------------------------ simulated aircraft */
 struct stub_aircraft stub_ac;
 
-void stub_example_waypoints(void)
+void stub_start_example(void)
 {
   waypoints[WP_HOME].x = 0.f;
   waypoints[WP_HOME].y = 0.f;
@@ -263,6 +263,9 @@ void stub_example_waypoints(void)
   waypoints[WP_CIRCLE].y = -20.f;
   waypoints[WP_STDBY].x = 70.f;
   waypoints[WP_STDBY].y = -10.f;
+  stub_time_ms = 1000;
+  gvf_dcf_pprz_init();
+  stub_ap_mode = AP_MODE_AUTO2;
 }
 
 void stub_sim_reset(double x, double y, double course, double speed)

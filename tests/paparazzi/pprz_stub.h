@@ -60,8 +60,9 @@ extern uint8_t stub_ap_mode;
 #define WP_HOME 0
 #define WP_CIRCLE 1
 #define WP_STDBY 2
-/* the test programs' waypoints: HOME (0, 0), CIRCLE (30, -20), STDBY (70, -10) [m] */
-void stub_example_waypoints(void);
+/* the test programs' start: waypoints HOME (0, 0), CIRCLE (30, -20), STDBY (70, -10) [m], the clock
+ * at 1000 ms, the module initialised, the autopilot in AUTO2 */
+void stub_start_example(void);
 
 /* ------------------------------------------------------------ simulated aircraft */
 struct stub_aircraft {

@@ -157,11 +157,7 @@ static void follows_gvf_classic(void)
 
 int main(void)
 {
-  stub_example_waypoints();
-
-  stub_time_ms = 1000;
-  gvf_dcf_pprz_init();
-  stub_ap_mode = AP_MODE_AUTO2;
+  stub_start_example();
 #if defined(STUB_GVF_LAYOUT_2025)
   printf("layout: gvf_common with the low-level control\n");
 #else

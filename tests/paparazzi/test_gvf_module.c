@@ -307,11 +307,7 @@ static void airframe_gains_without_the_gvf_module(void)
 
 int main(void)
 {
-  stub_example_waypoints();
-
-  stub_time_ms = 1000;
-  gvf_dcf_pprz_init();
-  stub_ap_mode = AP_MODE_AUTO2;
+  stub_start_example();
   place_aircraft();
 #if STUB_GVF_MODULE
   printf("GVF module: linked\n");
