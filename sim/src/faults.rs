@@ -1,6 +1,6 @@
 //! Fault scenarios: the paper's flight under each radio and sensor fault (radio blackout, a silent
 //! aircraft, duplicated, reordered and late messages, the `u32` clock wrapping, an in-flight
-//! reconfiguration, a GPS glitch, a NaN position) and in the conditions of issue 13 (a strong wind,
+//! reconfiguration, a GPS glitch, a NaN position) and in wind and over a late radio (a strong wind,
 //! steady or turning and gusting, flown wind-aware with the true wind or the on-board estimate; a
 //! 200 ms link with reordering, compensated), judged on three properties: no aircraft leaves its
 //! confinement disc `r + pi k |N_i|` (times `1 + bound` for the wind-aware rows, whose circles move

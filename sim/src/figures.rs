@@ -1,4 +1,4 @@
-//! `dcf-sim wind`: the figures of issue 13 ("formations that hold in wind and over a late radio"),
+//! `dcf-sim wind`: the figures of formations that hold in wind and over a late radio,
 //! each against its target, from the scenario files built into the binary
 //! (`sim/scenarios/wind_*.toml`, `latency*.toml`).
 //!

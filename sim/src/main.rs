@@ -164,7 +164,7 @@ enum Command {
     /// not re-settle within the band for the settling dwell, 4 when it breaks the confinement, 5 when
     /// the library outputs a non-finite value).
     Faults(RunOptions),
-    /// Fly the scenarios of issue 13 (built in: sim/scenarios/wind_*.toml and latency*.toml) and
+    /// Fly the wind and late-radio scenarios (built in: sim/scenarios/wind_*.toml and latency*.toml) and
     /// print their figures against the targets: the spread in 5 m/s of wind, wind-aware, settles with
     /// its largest error over the last 300 s at most 10 deg (goal 5), at most 15 deg on the on-board
     /// wind estimate; the consensus no worse wind-aware; a 200 ms link with reordering, compensated,
@@ -602,7 +602,7 @@ fn run_faults(options: &RunOptions) -> Result<u8> {
 fn run_wind(out: &Path, seeds: u64) -> Result<bool> {
     let scenarios = figures::scenarios()?;
     out!(
-        "flying {} scenarios of issue 13, {seeds} seeds each, on {} threads",
+        "flying {} wind and late-radio scenarios, {seeds} seeds each, on {} threads",
         scenarios.len(),
         rayon::current_num_threads()
     );

@@ -1,4 +1,4 @@
-//! The one place the simulator meets the library's wind and latency API (issue 13): the wind-aware
+//! The one place the simulator meets the library's wind and latency API: the wind-aware
 //! formation tick `State::step_wind_into` on the wind of `State::set_wind`, the state's wind bound
 //! and link settings (`State::set_wind_bound`, `State::set_link`), the gated phase reception
 //! `State::receive_phase_gated`, the on-board `WindEstimator`, and the wind-phase circles

@@ -1,4 +1,4 @@
-//! Issue 13, "formations that hold in wind and over a late radio": the figures `dcf-sim wind`
+//! Formations that hold in wind and over a late radio: the figures `dcf-sim wind`
 //! prints, each asserted against its target (the spread in 5 m/s of wind settles wind-aware with
 //! its largest error over the last 300 s at most 10 degrees, at most 15 on the on-board estimate; the
 //! consensus no worse wind-aware; a 200 ms link with reordering, compensated and gated, within 2
