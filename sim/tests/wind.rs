@@ -61,7 +61,7 @@ fn assert_met(what: &str) {
 }
 
 #[test]
-fn the_table_has_every_figure_of_the_issue() {
+fn the_table_has_every_wind_and_latency_figure() {
     let rows = figures::figures(flights());
     // Settles, its error, with GPS error; the swing; on board; consensus; latency (3 rows).
     assert_eq!(rows.len(), 9, "{}", figures::table(&rows));
