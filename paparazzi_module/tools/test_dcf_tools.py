@@ -66,6 +66,17 @@ def free_port():
     return port
 
 
+def fake_aircraft_sockets(ids):
+    """A UDP socket on a free loopback port per aircraft id, standing for its uplink."""
+    socks = {}
+    for ac in ids:
+        sk = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        sk.bind(("127.0.0.1", 0))
+        sk.settimeout(0.05)
+        socks[ac] = sk
+    return socks
+
+
 class Files(unittest.TestCase):
     def setUp(self):
         self.dir = tempfile.mkdtemp()
@@ -319,12 +330,7 @@ class RelayTest(Files):
 
     def test_phases_are_delivered_to_their_receiver_or_the_neighbours(self):
         listen = free_port()
-        socks = {}
-        for ac in (21, 22, 23):
-            s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-            s.bind(("127.0.0.1", 0))
-            s.settimeout(0.05)
-            socks[ac] = s
+        socks = fake_aircraft_sockets((21, 22, 23))
         record = os.path.join(self.dir, "rec.jsonl")
         args = dcf_relay.parser().parse_args(
             ["--messages", self.messages_path, "--listen", str(listen), "--formation", self.formation_path,
@@ -373,12 +379,7 @@ class RelayTest(Files):
         with self.assertRaises(dcf_relay.RelayError):
             dcf_relay.parse_kills(["21@10", "22@20"], [21, 22, 23])   # one left: no formation
         self.assertEqual(dcf_relay.parse_kills(["23@20", "22@10.5"], [21, 22, 23, 24]), [(10.5, 22), (20.0, 23)])
-        socks = {}
-        for ac in (21, 22, 23):
-            sk = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-            sk.bind(("127.0.0.1", 0))
-            sk.settimeout(0.05)
-            socks[ac] = sk
+        socks = fake_aircraft_sockets((21, 22, 23))
         base = ["--messages", self.messages_path, "--listen", str(free_port()), "--formation", self.formation_path,
                 "--map", "1=21,2=22,3=23", "--kill", "22@50"] + sum(
                     (["--aircraft", "%d:%d" % (ac, sk.getsockname()[1])] for ac, sk in socks.items()), [])
