@@ -33,6 +33,19 @@ step() {
     fi
 }
 
+# pprz_stop_on_exit: every process a flight script adds to the array pids (simsitl, relay) is stopped
+# when the script exits, whatever the reason; INT and TERM exit with 130.
+pprz_stop_on_exit() {
+    pids=()
+    trap pprz_stop_pids EXIT
+    trap 'exit 130' INT TERM
+}
+pprz_stop_pids() {
+    local p
+    for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
+    for p in "${pids[@]}"; do wait "$p" 2>/dev/null || true; done
+}
+
 # pmake ARGS...: Paparazzi's make in the scratch tree $tree.
 pmake() { (cd "$tree" && PAPARAZZI_SRC="$tree" PAPARAZZI_HOME="$tree" make "$@"); }
 pprz_die() { pprz_log "error: $*"; exit 1; }
