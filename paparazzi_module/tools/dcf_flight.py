@@ -38,6 +38,56 @@ def wrap(a):
     return a - math.pi
 
 
+class EllipsePhase:
+    """The phase of a formation flown on ellipses, as the library defines it (src/curve/ellipse.rs):
+    the share of the perimeter from the member's point on the -x axis of the ellipse's own frame, as
+    an angle, theta = 2 pi s(E) / L - pi, with E = atan2(y, q x) the eccentric angle of the ray
+    through the offset in the ellipse's axes (the ENU axes turned clockwise by alpha), q = b / a.
+    The same for every member of the family (scaled ellipses), so the semi-axis a does not enter.
+    The arc length is integrated here finely (Simpson, 4096 steps) where the library tabulates it
+    at 64 nodes: the two agree to well under 0.01 deg."""
+
+    STEPS = 4096
+
+    def __init__(self, aspect, alpha_rad):
+        if not 0.05 <= aspect <= 20.0:
+            raise FlightError("ellipse aspect b / a = %g: the library flies 0.05 to 20" % aspect)
+        self.q = aspect
+        self.sin_a, self.cos_a = math.sin(alpha_rad), math.cos(alpha_rad)
+        n, h = self.STEPS, 2 * math.pi / self.STEPS
+        speed = [math.sqrt(math.sin(-math.pi + k * h / 2) ** 2 + (aspect * math.cos(-math.pi + k * h / 2)) ** 2)
+                 for k in range(2 * n + 1)]
+        self.arc = [0.0]
+        for k in range(n):
+            self.arc.append(self.arc[-1] + h / 6 * (speed[2 * k] + 4 * speed[2 * k + 1] + speed[2 * k + 2]))
+        self.step = h
+
+    def phase_rad(self, x, y):
+        lx = self.cos_a * x - self.sin_a * y
+        ly = self.sin_a * x + self.cos_a * y
+        e = math.atan2(ly, self.q * lx) + math.pi
+        k = min(int(e / self.step), self.STEPS - 1)
+        f = (e - k * self.step) / self.step
+        s = self.arc[k] + f * (self.arc[k + 1] - self.arc[k])
+        return wrap(2 * math.pi * s / self.arc[-1] - math.pi)
+
+
+def circle_phase_rad(x, y):
+    return math.atan2(y, x)
+
+
+def wind_vector(text):
+    """SPEED,FROM_DEG (the wind blows from FROM_DEG, 0 north, 90 east) -> (east, north) m/s."""
+    try:
+        speed, from_deg = (float(v) for v in text.split(","))
+    except ValueError:
+        raise FlightError("--wind %s: expected SPEED,FROM_DEG, e.g. 5,270" % text)
+    if not (0 <= speed < 100 and 0 <= from_deg < 360):
+        raise FlightError("--wind %s: expected a speed from 0 to 100 m/s and FROM_DEG from 0 to 360" % text)
+    to = math.radians(from_deg) + math.pi
+    return speed, from_deg, (speed * math.sin(to), speed * math.cos(to))
+
+
 # Paparazzi's fixed-point units (math/pprz_algebra_int.h): positions INT32_POS_FRAC 8, speeds
 # INT32_SPEED_FRAC 19
 POS_M_PER_UNIT = 1.0 / (1 << 8)
@@ -49,7 +99,7 @@ def airframe_params(path):
     for a rover also the steering guidance's MAX_DELTA and DRIVE_SHAFT_DISTANCE."""
     p = {"RADIUS": 80.0, "GAIN_K": 10.0, "KE": 1.0, "KN": 1.0, "S": 1.0, "TIMEOUT": 1500.0,
          "BROADTIME": 200.0, "MAX_NEIGHBORS": 4.0, "ROLL_MAX_SETPOINT": 35.0, "NOMINAL_AIRSPEED": 13.0,
-         "MAX_DELTA": 15.0, "DRIVE_SHAFT_DISTANCE": 0.25}
+         "MAX_DELTA": 15.0, "DRIVE_SHAFT_DISTANCE": 0.25, "WIND_RATIO_MAX": 0.5, "WIND_TAU": 60.0}
     root = ET.parse(path).getroot()
     for mod in root.iter("module"):
         if mod.get("name") == "guidance" and mod.get("type") == "rover_steering":
@@ -147,6 +197,7 @@ class Telemetry:
             self.speed = [(t, math.hypot(f["veast"], f["vnorth"]) * SPEED_MPS_PER_UNIT) for t, f in fp]
             self.block = [(t, f["cur_block"]) for t, f in msgs.get("ROTORCRAFT_NAV_STATUS", [])]
             self.alt = []
+            self.velocity = []
             self.setpoint = [(t, f["value"]) for t, f in msgs.get("DL_VALUE", [])
                              if steering_index is not None and f["index"] == steering_index]
         else:
@@ -154,6 +205,10 @@ class Telemetry:
             self.pos = [(t, f["pos_x"], f["pos_y"]) for t, f in nav]
             gps = msgs.get("GPS", [])
             self.speed = [(t, f["speed"] / 100.0) for t, f in gps]
+            # the ground velocity (east, north) [m/s] from the course (decideg, clockwise from north)
+            self.velocity = [(t, f["speed"] / 100.0 * math.sin(math.radians(f["course"] / 10.0)),
+                              f["speed"] / 100.0 * math.cos(math.radians(f["course"] / 10.0))) for t, f in gps
+                             if "course" in f]
             self.block = [(t, f["cur_block"]) for t, f in nav]
             self.alt = [(t, f["alt"] / 1000.0 - ground_alt) for t, f in gps]
             self.setpoint = [(t, math.degrees(f["roll"])) for t, f in msgs.get("DESIRED", [])]
@@ -271,15 +326,26 @@ def export(args):
     nav_period = args.nav_period or POSITION_PERIOD_S[vehicle]
 
     # the formation centre: GVF p[0], p[1] while flying the formation block
-    centres = []
+    centres, shapes = [], []
     for i in ids:
         g = [(t, f) for t, f in ser[i].get("GVF", []) if t >= t_sw + 2.0]
         if not g:
             raise FlightError("aircraft %d sent no GVF telemetry in the formation" % i)
         centres.append((g[0][1]["p"][0], g[0][1]["p"][1]))
+        shapes.append(tuple(g[-1][1]["p"][2:5]) if len(g[-1][1]["p"]) >= 5 else None)
     cx, cy = centres[0]
     if any(math.hypot(x - cx, y - cy) > 0.5 for x, y in centres):
         raise FlightError("the aircraft fly around different centres: %s" % centres)
+    # the shape flown, from the GVF telemetry (p = centre, a, b, alpha): circles have a = b, alpha 0
+    ellipse = None
+    if shapes[0] is not None and (abs(shapes[0][0] - shapes[0][1]) > 1e-3 * shapes[0][0] or abs(shapes[0][2]) > 1e-6):
+        a0, b0, alpha0 = shapes[0]
+        for sh in shapes[1:]:
+            if sh is None or abs(sh[1] / sh[0] - b0 / a0) > 1e-3 or abs(sh[2] - alpha0) > 1e-4:
+                raise FlightError("the aircraft fly different ellipse families: %s" % shapes)
+        ellipse = {"aspect": b0 / a0, "alpha_rad": alpha0, "a_m": a0, "b_m": b0}
+    phase_of = EllipsePhase(ellipse["aspect"], ellipse["alpha_rad"]).phase_rad if ellipse else circle_phase_rad
+    wind = wind_vector(args.wind) if args.wind else None
 
     nav = {}
     for i in ids:
@@ -308,7 +374,14 @@ def export(args):
         smp = [(t, f) for t, f in ser[i].get(m, []) if t >= after]
         return smp, [t for t, _ in smp]
 
-    gvf = {i: lookup(i, "GVF", t_sw) for i in ids}
+    # the formation's GVF telemetry only (around its centre): the first samples after the switch can
+    # still be the standby orbit's; before the first, the size command is the nominal one
+    gvf = {}
+    for i in ids:
+        smp = [(t, f) for t, f in ser[i].get("GVF", []) if t >= t_sw and len(f["p"]) >= 3
+               and math.hypot(f["p"][0] - cx, f["p"][1] - cy) <= 0.5]
+        gvf[i] = (smp, [t for t, _ in smp])
+    size_m = nominal_size_m(af, args.ellipse)
     des = {}
     for i in ids:
         smp = [(t, v) for t, v in tel[i].setpoint if t >= t_sw - 5]
@@ -345,7 +418,7 @@ def export(args):
         for i in ids:
             x, y = pos[i]
             g = last_before(*gvf[i], t)
-            r = g["p"][2] if g else af["RADIUS"]
+            r = g["p"][2] if g else size_m
             d = last_before(*des[i], t)
             sp = d if d is not None else 0.0
             if vehicle == "rover":
@@ -353,7 +426,7 @@ def export(args):
                 row += ["%.2f" % x, "%.2f" % y, "%.2f" % math.hypot(x, y), "%.2f" % r, "0.00", "%.2f" % sp]
             else:
                 row += ["%.2f" % x, "%.2f" % y, "%.2f" % math.hypot(x, y), "%.2f" % r, "%.2f" % sp]
-        phase = {i: math.atan2(pos[i][1], pos[i][0]) for i in ids}
+        phase = {i: phase_of(pos[i][0], pos[i][1]) for i in ids}
         errs = []
         for a, b, ang in edges:
             errs.append(math.degrees(wrap(wrap(phase[ids[a]] - phase[ids[b]]) - s * ang)))
@@ -385,7 +458,7 @@ def export(args):
 
     # what the CSV does not carry
     per = {}
-    speeds = []
+    speeds, airspeeds = [], []
     for i in ids:
         n = tel[i].block
         seen = []
@@ -399,6 +472,10 @@ def export(args):
                                       if t <= t0 + duration and b != fblock]
         sp = [v for t, v in tel[i].speed if t0 <= t <= t0 + duration]
         speeds += sp
+        if wind:
+            # the air velocity: the ground velocity less the wind NPS blew
+            airspeeds += [math.hypot(ve - wind[2][0], vn - wind[2][1]) for t, ve, vn in tel[i].velocity
+                          if t0 <= t <= t0 + duration]
         alt = [v for t, v in tel[i].alt if t0 <= t <= t0 + duration]
         roll_all = [abs(v) for t, v in tel[i].setpoint]
         roll_form = [abs(v) for t, v in tel[i].setpoint if t0 <= t <= t0 + duration]
@@ -424,6 +501,8 @@ def export(args):
             "pacing": round(pacing, 4),
         }
     speed = statistics.mean(speeds) if speeds else (1.5 if vehicle == "rover" else af["NOMINAL_AIRSPEED"])
+    # the twin's airspeed: the measured one in wind, else the ground speed (the same without wind)
+    airspeed = statistics.mean(airspeeds) if airspeeds else speed
     info = stats.get("info_msgs", [])
     flight = {
         "ids": ids, "topology": topology, "angles_ddeg": angles, "vehicle": vehicle, "time_factor": start.get("time_factor"), "formation_switch_s": t_sw,
@@ -432,6 +511,10 @@ def export(args):
         "judged_from_s": round(t0 - t_sw, 3),
         "predict_phase": args.predict_phase, "airframe": af, "aircraft": per,
         "mean_ground_speed_mps": round(speed, 3),
+        "mean_airspeed_mps": round(airspeed, 3),
+        "ellipse": ellipse,
+        "wind": {"speed_mps": wind[0], "from_deg": wind[1], "east_mps": round(wind[2][0], 4),
+                 "north_mps": round(wind[2][1], 4), "source": args.wind_source} if wind else None,
         "info_msgs": info, "refusals": [m for m in info if "refused" in m.get("msg", "")],
         "relay": {k: stats.get(k) for k in ("theta_frames_heard", "link", "pings", "setting_polls", "bad_frames",
                                              "unknown_frames", "registration_tries", "theta_per_link",
@@ -460,7 +543,7 @@ def export(args):
                         '[aircraft]\nids = [%s]\n' % (speed, af["MAX_DELTA"], af["DRIVE_SHAFT_DISTANCE"], id_list))
         roll_toml = ""
     else:
-        vehicle_toml = "[aircraft]\nids = [%s]\nairspeed_mps = %.3f\nroll_time_constant_s = 0.5\n" % (id_list, speed)
+        vehicle_toml = "[aircraft]\nids = [%s]\nairspeed_mps = %.3f\nroll_time_constant_s = 0.5\n" % (id_list, airspeed)
         roll_toml = "roll_max_rad = %.4f\n" % math.radians(af["ROLL_MAX_SETPOINT"])
     # the blackouts on the clock of the judged window (from the last stop with --kill)
     shift = t0 - t_sw
@@ -507,18 +590,66 @@ blackouts_s = [%s]
 """ % (os.path.basename(args.record), args.name, math.floor(duration * 10) / 10, args.seed, args.hz,
        vehicle_toml,
        ", ".join("[%.2f, %.2f]" % tuple(p) for p in positions), ", ".join("%.2f" % h for h in headings),
-       af["RADIUS"], "clockwise" if s > 0 else "counter_clockwise",
+       size_m, "clockwise" if s > 0 else "counter_clockwise",
        af["GAIN_K"], af["KE"], af["KN"], roll_toml, int(af["TIMEOUT"]),
        int(af["MAX_NEIGHBORS"]), "true" if args.predict_phase else "false",
        ", ".join("[%s]" % ", ".join(str(int(v)) for v in r) for r in topology),
        ", ".join(str(a) for a in angles),
        1000.0 / af["BROADTIME"], sw.get("loss") or 0.0, sw.get("latency_ms") or 0.0,
        sw.get("jitter_ms") or 0.0, bl)
+    toml = toml.replace("\n[gains]\n", shape_toml(ellipse, args.ellipse) + "\n[gains]\n", 1)
+    toml += wind_toml(wind, args.wind_source, af)
     with open(os.path.join(args.out, "scenario.toml"), "w") as f:
         f.write(toml)
     print("dcf_flight: %s: %d samples over %.0f s after the switch, centre (%.1f, %.1f), %.2f m/s"
           % (args.out, len(rows), duration, cx, cy, speed))
     return 0
+
+
+def nominal_size_m(af, ellipse_arg):
+    """The twin's `circle.radius_m`: the module's DCF_RADIUS for circles, the flight plan's semi-axis
+    A for ellipses (`distributed_elliptical` takes its size from the flight plan)."""
+    if ellipse_arg:
+        try:
+            return float(ellipse_arg.split(",")[0])
+        except ValueError:
+            raise FlightError("--ellipse %s: expected A,B,ALPHA_DEG" % ellipse_arg)
+    return af["RADIUS"]
+
+
+def shape_toml(ellipse, nominal):
+    """The twin's `[ellipse]` (empty for circles): the nominal ellipse of --ellipse A,B,ALPHA_DEG (the
+    flight plan's; the telemetry's semi-axes are the formation's commands), which must be the family
+    the aircraft flew."""
+    if ellipse is None:
+        if nominal:
+            raise FlightError("--ellipse %s given, but the aircraft flew circles (GVF telemetry a = b)" % nominal)
+        return ""
+    if not nominal:
+        raise FlightError("the aircraft flew ellipses (aspect %.3f, alpha %.4f rad): give the flight plan's "
+                          "nominal ellipse with --ellipse A,B,ALPHA_DEG" % (ellipse["aspect"], ellipse["alpha_rad"]))
+    try:
+        a, b, alpha_deg = (float(v) for v in nominal.split(","))
+    except ValueError:
+        raise FlightError("--ellipse %s: expected A,B,ALPHA_DEG" % nominal)
+    if abs(b / a - ellipse["aspect"]) > 1e-3 or abs(math.radians(alpha_deg) - ellipse["alpha_rad"]) > 1e-4:
+        raise FlightError("--ellipse %s is not the family flown (aspect %.4f, alpha %.4f rad)"
+                          % (nominal, ellipse["aspect"], ellipse["alpha_rad"]))
+    return "\n[ellipse]\nb_m = %.3f\nalpha_deg = %.4f\n" % (b, alpha_deg)
+
+
+def wind_toml(wind, source, af):
+    """The twin's `[wind]` and `[wind_aware]`: NPS's wind, and the tick the aircraft flew with it
+    (DCF_WIND_SOURCE 0: the plain tick; 1: Paparazzi's state, which carries no wind in NPS with the
+    example airframe, so the plain tick too; 2: the on-board estimate)."""
+    if wind is None:
+        return ""
+    mode = {0: "off", 1: "off", 2: "onboard"}[source]
+    out = "\n[wind]\nspeed_mps = %.3f\nfrom_deg = %.3f\n" % (wind[0], wind[1])
+    if mode != "off":
+        out += "\n[wind_aware]\nmode = \"%s\"\nratio_max = %.3f\nestimator_tau_s = %.1f\n" % (
+            mode, af["WIND_RATIO_MAX"], af["WIND_TAU"])
+    return out
 
 
 # ------------------------------------------------------------------------------------ check
@@ -851,6 +982,12 @@ def main(argv=None):
     e.add_argument("--seed", type=int, default=1, help="seed of the dcf-sim scenario")
     e.add_argument("--ids", help="judge only these aircraft, a component of the formation left after "
                    "dcf_relay.py --kill (default: the survivors, when they are connected)")
+    e.add_argument("--ellipse", metavar="A,B,ALPHA_DEG", help="the flight plan's nominal ellipse, when the "
+                   "formation flew one (the twin's [ellipse]; checked against the family in the GVF telemetry)")
+    e.add_argument("--wind", metavar="SPEED,FROM_DEG", help="the wind NPS blew (the twin's [wind]; the "
+                   "airspeed measured as ground velocity less the wind)")
+    e.add_argument("--wind-source", type=int, choices=(0, 1, 2), default=0,
+                   help="the aircraft's DCF_WIND_SOURCE (the twin's [wind_aware]; default 0)")
     e.add_argument("--out", required=True)
     k = sub.add_parser("components", help="the formation left after the recorded --kill: a line per component")
     k.add_argument("--record", required=True, help="dcf_relay.py --record file")

@@ -13,6 +13,16 @@
 #ifndef DCF_ALT_SEP
 #define DCF_ALT_SEP 0.f
 #endif
+/* the ellipse of the "DCF ellipse formation" block: semi-axes [m] and clockwise rotation [rad] */
+#ifndef DCF_ELLIPSE_A
+#define DCF_ELLIPSE_A 160.f
+#endif
+#ifndef DCF_ELLIPSE_B
+#define DCF_ELLIPSE_B 80.f
+#endif
+#ifndef DCF_ELLIPSE_ALPHA
+#define DCF_ELLIPSE_ALPHA 0.5236f
+#endif
   </header>
   <waypoints>
     <waypoint name="HOME" x="0." y="0."/>
@@ -61,11 +71,12 @@
       <exception cond="datalink_time > 30" deroute="GVF standby circle"/>
       <call fun="distributed_circular(WP_CIRCLE)"/>
     </block>
-    <!-- the formation on an ellipse: semi-axes 160 m (along east before the rotation) and 80 m, turned
-         0.5236 rad (30 degrees) clockwise; every aircraft of the formation flies the same one -->
+    <!-- the formation on an ellipse: by default semi-axes 160 m (along east before the rotation) and
+         80 m, turned 0.5236 rad (30 degrees) clockwise (DCF_ELLIPSE_A, _B, _ALPHA in the header);
+         every aircraft of the formation flies the same one -->
     <block name="DCF ellipse formation" strip_button="DCF ellipse" pre_call="NavVerticalAutoThrottleMode(0.); NavVerticalAltitudeMode(WaypointAlt(WP_CIRCLE) + DCF_ALT_SEP, 0.)">
       <exception cond="datalink_time > 30" deroute="GVF standby circle"/>
-      <call fun="distributed_elliptical(WP_CIRCLE, 160., 80., 0.5236)"/>
+      <call fun="distributed_elliptical(WP_CIRCLE, DCF_ELLIPSE_A, DCF_ELLIPSE_B, DCF_ELLIPSE_ALPHA)"/>
     </block>
     <block name="Land" strip_button="Land (AF-TD)" strip_icon="land-right.png">
       <circle wp="AF" radius="nav_radius" alt="WaypointAlt(WP_AF)" until="NavCircleCount() > 0.5"/>
