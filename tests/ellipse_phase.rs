@@ -14,7 +14,10 @@ const TABLE: &str = include_str!("../paparazzi_module/tools/testdata/ellipse_pha
 fn the_library_phase_is_the_ground_tools_phase() {
     let mut worst_deg = 0.0f64;
     let mut rows = 0;
-    for line in TABLE.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()) {
+    for line in TABLE
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+    {
         let v: Vec<f64> = line
             .split_whitespace()
             .map(|x| x.parse().expect("a number"))
@@ -22,7 +25,8 @@ fn the_library_phase_is_the_ground_tools_phase() {
         assert_eq!(v.len(), 5, "row {line:?}");
         let family = EllipseFamily::new(v[0] as f32, (v[1] as f32).to_radians())
             .unwrap_or_else(|| panic!("family of row {line:?} refused"));
-        let phase_deg = f64::from(family.phase_rad(Vector2::new(v[2] as f32, v[3] as f32))).to_degrees();
+        let phase_deg =
+            f64::from(family.phase_rad(Vector2::new(v[2] as f32, v[3] as f32))).to_degrees();
         let diff_deg = (phase_deg - v[4] + 540.0).rem_euclid(360.0) - 180.0;
         assert!(
             diff_deg.abs() < 0.01,
