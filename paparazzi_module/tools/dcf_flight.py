@@ -654,6 +654,22 @@ def wind_toml(wind, source, af):
 
 # ------------------------------------------------------------------------------------ check
 
+def compared_rates(nps, sim):
+    """The decay rates compared: of the mode both analyses judge (`judged_mode`, the slowest excited
+    mode of the graph's Laplacian, fitted on its own projection of the errors) when both have it,
+    else of the error norm. With more than one distinct eigenvalue the norm's fit mixes modes over
+    a window that depends on the start (a 4-aircraft path: dcf-sim's norm decayed 1.5 times its slow
+    mode's rate while the NPS flight's did not), so the norm's rates do not compare; the judged mode's
+    do. Returns ((nps rate, dcf-sim rate), label, predicted rate)."""
+    mode = nps.get("judged_mode")
+    if mode and mode == sim.get("judged_mode"):
+        a, b = nps.get("%s_mode" % mode) or {}, sim.get("%s_mode" % mode) or {}
+        if a.get("measured_rate_per_s") is not None and b.get("measured_rate_per_s") is not None:
+            return ((a["measured_rate_per_s"], b["measured_rate_per_s"]),
+                    " of the %s mode (lambda %.4f)" % (mode, a["lambda"]), a["predicted_rate_per_s"])
+    return (nps["measured_rate_per_s"], sim["measured_rate_per_s"]), "", nps["predicted_rate_per_s"]
+
+
 def load_json(path):
     with open(path) as f:
         return json.load(f)
@@ -829,12 +845,12 @@ def check(args):
                "%.2f" % (tsm / tsm_sim) if tsm and tsm_sim else "n.a.", lo, hi,
                "%.1f" % ts if ts is not None else "never",
                "%.1f" % sim["settle_time_s"] if sim["settle_time_s"] is not None else "never"))
-    m, ms = nps["measured_rate_per_s"], sim["measured_rate_per_s"]
+    (m, ms), what, predicted = compared_rates(nps, sim)
     lo, hi = args.rate_band
     ok = m is not None and ms is not None and lo <= m / ms <= hi
-    verdict(ok, "decay rate %s 1/s against dcf-sim's %s 1/s (predicted k v lambda / r^2 = %.4f): ratio %s, band [%g, %g]"
-            % ("%.4f" % m if m is not None else "none", "%.4f" % ms if ms is not None else "none",
-               nps["predicted_rate_per_s"], "%.2f" % (m / ms) if m and ms else "n.a.", lo, hi))
+    verdict(ok, "decay rate%s %s 1/s against dcf-sim's %s 1/s (predicted k v lambda / r^2 = %.4f): ratio %s, band [%g, %g]"
+            % (what, "%.4f" % m if m is not None else "none", "%.4f" % ms if ms is not None else "none",
+               predicted, "%.2f" % (m / ms) if m and ms else "n.a.", lo, hi))
     return report(lines, failures, args.nps)
 
 

@@ -545,6 +545,49 @@ class RoverFlightToolsTest(unittest.TestCase):
         self.assertIsNone(dcf_flight.saturated_share(csv, 15.0, None))   # never settled
 
 
+class FlightCommandTest(Files):
+    """scripts/paparazzi-flight refuses what it cannot fly before it builds anything."""
+
+    SCRIPT = os.path.join(HERE, "..", "..", "scripts", "paparazzi-flight")
+
+    def run_flight(self, *argv):
+        work = os.path.join(self.dir, "work")
+        done = subprocess.run([self.SCRIPT, "--work", work, *argv], capture_output=True, text=True, timeout=300)
+        return done.returncode, done.stdout + done.stderr, os.path.exists(work)
+
+    def test_a_ring_is_refused_with_the_reason_and_accepted_only_with_the_override(self):
+        ring = os.path.join(self.dir, "ring.json")
+        with open(ring, "w") as f:
+            json.dump(RING, f)
+        rc, out, built = self.run_flight("--formation", ring, "--aircraft", "21,22,23,24")
+        self.assertEqual(rc, 2, out)
+        self.assertIn("REFUSED (cycle)", out)
+        self.assertIn("--allow-cycles", out)
+        self.assertFalse(built, "a refused formation must not build anything")
+        rc, out, built = self.run_flight("--formation", ring, "--aircraft", "21,22,23,24", "--allow-cycles", "--check-only")
+        self.assertEqual(rc, 0, out)
+        self.assertIn("note: --allow-cycles", out)
+        self.assertIn("accepted", out)
+        self.assertFalse(built)
+
+    def test_options_it_cannot_honour_are_refused(self):
+        for argv, why in ((["--ellipse", "160,80"], "--ellipse must be"),
+                          (["--ellipse", "160,2,0"], "B/A from 0.05 to 20"),
+                          (["--ellipse", "160,80,30", "--wind-source", "2"], "flies ellipses without the wind"),
+                          (["--wind", "13,0"], "--wind must be"),
+                          (["--wind", "4,360"], "--wind must be"),
+                          (["--wind-source", "3"], "--wind-source must be")):
+            rc, out, built = self.run_flight(*argv, "--check-only")
+            self.assertEqual(rc, 2, (argv, out))
+            self.assertIn(why, out, argv)
+            self.assertFalse(built)
+        rc, out, _ = self.run_flight("--ellipse", "160,80,30", "--wind", "4,270", "--check-only")
+        self.assertEqual(rc, 0, out)
+        self.assertIn('block "DCF ellipse formation"', out)
+        self.assertIn("-DDCF_ELLIPSE_A=160.000f -DDCF_ELLIPSE_B=80.000f -DDCF_ELLIPSE_ALPHA=0.523599f", out)
+        self.assertIn("-DNPS_WIND_SPEED=4.000 -DNPS_WIND_DIR=4.712389", out)
+
+
 class ShapeAndWindTest(unittest.TestCase):
     """The ellipse phase and the wind of an NPS flight's export, and the twin they give."""
 
@@ -580,6 +623,18 @@ class ShapeAndWindTest(unittest.TestCase):
             self.assertAlmostEqual(round_one.phase_rad(x, y), math.atan2(y, x), delta=1e-5)
         with self.assertRaises(dcf_flight.FlightError):
             dcf_flight.EllipsePhase(30.0, 0.0)
+
+    def test_the_rates_compared_are_the_judged_modes_when_both_have_it(self):
+        nps = {"measured_rate_per_s": 0.011, "predicted_rate_per_s": 0.012, "judged_mode": "slow",
+               "slow_mode": {"measured_rate_per_s": 0.0104, "lambda": 0.5858, "predicted_rate_per_s": 0.012}}
+        sim = {"measured_rate_per_s": 0.0177, "judged_mode": "slow", "slow_mode": {"measured_rate_per_s": 0.0120}}
+        rates, what, predicted = dcf_flight.compared_rates(nps, sim)
+        self.assertEqual(rates, (0.0104, 0.0120))
+        self.assertIn("slow mode (lambda 0.5858)", what)
+        self.assertEqual(predicted, 0.012)
+        # without a judged mode on both sides: the norm's rates
+        rates, what, _ = dcf_flight.compared_rates(nps, {"measured_rate_per_s": 0.0177})
+        self.assertEqual((rates, what), ((0.011, 0.0177), ""))
 
     def test_wind_from_the_west_blows_east(self):
         speed, from_deg, (east, north) = dcf_flight.wind_vector("4,270")
