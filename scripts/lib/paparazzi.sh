@@ -1,6 +1,6 @@
 # shellcheck shell=bash
-# Shared by scripts/paparazzi-check and scripts/paparazzi-flight: find a Paparazzi tree, install what
-# its generators and NPS need, make a scratch copy and build its generators there. Source it; it
+# Shared by scripts/paparazzi-check and the flight scripts: find a Paparazzi tree, check that what its
+# generators and NPS need is installed, make a scratch copy and build its generators there. Source it; it
 # defines functions and sets no options of its own.
 #
 # Environment:
@@ -14,6 +14,8 @@
 #   CI                 CI=true: a missing tree (or overlay, or message set) is a failure, not a skip.
 
 pprz_repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+# shellcheck source=scripts/lib/require.sh
+. "$pprz_repo/scripts/lib/require.sh"
 
 pprz_log() { echo "$pprz_tool: $*" >&2; }
 
@@ -106,20 +108,10 @@ pprz_tree_listing() { # dir...
     for d in "$@"; do find "$d" -printf '%p\t%y\t%s\t%T@\t%m\t%l\n'; done | LC_ALL=C sort
 }
 
-# Debian packages of Paparazzi's generators, NPS and the ChibiOS ap build.
-pprz_apt() {
-    local want=(ocaml ocaml-findlib ocamlbuild libxml-light-ocaml-dev libocamlnet-ocaml-dev
-        libocamlnet-ssl-ocaml-dev pkg-config libglib2.0-dev libpcre3-dev libgsl-dev libsdl1.2-dev
-        python3-lxml libxml2-utils bzip2 gcc-arm-none-eabi libnewlib-arm-none-eabi
-        libstdc++-arm-none-eabi-newlib "$@")
-    local missing=() p
-    for p in "${want[@]}"; do
-        [ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)" = "install ok installed" ] || missing+=("$p")
-    done
-    [ "${#missing[@]}" -eq 0 ] && return 0
-    [ "$(id -u)" -eq 0 ] || pprz_die "missing Debian packages (run as root, or apt-get install them): ${missing[*]}"
-    apt-get update -qq >/dev/null
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+# The Debian packages of Paparazzi's generators, NPS and the ChibiOS ap build are there (a check:
+# scripts/setup --only paparazzi installs them).
+pprz_require_packages() {
+    require_status paparazzi
 }
 
 # Ivy (C library and OCaml bindings): installed already, or built from the fixture into $1.
