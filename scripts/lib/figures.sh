@@ -48,3 +48,9 @@ figures_num() {
         printf "%s%s%s", (neg ? "-" : ""), v, s
     }'
 }
+
+# figures_current SECTION CONTENT_FILE: 0 when docs/figures.md's SECTION is CONTENT_FILE as it is.
+figures_current() { # section content-file
+    [ -f "$figures_file" ] || return 1
+    diff -q <(sed -n "/^<!-- begin $1 -->\$/,/^<!-- end $1 -->\$/p" "$figures_file" | sed '1d;$d') "$2" >/dev/null
+}
