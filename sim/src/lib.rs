@@ -4,7 +4,9 @@
 //! The program is `src/main.rs`; everything it does is here so that tests can call it.
 
 pub mod analysis;
+pub mod angle;
 pub mod bench;
+pub mod distribution;
 pub mod faults;
 pub mod figures;
 pub mod graph;

@@ -1339,7 +1339,7 @@ impl Figure for Histogram<'_> {
             format!("{} runs settled", times.len()),
             &[Mark::Fill(bar.mix(0.75))],
         )];
-        if let Some(d) = crate::sweep::Distribution::of(times) {
+        if let Some(d) = crate::distribution::Distribution::of(times) {
             for (q, v, mark) in [
                 ("p50", d.p50, dashed(BLACK, 2, 8, 5)),
                 ("p90", d.p90, dashed(colour(1), 2, 8, 5)),

@@ -102,7 +102,7 @@ impl Rover {
         Rover {
             east_m,
             north_m,
-            heading_rad: crate::sim::wrap_pi(heading_rad),
+            heading_rad: crate::angle::wrap_pi(heading_rad),
             steering_rad: 0.0,
         }
     }
@@ -142,7 +142,7 @@ impl Rover {
         let (sin, cos) = (self.heading_rad + half).sin_cos();
         self.east_m += chord * sin;
         self.north_m += chord * cos;
-        self.heading_rad = crate::sim::wrap_pi(self.heading_rad + turn);
+        self.heading_rad = crate::angle::wrap_pi(self.heading_rad + turn);
     }
 }
 

@@ -15,6 +15,8 @@ use serde::de::IgnoredAny;
 
 use crate::graph::{Formation, MAX_ANGLE_DDEG};
 use crate::shape::Track;
+use crate::windfield::WindField;
+pub use crate::windfield::WindSpec;
 
 /// The built-in scenario of the paper's flight.
 pub const PAPER_TOML: &str = include_str!("../scenarios/paper.toml");
@@ -421,37 +423,6 @@ impl Default for LinkSpec {
     }
 }
 
-/// `[wind]`: the wind every aircraft meets (uniform in space), meteorological convention: a steady
-/// wind that may turn slowly, plus gusts.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct WindSpec {
-    /// Steady wind speed `[m/s]`.
-    pub speed_mps: f64,
-    /// Where it blows from at `t = 0`, clockwise from north (180 = from the south) `[deg]`.
-    pub from_deg: f64,
-    /// The steady wind turns at this rate, clockwise seen from above (the direction it comes from
-    /// grows) `[deg/min]`.
-    pub turn_deg_per_min: f64,
-    /// Gusts: standard deviation of each axis (east, north) of a first-order Gauss-Markov process
-    /// added to the steady wind; 0 for none `[m/s]`.
-    pub gust_std_mps: f64,
-    /// Correlation time of the gusts `[s]`.
-    pub gust_time_constant_s: f64,
-}
-
-impl Default for WindSpec {
-    fn default() -> Self {
-        WindSpec {
-            speed_mps: 0.0,
-            from_deg: 0.0,
-            turn_deg_per_min: 0.0,
-            gust_std_mps: 0.0,
-            gust_time_constant_s: 10.0,
-        }
-    }
-}
-
 /// `[wind_aware] mode`: which formation tick the aircraft fly, and with what wind.
 #[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
@@ -672,8 +643,7 @@ impl Scenario {
         let center_m = self.spec.circle.center_m;
         match &self.spec.ellipse {
             None => {
-                let wind = crate::windfield::WindField::new(&self.spec.wind, self.spec.seed, 1.0)
-                    .steady_mps(0.0);
+                let wind = WindField::new(&self.spec.wind, self.spec.seed, 1.0).steady_mps(0.0);
                 Track::circles(center_m)
                     .with_wind_ratio(self.wind_ratio())
                     .with_wind_shift(

@@ -6,7 +6,7 @@
 //! Frames and signs are the library's: ENU `[m]` about the centre, phases counter-clockwise from east
 //! `[rad]`, a member of the family picked by its size (a circle's size is its radius) `[m]`.
 
-use gvf_dcf::curve::{self, CircleFamily, ClosedCurve, EllipseFamily, Shape};
+use gvf_dcf::curve::{self, CircleFamily, ClosedCurve, EllipseFamily, Shape, WindCircleFamily};
 use nalgebra::Vector2;
 
 /// The shapes a scenario can fly (the scenario format's registry of [`ClosedCurve`]s).
@@ -80,21 +80,13 @@ impl Track {
 
     /// These circles as the wind tick flies them in the steady wind `wind_mps` (towards east,
     /// north) at `airspeed_mps` in the direction `s` (`+1` clockwise), the wind bounded by the
-    /// track's ratio: moved across the wind (the plots' target circle).
+    /// track's ratio as the library bounds it (`WindCircleFamily::bounded`, the family the state's
+    /// wind tick holds): moved across the wind (the plots' target circle).
     pub fn with_wind_shift(mut self, wind_mps: [f64; 2], airspeed_mps: f64, s: f64) -> Self {
-        let (speed, limit) = (
-            wind_mps[0].hypot(wind_mps[1]),
-            self.wind_ratio * airspeed_mps,
-        );
-        let scale = if speed > limit && speed > 0.0 {
-            limit / speed
-        } else {
-            1.0
-        };
-        let wind = Vector2::new((wind_mps[0] * scale) as f32, (wind_mps[1] * scale) as f32);
+        let wind = Vector2::new(wind_mps[0] as f32, wind_mps[1] as f32);
         if let (true, Some(family)) = (
             self.is_circle(),
-            gvf_dcf::curve::WindCircleFamily::new(wind, airspeed_mps as f32, s as f32),
+            WindCircleFamily::bounded(wind, airspeed_mps as f32, s as f32, self.wind_ratio as f32),
         ) {
             let c = family.center_offset_m(1.0);
             self.wind_shift_per_m = [f64::from(c.x), f64::from(c.y)];
@@ -256,5 +248,40 @@ mod tests {
         assert!(track.distance_to_member_m(e, n, 80.0).abs() < 1e-3);
         assert!((track.distance_to_member_m(10.0, 80.0, 80.0) - 20.0).abs() < 1e-3);
         assert!((track.phase_rad(10.0, 80.0) - core::f64::consts::FRAC_PI_2).abs() < 1e-6);
+    }
+
+    /// At the largest bound, a wind above it moves every circle by the bound itself, across the
+    /// wind: the wind vector scaled down to the bound in `f64` rounds its ratio above the bound in
+    /// `f32` for some directions, and the family built from it was refused (no moved circle).
+    #[test]
+    fn given_the_largest_bound_when_the_wind_is_above_it_then_every_circle_is_moved_by_the_bound() {
+        let ratio = f64::from(curve::MAX_WIND_RATIO);
+        let track = Track::circles([0.0, 0.0]).with_wind_ratio(ratio);
+        let mut cases = 0;
+        for airspeed_mps in [9.0, 12.0, 13.0, 17.5, 22.0] {
+            for step in 0..90 {
+                let towards_rad = f64::from(step) * 4.0_f64.to_radians();
+                let speed_mps = 1.25 * ratio * airspeed_mps;
+                let wind = [speed_mps * towards_rad.cos(), speed_mps * towards_rad.sin()];
+                for s in [1.0, -1.0] {
+                    let [x, y] = track
+                        .with_wind_shift(wind, airspeed_mps, s)
+                        .wind_shift_per_m;
+                    let moved = x.hypot(y);
+                    assert!(
+                        (moved - ratio).abs() < 1e-5,
+                        "wind {wind:?} at {airspeed_mps} m/s, s = {s}: moved by {moved} m/m, expected {ratio}"
+                    );
+                    // Across the wind: to the right of it for counter-clockwise travel.
+                    let across = (wind[0] * y - wind[1] * x) / speed_mps;
+                    assert!(
+                        (across - s * moved).abs() < 1e-5,
+                        "{wind:?} s = {s}: {x}, {y}"
+                    );
+                    cases += 1;
+                }
+            }
+        }
+        assert_eq!(cases, 900);
     }
 }

@@ -13,6 +13,7 @@
 use anyhow::{Context, Result, anyhow};
 use gvf_dcf::{Config, Error, State, TickInput, TickOutput, Vehicle};
 
+pub use crate::angle::wrap_pi;
 use crate::graph::Formation;
 use crate::model::{Body, Params, roll_alpha};
 use crate::rng::Rng;
@@ -21,19 +22,6 @@ use crate::scenario::{Scenario, StartSpec, WindAwareMode};
 use crate::shape::Track;
 use crate::wind::{self, Estimator, WindInput};
 use crate::windfield::WindField;
-
-/// Wraps an angle into `(-pi, pi]`.
-#[inline]
-pub fn wrap_pi(a: f64) -> f64 {
-    use core::f64::consts::{PI, TAU};
-    let mut a = a % TAU;
-    if a > PI {
-        a -= TAU;
-    } else if a <= -PI {
-        a += TAU;
-    }
-    a
-}
 
 /// What moves: a fixed-wing aircraft (the aircraft model, [`crate::model`]) or a rover
 /// ([`crate::rover`]).
@@ -711,15 +699,15 @@ impl Sim {
         self.track.phase_rad(a.body.east_m(), a.body.north_m())
     }
 
-    /// True phase of aircraft `i` at `t_s` in the phase its law holds (for a wind-aware run the
+    /// True phase of aircraft `i` at `t_s` in the phase of the tick it flies (for a wind-aware run the
     /// library's `WindCircleFamily` in the true wind, whose phase is the polar angle) `[rad]`.
-    pub fn law_phase(&self, i: usize, t_s: f64) -> f64 {
+    pub fn flown_phase(&self, i: usize, t_s: f64) -> f64 {
         if self.aware == WindAwareMode::Off {
             return self.true_phase(i);
         }
         let a = &self.aircraft[i];
         let c = self.track.center_m;
-        wind::wind_phase_rad(
+        wind::moved_circle_phase_rad(
             [a.body.east_m() - c[0], a.body.north_m() - c[1]],
             self.wind.at(t_s),
             self.model.airspeed_mps,
@@ -1080,7 +1068,7 @@ impl Sim {
             if self.aware == WindAwareMode::Off {
                 trace.edge_error_deg.push(e.to_degrees());
             } else {
-                let (a, b) = (self.law_phase(tail, t), self.law_phase(head, t));
+                let (a, b) = (self.flown_phase(tail, t), self.flown_phase(head, t));
                 let e = wrap_pi(wrap_pi(a - b) - self.s * angle);
                 trace.edge_error_deg.push(e.to_degrees());
             }

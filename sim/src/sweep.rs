@@ -8,6 +8,8 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::analysis::{Mode, SettleStatus, summarize};
+pub use crate::distribution::Distribution;
+use crate::distribution::quantile;
 use crate::plot;
 use crate::scenario::Scenario;
 use crate::sim::simulate;
@@ -55,48 +57,6 @@ pub struct SweepRun {
     pub final_max_error_deg: f64,
     /// Accepted ticks whose output held a NaN or infinity (must be 0).
     pub nonfinite_outputs: u64,
-}
-
-/// Distribution of settle times over the runs that settled `[s]`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Distribution {
-    /// Smallest.
-    pub min: f64,
-    /// 10th percentile.
-    pub p10: f64,
-    /// Median.
-    pub median: f64,
-    /// Median again, under the name of the percentiles beside it.
-    pub p50: f64,
-    /// Mean.
-    pub mean: f64,
-    /// 90th percentile.
-    pub p90: f64,
-    /// 99th percentile.
-    pub p99: f64,
-    /// Largest.
-    pub max: f64,
-}
-
-impl Distribution {
-    /// The distribution of `values` (any order); `None` when empty. Percentiles interpolate
-    /// linearly between the sorted values.
-    pub fn of(values: &[f64]) -> Option<Distribution> {
-        let mut v = values.to_vec();
-        v.sort_by(f64::total_cmp);
-        let (first, last) = (*v.first()?, *v.last()?);
-        let median = quantile(&v, 0.5);
-        Some(Distribution {
-            min: first,
-            p10: quantile(&v, 0.1),
-            median,
-            p50: median,
-            mean: v.iter().sum::<f64>() / v.len() as f64,
-            p90: quantile(&v, 0.9),
-            p99: quantile(&v, 0.99),
-            max: last,
-        })
-    }
 }
 
 /// `sweep_summary.json`.
@@ -158,12 +118,6 @@ pub struct SweepSummary {
     pub median_judged_rate_ratio: Option<f64>,
     /// Every run.
     pub per_run: Vec<SweepRun>,
-}
-
-fn quantile(sorted: &[f64], q: f64) -> f64 {
-    let pos = q * (sorted.len() - 1) as f64;
-    let (lo, hi) = (pos.floor() as usize, pos.ceil() as usize);
-    sorted[lo] + (sorted[hi] - sorted[lo]) * (pos - lo as f64)
 }
 
 /// Runs `runs` variations (seeds `first_seed..first_seed + runs`), with a progress bar.

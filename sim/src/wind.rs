@@ -1,7 +1,7 @@
 //! The one place the simulator meets the library's wind and latency API: the wind-aware
 //! formation tick `State::step_wind_into` on the wind of `State::set_wind`, the state's wind bound
 //! and link settings (`State::set_wind_bound`, `State::set_link`), the gated phase reception
-//! `State::receive_phase_gated`, the on-board `WindEstimator`, and the wind-phase circles
+//! `State::receive_phase_gated`, the on-board `WindEstimator`, and the moved circles
 //! `curve::WindCircleFamily` the true errors of a wind-aware run are measured on. Everything else in
 //! the simulator calls these functions, so a change of the library's names is a change here only.
 
@@ -74,7 +74,12 @@ pub fn receive_phase_gated(
 /// wind `wind_mps` (towards east, north) at `airspeed_mps`, travelling in the direction `s` (`+1`
 /// clockwise): `WindCircleFamily`'s phase, the polar angle (its circles move across the wind, its
 /// phase does not) `[rad]`.
-pub fn wind_phase_rad(offset_m: [f64; 2], wind_mps: [f64; 2], airspeed_mps: f64, s: f64) -> f64 {
+pub fn moved_circle_phase_rad(
+    offset_m: [f64; 2],
+    wind_mps: [f64; 2],
+    airspeed_mps: f64,
+    s: f64,
+) -> f64 {
     let offset = Vector2::new(offset_m[0] as f32, offset_m[1] as f32);
     let wind = Vector2::new(wind_mps[0] as f32, wind_mps[1] as f32);
     match WindCircleFamily::new(wind, airspeed_mps as f32, s as f32) {

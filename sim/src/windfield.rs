@@ -3,8 +3,40 @@
 //! (`gust_std_mps`, `gust_time_constant_s`) from its own seeded stream, so the gusts are the same
 //! for a seed whatever else the scenario changes.
 
+use serde::Deserialize;
+
 use crate::rng::Rng;
-use crate::scenario::WindSpec;
+
+/// `[wind]`: the wind every aircraft meets (uniform in space), meteorological convention: a steady
+/// wind that may turn slowly, plus gusts.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct WindSpec {
+    /// Steady wind speed `[m/s]`.
+    pub speed_mps: f64,
+    /// Where it blows from at `t = 0`, clockwise from north (180 = from the south) `[deg]`.
+    pub from_deg: f64,
+    /// The steady wind turns at this rate, clockwise seen from above (the direction it comes from
+    /// grows) `[deg/min]`.
+    pub turn_deg_per_min: f64,
+    /// Gusts: standard deviation of each axis (east, north) of a first-order Gauss-Markov process
+    /// added to the steady wind; 0 for none `[m/s]`.
+    pub gust_std_mps: f64,
+    /// Correlation time of the gusts `[s]`.
+    pub gust_time_constant_s: f64,
+}
+
+impl Default for WindSpec {
+    fn default() -> Self {
+        WindSpec {
+            speed_mps: 0.0,
+            from_deg: 0.0,
+            turn_deg_per_min: 0.0,
+            gust_std_mps: 0.0,
+            gust_time_constant_s: 10.0,
+        }
+    }
+}
 
 /// The wind over a run, advanced one navigation tick at a time.
 #[derive(Clone, Debug)]
