@@ -34,7 +34,6 @@ use serde::Serialize;
 
 use crate::graph::{Analysis, Eigenspace};
 use crate::scenario::Scenario;
-
 use crate::sim::{LinkStats, RunResult, WindStats};
 
 mod confinement;
