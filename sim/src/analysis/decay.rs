@@ -3,7 +3,8 @@
 
 use serde::Serialize;
 
-use crate::graph::Eigenspace;
+use crate::graph::{Analysis, Eigenspace};
+use crate::scenario::Scenario;
 use crate::shape::Track;
 use crate::sim::Trace;
 
@@ -256,4 +257,31 @@ pub fn measure_mode(
             .filter(|_| predicted_rate_per_s > 0.0)
             .map(|m| m / predicted_rate_per_s),
     }
+}
+
+/// The slowest mode and, when `B^T B` has more than one eigenvalue, the fastest, each fitted from
+/// the first sample with every aircraft on its curve against its own prediction.
+pub(super) fn measure_modes(
+    scenario: &Scenario,
+    trace: &Trace,
+    track: &Track,
+    formation: &Analysis,
+) -> (ModeDecay, Option<ModeDecay>) {
+    let spec = &scenario.spec;
+    let on = on_curve_from(trace, track, spec.analysis.on_circle_tolerance_m);
+    let spaces = scenario.formation.eigenspaces();
+    let fit_bounds = (spec.analysis.fit_upper_deg, spec.analysis.fit_lower_deg);
+    let measure = |mode: Mode, space: &Eigenspace, predicted: f64| {
+        let y = mode_amplitudes(trace, space);
+        measure_mode(mode, space, predicted, &trace.t, &y, on, fit_bounds)
+    };
+    let slow_mode = measure(Mode::Slow, &spaces[0], formation.predicted_rate_per_s);
+    let fast_mode = (spaces.len() > 1).then(|| {
+        measure(
+            Mode::Fast,
+            &spaces[spaces.len() - 1],
+            formation.predicted_fast_rate_per_s,
+        )
+    });
+    (slow_mode, fast_mode)
 }

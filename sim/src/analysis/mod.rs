@@ -32,18 +32,20 @@
 
 use serde::Serialize;
 
-use crate::graph::{Analysis, Eigenspace};
+use crate::graph::Analysis;
 use crate::scenario::Scenario;
-use crate::sim::{LinkStats, RunResult, WindStats};
+use crate::sim::{LinkStats, RunResult, Trace, WindStats};
 
 mod confinement;
 mod decay;
 mod report;
 mod settle;
 mod steering;
+use confinement::Paths;
 pub use confinement::{
     Excursion, RADIUS_COMMAND_TOLERANCE_M, RadiusCommands, confinement_start, join_index,
 };
+use decay::measure_modes;
 pub use decay::{
     FLOOR_FACTOR, FLOOR_MIN_S, MIN_E_FOLDS, Mode, ModeDecay, RateFit, fit_rate, log_linear_fit,
     measure_mode, mode_amplitudes, on_curve_from,
@@ -205,8 +207,6 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
         .formation
         .analyse(&track, r, k, scenario.speed_mps());
     let band = spec.analysis.band_deg;
-    let center = spec.circle.center_m;
-    let n = trace.aircraft;
     let final_errors_deg = if trace.is_empty() {
         Vec::new()
     } else {
@@ -217,129 +217,39 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     let late = late_errors(trace, t_late, |i| trace.errors(i));
     let late_polar = late_errors(trace, t_late, |i| trace.polar_errors(i));
     let late_onboard = late_errors(trace, t_late, |i| trace.onboard_errors(i));
-    let dist = |i: usize, a: usize| {
-        let idx = i * n + a;
-        (trace.east[idx] - center[0]).hypot(trace.north[idx] - center[1])
+    let paths = Paths {
+        trace,
+        track: &track,
+        center_m: spec.circle.center_m,
+        ids: &scenario.formation.ids,
+        on_curve_tolerance_m: spec.analysis.on_circle_tolerance_m,
     };
     let dwell = spec.analysis.settle_dwell_s;
     let disc = formation.confinement_radius_m;
-    let len = trace.len();
     let ids = &scenario.formation.ids;
-    let entered = (0..len).find(|&i| (0..n).all(|a| dist(i, a) <= disc));
+    let entered = paths.all_entered(disc);
     let settle = settling(
         &trace.t,
         |i| trace.errors(i).iter().all(|e| e.abs() <= band),
         dwell,
         entered.unwrap_or(0),
     );
-    // The largest distance over samples `from[a]..` of each aircraft.
-    let largest = |from: &[Option<usize>]| -> Option<Excursion> {
-        let mut best: Option<Excursion> = None;
-        for (a, start) in from.iter().enumerate() {
-            let start = (*start)?;
-            for i in start..len {
-                let d = dist(i, a);
-                if best.is_none_or(|b| d > b.distance_m) {
-                    best = Some(Excursion {
-                        distance_m: d,
-                        time_s: trace.t[i],
-                        aircraft: ids[a],
-                    });
-                }
-            }
-        }
-        best
-    };
-    let entered_disc: Vec<Option<usize>> = (0..n)
-        .map(|a| (0..len).find(|&i| dist(i, a) <= disc))
-        .collect();
-    let tolerance = spec.analysis.on_circle_tolerance_m;
-    let on_curve = |i: usize, a: usize| {
-        let idx = i * n + a;
-        track
-            .distance_to_member_m(trace.east[idx], trace.north[idx], trace.radius_command[idx])
-            .abs()
-            <= tolerance
-    };
-    let joined =
-        |a: usize, disc_m: f64| join_index(len, disc_m, |i| dist(i, a), |i| on_curve(i, a));
-    let confinement_from: Vec<Option<usize>> = (0..n).map(|a| joined(a, disc)).collect();
-    let max_excursion = largest(&confinement_from);
-    let started_inside: Vec<bool> = (0..n).map(|a| len > 0 && dist(0, a) <= disc).collect();
-    // Before joining, for the aircraft that started inside (never joined: the whole run).
-    let mut start_excursion: Option<Excursion> = None;
-    for a in (0..n).filter(|&a| started_inside[a]) {
-        for i in 0..confinement_from[a].unwrap_or(len) {
-            let d = dist(i, a);
-            if start_excursion.is_none_or(|b| d > b.distance_m) {
-                start_excursion = Some(Excursion {
-                    distance_m: d,
-                    time_s: trace.t[i],
-                    aircraft: ids[a],
-                });
-            }
-        }
-    }
-    let radius_commands: Vec<RadiusCommands> = (0..n)
-        .map(|a| {
-            let (lo, hi) = track.size_command_bounds_m(r, k, formation.neighbor_counts[a]);
-            let range = (0..len)
-                .map(|i| trace.radius_command[i * n + a])
-                .filter(|c| c.is_finite())
-                .fold(None, |acc: Option<[f64; 2]>, c| {
-                    Some(acc.map_or([c, c], |[l, h]| [l.min(c), h.max(c)]))
-                });
-            let excess_m = range.map_or(f64::NEG_INFINITY, |[l, h]| (lo - l).max(h - hi));
-            RadiusCommands {
-                aircraft: ids[a],
-                bounds_m: [lo, hi],
-                range_m: range,
-                excess_m,
-                held: excess_m <= RADIUS_COMMAND_TOLERANCE_M,
-            }
-        })
-        .collect();
+    let entered_disc = paths.entered_per_aircraft(disc);
+    let confinement_from = paths.joined_per_aircraft(disc);
+    let max_excursion = paths.largest(&confinement_from);
+    let started_inside = paths.started_inside(disc);
+    let start_excursion = paths.start_excursion(&started_inside, &confinement_from);
+    let radius_commands = paths.radius_commands(r, k, &formation.neighbor_counts);
     let radius_commands_held = radius_commands.iter().all(|c| c.held);
     let max_distance_m = max_excursion.map_or(f64::NAN, |e| e.distance_m);
-    // From the settle time, and not before every aircraft's confinement measurement started.
-    let after_settle = settle.settle_time_s.and_then(|ts| {
-        let i0 = trace.t.iter().position(|t| *t >= ts)?;
-        let from = confinement_from
-            .iter()
-            .map(|c| c.map(|c| c.max(i0)))
-            .collect::<Vec<_>>();
-        largest(&from)
-    });
+    let after_settle = paths.after_settle(settle.settle_time_s, &confinement_from);
     let confinement_per_aircraft_m: Vec<f64> = formation
         .neighbor_counts
         .iter()
         .map(|&c| track.confinement_radius_m(r, k, c))
         .collect();
-    let max_distance_per_aircraft_m = (0..n)
-        .map(|a| {
-            let own = confinement_per_aircraft_m[a];
-            match joined(a, own) {
-                Some(e) => (e..len).map(|i| dist(i, a)).fold(0.0, f64::max),
-                None => f64::NAN,
-            }
-        })
-        .collect();
-    let neighbor_timeouts_per_aircraft = (0..n)
-        .map(|a| {
-            let mut heard = false;
-            let mut count = 0;
-            let mut previous = 0;
-            for i in 0..len {
-                let fresh = trace.fresh_neighbors.get(i * n + a).copied().unwrap_or(0);
-                if fresh == 0 && previous > 0 && heard {
-                    count += 1;
-                }
-                heard |= fresh > 0;
-                previous = fresh;
-            }
-            count
-        })
-        .collect();
+    let max_distance_per_aircraft_m = paths.max_distance_per_aircraft(&confinement_per_aircraft_m);
+    let neighbor_timeouts_per_aircraft = neighbor_timeouts(trace);
     let fit = fit_rate(
         trace,
         &track,
@@ -349,22 +259,7 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     );
     let measured = fit.map(|f| f.rate_per_s);
     let predicted = formation.predicted_rate_per_s;
-    // The modes, each from the first sample with every aircraft on its curve.
-    let on = on_curve_from(trace, &track, spec.analysis.on_circle_tolerance_m);
-    let spaces = scenario.formation.eigenspaces();
-    let fit_bounds = (spec.analysis.fit_upper_deg, spec.analysis.fit_lower_deg);
-    let measure = |mode: Mode, space: &Eigenspace, predicted: f64| {
-        let y = mode_amplitudes(trace, space);
-        measure_mode(mode, space, predicted, &trace.t, &y, on, fit_bounds)
-    };
-    let slow_mode = measure(Mode::Slow, &spaces[0], formation.predicted_rate_per_s);
-    let fast_mode = (spaces.len() > 1).then(|| {
-        measure(
-            Mode::Fast,
-            &spaces[spaces.len() - 1],
-            formation.predicted_fast_rate_per_s,
-        )
-    });
+    let (slow_mode, fast_mode) = measure_modes(scenario, trace, &track, &formation);
     let judged = [Some(&slow_mode), fast_mode.as_ref()]
         .into_iter()
         .flatten()
@@ -438,6 +333,28 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     };
     summary.verdict = summary.make_verdict();
     summary
+}
+
+/// How many times each aircraft lost every neighbour (its fresh count fell to 0 after it had heard
+/// one).
+fn neighbor_timeouts(trace: &Trace) -> Vec<u32> {
+    let (n, len) = (trace.aircraft, trace.len());
+    (0..n)
+        .map(|a| {
+            let mut heard = false;
+            let mut count = 0;
+            let mut previous = 0;
+            for i in 0..len {
+                let fresh = trace.fresh_neighbors.get(i * n + a).copied().unwrap_or(0);
+                if fresh == 0 && previous > 0 && heard {
+                    count += 1;
+                }
+                heard |= fresh > 0;
+                previous = fresh;
+            }
+            count
+        })
+        .collect()
 }
 
 #[cfg(test)]

@@ -31,6 +31,9 @@ fn opt(v: Option<f64>, digits: usize, unit: &str) -> String {
     }
 }
 
+/// A row of the table: its key and its value.
+type Row = (&'static str, String);
+
 impl Summary {
     /// The modes measured, the slowest first, and what the run's rate is judged on.
     pub fn rate_phrase(&self) -> String {
@@ -143,38 +146,14 @@ impl Summary {
         format!("verdict: {settle}{late}; {confinement}{steering}; {rate}")
     }
 
-    /// The short terminal table.
-    pub fn table(&self) -> String {
-        let circle = self.circle;
-        let rate_formula = if circle {
-            "k v lambda_min / r^2"
-        } else {
-            "k v lambda_min / (a L), L the perimeter per radian of phase"
-        };
+    /// The rows of the settling: the run, its settle time and its errors.
+    fn settle_rows(&self) -> Vec<Row> {
         let errors: Vec<String> = self
             .final_errors_deg
             .iter()
             .map(|e| format!("{e:+.2}"))
             .collect();
-        let ratio = match self.measured_rate_per_s {
-            Some(m) if self.predicted_rate_per_s > 0.0 => {
-                format!(
-                    " ({:+.0} % vs predicted)",
-                    100.0 * (m / self.predicted_rate_per_s - 1.0)
-                )
-            }
-            _ => String::new(),
-        };
-        let window = self
-            .rate_fit
-            .map(|f| {
-                format!(
-                    "{:.1} s .. {:.1} s, R^2 {:.3}",
-                    f.start_s, f.end_s, f.r_squared
-                )
-            })
-            .unwrap_or_else(|| "no window".to_string());
-        let mut rows = vec![
+        vec![
             (
                 "scenario",
                 format!(
@@ -212,6 +191,13 @@ impl Summary {
                     opt(self.rms_onboard_error_late_deg, 2, " deg"),
                 ),
             ),
+        ]
+    }
+
+    /// The rows of the confinement: the distances, the radius commands, the wind and the disc.
+    fn confinement_rows(&self) -> Vec<Row> {
+        let circle = self.circle;
+        vec![
             (
                 "max distance from centre",
                 match (self.max_distance_aircraft, self.max_distance_time_s) {
@@ -307,6 +293,35 @@ impl Summary {
                     }
                 ),
             ),
+        ]
+    }
+
+    /// The rows of the decay: the graph's cycles, the predicted and measured rates, the modes.
+    fn decay_rows(&self) -> Vec<Row> {
+        let rate_formula = if self.circle {
+            "k v lambda_min / r^2"
+        } else {
+            "k v lambda_min / (a L), L the perimeter per radian of phase"
+        };
+        let ratio = match self.measured_rate_per_s {
+            Some(m) if self.predicted_rate_per_s > 0.0 => {
+                format!(
+                    " ({:+.0} % vs predicted)",
+                    100.0 * (m / self.predicted_rate_per_s - 1.0)
+                )
+            }
+            _ => String::new(),
+        };
+        let window = self
+            .rate_fit
+            .map(|f| {
+                format!(
+                    "{:.1} s .. {:.1} s, R^2 {:.3}",
+                    f.start_s, f.end_s, f.r_squared
+                )
+            })
+            .unwrap_or_else(|| "no window".to_string());
+        vec![
             ("cycles", format!("{}", self.formation.cycles)),
             (
                 "predicted rate",
@@ -339,6 +354,12 @@ impl Summary {
                     _ => "nothing: no mode excited enough to measure".to_string(),
                 },
             ),
+        ]
+    }
+
+    /// The rows of the link.
+    fn link_rows(&self) -> Vec<Row> {
+        vec![
             (
                 "link",
                 format!(
@@ -357,7 +378,12 @@ impl Summary {
                     self.neighbor_timeouts_per_aircraft
                 ),
             ),
-        ];
+        ]
+    }
+
+    /// The rows of the rovers' steering (none for fixed-wing aircraft).
+    fn steering_rows(&self) -> Vec<Row> {
+        let mut rows = Vec::new();
         if let Some(st) = &self.steering {
             rows.push((
                 "steering (rovers)",
@@ -390,6 +416,16 @@ impl Summary {
                 ),
             ));
         }
+        rows
+    }
+
+    /// The short terminal table.
+    pub fn table(&self) -> String {
+        let mut rows = self.settle_rows();
+        rows.extend(self.confinement_rows());
+        rows.extend(self.decay_rows());
+        rows.extend(self.link_rows());
+        rows.extend(self.steering_rows());
         let width = rows.iter().map(|(k, _)| k.len()).max().unwrap_or(0);
         let mut out = String::new();
         for (key, value) in rows {
