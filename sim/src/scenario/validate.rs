@@ -31,6 +31,18 @@ pub fn within(key: &str, value: f64, low: f64, high: f64, unit: &str) -> Result<
 impl Scenario {
     /// Checks every value against what the simulator and the library accept.
     pub fn validate(&self) -> Result<()> {
+        self.validate_run()?;
+        self.validate_circle_and_gains()?;
+        self.validate_link()?;
+        self.validate_vehicle()?;
+        self.validate_wind()?;
+        self.validate_wind_aware()?;
+        self.validate_gps_and_analysis()?;
+        self.validate_faults()
+    }
+
+    /// The shape, the run's duration and rates, the aircraft and the starts.
+    fn validate_run(&self) -> Result<()> {
         let s = &self.spec;
         let n = self.formation.ids.len();
         if let Some(e) = &s.ellipse {
@@ -109,6 +121,12 @@ impl Scenario {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// `[circle]` and `[gains]`, with the confinement the gain leaves.
+    fn validate_circle_and_gains(&self) -> Result<()> {
+        let s = &self.spec;
         within(
             "circle.radius_m",
             s.circle.radius_m,
@@ -169,6 +187,12 @@ impl Scenario {
                 (s.circle.radius_m - 1.0) / (core::f64::consts::PI * n_max as f64)
             );
         }
+        Ok(())
+    }
+
+    /// `[link]`.
+    fn validate_link(&self) -> Result<()> {
+        let s = &self.spec;
         within(
             "link.rate_hz",
             s.link.rate_hz,
@@ -186,7 +210,12 @@ impl Scenario {
                 );
             }
         }
-        self.validate_vehicle()?;
+        Ok(())
+    }
+
+    /// `[wind]`.
+    fn validate_wind(&self) -> Result<()> {
+        let s = &self.spec;
         within(
             "wind.speed_mps",
             s.wind.speed_mps,
@@ -216,7 +245,12 @@ impl Scenario {
             10_000.0,
             "s",
         )?;
-        self.validate_wind_aware()?;
+        Ok(())
+    }
+
+    /// `[gps]` and `[analysis]`.
+    fn validate_gps_and_analysis(&self) -> Result<()> {
+        let s = &self.spec;
         within("gps.noise_m", s.gps.noise_m, 0.0, 1000.0, "m")?;
         within("gps.correlation_s", s.gps.correlation_s, 0.0, 10_000.0, "s")?;
         within(
@@ -253,7 +287,7 @@ impl Scenario {
             s.duration_s,
             "s (at most duration_s)",
         )?;
-        self.validate_faults()
+        Ok(())
     }
 
     /// `[vehicle]`: the rover's keys in their ranges, none of them with a fixed-wing, and no wind
