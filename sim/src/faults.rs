@@ -96,27 +96,34 @@ pub struct FaultCase {
     pub whole_flight: bool,
 }
 
-/// The fault scenarios, built on `base` (the paper's flight) with the times of `timeline`. The
-/// first case is the base itself, without a fault.
-pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
-    let mut base = base.clone();
-    base.spec.duration_s = timeline.duration_s;
-    let end = timeline.duration_s;
-    let dt = 1.0 / base.spec.navigation_hz;
-    let ids = base.formation.ids.clone();
-    let edges = base.formation.b.ncols();
-    let whole = |name: &str| Judge {
-        label: name.to_string(),
-        from_s: 0.0,
-        to_s: end,
-    };
-    let after = |t: f64| Judge {
-        label: String::new(),
-        from_s: t,
-        to_s: end,
-    };
-    let case = |name: &str, fault: String, judges: Vec<Judge>, whole_flight: bool| {
-        let mut scenario = base.clone();
+/// What every fault case is built from: the base flight cut to the timeline's duration.
+struct Builder {
+    base: Scenario,
+    end_s: f64,
+}
+
+impl Builder {
+    /// A judge over the whole flight.
+    fn whole(&self, name: &str) -> Judge {
+        Judge {
+            label: name.to_string(),
+            from_s: 0.0,
+            to_s: self.end_s,
+        }
+    }
+
+    /// A judge from `t` to the end.
+    fn after(&self, t: f64) -> Judge {
+        Judge {
+            label: String::new(),
+            from_s: t,
+            to_s: self.end_s,
+        }
+    }
+
+    /// The base flight as the case `name` (its fault described by `fault`), judged by `judges`.
+    fn case(&self, name: &str, fault: String, judges: Vec<Judge>, whole_flight: bool) -> FaultCase {
+        let mut scenario = self.base.clone();
         scenario.name = format!("faults-{name}");
         scenario.spec.name = Some(scenario.name.clone());
         FaultCase {
@@ -126,58 +133,78 @@ pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
             judges,
             whole_flight,
         }
+    }
+}
+
+/// The fault scenarios, built on `base` (the paper's flight) with the times of `timeline`. The
+/// first case is the base itself, without a fault.
+pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
+    let mut base = base.clone();
+    base.spec.duration_s = timeline.duration_s;
+    let b = Builder {
+        base,
+        end_s: timeline.duration_s,
     };
-    let mut out = Vec::new();
-    out.push(case(
+    let mut out = vec![b.case(
         "none",
         "none (the paper's flight)".into(),
-        vec![whole("")],
+        vec![b.whole("")],
         true,
-    ));
+    )];
+    out.extend(link_cases(&b, timeline));
+    out.extend(wind_cases(&b));
+    out.extend(timeline_cases(&b, timeline));
+    out
+}
 
+/// The radio's faults: a blackout, a silent aircraft, duplicates, reordering, late messages, a
+/// compensated latency.
+fn link_cases(b: &Builder, timeline: &Timeline) -> Vec<FaultCase> {
+    let ids = &b.base.formation.ids;
+    let mut out = Vec::new();
     let [b1, b2] = timeline.blackout_s;
-    let mut c = case(
+    let mut c = b.case(
         "blackout",
         format!("all radios off {b1:.0}-{b2:.0} s"),
-        vec![after(b2)],
+        vec![b.after(b2)],
         false,
     );
     c.scenario.spec.link.blackouts_s.push([b1, b2]);
     out.push(c);
 
     let silent = *ids.last().unwrap_or(&1);
-    let mut c = case(
+    let mut c = b.case(
         "silent",
         format!("aircraft {silent} never sends"),
-        vec![whole("")],
+        vec![b.whole("")],
         true,
     );
     c.scenario.spec.faults.silent_ids = vec![silent];
     out.push(c);
 
-    let mut c = case(
+    let mut c = b.case(
         "duplicates",
         "50 % of messages twice (copy <= 200 ms later)".into(),
-        vec![whole("")],
+        vec![b.whole("")],
         true,
     );
     c.scenario.spec.faults.duplicate = 0.5;
     c.scenario.spec.faults.duplicate_delay_ms = 200.0;
     out.push(c);
 
-    let mut c = case(
+    let mut c = b.case(
         "reordering",
         "jitter 1500 ms at 2 Hz (reordered)".into(),
-        vec![whole("")],
+        vec![b.whole("")],
         true,
     );
     c.scenario.spec.link.jitter_ms = 1500.0;
     out.push(c);
 
-    let mut c = case(
+    let mut c = b.case(
         "late",
         "10 % of messages 2.5 s late".into(),
-        vec![whole("")],
+        vec![b.whole("")],
         true,
     );
     c.scenario.spec.faults.late = Some(LateSpec {
@@ -190,13 +217,13 @@ pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
 
     // The library's configured latency ages each phase by the mean delay, the gate keeps out those
     // overtaken by a newer one.
-    let mut c = case(
+    let mut c = b.case(
         "latency",
         format!(
             "latency {LATENCY_MS:.0} ms + jitter {LATENCY_JITTER_MS:.0} ms (reordered), compensated {:.0} ms, gate {PHASE_GATE_DEG:.0} deg",
             LATENCY_MS + LATENCY_JITTER_MS / 2.0
         ),
-        vec![whole("")],
+        vec![b.whole("")],
         true,
     );
     c.scenario.spec.link.latency_ms = LATENCY_MS;
@@ -205,27 +232,34 @@ pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
     c.scenario.spec.gains.phase_gate_deg = PHASE_GATE_DEG;
     out.push(c);
 
+    out
+}
+
+/// A strong wind, steady or turning and gusting, flown wind-aware on the true wind or on the
+/// on-board estimate.
+fn wind_cases(b: &Builder) -> Vec<FaultCase> {
+    let mut out = Vec::new();
     let windy = |c: &mut FaultCase, mode: WindAwareMode| {
         let spec = &mut c.scenario.spec;
         spec.wind.speed_mps = STRONG_WIND_MPS;
         spec.wind_aware.mode = mode;
         spec.wind_aware.ratio_max = WIND_RATIO_MAX;
     };
-    let mut c = case(
+    let mut c = b.case(
         "wind",
         format!("{STRONG_WIND_MPS:.0} m/s wind, wind-aware (true wind)"),
-        vec![whole("")],
+        vec![b.whole("")],
         true,
     );
     windy(&mut c, WindAwareMode::True);
     out.push(c);
 
-    let mut c = case(
+    let mut c = b.case(
         "wind-gusting",
         format!(
             "{STRONG_WIND_MPS:.0} m/s wind turning 6 deg/min, 1 m/s gusts (10 s), wind-aware (true wind)"
         ),
-        vec![whole("")],
+        vec![b.whole("")],
         true,
     );
     windy(&mut c, WindAwareMode::True);
@@ -234,19 +268,30 @@ pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
     c.scenario.spec.wind.gust_time_constant_s = 10.0;
     out.push(c);
 
-    let mut c = case(
+    let mut c = b.case(
         "wind-onboard",
         format!("{STRONG_WIND_MPS:.0} m/s wind, wind-aware (on-board estimate)"),
-        vec![whole("")],
+        vec![b.whole("")],
         true,
     );
     windy(&mut c, WindAwareMode::Onboard);
     out.push(c);
 
-    let mut c = case(
+    out
+}
+
+/// The faults at given times: the clock's wrap, a reconfiguration and back, GPS glitches, NaN
+/// positions.
+fn timeline_cases(b: &Builder, timeline: &Timeline) -> Vec<FaultCase> {
+    let end = b.end_s;
+    let dt = 1.0 / b.base.spec.navigation_hz;
+    let ids = &b.base.formation.ids;
+    let edges = b.base.formation.b.ncols();
+    let mut out = Vec::new();
+    let mut c = b.case(
         "clock-wrap",
         format!("u32 ms clock wraps at {:.0} s", timeline.wrap_s),
-        vec![after(timeline.wrap_s)],
+        vec![b.after(timeline.wrap_s)],
         false,
     );
     c.scenario.spec.faults.clock_start_ms = 0u32.wrapping_sub((timeline.wrap_s * 1000.0) as u32);
@@ -255,7 +300,7 @@ pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
     let [r1, r2] = timeline.reconfigure_s;
     let gap = timeline.reconfigure_gap_s;
     let angle = crate::graph::ddeg_to_deg(timeline.reconfigure_angle_ddeg);
-    let mut c = case(
+    let mut c = b.case(
         "reconfigure",
         format!(
             "tables cleared at {r1:.0} s, {angle:.0} deg per edge {gap:.0} s later; back at {r2:.0} s"
@@ -292,14 +337,14 @@ pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
 
     let glitched = ids.get(1).copied().unwrap_or(ids[0]);
     for ticks in [1u32, 10] {
-        let mut c = case(
+        let mut c = b.case(
             &format!("gps-glitch-{ticks}"),
             format!(
                 "aircraft {glitched}'s GPS 100 m east for {ticks} tick{} at {:.0} s",
                 if ticks == 1 { "" } else { "s" },
                 timeline.glitch_s
             ),
-            vec![after(timeline.glitch_s + f64::from(ticks) * dt)],
+            vec![b.after(timeline.glitch_s + f64::from(ticks) * dt)],
             false,
         );
         c.scenario.spec.faults.gps_glitches = vec![GlitchSpec {
@@ -311,13 +356,13 @@ pub fn cases(base: &Scenario, timeline: &Timeline) -> Vec<FaultCase> {
         out.push(c);
     }
 
-    let mut c = case(
+    let mut c = b.case(
         "nan-position",
         format!(
             "aircraft {}'s position NaN for 5 ticks at {:.0} s",
             ids[0], timeline.glitch_s
         ),
-        vec![after(timeline.glitch_s + 5.0 * dt)],
+        vec![b.after(timeline.glitch_s + 5.0 * dt)],
         false,
     );
     c.scenario.spec.faults.nan_positions = vec![NanSpec {
