@@ -151,11 +151,24 @@ pub fn check(
     options: &Options,
 ) -> Verdict {
     let mut verdict = Verdict::default();
+    check_cycles(&mut verdict, formation, analysis, options);
+    check_connected(&mut verdict, formation, analysis);
+    check_ids(&mut verdict, formation, options);
+    check_confinement(&mut verdict, formation, track, size_m, gain_k);
+    check_separation(&mut verdict, formation, analysis, track, size_m, options);
+    verdict
+}
+
+/// (a) Cycles: refused, or noted with `--allow-cycles`.
+fn check_cycles(
+    verdict: &mut Verdict,
+    formation: &Formation,
+    analysis: &Analysis,
+    options: &Options,
+) {
     let ids = &formation.ids;
     let edges = formation.edges();
     let edge_name = |k: usize| format!("{} ({}-{})", k + 1, ids[edges[k].tail], ids[edges[k].head]);
-
-    // (a) cycles
     if analysis.cycles > 0 {
         let closing: Vec<String> = analysis.cycle_edges.iter().map(|&k| edge_name(k)).collect();
         if options.allow_cycles {
@@ -179,8 +192,12 @@ pub fn check(
             });
         }
     }
+}
 
-    // (b) disconnected
+/// (b) A graph in more than one component.
+fn check_connected(verdict: &mut Verdict, formation: &Formation, analysis: &Analysis) {
+    let ids = &formation.ids;
+    let edges = formation.edges();
     if analysis.components > 1 {
         let n = ids.len();
         let mut parent: Vec<usize> = (0..n).collect();
@@ -220,8 +237,11 @@ pub fn check(
             ),
         });
     }
+}
 
-    // (c) ids against the aircraft
+/// (c) The formation's ids against the aircraft that fly.
+fn check_ids(verdict: &mut Verdict, formation: &Formation, options: &Options) {
+    let ids = &formation.ids;
     if let Some(aircraft) = &options.aircraft {
         let extra: Vec<u8> = ids
             .iter()
@@ -256,8 +276,17 @@ pub fn check(
             ));
         }
     }
+}
 
-    // (d) confinement, aircraft by aircraft
+/// (d) The confinement, aircraft by aircraft.
+fn check_confinement(
+    verdict: &mut Verdict,
+    formation: &Formation,
+    track: &Track,
+    size_m: f64,
+    gain_k: f64,
+) {
+    let ids = &formation.ids;
     let short: Vec<(u8, usize, f64)> = formation
         .neighbor_counts()
         .iter()
@@ -288,8 +317,18 @@ pub fn check(
             ),
         });
     }
+}
 
-    // (e) separation at the same altitude
+/// (e) The separation of the targets of aircraft at the same altitude.
+fn check_separation(
+    verdict: &mut Verdict,
+    formation: &Formation,
+    analysis: &Analysis,
+    track: &Track,
+    size_m: f64,
+    options: &Options,
+) {
+    let ids = &formation.ids;
     let altitude_of = |row: usize| -> Option<f64> {
         match (&options.altitudes_m, &options.aircraft) {
             (None, _) => Some(0.0),
@@ -352,7 +391,6 @@ pub fn check(
             });
         }
     }
-    verdict
 }
 
 /// The smallest row joined to `row`: its component's name.
