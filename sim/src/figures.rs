@@ -13,7 +13,7 @@
 //!   aged phase, where fresh) over the last 300 s, is at most 2 degrees above the same flight's on a
 //!   link without delay.
 //!
-//! The spread with the wind ignored is shown beside them (no target: the swing of the issue).
+//! The spread with the wind ignored is shown beside them (no target: the swing of the plain tick).
 //!
 //! One seed is one draw of the GPS noise, the losses and the starts, and the largest error over
 //! 300 s of one flight moves by a degree or two from draw to draw; so every scenario is flown with
@@ -205,6 +205,15 @@ fn at_most(value: Option<f64>, limit: f64) -> bool {
 
 /// The figures from the flights of [`fly`].
 pub fn figures(flights: &[Flight]) -> Vec<Figure> {
+    let mut out = spread_figures(flights);
+    out.extend(consensus_figures(flights));
+    out.extend(latency_figures(flights));
+    out
+}
+
+/// The spread formation's figures: wind-aware on the true wind, with GPS error, with the wind
+/// ignored, on the on-board estimate.
+fn spread_figures(flights: &[Flight]) -> Vec<Figure> {
     let runs = |name: &str| -> Vec<&Flight> {
         flights.iter().filter(|f| f.scenario.name == name).collect()
     };
@@ -283,7 +292,7 @@ pub fn figures(flights: &[Flight]) -> Vec<Figure> {
             value: v.mean(),
             shown: v.describe(),
             target: Target::None,
-            target_text: "(shown: the issue's swing)".into(),
+            target_text: "(shown: the swing of the plain tick)".into(),
             pass: true,
         });
     }
@@ -306,6 +315,17 @@ pub fn figures(flights: &[Flight]) -> Vec<Figure> {
             pass: at_most(mean, ONBOARD_TARGET_DEG),
         });
     }
+    out
+}
+
+/// The consensus formation's figure: wind-aware against the wind ignored.
+fn consensus_figures(flights: &[Flight]) -> Vec<Figure> {
+    let runs = |name: &str| -> Vec<&Flight> {
+        flights.iter().filter(|f| f.scenario.name == name).collect()
+    };
+    let late = |f: &Flight| f.summary.max_error_late_deg;
+    let window = LATE_WINDOW_S;
+    let mut out = Vec::new();
     let (aware, ignored) = (runs("wind_consensus"), runs("wind_consensus_off"));
     if !aware.is_empty() && !ignored.is_empty() {
         let n = aware.len().min(ignored.len());
@@ -328,6 +348,17 @@ pub fn figures(flights: &[Flight]) -> Vec<Figure> {
             pass: matches!((am, om), (Some(a), Some(o)) if a <= o),
         });
     }
+    out
+}
+
+/// The late radio's figures: compensated and gated against no delay.
+fn latency_figures(flights: &[Flight]) -> Vec<Figure> {
+    let runs = |name: &str| -> Vec<&Flight> {
+        flights.iter().filter(|f| f.scenario.name == name).collect()
+    };
+    let late = |f: &Flight| f.summary.max_error_late_deg;
+    let window = LATE_WINDOW_S;
+    let mut out = Vec::new();
     let (late_radio, no_delay) = (runs("latency"), runs("latency_none"));
     if !late_radio.is_empty() && !no_delay.is_empty() {
         let n = late_radio.len().min(no_delay.len());
