@@ -4,12 +4,100 @@ use anyhow::Result;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::draw::{DISC, FAMILY, Figure, LEGEND_W, Mark, dashed, entry, err, legend, mesh, solid};
+use super::draw::{
+    DISC, Entry, FAMILY, Figure, LEGEND_W, Mark, dashed, entry, err, legend, mesh, solid,
+};
 use super::{Run, colour};
 use crate::shape::Track;
 
 /// Trajectories seen from above, with the target circle and the confinement disc.
 pub(super) struct Trajectories<'a>(pub(super) &'a Run<'a>);
+
+impl Trajectories<'_> {
+    /// The legend: the target curve, the disc, the wind, each aircraft's distances, the marks.
+    fn entries(&self, track: &Track, r: f64, disc: f64) -> Vec<Entry> {
+        let Run {
+            scenario,
+            trace,
+            summary,
+        } = self.0;
+        let n = trace.aircraft;
+        let mut entries = vec![
+            entry(track.describe_m(r), &[dashed(BLACK, 3, 10, 6)]),
+            entry(
+                if track.is_circle() && track.wind_ratio > 0.0 {
+                    format!(
+                        "confinement disc (r + pi k N)(1 + {}) = {disc:.1} m",
+                        track.wind_ratio
+                    )
+                } else if track.is_circle() {
+                    format!("confinement disc r + pi k N = {disc:.1} m")
+                } else {
+                    format!(
+                        "confinement disc {disc:.1} m (the farthest point of the ellipse a + pi k N)"
+                    )
+                },
+                &[Mark::Fill(DISC.mix(0.15)), solid(DISC, 2)],
+            ),
+        ];
+        let wind = &scenario.spec.wind;
+        if wind.speed_mps > 0.0 || wind.gust_std_mps > 0.0 {
+            let mut text = format!("wind {} m/s from {} deg", wind.speed_mps, wind.from_deg);
+            if wind.turn_deg_per_min != 0.0 {
+                text.push_str(&format!(", turning {} deg/min", wind.turn_deg_per_min));
+            }
+            if wind.gust_std_mps > 0.0 {
+                text.push_str(&format!(
+                    ", gusts {} m/s ({} s)",
+                    wind.gust_std_mps, wind.gust_time_constant_s
+                ));
+            }
+            text.push_str(&format!("; wind-aware: {}", summary.wind_aware));
+            entries.push(entry(text, &[]));
+        }
+        for a in 0..n {
+            let own = summary.confinement_per_aircraft_m[a];
+            let max = summary.max_distance_per_aircraft_m[a];
+            entries.push(entry(
+                format!(
+                    "{} {}: max {} m after entering, own disc {own:.1} m",
+                    self.0.noun(),
+                    self.0.id(a),
+                    if max.is_finite() {
+                        format!("{max:.1}")
+                    } else {
+                        "n.a.".into()
+                    }
+                ),
+                &[solid(colour(a), 3)],
+            ));
+        }
+        entries.push(entry("start (id beside)", &[Mark::Ring(BLACK)]));
+        entries.push(entry(
+            format!(
+                "end (smaller dot for each later {}: concentric when together)",
+                self.0.noun()
+            ),
+            &[Mark::Dot(RGBColor(160, 160, 160))],
+        ));
+        entries.push(entry("centre", &[Mark::Cross(BLACK)]));
+        entries.push(entry(
+            match (summary.max_distance_aircraft, summary.max_distance_time_s) {
+                (Some(id), Some(t)) => format!(
+                    "farthest after entering the disc: {:.1} m ({} {id}, t = {t:.1} s)",
+                    summary.max_distance_m,
+                    self.0.noun()
+                ),
+                _ => match self.0.noun() {
+                    "rover" => "a rover never entered the disc".to_string(),
+                    _ => "an aircraft never entered the disc".to_string(),
+                },
+            },
+            &[],
+        ));
+        entries
+    }
+}
 
 impl Figure for Trajectories<'_> {
     fn size(&self) -> (u32, u32) {
@@ -111,79 +199,7 @@ impl Figure for Trajectories<'_> {
                 ])
                 .map_err(err)?;
         }
-        let mut entries = vec![
-            entry(track.describe_m(r), &[dashed(BLACK, 3, 10, 6)]),
-            entry(
-                if track.is_circle() && track.wind_ratio > 0.0 {
-                    format!(
-                        "confinement disc (r + pi k N)(1 + {}) = {disc:.1} m",
-                        track.wind_ratio
-                    )
-                } else if track.is_circle() {
-                    format!("confinement disc r + pi k N = {disc:.1} m")
-                } else {
-                    format!(
-                        "confinement disc {disc:.1} m (the farthest point of the ellipse a + pi k N)"
-                    )
-                },
-                &[Mark::Fill(DISC.mix(0.15)), solid(DISC, 2)],
-            ),
-        ];
-        let wind = &scenario.spec.wind;
-        if wind.speed_mps > 0.0 || wind.gust_std_mps > 0.0 {
-            let mut text = format!("wind {} m/s from {} deg", wind.speed_mps, wind.from_deg);
-            if wind.turn_deg_per_min != 0.0 {
-                text.push_str(&format!(", turning {} deg/min", wind.turn_deg_per_min));
-            }
-            if wind.gust_std_mps > 0.0 {
-                text.push_str(&format!(
-                    ", gusts {} m/s ({} s)",
-                    wind.gust_std_mps, wind.gust_time_constant_s
-                ));
-            }
-            text.push_str(&format!("; wind-aware: {}", summary.wind_aware));
-            entries.push(entry(text, &[]));
-        }
-        for a in 0..n {
-            let own = summary.confinement_per_aircraft_m[a];
-            let max = summary.max_distance_per_aircraft_m[a];
-            entries.push(entry(
-                format!(
-                    "{} {}: max {} m after entering, own disc {own:.1} m",
-                    self.0.noun(),
-                    self.0.id(a),
-                    if max.is_finite() {
-                        format!("{max:.1}")
-                    } else {
-                        "n.a.".into()
-                    }
-                ),
-                &[solid(colour(a), 3)],
-            ));
-        }
-        entries.push(entry("start (id beside)", &[Mark::Ring(BLACK)]));
-        entries.push(entry(
-            format!(
-                "end (smaller dot for each later {}: concentric when together)",
-                self.0.noun()
-            ),
-            &[Mark::Dot(RGBColor(160, 160, 160))],
-        ));
-        entries.push(entry("centre", &[Mark::Cross(BLACK)]));
-        entries.push(entry(
-            match (summary.max_distance_aircraft, summary.max_distance_time_s) {
-                (Some(id), Some(t)) => format!(
-                    "farthest after entering the disc: {:.1} m ({} {id}, t = {t:.1} s)",
-                    summary.max_distance_m,
-                    self.0.noun()
-                ),
-                _ => match self.0.noun() {
-                    "rover" => "a rover never entered the disc".to_string(),
-                    _ => "an aircraft never entered the disc".to_string(),
-                },
-            },
-            &[],
-        ));
+        let entries = self.entries(&track, r, disc);
         legend(&side, "legend", &entries)
     }
 }
