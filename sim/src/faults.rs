@@ -56,7 +56,7 @@ pub struct Timeline {
 }
 
 impl Timeline {
-    /// The `dcf-sim faults` timeline: 500 s of the paper's flight (it settles after about 105 s).
+    /// The `dcf-sim faults` timeline: 500 s of the paper's flight, the faults after it has settled.
     pub fn paper() -> Timeline {
         Timeline {
             duration_s: 500.0,

@@ -16,7 +16,7 @@
 //! The spread with the wind ignored is shown beside them (no target: the swing of the plain tick).
 //!
 //! One seed is one draw of the GPS noise, the losses and the starts, and the largest error over
-//! 300 s of one flight moves by a degree or two from draw to draw; so every scenario is flown with
+//! 300 s of one flight moves from draw to draw; so every scenario is flown with
 //! its file's seed and the next ones (`--seeds`, 32 by default), and each figure is judged on its
 //! mean over the seeds; the table gives the worst seed and how many seeds meet the target on their
 //! own beside it.
@@ -72,7 +72,7 @@ pub const ONBOARD_TARGET_DEG: f64 = 15.0;
 pub const LATENCY_EXCESS_DEG: f64 = 2.0;
 
 /// Seeds per scenario unless told (`dcf-sim wind --seeds`): enough for the means to resolve the
-/// consensus's comparison (a few tenths of a degree; 8 seeds do not).
+/// consensus's comparison (the difference between its two means is small).
 pub const DEFAULT_SEEDS: u64 = 32;
 
 /// The built-in scenarios, parsed and checked.

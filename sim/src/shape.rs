@@ -10,7 +10,7 @@ use gvf_dcf::curve::{self, CircleFamily, ClosedCurve, EllipseFamily, Shape, Wind
 use nalgebra::Vector2;
 
 /// The shapes a scenario can fly (the scenario format's registry of [`ClosedCurve`]s).
-// The ellipse carries its arc-length table (520 bytes); a track is built once per run.
+// The ellipse carries its arc-length table; a track is built once per run.
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Curve {

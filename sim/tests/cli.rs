@@ -188,7 +188,7 @@ fn run_file(path: &std::path::Path, args: &[&str]) -> (Option<i32>, String) {
 
 #[test]
 fn the_exit_status_says_not_settled_and_confinement_broken() {
-    // The paper's flight cut at 150 s: in the band from about 105 s, less than the 60 s dwell.
+    // The paper's flight cut at 150 s: in the band for less than the 60 s dwell before the end.
     let short = scenario_file("short", "duration_s = 150.0");
     let (code, t) = run_file(&short, &[]);
     assert_eq!(code, Some(3), "{t}");

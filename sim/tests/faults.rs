@@ -31,9 +31,9 @@ const SETTLE_AFTER_RECONFIGURATION_S: f64 = 80.0;
 /// A silent aircraft makes its edge one-way (only the silent end corrects it): slower `[s]`.
 const SETTLE_WITH_A_SILENT_AIRCRAFT_S: f64 = 100.0;
 /// Reordering (1.5 s of jitter) biases the errors by the mean delay and adds noise: they wander
-/// close to the band edge (in the 500 s `dcf-sim faults` flight they touch 10.9 degrees) `[s]`.
+/// close to the band edge (in the 500 s `dcf-sim faults` flight they touch it) `[s]`.
 const SETTLE_WITH_REORDERING_S: f64 = 120.0;
-/// The on-board wind estimate is ready only after most of a lap (about 60 s here); until then the
+/// The on-board wind estimate is ready only after most of a lap; until then the
 /// aircraft fly the plain tick in 5 m/s of wind `[s]`.
 const SETTLE_ON_AN_ONBOARD_ESTIMATE_S: f64 = 120.0;
 

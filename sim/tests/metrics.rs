@@ -58,8 +58,8 @@ fn a_flight_that_leaves_the_disc_is_reported() {
 #[test]
 fn confinement_is_not_pinned_to_the_disc_radius() {
     // The paper's flight: every aircraft comes in from 150 m to 400 m out; from its entry on, past
-    // its inbound leg, none comes anywhere near the disc's edge (the old metric read 142.76 m, the
-    // disc radius, taken at the moment of entry).
+    // its inbound leg, none comes anywhere near the disc's edge (the old metric read the disc
+    // radius, taken at the moment of entry).
     let s = Scenario::paper();
     let summary = summarize(&s, &simulate(&s, true).expect("runs"));
     let disc = summary.confinement_radius_m;
@@ -103,7 +103,7 @@ fn a_run_that_starts_in_the_band_is_not_counted_as_settling() {
 
 #[test]
 fn a_late_entry_into_the_band_is_not_settled() {
-    // The paper's flight cut at 150 s: the errors are in the band from about 105 s, less than the
+    // The paper's flight cut at 150 s: the errors are in the band for less than the
     // 60 s dwell before the end.
     let s = paper_with(|s| s.spec.duration_s = 150.0);
     let summary = summarize(&s, &simulate(&s, true).expect("runs"));
@@ -128,7 +128,7 @@ fn a_late_entry_into_the_band_is_not_settled() {
 
 #[test]
 fn a_sweep_counts_the_runs_that_do_not_settle() {
-    // 200 s flights: most settle after about 105 s and hold 60 s, some do not.
+    // 200 s flights: most settle and hold 60 s, some do not.
     let s = paper_with(|s| s.spec.duration_s = 200.0);
     let summary = sweep(&s, 8, 2017, false).expect("sweeps");
     assert_eq!(
@@ -323,8 +323,8 @@ fn every_plot_is_written_as_svg_and_png() {
 
 #[test]
 fn a_start_inside_the_disc_heading_out_is_an_excursion_not_a_broken_confinement() {
-    // star5 with seed 7: an aircraft starts inside the 162.8 m disc heading out and flies to about
-    // 250 m before it turns back and joins. The old metric, which measured it from its first sample
+    // star5 with seed 7: an aircraft starts inside the disc heading out and flies well beyond it
+    // before it turns back and joins. The old metric, which measured it from its first sample
     // inside the disc, called the confinement broken.
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/star5.toml");
     let mut s = Scenario::load(Path::new(path)).expect("loads");
