@@ -194,7 +194,7 @@ impl Sim {
         let (wind_east, wind_north) = (model.wind_east_mps, model.wind_north_mps);
         let ac = &mut self.aircraft[i];
         let due = t + 1e-9 >= ac.next_wind_s;
-        let believed = match self.aware {
+        match self.aware {
             WindAwareMode::Off => None,
             WindAwareMode::True if !due => Some(None),
             WindAwareMode::True => {
@@ -230,8 +230,7 @@ impl Sim {
                     airspeed_mps: e.airspeed_mps,
                 }))
             }),
-        };
-        believed
+        }
     }
 
     /// Aircraft `i` takes the accepted `output` of its tick at `t`: the roll (or, for a rover, the
