@@ -7,7 +7,8 @@
 //! `circle.center_m`), `radius_cmd_{id}_m`, `roll_{id}_deg` are required; `fresh_{id}` (neighbours
 //! with a phase younger than the timeout) is optional. Per edge `k` (1-based, the formation's
 //! order) from `tail` to `head`: `e{k}_{tail}_{head}_deg` is optional (computed from the positions
-//! when absent, as the simulator computes it), `onboard_e{k}_{tail}_{head}_deg` is optional (empty
+//! when absent, on the phase the formation flies, as the simulator computes it: an ellipse's share of
+//! the perimeter, not the polar angle), `onboard_e{k}_{tail}_{head}_deg` is optional (empty
 //! cells are "no fresh phase"). `t_s` must rise strictly.
 
 use anyhow::{Context, Result, bail};
@@ -67,6 +68,8 @@ pub fn read_trace(scenario: &Scenario, text: &str) -> Result<Trace> {
         .map(|k| column(&head, &format!("onboard_{}", edge_name(k))))
         .collect();
     let center = scenario.spec.circle.center_m;
+    // the phase the formation flies (an ellipse's share of the perimeter, a moved circle's angle)
+    let track = scenario.track();
     let s = f64::from(scenario.spec.circle.direction.sign());
     let mut trace = Trace {
         aircraft: ids.len(),
@@ -90,6 +93,7 @@ pub fn read_trace(scenario: &Scenario, text: &str) -> Result<Trace> {
         }
         trace.t.push(t);
         let mut phases = Vec::with_capacity(ids.len());
+        let mut polar_phases = Vec::with_capacity(ids.len());
         for (a, cols) in ac_cols.iter().enumerate() {
             let (east, north) = (cell(cols[0])?, cell(cols[1])?);
             if !east.is_finite() || !north.is_finite() {
@@ -99,7 +103,8 @@ pub fn read_trace(scenario: &Scenario, text: &str) -> Result<Trace> {
             trace.north.push(north);
             trace.radius_command.push(cell(cols[2])?);
             trace.roll.push(cell(cols[3])?.to_radians());
-            phases.push((north - center[1]).atan2(east - center[0]));
+            phases.push(track.phase_rad(east, north));
+            polar_phases.push((north - center[1]).atan2(east - center[0]));
             let fresh = match fresh_cols[a] {
                 Some(c) => cell(c)?.clamp(0.0, 255.0) as u8,
                 None => 0,
@@ -115,7 +120,10 @@ pub fn read_trace(scenario: &Scenario, text: &str) -> Result<Trace> {
             trace.edge_error_deg.push(err);
             let polar = match polar_cols[k] {
                 Some(c) => cell(c)?,
-                None => err,
+                None => wrap_pi(
+                    wrap_pi(polar_phases[e.tail] - polar_phases[e.head]) - s * e.angle_rad(),
+                )
+                .to_degrees(),
             };
             trace.polar_error_deg.push(polar);
         }
@@ -185,8 +193,37 @@ mod tests {
              0,80,0,80,0,{c},{s},80,0\n0.5,80,0,80,0,{c},{s},80,0\n"
         );
         let tr = read_trace(&sc, &text).expect("reads");
-        assert!((tr.errors(1)[0] + 10.0).abs() < 1e-9, "{}", tr.errors(1)[0]);
+        // the phase as the tick computes it, in f32
+        assert!((tr.errors(1)[0] + 10.0).abs() < 1e-4, "{}", tr.errors(1)[0]);
         assert!(tr.onboard_errors(0)[0].is_nan());
+    }
+
+    #[test]
+    fn an_ellipse_flights_errors_are_computed_on_the_ellipse_phase() {
+        let text = "name = \"t\"\nduration_s = 60.0\n[aircraft]\nids = [4, 7]\n\
+                    [start]\nmode = \"on_circle\"\nphases_deg = [0.0, 40.0]\n\
+                    [circle]\nradius_m = 160.0\n[ellipse]\nb_m = 80.0\nalpha_deg = 0.0\n\
+                    [formation]\ntopology = [[1], [-1]]\ndesired_angles_ddeg = [0]\n";
+        let sc = Scenario::from_toml_str(text, "test", None).expect("scenario");
+        // aircraft 4 on the +x axis (phase 0), aircraft 7 at the eccentric angle 45 degrees
+        let (x, y) = (160.0 * 0.5f64.sqrt(), 80.0 * 0.5f64.sqrt());
+        let csv = format!(
+            "t_s,east_4_m,north_4_m,radius_cmd_4_m,roll_4_deg,east_7_m,north_7_m,radius_cmd_7_m,roll_7_deg\n\
+             0,160,0,160,0,{x},{y},160,0\n0.5,160,0,160,0,{x},{y},160,0\n"
+        );
+        let tr = read_trace(&sc, &csv).expect("reads");
+        let flown_deg = -sc.track().phase_rad(x, y).to_degrees();
+        let polar_deg = -y.atan2(x).to_degrees();
+        assert!(
+            (tr.errors(0)[0] - flown_deg).abs() < 1e-9,
+            "{} vs {flown_deg}",
+            tr.errors(0)[0]
+        );
+        assert!((tr.polar_errors(0)[0] - polar_deg).abs() < 1e-9);
+        assert!(
+            (flown_deg - polar_deg).abs() > 5.0,
+            "{flown_deg} vs {polar_deg}"
+        );
     }
 
     #[test]
