@@ -1,6 +1,10 @@
-//! The encoding, the inverse of the decoding, for the seed corpus ([`encode_ops`]).
+//! The encoding of the arguments, the inverse of their decoding (for the seed corpus: each call's
+//! own encoder in `src/ops/` writes its arguments with these).
 
-use super::*;
+use crate::args::{
+    Axis, Buf, ConfigIn, Dir, F, GvfParamsIn, Id, Latency, Ptr, Size, TickArgs, Time, U, VehicleIn,
+    WindIn,
+};
 
 /// Writes calls in the byte format [`decode_ops`] reads (floats as raw bits, `u32`s as raw values).
 #[derive(Default)]
@@ -10,20 +14,20 @@ pub struct Encoder {
 }
 
 impl Encoder {
-    fn u8(&mut self, v: u8) {
+    pub(crate) fn u8(&mut self, v: u8) {
         self.bytes.push(v);
     }
-    fn u16(&mut self, v: u16) {
+    pub(crate) fn u16(&mut self, v: u16) {
         self.bytes.extend_from_slice(&v.to_le_bytes());
     }
-    fn u32(&mut self, v: u32) {
+    pub(crate) fn u32(&mut self, v: u32) {
         self.bytes.extend_from_slice(&v.to_le_bytes());
     }
-    fn f(&mut self, v: F) {
+    pub(crate) fn f(&mut self, v: F) {
         self.u8(0);
         self.u32(v.0.to_bits());
     }
-    fn id(&mut self, v: Id) {
+    pub(crate) fn id(&mut self, v: Id) {
         match v {
             Id::Small(n) => self.u8(n % 10),
             Id::Own => self.u8(0x80),
@@ -33,7 +37,7 @@ impl Encoder {
             }
         }
     }
-    fn time(&mut self, v: Time) {
+    pub(crate) fn time(&mut self, v: Time) {
         match v {
             Time::Same => self.u8(0),
             Time::Advance(d) => {
@@ -54,14 +58,14 @@ impl Encoder {
             }
         }
     }
-    fn ptr(&mut self, v: Ptr) {
+    pub(crate) fn ptr(&mut self, v: Ptr) {
         self.u8(match v {
             Ptr::Valid => 0,
             Ptr::Null => 0xF0,
             Ptr::Misaligned => 0xF8,
         });
     }
-    fn buf(&mut self, v: Buf) {
+    pub(crate) fn buf(&mut self, v: Buf) {
         match v {
             Buf::Valid(Size::Right) => self.u8(0),
             Buf::Valid(Size::Zero) => self.u8(0xE0),
@@ -75,7 +79,7 @@ impl Encoder {
             Buf::Misaligned => self.u8(0xF8),
         }
     }
-    fn dir(&mut self, v: Dir) {
+    pub(crate) fn dir(&mut self, v: Dir) {
         match v.0 {
             1 => self.u8(0),
             -1 => self.u8(1),
@@ -86,11 +90,11 @@ impl Encoder {
             }
         }
     }
-    fn uval(&mut self, v: U) {
+    pub(crate) fn uval(&mut self, v: U) {
         self.u8(2);
         self.u32(v.0);
     }
-    fn config(&mut self, c: &ConfigIn) {
+    pub(crate) fn config(&mut self, c: &ConfigIn) {
         let mask = c.canonical_mask();
         self.u16(mask);
         let bit = |i: u32| mask & (1 << i) != 0;
@@ -122,14 +126,14 @@ impl Encoder {
             self.uval(c.predict);
         }
     }
-    fn params(&mut self, p: &GvfParamsIn) {
+    pub(crate) fn params(&mut self, p: &GvfParamsIn) {
         self.u8(0x0F);
         self.f(p.ke);
         self.f(p.kn);
         self.dir(p.direction);
         self.f(p.roll);
     }
-    fn axis(&mut self, v: Axis) {
+    pub(crate) fn axis(&mut self, v: Axis) {
         match v {
             Axis::Abs(b) => {
                 self.u8(0);
@@ -142,11 +146,11 @@ impl Encoder {
         }
     }
     /// A [`Ratio`], [`Gate`] or [`Dt`]: the tag of an [`F`], then the [`F`].
-    fn bounded(&mut self, v: F) {
+    pub(crate) fn bounded(&mut self, v: F) {
         self.u8(0xFF);
         self.f(v);
     }
-    fn latency(&mut self, v: Latency) {
+    pub(crate) fn latency(&mut self, v: Latency) {
         match v {
             Latency::Value(n) => {
                 self.u8(2);
@@ -156,12 +160,12 @@ impl Encoder {
             Latency::TimeoutPlus1 => self.u8(0xE0),
         }
     }
-    fn wind(&mut self, w: &WindIn) {
+    pub(crate) fn wind(&mut self, w: &WindIn) {
         self.f(w.east);
         self.f(w.north);
         self.f(w.airspeed);
     }
-    fn tick_args(&mut self, a: &TickArgs) {
+    pub(crate) fn tick_args(&mut self, a: &TickArgs) {
         self.ptr(a.state);
         self.vehicle(&a.vehicle);
         self.f(a.cx);
@@ -171,321 +175,9 @@ impl Encoder {
         self.buf(a.out);
     }
 
-    fn vehicle(&mut self, v: &VehicleIn) {
+    pub(crate) fn vehicle(&mut self, v: &VehicleIn) {
         for x in [v.east, v.north, v.v_east, v.v_north, v.pitch] {
             self.f(x);
         }
     }
-
-    /// Appends one call.
-    pub fn op(&mut self, op: &Op) {
-        match *op {
-            Op::Init {
-                state,
-                own,
-                config,
-                config_ptr,
-            } => {
-                self.u8(0);
-                self.ptr(state);
-                self.id(own);
-                self.config(&config);
-                self.buf(config_ptr);
-            }
-            Op::SetConfig {
-                state,
-                config,
-                config_ptr,
-            } => {
-                self.u8(1);
-                self.ptr(state);
-                self.config(&config);
-                self.buf(config_ptr);
-            }
-            Op::GetConfig { state, out } => {
-                self.u8(2);
-                self.ptr(state);
-                self.buf(out);
-            }
-            Op::Register { state, id, sigma } => {
-                self.u8(3);
-                self.ptr(state);
-                self.id(id);
-                self.f(sigma);
-            }
-            Op::Clear { state } => {
-                self.u8(4);
-                self.ptr(state);
-            }
-            Op::RegTable {
-                state,
-                ac,
-                nei,
-                sigma,
-            } => {
-                self.u8(5);
-                self.ptr(state);
-                self.id(ac);
-                self.id(nei);
-                self.u16(sigma as u16);
-            }
-            Op::Receive {
-                state,
-                id,
-                theta,
-                time,
-            } => {
-                self.u8(6);
-                self.ptr(state);
-                self.id(id);
-                self.f(theta);
-                self.time(time);
-            }
-            Op::Step(args) => {
-                self.u8(7);
-                self.tick_args(&args);
-            }
-            Op::Count { state, out } => {
-                self.u8(8);
-                self.ptr(state);
-                self.ptr(out);
-            }
-            Op::GetNeighbor {
-                state,
-                index,
-                time,
-                out,
-            } => {
-                self.u8(9);
-                self.ptr(state);
-                self.uval(index);
-                self.time(time);
-                self.buf(out);
-            }
-            Op::Circle {
-                params,
-                params_ptr,
-                cx,
-                cy,
-                radius,
-                vehicle,
-                vehicle_ptr,
-                out,
-            } => {
-                self.u8(10);
-                self.params(&params);
-                self.buf(params_ptr);
-                self.f(cx);
-                self.f(cy);
-                self.f(radius);
-                self.vehicle(&vehicle);
-                self.ptr(vehicle_ptr);
-                self.buf(out);
-            }
-            Op::Ellipse {
-                params,
-                params_ptr,
-                ellipse,
-                ellipse_ptr,
-                vehicle,
-                vehicle_ptr,
-                out,
-            } => {
-                self.u8(11);
-                self.params(&params);
-                self.buf(params_ptr);
-                for x in [ellipse.cx, ellipse.cy, ellipse.a, ellipse.b, ellipse.alpha] {
-                    self.f(x);
-                }
-                self.buf(ellipse_ptr);
-                self.vehicle(&vehicle);
-                self.ptr(vehicle_ptr);
-                self.buf(out);
-            }
-            Op::Confinement {
-                config,
-                config_ptr,
-                neighbors,
-                out,
-            } => {
-                self.u8(12);
-                self.config(&config);
-                self.buf(config_ptr);
-                self.uval(neighbors);
-                self.ptr(out);
-            }
-            Op::Velocity {
-                speed,
-                course,
-                east_out,
-                north_out,
-            } => {
-                self.u8(13);
-                self.f(speed);
-                self.f(course);
-                self.ptr(east_out);
-                self.ptr(north_out);
-            }
-            Op::StatusName { status } => {
-                self.u8(14);
-                self.uval(status);
-            }
-            Op::InitStruct { kind, out } => {
-                self.u8(15);
-                let index = Kind::ALL.iter().position(|&k| k == kind).expect("a kind");
-                self.u8(index as u8);
-                self.ptr(out);
-            }
-            Op::SetEllipse { state, a, b, alpha } => {
-                self.u8(16);
-                self.ptr(state);
-                self.f(a);
-                self.axis(b);
-                self.f(alpha);
-            }
-            Op::SetCircle { state, radius } => {
-                self.u8(17);
-                self.ptr(state);
-                self.f(radius);
-            }
-            Op::GetShape { state, out } => {
-                self.u8(18);
-                self.ptr(state);
-                self.ptr(out);
-            }
-            Op::StepEllipse(args) => {
-                self.u8(19);
-                self.tick_args(&args);
-            }
-            Op::StateConfinement {
-                state,
-                neighbors,
-                out,
-            } => {
-                self.u8(20);
-                self.ptr(state);
-                self.uval(neighbors);
-                self.ptr(out);
-            }
-            Op::SetWind {
-                state,
-                wind,
-                wind_ptr,
-            } => {
-                self.u8(21);
-                self.ptr(state);
-                self.wind(&wind);
-                self.buf(wind_ptr);
-            }
-            Op::GetWind {
-                state,
-                out,
-                active_out,
-            } => {
-                self.u8(22);
-                self.ptr(state);
-                self.buf(out);
-                self.ptr(active_out);
-            }
-            Op::SetWindBound { state, ratio } => {
-                self.u8(23);
-                self.ptr(state);
-                self.bounded(ratio.0);
-            }
-            Op::GetWindBound { state, out } => {
-                self.u8(24);
-                self.ptr(state);
-                self.ptr(out);
-            }
-            Op::StepWind(args) => {
-                self.u8(25);
-                self.tick_args(&args);
-            }
-            Op::SetLink {
-                state,
-                latency,
-                gate,
-            } => {
-                self.u8(26);
-                self.ptr(state);
-                self.latency(latency);
-                self.bounded(gate.0);
-            }
-            Op::GetLink {
-                state,
-                latency_out,
-                gate_out,
-            } => {
-                self.u8(27);
-                self.ptr(state);
-                self.ptr(latency_out);
-                self.ptr(gate_out);
-            }
-            Op::ReceiveGated {
-                state,
-                id,
-                theta,
-                time,
-                speed,
-            } => {
-                self.u8(28);
-                self.ptr(state);
-                self.id(id);
-                self.f(theta);
-                self.time(time);
-                self.f(speed);
-            }
-            Op::EstimatorInit { out, tau } => {
-                self.u8(29);
-                self.ptr(out);
-                self.f(tau);
-            }
-            Op::EstimatorUpdate {
-                estimator,
-                east,
-                north,
-                dt,
-            } => {
-                self.u8(30);
-                self.ptr(estimator);
-                self.f(east);
-                self.f(north);
-                self.bounded(dt.0);
-            }
-            Op::EstimatorGet { estimator, out } => {
-                self.u8(31);
-                self.ptr(estimator);
-                self.buf(out);
-            }
-            Op::EstimatorLap(lap) => {
-                self.u8(32);
-                self.wind(&lap.wind);
-                self.bounded(lap.dt.0);
-                self.f(lap.heading);
-                self.f(lap.turn);
-                self.u8(lap.count);
-            }
-            Op::GetWindCenter {
-                state,
-                radius,
-                east_out,
-                north_out,
-            } => {
-                self.u8(33);
-                self.ptr(state);
-                self.f(radius);
-                self.ptr(east_out);
-                self.ptr(north_out);
-            }
-        }
-    }
-}
-
-/// The bytes that decode to `ops`.
-pub fn encode_ops(ops: &[Op]) -> Vec<u8> {
-    let mut e = Encoder::default();
-    for op in ops {
-        e.op(op);
-    }
-    e.bytes
 }

@@ -19,7 +19,7 @@
 //!   the tick that may be called (`gvf_dcf_step` or `gvf_dcf_step_ellipse`, else
 //!   `GVF_DCF_STATUS_SHAPE_MISMATCH`) and the phase follow the shape `gvf_dcf_set_ellipse` or
 //!   `gvf_dcf_set_circle` set;
-//! - the wind and the link (`src/harness/wind.rs`): the getters give what the setters set;
+//! - the wind and the link (`src/ops/wind.rs`, `src/ops/link.rs`, `src/ops/estimator.rs`): the getters give what the setters set;
 //!   `gvf_dcf_step_wind` without a wind is `gvf_dcf_step` bit for bit, and with one its phase is
 //!   the polar angle bit for bit and its level-set error the circle's moved across the wind by
 //!   `(|w| / v) S` (within the `f32` rounding); received phases are aged
@@ -33,20 +33,38 @@
 // Checks are written `!(x <= limit)` on purpose: a NaN must fail them.
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::excessive_precision)]
 
-use std::ffi::CStr;
-use std::mem::{MaybeUninit, size_of};
+/// Fails the contract check of `op` unless `cond` holds (a panic, which libFuzzer reports as a
+/// crash with the input that caused it).
+macro_rules! ensure {
+    ($op:expr, $cond:expr, $($fmt:tt)+) => {
+        if !$cond {
+            $crate::harness::fail($op, format_args!($($fmt)+));
+        }
+    };
+}
 
-use arbitrary::{Arbitrary, Result, Unstructured};
-use std::rc::Rc;
+mod abi;
+mod args;
+mod encode;
+mod harness;
+mod op;
+mod ops;
+pub mod seeds;
+#[cfg(test)]
+mod tests;
 
-use gvf_dcf::controller::Wind;
-use gvf_dcf::curve::{MAX_ASPECT, MIN_ASPECT, SHAPE_CIRCLE, SHAPE_ELLIPSE};
-use gvf_dcf::ffi::*;
-use gvf_dcf::wind_estimate::WindEstimator;
-use gvf_dcf::{
-    Config, EllipseParams, GvfOutput, GvfParams, MAX_NEIGHBORS, NeighborInfo, State, TickInput,
-    TickOutput, Vehicle, Versioned,
+use std::mem::size_of;
+
+use gvf_dcf::{State, WindEstimator};
+
+pub use args::{
+    Axis, Buf, ConfigIn, Dir, Dt, EllipseIn, F, Gate, GvfParamsIn, Id, Kind, LapIn, Latency, Ptr,
+    Ratio, SPECIAL_ASPECTS, SPECIAL_FLOATS, SPECIAL_U32, Size, TickArgs, Time, U, VehicleIn,
+    WindIn,
 };
+pub use encode::Encoder;
+pub use harness::{Harness, state_after};
+pub use op::{OP_KINDS, Op, decode_ops, encode_ops};
 
 /// pi as the library uses it (`f32`).
 const PI: f32 = std::f32::consts::PI;
@@ -54,15 +72,6 @@ const PI: f32 = std::f32::consts::PI;
 const SENTINEL: u8 = 0xA5;
 /// Smallest circle the library flies `[m]` (the confinement condition is `r - pi k N >= 1 m`).
 const MIN_AXIS_M: f32 = 1.0;
-
-mod decode;
-mod encode;
-mod harness;
-pub mod seeds;
-
-pub use decode::*;
-pub use encode::*;
-pub use harness::*;
 
 /// The `raw_state` target's input: byte 0 holds flags (bit 0: force the "initialised" magic; bit
 /// 1: a wind estimator overwritten by hand follows the state), then the bytes of a

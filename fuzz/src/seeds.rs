@@ -1,10 +1,12 @@
 //! The seed inputs of `fuzz/corpus/` as call sequences (written by `examples/seeds.rs`, checked by the
 //! unit tests: they decode back to themselves and pass the harness).
 
-use crate::{
-    Axis, Buf, ConfigIn, Dir, Dt, EllipseIn, F, Gate, GvfParamsIn, Id, Kind, LapIn, Latency, Op,
-    Ptr, Ratio, Size, TickArgs, Time, U, VehicleIn, WindIn,
+use crate::abi::Wind;
+use crate::args::{
+    Axis, Buf, ConfigIn, Dir, Dt, EllipseIn, F, Gate, GvfParamsIn, Id, Kind, LapIn, Latency, Ptr,
+    Ratio, Size, TickArgs, Time, U, VehicleIn, WindIn,
 };
+use crate::op::Op;
 
 const V: Ptr = Ptr::Valid;
 const B: Buf = Buf::OK;
@@ -1166,12 +1168,7 @@ pub fn wind_refusals() -> Vec<Op> {
         set_wind_with(V, zero),
         set_wind_with(V, Buf::Valid(Size::Minus4)),
         set_wind_with(V, Buf::Valid(Size::Plus4)),
-        set_wind_with(
-            V,
-            Buf::Valid(Size::Raw(
-                std::mem::size_of::<gvf_dcf::controller::Wind>() as u32
-            )),
-        ),
+        set_wind_with(V, Buf::Valid(Size::Raw(std::mem::size_of::<Wind>() as u32))),
         set_wind(f32::NAN, 0.0, 13.0),
         set_wind(0.0, f32::INFINITY, 13.0),
         set_wind(0.0, 0.0, f32::NAN),
