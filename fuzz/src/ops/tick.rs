@@ -9,7 +9,7 @@ use crate::harness::check::{
     Check, angle_ok, bytes_of, center_valid, check_gvf_output, check_out, config_valid, out_value,
     refusal, sentinel, size_ok, tol, written,
 };
-use crate::harness::model::ShapeModel;
+use crate::harness::model::{Model, ShapeModel};
 use crate::op::{Call, Op, not_this};
 use arbitrary::{Result, Unstructured};
 use gvf_dcf::ffi::{
@@ -313,7 +313,22 @@ impl Harness {
             return;
         }
         check_gvf_output(op, st, &o.gvf, config.roll_max_rad);
-        let n = usize::from(count);
+        self.check_formation(op, input, o, &config, usize::from(count));
+        self.check_tick_phase(op, input, o, kind);
+    }
+
+    /// The radius command and the formation term of a tick that succeeded on a state holding a
+    /// valid `config` and `n` neighbours: within `[r - pi k N, r + pi k N]`, the counts and the fresh
+    /// mask consistent, `u = -s k sum(e_ij)` over the fresh neighbours, and with a model
+    /// [`check_modelled_command`].
+    fn check_formation(
+        &self,
+        op: &Op,
+        input: &TickInput,
+        o: &TickOutput,
+        config: &Config,
+        n: usize,
+    ) {
         let r = f64::from(config.radius_m);
         let margin = std::f64::consts::PI * f64::from(config.gain_k) * n as f64;
         let rc = f64::from(o.radius_command_m);
@@ -383,36 +398,13 @@ impl Harness {
             o.formation_u_m
         );
         if let Some(m) = &self.model {
-            // Freshness slot by slot; the commanded radius r + u, clamped.
-            for i in 0..MAX_NEIGHBORS {
-                let received = m.neighbors.get(i).and_then(|n| n.received);
-                let age = received.map_or(u32::MAX, |r| input.now_ms.wrapping_sub(r));
-                let expect_fresh = received.is_some() && age <= config.timeout_ms;
-                let fresh = o.neighbor_fresh_mask & (1 << i) != 0;
-                ensure!(
-                    op,
-                    fresh == expect_fresh,
-                    "slot {i} fresh {fresh} expected {expect_fresh}"
-                );
-            }
-            let fresh_margin =
-                std::f64::consts::PI * f64::from(config.gain_k) * f64::from(o.fresh_count);
-            let clamped =
-                (r + f64::from(o.formation_u_m)).clamp(r - fresh_margin, r + fresh_margin);
-            ensure!(
-                op,
-                (rc - clamped).abs() <= t,
-                "radius command {rc}, expected clamp(r + u) = {clamped}"
-            );
-            // The smallest member commanded is flyable: inner(r + u) >= 1 m.
-            let inner = m.shape.inner_factor() * rc;
-            ensure!(
-                op,
-                inner >= 1.0 - t,
-                "radius command {rc}: its smallest member {inner} is below 1 m ({:?})",
-                m.shape
-            );
+            check_modelled_command(op, m, input, o, config, t);
         }
+    }
+
+    /// The phase of a tick that succeeded: the wind tick's ([`Harness::check_wind_phase`]), the
+    /// share of the ellipse's perimeter where the model knows the ellipse, else the polar angle.
+    fn check_tick_phase(&self, op: &Op, input: &TickInput, o: &TickOutput, kind: TickKind) {
         let v = &input.vehicle;
         if kind == TickKind::Wind && self.check_wind_phase(op, input, o) {
             return;
@@ -451,4 +443,45 @@ impl Harness {
             o.theta_rad
         );
     }
+}
+
+/// With a model: each slot fresh exactly when its last phase is within the timeout, the radius
+/// command `clamp(r + u)` (within `t`), and its smallest member flyable.
+fn check_modelled_command(
+    op: &Op,
+    m: &Model,
+    input: &TickInput,
+    o: &TickOutput,
+    config: &Config,
+    t: f64,
+) {
+    let r = f64::from(config.radius_m);
+    let rc = f64::from(o.radius_command_m);
+    // Freshness slot by slot; the commanded radius r + u, clamped.
+    for i in 0..MAX_NEIGHBORS {
+        let received = m.neighbors.get(i).and_then(|n| n.received);
+        let age = received.map_or(u32::MAX, |r| input.now_ms.wrapping_sub(r));
+        let expect_fresh = received.is_some() && age <= config.timeout_ms;
+        let fresh = o.neighbor_fresh_mask & (1 << i) != 0;
+        ensure!(
+            op,
+            fresh == expect_fresh,
+            "slot {i} fresh {fresh} expected {expect_fresh}"
+        );
+    }
+    let fresh_margin = std::f64::consts::PI * f64::from(config.gain_k) * f64::from(o.fresh_count);
+    let clamped = (r + f64::from(o.formation_u_m)).clamp(r - fresh_margin, r + fresh_margin);
+    ensure!(
+        op,
+        (rc - clamped).abs() <= t,
+        "radius command {rc}, expected clamp(r + u) = {clamped}"
+    );
+    // The smallest member commanded is flyable: inner(r + u) >= 1 m.
+    let inner = m.shape.inner_factor() * rc;
+    ensure!(
+        op,
+        inner >= 1.0 - t,
+        "radius command {rc}: its smallest member {inner} is below 1 m ({:?})",
+        m.shape
+    );
 }
