@@ -25,6 +25,22 @@ fn encoding_round_trips() {
     }
 }
 
+/// The call table is in tag order: every tag byte decodes (whatever bytes follow it) to the call
+/// of that tag modulo `OP_KINDS`, whose encoding decodes back to the same call.
+#[test]
+fn every_tag_decodes_to_its_own_call() {
+    for fill in [0x00, 0x5A, 0xFF] {
+        for tag in 0..=u8::MAX {
+            let mut bytes = vec![fill; 256];
+            bytes[0] = tag;
+            let ops = decode_ops(&bytes, 1);
+            assert_eq!(ops.len(), 1, "tag {tag}");
+            assert_eq!(ops[0].tag(), tag % OP_KINDS, "tag {tag}: {:?}", ops[0]);
+            assert_eq!(decode_ops(&encode_ops(&ops), 1), ops, "tag {tag}");
+        }
+    }
+}
+
 /// The `raw_state` seeds as `examples/seeds.rs` writes them, through the target's own entry.
 #[test]
 fn raw_states_pass_the_harness() {

@@ -85,6 +85,7 @@ fn encode_estimator_init(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_estimator_init(&mut self, op: &Op, before: &State) {
         let Op::EstimatorInit { out, tau } = *op else {
             not_this(op);
@@ -164,6 +165,7 @@ fn encode_estimator_update(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_estimator_update(&mut self, op: &Op, before: &State) {
         let Op::EstimatorUpdate {
             estimator,
@@ -206,6 +208,7 @@ fn encode_estimator_get(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_estimator_get(&mut self, op: &Op, before: &State) {
         let Op::EstimatorGet { estimator, out } = *op else {
             not_this(op);
@@ -237,6 +240,7 @@ fn encode_estimator_lap(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_estimator_lap(&mut self, op: &Op, before: &State) {
         let Op::EstimatorLap(lap) = *op else {
             not_this(op);

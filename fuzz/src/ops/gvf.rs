@@ -67,6 +67,7 @@ fn encode_circle(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_circle(&mut self, op: &Op, before: &State) {
         let Op::Circle {
             params,
@@ -157,6 +158,7 @@ fn encode_ellipse(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_ellipse(&mut self, op: &Op, before: &State) {
         let Op::Ellipse {
             params,
@@ -247,6 +249,7 @@ fn encode_confinement(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_confinement(&mut self, op: &Op, before: &State) {
         let Op::Confinement {
             config,
@@ -330,6 +333,7 @@ fn encode_velocity(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_velocity(&mut self, op: &Op, before: &State) {
         let Op::Velocity {
             speed,
@@ -446,6 +450,7 @@ fn encode_init_struct(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_init_struct(&mut self, op: &Op, before: &State) {
         let Op::InitStruct { kind, out } = *op else {
             not_this(op);

@@ -62,6 +62,7 @@ fn encode_set_link(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_set_link(&mut self, op: &Op, before: &State) {
         let Op::SetLink {
             state,
@@ -152,6 +153,7 @@ fn encode_get_link(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_get_link(&mut self, op: &Op, before: &State) {
         let Op::GetLink {
             state,
@@ -248,6 +250,7 @@ fn encode_receive_gated(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_receive_gated(&mut self, op: &Op, before: &State) {
         let Op::ReceiveGated {
             state,

@@ -48,6 +48,7 @@ fn encode_set_ellipse(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_set_ellipse(&mut self, op: &Op, before: &State) {
         let Op::SetEllipse { state, a, b, alpha } = *op else {
             not_this(op);
@@ -122,6 +123,7 @@ fn encode_set_circle(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_set_circle(&mut self, op: &Op, before: &State) {
         let Op::SetCircle { state, radius } = *op else {
             not_this(op);
@@ -189,6 +191,7 @@ fn encode_get_shape(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_get_shape(&mut self, op: &Op, before: &State) {
         let Op::GetShape { state, out } = *op else {
             not_this(op);
@@ -261,6 +264,7 @@ fn encode_state_confinement(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_state_confinement(&mut self, op: &Op, before: &State) {
         let Op::StateConfinement {
             state,

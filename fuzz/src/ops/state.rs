@@ -56,6 +56,7 @@ fn encode_init(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_init(&mut self, op: &Op, before: &State) {
         let Op::Init {
             state,
@@ -136,6 +137,7 @@ fn encode_set_config(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_set_config(&mut self, op: &Op, before: &State) {
         let Op::SetConfig {
             state,
@@ -230,6 +232,7 @@ fn encode_get_config(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_get_config(&mut self, op: &Op, before: &State) {
         let Op::GetConfig { state, out } = *op else {
             not_this(op);
@@ -278,6 +281,7 @@ fn encode_register(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_register(&mut self, op: &Op, before: &State) {
         let Op::Register { state, id, sigma } = *op else {
             not_this(op);
@@ -314,6 +318,7 @@ fn encode_clear(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_clear(&mut self, op: &Op, before: &State) {
         let Op::Clear { state } = *op else {
             not_this(op);
@@ -364,6 +369,7 @@ fn encode_reg_table(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_reg_table(&mut self, op: &Op, before: &State) {
         let Op::RegTable {
             state,
@@ -428,6 +434,7 @@ fn encode_receive(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_receive(&mut self, op: &Op, before: &State) {
         let Op::Receive {
             state,
@@ -494,6 +501,7 @@ fn encode_count(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_count(&mut self, op: &Op, before: &State) {
         let Op::Count { state, out } = *op else {
             not_this(op);
@@ -555,6 +563,7 @@ fn encode_get_neighbor(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_get_neighbor(&mut self, op: &Op, before: &State) {
         let Op::GetNeighbor {
             state,

@@ -74,6 +74,7 @@ fn encode_step(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_tick(&mut self, op: &Op, before: &State) {
         let (Op::Step(args) | Op::StepEllipse(args) | Op::StepWind(args)) = *op else {
             not_this(op);

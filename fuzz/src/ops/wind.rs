@@ -97,6 +97,7 @@ fn encode_set_wind(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_set_wind(&mut self, op: &Op, before: &State) {
         let Op::SetWind {
             state,
@@ -213,6 +214,7 @@ fn encode_get_wind(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_get_wind(&mut self, op: &Op, before: &State) {
         let Op::GetWind {
             state,
@@ -300,6 +302,7 @@ fn encode_set_wind_bound(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_set_wind_bound(&mut self, op: &Op, before: &State) {
         let Op::SetWindBound { state, ratio } = *op else {
             not_this(op);
@@ -367,6 +370,7 @@ fn encode_get_wind_bound(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_get_wind_bound(&mut self, op: &Op, before: &State) {
         let Op::GetWindBound { state, out } = *op else {
             not_this(op);
@@ -444,6 +448,7 @@ fn encode_get_wind_center(e: &mut Encoder, op: &Op) {
 }
 
 impl Harness {
+    /// Makes the call (`before`: the state before it) and checks its contract.
     pub(crate) fn run_get_wind_center(&mut self, op: &Op, before: &State) {
         let Op::GetWindCenter {
             state,
