@@ -372,7 +372,7 @@ impl ConfigIn {
         }
     }
 
-    /// The mask that says which fields differ from the default (what [`encode`] writes).
+    /// The mask that says which fields differ from the default (what [`crate::encode`] writes).
     pub(crate) fn canonical_mask(&self) -> u16 {
         let d = Self::default_config();
         let differs = [
@@ -579,7 +579,7 @@ impl<'a> Arbitrary<'a> for Axis {
 /// estimator's time step), so that the fuzzer meets the range and its ends often: a share of the
 /// limit, the limits themselves and one ulp either side, or any [`F`]. One tag byte: 0..=0x7F a
 /// share (the next byte over 200: up to 1.275 times the limit), 0x80..=0x9F a special value (the
-/// next byte), 0xA0..=0xFF an [`F`] (what [`encode`] writes).
+/// next byte), 0xA0..=0xFF an [`F`] (what [`crate::encode`] writes).
 fn bounded(u: &mut Unstructured<'_>, limit: f32) -> Result<f32> {
     let tag: u8 = u.arbitrary()?;
     Ok(match tag {

@@ -6,7 +6,7 @@ use crate::args::{
     WindIn,
 };
 
-/// Writes calls in the byte format [`decode_ops`] reads (floats as raw bits, `u32`s as raw values).
+/// Writes calls in the byte format [`crate::decode_ops`] reads (floats as raw bits, `u32`s as raw values).
 #[derive(Default)]
 pub struct Encoder {
     /// The bytes so far.
@@ -145,7 +145,7 @@ impl Encoder {
             }
         }
     }
-    /// A [`Ratio`], [`Gate`] or [`Dt`]: the tag of an [`F`], then the [`F`].
+    /// A [`crate::Ratio`], [`crate::Gate`] or [`crate::Dt`]: the tag of an [`crate::F`], then the [`crate::F`].
     pub(crate) fn bounded(&mut self, v: F) {
         self.u8(0xFF);
         self.f(v);

@@ -318,7 +318,7 @@ pub enum Op {
 pub const OP_KINDS: u8 = 34;
 
 impl Op {
-    /// The call's tag (its byte in the encoding, its index in [`CALLS`]).
+    /// The call's tag (its byte in the encoding, its index in the call table).
     pub fn tag(&self) -> u8 {
         // SAFETY: `Op` is `#[repr(u8)]`: its first byte is the discriminant (the primitive
         // representation of an enum with fields).

@@ -217,7 +217,7 @@ impl Harness {
     }
 }
 
-/// `gvf_dcf_wind_estimator_update` `count` times on the samples of a lap (see [`LapIn`]) (tag 32).
+/// `gvf_dcf_wind_estimator_update` `count` times on the samples of a lap (see [`crate::LapIn`]) (tag 32).
 pub(crate) const ESTIMATOR_LAP: Call = Call {
     decode: decode_estimator_lap,
     encode: encode_estimator_lap,
