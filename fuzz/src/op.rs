@@ -314,8 +314,10 @@ pub enum Op {
 /// Number of [`Op`] kinds (the tag byte is taken modulo this). Tags 0..=15 are the calls of the
 /// first corpus, 16..=20 the ellipse calls, 21..=33 the wind and link calls; each keeps its
 /// meaning, and new calls take the next tags (the seeds encode tags below `OP_KINDS`, so they
-/// decode the same whatever it grows to).
-pub const OP_KINDS: u8 = 34;
+/// decode the same whatever it grows to). The length of the call table: a call added there is
+/// decoded.
+pub const OP_KINDS: u8 = CALLS.len() as u8;
+const _: () = assert!(CALLS.len() <= u8::MAX as usize, "a tag is one byte");
 
 impl Op {
     /// The call's tag (its byte in the encoding, its index in the call table).

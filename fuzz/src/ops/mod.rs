@@ -1,7 +1,7 @@
 //! Every call the harness makes, one module per family; each call is one [`Call`] beside its
 //! decoder, encoder and harness step, and [`CALLS`] lists them by tag.
 
-use crate::op::{Call, OP_KINDS};
+use crate::op::Call;
 
 pub(crate) mod estimator;
 pub(crate) mod gvf;
@@ -12,7 +12,7 @@ pub(crate) mod tick;
 pub(crate) mod wind;
 
 /// Every call by tag (`CALLS[op.tag()]`; the tests check that each entry decodes its own tag).
-pub(crate) const CALLS: [Call; OP_KINDS as usize] = [
+pub(crate) const CALLS: &[Call] = &[
     state::INIT,
     state::SET_CONFIG,
     state::GET_CONFIG,
