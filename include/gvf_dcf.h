@@ -109,6 +109,25 @@
 // its size is the same on every target and with `-fshort-enums`.
 typedef int32_t gvf_dcf_status;
 
+// What the formation knows of one neighbour, for telemetry.
+typedef struct gvf_dcf_neighbor_info {
+  // `sizeof(struct gvf_dcf_neighbor_info)`, as `gvf_dcf_neighbor_info_init` sets it; any other
+  // value is refused with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Aircraft id.
+  uint8_t id;
+  // 1 once a phase has been received, else 0.
+  uint8_t has_phase;
+  // Padding, always zero.
+  uint8_t reserved[2];
+  // Desired angle `[rad]`.
+  float sigma_rad;
+  // Last received phase (0 before the first) `[rad]`.
+  float theta_rad;
+  // Time since the last phase arrived; the largest `uint32_t` (4294967295) before the first `[ms]`.
+  uint32_t age_ms;
+} gvf_dcf_neighbor_info;
+
 // Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).
 typedef struct gvf_dcf_config {
   // `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; any other value is refused with
@@ -134,133 +153,6 @@ typedef struct gvf_dcf_config {
   // 0: use phases as received (upstream's behaviour).
   uint32_t predict_phase;
 } gvf_dcf_config;
-
-// Gains of a plain GVF orbit (no formation).
-typedef struct gvf_dcf_gvf_params {
-  // `sizeof(struct gvf_dcf_gvf_params)`, as `gvf_dcf_gvf_params_default` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Vector-field gain `ke`, in `[0, 100]`.
-  float gain_ke;
-  // Alignment gain `kn`, in `[0, 100]` `[1/s]`.
-  float gain_kn;
-  // Direction `s`: `+1` clockwise, `-1` counter-clockwise.
-  int32_t direction;
-  // Roll set point limit, in `(0, 1.5]` `[rad]`.
-  float roll_max_rad;
-} gvf_dcf_gvf_params;
-
-// An ellipse to orbit: centre (ENU), semi-axes, clockwise rotation.
-typedef struct gvf_dcf_ellipse {
-  // `sizeof(struct gvf_dcf_ellipse)`, as `gvf_dcf_ellipse_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Centre east `[m]`.
-  float center_east_m;
-  // Centre north `[m]`.
-  float center_north_m;
-  // Semi-axis along east before rotation, in `[1, 10000]` `[m]`.
-  float a_m;
-  // Semi-axis along north before rotation, in `[1, 10000]` `[m]`.
-  float b_m;
-  // Clockwise rotation `[rad]`.
-  float alpha_rad;
-} gvf_dcf_ellipse;
-
-// What the aircraft's state estimate gives the tracker.
-typedef struct gvf_dcf_vehicle {
-  // Position east of the flight-plan origin `[m]`.
-  float position_east_m;
-  // Position north of the flight-plan origin `[m]`.
-  float position_north_m;
-  // Ground velocity east `[m/s]` (`stateGetSpeedEnu_f()->x`, or `v sin(course)`).
-  float velocity_east_mps;
-  // Ground velocity north `[m/s]` (`stateGetSpeedEnu_f()->y`, or `v cos(course)`).
-  float velocity_north_mps;
-  // Pitch, in `[-pi/2, pi/2]` (Paparazzi's Euler pitch) `[rad]`.
-  float pitch_rad;
-} gvf_dcf_vehicle;
-
-// Input of one navigation tick.
-typedef struct gvf_dcf_tick_input {
-  // `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // The aircraft.
-  struct gvf_dcf_vehicle vehicle;
-  // Centre of the formation circle (the flight plan's waypoint) east `[m]`.
-  float center_east_m;
-  // Centre north `[m]`.
-  float center_north_m;
-  // Current time (`get_sys_time_msec()`, wrapping) `[ms]`.
-  uint32_t now_ms;
-} gvf_dcf_tick_input;
-
-// The tracker's output (what Paparazzi's `GVF` telemetry shows, and the roll set point).
-typedef struct gvf_dcf_gvf_output {
-  // `sizeof(struct gvf_dcf_gvf_output)`, as `gvf_dcf_gvf_output_init` sets it (the library writes it in a tick output); any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Roll set point, positive right wing down, within the roll limit `[rad]`.
-  float roll_setpoint_rad;
-  // Level-set error `e` (normalised, dimensionless).
-  float error;
-  // Turn-rate command, counter-clockwise positive `[rad/s]`.
-  float omega_rad_s;
-  // Feed-forward turn rate `omega_d` `[rad/s]`.
-  float omega_d_rad_s;
-  // Heading alignment term `m x md` (dimensionless).
-  float heading_error;
-  // `|ke e n|` `[1/m]`.
-  float n_norm;
-  // `|n|` `[1/m]`.
-  float t_norm;
-} gvf_dcf_gvf_output;
-
-// Output of one navigation tick: everything the glue flies and reports.
-typedef struct gvf_dcf_tick_output {
-  // `sizeof(struct gvf_dcf_tick_output)`, as `gvf_dcf_tick_output_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // The tracker on the commanded circle (roll set point and GVF telemetry).
-  struct gvf_dcf_gvf_output gvf;
-  // Radius of the circle tracked this tick, `r + u`, in `[r - pi k N, r + pi k N]` `[m]`.
-  float radius_command_m;
-  // Formation correction `u = -s k sum(e_ij)` `[m]`.
-  float formation_u_m;
-  // This aircraft's phase about the centre (to send as `DCF_THETA`) `[rad]`.
-  float theta_rad;
-  // Error to each neighbour, slot by slot; 0 where the neighbour is not fresh `[rad]`.
-  float neighbor_error_rad[GVF_DCF_MAX_NEIGHBORS];
-  // Bit `i` (`1 << i`) set where the neighbour in table slot `i` was fresh and used. Ages and
-  // phases are in `gvf_dcf_get_neighbor`.
-  uint8_t neighbor_fresh_mask;
-  // Number of fresh neighbours used this tick.
-  uint8_t fresh_count;
-  // Number of registered neighbours.
-  uint8_t neighbor_count;
-  // Padding, always zero.
-  uint8_t reserved;
-} gvf_dcf_tick_output;
-
-// What the formation knows of one neighbour, for telemetry.
-typedef struct gvf_dcf_neighbor_info {
-  // `sizeof(struct gvf_dcf_neighbor_info)`, as `gvf_dcf_neighbor_info_init` sets it; any other
-  // value is refused with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Aircraft id.
-  uint8_t id;
-  // 1 once a phase has been received, else 0.
-  uint8_t has_phase;
-  // Padding, always zero.
-  uint8_t reserved[2];
-  // Desired angle `[rad]`.
-  float sigma_rad;
-  // Last received phase (0 before the first) `[rad]`.
-  float theta_rad;
-  // Time since the last phase arrived; the largest `uint32_t` (4294967295) before the first `[ms]`.
-  uint32_t age_ms;
-} gvf_dcf_neighbor_info;
 
 // One slot of the neighbour table. Plain data so that C can hold it; use the functions, not the fields.
 typedef struct gvf_dcf_neighbor {
@@ -373,6 +265,114 @@ typedef struct gvf_dcf_state {
   float phase_gate_rad;
 } gvf_dcf_state;
 
+// Gains of a plain GVF orbit (no formation).
+typedef struct gvf_dcf_gvf_params {
+  // `sizeof(struct gvf_dcf_gvf_params)`, as `gvf_dcf_gvf_params_default` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Vector-field gain `ke`, in `[0, 100]`.
+  float gain_ke;
+  // Alignment gain `kn`, in `[0, 100]` `[1/s]`.
+  float gain_kn;
+  // Direction `s`: `+1` clockwise, `-1` counter-clockwise.
+  int32_t direction;
+  // Roll set point limit, in `(0, 1.5]` `[rad]`.
+  float roll_max_rad;
+} gvf_dcf_gvf_params;
+
+// An ellipse to orbit: centre (ENU), semi-axes, clockwise rotation.
+typedef struct gvf_dcf_ellipse {
+  // `sizeof(struct gvf_dcf_ellipse)`, as `gvf_dcf_ellipse_init` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Centre east `[m]`.
+  float center_east_m;
+  // Centre north `[m]`.
+  float center_north_m;
+  // Semi-axis along east before rotation, in `[1, 10000]` `[m]`.
+  float a_m;
+  // Semi-axis along north before rotation, in `[1, 10000]` `[m]`.
+  float b_m;
+  // Clockwise rotation `[rad]`.
+  float alpha_rad;
+} gvf_dcf_ellipse;
+
+// The tracker's output (what Paparazzi's `GVF` telemetry shows, and the roll set point).
+typedef struct gvf_dcf_gvf_output {
+  // `sizeof(struct gvf_dcf_gvf_output)`, as `gvf_dcf_gvf_output_init` sets it (the library writes it in a tick output); any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Roll set point, positive right wing down, within the roll limit `[rad]`.
+  float roll_setpoint_rad;
+  // Level-set error `e` (normalised, dimensionless).
+  float error;
+  // Turn-rate command, counter-clockwise positive `[rad/s]`.
+  float omega_rad_s;
+  // Feed-forward turn rate `omega_d` `[rad/s]`.
+  float omega_d_rad_s;
+  // Heading alignment term `m x md` (dimensionless).
+  float heading_error;
+  // `|ke e n|` `[1/m]`.
+  float n_norm;
+  // `|n|` `[1/m]`.
+  float t_norm;
+} gvf_dcf_gvf_output;
+
+// What the aircraft's state estimate gives the tracker.
+typedef struct gvf_dcf_vehicle {
+  // Position east of the flight-plan origin `[m]`.
+  float position_east_m;
+  // Position north of the flight-plan origin `[m]`.
+  float position_north_m;
+  // Ground velocity east `[m/s]` (`stateGetSpeedEnu_f()->x`, or `v sin(course)`).
+  float velocity_east_mps;
+  // Ground velocity north `[m/s]` (`stateGetSpeedEnu_f()->y`, or `v cos(course)`).
+  float velocity_north_mps;
+  // Pitch, in `[-pi/2, pi/2]` (Paparazzi's Euler pitch) `[rad]`.
+  float pitch_rad;
+} gvf_dcf_vehicle;
+
+// Input of one navigation tick.
+typedef struct gvf_dcf_tick_input {
+  // `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // The aircraft.
+  struct gvf_dcf_vehicle vehicle;
+  // Centre of the formation circle (the flight plan's waypoint) east `[m]`.
+  float center_east_m;
+  // Centre north `[m]`.
+  float center_north_m;
+  // Current time (`get_sys_time_msec()`, wrapping) `[ms]`.
+  uint32_t now_ms;
+} gvf_dcf_tick_input;
+
+// Output of one navigation tick: everything the glue flies and reports.
+typedef struct gvf_dcf_tick_output {
+  // `sizeof(struct gvf_dcf_tick_output)`, as `gvf_dcf_tick_output_init` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // The tracker on the commanded circle (roll set point and GVF telemetry).
+  struct gvf_dcf_gvf_output gvf;
+  // Radius of the circle tracked this tick, `r + u`, in `[r - pi k N, r + pi k N]` `[m]`.
+  float radius_command_m;
+  // Formation correction `u = -s k sum(e_ij)` `[m]`.
+  float formation_u_m;
+  // This aircraft's phase about the centre (to send as `DCF_THETA`) `[rad]`.
+  float theta_rad;
+  // Error to each neighbour, slot by slot; 0 where the neighbour is not fresh `[rad]`.
+  float neighbor_error_rad[GVF_DCF_MAX_NEIGHBORS];
+  // Bit `i` (`1 << i`) set where the neighbour in table slot `i` was fresh and used. Ages and
+  // phases are in `gvf_dcf_get_neighbor`.
+  uint8_t neighbor_fresh_mask;
+  // Number of fresh neighbours used this tick.
+  uint8_t fresh_count;
+  // Number of registered neighbours.
+  uint8_t neighbor_count;
+  // Padding, always zero.
+  uint8_t reserved;
+} gvf_dcf_tick_output;
+
 // An exponentially weighted Kasa circle fit of the ground velocity: the wind and the airspeed.
 //
 // Plain data (`f32` and `u32` fields, no padding): C holds it by value. Build it with
@@ -472,13 +472,111 @@ typedef struct gvf_dcf_wind_estimator {
 extern "C" {
 #endif // __cplusplus
 
-// Writes the default configuration (the paper's flight: r = 80 m, k = 10, ke = kn = 1, s = +1,
-// roll limit 0.7 rad, timeout 1500 ms, 4 neighbours, phase prediction on) and its `struct_size` to
-// `config_out`: the way to initialise a `gvf_dcf_config`.
+// The name of a status (`"GVF_DCF_STATUS_OK"`, ...), or `"GVF_DCF_STATUS_UNKNOWN"`: a static,
+// NUL-terminated string, never NULL.
+const char *gvf_dcf_status_name(gvf_dcf_status status);
+
+// Initialises `info_out`: its `struct_size`, every value 0.
 //
 // # Safety
-// `config_out` is NULL or points to writable memory for a `gvf_dcf_config`.
-gvf_dcf_status gvf_dcf_config_default(struct gvf_dcf_config *config_out);
+// `info_out` is NULL or points to writable memory for a `gvf_dcf_neighbor_info`.
+gvf_dcf_status gvf_dcf_neighbor_info_init(struct gvf_dcf_neighbor_info *info_out);
+
+// Registers neighbour `neighbor_id` with desired angle `sigma_rad` (wrapped into (-pi, pi]), or updates
+// the angle of one already registered. Refusals: `GVF_DCF_STATUS_INVALID_ID` (0 or the own id),
+// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_TABLE_FULL`, `GVF_DCF_STATUS_CONFINEMENT`.
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_register_neighbor(struct gvf_dcf_state *state,
+                                         uint8_t neighbor_id,
+                                         float sigma_rad);
+
+// Forgets every neighbour.
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_clear_neighbors(struct gvf_dcf_state *state);
+
+// Handles the fields of a `DCF_REG_TABLE` message: `GVF_DCF_STATUS_NOT_ADDRESSED` (ignored) unless
+// `ac_id` is this aircraft; `nei_id` 0 clears the table; otherwise registers `nei_id` with
+// `desired_sigma_decideg` tenths of a degree (900 = 90 degrees), with the refusals of
+// `gvf_dcf_register_neighbor`.
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_handle_reg_table(struct gvf_dcf_state *state,
+                                        uint8_t ac_id,
+                                        uint8_t nei_id,
+                                        int16_t desired_sigma_decideg);
+
+// Stores the phase `theta_rad` (a `DCF_THETA` message) that `sender_id` sent, received at `now_ms`.
+// `GVF_DCF_STATUS_UNKNOWN_NEIGHBOR` if the sender is not registered.
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_receive_phase(struct gvf_dcf_state *state,
+                                     uint8_t sender_id,
+                                     float theta_rad,
+                                     uint32_t now_ms);
+
+// `gvf_dcf_receive_phase` through the phase gate of `gvf_dcf_set_link`: the neighbour's fresh
+// record is predicted forward at the rate of an aircraft at `speed_mps` (the ground speed) on the
+// nominal circle, or, while a wind is set (`gvf_dcf_get_wind` says active), at the rate the wind
+// tick predicts with; a phase further from the prediction than the gate, such as a late or reordered message, is
+// kept out: `GVF_DCF_STATUS_PHASE_GATED`, the previous record stays (count these for telemetry).
+// After `GVF_DCF_GATE_MAX_REJECTS` in a row the next phase is taken. With the gate off, or
+// `speed_mps` 0, it is `gvf_dcf_receive_phase`.
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_receive_phase_gated(struct gvf_dcf_state *state,
+                                           uint8_t sender_id,
+                                           float theta_rad,
+                                           uint32_t now_ms,
+                                           float speed_mps);
+
+// Writes the number of registered neighbours to `count_out`.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `count_out` is NULL or writable.
+gvf_dcf_status gvf_dcf_neighbor_count(const struct gvf_dcf_state *state,
+                                      uint8_t *count_out);
+
+// Writes the neighbour in table slot `index` (0-based, slots fill in registration order) and its age at
+// `now_ms` to `info_out`. `GVF_DCF_STATUS_OUT_OF_RANGE` for `index >= GVF_DCF_MAX_NEIGHBORS`,
+// `GVF_DCF_STATUS_EMPTY_SLOT` for a free slot.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `info_out` is NULL or points to a
+// readable and writable `gvf_dcf_neighbor_info` whose `struct_size` is set.
+gvf_dcf_status gvf_dcf_get_neighbor(const struct gvf_dcf_state *state,
+                                    uint32_t index,
+                                    uint32_t now_ms,
+                                    struct gvf_dcf_neighbor_info *info_out);
+
+// Sets how received phases are aged and checked: `latency_ms`, how long before its arrival a
+// phase was measured (at most `GVF_DCF_MAX_LATENCY_MS` and the configuration's timeout: the age,
+// so the prediction and the freshness, include it), and `phase_gate_rad` in `[0, pi]` (0, the
+// default, is off): how far a phase passed to `gvf_dcf_receive_phase_gated` may be from the
+// prediction of the neighbour's fresh record. Refused, and nothing changed:
+// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG`.
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_set_link(struct gvf_dcf_state *state,
+                                uint32_t latency_ms,
+                                float phase_gate_rad);
+
+// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`
+// (`GVF_DCF_STATUS_OUT_OF_RANGE` for a state overwritten by hand with values outside their ranges).
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `latency_ms_out` and
+// `phase_gate_rad_out` are NULL or writable.
+gvf_dcf_status gvf_dcf_get_link(const struct gvf_dcf_state *state,
+                                uint32_t *latency_ms_out,
+                                float *phase_gate_rad_out);
 
 // Writes the default plain-orbit gains (those of `gvf_dcf_config_default`: ke = kn = 1, s = +1,
 // roll limit 0.7 rad) and the `struct_size` to `params_out`.
@@ -493,29 +591,54 @@ gvf_dcf_status gvf_dcf_gvf_params_default(struct gvf_dcf_gvf_params *params_out)
 // `ellipse_out` is NULL or points to writable memory for a `gvf_dcf_ellipse`.
 gvf_dcf_status gvf_dcf_ellipse_init(struct gvf_dcf_ellipse *ellipse_out);
 
-// Initialises `input_out`: its `struct_size`, every value 0.
-//
-// # Safety
-// `input_out` is NULL or points to writable memory for a `gvf_dcf_tick_input`.
-gvf_dcf_status gvf_dcf_tick_input_init(struct gvf_dcf_tick_input *input_out);
-
-// Initialises `output_out`: its `struct_size`, every value 0.
-//
-// # Safety
-// `output_out` is NULL or points to writable memory for a `gvf_dcf_tick_output`.
-gvf_dcf_status gvf_dcf_tick_output_init(struct gvf_dcf_tick_output *output_out);
-
 // Initialises `output_out`: its `struct_size`, every value 0.
 //
 // # Safety
 // `output_out` is NULL or points to writable memory for a `gvf_dcf_gvf_output`.
 gvf_dcf_status gvf_dcf_gvf_output_init(struct gvf_dcf_gvf_output *output_out);
 
-// Initialises `info_out`: its `struct_size`, every value 0.
+// A plain GVF circle of `radius_m` around (`center_east_m`, `center_north_m`), for standby orbits.
+// Writes `output_out` and returns `GVF_DCF_STATUS_OK` or `GVF_DCF_STATUS_DEGENERATE` (safe command).
 //
 // # Safety
-// `info_out` is NULL or points to writable memory for a `gvf_dcf_neighbor_info`.
-gvf_dcf_status gvf_dcf_neighbor_info_init(struct gvf_dcf_neighbor_info *info_out);
+// `params` and `vehicle` are NULL or readable; `output_out` is NULL or points to a readable and
+// writable `gvf_dcf_gvf_output` whose `struct_size` is set.
+gvf_dcf_status gvf_dcf_gvf_circle(const struct gvf_dcf_gvf_params *params,
+                                  float center_east_m,
+                                  float center_north_m,
+                                  float radius_m,
+                                  const struct gvf_dcf_vehicle *vehicle,
+                                  struct gvf_dcf_gvf_output *output_out);
+
+// A plain GVF ellipse, for standby orbits. Writes `output_out` and returns `GVF_DCF_STATUS_OK` or
+// `GVF_DCF_STATUS_DEGENERATE` (safe command). Semi-axes below 1 m are refused
+// (`GVF_DCF_STATUS_INVALID_CONFIG`), where upstream silently flies 60 m.
+//
+// # Safety
+// `params`, `ellipse` and `vehicle` are NULL or readable; `output_out` is NULL or points to a
+// readable and writable `gvf_dcf_gvf_output` whose `struct_size` is set.
+gvf_dcf_status gvf_dcf_gvf_ellipse(const struct gvf_dcf_gvf_params *params,
+                                   const struct gvf_dcf_ellipse *ellipse,
+                                   const struct gvf_dcf_vehicle *vehicle,
+                                   struct gvf_dcf_gvf_output *output_out);
+
+// The ENU ground velocity for a ground speed `speed_mps` and a course `course_rad` (clockwise from
+// north, as `stateGetHorizontalSpeedDir_f()` gives it): east = v sin(course), north = v cos(course).
+//
+// # Safety
+// `east_out` and `north_out` are NULL or writable.
+gvf_dcf_status gvf_dcf_velocity_from_course(float speed_mps,
+                                            float course_rad,
+                                            float *east_out,
+                                            float *north_out);
+
+// Writes the default configuration (the paper's flight: r = 80 m, k = 10, ke = kn = 1, s = +1,
+// roll limit 0.7 rad, timeout 1500 ms, 4 neighbours, phase prediction on) and its `struct_size` to
+// `config_out`: the way to initialise a `gvf_dcf_config`.
+//
+// # Safety
+// `config_out` is NULL or points to writable memory for a `gvf_dcf_config`.
+gvf_dcf_status gvf_dcf_config_default(struct gvf_dcf_config *config_out);
 
 // Initialises `state` for aircraft `own_id` (1..255) with `config` and an empty neighbour table.
 //
@@ -592,78 +715,27 @@ gvf_dcf_status gvf_dcf_get_confinement_radius(const struct gvf_dcf_state *state,
                                               uint32_t neighbors,
                                               float *radius_out);
 
-// Registers neighbour `neighbor_id` with desired angle `sigma_rad` (wrapped into (-pi, pi]), or updates
-// the angle of one already registered. Refusals: `GVF_DCF_STATUS_INVALID_ID` (0 or the own id),
-// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_TABLE_FULL`, `GVF_DCF_STATUS_CONFINEMENT`.
+// Writes the radius of the confinement disc `r + pi k N` of a circle formation for `neighbors`
+// neighbours under `config` to `radius_out` `[m]`: no aircraft's radius command ever leaves it
+// (`gvf_dcf_get_confinement_radius` gives it for a state's shape).
 //
 // # Safety
-// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_register_neighbor(struct gvf_dcf_state *state,
-                                         uint8_t neighbor_id,
-                                         float sigma_rad);
+// `config` is NULL or readable; `radius_out` is NULL or writable.
+gvf_dcf_status gvf_dcf_confinement_radius(const struct gvf_dcf_config *config,
+                                          uint32_t neighbors,
+                                          float *radius_out);
 
-// Forgets every neighbour.
+// Initialises `input_out`: its `struct_size`, every value 0.
 //
 // # Safety
-// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_clear_neighbors(struct gvf_dcf_state *state);
+// `input_out` is NULL or points to writable memory for a `gvf_dcf_tick_input`.
+gvf_dcf_status gvf_dcf_tick_input_init(struct gvf_dcf_tick_input *input_out);
 
-// Handles the fields of a `DCF_REG_TABLE` message: `GVF_DCF_STATUS_NOT_ADDRESSED` (ignored) unless
-// `ac_id` is this aircraft; `nei_id` 0 clears the table; otherwise registers `nei_id` with
-// `desired_sigma_decideg` tenths of a degree (900 = 90 degrees), with the refusals of
-// `gvf_dcf_register_neighbor`.
+// Initialises `output_out`: its `struct_size`, every value 0.
 //
 // # Safety
-// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_handle_reg_table(struct gvf_dcf_state *state,
-                                        uint8_t ac_id,
-                                        uint8_t nei_id,
-                                        int16_t desired_sigma_decideg);
-
-// Stores the phase `theta_rad` (a `DCF_THETA` message) that `sender_id` sent, received at `now_ms`.
-// `GVF_DCF_STATUS_UNKNOWN_NEIGHBOR` if the sender is not registered.
-//
-// # Safety
-// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_receive_phase(struct gvf_dcf_state *state,
-                                     uint8_t sender_id,
-                                     float theta_rad,
-                                     uint32_t now_ms);
-
-// `gvf_dcf_receive_phase` through the phase gate of `gvf_dcf_set_link`: the neighbour's fresh
-// record is predicted forward at the rate of an aircraft at `speed_mps` (the ground speed) on the
-// nominal circle, or, while a wind is set (`gvf_dcf_get_wind` says active), at the rate the wind
-// tick predicts with; a phase further from the prediction than the gate, such as a late or reordered message, is
-// kept out: `GVF_DCF_STATUS_PHASE_GATED`, the previous record stays (count these for telemetry).
-// After `GVF_DCF_GATE_MAX_REJECTS` in a row the next phase is taken. With the gate off, or
-// `speed_mps` 0, it is `gvf_dcf_receive_phase`.
-//
-// # Safety
-// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_receive_phase_gated(struct gvf_dcf_state *state,
-                                           uint8_t sender_id,
-                                           float theta_rad,
-                                           uint32_t now_ms,
-                                           float speed_mps);
-
-// Writes the number of registered neighbours to `count_out`.
-//
-// # Safety
-// `state` is NULL or points to a readable `gvf_dcf_state`; `count_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_neighbor_count(const struct gvf_dcf_state *state,
-                                      uint8_t *count_out);
-
-// Writes the neighbour in table slot `index` (0-based, slots fill in registration order) and its age at
-// `now_ms` to `info_out`. `GVF_DCF_STATUS_OUT_OF_RANGE` for `index >= GVF_DCF_MAX_NEIGHBORS`,
-// `GVF_DCF_STATUS_EMPTY_SLOT` for a free slot.
-//
-// # Safety
-// `state` is NULL or points to a readable `gvf_dcf_state`; `info_out` is NULL or points to a
-// readable and writable `gvf_dcf_neighbor_info` whose `struct_size` is set.
-gvf_dcf_status gvf_dcf_get_neighbor(const struct gvf_dcf_state *state,
-                                    uint32_t index,
-                                    uint32_t now_ms,
-                                    struct gvf_dcf_neighbor_info *info_out);
+// `output_out` is NULL or points to writable memory for a `gvf_dcf_tick_output`.
+gvf_dcf_status gvf_dcf_tick_output_init(struct gvf_dcf_tick_output *output_out);
 
 // One navigation tick of a state flying circles: the formation step on the aircraft's phase about
 // the centre, then the GVF tracker on the commanded circle. Writes `output_out` and returns
@@ -806,78 +878,6 @@ gvf_dcf_status gvf_dcf_get_wind_center(const struct gvf_dcf_state *state,
                                        float radius_m,
                                        float *east_m_out,
                                        float *north_m_out);
-
-// Sets how received phases are aged and checked: `latency_ms`, how long before its arrival a
-// phase was measured (at most `GVF_DCF_MAX_LATENCY_MS` and the configuration's timeout: the age,
-// so the prediction and the freshness, include it), and `phase_gate_rad` in `[0, pi]` (0, the
-// default, is off): how far a phase passed to `gvf_dcf_receive_phase_gated` may be from the
-// prediction of the neighbour's fresh record. Refused, and nothing changed:
-// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG`.
-//
-// # Safety
-// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_set_link(struct gvf_dcf_state *state,
-                                uint32_t latency_ms,
-                                float phase_gate_rad);
-
-// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`
-// (`GVF_DCF_STATUS_OUT_OF_RANGE` for a state overwritten by hand with values outside their ranges).
-//
-// # Safety
-// `state` is NULL or points to a readable `gvf_dcf_state`; `latency_ms_out` and
-// `phase_gate_rad_out` are NULL or writable.
-gvf_dcf_status gvf_dcf_get_link(const struct gvf_dcf_state *state,
-                                uint32_t *latency_ms_out,
-                                float *phase_gate_rad_out);
-
-// A plain GVF circle of `radius_m` around (`center_east_m`, `center_north_m`), for standby orbits.
-// Writes `output_out` and returns `GVF_DCF_STATUS_OK` or `GVF_DCF_STATUS_DEGENERATE` (safe command).
-//
-// # Safety
-// `params` and `vehicle` are NULL or readable; `output_out` is NULL or points to a readable and
-// writable `gvf_dcf_gvf_output` whose `struct_size` is set.
-gvf_dcf_status gvf_dcf_gvf_circle(const struct gvf_dcf_gvf_params *params,
-                                  float center_east_m,
-                                  float center_north_m,
-                                  float radius_m,
-                                  const struct gvf_dcf_vehicle *vehicle,
-                                  struct gvf_dcf_gvf_output *output_out);
-
-// A plain GVF ellipse, for standby orbits. Writes `output_out` and returns `GVF_DCF_STATUS_OK` or
-// `GVF_DCF_STATUS_DEGENERATE` (safe command). Semi-axes below 1 m are refused
-// (`GVF_DCF_STATUS_INVALID_CONFIG`), where upstream silently flies 60 m.
-//
-// # Safety
-// `params`, `ellipse` and `vehicle` are NULL or readable; `output_out` is NULL or points to a
-// readable and writable `gvf_dcf_gvf_output` whose `struct_size` is set.
-gvf_dcf_status gvf_dcf_gvf_ellipse(const struct gvf_dcf_gvf_params *params,
-                                   const struct gvf_dcf_ellipse *ellipse,
-                                   const struct gvf_dcf_vehicle *vehicle,
-                                   struct gvf_dcf_gvf_output *output_out);
-
-// The ENU ground velocity for a ground speed `speed_mps` and a course `course_rad` (clockwise from
-// north, as `stateGetHorizontalSpeedDir_f()` gives it): east = v sin(course), north = v cos(course).
-//
-// # Safety
-// `east_out` and `north_out` are NULL or writable.
-gvf_dcf_status gvf_dcf_velocity_from_course(float speed_mps,
-                                            float course_rad,
-                                            float *east_out,
-                                            float *north_out);
-
-// Writes the radius of the confinement disc `r + pi k N` of a circle formation for `neighbors`
-// neighbours under `config` to `radius_out` `[m]`: no aircraft's radius command ever leaves it
-// (`gvf_dcf_get_confinement_radius` gives it for a state's shape).
-//
-// # Safety
-// `config` is NULL or readable; `radius_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_confinement_radius(const struct gvf_dcf_config *config,
-                                          uint32_t neighbors,
-                                          float *radius_out);
-
-// The name of a status (`"GVF_DCF_STATUS_OK"`, ...), or `"GVF_DCF_STATUS_UNKNOWN"`: a static,
-// NUL-terminated string, never NULL.
-const char *gvf_dcf_status_name(gvf_dcf_status status);
 
 #ifdef __cplusplus
 }  // extern "C"

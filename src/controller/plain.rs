@@ -1,0 +1,125 @@
+//! The plain GVF orbits (no formation): standby circles and ellipses.
+
+use nalgebra::Vector2;
+
+use super::*;
+use crate::error::Error;
+use crate::gvf::{DegenerateKind, GvfGains, Kinematics, normalize_bounded, track_with_velocity};
+use crate::level_set::{AlignedEllipse, MIN_AXIS_M, inverse_square, to_ellipse_axes};
+use crate::math::sin_cos;
+
+/// A plain GVF circle of `radius_m` around `(center_east_m, center_north_m)`.
+pub fn gvf_circle(
+    params: &GvfParams,
+    center_east_m: f32,
+    center_north_m: f32,
+    radius_m: f32,
+    vehicle: &Vehicle,
+) -> Result<Tracked<GvfOutput>, Error> {
+    let mut output = GvfOutput::default();
+    let degenerate = gvf_circle_into(
+        params,
+        center_east_m,
+        center_north_m,
+        radius_m,
+        vehicle,
+        &mut output,
+    )?;
+    Ok(Tracked { output, degenerate })
+}
+
+/// [`gvf_circle`] writing its output into `output` (only on success), and returning whether it is
+/// the degenerate case's safe command.
+pub fn gvf_circle_into(
+    params: &GvfParams,
+    center_east_m: f32,
+    center_north_m: f32,
+    radius_m: f32,
+    vehicle: &Vehicle,
+    output: &mut GvfOutput,
+) -> Result<Option<DegenerateKind>, Error> {
+    let gains = params.gains()?;
+    let center = center_of(center_east_m, center_north_m)?;
+    if !radius_m.is_finite() {
+        return Err(Error::NotFinite);
+    }
+    if !in_range(radius_m, MIN_AXIS_M, MAX_RADIUS_M) {
+        return Err(Error::InvalidConfig);
+    }
+    let kinematics = vehicle.validate()?;
+    let inv_radius_sq = inverse_square(radius_m).ok_or(Error::InvalidConfig)?;
+    // The circle is the ellipse with a = b, not turned: one tracker for both plain orbits.
+    track_plain(
+        &gains,
+        center,
+        Vector2::new(inv_radius_sq, inv_radius_sq),
+        (0.0, 1.0),
+        &kinematics,
+        output,
+    )
+}
+
+/// The plain orbits' tracker: the ellipse law in the ellipse's own axes (centred at `center`,
+/// `(1 / a^2, 1 / b^2) = inv_axes_sq`, turned clockwise by the angle of `(sin, cos) = rotation`),
+/// where its gradient and Hessian need no rotation and the command is the one in ENU. Out of line:
+/// `gvf_dcf_gvf_circle` and `gvf_dcf_gvf_ellipse` share it (neither is a formation tick, whose
+/// laws are inlined for speed).
+#[inline(never)]
+fn track_plain(
+    gains: &GvfGains,
+    center: Vector2<f32>,
+    inv_axes_sq: Vector2<f32>,
+    rotation: (f32, f32),
+    kinematics: &Kinematics,
+    output: &mut GvfOutput,
+) -> Result<Option<DegenerateKind>, Error> {
+    let (sin_alpha, cos_alpha) = rotation;
+    let local = Kinematics {
+        position: to_ellipse_axes(sin_alpha, cos_alpha, kinematics.position - center),
+        velocity: to_ellipse_axes(sin_alpha, cos_alpha, kinematics.velocity),
+        pitch_rad: kinematics.pitch_rad,
+    };
+    let set = AlignedEllipse::from_inverse_squares(inv_axes_sq);
+    let velocity = normalize_bounded(local.velocity);
+    // Written in place (a returned result would be moved through a `memcpy` call).
+    let tracked = tracked_output(track_with_velocity(&set, gains, &local, velocity))?;
+    *output = tracked.output;
+    Ok(tracked.degenerate)
+}
+
+/// A plain GVF ellipse.
+pub fn gvf_ellipse(
+    params: &GvfParams,
+    ellipse: &EllipseParams,
+    vehicle: &Vehicle,
+) -> Result<Tracked<GvfOutput>, Error> {
+    let mut output = GvfOutput::default();
+    let degenerate = gvf_ellipse_into(params, ellipse, vehicle, &mut output)?;
+    Ok(Tracked { output, degenerate })
+}
+
+/// [`gvf_ellipse`] writing its output into `output` (only on success), and returning whether it
+/// is the degenerate case's safe command.
+pub fn gvf_ellipse_into(
+    params: &GvfParams,
+    ellipse: &EllipseParams,
+    vehicle: &Vehicle,
+    output: &mut GvfOutput,
+) -> Result<Option<DegenerateKind>, Error> {
+    let gains = params.gains()?;
+    let center = center_of(ellipse.center_east_m, ellipse.center_north_m)?;
+    check_ellipse_args(ellipse.a_m, ellipse.b_m, ellipse.alpha_rad)?;
+    let kinematics = vehicle.validate()?;
+    let inv_axes_sq = Vector2::new(
+        inverse_square(ellipse.a_m).ok_or(Error::InvalidConfig)?,
+        inverse_square(ellipse.b_m).ok_or(Error::InvalidConfig)?,
+    );
+    track_plain(
+        &gains,
+        center,
+        inv_axes_sq,
+        sin_cos(ellipse.alpha_rad),
+        &kinematics,
+        output,
+    )
+}

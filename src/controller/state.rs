@@ -1,0 +1,316 @@
+//! The formation state: its storage, construction, configuration and shape.
+
+use super::*;
+use crate::curve::{
+    CircleFamily, ClosedCurve, EllipseFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape, WindBound,
+    WindCircleFamily, confinement_holds_with, confinement_radius_m,
+};
+use crate::error::Error;
+use crate::formation::{MAX_NEIGHBORS, NeighborTable};
+
+/// The formation controller's state, owned by the caller (one per aircraft).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct State {
+    /// Set by `gvf_dcf_init`; anything else means uninitialised.
+    pub(super) magic: u32,
+    /// This aircraft's id.
+    pub(super) own_id: u8,
+    /// Padding, always zero.
+    pub(super) reserved: [u8; 3],
+    /// Current configuration (always valid).
+    pub(super) config: Config,
+    /// Derived from `config`: the rate at which neighbours' phases are predicted per metre per
+    /// second of ground speed, `-s / (1000 r)` with prediction on, 0 with it off `[rad/ms / (m/s)]`.
+    pub(super) phase_rate_per_mps: f32,
+    /// The neighbour table.
+    pub(super) table: NeighborTable,
+    /// The family of curves flown: `GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE` (set by
+    /// `gvf_dcf_set_circle` and `gvf_dcf_set_ellipse`; `config.radius_m` is the nominal member's
+    /// size: the radius, or the ellipse's semi-axis `a`).
+    pub(super) shape: u32,
+    /// The ellipses' aspect, rotation and arc-length table when `shape` is
+    /// `GVF_DCF_SHAPE_ELLIPSE`, every field 0 otherwise.
+    pub(super) ellipse: EllipseFamily,
+    /// The strongest wind the wind tick accounts for, `|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`
+    /// (0: off; `gvf_dcf_set_wind_bound`).
+    pub(super) wind_ratio_max: f32,
+    /// The wind last set (`gvf_dcf_set_wind`), as given.
+    pub(super) wind: Wind,
+    /// Non-zero when `wind_phase` holds the phase of that wind (bounded, for the configured
+    /// direction); 0: the wind tick is the plain one.
+    pub(super) wind_on: u32,
+    /// The wind tick's circles, from `wind`, the bound and the direction (every field 0 when off).
+    pub(super) wind_phase: WindCircleFamily,
+    /// The configured link latency: a received phase was measured this long before it arrived
+    /// (`gvf_dcf_set_link`) `[ms]`.
+    pub(super) link_latency_ms: u32,
+    /// The phase gate (0: off; `gvf_dcf_set_link`) `[rad]`.
+    pub(super) phase_gate_rad: f32,
+}
+
+/// `Ok` when `shape`'s member of `size_m` can be flown with `neighbors` neighbours at gain
+/// `gain_k`: it is flyable ([`Error::InvalidConfig`] otherwise) and so is the smallest one the
+/// formation can command ([`Error::Confinement`]).
+pub(crate) fn check_shape<C: ClosedCurve>(
+    shape: &C,
+    size_m: f32,
+    gain_k: f32,
+    neighbors: usize,
+) -> Result<(), Error> {
+    check_inner(|size| shape.inner_radius_m(size), size_m, gain_k, neighbors)
+}
+
+/// [`check_shape`] for a family given by its inner radius alone (checked before it is built).
+pub(crate) fn check_inner(
+    inner_radius_m: impl Fn(f32) -> f32,
+    size_m: f32,
+    gain_k: f32,
+    neighbors: usize,
+) -> Result<(), Error> {
+    if !confinement_holds_with(&inner_radius_m, size_m, 0.0, 0) {
+        return Err(Error::InvalidConfig);
+    }
+    if neighbors > 0 && !confinement_holds_with(&inner_radius_m, size_m, gain_k, neighbors) {
+        return Err(Error::Confinement);
+    }
+    Ok(())
+}
+
+/// The [`Shape`] a state's `shape` and `ellipse` fields hold (free, so that it borrows those two
+/// fields only, beside a mutable borrow of the table).
+#[inline(always)]
+pub(crate) fn shape_of(shape: u32, ellipse: &EllipseFamily) -> Shape<'_> {
+    if shape == SHAPE_ELLIPSE {
+        Shape::Ellipse(ellipse)
+    } else {
+        Shape::Circle
+    }
+}
+
+impl State {
+    /// A state for aircraft `own_id` (not 0) with a validated `config` and an empty table, flying
+    /// circles.
+    pub fn new(own_id: u8, config: &Config) -> Result<Self, Error> {
+        State::new_on(Shape::Circle, own_id, config)
+    }
+
+    /// [`State::new`] flying the members of `shape` (of nominal size `config.radius_m`), which the
+    /// state keeps: the confinement bound, the phase prediction and the tick follow it.
+    pub fn new_on(shape: Shape<'_>, own_id: u8, config: &Config) -> Result<Self, Error> {
+        let mut state = State {
+            magic: 0,
+            own_id: 0,
+            reserved: [0; 3],
+            config: Config::default(),
+            phase_rate_per_mps: 0.0,
+            table: NeighborTable::default(),
+            shape: SHAPE_CIRCLE,
+            ellipse: EllipseFamily::ZERO,
+            wind_ratio_max: 0.0,
+            wind: Wind::default(),
+            wind_on: 0,
+            wind_phase: WindCircleFamily::default(),
+            link_latency_ms: 0,
+            phase_gate_rad: 0.0,
+        };
+        state.reset_on(shape, own_id, config)?;
+        Ok(state)
+    }
+
+    /// Makes `self` (whatever it held: C memory starts as anything) the state of [`State::new`], in
+    /// place: no state-sized copy (on the flight processor that copy is a `memcpy` call the library
+    /// would otherwise link for this alone). On an error `self` is left as it was.
+    pub fn reset(&mut self, own_id: u8, config: &Config) -> Result<(), Error> {
+        if own_id == 0 {
+            return Err(Error::InvalidId);
+        }
+        config.validate()?;
+        self.magic = STATE_MAGIC;
+        self.own_id = own_id;
+        self.reserved = [0; 3];
+        self.config = *config;
+        self.phase_rate_per_mps = config.phase_rate_per_mps(&CircleFamily);
+        self.table.clear();
+        self.shape = SHAPE_CIRCLE;
+        self.ellipse.clear();
+        self.wind_ratio_max = 0.0;
+        self.wind = Wind::default();
+        self.wind_on = 0;
+        self.wind_phase = WindCircleFamily::default();
+        self.link_latency_ms = 0;
+        self.phase_gate_rad = 0.0;
+        Ok(())
+    }
+
+    /// [`State::reset`] flying the members of `shape`, as [`State::new_on`].
+    pub fn reset_on(&mut self, shape: Shape<'_>, own_id: u8, config: &Config) -> Result<(), Error> {
+        // Both checked before anything changes: a refused shape leaves `self` as it was.
+        if own_id == 0 {
+            return Err(Error::InvalidId);
+        }
+        config.validate()?;
+        check_shape(&shape, config.radius_m, config.gain_k, 0)?;
+        self.reset(own_id, config)?;
+        self.store_shape(shape);
+        Ok(())
+    }
+
+    /// The family of curves this state flies.
+    pub fn shape(&self) -> Shape<'_> {
+        shape_of(self.shape, &self.ellipse)
+    }
+
+    /// Stores `shape` (checked) and the phase prediction for it.
+    pub(super) fn store_shape(&mut self, shape: Shape<'_>) {
+        match shape {
+            Shape::Circle => {
+                self.shape = SHAPE_CIRCLE;
+                self.ellipse.clear();
+            }
+            Shape::Ellipse(family) => {
+                self.shape = SHAPE_ELLIPSE;
+                self.ellipse = *family;
+            }
+        }
+        self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.shape());
+    }
+
+    /// The current configuration with nominal size `size_m`, validated. It carries this version's
+    /// size, whatever a state overwritten by hand holds (the shape setters are passed no config).
+    pub(super) fn resized_config(&self, size_m: f32) -> Result<Config, Error> {
+        let config = Config {
+            struct_size: Config::STRUCT_SIZE,
+            radius_m: size_m,
+            ..self.config
+        };
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// Makes the state fly the members of `shape` with nominal size `size_m` (the radius, or the
+    /// ellipse's semi-axis `a`), keeping the neighbours and every other setting. Refused, and
+    /// nothing changed, if `size_m` is out of the configuration's range or the nominal member not
+    /// flyable ([`Error::InvalidConfig`], [`Error::NotFinite`]), or if the registered neighbours
+    /// would break the confinement bound on it ([`Error::Confinement`]).
+    ///
+    /// Inlined, so that a caller with a constant shape (`gvf_dcf_set_circle`) links that shape's
+    /// branch only.
+    #[inline]
+    pub fn set_shape(&mut self, shape: Shape<'_>, size_m: f32) -> Result<(), Error> {
+        self.check_initialized()?;
+        let config = self.resized_config(size_m)?;
+        check_shape(&shape, size_m, config.gain_k, self.table.len())?;
+        self.config = config;
+        self.store_shape(shape);
+        Ok(())
+    }
+
+    /// Makes the state fly the ellipses of semi-axes `a_m` (the nominal size) and `b_m` turned
+    /// clockwise by `alpha_rad`, tabulated in place in the state (`gvf_dcf_set_ellipse`: no
+    /// family-sized temporary on the flight processor's stack); the neighbours and every other
+    /// setting stay. Refused, and nothing changed: [`Error::NotFinite`], [`Error::InvalidConfig`]
+    /// (a semi-axis outside `[1, 10000]` m, `b / a` outside [`crate::curve::MIN_ASPECT`],
+    /// [`crate::curve::MAX_ASPECT`]), [`Error::Confinement`] (the registered neighbours on it).
+    pub fn set_ellipse(&mut self, a_m: f32, b_m: f32, alpha_rad: f32) -> Result<(), Error> {
+        self.check_initialized()?;
+        check_ellipse_args(a_m, b_m, alpha_rad)?;
+        let aspect = b_m / a_m; // a_m >= 1 m: nothing to guard
+        if !EllipseFamily::accepts(aspect, alpha_rad) {
+            return Err(Error::InvalidConfig);
+        }
+        let config = self.resized_config(a_m)?;
+        check_inner(
+            |size| EllipseFamily::inner_radius_of(aspect, size),
+            a_m,
+            config.gain_k,
+            self.table.len(),
+        )?;
+        // Every check passed: the table is written in place (`fill` refuses, writing nothing,
+        // only what `accepts` refused above).
+        if !self.ellipse.fill(aspect, alpha_rad) {
+            return Err(Error::InvalidConfig);
+        }
+        self.config = config;
+        self.shape = SHAPE_ELLIPSE;
+        self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.shape());
+        Ok(())
+    }
+
+    /// The radius of the confinement disc about the centre for `neighbors` neighbours on this
+    /// state's shape and configuration: the largest distance from the centre of the largest member
+    /// the formation can command, `outer(r + pi k N)`, times `1 + ratio_max` on circles with a wind
+    /// bound ([`State::set_wind_bound`]: the wind tick offsets them across the wind) `[m]`.
+    pub fn confinement_radius_m(&self, neighbors: usize) -> Result<f32, Error> {
+        self.check_initialized()?;
+        if neighbors > MAX_NEIGHBORS {
+            return Err(Error::OutOfRange);
+        }
+        let c = &self.config;
+        // Circles are flown offset across the wind (up to the bound): the disc grows by 1 + bound.
+        let shape = self.shape();
+        let ratio = if shape.kind() == SHAPE_CIRCLE {
+            self.checked_wind_ratio_max()?
+        } else {
+            0.0
+        };
+        let bounded = WindBound {
+            curve: shape,
+            ratio,
+        };
+        Ok(confinement_radius_m(
+            &bounded, c.radius_m, c.gain_k, neighbors,
+        ))
+    }
+
+    /// `Ok` when the state was made by [`State::new`] or [`State::reset`].
+    pub fn check_initialized(&self) -> Result<(), Error> {
+        if self.magic == STATE_MAGIC {
+            Ok(())
+        } else {
+            Err(Error::NotInitialized)
+        }
+    }
+
+    /// This aircraft's id.
+    pub fn own_id(&self) -> u8 {
+        self.own_id
+    }
+
+    /// The current configuration.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The neighbour table.
+    pub fn table(&self) -> &NeighborTable {
+        &self.table
+    }
+
+    /// Replaces the configuration; refused if invalid, if it would break `r - pi k N > 0` for the
+    /// registered neighbours, or if it allows fewer neighbours than are registered.
+    ///
+    /// The bounds are those of the state's shape ([`State::shape`]; `config.radius_m` is the size
+    /// of its nominal member).
+    pub fn set_config(&mut self, config: &Config) -> Result<(), Error> {
+        self.check_initialized()?;
+        config.validate()?;
+        let count = self.table.len();
+        if count > config.max_neighbors as usize {
+            return Err(Error::TableFull);
+        }
+        if config.timeout_ms < self.link_latency_ms {
+            return Err(Error::InvalidConfig);
+        }
+        let shape = self.shape();
+        check_shape(&shape, config.radius_m, config.gain_k, count)?;
+        self.phase_rate_per_mps = config.phase_rate_per_mps(&shape);
+        if config.direction != self.config.direction {
+            // The wind's phase depends on the direction through its sign alone: no recomputation
+            // (which would link the wind's coefficients into every firmware that sets a config).
+            self.wind_phase.reverse();
+        }
+        self.config = *config;
+        Ok(())
+    }
+}

@@ -1,0 +1,320 @@
+//! The C ABI: the only file with raw pointers and C-style names. `include/gvf_dcf.h` is generated from
+//! it by cbindgen (`scripts/regenerate-header`).
+//!
+//! Conventions (the README's "C API rules"):
+//! - Every symbol starts with `gvf_dcf_`, every constant with `GVF_DCF_`.
+//! - Every fallible function returns a `gvf_dcf_status`: `GVF_DCF_STATUS_OK` (0) or one of the
+//!   `GVF_DCF_STATUS_*` codes below, whose values are fixed and never reused.
+//! - The object comes first, inputs next, `*_out` pointers last.
+//! - Every pointer is checked (NULL or misaligned gives `GVF_DCF_STATUS_NULL_POINTER`), every float for
+//!   finiteness (`GVF_DCF_STATUS_NOT_FINITE`), and outputs are written only on success. The one status
+//!   that writes outputs is `GVF_DCF_STATUS_DEGENERATE`, whose outputs hold the documented safe command.
+//! - Every struct the caller allocates and passes by pointer carries its `struct_size` as its first
+//!   field: initialise it with its `gvf_dcf_*_init` (or `_default`) function, or in C with
+//!   `{ .struct_size = sizeof(struct gvf_dcf_...) }` and the fields you need; a size this library does
+//!   not know gives `GVF_DCF_STATUS_STRUCT_SIZE`. The exceptions are `gvf_dcf_vehicle` (frozen: new
+//!   per-tick inputs go into `gvf_dcf_tick_input`) and `gvf_dcf_state` (made by `gvf_dcf_init`, marked
+//!   by its magic number).
+//! - State is caller-owned plain data (`gvf_dcf_state`), made by `gvf_dcf_init` and changed only through
+//!   these functions; the library keeps no global state and never allocates.
+#![allow(unsafe_code)]
+#![allow(non_camel_case_types)]
+
+use core::ffi::{CStr, c_char};
+
+use crate::controller::{
+    Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Vehicle, Versioned,
+    Wind, check_size, gvf_circle_into, gvf_ellipse_into,
+};
+use crate::curve::{CircleFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape, confinement_radius_m};
+use crate::error::Error;
+use crate::formation::{MAX_NEIGHBORS, NeighborInfo};
+use crate::math::sin_cos;
+use crate::wind_estimate::WindEstimator;
+
+mod neighbors;
+mod plain;
+mod setup;
+mod tick;
+mod wind;
+
+pub use neighbors::*;
+pub use plain::*;
+pub use setup::*;
+pub use tick::*;
+pub use wind::*;
+
+/// A status code: `GVF_DCF_STATUS_OK` or one of the `GVF_DCF_STATUS_*` errors. A plain `int32_t`, so that
+/// its size is the same on every target and with `-fshort-enums`.
+pub type gvf_dcf_status = i32;
+
+/// Success; outputs were written.
+pub const GVF_DCF_STATUS_OK: gvf_dcf_status = 0;
+/// A pointer argument is NULL or misaligned. Nothing was changed.
+pub const GVF_DCF_STATUS_NULL_POINTER: gvf_dcf_status = 1;
+/// A float argument is NaN or infinite. Nothing was changed.
+pub const GVF_DCF_STATUS_NOT_FINITE: gvf_dcf_status = 2;
+/// A finite argument is outside its documented range (positions beyond 100 km, speeds beyond 1000 m/s,
+/// a slot index beyond the table), or the result would not be finite. Nothing was changed.
+pub const GVF_DCF_STATUS_OUT_OF_RANGE: gvf_dcf_status = 3;
+/// A configuration or shape value is outside its documented range. Nothing was changed.
+pub const GVF_DCF_STATUS_INVALID_CONFIG: gvf_dcf_status = 4;
+/// The state was not made by `gvf_dcf_init` (or was overwritten). Nothing was changed.
+pub const GVF_DCF_STATUS_NOT_INITIALIZED: gvf_dcf_status = 5;
+/// An aircraft id is 0, or a neighbour id is this aircraft's own id. Nothing was changed.
+pub const GVF_DCF_STATUS_INVALID_ID: gvf_dcf_status = 6;
+/// The neighbour table already holds `max_neighbors` aircraft (or a configuration would allow fewer than
+/// are registered). Nothing was changed.
+pub const GVF_DCF_STATUS_TABLE_FULL: gvf_dcf_status = 7;
+/// The change would break the confinement condition: the smallest member the formation can command
+/// must stay flyable, `inner(r - pi k N) >= 1 m` (a circle: `r - pi k N >= 1 m`; an ellipse:
+/// `min(1, b/a) (a - pi k N) >= 1 m`). Nothing was changed.
+pub const GVF_DCF_STATUS_CONFINEMENT: gvf_dcf_status = 8;
+/// A phase arrived from an aircraft that is not in the neighbour table; it was ignored.
+pub const GVF_DCF_STATUS_UNKNOWN_NEIGHBOR: gvf_dcf_status = 9;
+/// A `DCF_REG_TABLE` message for another aircraft; it was ignored.
+pub const GVF_DCF_STATUS_NOT_ADDRESSED: gvf_dcf_status = 10;
+/// The field cannot be followed (at the centre, or no ground speed). The outputs WERE written and hold
+/// the safe command: roll set point 0 (wings level), turn rate 0, which carries the aircraft away from
+/// the singular point; the telemetry terms that could be computed are filled in.
+pub const GVF_DCF_STATUS_DEGENERATE: gvf_dcf_status = 11;
+/// The table slot holds no neighbour. Nothing was written.
+pub const GVF_DCF_STATUS_EMPTY_SLOT: gvf_dcf_status = 12;
+/// A struct's `struct_size` is not the size this library knows for it: it was not initialised (by its
+/// `gvf_dcf_*_init` or `_default` function, or `{ .struct_size = sizeof(struct ...) }`), or it comes
+/// from another version of the header. Nothing was changed.
+pub const GVF_DCF_STATUS_STRUCT_SIZE: gvf_dcf_status = 13;
+/// The call is for the other shape: `gvf_dcf_step` on a state flying ellipses, or
+/// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`).
+/// Nothing was written.
+pub const GVF_DCF_STATUS_SHAPE_MISMATCH: gvf_dcf_status = 14;
+/// The on-board wind estimate (`gvf_dcf_wind_estimator_get`) has not yet seen the ground velocity
+/// over enough headings to give a wind. Nothing was written.
+pub const GVF_DCF_STATUS_NOT_READY: gvf_dcf_status = 15;
+/// A neighbour's phase contradicts the prediction from its previous one by more than the
+/// configured phase gate (a late or reordered `DCF_THETA`): it was kept out and the neighbour's
+/// previous record stays. After `GVF_DCF_GATE_MAX_REJECTS` phases in a row are kept out, the next
+/// one is taken (the prediction, not the neighbour, is then what is wrong).
+pub const GVF_DCF_STATUS_PHASE_GATED: gvf_dcf_status = 16;
+
+/// The status of an error. The values are part of the ABI.
+fn status_of(error: Error) -> gvf_dcf_status {
+    match error {
+        Error::NotFinite => GVF_DCF_STATUS_NOT_FINITE,
+        Error::OutOfRange => GVF_DCF_STATUS_OUT_OF_RANGE,
+        Error::InvalidConfig => GVF_DCF_STATUS_INVALID_CONFIG,
+        Error::NotInitialized => GVF_DCF_STATUS_NOT_INITIALIZED,
+        Error::InvalidId => GVF_DCF_STATUS_INVALID_ID,
+        Error::TableFull => GVF_DCF_STATUS_TABLE_FULL,
+        Error::Confinement => GVF_DCF_STATUS_CONFINEMENT,
+        Error::UnknownNeighbor => GVF_DCF_STATUS_UNKNOWN_NEIGHBOR,
+        Error::NotAddressed => GVF_DCF_STATUS_NOT_ADDRESSED,
+        Error::EmptySlot => GVF_DCF_STATUS_EMPTY_SLOT,
+        Error::StructSize => GVF_DCF_STATUS_STRUCT_SIZE,
+        Error::ShapeMismatch => GVF_DCF_STATUS_SHAPE_MISMATCH,
+        Error::NotReady => GVF_DCF_STATUS_NOT_READY,
+        Error::PhaseGated => GVF_DCF_STATUS_PHASE_GATED,
+    }
+}
+
+/// A refusal on its way back to C.
+struct Refused(gvf_dcf_status);
+
+impl From<Error> for Refused {
+    fn from(error: Error) -> Self {
+        Refused(status_of(error))
+    }
+}
+
+/// Runs a call body and turns its result into a status.
+fn run(body: impl FnOnce() -> Result<gvf_dcf_status, Refused>) -> gvf_dcf_status {
+    match body() {
+        Ok(status) => status,
+        Err(Refused(status)) => status,
+    }
+}
+
+/// A pointer's address and the alignment its type needs, for [`check_pointers`].
+#[derive(Clone, Copy)]
+struct Pointer {
+    address: usize,
+    align_mask: usize,
+}
+
+impl Pointer {
+    #[inline(always)]
+    fn of<T>(ptr: *const T) -> Self {
+        Pointer {
+            address: ptr.addr(),
+            align_mask: core::mem::align_of::<T>() - 1,
+        }
+    }
+}
+
+/// The one pointer check: `Ok` when every pointer is non-NULL and aligned for its type
+/// (`align_of` is a power of two). The alignment bits of all of them are tested at once.
+#[inline(always)]
+fn check_pointers<const N: usize>(pointers: [Pointer; N]) -> Result<(), Refused> {
+    let misaligned = pointers.iter().fold(0, |bits, pointer| {
+        bits | (pointer.address & pointer.align_mask)
+    });
+    let null = pointers.iter().any(|pointer| pointer.address == 0);
+    if null || misaligned != 0 {
+        Err(Refused(GVF_DCF_STATUS_NULL_POINTER))
+    } else {
+        Ok(())
+    }
+}
+
+/// [`check_pointers`] on one pointer.
+#[inline(always)]
+fn checked<T>(ptr: *const T) -> Result<*const T, Refused> {
+    check_pointers([Pointer::of(ptr)])?;
+    Ok(ptr)
+}
+
+/// Reads `*ptr` after the pointer check.
+///
+/// # Safety
+/// A non-NULL aligned `ptr` must point to a readable `T` (every type here is plain data: any bit
+/// pattern is a valid value).
+unsafe fn read<T: Copy>(ptr: *const T) -> Result<T, Refused> {
+    let ptr = checked(ptr)?;
+    // SAFETY: checked non-NULL and aligned; the caller guarantees it is readable.
+    Ok(unsafe { ptr.read() })
+}
+
+/// Borrows `*ptr` mutably after the pointer check.
+///
+/// # Safety
+/// A non-NULL aligned `ptr` must point to a writable `T` that nothing else accesses during the call.
+unsafe fn borrow_mut<'a, T>(ptr: *mut T) -> Result<&'a mut T, Refused> {
+    let ptr = checked(ptr.cast_const())?.cast_mut();
+    // SAFETY: checked non-NULL and aligned; the caller guarantees exclusive access for the call.
+    Ok(unsafe { &mut *ptr })
+}
+
+/// Borrows `*ptr` after the pointer check.
+///
+/// # Safety
+/// A non-NULL aligned `ptr` must point to a readable `T` that nothing writes during the call.
+unsafe fn borrow<'a, T>(ptr: *const T) -> Result<&'a T, Refused> {
+    let ptr = checked(ptr)?;
+    // SAFETY: checked non-NULL and aligned; the caller guarantees it is readable.
+    Ok(unsafe { &*ptr })
+}
+
+/// Writes `value` to `*ptr` after the pointer check (checked before any work, see [`out_ptr`]).
+///
+/// # Safety
+/// `ptr` must have passed [`out_ptr`] and point to writable memory for a `T`.
+unsafe fn write<T>(ptr: *mut T, value: T) {
+    // SAFETY: non-NULL and aligned (checked by out_ptr); the caller guarantees it is writable.
+    unsafe { ptr.write(value) }
+}
+
+/// Checks an output pointer up front, so that a bad one is refused before anything changes.
+fn out_ptr<T>(ptr: *mut T) -> Result<*mut T, Refused> {
+    checked(ptr.cast_const()).map(<*const T>::cast_mut)
+}
+
+/// Reads a versioned input after the pointer check and the size check.
+///
+/// # Safety
+/// As [`read`].
+unsafe fn read_versioned<T: Copy + Versioned>(ptr: *const T) -> Result<T, Refused> {
+    // SAFETY: forwarded from the caller.
+    let value = unsafe { read(ptr) }?;
+    value.check_struct_size()?;
+    Ok(value)
+}
+
+/// [`out_ptr`] for a versioned output, with the size check on the `struct_size` the caller stored.
+///
+/// # Safety
+/// A non-NULL aligned `ptr` must point to memory readable and writable for a `T`.
+unsafe fn out_versioned<T: Versioned>(ptr: *mut T) -> Result<*mut T, Refused> {
+    let out = out_ptr(ptr)?;
+    // SAFETY: checked non-NULL and aligned; readable per the contract.
+    check_size(unsafe { T::stored_size(out) }, T::STRUCT_SIZE)?;
+    Ok(out)
+}
+
+/// Writes the initial value of a versioned struct (its size, defaults elsewhere) to `ptr`.
+///
+/// # Safety
+/// `ptr` is NULL or points to writable memory for a `T`.
+unsafe fn init<T: Versioned + Default>(ptr: *mut T) -> gvf_dcf_status {
+    run(|| {
+        let out = out_ptr(ptr)?;
+        // SAFETY: checked by out_ptr; writable per the contract.
+        unsafe { write(out, T::default()) };
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// The status of a tracker result: `GVF_DCF_STATUS_DEGENERATE` for the safe command.
+fn status_of_tracked(degenerate: Option<crate::gvf::DegenerateKind>) -> gvf_dcf_status {
+    if degenerate.is_some() {
+        GVF_DCF_STATUS_DEGENERATE
+    } else {
+        GVF_DCF_STATUS_OK
+    }
+}
+
+/// The name of a status (`"GVF_DCF_STATUS_OK"`, ...), or `"GVF_DCF_STATUS_UNKNOWN"`: a static,
+/// NUL-terminated string, never NULL.
+#[unsafe(no_mangle)]
+pub extern "C" fn gvf_dcf_status_name(status: gvf_dcf_status) -> *const c_char {
+    let name: &CStr = match status {
+        GVF_DCF_STATUS_OK => c"GVF_DCF_STATUS_OK",
+        GVF_DCF_STATUS_NULL_POINTER => c"GVF_DCF_STATUS_NULL_POINTER",
+        GVF_DCF_STATUS_NOT_FINITE => c"GVF_DCF_STATUS_NOT_FINITE",
+        GVF_DCF_STATUS_OUT_OF_RANGE => c"GVF_DCF_STATUS_OUT_OF_RANGE",
+        GVF_DCF_STATUS_INVALID_CONFIG => c"GVF_DCF_STATUS_INVALID_CONFIG",
+        GVF_DCF_STATUS_NOT_INITIALIZED => c"GVF_DCF_STATUS_NOT_INITIALIZED",
+        GVF_DCF_STATUS_INVALID_ID => c"GVF_DCF_STATUS_INVALID_ID",
+        GVF_DCF_STATUS_TABLE_FULL => c"GVF_DCF_STATUS_TABLE_FULL",
+        GVF_DCF_STATUS_CONFINEMENT => c"GVF_DCF_STATUS_CONFINEMENT",
+        GVF_DCF_STATUS_UNKNOWN_NEIGHBOR => c"GVF_DCF_STATUS_UNKNOWN_NEIGHBOR",
+        GVF_DCF_STATUS_NOT_ADDRESSED => c"GVF_DCF_STATUS_NOT_ADDRESSED",
+        GVF_DCF_STATUS_DEGENERATE => c"GVF_DCF_STATUS_DEGENERATE",
+        GVF_DCF_STATUS_EMPTY_SLOT => c"GVF_DCF_STATUS_EMPTY_SLOT",
+        GVF_DCF_STATUS_STRUCT_SIZE => c"GVF_DCF_STATUS_STRUCT_SIZE",
+        GVF_DCF_STATUS_SHAPE_MISMATCH => c"GVF_DCF_STATUS_SHAPE_MISMATCH",
+        GVF_DCF_STATUS_NOT_READY => c"GVF_DCF_STATUS_NOT_READY",
+        GVF_DCF_STATUS_PHASE_GATED => c"GVF_DCF_STATUS_PHASE_GATED",
+        _ => c"GVF_DCF_STATUS_UNKNOWN",
+    };
+    name.as_ptr()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_error_discriminant_is_its_status() {
+        let all = [
+            Error::NotFinite,
+            Error::OutOfRange,
+            Error::InvalidConfig,
+            Error::NotInitialized,
+            Error::InvalidId,
+            Error::TableFull,
+            Error::Confinement,
+            Error::UnknownNeighbor,
+            Error::NotAddressed,
+            Error::EmptySlot,
+            Error::StructSize,
+            Error::ShapeMismatch,
+        ];
+        for error in all {
+            assert_eq!(
+                gvf_dcf_status::from(error as u8),
+                status_of(error),
+                "{error:?}"
+            );
+        }
+    }
+}
