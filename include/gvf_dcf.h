@@ -62,6 +62,10 @@
 // it (at `0.8 S` from the formation's centre).
 #define GVF_DCF_MAX_WIND_RATIO 0.8
 
+// Words (8 bytes each) of the storage `gvf_dcf_state`: room for the library's state and space
+// for it to grow, so that its layout can change without a change of the header.
+#define GVF_DCF_STATE_WORDS 128
+
 // Capacity of the neighbour table (the header's `GVF_DCF_MAX_NEIGHBORS`).
 #define GVF_DCF_MAX_NEIGHBORS 8
 
@@ -127,143 +131,6 @@ typedef struct gvf_dcf_neighbor_info {
   // Time since the last phase arrived; the largest `uint32_t` (4294967295) before the first `[ms]`.
   uint32_t age_ms;
 } gvf_dcf_neighbor_info;
-
-// Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).
-typedef struct gvf_dcf_config {
-  // `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Nominal circle radius `r`, in `[1, 10000]` `[m]`.
-  float radius_m;
-  // Formation gain `k`, in `[0, 1000]`; 0 turns the formation off `[m/rad]`.
-  float gain_k;
-  // Vector-field gain `ke`, in `[0, 100]` (dimensionless).
-  float gain_ke;
-  // Alignment gain `kn`, in `[0, 100]` `[1/s]`.
-  float gain_kn;
-  // Direction `s`: `+1` clockwise, `-1` counter-clockwise (seen from above).
-  int32_t direction;
-  // Roll set point limit, in `(0, 1.5]` `[rad]`.
-  float roll_max_rad;
-  // A neighbour's phase older than this is left out, at most 600000 `[ms]`.
-  uint32_t timeout_ms;
-  // Largest number of neighbours the table takes, in `[0, GVF_DCF_MAX_NEIGHBORS]`.
-  uint32_t max_neighbors;
-  // 1: predict each neighbour's phase forward by its age at the nominal rate `-s v / r`;
-  // 0: use phases as received (upstream's behaviour).
-  uint32_t predict_phase;
-} gvf_dcf_config;
-
-// One slot of the neighbour table. Plain data so that C can hold it; use the functions, not the fields.
-typedef struct gvf_dcf_neighbor {
-  // Aircraft id of the neighbour; 0 marks a free slot.
-  uint8_t id;
-  // Non-zero once a phase has been received.
-  uint8_t has_phase;
-  // Phases in a row kept out by the phase gate (at most `GVF_DCF_GATE_MAX_REJECTS`).
-  uint8_t gated_in_row;
-  // Padding, always zero.
-  uint8_t reserved;
-  // Desired angle to this neighbour, wrapped into `(-pi, pi]` `[rad]`.
-  float sigma_rad;
-  // The neighbour's last received phase, wrapped into `(-pi, pi]` `[rad]`.
-  float theta_rad;
-  // When that phase arrived `[ms]`.
-  uint32_t received_ms;
-} gvf_dcf_neighbor;
-
-// The neighbour table: registered neighbours occupy the first slots, in registration order.
-typedef struct gvf_dcf_neighbor_table {
-  struct gvf_dcf_neighbor slots[GVF_DCF_MAX_NEIGHBORS];
-} gvf_dcf_neighbor_table;
-
-// The family of ellipses. Plain data so that C can hold it inside a `gvf_dcf_state` (set by
-// `gvf_dcf_set_ellipse`); use the functions, not the fields.
-typedef struct gvf_dcf_ellipse_family {
-  // `b / a`.
-  float aspect;
-  // `sin(alpha)` of the clockwise rotation.
-  float sin_alpha;
-  // `cos(alpha)` of the clockwise rotation.
-  float cos_alpha;
-  // `1 / aspect^2`: the tracker's `1 / b^2` is `inv_aspect_sq / a^2` (one division per tick).
-  float inv_aspect_sq;
-  // Perimeter of the unit member (`a = 1`) `[m per m of a]`.
-  float unit_perimeter;
-  // The phase plus `pi`, `2 pi s / L`, at each node (the share of the perimeter from the
-  // eccentric angle `-pi`, as an angle in `[0, 2 pi]`) `[rad]`.
-  float phase[GVF_DCF_ELLIPSE_TABLE_NODES];
-  // The phase's derivative by `E` at each node, times the step: the Hermite slope `[rad]`.
-  float slope[GVF_DCF_ELLIPSE_TABLE_NODES];
-} gvf_dcf_ellipse_family;
-
-// What the aircraft knows of the wind, for the wind-aware tick (`gvf_dcf_set_wind`, then
-// `gvf_dcf_step_wind`).
-typedef struct gvf_dcf_wind {
-  // `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Wind towards the east (where the air goes), at most 1000 in magnitude: Paparazzi's
-  // `stateGetHorizontalWindspeed_f()->y` (that vector is north, east) `[m/s]`.
-  float east_mps;
-  // Wind towards the north: `stateGetHorizontalWindspeed_f()->x` `[m/s]`.
-  float north_mps;
-  // True airspeed (`stateGetAirspeed_f()`, or `|ground velocity - wind|` without an airspeed
-  // sensor), in `[0, 1000]`; below 1 m/s the wind is not used `[m/s]`.
-  float airspeed_mps;
-} gvf_dcf_wind;
-
-// The circles about a centre offset across the wind `w` at airspeed `v`: the offset per metre of
-// radius and the phase's speed, computed once when the wind is set (`gvf_dcf_set_wind`) and kept in
-// the state. Plain data; every field 0 when no wind is set.
-typedef struct gvf_dcf_wind_phase {
-  // The centre's offset from the formation's centre per metre of radius, `sigma (w_n, -w_e) / v`
-  // (ENU: east, north; `|.| = k`).
-  float shift_per_m[2];
-  // `k = |w| / v`, in `(0, MAX_WIND_RATIO]`.
-  float ratio;
-  // The speed at which the phase advances, `v_e = v (1 - k^2) / c0` `[m/s]`.
-  float phase_speed_mps;
-} gvf_dcf_wind_phase;
-
-// The formation controller's state, owned by the caller (one per aircraft).
-typedef struct gvf_dcf_state {
-  // Set by `gvf_dcf_init`; anything else means uninitialised.
-  uint32_t magic;
-  // This aircraft's id.
-  uint8_t own_id;
-  // Padding, always zero.
-  uint8_t reserved[3];
-  // Current configuration (always valid).
-  struct gvf_dcf_config config;
-  // Derived from `config`: the rate at which neighbours' phases are predicted per metre per
-  // second of ground speed, `-s / (1000 r)` with prediction on, 0 with it off `[rad/ms / (m/s)]`.
-  float phase_rate_per_mps;
-  // The neighbour table.
-  struct gvf_dcf_neighbor_table table;
-  // The family of curves flown: `GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE` (set by
-  // `gvf_dcf_set_circle` and `gvf_dcf_set_ellipse`; `config.radius_m` is the nominal member's
-  // size: the radius, or the ellipse's semi-axis `a`).
-  uint32_t shape;
-  // The ellipses' aspect, rotation and arc-length table when `shape` is
-  // `GVF_DCF_SHAPE_ELLIPSE`, every field 0 otherwise.
-  struct gvf_dcf_ellipse_family ellipse;
-  // The strongest wind the wind tick accounts for, `|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`
-  // (0: off; `gvf_dcf_set_wind_bound`).
-  float wind_ratio_max;
-  // The wind last set (`gvf_dcf_set_wind`), as given.
-  struct gvf_dcf_wind wind;
-  // Non-zero when `wind_phase` holds the phase of that wind (bounded, for the configured
-  // direction); 0: the wind tick is the plain one.
-  uint32_t wind_on;
-  // The wind tick's circles, from `wind`, the bound and the direction (every field 0 when off).
-  struct gvf_dcf_wind_phase wind_phase;
-  // The configured link latency: a received phase was measured this long before it arrived
-  // (`gvf_dcf_set_link`) `[ms]`.
-  uint32_t link_latency_ms;
-  // The phase gate (0: off; `gvf_dcf_set_link`) `[rad]`.
-  float phase_gate_rad;
-} gvf_dcf_state;
 
 // Gains of a plain GVF orbit (no formation).
 typedef struct gvf_dcf_gvf_params {
@@ -332,6 +199,32 @@ typedef struct gvf_dcf_vehicle {
   float pitch_rad;
 } gvf_dcf_vehicle;
 
+// Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).
+typedef struct gvf_dcf_config {
+  // `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Nominal circle radius `r`, in `[1, 10000]` `[m]`.
+  float radius_m;
+  // Formation gain `k`, in `[0, 1000]`; 0 turns the formation off `[m/rad]`.
+  float gain_k;
+  // Vector-field gain `ke`, in `[0, 100]` (dimensionless).
+  float gain_ke;
+  // Alignment gain `kn`, in `[0, 100]` `[1/s]`.
+  float gain_kn;
+  // Direction `s`: `+1` clockwise, `-1` counter-clockwise (seen from above).
+  int32_t direction;
+  // Roll set point limit, in `(0, 1.5]` `[rad]`.
+  float roll_max_rad;
+  // A neighbour's phase older than this is left out, at most 600000 `[ms]`.
+  uint32_t timeout_ms;
+  // Largest number of neighbours the table takes, in `[0, GVF_DCF_MAX_NEIGHBORS]`.
+  uint32_t max_neighbors;
+  // 1: predict each neighbour's phase forward by its age at the nominal rate `-s v / r`;
+  // 0: use phases as received (upstream's behaviour).
+  uint32_t predict_phase;
+} gvf_dcf_config;
+
 // Input of one navigation tick.
 typedef struct gvf_dcf_tick_input {
   // `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; any other value is refused with
@@ -373,6 +266,22 @@ typedef struct gvf_dcf_tick_output {
   uint8_t reserved;
 } gvf_dcf_tick_output;
 
+// What the aircraft knows of the wind, for the wind-aware tick (`gvf_dcf_set_wind`, then
+// `gvf_dcf_step_wind`).
+typedef struct gvf_dcf_wind {
+  // `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
+  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Wind towards the east (where the air goes), at most 1000 in magnitude: Paparazzi's
+  // `stateGetHorizontalWindspeed_f()->y` (that vector is north, east) `[m/s]`.
+  float east_mps;
+  // Wind towards the north: `stateGetHorizontalWindspeed_f()->x` `[m/s]`.
+  float north_mps;
+  // True airspeed (`stateGetAirspeed_f()`, or `|ground velocity - wind|` without an airspeed
+  // sensor), in `[0, 1000]`; below 1 m/s the wind is not used `[m/s]`.
+  float airspeed_mps;
+} gvf_dcf_wind;
+
 // An exponentially weighted Kasa circle fit of the ground velocity: the wind and the airspeed.
 //
 // Plain data (`f32` and `u32` fields, no padding): C holds it by value. Build it with
@@ -402,6 +311,16 @@ typedef struct gvf_dcf_wind_estimator {
   // Samples accepted since the reset (saturating).
   uint32_t samples;
 } gvf_dcf_wind_estimator;
+
+// The formation state as C holds it: storage sized and aligned for the library's state, made by
+// `gvf_dcf_init` and read and changed only through the `gvf_dcf_*` functions (its contents are the
+// library's, and change between versions). One per aircraft, caller-owned: a static, or any
+// memory of this size and alignment.
+// (`uint64_t` words: aligned to 8 bytes on every target the library is built for.)
+typedef struct gvf_dcf_state {
+  // The library's state; not to be read or written by the caller.
+  uint64_t _opaque[GVF_DCF_STATE_WORDS];
+} gvf_dcf_state;
 
 // Success; outputs were written.
 #define GVF_DCF_STATUS_OK 0
@@ -488,7 +407,7 @@ gvf_dcf_status gvf_dcf_neighbor_info_init(struct gvf_dcf_neighbor_info *info_out
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_register_neighbor(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_register_neighbor(gvf_dcf_state *state,
                                          uint8_t neighbor_id,
                                          float sigma_rad);
 
@@ -496,7 +415,7 @@ gvf_dcf_status gvf_dcf_register_neighbor(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_clear_neighbors(struct gvf_dcf_state *state);
+gvf_dcf_status gvf_dcf_clear_neighbors(gvf_dcf_state *state);
 
 // Handles the fields of a `DCF_REG_TABLE` message: `GVF_DCF_STATUS_NOT_ADDRESSED` (ignored) unless
 // `ac_id` is this aircraft; `nei_id` 0 clears the table; otherwise registers `nei_id` with
@@ -505,7 +424,7 @@ gvf_dcf_status gvf_dcf_clear_neighbors(struct gvf_dcf_state *state);
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_handle_reg_table(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_handle_reg_table(gvf_dcf_state *state,
                                         uint8_t ac_id,
                                         uint8_t nei_id,
                                         int16_t desired_sigma_decideg);
@@ -515,7 +434,7 @@ gvf_dcf_status gvf_dcf_handle_reg_table(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_receive_phase(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_receive_phase(gvf_dcf_state *state,
                                      uint8_t sender_id,
                                      float theta_rad,
                                      uint32_t now_ms);
@@ -530,7 +449,7 @@ gvf_dcf_status gvf_dcf_receive_phase(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_receive_phase_gated(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_receive_phase_gated(gvf_dcf_state *state,
                                            uint8_t sender_id,
                                            float theta_rad,
                                            uint32_t now_ms,
@@ -540,7 +459,7 @@ gvf_dcf_status gvf_dcf_receive_phase_gated(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `count_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_neighbor_count(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_neighbor_count(const gvf_dcf_state *state,
                                       uint8_t *count_out);
 
 // Writes the neighbour in table slot `index` (0-based, slots fill in registration order) and its age at
@@ -550,7 +469,7 @@ gvf_dcf_status gvf_dcf_neighbor_count(const struct gvf_dcf_state *state,
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `info_out` is NULL or points to a
 // readable and writable `gvf_dcf_neighbor_info` whose `struct_size` is set.
-gvf_dcf_status gvf_dcf_get_neighbor(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_neighbor(const gvf_dcf_state *state,
                                     uint32_t index,
                                     uint32_t now_ms,
                                     struct gvf_dcf_neighbor_info *info_out);
@@ -564,7 +483,7 @@ gvf_dcf_status gvf_dcf_get_neighbor(const struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_set_link(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_set_link(gvf_dcf_state *state,
                                 uint32_t latency_ms,
                                 float phase_gate_rad);
 
@@ -574,7 +493,7 @@ gvf_dcf_status gvf_dcf_set_link(struct gvf_dcf_state *state,
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `latency_ms_out` and
 // `phase_gate_rad_out` are NULL or writable.
-gvf_dcf_status gvf_dcf_get_link(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_link(const gvf_dcf_state *state,
                                 uint32_t *latency_ms_out,
                                 float *phase_gate_rad_out);
 
@@ -646,7 +565,7 @@ gvf_dcf_status gvf_dcf_config_default(struct gvf_dcf_config *config_out);
 // `state` is NULL or points to writable memory for a `gvf_dcf_state` (holding anything: it is only
 // written), not accessed elsewhere during the call; `config` is NULL or points to a readable
 // `gvf_dcf_config`, not overlapping the state.
-gvf_dcf_status gvf_dcf_init(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_init(gvf_dcf_state *state,
                             uint8_t own_id,
                             const struct gvf_dcf_config *config);
 
@@ -658,7 +577,7 @@ gvf_dcf_status gvf_dcf_init(struct gvf_dcf_state *state,
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call; `config` is
 // NULL or points to a readable `gvf_dcf_config`.
-gvf_dcf_status gvf_dcf_set_config(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_set_config(gvf_dcf_state *state,
                                   const struct gvf_dcf_config *config);
 
 // Copies the current configuration to `config_out`.
@@ -666,7 +585,7 @@ gvf_dcf_status gvf_dcf_set_config(struct gvf_dcf_state *state,
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `config_out` is NULL or points to a
 // readable and writable `gvf_dcf_config` whose `struct_size` is set.
-gvf_dcf_status gvf_dcf_get_config(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_config(const gvf_dcf_state *state,
                                   struct gvf_dcf_config *config_out);
 
 // Makes the state fly circles of nominal radius `radius_m` (`gvf_dcf_step`), keeping the neighbours
@@ -676,7 +595,7 @@ gvf_dcf_status gvf_dcf_get_config(const struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_set_circle(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_set_circle(gvf_dcf_state *state,
                                   float radius_m);
 
 // Makes the state fly ellipses (`gvf_dcf_step_ellipse`): the nominal one has semi-axes `a_m` (along
@@ -691,7 +610,7 @@ gvf_dcf_status gvf_dcf_set_circle(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_set_ellipse(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_set_ellipse(gvf_dcf_state *state,
                                    float a_m,
                                    float b_m,
                                    float alpha_rad);
@@ -700,7 +619,7 @@ gvf_dcf_status gvf_dcf_set_ellipse(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `shape_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_get_shape(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_shape(const gvf_dcf_state *state,
                                  uint32_t *shape_out);
 
 // Writes the radius of the confinement disc about the centre for `neighbors` neighbours on the
@@ -711,7 +630,7 @@ gvf_dcf_status gvf_dcf_get_shape(const struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `radius_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_get_confinement_radius(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_confinement_radius(const gvf_dcf_state *state,
                                               uint32_t neighbors,
                                               float *radius_out);
 
@@ -724,6 +643,13 @@ gvf_dcf_status gvf_dcf_get_confinement_radius(const struct gvf_dcf_state *state,
 gvf_dcf_status gvf_dcf_confinement_radius(const struct gvf_dcf_config *config,
                                           uint32_t neighbors,
                                           float *radius_out);
+
+// Writes this aircraft's id (the `own_id` of `gvf_dcf_init`) to `own_id_out`.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `own_id_out` is NULL or writable.
+gvf_dcf_status gvf_dcf_get_own_id(const gvf_dcf_state *state,
+                                  uint8_t *own_id_out);
 
 // Initialises `input_out`: its `struct_size`, every value 0.
 //
@@ -746,7 +672,7 @@ gvf_dcf_status gvf_dcf_tick_output_init(struct gvf_dcf_tick_output *output_out);
 // # Safety
 // `state` and `input` are NULL or point to readable values; `output_out` is NULL or points to a
 // readable and writable `gvf_dcf_tick_output` whose `struct_size` is set, and overlaps neither.
-gvf_dcf_status gvf_dcf_step(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_step(const gvf_dcf_state *state,
                             const struct gvf_dcf_tick_input *input,
                             struct gvf_dcf_tick_output *output_out);
 
@@ -757,7 +683,7 @@ gvf_dcf_status gvf_dcf_step(const struct gvf_dcf_state *state,
 //
 // # Safety
 // As `gvf_dcf_step`.
-gvf_dcf_status gvf_dcf_step_ellipse(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_step_ellipse(const gvf_dcf_state *state,
                                     const struct gvf_dcf_tick_input *input,
                                     struct gvf_dcf_tick_output *output_out);
 
@@ -773,7 +699,7 @@ gvf_dcf_status gvf_dcf_step_ellipse(const struct gvf_dcf_state *state,
 //
 // # Safety
 // As `gvf_dcf_step`.
-gvf_dcf_status gvf_dcf_step_wind(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_step_wind(const gvf_dcf_state *state,
                                  const struct gvf_dcf_tick_input *input,
                                  struct gvf_dcf_tick_output *output_out);
 
@@ -787,7 +713,7 @@ gvf_dcf_status gvf_dcf_step_wind(const struct gvf_dcf_state *state,
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call; `wind`
 // is NULL or points to a readable `gvf_dcf_wind`.
-gvf_dcf_status gvf_dcf_set_wind(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_set_wind(gvf_dcf_state *state,
                                 const struct gvf_dcf_wind *wind);
 
 // Copies the wind last set (`gvf_dcf_set_wind`, as given) to `wind_out`, and writes 1 to
@@ -799,7 +725,7 @@ gvf_dcf_status gvf_dcf_set_wind(struct gvf_dcf_state *state,
 // `state` is NULL or points to a readable `gvf_dcf_state`; `wind_out` is NULL or points to a
 // readable and writable `gvf_dcf_wind` whose `struct_size` is set; `active_out` is NULL or
 // writable.
-gvf_dcf_status gvf_dcf_get_wind(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_wind(const gvf_dcf_state *state,
                                 struct gvf_dcf_wind *wind_out,
                                 uint32_t *active_out);
 
@@ -819,7 +745,7 @@ gvf_dcf_status gvf_dcf_wind_init(struct gvf_dcf_wind *wind_out);
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_set_wind_bound(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_set_wind_bound(gvf_dcf_state *state,
                                       float ratio_max);
 
 // Writes the wind bound of `gvf_dcf_set_wind_bound` to `ratio_out` (`GVF_DCF_STATUS_OUT_OF_RANGE`
@@ -827,7 +753,7 @@ gvf_dcf_status gvf_dcf_set_wind_bound(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `ratio_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_get_wind_bound(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_wind_bound(const gvf_dcf_state *state,
                                       float *ratio_out);
 
 // Initialises `estimator_out`, an on-board wind estimate from the ground velocity alone (at
@@ -874,7 +800,7 @@ gvf_dcf_status gvf_dcf_wind_estimator_get(const struct gvf_dcf_wind_estimator *e
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `east_m_out` and `north_m_out` are NULL
 // or writable.
-gvf_dcf_status gvf_dcf_get_wind_center(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_wind_center(const gvf_dcf_state *state,
                                        float radius_m,
                                        float *east_m_out,
                                        float *north_m_out);

@@ -93,7 +93,8 @@ pub struct NeighborInfo {
     pub age_ms: u32,
 }
 
-versioned!(NeighborInfo);
+// The first published size (see `crate::controller`'s list).
+versioned!(NeighborInfo => 20);
 
 impl Default for NeighborInfo {
     /// No neighbour: id 0, no phase.

@@ -22,6 +22,7 @@ pub mod formation;
 pub mod gvf;
 pub mod level_set;
 pub mod math;
+pub mod track;
 pub mod versioned;
 pub mod wind_estimate;
 

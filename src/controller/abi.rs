@@ -11,14 +11,16 @@ use crate::level_set::MIN_AXIS_M;
 use crate::math::{all_finite, checked_div};
 use crate::versioned::versioned;
 
+// The first published size of each struct (the header's first versioned release); a caller built
+// against any header from it on is served (tests/c/old_header holds that header).
 versioned!(
-    Config,
-    GvfParams,
-    EllipseParams,
-    GvfOutput,
-    TickInput,
-    TickOutput,
-    Wind,
+    Config => 40,
+    GvfParams => 20,
+    EllipseParams => 24,
+    GvfOutput => 32,
+    TickInput => 36,
+    TickOutput => 84,
+    Wind => 16,
 );
 
 /// Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).

@@ -22,7 +22,6 @@ pub use abi::{
 pub(crate) use abi::{center_of, check_ellipse_args, in_range, to_margin, tracked_output};
 pub use plain::{gvf_circle, gvf_circle_into, gvf_ellipse, gvf_ellipse_into};
 pub use state::State;
-pub(crate) use state::shape_of;
 
 /// Largest nominal radius accepted `[m]`.
 pub const MAX_RADIUS_M: f32 = 10_000.0;

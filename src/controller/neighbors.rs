@@ -10,13 +10,14 @@ impl State {
     /// the state's shape.
     pub fn register_neighbor(&mut self, id: u8, sigma_rad: f32) -> Result<(), Error> {
         self.check_initialized()?;
+        let shape = self.track.decode()?.shape;
         let c = &self.config;
         self.table.register(
             self.own_id,
             id,
             sigma_rad,
             c.max_neighbors as usize,
-            &shape_of(self.shape, &self.ellipse),
+            &shape,
             c.radius_m,
             c.gain_k,
         )
@@ -119,10 +120,9 @@ impl State {
     ) -> Result<(), Error> {
         self.check_initialized()?;
         // While a wind is set, phases advance at the wind phase's speed (the wind tick's prediction).
-        let speed_mps = if self.wind_on != 0 && speed_mps != 0.0 && speed_mps.is_finite() {
-            self.wind_phase.phase_speed_mps
-        } else {
-            speed_mps
+        let speed_mps = match self.track.wind_of()? {
+            Some(family) if speed_mps != 0.0 && speed_mps.is_finite() => family.phase_speed_mps(),
+            _ => speed_mps,
         };
         let rate = speed_mps * self.phase_rate_per_mps;
         let gate_rad = if rate.is_finite() && rate != 0.0 {

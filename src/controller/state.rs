@@ -2,13 +2,16 @@
 
 use super::*;
 use crate::curve::{
-    CircleFamily, ClosedCurve, EllipseFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape, WindBound,
-    WindCircleFamily, confinement_holds_with, confinement_radius_m,
+    CircleFamily, ClosedCurve, EllipseFamily, Shape, confinement_holds_with, confinement_radius_m,
 };
 use crate::error::Error;
 use crate::formation::{MAX_NEIGHBORS, NeighborTable};
+use crate::track::{Flown, TrackStore};
 
-/// The formation controller's state, owned by the caller (one per aircraft).
+/// The formation controller's state, owned by the caller (one per aircraft). C holds it as the
+/// opaque storage `gvf_dcf_state` (`crate::ffi::StateStorage`): its fields are the library's.
+///
+/// cbindgen:ignore
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct State {
@@ -25,23 +28,9 @@ pub struct State {
     pub(super) phase_rate_per_mps: f32,
     /// The neighbour table.
     pub(super) table: NeighborTable,
-    /// The family of curves flown: `GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE` (set by
-    /// `gvf_dcf_set_circle` and `gvf_dcf_set_ellipse`; `config.radius_m` is the nominal member's
-    /// size: the radius, or the ellipse's semi-axis `a`).
-    pub(super) shape: u32,
-    /// The ellipses' aspect, rotation and arc-length table when `shape` is
-    /// `GVF_DCF_SHAPE_ELLIPSE`, every field 0 otherwise.
-    pub(super) ellipse: EllipseFamily,
-    /// The strongest wind the wind tick accounts for, `|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`
-    /// (0: off; `gvf_dcf_set_wind_bound`).
-    pub(super) wind_ratio_max: f32,
-    /// The wind last set (`gvf_dcf_set_wind`), as given.
-    pub(super) wind: Wind,
-    /// Non-zero when `wind_phase` holds the phase of that wind (bounded, for the configured
-    /// direction); 0: the wind tick is the plain one.
-    pub(super) wind_on: u32,
-    /// The wind tick's circles, from `wind`, the bound and the direction (every field 0 when off).
-    pub(super) wind_phase: WindCircleFamily,
+    /// What is flown: the shape and the wind, stored and decoded by [`crate::track`]
+    /// (`config.radius_m` is the nominal member's size: the radius, or the ellipse's semi-axis `a`).
+    pub(super) track: TrackStore,
     /// The configured link latency: a received phase was measured this long before it arrived
     /// (`gvf_dcf_set_link`) `[ms]`.
     pub(super) link_latency_ms: u32,
@@ -77,17 +66,6 @@ pub(crate) fn check_inner(
     Ok(())
 }
 
-/// The [`Shape`] a state's `shape` and `ellipse` fields hold (free, so that it borrows those two
-/// fields only, beside a mutable borrow of the table).
-#[inline(always)]
-pub(crate) fn shape_of(shape: u32, ellipse: &EllipseFamily) -> Shape<'_> {
-    if shape == SHAPE_ELLIPSE {
-        Shape::Ellipse(ellipse)
-    } else {
-        Shape::Circle
-    }
-}
-
 impl State {
     /// A state for aircraft `own_id` (not 0) with a validated `config` and an empty table, flying
     /// circles.
@@ -105,12 +83,7 @@ impl State {
             config: Config::default(),
             phase_rate_per_mps: 0.0,
             table: NeighborTable::default(),
-            shape: SHAPE_CIRCLE,
-            ellipse: EllipseFamily::ZERO,
-            wind_ratio_max: 0.0,
-            wind: Wind::default(),
-            wind_on: 0,
-            wind_phase: WindCircleFamily::default(),
+            track: TrackStore::default(),
             link_latency_ms: 0,
             phase_gate_rad: 0.0,
         };
@@ -132,12 +105,7 @@ impl State {
         self.config = *config;
         self.phase_rate_per_mps = config.phase_rate_per_mps(&CircleFamily);
         self.table.clear();
-        self.shape = SHAPE_CIRCLE;
-        self.ellipse.clear();
-        self.wind_ratio_max = 0.0;
-        self.wind = Wind::default();
-        self.wind_on = 0;
-        self.wind_phase = WindCircleFamily::default();
+        self.track.clear();
         self.link_latency_ms = 0;
         self.phase_gate_rad = 0.0;
         Ok(())
@@ -156,24 +124,24 @@ impl State {
         Ok(())
     }
 
-    /// The family of curves this state flies.
-    pub fn shape(&self) -> Shape<'_> {
-        shape_of(self.shape, &self.ellipse)
+    /// The family of curves this state flies ([`Error::NotInitialized`] for a state not
+    /// initialised, or whose stored shape no setter writes).
+    pub fn shape(&self) -> Result<Shape<'_>, Error> {
+        self.check_initialized()?;
+        Ok(self.track.decode()?.shape)
+    }
+
+    /// The state's shape and wind, decoded ([`crate::track::TrackStore::decode`]), once the state
+    /// is checked to be initialised.
+    pub fn flown(&self) -> Result<Flown<'_>, Error> {
+        self.check_initialized()?;
+        self.track.decode()
     }
 
     /// Stores `shape` (checked) and the phase prediction for it.
     pub(super) fn store_shape(&mut self, shape: Shape<'_>) {
-        match shape {
-            Shape::Circle => {
-                self.shape = SHAPE_CIRCLE;
-                self.ellipse.clear();
-            }
-            Shape::Ellipse(family) => {
-                self.shape = SHAPE_ELLIPSE;
-                self.ellipse = *family;
-            }
-        }
-        self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.shape());
+        self.track.store_shape(shape);
+        self.phase_rate_per_mps = self.config.phase_rate_per_mps(&shape);
     }
 
     /// The current configuration with nominal size `size_m`, validated. It carries this version's
@@ -228,12 +196,11 @@ impl State {
         )?;
         // Every check passed: the table is written in place (`fill` refuses, writing nothing,
         // only what `accepts` refused above).
-        if !self.ellipse.fill(aspect, alpha_rad) {
+        if !self.track.fill_ellipse(aspect, alpha_rad) {
             return Err(Error::InvalidConfig);
         }
         self.config = config;
-        self.shape = SHAPE_ELLIPSE;
-        self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.shape());
+        self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.track.decode()?.shape);
         Ok(())
     }
 
@@ -242,22 +209,13 @@ impl State {
     /// the formation can command, `outer(r + pi k N)`, times `1 + ratio_max` on circles with a wind
     /// bound ([`State::set_wind_bound`]: the wind tick offsets them across the wind) `[m]`.
     pub fn confinement_radius_m(&self, neighbors: usize) -> Result<f32, Error> {
-        self.check_initialized()?;
+        let flown = self.flown()?;
         if neighbors > MAX_NEIGHBORS {
             return Err(Error::OutOfRange);
         }
         let c = &self.config;
         // Circles are flown offset across the wind (up to the bound): the disc grows by 1 + bound.
-        let shape = self.shape();
-        let ratio = if shape.kind() == SHAPE_CIRCLE {
-            self.checked_wind_ratio_max()?
-        } else {
-            0.0
-        };
-        let bounded = WindBound {
-            curve: shape,
-            ratio,
-        };
+        let bounded = flown.bounded(self.track.checked_wind_ratio_max()?);
         Ok(confinement_radius_m(
             &bounded, c.radius_m, c.gain_k, neighbors,
         ))
@@ -302,15 +260,39 @@ impl State {
         if config.timeout_ms < self.link_latency_ms {
             return Err(Error::InvalidConfig);
         }
-        let shape = self.shape();
+        let shape = self.track.decode()?.shape;
         check_shape(&shape, config.radius_m, config.gain_k, count)?;
         self.phase_rate_per_mps = config.phase_rate_per_mps(&shape);
         if config.direction != self.config.direction {
-            // The wind's phase depends on the direction through its sign alone: no recomputation
-            // (which would link the wind's coefficients into every firmware that sets a config).
-            self.wind_phase.reverse();
+            self.track.reverse_wind();
         }
         self.config = *config;
         Ok(())
+    }
+}
+
+/// Writable views of a state, for the tests that overwrite one by hand.
+#[cfg(test)]
+#[allow(unsafe_code)]
+impl State {
+    pub(crate) fn config_mut(&mut self) -> &mut Config {
+        &mut self.config
+    }
+
+    pub(crate) fn track_mut(&mut self) -> &mut TrackStore {
+        &mut self.track
+    }
+
+    pub(crate) fn magic_mut(&mut self) -> &mut u32 {
+        &mut self.magic
+    }
+
+    /// The state as words (it is plain data of 4-byte fields and byte arrays, its size a multiple
+    /// of 4 and its alignment 4).
+    pub(crate) fn words_mut(&mut self) -> &mut [u32] {
+        const { assert!(core::mem::size_of::<State>().is_multiple_of(4)) };
+        let len = core::mem::size_of::<State>() / 4;
+        // SAFETY: the state is `len` words of plain data, aligned for `u32`, borrowed mutably.
+        unsafe { core::slice::from_raw_parts_mut((self as *mut State).cast::<u32>(), len) }
     }
 }

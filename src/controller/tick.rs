@@ -1,10 +1,11 @@
 //! The tick entries: one navigation tick on the state's shape.
 
 use super::*;
-use crate::curve::{CircleFamily, ClosedCurve, SHAPE_CIRCLE, confinement_margin_m};
+use crate::curve::{ClosedCurve, confinement_margin_m};
 use crate::error::Error;
 use crate::formation::{FormationParams, MAX_NEIGHBORS, formation_step_into};
 use crate::gvf::DegenerateKind;
+use crate::track::{StoredShape, TrackStore};
 
 impl State {
     /// One navigation tick on the state's shape: the formation step on the aircraft's phase, then
@@ -23,17 +24,18 @@ impl State {
         input: &TickInput,
         output: &mut TickOutput,
     ) -> Result<Option<DegenerateKind>, Error> {
-        self.check_initialized()?;
-        self.step_on(&self.shape(), input, output)
+        let track = self.flown()?.calm();
+        self.step_on(&track, input, output)
     }
 
     /// The wind-aware tick on circles: the circle of radius `S = r + u` is flown with its centre
-    /// offset by `(|w| / v) S` across the wind of [`State::set_wind`] ([`crate::curve::WindCircleFamily`]), on
-    /// which the phase (the polar angle about the input's centre, as in calm air) advances at
-    /// nearly one rate all the way round, and neighbours are predicted at that rate's mean. Without
-    /// a wind (none set, a bound of 0, an airspeed below 1 m/s) it is [`State::step`] exactly.
-    /// Every aircraft of the formation must fly it, with (nearly) the same wind. Refused as
-    /// [`State::step`], and [`Error::ShapeMismatch`] on a state flying ellipses.
+    /// offset by `(|w| / v) S` across the wind of [`State::set_wind`]
+    /// ([`crate::curve::WindCircleFamily`]), on which the phase (the polar angle about the input's
+    /// centre, as in calm air) advances at nearly one rate all the way round, and neighbours are
+    /// predicted at that rate's mean. Without a wind (none set, a bound of 0, an airspeed below
+    /// 1 m/s) it is [`State::step`] exactly. Every aircraft of the formation must fly it, with
+    /// (nearly) the same wind. Refused as [`State::step`], and [`Error::ShapeMismatch`] on a state
+    /// flying ellipses.
     pub fn step_wind(&self, input: &TickInput) -> Result<Tracked<TickOutput>, Error> {
         let mut output = TickOutput::default();
         let degenerate = self.step_wind_into(input, &mut output)?;
@@ -46,75 +48,43 @@ impl State {
         input: &TickInput,
         output: &mut TickOutput,
     ) -> Result<Option<DegenerateKind>, Error> {
-        if self.flying_bits(SHAPE_CIRCLE) != 0 {
-            return Err(self.not_flying());
-        }
-        self.step_wind_checked(input, output)
+        let track = self.flown()?.in_wind()?;
+        self.step_on(&track, input, output)
     }
 
-    /// The wind tick once [`State::flying_bits`] has said 0 for circles.
+    /// 0 when the state is initialised and its shape's tag is `tag`, anything else otherwise: one
+    /// value to test on the C tick's path ([`State::not_flying`] says why it is not 0).
     #[inline(always)]
-    pub(crate) fn step_wind_checked(
-        &self,
-        input: &TickInput,
-        output: &mut TickOutput,
-    ) -> Result<Option<DegenerateKind>, Error> {
-        if self.wind_on != 0 {
-            self.step_wind_phase_checked(input, output)
-        } else {
-            self.step_on(&CircleFamily, input, output)
-        }
+    pub(crate) fn flying_bits(&self, tag: u32) -> u32 {
+        (self.magic ^ STATE_MAGIC) | self.track.tag_bits(tag)
     }
 
-    /// The wind tick with a wind set ([`State::wind_active`]), once [`State::flying_bits`] has
-    /// said 0 for circles (`gvf_dcf_step_wind`, which flies `gvf_dcf_step` itself without a wind).
-    #[inline(always)]
-    pub(crate) fn step_wind_phase_checked(
-        &self,
-        input: &TickInput,
-        output: &mut TickOutput,
-    ) -> Result<Option<DegenerateKind>, Error> {
-        self.step_on(&self.wind_phase, input, output)
-    }
-
-    /// 0 when the state is initialised and flies `shape`, anything else otherwise: one value to
-    /// test on the tick's path ([`State::not_flying`] says why it is not 0).
-    #[inline(always)]
-    pub(crate) fn flying_bits(&self, shape: u32) -> u32 {
-        (self.magic ^ STATE_MAGIC) | (self.shape ^ shape)
-    }
-
-    /// Why [`State::flying_bits`] is not 0 (asked only when it is not): uninitialised, else flying
-    /// the other shape.
+    /// Why [`State::flying_bits`] is not 0 (asked only when it is not): uninitialised or a tag no
+    /// setter writes ([`Error::NotInitialized`]), else flying the other shape.
     #[cold]
     #[inline(never)]
     pub(crate) fn not_flying(&self) -> Error {
-        match self.check_initialized() {
+        match self.flown() {
             Err(error) => error,
-            Ok(()) => Error::ShapeMismatch,
+            Ok(_) => Error::ShapeMismatch,
         }
     }
 
-    /// The ellipse tick (`gvf_dcf_step_ellipse`), once [`State::flying_bits`] has said 0 for
-    /// ellipses: only the ellipse's code is linked.
+    /// What is flown, as stored (the C ticks decode the part they need: [`TrackStore::wind_of`]).
     #[inline(always)]
-    pub(crate) fn step_ellipse_checked(
-        &self,
-        input: &TickInput,
-        output: &mut TickOutput,
-    ) -> Result<Option<DegenerateKind>, Error> {
-        self.step_on(&self.ellipse, input, output)
+    pub(crate) fn track_store(&self) -> &TrackStore {
+        &self.track
     }
 
-    /// The circle tick (`gvf_dcf_step`), once [`State::flying_bits`] has said 0 for circles: only
-    /// the circle's code is linked.
+    /// The C tick on the stored shape `C`, once [`State::flying_bits`] has said 0 for `C`'s tag:
+    /// only that shape's code is linked.
     #[inline(always)]
-    pub(crate) fn step_circle_checked(
+    pub(crate) fn step_stored<C: StoredShape>(
         &self,
         input: &TickInput,
         output: &mut TickOutput,
     ) -> Result<Option<DegenerateKind>, Error> {
-        self.step_on(&CircleFamily, input, output)
+        self.step_on(C::stored(&self.track), input, output)
     }
 
     /// The tick on the members of `curve` about the input's centre: the phase, the tracker and the
@@ -127,7 +97,7 @@ impl State {
     /// limit and the direction) are checked ([`Error::InvalidConfig`]), every division stays guarded
     /// and non-finite results are refused ([`Error::OutOfRange`]).
     #[inline(always)]
-    fn step_on<C: ClosedCurve>(
+    pub(crate) fn step_on<C: ClosedCurve>(
         &self,
         curve: &C,
         input: &TickInput,

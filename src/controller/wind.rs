@@ -3,120 +3,67 @@
 use nalgebra::Vector2;
 
 use super::*;
-use crate::curve::{MAX_WIND_RATIO, WindCircleFamily};
 use crate::error::Error;
-use crate::math::all_finite;
 
 impl State {
     /// The strongest wind the wind tick accounts for, as a share of the airspeed (`|w| / v`, in
     /// `[0, MAX_WIND_RATIO]`; 0, the default, turns it off): a stronger wind (a wind estimate gone
-    /// wrong, or a gale) is scaled down to it. The wind tick flies each circle of radius `S`
-    /// offset by up to `ratio_max S` across the wind ([`crate::curve::WindCircleFamily`]), so the confinement
+    /// wrong, or a gale) is bounded to it. The wind tick flies each circle of radius `S` offset by
+    /// up to `ratio_max S` across the wind ([`crate::curve::WindCircleFamily`]), so the confinement
     /// disc is `(r + pi k N)(1 + ratio_max)` ([`State::confinement_radius_m`]); the circles
     /// themselves, and so the bound `r - pi k N >= 1 m`, do not change. Refused, and nothing
     /// changed: [`Error::NotFinite`], [`Error::InvalidConfig`] (outside the range).
     pub fn set_wind_bound(&mut self, ratio_max: f32) -> Result<(), Error> {
         self.check_initialized()?;
-        if !ratio_max.is_finite() {
-            return Err(Error::NotFinite);
-        }
-        if !in_range(ratio_max, 0.0, MAX_WIND_RATIO) {
-            return Err(Error::InvalidConfig);
-        }
-        self.wind_ratio_max = ratio_max;
-        self.refresh_wind();
-        Ok(())
+        self.track.set_wind_bound(ratio_max, &self.config)
     }
 
     /// Sets the wind the wind tick ([`State::step_wind`]) accounts for, until the next call: its
-    /// phase is computed here, once (about 150 instructions on the Cortex-M4F), so that the tick
-    /// only evaluates it. Call it when the wind estimate changes (the glue: once a second). A wind
-    /// above the bound of [`State::set_wind_bound`] times the airspeed is scaled down to it; no
-    /// wind, a bound of 0 or an airspeed below 1 m/s turn the wind off (the tick is then the
-    /// plain one). Refused, and nothing changed: [`Error::StructSize`], [`Error::NotFinite`],
-    /// [`Error::OutOfRange`] (a component above 1000 m/s in magnitude, an airspeed outside `[0,
-    /// 1000]`).
+    /// circles are computed here, once, so that the tick only evaluates them. Call it when the
+    /// wind estimate changes (the glue: once a second). A wind above the bound of
+    /// [`State::set_wind_bound`] times the airspeed is bounded to it; no wind, a bound of 0 or an
+    /// airspeed below 1 m/s turn the wind off (the tick is then the plain one). Refused, and
+    /// nothing changed: [`Error::StructSize`], [`Error::NotFinite`], [`Error::OutOfRange`] (a
+    /// component above 1000 m/s in magnitude, an airspeed outside `[0, 1000]`).
     pub fn set_wind(&mut self, wind: &Wind) -> Result<(), Error> {
         self.check_initialized()?;
-        wind.validate()?;
-        self.wind = Wind {
-            struct_size: Wind::STRUCT_SIZE,
-            ..*wind
-        };
-        self.refresh_wind();
-        Ok(())
+        self.track.set_wind(wind, &self.config)
     }
 
     /// The wind last set ([`State::set_wind`]), as given.
     pub fn wind(&self) -> Wind {
-        self.wind
+        self.track.wind()
     }
 
     /// `true` when the wind tick accounts for a wind (one is set, with a bound above 0 and an
     /// airspeed of at least 1 m/s).
     pub fn wind_active(&self) -> bool {
-        self.wind_on != 0
+        matches!(self.track.wind_of(), Ok(Some(_)))
     }
 
     /// The centre of the circle of radius `radius_m` that the wind tick flies, as an offset from
     /// the formation's centre (`(0, 0)` without a wind) `[m]`: where the GCS should draw it.
     pub fn wind_center_offset_m(&self, radius_m: f32) -> Result<Vector2<f32>, Error> {
         self.check_initialized()?;
-        if !radius_m.is_finite() {
-            return Err(Error::NotFinite);
-        }
-        if self.wind_on == 0 {
-            return Ok(Vector2::new(0.0, 0.0));
-        }
-        let offset = self.wind_phase.center_offset_m(radius_m);
-        if all_finite(&[offset.x, offset.y]) {
-            Ok(offset)
-        } else {
-            Err(Error::OutOfRange)
-        }
-    }
-
-    /// The wind tick's phase from the stored wind, the bound and the direction.
-    pub(super) fn refresh_wind(&mut self) {
-        let s = self.config.direction as f32;
-        match self.wind.family(self.wind_ratio_max, s) {
-            Some(family) => {
-                self.wind_phase = family;
-                self.wind_on = 1;
-            }
-            None => {
-                self.wind_phase = WindCircleFamily::default();
-                self.wind_on = 0;
-            }
-        }
+        self.track.wind_center_offset_m(radius_m)
     }
 
     /// The wind bound `|w| / v` the formation is designed for ([`State::set_wind_bound`]).
     pub fn wind_ratio_max(&self) -> f32 {
-        self.wind_ratio_max
+        self.track.wind_ratio_max()
     }
 
     /// [`State::wind_ratio_max`], refused ([`Error::OutOfRange`]) outside the range of
     /// [`State::set_wind_bound`] (only a state overwritten by hand holds one): the C getters and
     /// the confinement disc pass on no such value.
     pub(crate) fn checked_wind_ratio_max(&self) -> Result<f32, Error> {
-        let ratio = self.wind_ratio_max;
-        if in_range(ratio, 0.0, MAX_WIND_RATIO) {
-            Ok(ratio)
-        } else {
-            Err(Error::OutOfRange)
-        }
+        self.track.checked_wind_ratio_max()
     }
 
     /// [`State::wind`] with this version's `struct_size`, refused ([`Error::OutOfRange`]) when it
     /// is a wind [`State::set_wind`] would refuse (a state overwritten by hand).
     pub(crate) fn checked_wind(&self) -> Result<Wind, Error> {
-        let wind = Wind {
-            struct_size: Wind::STRUCT_SIZE,
-            ..self.wind
-        };
-        wind.validate().map_err(|_| Error::OutOfRange)?;
-        Ok(wind)
+        self.track.checked_wind()
     }
 }
 
@@ -124,6 +71,7 @@ impl State {
 mod tests {
     use super::*;
     use crate::controller::test_support::*;
+    use crate::curve::{MAX_WIND_RATIO, WindCircleFamily};
 
     #[test]
     fn given_no_wind_when_ticking_with_wind_then_the_plain_tick_comes_out_bit_for_bit() {
@@ -166,7 +114,7 @@ mod tests {
         assert!((windy.gvf.error - circle_error).abs() < 1e-5, "{windy:?}");
         // A gale is scaled down to the bound: 0.5 x 13 m/s from the same direction.
         state.set_wind(&wind(50.0, -10.0, 13.0)).expect("valid");
-        let family = state.wind_phase;
+        let family = *state.track.wind_circles_mut();
         let expected = Vector2::new(1.0f32, 5.0) * (0.5 / 26.0f32.sqrt());
         let shift = family.center_offset_m(1.0);
         assert!(
@@ -181,7 +129,7 @@ mod tests {
         };
         state.set_config(&ccw).expect("valid");
         let family = WindCircleFamily::new(Vector2::new(5.0, -1.0), 13.0, -1.0).expect("valid");
-        assert_eq!(state.wind_phase, family);
+        assert_eq!(*state.track.wind_circles_mut(), family);
         // The disc grows with the bound: (80 + pi 10 1)(1 + 0.5).
         let disc = state.confinement_radius_m(1).expect("valid");
         assert!(
@@ -242,7 +190,7 @@ mod tests {
         assert_eq!(state.step_wind(&input), Err(Error::NotFinite));
         // A phase table overwritten with NaN: refused, not a NaN phase.
         let mut poisoned = state;
-        poisoned.wind_phase.shift_per_m[0] = f32::NAN;
+        poisoned.track.wind_circles_mut().shift_per_m[0] = f32::NAN;
         assert_eq!(poisoned.step_wind(&tick_input()), Err(Error::OutOfRange));
         state.set_ellipse(160.0, 80.0, 0.5).expect("fits");
         assert_eq!(state.step_wind(&tick_input()), Err(Error::ShapeMismatch));
@@ -271,17 +219,17 @@ mod tests {
             );
             state.set_wind(&gale).expect("valid");
             assert!(state.wind_active(), "{gale:?}");
-            assert_eq!(state.wind_phase.ratio(), MAX_WIND_RATIO);
+            assert_eq!(state.track.wind_circles_mut().ratio(), MAX_WIND_RATIO);
         }
     }
 
     #[test]
     fn a_state_overwritten_with_values_out_of_range_gives_them_to_no_one() {
         let mut state = flying_state();
-        state.wind_ratio_max = 1.0e30;
+        *state.track.wind_ratio_max_mut() = 1.0e30;
         assert_eq!(state.confinement_radius_m(1), Err(Error::OutOfRange));
         assert_eq!(state.checked_wind_ratio_max(), Err(Error::OutOfRange));
-        state.wind.east_mps = f32::NAN;
+        state.track.wind_mut().east_mps = f32::NAN;
         assert_eq!(state.checked_wind(), Err(Error::OutOfRange));
         state.phase_gate_rad = -1.0;
         assert_eq!(state.checked_link(), Err(Error::OutOfRange));

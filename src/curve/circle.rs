@@ -21,6 +21,12 @@ impl ClosedCurve for CircleFamily {
         atan2(offset.y, offset.x)
     }
 
+    /// The ground speed: the phase advances at `v / r`.
+    #[inline(always)]
+    fn prediction_speed_mps(&self, ground_speed_mps: f32) -> f32 {
+        ground_speed_mps
+    }
+
     #[inline(always)]
     fn metres_per_rad(&self, size_m: f32) -> f32 {
         size_m

@@ -194,6 +194,9 @@ impl EllipseFamily {
 }
 
 impl ClosedCurve for EllipseFamily {
+    /// The table's phase is NaN for a family overwritten by hand with NaN.
+    const PHASE_ALWAYS_FINITE: bool = false;
+
     fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
         let local = self.local(offset);
         let e = atan2(local.y, self.aspect * local.x);
@@ -209,6 +212,12 @@ impl ClosedCurve for EllipseFamily {
 
     fn metres_per_rad(&self, size_m: f32) -> f32 {
         size_m * self.unit_perimeter() * (1.0 / (2.0 * PI))
+    }
+
+    /// The ground speed: the phase, the share of the perimeter, advances at `v / metres_per_rad`.
+    #[inline(always)]
+    fn prediction_speed_mps(&self, ground_speed_mps: f32) -> f32 {
+        ground_speed_mps
     }
 
     fn track(

@@ -18,8 +18,8 @@
 //! ENU from the centre `[m]`, phases counter-clockwise from east `[rad]`, sizes in metres (the
 //! circle's size is its radius).
 //!
-//! A new shape is one file here with one type implementing [`ClosedCurve`] (its `mod` line below,
-//! and a [`Shape`] variant if the state is to hold it); the formation tick
+//! A new shape is one file here with one type implementing [`ClosedCurve`] (its `mod` line below);
+//! for the state to hold it, a [`Shape`] variant and what `crate::track` lists. The formation tick
 //! ([`crate::State::step_into`]), the confinement bound ([`confinement_holds`],
 //! [`confinement_radius_m`]) and the simulator's analysis and plots are written against the trait.
 
@@ -43,7 +43,8 @@ pub const SHAPE_CIRCLE: u32 = 0;
 pub const SHAPE_ELLIPSE: u32 = 1;
 
 /// The family a formation state flies: circles, or the ellipses of one aspect and rotation (held by
-/// the state, tabulated once when it is set). Every method forwards to the family.
+/// the state, tabulated once when it is set). Its [`ClosedCurve`] forwards every item to the
+/// family (`crate::track`, which also stores and decodes it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Shape<'a> {
     /// [`CircleFamily`].
@@ -62,59 +63,12 @@ impl Shape<'_> {
     }
 }
 
-impl ClosedCurve for Shape<'_> {
-    fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
-        match self {
-            Shape::Circle => CircleFamily.phase_rad(offset),
-            Shape::Ellipse(family) => family.phase_rad(offset),
-        }
-    }
-
-    fn metres_per_rad(&self, size_m: f32) -> f32 {
-        match self {
-            Shape::Circle => CircleFamily.metres_per_rad(size_m),
-            Shape::Ellipse(family) => family.metres_per_rad(size_m),
-        }
-    }
-
-    fn track(
-        &self,
-        offset: Vector2<f32>,
-        size_m: f32,
-        gains: &GvfGains,
-        kinematics: &Kinematics,
-        speed_mps: f32,
-    ) -> Option<Result<GvfCommand, Degenerate>> {
-        match self {
-            Shape::Circle => CircleFamily.track(offset, size_m, gains, kinematics, speed_mps),
-            Shape::Ellipse(family) => family.track(offset, size_m, gains, kinematics, speed_mps),
-        }
-    }
-
-    fn outer_radius_m(&self, size_m: f32) -> f32 {
-        match self {
-            Shape::Circle => CircleFamily.outer_radius_m(size_m),
-            Shape::Ellipse(family) => family.outer_radius_m(size_m),
-        }
-    }
-
-    fn inner_radius_m(&self, size_m: f32) -> f32 {
-        match self {
-            Shape::Circle => CircleFamily.inner_radius_m(size_m),
-            Shape::Ellipse(family) => family.inner_radius_m(size_m),
-        }
-    }
-
-    fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
-        match self {
-            Shape::Circle => CircleFamily.point_m(phase_rad, size_m),
-            Shape::Ellipse(family) => family.point_m(phase_rad, size_m),
-        }
-    }
-}
-
 /// A family of closed curves about a centre, each member picked by its size `[m]`, every member
 /// star-shaped about the centre (each ray from the centre crosses it once).
+///
+/// The trait has no default items: every implementation names every item, so that a wrapper or
+/// an enum forwarding to its families (`crate::track`) cannot leave one at a default that is
+/// wrong for the family it forwards to.
 pub trait ClosedCurve {
     /// The phase of the point at `offset` from the centre `[rad]`, in `(-pi, pi]`, counter-clockwise
     /// positive; it advances at the rate `v / metres_per_rad(size)` along a member flown at speed `v`,
@@ -124,7 +78,7 @@ pub trait ClosedCurve {
     /// `true` when [`ClosedCurve::phase_rad`] is finite for every finite offset whatever the
     /// family's stored values hold (the circle's `atan2`); `false` when a family overwritten by hand
     /// can make it NaN (a table), so that the tick tests the phase before it leaves the library.
-    const PHASE_ALWAYS_FINITE: bool = false;
+    const PHASE_ALWAYS_FINITE: bool;
 
     /// The length of the member of size `size_m` per radian of phase `[m/rad]` (a circle: its radius).
     fn metres_per_rad(&self, size_m: f32) -> f32;
@@ -133,10 +87,7 @@ pub trait ClosedCurve {
     /// `speed / metres_per_rad` that predicts neighbours' phases, given the ground speed: the ground
     /// speed itself, except for a family shaped so that the phase advances at the airspeed's rate
     /// ([`WindCircleFamily`]) `[m/s]`.
-    #[inline(always)]
-    fn prediction_speed_mps(&self, ground_speed_mps: f32) -> f32 {
-        ground_speed_mps
-    }
+    fn prediction_speed_mps(&self, ground_speed_mps: f32) -> f32;
 
     /// The tracker's command for the member of size `size_m`, with the aircraft at `offset` from the
     /// centre moving at `speed_mps`: `None` when that member cannot be flown (too small, or not

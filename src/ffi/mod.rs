@@ -24,12 +24,13 @@ use core::ffi::{CStr, c_char};
 
 use crate::controller::{
     Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Vehicle, Versioned,
-    Wind, check_size, gvf_circle_into, gvf_ellipse_into,
+    Wind, gvf_circle_into, gvf_ellipse_into,
 };
-use crate::curve::{CircleFamily, SHAPE_CIRCLE, SHAPE_ELLIPSE, Shape, confinement_radius_m};
+use crate::curve::{CircleFamily, Shape, confinement_radius_m};
 use crate::error::Error;
 use crate::formation::{MAX_NEIGHBORS, NeighborInfo};
 use crate::math::sin_cos;
+use crate::versioned::{accepts_size, read_prefix, write_prefix};
 use crate::wind_estimate::WindEstimator;
 
 mod neighbors;
@@ -43,6 +44,28 @@ pub use plain::*;
 pub use setup::*;
 pub use tick::*;
 pub use wind::*;
+
+/// Words (8 bytes each) of the storage `gvf_dcf_state`: room for the library's state and space
+/// for it to grow, so that its layout can change without a change of the header.
+pub const GVF_DCF_STATE_WORDS: usize = 128;
+
+/// The formation state as C holds it: storage sized and aligned for the library's state, made by
+/// `gvf_dcf_init` and read and changed only through the `gvf_dcf_*` functions (its contents are the
+/// library's, and change between versions). One per aircraft, caller-owned: a static, or any
+/// memory of this size and alignment.
+/// (`uint64_t` words: aligned to 8 bytes on every target the library is built for.)
+#[repr(C)]
+pub struct StateStorage {
+    /// The library's state; not to be read or written by the caller.
+    pub _opaque: [u64; GVF_DCF_STATE_WORDS],
+}
+
+// The library's state fits the storage C declares, at an alignment the storage gives.
+const _: () = {
+    assert!(core::mem::size_of::<State>() <= core::mem::size_of::<StateStorage>());
+    assert!(core::mem::align_of::<State>() <= core::mem::align_of::<StateStorage>());
+    assert!(core::mem::align_of::<StateStorage>() == 8);
+};
 
 /// A status code: `GVF_DCF_STATUS_OK` or one of the `GVF_DCF_STATUS_*` errors. A plain `int32_t`, so that
 /// its size is the same on every target and with `-fshort-enums`.
@@ -218,37 +241,126 @@ fn out_ptr<T>(ptr: *mut T) -> Result<*mut T, Refused> {
     checked(ptr.cast_const()).map(<*const T>::cast_mut)
 }
 
-/// Reads a versioned input after the pointer check and the size check.
+/// The size a versioned struct at `ptr` stores, after the pointer check, read alone (nothing past
+/// it is read yet): refused unless this library serves that version ([`accepts_size`]).
 ///
 /// # Safety
-/// As [`read`].
-unsafe fn read_versioned<T: Copy + Versioned>(ptr: *const T) -> Result<T, Refused> {
-    // SAFETY: forwarded from the caller.
-    let value = unsafe { read(ptr) }?;
-    value.check_struct_size()?;
-    Ok(value)
+/// A non-NULL aligned `ptr` must point to at least four readable bytes.
+#[inline(always)]
+unsafe fn versioned_size<T: Versioned>(ptr: *const T) -> Result<u32, Refused> {
+    let ptr = checked(ptr)?;
+    // SAFETY: checked non-NULL and aligned; the first four bytes are readable per the contract.
+    let size = unsafe { T::stored_size(ptr) };
+    if accepts_size::<T>(size) {
+        Ok(size)
+    } else {
+        Err(Refused(GVF_DCF_STATUS_STRUCT_SIZE))
+    }
 }
 
-/// [`out_ptr`] for a versioned output, with the size check on the `struct_size` the caller stored.
+/// Runs `body` on a versioned input read by its `struct_size` first: borrowed in place when it is
+/// this version (no copy), else its first `struct_size` bytes copied over the defaults.
 ///
 /// # Safety
-/// A non-NULL aligned `ptr` must point to memory readable and writable for a `T`.
-unsafe fn out_versioned<T: Versioned>(ptr: *mut T) -> Result<*mut T, Refused> {
-    let out = out_ptr(ptr)?;
-    // SAFETY: checked non-NULL and aligned; readable per the contract.
-    check_size(unsafe { T::stored_size(out) }, T::STRUCT_SIZE)?;
-    Ok(out)
+/// A non-NULL aligned `ptr` must point to as many readable bytes as its `struct_size` says, not
+/// written during the call.
+#[inline(always)]
+unsafe fn with_versioned<T: Versioned, R>(
+    ptr: *const T,
+    body: impl FnOnce(&T) -> Result<R, Refused>,
+) -> Result<R, Refused> {
+    // SAFETY: forwarded.
+    let size = unsafe { versioned_size(ptr) }?;
+    if size == T::STRUCT_SIZE {
+        // SAFETY: the caller's struct is this version: a whole `T` is readable.
+        body(unsafe { &*ptr })
+    } else {
+        // SAFETY: the size was accepted; that many bytes are readable per the contract.
+        body(&unsafe { read_prefix(ptr, size) })
+    }
 }
 
-/// Writes the initial value of a versioned struct (its size, defaults elsewhere) to `ptr`.
+/// Reads a versioned input by its `struct_size` first ([`with_versioned`]).
 ///
 /// # Safety
-/// `ptr` is NULL or points to writable memory for a `T`.
-unsafe fn init<T: Versioned + Default>(ptr: *mut T) -> gvf_dcf_status {
+/// As [`with_versioned`].
+#[inline(always)]
+unsafe fn read_versioned<T: Versioned>(ptr: *const T) -> Result<T, Refused> {
+    // SAFETY: forwarded.
+    unsafe { with_versioned(ptr, |value| Ok(*value)) }
+}
+
+/// A versioned output whose pointer and `struct_size` were checked: written up to that size only.
+struct VersionedOut<T> {
+    ptr: *mut T,
+    size: u32,
+}
+
+/// Checks a versioned output up front (the pointer, then the `struct_size` the caller stored, read
+/// alone), so that a bad one is refused before anything changes.
+///
+/// # Safety
+/// A non-NULL aligned `ptr` must point to as many readable and writable bytes as its
+/// `struct_size` says.
+#[inline(always)]
+unsafe fn out_versioned<T: Versioned>(ptr: *mut T) -> Result<VersionedOut<T>, Refused> {
+    // SAFETY: forwarded.
+    let size = unsafe { versioned_size(ptr.cast_const()) }?;
+    Ok(VersionedOut { ptr, size })
+}
+
+impl<T: Versioned> VersionedOut<T> {
+    /// Writes `value`, up to the caller's size (its `struct_size` then the caller's).
+    ///
+    /// # Safety
+    /// As [`out_versioned`], and the memory not accessed elsewhere during the call.
+    #[inline(always)]
+    unsafe fn write(self, value: T) {
+        if self.size == T::STRUCT_SIZE {
+            // SAFETY: the caller's struct is this version: a whole `T` is writable.
+            unsafe { self.ptr.write(value) }
+        } else {
+            // SAFETY: the size was accepted; that many bytes are writable per the contract.
+            unsafe { write_prefix(self.ptr, self.size, value) }
+        }
+    }
+
+    /// Runs `body` on the output: in place when it is this version (no copy; `body` writes only
+    /// on success), else on a default value whose first `struct_size` bytes are written on success.
+    ///
+    /// # Safety
+    /// As [`VersionedOut::write`].
+    #[inline(always)]
+    unsafe fn fill<R>(self, body: impl FnOnce(&mut T) -> Result<R, Refused>) -> Result<R, Refused> {
+        if self.size == T::STRUCT_SIZE {
+            // SAFETY: the caller's struct is this version, writable and not accessed elsewhere.
+            body(unsafe { &mut *self.ptr })
+        } else {
+            let mut value = T::default();
+            let result = body(&mut value)?;
+            // SAFETY: forwarded.
+            unsafe { self.write(value) };
+            Ok(result)
+        }
+    }
+}
+
+/// Writes the initial value of a versioned struct (its size, defaults elsewhere) to `ptr`: the
+/// first published version of it, whose size a caller of any header can hold (a caller of a later
+/// header that wants the fields added since sets `struct_size` to `sizeof` its struct).
+///
+/// # Safety
+/// `ptr` is NULL or points to writable memory for the first published version of a `T`.
+unsafe fn init<T: Versioned>(ptr: *mut T) -> gvf_dcf_status {
     run(|| {
         let out = out_ptr(ptr)?;
-        // SAFETY: checked by out_ptr; writable per the contract.
-        unsafe { write(out, T::default()) };
+        if T::FIRST_STRUCT_SIZE == T::STRUCT_SIZE {
+            // SAFETY: checked by out_ptr; writable per the contract.
+            unsafe { write(out, T::default()) };
+        } else {
+            // SAFETY: checked by out_ptr; the first version's size is writable per the contract.
+            unsafe { write_prefix(out, T::FIRST_STRUCT_SIZE, T::default()) };
+        }
         Ok(GVF_DCF_STATUS_OK)
     })
 }

@@ -154,7 +154,7 @@ pub unsafe extern "C" fn gvf_dcf_get_neighbor(
         let index = usize::try_from(index).map_err(|_| Refused(GVF_DCF_STATUS_OUT_OF_RANGE))?;
         let info = state.neighbor_info(index, now_ms)?;
         // SAFETY: checked by out_ptr; writable per the contract.
-        unsafe { write(out, info) };
+        unsafe { out.write(info) };
         Ok(GVF_DCF_STATUS_OK)
     })
 }

@@ -55,15 +55,18 @@ pub unsafe extern "C" fn gvf_dcf_gvf_circle(
         let (params, vehicle) = unsafe { (read_versioned(params)?, read(vehicle)?) };
         // SAFETY: checked by out_versioned; writable per the contract, and not accessed elsewhere
         // during the call; written only on success.
-        let out = unsafe { &mut *out };
-        let degenerate = gvf_circle_into(
-            &params,
-            center_east_m,
-            center_north_m,
-            radius_m,
-            &vehicle,
-            out,
-        )?;
+        let degenerate = unsafe {
+            out.fill(|out| {
+                Ok(gvf_circle_into(
+                    &params,
+                    center_east_m,
+                    center_north_m,
+                    radius_m,
+                    &vehicle,
+                    out,
+                )?)
+            })
+        }?;
         Ok(status_of_tracked(degenerate))
     })
 }
@@ -94,8 +97,8 @@ pub unsafe extern "C" fn gvf_dcf_gvf_ellipse(
             )
         };
         // SAFETY: as in gvf_dcf_gvf_circle.
-        let out = unsafe { &mut *out };
-        let degenerate = gvf_ellipse_into(&params, &ellipse, &vehicle, out)?;
+        let degenerate =
+            unsafe { out.fill(|out| Ok(gvf_ellipse_into(&params, &ellipse, &vehicle, out)?)) }?;
         Ok(status_of_tracked(degenerate))
     })
 }

@@ -29,9 +29,9 @@ pub unsafe extern "C" fn gvf_dcf_init(
     run(|| {
         // SAFETY: per the contract; every bit pattern is a valid `State` (plain data), and
         // `reset` writes only on success.
-        let (state, config) = unsafe { (borrow_mut(state)?, borrow(config)?) };
-        config.check_struct_size()?;
-        state.reset(own_id, config)?;
+        let state = unsafe { borrow_mut(state) }?;
+        // SAFETY: readable per the contract, by its size.
+        unsafe { with_versioned(config, |config| Ok(state.reset(own_id, config)?)) }?;
         Ok(GVF_DCF_STATUS_OK)
     })
 }
@@ -79,7 +79,7 @@ pub unsafe extern "C" fn gvf_dcf_get_config(
             ..*state.config()
         };
         // SAFETY: checked by out_versioned; writable per the contract.
-        unsafe { write(out, config) };
+        unsafe { out.write(config) };
         Ok(GVF_DCF_STATUS_OK)
     })
 }
@@ -139,9 +139,9 @@ pub unsafe extern "C" fn gvf_dcf_get_shape(
         let out = out_ptr(shape_out)?;
         // SAFETY: readable per the contract.
         let state = unsafe { borrow(state) }?;
-        state.check_initialized()?;
+        let kind = state.shape()?.kind();
         // SAFETY: checked by out_ptr; writable per the contract.
-        unsafe { write(out, state.shape().kind()) };
+        unsafe { write(out, kind) };
         Ok(GVF_DCF_STATUS_OK)
     })
 }
@@ -202,6 +202,26 @@ pub unsafe extern "C" fn gvf_dcf_confinement_radius(
                 confinement_radius_m(&CircleFamily, config.radius_m, config.gain_k, neighbors),
             )
         };
+        Ok(GVF_DCF_STATUS_OK)
+    })
+}
+
+/// Writes this aircraft's id (the `own_id` of `gvf_dcf_init`) to `own_id_out`.
+///
+/// # Safety
+/// `state` is NULL or points to a readable `gvf_dcf_state`; `own_id_out` is NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn gvf_dcf_get_own_id(
+    state: *const State,
+    own_id_out: *mut u8,
+) -> gvf_dcf_status {
+    run(|| {
+        let out = out_ptr(own_id_out)?;
+        // SAFETY: readable per the contract.
+        let state = unsafe { borrow(state) }?;
+        state.check_initialized()?;
+        // SAFETY: checked by out_ptr; writable per the contract.
+        unsafe { write(out, state.own_id()) };
         Ok(GVF_DCF_STATUS_OK)
     })
 }

@@ -16,8 +16,9 @@ use super::*;
 pub unsafe extern "C" fn gvf_dcf_set_wind(state: *mut State, wind: *const Wind) -> gvf_dcf_status {
     run(|| {
         // SAFETY: per the contract.
-        let (state, wind) = unsafe { (borrow_mut(state)?, read(wind)?) };
-        state.set_wind(&wind)?;
+        let state = unsafe { borrow_mut(state) }?;
+        // SAFETY: readable per the contract, by its size.
+        unsafe { with_versioned(wind, |wind| Ok(state.set_wind(wind)?)) }?;
         Ok(GVF_DCF_STATUS_OK)
     })
 }
@@ -45,10 +46,11 @@ pub unsafe extern "C" fn gvf_dcf_get_wind(
         let state = unsafe { borrow(state) }?;
         state.check_initialized()?;
         let wind = state.checked_wind()?;
+        let active_now = state.track_store().wind_of()?.is_some();
         // SAFETY: checked by out_versioned and out_ptr; writable per the contract.
         unsafe {
-            write(out, wind);
-            write(active, u32::from(state.wind_active()));
+            out.write(wind);
+            write(active, u32::from(active_now));
         }
         Ok(GVF_DCF_STATUS_OK)
     })
@@ -178,7 +180,7 @@ pub unsafe extern "C" fn gvf_dcf_wind_estimator_get(
             airspeed_mps: estimate.airspeed_mps,
         };
         // SAFETY: checked by out_versioned; writable per the contract.
-        unsafe { write(out, wind) };
+        unsafe { out.write(wind) };
         Ok(GVF_DCF_STATUS_OK)
     })
 }

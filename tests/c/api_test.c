@@ -16,12 +16,9 @@ int check_failures = 0;
 /* The layout C sees is part of the ABI: these sizes hold on x86-64 and on the Cortex-M4F. */
 _Static_assert(sizeof(gvf_dcf_status) == 4, "status is an int32_t");
 _Static_assert(sizeof(gvf_dcf_config) == 40, "config layout");
-_Static_assert(sizeof(gvf_dcf_neighbor) == 16, "neighbour slot layout");
-_Static_assert(sizeof(gvf_dcf_ellipse_family) == 4 * (5 + 2 * GVF_DCF_ELLIPSE_TABLE_NODES), "ellipse family layout");
-_Static_assert(sizeof(gvf_dcf_state) == 68 + 16 * GVF_DCF_MAX_NEIGHBORS + sizeof(gvf_dcf_ellipse_family) +
-                                            sizeof(gvf_dcf_wind) + 4 + sizeof(gvf_dcf_wind_phase),
-               "state layout");
-_Static_assert(sizeof(gvf_dcf_wind_phase) == 16, "wind phase layout");
+_Static_assert(sizeof(gvf_dcf_state) == 8 * GVF_DCF_STATE_WORDS, "the state is opaque storage");
+struct state_alignment { char c; gvf_dcf_state state; };
+_Static_assert(offsetof(struct state_alignment, state) == 8, "the state's storage is 8-byte aligned");
 _Static_assert(sizeof(gvf_dcf_wind) == 16, "wind layout");
 _Static_assert(sizeof(gvf_dcf_vehicle) == 20, "vehicle layout");
 _Static_assert(sizeof(gvf_dcf_tick_input) == 36, "tick input layout");
@@ -346,42 +343,64 @@ static void test_step(void) {
   CHECK(output.gvf.roll_setpoint_rad == 0.0f, "wings level without speed");
 }
 
-/* A state overwritten by hand (against the rules) still gets clear statuses, never a NaN or an
- * unbounded command. */
+/* The word of a state's storage that holds the shape's tag: the one that goes from 0 (circles) to
+ * 1 (ellipses) when the state turns to ellipses (no float of the ellipse's table has the bits of 1).
+ * The layout is the library's; the test finds the tag rather than knowing where it is. */
+static size_t shape_tag_word(const gvf_dcf_state *circles, const gvf_dcf_state *ellipses) {
+  const uint32_t *a = (const uint32_t *)(const void *)circles;
+  const uint32_t *b = (const uint32_t *)(const void *)ellipses;
+  size_t found = SIZE_MAX, count = 0;
+  for (size_t i = 0; i < sizeof(gvf_dcf_state) / 4; i++) {
+    if (a[i] == 0 && b[i] == 1) {
+      found = i;
+      count++;
+    }
+  }
+  CHECK(count == 1, "one word holds the shape's tag (found %lu)", (unsigned long)count);
+  return found;
+}
+
+/* A state overwritten by hand (against the rules) still gets clear statuses: a shape tag no setter
+ * writes is refused by every tick entry (never flown as a circle), a blank state is not initialised,
+ * and nothing is written. (Overwritten configurations and tables: the Rust tests of src/ffi/tick.rs.) */
 static void test_corrupted_state(void) {
   gvf_dcf_config config = default_config();
-  gvf_dcf_state state;
+  gvf_dcf_state state, ellipses;
+  memset(&state, 0, sizeof state); /* read word by word below, past the library's state too */
   CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_register_neighbor(&state, 2, 0.0f), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, 0.1f, 1000), GVF_DCF_STATUS_OK);
+  ellipses = state;
+  CHECK_STATUS(gvf_dcf_set_ellipse(&ellipses, 160.0f, 80.0f, 0.3f), GVF_DCF_STATUS_OK);
+  size_t tag = shape_tag_word(&state, &ellipses);
   gvf_dcf_tick_input input = input_at(80.0f, 0.0f, 0.0f, -13.0f);
   gvf_dcf_tick_output output;
   POISON_SIZED(output);
-
-  gvf_dcf_state bad = state;
-  bad.config.roll_max_rad = NAN;
-  CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_INVALID_CONFIG);
-  bad.config.roll_max_rad = 3.0f;
-  CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_INVALID_CONFIG);
-  bad = state;
-  bad.config.direction = 7;
-  CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_INVALID_CONFIG);
-  bad = state;
-  bad.config.gain_ke = NAN;
-  CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_OUT_OF_RANGE);
-  bad = state;
-  bad.table.slots[0].theta_rad = INFINITY;
-  CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_OUT_OF_RANGE);
+  if (tag != SIZE_MAX) {
+    const uint32_t unknown[] = {2u, 3u, 0x80000000u, 0xFFFFFFFFu};
+    for (size_t i = 0; i < sizeof unknown / sizeof unknown[0]; i++) {
+      gvf_dcf_state bad = state;
+      uint32_t *words = (uint32_t *)(void *)&bad;
+      words[tag] = unknown[i];
+      CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_NOT_INITIALIZED);
+      CHECK_STATUS(gvf_dcf_step_ellipse(&bad, &input, &output), GVF_DCF_STATUS_NOT_INITIALIZED);
+      CHECK_STATUS(gvf_dcf_step_wind(&bad, &input, &output), GVF_DCF_STATUS_NOT_INITIALIZED);
+      uint32_t shape = 7;
+      CHECK_STATUS(gvf_dcf_get_shape(&bad, &shape), GVF_DCF_STATUS_NOT_INITIALIZED);
+      CHECK(shape == 7, "a refused get_shape writes nothing");
+      CHECK_STATUS(gvf_dcf_register_neighbor(&bad, 3, 0.5f), GVF_DCF_STATUS_NOT_INITIALIZED);
+    }
+    /* The tag itself is what decides: put back, the state flies again. */
+    gvf_dcf_state back = state;
+    ((uint32_t *)(void *)&back)[tag] = GVF_DCF_SHAPE_CIRCLE;
+    CHECK_STATUS(gvf_dcf_step_ellipse(&back, &input, &output), GVF_DCF_STATUS_SHAPE_MISMATCH);
+  }
   CHECK(is_poisoned_sized(&output, sizeof output), "refused steps on a corrupted state write nothing");
-
-  gvf_dcf_neighbor_info info;
-  POISON_SIZED(info);
-  bad = state;
-  bad.table.slots[0].sigma_rad = NAN;
-  CHECK_STATUS(gvf_dcf_get_neighbor(&bad, 0, 1000, &info), GVF_DCF_STATUS_OUT_OF_RANGE);
-  CHECK(is_poisoned_sized(&info, sizeof info), "a corrupted slot is not reported as valid");
-  bad.magic = 0;
+  gvf_dcf_state bad;
+  memset(&bad, 0, sizeof bad);
   CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_NOT_INITIALIZED);
+  CHECK(is_poisoned_sized(&output, sizeof output), "a blank state's step writes nothing");
+  CHECK_STATUS(gvf_dcf_step(&state, &input, &output), GVF_DCF_STATUS_OK);
 }
 
 static void test_plain_gvf(void) {
@@ -543,6 +562,7 @@ static void test_struct_size_refused(void) {
   gvf_dcf_config config = default_config();
   config.gain_k = 1.0f;
   gvf_dcf_state state, state_before;
+  memset(&state, 0, sizeof state); /* compared byte for byte: the storage past the library's state too */
   CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_register_neighbor(&state, 2, 0.5f), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, 0.25f, 900), GVF_DCF_STATUS_OK);
@@ -771,6 +791,7 @@ static void test_wind(void) {
   gvf_dcf_wind wind, got;
   uint32_t active = 7;
   float ratio = -1.0f;
+  memset(&state, 0, sizeof state); /* compared byte for byte: the storage past the library's state too */
   CHECK_STATUS(gvf_dcf_init(&state, 1, &config), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_register_neighbor(&state, 2, 2.0f), GVF_DCF_STATUS_OK);
   CHECK_STATUS(gvf_dcf_receive_phase(&state, 2, 0.3f, 1000), GVF_DCF_STATUS_OK);

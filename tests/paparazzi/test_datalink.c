@@ -285,7 +285,9 @@ int main(void)
 {
   stub_time_ms = 1000;
   gvf_dcf_pprz_init();
-  CHECK_EQ_INT(gvf_dcf_pprz_state.own_id, AC_ID, "own id");
+  uint8_t own_id = 0;
+  CHECK_EQ_INT(gvf_dcf_get_own_id(&gvf_dcf_pprz_state, &own_id), GVF_DCF_STATUS_OK, "own id read");
+  CHECK_EQ_INT(own_id, AC_ID, "own id");
   CHECK_NEAR(dcf_control.k, 1.f, 0.f, "k from -DDCF_GAIN_K");
   CHECK_NEAR(dcf_control.radius, 80.f, 0.f, "default radius");
   CHECK_EQ_INT(dcf_control.broadtime, 200, "default broadtime");
