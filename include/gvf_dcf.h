@@ -99,10 +99,9 @@
 // The recommended forgetting time constant of the wind estimate `[s]`: one and a half laps of the
 // formation circle (40 s at 13 m/s on 80 m). Over one lap the weights then differ by
 // `exp(-40/60)`, a factor of two at most, so every heading counts; the estimate is ready about two
-// thirds of a lap after a reset (26 s); the noise is averaged over some 2,400 samples at 20 Hz;
-// and a wind that turns follows with a lag of `tau`: at 10 degrees a minute, 0.17 rad, so 0.86 m/s
-// of error on 5 m/s of wind (0.93 m/s at worst with the lap's ripple). A shorter `tau` follows
-// faster (40 s: 0.65 m/s) but weighs the headings of one lap more unevenly.
+// thirds of a lap after a reset; the noise is averaged over `tau` times the sample rate; and a
+// wind that turns follows with a lag of `tau` (at 10 degrees a minute, 0.17 rad of direction). A
+// shorter `tau` follows faster but weighs the headings of one lap more unevenly.
 #define GVF_DCF_WIND_DEFAULT_TAU_S 60.0
 
 // Longest time step between two ground-velocity samples of the wind estimate `[s]` (the step
@@ -115,8 +114,9 @@ typedef int32_t gvf_dcf_status;
 
 // What the formation knows of one neighbour, for telemetry.
 typedef struct gvf_dcf_neighbor_info {
-  // `sizeof(struct gvf_dcf_neighbor_info)`, as `gvf_dcf_neighbor_info_init` sets it; any other
-  // value is refused with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_neighbor_info)`, as `gvf_dcf_neighbor_info_init` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // Aircraft id.
   uint8_t id;
@@ -134,8 +134,9 @@ typedef struct gvf_dcf_neighbor_info {
 
 // Gains of a plain GVF orbit (no formation).
 typedef struct gvf_dcf_gvf_params {
-  // `sizeof(struct gvf_dcf_gvf_params)`, as `gvf_dcf_gvf_params_default` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_gvf_params)`, as `gvf_dcf_gvf_params_default` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // Vector-field gain `ke`, in `[0, 100]`.
   float gain_ke;
@@ -149,8 +150,9 @@ typedef struct gvf_dcf_gvf_params {
 
 // An ellipse to orbit: centre (ENU), semi-axes, clockwise rotation.
 typedef struct gvf_dcf_ellipse {
-  // `sizeof(struct gvf_dcf_ellipse)`, as `gvf_dcf_ellipse_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_ellipse)`, as `gvf_dcf_ellipse_init` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // Centre east `[m]`.
   float center_east_m;
@@ -166,8 +168,9 @@ typedef struct gvf_dcf_ellipse {
 
 // The tracker's output (what Paparazzi's `GVF` telemetry shows, and the roll set point).
 typedef struct gvf_dcf_gvf_output {
-  // `sizeof(struct gvf_dcf_gvf_output)`, as `gvf_dcf_gvf_output_init` sets it (the library writes it in a tick output); any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_gvf_output)`, as `gvf_dcf_gvf_output_init` sets it (the library writes it in a tick output); the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // Roll set point, positive right wing down, within the roll limit `[rad]`.
   float roll_setpoint_rad;
@@ -201,8 +204,9 @@ typedef struct gvf_dcf_vehicle {
 
 // Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).
 typedef struct gvf_dcf_config {
-  // `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // Nominal circle radius `r`, in `[1, 10000]` `[m]`.
   float radius_m;
@@ -227,8 +231,9 @@ typedef struct gvf_dcf_config {
 
 // Input of one navigation tick.
 typedef struct gvf_dcf_tick_input {
-  // `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // The aircraft.
   struct gvf_dcf_vehicle vehicle;
@@ -242,8 +247,9 @@ typedef struct gvf_dcf_tick_input {
 
 // Output of one navigation tick: everything the glue flies and reports.
 typedef struct gvf_dcf_tick_output {
-  // `sizeof(struct gvf_dcf_tick_output)`, as `gvf_dcf_tick_output_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_tick_output)`, as `gvf_dcf_tick_output_init` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // The tracker on the commanded circle (roll set point and GVF telemetry).
   struct gvf_dcf_gvf_output gvf;
@@ -269,8 +275,9 @@ typedef struct gvf_dcf_tick_output {
 // What the aircraft knows of the wind, for the wind-aware tick (`gvf_dcf_set_wind`, then
 // `gvf_dcf_step_wind`).
 typedef struct gvf_dcf_wind {
-  // `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // Wind towards the east (where the air goes), at most 1000 in magnitude: Paparazzi's
   // `stateGetHorizontalWindspeed_f()->y` (that vector is north, east) `[m/s]`.
@@ -338,7 +345,8 @@ typedef struct gvf_dcf_state {
 // A configuration or shape value is outside its documented range. Nothing was changed.
 #define GVF_DCF_STATUS_INVALID_CONFIG 4
 
-// The state was not made by `gvf_dcf_init` (or was overwritten). Nothing was changed.
+// The state was not made by `gvf_dcf_init`, or was overwritten (its shape or wind is stored as a
+// value no setter writes). Nothing was changed.
 #define GVF_DCF_STATUS_NOT_INITIALIZED 5
 
 // An aircraft id is 0, or a neighbour id is this aircraft's own id. Nothing was changed.
@@ -367,9 +375,10 @@ typedef struct gvf_dcf_state {
 // The table slot holds no neighbour. Nothing was written.
 #define GVF_DCF_STATUS_EMPTY_SLOT 12
 
-// A struct's `struct_size` is not the size this library knows for it: it was not initialised (by its
-// `gvf_dcf_*_init` or `_default` function, or `{ .struct_size = sizeof(struct ...) }`), or it comes
-// from another version of the header. Nothing was changed.
+// A struct's `struct_size` is not the size of a version of it this library serves (from the first
+// published one to this library's): it was not initialised (by its `gvf_dcf_*_init` or `_default`
+// function, or `{ .struct_size = sizeof(struct ...) }`), or it comes from a newer header. Nothing
+// was changed.
 #define GVF_DCF_STATUS_STRUCT_SIZE 13
 
 // The call is for the other shape: `gvf_dcf_step` on a state flying ellipses, or

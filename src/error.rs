@@ -13,7 +13,8 @@ pub enum Error {
     OutOfRange = 3,
     /// A configuration value is outside its documented range.
     InvalidConfig = 4,
-    /// The state was never initialised (or has been overwritten).
+    /// The state was never initialised, or has been overwritten (a stored shape or wind tag that no
+    /// setter writes included).
     NotInitialized = 5,
     /// A neighbour id is 0 or this aircraft's own id.
     InvalidId = 6,

@@ -76,8 +76,9 @@ impl Neighbor {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NeighborInfo {
-    /// `sizeof(struct gvf_dcf_neighbor_info)`, as `gvf_dcf_neighbor_info_init` sets it; any other
-    /// value is refused with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    /// `sizeof(struct gvf_dcf_neighbor_info)`, as `gvf_dcf_neighbor_info_init` sets it; the size of an earlier version of the
+    /// struct is served too (the fields it lacks take their defaults), any other value is refused
+    /// with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
     pub struct_size: u32,
     /// Aircraft id.
     pub id: u8,

@@ -140,8 +140,8 @@ fn atan_unit(t: f32) -> f32 {
 /// `|cos(angle)|` `[rad -> 1]`, in `f32` arithmetic only, within 2.5e-7 of the true value for angles in
 /// `[-pi, pi]` (the same bits on every IEEE `f32` target).
 ///
-/// The `libm` crate's `cosf` evaluates in `f64`, which the Cortex-M4F emulates in software (about 820
-/// instructions a call); this takes about a dozen. `|cos|` folds `[pi/2, pi]` onto `[0, pi/2]`
+/// The `libm` crate's `cosf` evaluates in `f64`, which the Cortex-M4F emulates in software; this
+/// takes a handful of `f32` operations. `|cos|` folds `[pi/2, pi]` onto `[0, pi/2]`
 /// (`|cos(x)| = cos(pi - x)`), where one polynomial holds; angles beyond a half-turn are wrapped
 /// first.
 #[inline(always)]

@@ -34,25 +34,26 @@ pub(crate) const WIND_ON: u32 = 1;
 
 /// Implements [`ClosedCurve`] for an enum of curve families by forwarding every item to the
 /// family of the variant: `$ty`, the member types (`PHASE_ALWAYS_FINITE` is their conjunction),
-/// then one `pattern => family` arm per variant (`family` a `&impl ClosedCurve`). The trait has no
+/// then one `pattern => family` arm per variant (`family` a `&impl ClosedCurve`; an arm may carry
+/// attributes, such as the `cfg` of its variant). The trait has no
 /// default items, so an item added to it is a compile error here until it is forwarded.
 macro_rules! closed_curve_by_variant {
-    ($ty:ty, [$($member:ty),+ $(,)?], { $($pat:pat => $curve:expr),+ $(,)? }) => {
+    ($ty:ty, [$($member:ty),+ $(,)?], { $($(#[$meta:meta])* $pat:pat => $curve:expr),+ $(,)? }) => {
         impl ClosedCurve for $ty {
             const PHASE_ALWAYS_FINITE: bool =
                 true $(&& <$member as ClosedCurve>::PHASE_ALWAYS_FINITE)+;
 
             fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
-                match self { $($pat => ClosedCurve::phase_rad($curve, offset)),+ }
+                match self { $($(#[$meta])* $pat => ClosedCurve::phase_rad($curve, offset)),+ }
             }
 
             fn metres_per_rad(&self, size_m: f32) -> f32 {
-                match self { $($pat => ClosedCurve::metres_per_rad($curve, size_m)),+ }
+                match self { $($(#[$meta])* $pat => ClosedCurve::metres_per_rad($curve, size_m)),+ }
             }
 
             fn prediction_speed_mps(&self, ground_speed_mps: f32) -> f32 {
                 match self {
-                    $($pat => ClosedCurve::prediction_speed_mps($curve, ground_speed_mps)),+
+                    $($(#[$meta])* $pat => ClosedCurve::prediction_speed_mps($curve, ground_speed_mps)),+
                 }
             }
 
@@ -65,22 +66,22 @@ macro_rules! closed_curve_by_variant {
                 speed_mps: f32,
             ) -> Option<Result<GvfCommand, Degenerate>> {
                 match self {
-                    $($pat => ClosedCurve::track(
+                    $($(#[$meta])* $pat => ClosedCurve::track(
                         $curve, offset, size_m, gains, kinematics, speed_mps
                     )),+
                 }
             }
 
             fn outer_radius_m(&self, size_m: f32) -> f32 {
-                match self { $($pat => ClosedCurve::outer_radius_m($curve, size_m)),+ }
+                match self { $($(#[$meta])* $pat => ClosedCurve::outer_radius_m($curve, size_m)),+ }
             }
 
             fn inner_radius_m(&self, size_m: f32) -> f32 {
-                match self { $($pat => ClosedCurve::inner_radius_m($curve, size_m)),+ }
+                match self { $($(#[$meta])* $pat => ClosedCurve::inner_radius_m($curve, size_m)),+ }
             }
 
             fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
-                match self { $($pat => ClosedCurve::point_m($curve, phase_rad, size_m)),+ }
+                match self { $($(#[$meta])* $pat => ClosedCurve::point_m($curve, phase_rad, size_m)),+ }
             }
         }
     };
@@ -136,19 +137,19 @@ impl<'a> Flown<'a> {
             (Shape::Ellipse(_), _) => Err(Error::ShapeMismatch),
         }
     }
+}
 
-    /// The family whose outer radius bounds what the formation can command: circles are flown
-    /// offset across the wind by up to `ratio_max` of their radius, so their disc grows by
-    /// `1 + ratio_max`; the other shapes fly no wind.
-    pub fn bounded(&self, ratio_max: f32) -> WindBound<Shape<'a>> {
-        let ratio = match self.shape {
-            Shape::Circle => ratio_max,
-            Shape::Ellipse(_) => 0.0,
-        };
-        WindBound {
-            curve: self.shape,
-            ratio,
-        }
+/// The family whose outer radius bounds what a formation on `shape` can command: circles are
+/// flown offset across the wind by up to `ratio_max` of their radius, so their disc grows by
+/// `1 + ratio_max`; the other shapes fly no wind.
+pub fn bounded(shape: Shape<'_>, ratio_max: f32) -> WindBound<Shape<'_>> {
+    let ratio = match shape {
+        Shape::Circle => ratio_max,
+        Shape::Ellipse(_) => 0.0,
+    };
+    WindBound {
+        curve: shape,
+        ratio,
     }
 }
 
@@ -226,15 +227,21 @@ impl TrackStore {
     /// The shape and the wind, every tag decoded: [`Error::NotInitialized`] for a tag no setter
     /// writes (a state overwritten by hand).
     pub fn decode(&self) -> Result<Flown<'_>, Error> {
-        let shape = match self.shape {
-            SHAPE_CIRCLE => Shape::Circle,
-            SHAPE_ELLIPSE => Shape::Ellipse(&self.ellipse),
-            _ => return Err(Error::NotInitialized),
-        };
         Ok(Flown {
-            shape,
+            shape: self.shape()?,
             wind: self.wind_of()?,
         })
+    }
+
+    /// The shape, its tag decoded: [`Error::NotInitialized`] for a tag no setter writes (the part
+    /// of [`TrackStore::decode`] that the calls which fly no wind need).
+    #[inline]
+    pub fn shape(&self) -> Result<Shape<'_>, Error> {
+        match self.shape {
+            SHAPE_CIRCLE => Ok(Shape::Circle),
+            SHAPE_ELLIPSE => Ok(Shape::Ellipse(&self.ellipse)),
+            _ => Err(Error::NotInitialized),
+        }
     }
 
     /// The wind's circles, the wind tag decoded: `None` with the wind off, [`Error::NotInitialized`]
@@ -449,8 +456,8 @@ mod tests {
         };
         assert_eq!(ellipses.in_wind(), Err(Error::ShapeMismatch));
         assert_eq!(ellipses.calm(), Track::Ellipse(&ellipse));
-        assert_eq!(ellipses.bounded(0.5).ratio, 0.0);
-        assert_eq!(windy.bounded(0.5).ratio, 0.5);
+        assert_eq!(bounded(ellipses.shape, 0.5).ratio, 0.0);
+        assert_eq!(bounded(windy.shape, 0.5).ratio, 0.5);
     }
 
     #[test]

@@ -16,3 +16,10 @@ fn paper_experiment_closed_loop_through_the_c_abi() {
     let output = support::run_program(&exe, &[]);
     assert!(String::from_utf8_lossy(&output.stdout).contains("closed_loop: 0 failed checks"));
 }
+
+#[test]
+fn a_caller_built_against_an_older_header_is_served() {
+    let exe = support::build_c_program("old_caller", &["tests/c/old_caller.c"], &[]);
+    let output = support::run_program(&exe, &[]);
+    assert!(String::from_utf8_lossy(&output.stdout).contains("old_caller: 0 failed checks"));
+}

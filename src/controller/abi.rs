@@ -27,8 +27,9 @@ versioned!(
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Config {
-    /// `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; any other value is refused with
-    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    /// `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; the size of an earlier version of the
+    /// struct is served too (the fields it lacks take their defaults), any other value is refused
+    /// with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
     pub struct_size: u32,
     /// Nominal circle radius `r`, in `[1, 10000]` `[m]`.
     pub radius_m: f32,
@@ -201,8 +202,9 @@ impl Vehicle {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GvfParams {
-    /// `sizeof(struct gvf_dcf_gvf_params)`, as `gvf_dcf_gvf_params_default` sets it; any other value is refused with
-    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    /// `sizeof(struct gvf_dcf_gvf_params)`, as `gvf_dcf_gvf_params_default` sets it; the size of an earlier version of the
+    /// struct is served too (the fields it lacks take their defaults), any other value is refused
+    /// with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
     pub struct_size: u32,
     /// Vector-field gain `ke`, in `[0, 100]`.
     pub gain_ke: f32,
@@ -254,8 +256,9 @@ impl GvfParams {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EllipseParams {
-    /// `sizeof(struct gvf_dcf_ellipse)`, as `gvf_dcf_ellipse_init` sets it; any other value is refused with
-    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    /// `sizeof(struct gvf_dcf_ellipse)`, as `gvf_dcf_ellipse_init` sets it; the size of an earlier version of the
+    /// struct is served too (the fields it lacks take their defaults), any other value is refused
+    /// with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
     pub struct_size: u32,
     /// Centre east `[m]`.
     pub center_east_m: f32,
@@ -287,8 +290,9 @@ impl Default for EllipseParams {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GvfOutput {
-    /// `sizeof(struct gvf_dcf_gvf_output)`, as `gvf_dcf_gvf_output_init` sets it (the library writes it in a tick output); any other value is refused with
-    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    /// `sizeof(struct gvf_dcf_gvf_output)`, as `gvf_dcf_gvf_output_init` sets it (the library writes it in a tick output); the size of an earlier version of the
+    /// struct is served too (the fields it lacks take their defaults), any other value is refused
+    /// with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
     pub struct_size: u32,
     /// Roll set point, positive right wing down, within the roll limit `[rad]`.
     pub roll_setpoint_rad: f32,
@@ -395,8 +399,9 @@ pub(crate) fn center_of(east_m: f32, north_m: f32) -> Result<Vector2<f32>, Error
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TickInput {
-    /// `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; any other value is refused with
-    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    /// `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; the size of an earlier version of the
+    /// struct is served too (the fields it lacks take their defaults), any other value is refused
+    /// with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
     pub struct_size: u32,
     /// The aircraft.
     pub vehicle: Vehicle,
@@ -426,8 +431,9 @@ impl Default for TickInput {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Wind {
-    /// `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
-    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    /// `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; the size of an earlier version of the
+    /// struct is served too (the fields it lacks take their defaults), any other value is refused
+    /// with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
     pub struct_size: u32,
     /// Wind towards the east (where the air goes), at most 1000 in magnitude: Paparazzi's
     /// `stateGetHorizontalWindspeed_f()->y` (that vector is north, east) `[m/s]`.
@@ -483,8 +489,9 @@ impl Wind {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TickOutput {
-    /// `sizeof(struct gvf_dcf_tick_output)`, as `gvf_dcf_tick_output_init` sets it; any other value is refused with
-    /// `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+    /// `sizeof(struct gvf_dcf_tick_output)`, as `gvf_dcf_tick_output_init` sets it; the size of an earlier version of the
+    /// struct is served too (the fields it lacks take their defaults), any other value is refused
+    /// with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
     pub struct_size: u32,
     /// The tracker on the commanded circle (roll set point and GVF telemetry).
     pub gvf: GvfOutput,

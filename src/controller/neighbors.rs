@@ -10,7 +10,7 @@ impl State {
     /// the state's shape.
     pub fn register_neighbor(&mut self, id: u8, sigma_rad: f32) -> Result<(), Error> {
         self.check_initialized()?;
-        let shape = self.track.decode()?.shape;
+        let shape = self.track.shape()?;
         let c = &self.config;
         self.table.register(
             self.own_id,

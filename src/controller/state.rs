@@ -6,7 +6,7 @@ use crate::curve::{
 };
 use crate::error::Error;
 use crate::formation::{MAX_NEIGHBORS, NeighborTable};
-use crate::track::{Flown, TrackStore};
+use crate::track::{Flown, TrackStore, bounded};
 
 /// The formation controller's state, owned by the caller (one per aircraft). C holds it as the
 /// opaque storage `gvf_dcf_state` (`crate::ffi::StateStorage`): its fields are the library's.
@@ -128,7 +128,7 @@ impl State {
     /// initialised, or whose stored shape no setter writes).
     pub fn shape(&self) -> Result<Shape<'_>, Error> {
         self.check_initialized()?;
-        Ok(self.track.decode()?.shape)
+        self.track.shape()
     }
 
     /// The state's shape and wind, decoded ([`crate::track::TrackStore::decode`]), once the state
@@ -200,7 +200,7 @@ impl State {
             return Err(Error::InvalidConfig);
         }
         self.config = config;
-        self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.track.decode()?.shape);
+        self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.track.shape()?);
         Ok(())
     }
 
@@ -209,13 +209,13 @@ impl State {
     /// the formation can command, `outer(r + pi k N)`, times `1 + ratio_max` on circles with a wind
     /// bound ([`State::set_wind_bound`]: the wind tick offsets them across the wind) `[m]`.
     pub fn confinement_radius_m(&self, neighbors: usize) -> Result<f32, Error> {
-        let flown = self.flown()?;
+        let shape = self.shape()?;
         if neighbors > MAX_NEIGHBORS {
             return Err(Error::OutOfRange);
         }
         let c = &self.config;
         // Circles are flown offset across the wind (up to the bound): the disc grows by 1 + bound.
-        let bounded = flown.bounded(self.track.checked_wind_ratio_max()?);
+        let bounded = bounded(shape, self.track.checked_wind_ratio_max()?);
         Ok(confinement_radius_m(
             &bounded, c.radius_m, c.gain_k, neighbors,
         ))
@@ -260,7 +260,7 @@ impl State {
         if config.timeout_ms < self.link_latency_ms {
             return Err(Error::InvalidConfig);
         }
-        let shape = self.track.decode()?.shape;
+        let shape = self.track.shape()?;
         check_shape(&shape, config.radius_m, config.gain_k, count)?;
         self.phase_rate_per_mps = config.phase_rate_per_mps(&shape);
         if config.direction != self.config.direction {

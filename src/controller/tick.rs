@@ -64,7 +64,7 @@ impl State {
     #[cold]
     #[inline(never)]
     pub(crate) fn not_flying(&self) -> Error {
-        match self.flown() {
+        match self.shape() {
             Err(error) => error,
             Ok(_) => Error::ShapeMismatch,
         }

@@ -92,7 +92,7 @@ impl EllipseFamily {
     }
 
     /// Makes `self` the family of [`EllipseFamily::new`], in place (no family-sized temporary: on the
-    /// flight processor that is 556 bytes of stack and a `memcpy` call fewer); `false`, and `self`
+    /// flight processor that is a family's size of stack and a `memcpy` call fewer); `false`, and `self`
     /// unchanged, when [`EllipseFamily::accepts`] refuses the arguments.
     pub fn fill(&mut self, aspect: f32, alpha_rad: f32) -> bool {
         if !Self::accepts(aspect, alpha_rad) {

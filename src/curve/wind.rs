@@ -5,8 +5,7 @@
 //! centre has the ground speed `v_t = w . t + sqrt(v^2 - (w . n)^2)` along it (`t` the direction of
 //! travel, `n` the outward normal): slow upwind, fast downwind, so aircraft at different points of
 //! the circle turn about the centre at different rates and a formation spread around the circle
-//! swings once a lap (48 degrees at 5 m/s in 13 m/s: the consensus on polar angles cannot reject a
-//! once-a-lap disturbance).
+//! swings once a lap (the consensus on polar angles cannot reject a once-a-lap disturbance).
 //!
 //! To first order in `k = |w| / v`, the closed curve on which the polar angle advances uniformly is
 //! `rho(theta) = S (1 - sigma k sin(theta - theta_w))` (`sigma = +1` counter-clockwise travel, `-1`
@@ -17,13 +16,12 @@
 //! the polar angle about the formation's centre, as in calm air. No exact uniform curve exists
 //! beyond `k = 1/8` (the uniform-rate equation `sin(delta) (1 - delta') = 2 k cos(phi)` for the air
 //! heading `delta` has a focus where `cos(phi) = 0`; its series in `k` diverges), and the offset
-//! circle is what remains of it: over a lap the polar angle leads or lags the uniform one by at most
-//! 3.7 degrees at 5 m/s in 13 m/s and 1.2 degrees at 3 m/s (23 and 13 on the plain circle; the offset
-//! `k S` is the best of its family, measured from 0 to 3 `k S`).
+//! circle is what remains of it: over a lap the polar angle leads or lags the uniform one far less
+//! than on the plain circle (the test below flies both), the offset `k S` being the best of its
+//! family.
 //!
 //! The phase advances at `2 pi / T` with `T = S int dtheta / v_t = 2 pi S v c0 / (v^2 - |w|^2)`,
-//! `c0` the mean of `sqrt(1 - k^2 cos^2 phi)` (its series in `k^2` to `k^8`, within 0.16 % at
-//! `k = 0.8`): the speed `v_e = v (1 - k^2) / c0` on `S` (neighbours are predicted with it). The
+//! `c0` the mean of `sqrt(1 - k^2 cos^2 phi)` (its series in `k^2` to `k^8`): the speed `v_e = v (1 - k^2) / c0` on `S` (neighbours are predicted with it). The
 //! farthest point of the member from the centre is `S (1 + k)`: the confinement disc grows by
 //! `1 + k` (`(r + pi k_f N)(1 + ratio_max)` for the wind bound `ratio_max`); the circle flown, and so
 //! the flyability bound `r - pi k_f N >= 1 m`, is the calm one's.
@@ -322,9 +320,8 @@ mod tests {
 
     #[test]
     fn given_wind_when_flying_the_offset_circle_then_the_polar_angle_keeps_its_rate() {
-        // 5 m/s at 13 m/s: on the plain circle the polar angle leads and lags by about 23 degrees
-        // over a lap; on the offset circle by about 3.7 exactly on it (the model of the module
-        // doc), up to 5.2 as flown here (the tracker lags the circle a little).
+        // 5 m/s at 13 m/s: the polar angle's lead and lag over a lap, on the plain circle and on
+        // the offset one as flown here (the tracker lags the circle a little).
         for (wind, direction) in [
             (Vector2::new(5.0, 0.0), Direction::Clockwise),
             (Vector2::new(-3.0, 4.0), Direction::CounterClockwise),

@@ -11,12 +11,17 @@
 //!   that writes outputs is `GVF_DCF_STATUS_DEGENERATE`, whose outputs hold the documented safe command.
 //! - Every struct the caller allocates and passes by pointer carries its `struct_size` as its first
 //!   field: initialise it with its `gvf_dcf_*_init` (or `_default`) function, or in C with
-//!   `{ .struct_size = sizeof(struct gvf_dcf_...) }` and the fields you need; a size this library does
-//!   not know gives `GVF_DCF_STATUS_STRUCT_SIZE`. The exceptions are `gvf_dcf_vehicle` (frozen: new
-//!   per-tick inputs go into `gvf_dcf_tick_input`) and `gvf_dcf_state` (made by `gvf_dcf_init`, marked
-//!   by its magic number).
-//! - State is caller-owned plain data (`gvf_dcf_state`), made by `gvf_dcf_init` and changed only through
-//!   these functions; the library keeps no global state and never allocates.
+//!   `{ .struct_size = sizeof(struct gvf_dcf_...) }` and the fields you need. The library reads the
+//!   size alone first and serves every version from the first published one on: it reads at most
+//!   `struct_size` bytes of an input (the fields an older version lacks take their defaults) and
+//!   writes at most `struct_size` bytes of an output; any other size gives
+//!   `GVF_DCF_STATUS_STRUCT_SIZE`. The `_init` and `_default` functions write the first published
+//!   version (a caller of a later header that wants the fields added since sets `struct_size` to
+//!   `sizeof` its struct). The exceptions are `gvf_dcf_vehicle` (frozen: new per-tick inputs go into
+//!   `gvf_dcf_tick_input`) and `gvf_dcf_state` (made by `gvf_dcf_init`, marked by its magic number).
+//! - State is caller-owned opaque storage (`gvf_dcf_state`, `GVF_DCF_STATE_WORDS` 8-byte words), made
+//!   by `gvf_dcf_init` and read and changed only through these functions; the library keeps no global
+//!   state and never allocates.
 #![allow(unsafe_code)]
 #![allow(non_camel_case_types)]
 
@@ -82,7 +87,8 @@ pub const GVF_DCF_STATUS_NOT_FINITE: gvf_dcf_status = 2;
 pub const GVF_DCF_STATUS_OUT_OF_RANGE: gvf_dcf_status = 3;
 /// A configuration or shape value is outside its documented range. Nothing was changed.
 pub const GVF_DCF_STATUS_INVALID_CONFIG: gvf_dcf_status = 4;
-/// The state was not made by `gvf_dcf_init` (or was overwritten). Nothing was changed.
+/// The state was not made by `gvf_dcf_init`, or was overwritten (its shape or wind is stored as a
+/// value no setter writes). Nothing was changed.
 pub const GVF_DCF_STATUS_NOT_INITIALIZED: gvf_dcf_status = 5;
 /// An aircraft id is 0, or a neighbour id is this aircraft's own id. Nothing was changed.
 pub const GVF_DCF_STATUS_INVALID_ID: gvf_dcf_status = 6;
@@ -103,9 +109,10 @@ pub const GVF_DCF_STATUS_NOT_ADDRESSED: gvf_dcf_status = 10;
 pub const GVF_DCF_STATUS_DEGENERATE: gvf_dcf_status = 11;
 /// The table slot holds no neighbour. Nothing was written.
 pub const GVF_DCF_STATUS_EMPTY_SLOT: gvf_dcf_status = 12;
-/// A struct's `struct_size` is not the size this library knows for it: it was not initialised (by its
-/// `gvf_dcf_*_init` or `_default` function, or `{ .struct_size = sizeof(struct ...) }`), or it comes
-/// from another version of the header. Nothing was changed.
+/// A struct's `struct_size` is not the size of a version of it this library serves (from the first
+/// published one to this library's): it was not initialised (by its `gvf_dcf_*_init` or `_default`
+/// function, or `{ .struct_size = sizeof(struct ...) }`), or it comes from a newer header. Nothing
+/// was changed.
 pub const GVF_DCF_STATUS_STRUCT_SIZE: gvf_dcf_status = 13;
 /// The call is for the other shape: `gvf_dcf_step` on a state flying ellipses, or
 /// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`).

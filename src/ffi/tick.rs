@@ -74,6 +74,11 @@ fn step_refusal(sizes_served: bool, state: &State) -> Error {
     }
 }
 
+/// `true` once a tick struct has an older version this library serves (while each has one
+/// version, a tick whose sizes are not this version's is refused on the tick's own path).
+const OLDER_TICK_SIZES_SERVED: bool = TickInput::FIRST_STRUCT_SIZE < TickInput::STRUCT_SIZE
+    || TickOutput::FIRST_STRUCT_SIZE < TickOutput::STRUCT_SIZE;
+
 /// What a tick flies once its checks passed: the stored shape `C`, or with `WIND` the stored wind's
 /// circles (the wind tag decoded by the track; `Ok(None)`: no wind, the circle tick is flown).
 #[inline(always)]
@@ -125,6 +130,9 @@ unsafe fn step_with<C: StoredShape, const WIND: bool>(
         // tick's path; anything else is worked out off it.
         let sizes = (in_size ^ TickInput::STRUCT_SIZE) | (out_size ^ TickOutput::STRUCT_SIZE);
         if sizes | state_ref.flying_bits(C::TAG) != 0 {
+            if !OLDER_TICK_SIZES_SERVED {
+                return Err(step_refusal(sizes == 0, state_ref).into());
+            }
             // SAFETY: forwarded.
             return unsafe {
                 step_other_sizes::<C, WIND>(
@@ -164,10 +172,7 @@ unsafe fn step_other_sizes<C: StoredShape, const WIND: bool>(
     out_size: u32,
 ) -> Result<gvf_dcf_status, Refused> {
     let served = accepts_size::<TickInput>(in_size) && accepts_size::<TickOutput>(out_size);
-    // While each struct has one version, only this version's sizes are served: the tick's own path.
-    let older_served = TickInput::FIRST_STRUCT_SIZE < TickInput::STRUCT_SIZE
-        || TickOutput::FIRST_STRUCT_SIZE < TickOutput::STRUCT_SIZE;
-    if !(older_served && served) || state.flying_bits(C::TAG) != 0 {
+    if !served || state.flying_bits(C::TAG) != 0 {
         return Err(step_refusal(served, state).into());
     }
     let (state_ptr, input, output_out) = pointers;

@@ -73,10 +73,9 @@ pub const WIND_MAX_TAU_S: f32 = 3600.0;
 /// The recommended forgetting time constant of the wind estimate `[s]`: one and a half laps of the
 /// formation circle (40 s at 13 m/s on 80 m). Over one lap the weights then differ by
 /// `exp(-40/60)`, a factor of two at most, so every heading counts; the estimate is ready about two
-/// thirds of a lap after a reset (26 s); the noise is averaged over some 2,400 samples at 20 Hz;
-/// and a wind that turns follows with a lag of `tau`: at 10 degrees a minute, 0.17 rad, so 0.86 m/s
-/// of error on 5 m/s of wind (0.93 m/s at worst with the lap's ripple). A shorter `tau` follows
-/// faster (40 s: 0.65 m/s) but weighs the headings of one lap more unevenly.
+/// thirds of a lap after a reset; the noise is averaged over `tau` times the sample rate; and a
+/// wind that turns follows with a lag of `tau` (at 10 degrees a minute, 0.17 rad of direction). A
+/// shorter `tau` follows faster but weighs the headings of one lap more unevenly.
 pub const WIND_DEFAULT_TAU_S: f32 = 60.0;
 
 /// Longest time step between two ground-velocity samples of the wind estimate `[s]` (the step
