@@ -345,8 +345,7 @@ typedef struct gvf_dcf_state {
 // A configuration or shape value is outside its documented range. Nothing was changed.
 #define GVF_DCF_STATUS_INVALID_CONFIG 4
 
-// The state was not made by `gvf_dcf_init`, or was overwritten (its shape or wind is stored as a
-// value no setter writes). Nothing was changed.
+// The state was not made by `gvf_dcf_init` (or was overwritten). Nothing was changed.
 #define GVF_DCF_STATUS_NOT_INITIALIZED 5
 
 // An aircraft id is 0, or a neighbour id is this aircraft's own id. Nothing was changed.
@@ -382,8 +381,9 @@ typedef struct gvf_dcf_state {
 #define GVF_DCF_STATUS_STRUCT_SIZE 13
 
 // The call is for the other shape: `gvf_dcf_step` on a state flying ellipses, or
-// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`).
-// Nothing was written.
+// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`), or
+// any call that flies a shape on a state overwritten by hand with a shape value no setter writes
+// (never flown as some default). Nothing was written.
 #define GVF_DCF_STATUS_SHAPE_MISMATCH 14
 
 // The on-board wind estimate (`gvf_dcf_wind_estimator_get`) has not yet seen the ground velocity
@@ -624,7 +624,9 @@ gvf_dcf_status gvf_dcf_set_ellipse(gvf_dcf_state *state,
                                    float b_m,
                                    float alpha_rad);
 
-// Writes the state's shape (`GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE`) to `shape_out`.
+// Writes the state's shape (`GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE`) to `shape_out`; a
+// state overwritten by hand with another value gets it back, and every call that flies a shape
+// refuses that state with `GVF_DCF_STATUS_SHAPE_MISMATCH`.
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `shape_out` is NULL or writable.

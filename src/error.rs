@@ -13,8 +13,7 @@ pub enum Error {
     OutOfRange = 3,
     /// A configuration value is outside its documented range.
     InvalidConfig = 4,
-    /// The state was never initialised, or has been overwritten (a stored shape or wind tag that no
-    /// setter writes included).
+    /// The state was never initialised (or has been overwritten).
     NotInitialized = 5,
     /// A neighbour id is 0 or this aircraft's own id.
     InvalidId = 6,
@@ -31,7 +30,8 @@ pub enum Error {
     /// A struct's `struct_size` is not the size of any version this library knows.
     StructSize = 13,
     /// The call is for the other shape: the state flies circles and the call is for ellipses, or
-    /// the other way round.
+    /// the other way round; or the state holds a shape value no setter writes (overwritten by
+    /// hand), which no call flies.
     ShapeMismatch = 14,
     /// The on-board wind estimate has not seen enough headings yet to give a wind.
     NotReady = 15,

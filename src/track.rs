@@ -3,8 +3,10 @@
 //!
 //! The state is plain data that C holds, so its shape and its wind are stored as tags (`u32`) beside
 //! the data they select. [`TrackStore::decode`] is the only reader of those tags: it matches every
-//! tag value it knows and refuses any other ([`Error::NotInitialized`]: only a state overwritten by
-//! hand holds one), so a tag nobody decodes is never flown as some default. Every dispatcher asks
+//! tag value it knows and refuses any other (only a state overwritten by hand holds one: a shape
+//! tag with [`Error::ShapeMismatch`], no call flying that shape, and a wind tag with
+//! [`Error::OutOfRange`], from the calls that read the wind), so a tag nobody decodes is never
+//! flown as some default. Every dispatcher asks
 //! it: the Rust ticks through [`Flown`] and [`Track`], the C ticks through [`StoredShape`] (one
 //! type per shape, each naming its own tag) and [`TrackStore::wind_of`].
 //!
@@ -119,13 +121,20 @@ pub struct Flown<'a> {
     pub wind: Option<&'a WindCircleFamily>,
 }
 
-impl<'a> Flown<'a> {
-    /// What the plain ticks fly: the shape, whatever the wind.
-    pub fn calm(&self) -> Track<'a> {
-        match self.shape {
+impl<'a> From<Shape<'a>> for Track<'a> {
+    /// What the plain ticks fly on `shape`, whatever the wind.
+    fn from(shape: Shape<'a>) -> Self {
+        match shape {
             Shape::Circle => Track::Circle,
             Shape::Ellipse(family) => Track::Ellipse(family),
         }
+    }
+}
+
+impl<'a> Flown<'a> {
+    /// What the plain ticks fly: the shape, whatever the wind.
+    pub fn calm(&self) -> Track<'a> {
+        Track::from(self.shape)
     }
 
     /// What the wind tick flies: the circles in the wind, or the plain circles without one;
@@ -224,8 +233,8 @@ impl TrackStore {
         self.wind_circles = WindCircleFamily::default();
     }
 
-    /// The shape and the wind, every tag decoded: [`Error::NotInitialized`] for a tag no setter
-    /// writes (a state overwritten by hand).
+    /// The shape and the wind, every tag decoded: [`Error::ShapeMismatch`] for a shape tag no
+    /// setter writes, [`Error::OutOfRange`] for such a wind tag (a state overwritten by hand).
     pub fn decode(&self) -> Result<Flown<'_>, Error> {
         Ok(Flown {
             shape: self.shape()?,
@@ -233,26 +242,34 @@ impl TrackStore {
         })
     }
 
-    /// The shape, its tag decoded: [`Error::NotInitialized`] for a tag no setter writes (the part
-    /// of [`TrackStore::decode`] that the calls which fly no wind need).
+    /// The shape, its tag decoded: [`Error::ShapeMismatch`] for a tag no setter writes, a shape
+    /// that no call flies (the part of [`TrackStore::decode`] that the calls which fly no wind
+    /// need).
     #[inline]
     pub fn shape(&self) -> Result<Shape<'_>, Error> {
         match self.shape {
             SHAPE_CIRCLE => Ok(Shape::Circle),
             SHAPE_ELLIPSE => Ok(Shape::Ellipse(&self.ellipse)),
-            _ => Err(Error::NotInitialized),
+            _ => Err(Error::ShapeMismatch),
         }
     }
 
-    /// The wind's circles, the wind tag decoded: `None` with the wind off, [`Error::NotInitialized`]
-    /// for a tag no setter writes.
+    /// The wind's circles, the wind tag decoded: `None` with the wind off, [`Error::OutOfRange`]
+    /// for a tag no setter writes (as for any other value of the wind that a state overwritten by
+    /// hand holds: the calls that read no wind fly on).
     #[inline(always)]
     pub fn wind_of(&self) -> Result<Option<&WindCircleFamily>, Error> {
         match self.wind_on {
             WIND_OFF => Ok(None),
             WIND_ON => Ok(Some(&self.wind_circles)),
-            _ => Err(Error::NotInitialized),
+            _ => Err(Error::OutOfRange),
         }
+    }
+
+    /// The shape's tag as stored (what `gvf_dcf_get_shape` reports: a state overwritten by hand
+    /// may hold a value [`TrackStore::shape`] refuses).
+    pub fn shape_tag(&self) -> u32 {
+        self.shape
     }
 
     /// 0 when the shape's tag is `tag`, anything else otherwise (one value for the C ticks' one
@@ -419,15 +436,14 @@ mod tests {
         for bad in [2, 3, 0x8000_0000, u32::MAX] {
             let mut poisoned = store;
             *poisoned.tags_mut().0 = bad;
-            assert_eq!(poisoned.decode(), Err(Error::NotInitialized), "shape {bad}");
+            assert_eq!(poisoned.decode(), Err(Error::ShapeMismatch), "shape {bad}");
+            assert_eq!(poisoned.shape_tag(), bad);
             let mut poisoned = store;
             *poisoned.tags_mut().1 = bad;
-            assert_eq!(poisoned.decode(), Err(Error::NotInitialized), "wind {bad}");
-            assert_eq!(poisoned.wind_of(), Err(Error::NotInitialized), "wind {bad}");
-            assert_eq!(
-                poisoned.wind_center_offset_m(80.0),
-                Err(Error::NotInitialized)
-            );
+            assert_eq!(poisoned.decode(), Err(Error::OutOfRange), "wind {bad}");
+            assert_eq!(poisoned.wind_of(), Err(Error::OutOfRange), "wind {bad}");
+            assert_eq!(poisoned.wind_center_offset_m(80.0), Err(Error::OutOfRange));
+            assert_eq!(poisoned.shape(), Ok(Shape::Circle), "the shape is read on");
         }
         store.store_shape(Shape::Circle);
         assert_eq!(store.tag_bits(SHAPE_CIRCLE), 0);

@@ -125,7 +125,7 @@ impl State {
     }
 
     /// The family of curves this state flies ([`Error::NotInitialized`] for a state not
-    /// initialised, or whose stored shape no setter writes).
+    /// initialised, [`Error::ShapeMismatch`] for one whose stored shape no setter writes).
     pub fn shape(&self) -> Result<Shape<'_>, Error> {
         self.check_initialized()?;
         self.track.shape()

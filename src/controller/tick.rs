@@ -5,7 +5,7 @@ use crate::curve::{ClosedCurve, confinement_margin_m};
 use crate::error::Error;
 use crate::formation::{FormationParams, MAX_NEIGHBORS, formation_step_into};
 use crate::gvf::DegenerateKind;
-use crate::track::{StoredShape, TrackStore};
+use crate::track::{StoredShape, Track, TrackStore};
 
 impl State {
     /// One navigation tick on the state's shape: the formation step on the aircraft's phase, then
@@ -24,7 +24,8 @@ impl State {
         input: &TickInput,
         output: &mut TickOutput,
     ) -> Result<Option<DegenerateKind>, Error> {
-        let track = self.flown()?.calm();
+        // The plain tick reads no wind: the shape alone is decoded.
+        let track = Track::from(self.shape()?);
         self.step_on(&track, input, output)
     }
 
@@ -59,14 +60,14 @@ impl State {
         (self.magic ^ STATE_MAGIC) | self.track.tag_bits(tag)
     }
 
-    /// Why [`State::flying_bits`] is not 0 (asked only when it is not): uninitialised or a tag no
-    /// setter writes ([`Error::NotInitialized`]), else flying the other shape.
+    /// Why [`State::flying_bits`] is not 0 (asked only when it is not): uninitialised, else flying
+    /// another shape (the other one, or a tag no setter writes).
     #[cold]
     #[inline(never)]
     pub(crate) fn not_flying(&self) -> Error {
-        match self.shape() {
+        match self.check_initialized() {
             Err(error) => error,
-            Ok(_) => Error::ShapeMismatch,
+            Ok(()) => Error::ShapeMismatch,
         }
     }
 

@@ -87,8 +87,7 @@ pub const GVF_DCF_STATUS_NOT_FINITE: gvf_dcf_status = 2;
 pub const GVF_DCF_STATUS_OUT_OF_RANGE: gvf_dcf_status = 3;
 /// A configuration or shape value is outside its documented range. Nothing was changed.
 pub const GVF_DCF_STATUS_INVALID_CONFIG: gvf_dcf_status = 4;
-/// The state was not made by `gvf_dcf_init`, or was overwritten (its shape or wind is stored as a
-/// value no setter writes). Nothing was changed.
+/// The state was not made by `gvf_dcf_init` (or was overwritten). Nothing was changed.
 pub const GVF_DCF_STATUS_NOT_INITIALIZED: gvf_dcf_status = 5;
 /// An aircraft id is 0, or a neighbour id is this aircraft's own id. Nothing was changed.
 pub const GVF_DCF_STATUS_INVALID_ID: gvf_dcf_status = 6;
@@ -115,8 +114,9 @@ pub const GVF_DCF_STATUS_EMPTY_SLOT: gvf_dcf_status = 12;
 /// was changed.
 pub const GVF_DCF_STATUS_STRUCT_SIZE: gvf_dcf_status = 13;
 /// The call is for the other shape: `gvf_dcf_step` on a state flying ellipses, or
-/// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`).
-/// Nothing was written.
+/// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`), or
+/// any call that flies a shape on a state overwritten by hand with a shape value no setter writes
+/// (never flown as some default). Nothing was written.
 pub const GVF_DCF_STATUS_SHAPE_MISMATCH: gvf_dcf_status = 14;
 /// The on-board wind estimate (`gvf_dcf_wind_estimator_get`) has not yet seen the ground velocity
 /// over enough headings to give a wind. Nothing was written.

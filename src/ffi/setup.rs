@@ -126,7 +126,9 @@ pub unsafe extern "C" fn gvf_dcf_set_ellipse(
     })
 }
 
-/// Writes the state's shape (`GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE`) to `shape_out`.
+/// Writes the state's shape (`GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE`) to `shape_out`; a
+/// state overwritten by hand with another value gets it back, and every call that flies a shape
+/// refuses that state with `GVF_DCF_STATUS_SHAPE_MISMATCH`.
 ///
 /// # Safety
 /// `state` is NULL or points to a readable `gvf_dcf_state`; `shape_out` is NULL or writable.
@@ -139,7 +141,10 @@ pub unsafe extern "C" fn gvf_dcf_get_shape(
         let out = out_ptr(shape_out)?;
         // SAFETY: readable per the contract.
         let state = unsafe { borrow(state) }?;
-        let kind = state.shape()?.kind();
+        state.check_initialized()?;
+        // The tag as stored: a value no setter writes (a state overwritten by hand) is reported as
+        // it is, and every call that flies refuses it (`GVF_DCF_STATUS_SHAPE_MISMATCH`).
+        let kind = state.track_store().shape_tag();
         // SAFETY: checked by out_ptr; writable per the contract.
         unsafe { write(out, kind) };
         Ok(GVF_DCF_STATUS_OK)

@@ -270,16 +270,16 @@ mod tests {
                 let (shape, wind) = poisoned.track_mut().tags_mut();
                 *[shape, wind][which] = bad;
                 let refused = every_tick(&poisoned);
-                // The plain circle tick reads no wind: an unknown wind tag is for the wind ticks.
+                // An unknown shape: no entry flies it. An unknown wind: out of range for the
+                // entries that read it (the wind ticks); the circle ticks read no wind.
                 for (entry, got) in refused.iter().enumerate() {
-                    let reads_tag = which == 0 || matches!(entry, 2 | 4);
-                    if reads_tag {
-                        assert_eq!(
-                            *got,
-                            (GVF_DCF_STATUS_NOT_INITIALIZED, false),
-                            "tag {which} = {bad:#x}, entry {entry}"
-                        );
-                    }
+                    let expected = match (which, entry) {
+                        (0, _) => (GVF_DCF_STATUS_SHAPE_MISMATCH, false),
+                        (_, 0 | 3) => (GVF_DCF_STATUS_OK, true),
+                        (_, 1) => (GVF_DCF_STATUS_SHAPE_MISMATCH, false),
+                        _ => (GVF_DCF_STATUS_OUT_OF_RANGE, false),
+                    };
+                    assert_eq!(*got, expected, "tag {which} = {bad:#x}, entry {entry}");
                 }
             }
         }

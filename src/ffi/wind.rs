@@ -17,6 +17,9 @@ pub unsafe extern "C" fn gvf_dcf_set_wind(state: *mut State, wind: *const Wind) 
     run(|| {
         // SAFETY: per the contract.
         let state = unsafe { borrow_mut(state) }?;
+        // Both pointers, then the state, then the wind's size.
+        let wind = checked(wind)?;
+        state.check_initialized()?;
         // SAFETY: readable per the contract, by its size.
         unsafe { with_versioned(wind, |wind| Ok(state.set_wind(wind)?)) }?;
         Ok(GVF_DCF_STATUS_OK)

@@ -361,8 +361,8 @@ static size_t shape_tag_word(const gvf_dcf_state *circles, const gvf_dcf_state *
 }
 
 /* A state overwritten by hand (against the rules) still gets clear statuses: a shape tag no setter
- * writes is refused by every tick entry (never flown as a circle), a blank state is not initialised,
- * and nothing is written. (Overwritten configurations and tables: the Rust tests of src/ffi/tick.rs.) */
+ * writes is refused by every call that flies a shape (never flown as a circle), a blank state is not
+ * initialised, and nothing is written. (Overwritten configurations and tables: the Rust tests of src/ffi/tick.rs.) */
 static void test_corrupted_state(void) {
   gvf_dcf_config config = default_config();
   gvf_dcf_state state, ellipses;
@@ -382,13 +382,16 @@ static void test_corrupted_state(void) {
       gvf_dcf_state bad = state;
       uint32_t *words = (uint32_t *)(void *)&bad;
       words[tag] = unknown[i];
-      CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_NOT_INITIALIZED);
-      CHECK_STATUS(gvf_dcf_step_ellipse(&bad, &input, &output), GVF_DCF_STATUS_NOT_INITIALIZED);
-      CHECK_STATUS(gvf_dcf_step_wind(&bad, &input, &output), GVF_DCF_STATUS_NOT_INITIALIZED);
+      CHECK_STATUS(gvf_dcf_step(&bad, &input, &output), GVF_DCF_STATUS_SHAPE_MISMATCH);
+      CHECK_STATUS(gvf_dcf_step_ellipse(&bad, &input, &output), GVF_DCF_STATUS_SHAPE_MISMATCH);
+      CHECK_STATUS(gvf_dcf_step_wind(&bad, &input, &output), GVF_DCF_STATUS_SHAPE_MISMATCH);
+      CHECK_STATUS(gvf_dcf_register_neighbor(&bad, 3, 0.5f), GVF_DCF_STATUS_SHAPE_MISMATCH);
+      CHECK_STATUS(gvf_dcf_set_config(&bad, &config), GVF_DCF_STATUS_SHAPE_MISMATCH);
+      float disc = 0.0f;
+      CHECK_STATUS(gvf_dcf_get_confinement_radius(&bad, 1, &disc), GVF_DCF_STATUS_SHAPE_MISMATCH);
       uint32_t shape = 7;
-      CHECK_STATUS(gvf_dcf_get_shape(&bad, &shape), GVF_DCF_STATUS_NOT_INITIALIZED);
-      CHECK(shape == 7, "a refused get_shape writes nothing");
-      CHECK_STATUS(gvf_dcf_register_neighbor(&bad, 3, 0.5f), GVF_DCF_STATUS_NOT_INITIALIZED);
+      CHECK_STATUS(gvf_dcf_get_shape(&bad, &shape), GVF_DCF_STATUS_OK);
+      CHECK(shape == unknown[i], "get_shape reports the stored value as it is");
     }
     /* The tag itself is what decides: put back, the state flies again. */
     gvf_dcf_state back = state;
