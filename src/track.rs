@@ -1,20 +1,23 @@
 //! What is flown: the family of curves a formation state flies (circles or ellipses) and the wind
 //! it accounts for, stored in the state as one value ([`TrackStore`]) and decoded in one place.
 //!
-//! The state is plain data that C holds, so its shape and its wind are stored as tags (`u32`) beside
-//! the data they select. [`TrackStore::decode`] is the only reader of those tags: it matches every
-//! tag value it knows and refuses any other (only a state overwritten by hand holds one: a shape
-//! tag with [`Error::ShapeMismatch`], no call flying that shape, and a wind tag with
-//! [`Error::OutOfRange`], from the calls that read the wind), so a tag nobody decodes is never
-//! flown as some default. Every dispatcher asks
-//! it: the Rust ticks through [`Flown`] and [`Track`], the C ticks through [`StoredShape`] (one
-//! type per shape, each naming its own tag) and [`TrackStore::wind_of`].
+//! The state is plain data that C holds, so its shape and its wind are stored as tags (`u32`)
+//! beside the data they select. [`TrackStore::shape`] and [`TrackStore::wind_of`] (together
+//! [`TrackStore::decode`]) are the only readers of those tags: each matches every tag value it knows
+//! and refuses any other (only a state overwritten by hand holds one: a shape tag with
+//! [`Error::ShapeMismatch`], no call flying that shape, and a wind tag with [`Error::OutOfRange`],
+//! from the calls that read the wind), so a tag nobody decodes is never flown as some default.
+//! Every dispatcher asks them: the Rust calls through [`Flown`] and [`Track`], the C ticks through
+//! [`StoredShape`] (one type per shape, each naming its own tag) and [`TrackStore::wind_of`].
 //!
-//! Adding a shape: its family type implementing [`ClosedCurve`] (in `curve/`), a [`Shape`] variant
-//! (the compiler then asks for it in [`Shape::kind`], in [`TrackStore::store_shape`] and in the
-//! forwarding of [`ClosedCurve`] for [`Shape`] and [`Track`]), a tag and its arm in
-//! [`TrackStore::decode`] (without it the shape is refused, never flown as another), its storage
-//! in [`TrackStore`], and a [`StoredShape`] impl with a C tick entry if C is to fly it.
+//! Adding a shape: its family type implementing [`ClosedCurve`] (in `curve/`) and a [`Shape`]
+//! variant; the compiler then asks for it in [`Shape::kind`] (its `SHAPE_*` tag), in the forwarding
+//! of [`ClosedCurve`] for [`Shape`], in `From<Shape> for Track` (a [`Track`] variant, and its arm in
+//! [`Track`]'s forwarding), in [`Flown::in_wind`], in [`bounded`] and in
+//! [`TrackStore::store_shape`] (where its data is stored: a [`TrackStore`] field if it has any).
+//! Not asked by the compiler: its arm in [`TrackStore::shape`] (without it the stored shape is
+//! refused, never flown as another), and for C a [`StoredShape`] impl with its tick entry and
+//! setter in `ffi`.
 
 use nalgebra::Vector2;
 
@@ -35,15 +38,15 @@ pub(crate) const WIND_OFF: u32 = 0;
 pub(crate) const WIND_ON: u32 = 1;
 
 /// Implements [`ClosedCurve`] for an enum of curve families by forwarding every item to the
-/// family of the variant: `$ty`, the member types (`PHASE_ALWAYS_FINITE` is their conjunction),
-/// then one `pattern => family` arm per variant (`family` a `&impl ClosedCurve`; an arm may carry
-/// attributes, such as the `cfg` of its variant). The trait has no
-/// default items, so an item added to it is a compile error here until it is forwarded.
+/// family of the variant: `$ty`, then one `pattern => family` arm per variant (`family` a
+/// `&impl ClosedCurve`; an arm may carry attributes, such as the `cfg` of its variant). The trait
+/// has no default items, so an item added to it is a compile error here until it is forwarded, and
+/// a variant without its arm is one too. `PHASE_ALWAYS_FINITE` is `false`: the tick then tests the
+/// phase whatever the variant (the C ticks fly the families themselves).
 macro_rules! closed_curve_by_variant {
-    ($ty:ty, [$($member:ty),+ $(,)?], { $($(#[$meta:meta])* $pat:pat => $curve:expr),+ $(,)? }) => {
+    ($ty:ty, { $($(#[$meta:meta])* $pat:pat => $curve:expr),+ $(,)? }) => {
         impl ClosedCurve for $ty {
-            const PHASE_ALWAYS_FINITE: bool =
-                true $(&& <$member as ClosedCurve>::PHASE_ALWAYS_FINITE)+;
+            const PHASE_ALWAYS_FINITE: bool = false;
 
             fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
                 match self { $($(#[$meta])* $pat => ClosedCurve::phase_rad($curve, offset)),+ }
@@ -89,7 +92,7 @@ macro_rules! closed_curve_by_variant {
     };
 }
 
-closed_curve_by_variant!(Shape<'_>, [CircleFamily, EllipseFamily], {
+closed_curve_by_variant!(Shape<'_>, {
     Shape::Circle => &CircleFamily,
     Shape::Ellipse(family) => *family,
 });
@@ -106,7 +109,7 @@ pub enum Track<'a> {
     CircleInWind(&'a WindCircleFamily),
 }
 
-closed_curve_by_variant!(Track<'_>, [CircleFamily, EllipseFamily, WindCircleFamily], {
+closed_curve_by_variant!(Track<'_>, {
     Track::Circle => &CircleFamily,
     Track::Ellipse(family) => *family,
     Track::CircleInWind(family) => *family,
