@@ -62,6 +62,10 @@
 // it (at `0.8 S` from the formation's centre).
 #define GVF_DCF_MAX_WIND_RATIO 0.8
 
+// Words (8 bytes each) of the storage `gvf_dcf_state`: room for the library's state and space
+// for it to grow, so that its layout can change without a change of the header.
+#define GVF_DCF_STATE_WORDS 128
+
 // Capacity of the neighbour table (the header's `GVF_DCF_MAX_NEIGHBORS`).
 #define GVF_DCF_MAX_NEIGHBORS 8
 
@@ -95,10 +99,9 @@
 // The recommended forgetting time constant of the wind estimate `[s]`: one and a half laps of the
 // formation circle (40 s at 13 m/s on 80 m). Over one lap the weights then differ by
 // `exp(-40/60)`, a factor of two at most, so every heading counts; the estimate is ready about two
-// thirds of a lap after a reset (26 s); the noise is averaged over some 2,400 samples at 20 Hz;
-// and a wind that turns follows with a lag of `tau`: at 10 degrees a minute, 0.17 rad, so 0.86 m/s
-// of error on 5 m/s of wind (0.93 m/s at worst with the lap's ripple). A shorter `tau` follows
-// faster (40 s: 0.65 m/s) but weighs the headings of one lap more unevenly.
+// thirds of a lap after a reset; the noise is averaged over `tau` times the sample rate; and a
+// wind that turns follows with a lag of `tau` (at 10 degrees a minute, 0.17 rad of direction). A
+// shorter `tau` follows faster but weighs the headings of one lap more unevenly.
 #define GVF_DCF_WIND_DEFAULT_TAU_S 60.0
 
 // Longest time step between two ground-velocity samples of the wind estimate `[s]` (the step
@@ -109,10 +112,101 @@
 // its size is the same on every target and with `-fshort-enums`.
 typedef int32_t gvf_dcf_status;
 
+// What the formation knows of one neighbour, for telemetry.
+typedef struct gvf_dcf_neighbor_info {
+  // `sizeof(struct gvf_dcf_neighbor_info)`, as `gvf_dcf_neighbor_info_init` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Aircraft id.
+  uint8_t id;
+  // 1 once a phase has been received, else 0.
+  uint8_t has_phase;
+  // Padding, always zero.
+  uint8_t reserved[2];
+  // Desired angle `[rad]`.
+  float sigma_rad;
+  // Last received phase (0 before the first) `[rad]`.
+  float theta_rad;
+  // Time since the last phase arrived; the largest `uint32_t` (4294967295) before the first `[ms]`.
+  uint32_t age_ms;
+} gvf_dcf_neighbor_info;
+
+// Gains of a plain GVF orbit (no formation).
+typedef struct gvf_dcf_gvf_params {
+  // `sizeof(struct gvf_dcf_gvf_params)`, as `gvf_dcf_gvf_params_default` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Vector-field gain `ke`, in `[0, 100]`.
+  float gain_ke;
+  // Alignment gain `kn`, in `[0, 100]` `[1/s]`.
+  float gain_kn;
+  // Direction `s`: `+1` clockwise, `-1` counter-clockwise.
+  int32_t direction;
+  // Roll set point limit, in `(0, 1.5]` `[rad]`.
+  float roll_max_rad;
+} gvf_dcf_gvf_params;
+
+// An ellipse to orbit: centre (ENU), semi-axes, clockwise rotation.
+typedef struct gvf_dcf_ellipse {
+  // `sizeof(struct gvf_dcf_ellipse)`, as `gvf_dcf_ellipse_init` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Centre east `[m]`.
+  float center_east_m;
+  // Centre north `[m]`.
+  float center_north_m;
+  // Semi-axis along east before rotation, in `[1, 10000]` `[m]`.
+  float a_m;
+  // Semi-axis along north before rotation, in `[1, 10000]` `[m]`.
+  float b_m;
+  // Clockwise rotation `[rad]`.
+  float alpha_rad;
+} gvf_dcf_ellipse;
+
+// The tracker's output (what Paparazzi's `GVF` telemetry shows, and the roll set point).
+typedef struct gvf_dcf_gvf_output {
+  // `sizeof(struct gvf_dcf_gvf_output)`, as `gvf_dcf_gvf_output_init` sets it (the library writes it in a tick output); the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  uint32_t struct_size;
+  // Roll set point, positive right wing down, within the roll limit `[rad]`.
+  float roll_setpoint_rad;
+  // Level-set error `e` (normalised, dimensionless).
+  float error;
+  // Turn-rate command, counter-clockwise positive `[rad/s]`.
+  float omega_rad_s;
+  // Feed-forward turn rate `omega_d` `[rad/s]`.
+  float omega_d_rad_s;
+  // Heading alignment term `m x md` (dimensionless).
+  float heading_error;
+  // `|ke e n|` `[1/m]`.
+  float n_norm;
+  // `|n|` `[1/m]`.
+  float t_norm;
+} gvf_dcf_gvf_output;
+
+// What the aircraft's state estimate gives the tracker.
+typedef struct gvf_dcf_vehicle {
+  // Position east of the flight-plan origin `[m]`.
+  float position_east_m;
+  // Position north of the flight-plan origin `[m]`.
+  float position_north_m;
+  // Ground velocity east `[m/s]` (`stateGetSpeedEnu_f()->x`, or `v sin(course)`).
+  float velocity_east_mps;
+  // Ground velocity north `[m/s]` (`stateGetSpeedEnu_f()->y`, or `v cos(course)`).
+  float velocity_north_mps;
+  // Pitch, in `[-pi/2, pi/2]` (Paparazzi's Euler pitch) `[rad]`.
+  float pitch_rad;
+} gvf_dcf_vehicle;
+
 // Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).
 typedef struct gvf_dcf_config {
-  // `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_config)`, as `gvf_dcf_config_default` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // Nominal circle radius `r`, in `[1, 10000]` `[m]`.
   float radius_m;
@@ -135,56 +229,11 @@ typedef struct gvf_dcf_config {
   uint32_t predict_phase;
 } gvf_dcf_config;
 
-// Gains of a plain GVF orbit (no formation).
-typedef struct gvf_dcf_gvf_params {
-  // `sizeof(struct gvf_dcf_gvf_params)`, as `gvf_dcf_gvf_params_default` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Vector-field gain `ke`, in `[0, 100]`.
-  float gain_ke;
-  // Alignment gain `kn`, in `[0, 100]` `[1/s]`.
-  float gain_kn;
-  // Direction `s`: `+1` clockwise, `-1` counter-clockwise.
-  int32_t direction;
-  // Roll set point limit, in `(0, 1.5]` `[rad]`.
-  float roll_max_rad;
-} gvf_dcf_gvf_params;
-
-// An ellipse to orbit: centre (ENU), semi-axes, clockwise rotation.
-typedef struct gvf_dcf_ellipse {
-  // `sizeof(struct gvf_dcf_ellipse)`, as `gvf_dcf_ellipse_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Centre east `[m]`.
-  float center_east_m;
-  // Centre north `[m]`.
-  float center_north_m;
-  // Semi-axis along east before rotation, in `[1, 10000]` `[m]`.
-  float a_m;
-  // Semi-axis along north before rotation, in `[1, 10000]` `[m]`.
-  float b_m;
-  // Clockwise rotation `[rad]`.
-  float alpha_rad;
-} gvf_dcf_ellipse;
-
-// What the aircraft's state estimate gives the tracker.
-typedef struct gvf_dcf_vehicle {
-  // Position east of the flight-plan origin `[m]`.
-  float position_east_m;
-  // Position north of the flight-plan origin `[m]`.
-  float position_north_m;
-  // Ground velocity east `[m/s]` (`stateGetSpeedEnu_f()->x`, or `v sin(course)`).
-  float velocity_east_mps;
-  // Ground velocity north `[m/s]` (`stateGetSpeedEnu_f()->y`, or `v cos(course)`).
-  float velocity_north_mps;
-  // Pitch, in `[-pi/2, pi/2]` (Paparazzi's Euler pitch) `[rad]`.
-  float pitch_rad;
-} gvf_dcf_vehicle;
-
 // Input of one navigation tick.
 typedef struct gvf_dcf_tick_input {
-  // `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_tick_input)`, as `gvf_dcf_tick_input_init` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // The aircraft.
   struct gvf_dcf_vehicle vehicle;
@@ -196,31 +245,11 @@ typedef struct gvf_dcf_tick_input {
   uint32_t now_ms;
 } gvf_dcf_tick_input;
 
-// The tracker's output (what Paparazzi's `GVF` telemetry shows, and the roll set point).
-typedef struct gvf_dcf_gvf_output {
-  // `sizeof(struct gvf_dcf_gvf_output)`, as `gvf_dcf_gvf_output_init` sets it (the library writes it in a tick output); any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Roll set point, positive right wing down, within the roll limit `[rad]`.
-  float roll_setpoint_rad;
-  // Level-set error `e` (normalised, dimensionless).
-  float error;
-  // Turn-rate command, counter-clockwise positive `[rad/s]`.
-  float omega_rad_s;
-  // Feed-forward turn rate `omega_d` `[rad/s]`.
-  float omega_d_rad_s;
-  // Heading alignment term `m x md` (dimensionless).
-  float heading_error;
-  // `|ke e n|` `[1/m]`.
-  float n_norm;
-  // `|n|` `[1/m]`.
-  float t_norm;
-} gvf_dcf_gvf_output;
-
 // Output of one navigation tick: everything the glue flies and reports.
 typedef struct gvf_dcf_tick_output {
-  // `sizeof(struct gvf_dcf_tick_output)`, as `gvf_dcf_tick_output_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_tick_output)`, as `gvf_dcf_tick_output_init` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // The tracker on the commanded circle (roll set point and GVF telemetry).
   struct gvf_dcf_gvf_output gvf;
@@ -243,73 +272,12 @@ typedef struct gvf_dcf_tick_output {
   uint8_t reserved;
 } gvf_dcf_tick_output;
 
-// What the formation knows of one neighbour, for telemetry.
-typedef struct gvf_dcf_neighbor_info {
-  // `sizeof(struct gvf_dcf_neighbor_info)`, as `gvf_dcf_neighbor_info_init` sets it; any other
-  // value is refused with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
-  uint32_t struct_size;
-  // Aircraft id.
-  uint8_t id;
-  // 1 once a phase has been received, else 0.
-  uint8_t has_phase;
-  // Padding, always zero.
-  uint8_t reserved[2];
-  // Desired angle `[rad]`.
-  float sigma_rad;
-  // Last received phase (0 before the first) `[rad]`.
-  float theta_rad;
-  // Time since the last phase arrived; the largest `uint32_t` (4294967295) before the first `[ms]`.
-  uint32_t age_ms;
-} gvf_dcf_neighbor_info;
-
-// One slot of the neighbour table. Plain data so that C can hold it; use the functions, not the fields.
-typedef struct gvf_dcf_neighbor {
-  // Aircraft id of the neighbour; 0 marks a free slot.
-  uint8_t id;
-  // Non-zero once a phase has been received.
-  uint8_t has_phase;
-  // Phases in a row kept out by the phase gate (at most `GVF_DCF_GATE_MAX_REJECTS`).
-  uint8_t gated_in_row;
-  // Padding, always zero.
-  uint8_t reserved;
-  // Desired angle to this neighbour, wrapped into `(-pi, pi]` `[rad]`.
-  float sigma_rad;
-  // The neighbour's last received phase, wrapped into `(-pi, pi]` `[rad]`.
-  float theta_rad;
-  // When that phase arrived `[ms]`.
-  uint32_t received_ms;
-} gvf_dcf_neighbor;
-
-// The neighbour table: registered neighbours occupy the first slots, in registration order.
-typedef struct gvf_dcf_neighbor_table {
-  struct gvf_dcf_neighbor slots[GVF_DCF_MAX_NEIGHBORS];
-} gvf_dcf_neighbor_table;
-
-// The family of ellipses. Plain data so that C can hold it inside a `gvf_dcf_state` (set by
-// `gvf_dcf_set_ellipse`); use the functions, not the fields.
-typedef struct gvf_dcf_ellipse_family {
-  // `b / a`.
-  float aspect;
-  // `sin(alpha)` of the clockwise rotation.
-  float sin_alpha;
-  // `cos(alpha)` of the clockwise rotation.
-  float cos_alpha;
-  // `1 / aspect^2`: the tracker's `1 / b^2` is `inv_aspect_sq / a^2` (one division per tick).
-  float inv_aspect_sq;
-  // Perimeter of the unit member (`a = 1`) `[m per m of a]`.
-  float unit_perimeter;
-  // The phase plus `pi`, `2 pi s / L`, at each node (the share of the perimeter from the
-  // eccentric angle `-pi`, as an angle in `[0, 2 pi]`) `[rad]`.
-  float phase[GVF_DCF_ELLIPSE_TABLE_NODES];
-  // The phase's derivative by `E` at each node, times the step: the Hermite slope `[rad]`.
-  float slope[GVF_DCF_ELLIPSE_TABLE_NODES];
-} gvf_dcf_ellipse_family;
-
 // What the aircraft knows of the wind, for the wind-aware tick (`gvf_dcf_set_wind`, then
 // `gvf_dcf_step_wind`).
 typedef struct gvf_dcf_wind {
-  // `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; any other value is refused with
-  // `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
+  // `sizeof(struct gvf_dcf_wind)`, as `gvf_dcf_wind_init` sets it; the size of an earlier version of the
+  // struct is served too (the fields it lacks take their defaults), any other value is refused
+  // with `GVF_DCF_STATUS_STRUCT_SIZE` `[bytes]`.
   uint32_t struct_size;
   // Wind towards the east (where the air goes), at most 1000 in magnitude: Paparazzi's
   // `stateGetHorizontalWindspeed_f()->y` (that vector is north, east) `[m/s]`.
@@ -320,58 +288,6 @@ typedef struct gvf_dcf_wind {
   // sensor), in `[0, 1000]`; below 1 m/s the wind is not used `[m/s]`.
   float airspeed_mps;
 } gvf_dcf_wind;
-
-// The circles about a centre offset across the wind `w` at airspeed `v`: the offset per metre of
-// radius and the phase's speed, computed once when the wind is set (`gvf_dcf_set_wind`) and kept in
-// the state. Plain data; every field 0 when no wind is set.
-typedef struct gvf_dcf_wind_phase {
-  // The centre's offset from the formation's centre per metre of radius, `sigma (w_n, -w_e) / v`
-  // (ENU: east, north; `|.| = k`).
-  float shift_per_m[2];
-  // `k = |w| / v`, in `(0, MAX_WIND_RATIO]`.
-  float ratio;
-  // The speed at which the phase advances, `v_e = v (1 - k^2) / c0` `[m/s]`.
-  float phase_speed_mps;
-} gvf_dcf_wind_phase;
-
-// The formation controller's state, owned by the caller (one per aircraft).
-typedef struct gvf_dcf_state {
-  // Set by `gvf_dcf_init`; anything else means uninitialised.
-  uint32_t magic;
-  // This aircraft's id.
-  uint8_t own_id;
-  // Padding, always zero.
-  uint8_t reserved[3];
-  // Current configuration (always valid).
-  struct gvf_dcf_config config;
-  // Derived from `config`: the rate at which neighbours' phases are predicted per metre per
-  // second of ground speed, `-s / (1000 r)` with prediction on, 0 with it off `[rad/ms / (m/s)]`.
-  float phase_rate_per_mps;
-  // The neighbour table.
-  struct gvf_dcf_neighbor_table table;
-  // The family of curves flown: `GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE` (set by
-  // `gvf_dcf_set_circle` and `gvf_dcf_set_ellipse`; `config.radius_m` is the nominal member's
-  // size: the radius, or the ellipse's semi-axis `a`).
-  uint32_t shape;
-  // The ellipses' aspect, rotation and arc-length table when `shape` is
-  // `GVF_DCF_SHAPE_ELLIPSE`, every field 0 otherwise.
-  struct gvf_dcf_ellipse_family ellipse;
-  // The strongest wind the wind tick accounts for, `|w| / v`, in `[0, GVF_DCF_MAX_WIND_RATIO]`
-  // (0: off; `gvf_dcf_set_wind_bound`).
-  float wind_ratio_max;
-  // The wind last set (`gvf_dcf_set_wind`), as given.
-  struct gvf_dcf_wind wind;
-  // Non-zero when `wind_phase` holds the phase of that wind (bounded, for the configured
-  // direction); 0: the wind tick is the plain one.
-  uint32_t wind_on;
-  // The wind tick's circles, from `wind`, the bound and the direction (every field 0 when off).
-  struct gvf_dcf_wind_phase wind_phase;
-  // The configured link latency: a received phase was measured this long before it arrived
-  // (`gvf_dcf_set_link`) `[ms]`.
-  uint32_t link_latency_ms;
-  // The phase gate (0: off; `gvf_dcf_set_link`) `[rad]`.
-  float phase_gate_rad;
-} gvf_dcf_state;
 
 // An exponentially weighted Kasa circle fit of the ground velocity: the wind and the airspeed.
 //
@@ -402,6 +318,16 @@ typedef struct gvf_dcf_wind_estimator {
   // Samples accepted since the reset (saturating).
   uint32_t samples;
 } gvf_dcf_wind_estimator;
+
+// The formation state as C holds it: storage sized and aligned for the library's state, made by
+// `gvf_dcf_init` and read and changed only through the `gvf_dcf_*` functions (its contents are the
+// library's, and change between versions). One per aircraft, caller-owned: a static, or any
+// memory of this size and alignment.
+// (`uint64_t` words: aligned to 8 bytes on every target the library is built for.)
+typedef struct gvf_dcf_state {
+  // The library's state; not to be read or written by the caller.
+  uint64_t _opaque[GVF_DCF_STATE_WORDS];
+} gvf_dcf_state;
 
 // Success; outputs were written.
 #define GVF_DCF_STATUS_OK 0
@@ -448,14 +374,16 @@ typedef struct gvf_dcf_wind_estimator {
 // The table slot holds no neighbour. Nothing was written.
 #define GVF_DCF_STATUS_EMPTY_SLOT 12
 
-// A struct's `struct_size` is not the size this library knows for it: it was not initialised (by its
-// `gvf_dcf_*_init` or `_default` function, or `{ .struct_size = sizeof(struct ...) }`), or it comes
-// from another version of the header. Nothing was changed.
+// A struct's `struct_size` is not the size of a version of it this library serves (from the first
+// published one to this library's): it was not initialised (by its `gvf_dcf_*_init` or `_default`
+// function, or `{ .struct_size = sizeof(struct ...) }`), or it comes from a newer header. Nothing
+// was changed.
 #define GVF_DCF_STATUS_STRUCT_SIZE 13
 
 // The call is for the other shape: `gvf_dcf_step` on a state flying ellipses, or
-// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`).
-// Nothing was written.
+// `gvf_dcf_step_ellipse` on one flying circles (`gvf_dcf_set_circle`, `gvf_dcf_set_ellipse`), or
+// any call that flies a shape on a state overwritten by hand with a shape value no setter writes
+// (never flown as some default). Nothing was written.
 #define GVF_DCF_STATUS_SHAPE_MISMATCH 14
 
 // The on-board wind estimate (`gvf_dcf_wind_estimator_get`) has not yet seen the ground velocity
@@ -472,44 +400,9 @@ typedef struct gvf_dcf_wind_estimator {
 extern "C" {
 #endif // __cplusplus
 
-// Writes the default configuration (the paper's flight: r = 80 m, k = 10, ke = kn = 1, s = +1,
-// roll limit 0.7 rad, timeout 1500 ms, 4 neighbours, phase prediction on) and its `struct_size` to
-// `config_out`: the way to initialise a `gvf_dcf_config`.
-//
-// # Safety
-// `config_out` is NULL or points to writable memory for a `gvf_dcf_config`.
-gvf_dcf_status gvf_dcf_config_default(struct gvf_dcf_config *config_out);
-
-// Writes the default plain-orbit gains (those of `gvf_dcf_config_default`: ke = kn = 1, s = +1,
-// roll limit 0.7 rad) and the `struct_size` to `params_out`.
-//
-// # Safety
-// `params_out` is NULL or points to writable memory for a `gvf_dcf_gvf_params`.
-gvf_dcf_status gvf_dcf_gvf_params_default(struct gvf_dcf_gvf_params *params_out);
-
-// Initialises `ellipse_out`: its `struct_size`, every value 0 (set the semi-axes: 0 m is refused).
-//
-// # Safety
-// `ellipse_out` is NULL or points to writable memory for a `gvf_dcf_ellipse`.
-gvf_dcf_status gvf_dcf_ellipse_init(struct gvf_dcf_ellipse *ellipse_out);
-
-// Initialises `input_out`: its `struct_size`, every value 0.
-//
-// # Safety
-// `input_out` is NULL or points to writable memory for a `gvf_dcf_tick_input`.
-gvf_dcf_status gvf_dcf_tick_input_init(struct gvf_dcf_tick_input *input_out);
-
-// Initialises `output_out`: its `struct_size`, every value 0.
-//
-// # Safety
-// `output_out` is NULL or points to writable memory for a `gvf_dcf_tick_output`.
-gvf_dcf_status gvf_dcf_tick_output_init(struct gvf_dcf_tick_output *output_out);
-
-// Initialises `output_out`: its `struct_size`, every value 0.
-//
-// # Safety
-// `output_out` is NULL or points to writable memory for a `gvf_dcf_gvf_output`.
-gvf_dcf_status gvf_dcf_gvf_output_init(struct gvf_dcf_gvf_output *output_out);
+// The name of a status (`"GVF_DCF_STATUS_OK"`, ...), or `"GVF_DCF_STATUS_UNKNOWN"`: a static,
+// NUL-terminated string, never NULL.
+const char *gvf_dcf_status_name(gvf_dcf_status status);
 
 // Initialises `info_out`: its `struct_size`, every value 0.
 //
@@ -517,88 +410,13 @@ gvf_dcf_status gvf_dcf_gvf_output_init(struct gvf_dcf_gvf_output *output_out);
 // `info_out` is NULL or points to writable memory for a `gvf_dcf_neighbor_info`.
 gvf_dcf_status gvf_dcf_neighbor_info_init(struct gvf_dcf_neighbor_info *info_out);
 
-// Initialises `state` for aircraft `own_id` (1..255) with `config` and an empty neighbour table.
-//
-// # Safety
-// `state` is NULL or points to writable memory for a `gvf_dcf_state` (holding anything: it is only
-// written), not accessed elsewhere during the call; `config` is NULL or points to a readable
-// `gvf_dcf_config`, not overlapping the state.
-gvf_dcf_status gvf_dcf_init(struct gvf_dcf_state *state,
-                            uint8_t own_id,
-                            const struct gvf_dcf_config *config);
-
-// Replaces the configuration. Refused (and the old one kept) if a value is out of range
-// (`GVF_DCF_STATUS_INVALID_CONFIG`), if it would break `r - pi k N >= 1 m` for the registered
-// neighbours (`GVF_DCF_STATUS_CONFINEMENT`), or if `max_neighbors` is below the number registered
-// (`GVF_DCF_STATUS_TABLE_FULL`).
-//
-// # Safety
-// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call; `config` is
-// NULL or points to a readable `gvf_dcf_config`.
-gvf_dcf_status gvf_dcf_set_config(struct gvf_dcf_state *state,
-                                  const struct gvf_dcf_config *config);
-
-// Copies the current configuration to `config_out`.
-//
-// # Safety
-// `state` is NULL or points to a readable `gvf_dcf_state`; `config_out` is NULL or points to a
-// readable and writable `gvf_dcf_config` whose `struct_size` is set.
-gvf_dcf_status gvf_dcf_get_config(const struct gvf_dcf_state *state,
-                                  struct gvf_dcf_config *config_out);
-
-// Makes the state fly circles of nominal radius `radius_m` (`gvf_dcf_step`), keeping the neighbours
-// and every other setting (the state of `gvf_dcf_init` flies circles already). Refused, and nothing
-// changed: `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG` (outside `[1, 10000]`),
-// `GVF_DCF_STATUS_CONFINEMENT` (`r - pi k N >= 1 m` for the registered neighbours).
-//
-// # Safety
-// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_set_circle(struct gvf_dcf_state *state,
-                                  float radius_m);
-
-// Makes the state fly ellipses (`gvf_dcf_step_ellipse`): the nominal one has semi-axes `a_m` (along
-// east before the rotation) and `b_m`, turned clockwise by `alpha_rad` (radians, as Paparazzi's GVF
-// ellipse `gvf_ellipse_wp`); the formation scales it (`a + u`, `(b / a)(a + u)`). The aspect and
-// rotation are tabulated here, once (an arc-length table of `GVF_DCF_ELLIPSE_TABLE_LEN` steps in
-// the state); `config.radius_m` becomes `a_m`, the neighbours and every other setting stay.
-// Refused, and nothing changed: `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG`
-// (a semi-axis outside `[1, 10000]`, or `b / a` outside `[GVF_DCF_MIN_ASPECT,
-// GVF_DCF_MAX_ASPECT]`), `GVF_DCF_STATUS_CONFINEMENT` (`min(1, b/a)(a - pi k N) >= 1 m` for the
-// registered neighbours).
-//
-// # Safety
-// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_set_ellipse(struct gvf_dcf_state *state,
-                                   float a_m,
-                                   float b_m,
-                                   float alpha_rad);
-
-// Writes the state's shape (`GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE`) to `shape_out`.
-//
-// # Safety
-// `state` is NULL or points to a readable `gvf_dcf_state`; `shape_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_get_shape(const struct gvf_dcf_state *state,
-                                 uint32_t *shape_out);
-
-// Writes the radius of the confinement disc about the centre for `neighbors` neighbours on the
-// state's shape and configuration to `radius_out` `[m]`: the largest distance from the centre of
-// the largest member the formation can command, `outer(r + pi k N)` (a circle: `r + pi k N`; an
-// ellipse: `max(1, b/a)(a + pi k N)`). No commanded member ever leaves it.
-// `GVF_DCF_STATUS_OUT_OF_RANGE` for `neighbors > GVF_DCF_MAX_NEIGHBORS`.
-//
-// # Safety
-// `state` is NULL or points to a readable `gvf_dcf_state`; `radius_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_get_confinement_radius(const struct gvf_dcf_state *state,
-                                              uint32_t neighbors,
-                                              float *radius_out);
-
 // Registers neighbour `neighbor_id` with desired angle `sigma_rad` (wrapped into (-pi, pi]), or updates
 // the angle of one already registered. Refusals: `GVF_DCF_STATUS_INVALID_ID` (0 or the own id),
 // `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_TABLE_FULL`, `GVF_DCF_STATUS_CONFINEMENT`.
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_register_neighbor(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_register_neighbor(gvf_dcf_state *state,
                                          uint8_t neighbor_id,
                                          float sigma_rad);
 
@@ -606,7 +424,7 @@ gvf_dcf_status gvf_dcf_register_neighbor(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_clear_neighbors(struct gvf_dcf_state *state);
+gvf_dcf_status gvf_dcf_clear_neighbors(gvf_dcf_state *state);
 
 // Handles the fields of a `DCF_REG_TABLE` message: `GVF_DCF_STATUS_NOT_ADDRESSED` (ignored) unless
 // `ac_id` is this aircraft; `nei_id` 0 clears the table; otherwise registers `nei_id` with
@@ -615,7 +433,7 @@ gvf_dcf_status gvf_dcf_clear_neighbors(struct gvf_dcf_state *state);
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_handle_reg_table(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_handle_reg_table(gvf_dcf_state *state,
                                         uint8_t ac_id,
                                         uint8_t nei_id,
                                         int16_t desired_sigma_decideg);
@@ -625,7 +443,7 @@ gvf_dcf_status gvf_dcf_handle_reg_table(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_receive_phase(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_receive_phase(gvf_dcf_state *state,
                                      uint8_t sender_id,
                                      float theta_rad,
                                      uint32_t now_ms);
@@ -640,7 +458,7 @@ gvf_dcf_status gvf_dcf_receive_phase(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_receive_phase_gated(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_receive_phase_gated(gvf_dcf_state *state,
                                            uint8_t sender_id,
                                            float theta_rad,
                                            uint32_t now_ms,
@@ -650,7 +468,7 @@ gvf_dcf_status gvf_dcf_receive_phase_gated(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `count_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_neighbor_count(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_neighbor_count(const gvf_dcf_state *state,
                                       uint8_t *count_out);
 
 // Writes the neighbour in table slot `index` (0-based, slots fill in registration order) and its age at
@@ -660,10 +478,201 @@ gvf_dcf_status gvf_dcf_neighbor_count(const struct gvf_dcf_state *state,
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `info_out` is NULL or points to a
 // readable and writable `gvf_dcf_neighbor_info` whose `struct_size` is set.
-gvf_dcf_status gvf_dcf_get_neighbor(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_neighbor(const gvf_dcf_state *state,
                                     uint32_t index,
                                     uint32_t now_ms,
                                     struct gvf_dcf_neighbor_info *info_out);
+
+// Sets how received phases are aged and checked: `latency_ms`, how long before its arrival a
+// phase was measured (at most `GVF_DCF_MAX_LATENCY_MS` and the configuration's timeout: the age,
+// so the prediction and the freshness, include it), and `phase_gate_rad` in `[0, pi]` (0, the
+// default, is off): how far a phase passed to `gvf_dcf_receive_phase_gated` may be from the
+// prediction of the neighbour's fresh record. Refused, and nothing changed:
+// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG`.
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_set_link(gvf_dcf_state *state,
+                                uint32_t latency_ms,
+                                float phase_gate_rad);
+
+// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`
+// (`GVF_DCF_STATUS_OUT_OF_RANGE` for a state overwritten by hand with values outside their ranges).
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `latency_ms_out` and
+// `phase_gate_rad_out` are NULL or writable.
+gvf_dcf_status gvf_dcf_get_link(const gvf_dcf_state *state,
+                                uint32_t *latency_ms_out,
+                                float *phase_gate_rad_out);
+
+// Writes the default plain-orbit gains (those of `gvf_dcf_config_default`: ke = kn = 1, s = +1,
+// roll limit 0.7 rad) and the `struct_size` to `params_out`.
+//
+// # Safety
+// `params_out` is NULL or points to writable memory for a `gvf_dcf_gvf_params`.
+gvf_dcf_status gvf_dcf_gvf_params_default(struct gvf_dcf_gvf_params *params_out);
+
+// Initialises `ellipse_out`: its `struct_size`, every value 0 (set the semi-axes: 0 m is refused).
+//
+// # Safety
+// `ellipse_out` is NULL or points to writable memory for a `gvf_dcf_ellipse`.
+gvf_dcf_status gvf_dcf_ellipse_init(struct gvf_dcf_ellipse *ellipse_out);
+
+// Initialises `output_out`: its `struct_size`, every value 0.
+//
+// # Safety
+// `output_out` is NULL or points to writable memory for a `gvf_dcf_gvf_output`.
+gvf_dcf_status gvf_dcf_gvf_output_init(struct gvf_dcf_gvf_output *output_out);
+
+// A plain GVF circle of `radius_m` around (`center_east_m`, `center_north_m`), for standby orbits.
+// Writes `output_out` and returns `GVF_DCF_STATUS_OK` or `GVF_DCF_STATUS_DEGENERATE` (safe command).
+//
+// # Safety
+// `params` and `vehicle` are NULL or readable; `output_out` is NULL or points to a readable and
+// writable `gvf_dcf_gvf_output` whose `struct_size` is set.
+gvf_dcf_status gvf_dcf_gvf_circle(const struct gvf_dcf_gvf_params *params,
+                                  float center_east_m,
+                                  float center_north_m,
+                                  float radius_m,
+                                  const struct gvf_dcf_vehicle *vehicle,
+                                  struct gvf_dcf_gvf_output *output_out);
+
+// A plain GVF ellipse, for standby orbits. Writes `output_out` and returns `GVF_DCF_STATUS_OK` or
+// `GVF_DCF_STATUS_DEGENERATE` (safe command). Semi-axes below 1 m are refused
+// (`GVF_DCF_STATUS_INVALID_CONFIG`), where upstream silently flies 60 m.
+//
+// # Safety
+// `params`, `ellipse` and `vehicle` are NULL or readable; `output_out` is NULL or points to a
+// readable and writable `gvf_dcf_gvf_output` whose `struct_size` is set.
+gvf_dcf_status gvf_dcf_gvf_ellipse(const struct gvf_dcf_gvf_params *params,
+                                   const struct gvf_dcf_ellipse *ellipse,
+                                   const struct gvf_dcf_vehicle *vehicle,
+                                   struct gvf_dcf_gvf_output *output_out);
+
+// The ENU ground velocity for a ground speed `speed_mps` and a course `course_rad` (clockwise from
+// north, as `stateGetHorizontalSpeedDir_f()` gives it): east = v sin(course), north = v cos(course).
+//
+// # Safety
+// `east_out` and `north_out` are NULL or writable.
+gvf_dcf_status gvf_dcf_velocity_from_course(float speed_mps,
+                                            float course_rad,
+                                            float *east_out,
+                                            float *north_out);
+
+// Writes the default configuration (the paper's flight: r = 80 m, k = 10, ke = kn = 1, s = +1,
+// roll limit 0.7 rad, timeout 1500 ms, 4 neighbours, phase prediction on) and its `struct_size` to
+// `config_out`: the way to initialise a `gvf_dcf_config`.
+//
+// # Safety
+// `config_out` is NULL or points to writable memory for a `gvf_dcf_config`.
+gvf_dcf_status gvf_dcf_config_default(struct gvf_dcf_config *config_out);
+
+// Initialises `state` for aircraft `own_id` (1..255) with `config` and an empty neighbour table.
+//
+// # Safety
+// `state` is NULL or points to writable memory for a `gvf_dcf_state` (holding anything: it is only
+// written), not accessed elsewhere during the call; `config` is NULL or points to a readable
+// `gvf_dcf_config`, not overlapping the state.
+gvf_dcf_status gvf_dcf_init(gvf_dcf_state *state,
+                            uint8_t own_id,
+                            const struct gvf_dcf_config *config);
+
+// Replaces the configuration. Refused (and the old one kept) if a value is out of range
+// (`GVF_DCF_STATUS_INVALID_CONFIG`), if it would break `r - pi k N >= 1 m` for the registered
+// neighbours (`GVF_DCF_STATUS_CONFINEMENT`), or if `max_neighbors` is below the number registered
+// (`GVF_DCF_STATUS_TABLE_FULL`).
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call; `config` is
+// NULL or points to a readable `gvf_dcf_config`.
+gvf_dcf_status gvf_dcf_set_config(gvf_dcf_state *state,
+                                  const struct gvf_dcf_config *config);
+
+// Copies the current configuration to `config_out`.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `config_out` is NULL or points to a
+// readable and writable `gvf_dcf_config` whose `struct_size` is set.
+gvf_dcf_status gvf_dcf_get_config(const gvf_dcf_state *state,
+                                  struct gvf_dcf_config *config_out);
+
+// Makes the state fly circles of nominal radius `radius_m` (`gvf_dcf_step`), keeping the neighbours
+// and every other setting (the state of `gvf_dcf_init` flies circles already). Refused, and nothing
+// changed: `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG` (outside `[1, 10000]`),
+// `GVF_DCF_STATUS_CONFINEMENT` (`r - pi k N >= 1 m` for the registered neighbours).
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_set_circle(gvf_dcf_state *state,
+                                  float radius_m);
+
+// Makes the state fly ellipses (`gvf_dcf_step_ellipse`): the nominal one has semi-axes `a_m` (along
+// east before the rotation) and `b_m`, turned clockwise by `alpha_rad` (radians, as Paparazzi's GVF
+// ellipse `gvf_ellipse_wp`); the formation scales it (`a + u`, `(b / a)(a + u)`). The aspect and
+// rotation are tabulated here, once (an arc-length table of `GVF_DCF_ELLIPSE_TABLE_LEN` steps in
+// the state); `config.radius_m` becomes `a_m`, the neighbours and every other setting stay.
+// Refused, and nothing changed: `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG`
+// (a semi-axis outside `[1, 10000]`, or `b / a` outside `[GVF_DCF_MIN_ASPECT,
+// GVF_DCF_MAX_ASPECT]`), `GVF_DCF_STATUS_CONFINEMENT` (`min(1, b/a)(a - pi k N) >= 1 m` for the
+// registered neighbours).
+//
+// # Safety
+// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
+gvf_dcf_status gvf_dcf_set_ellipse(gvf_dcf_state *state,
+                                   float a_m,
+                                   float b_m,
+                                   float alpha_rad);
+
+// Writes the state's shape (`GVF_DCF_SHAPE_CIRCLE` or `GVF_DCF_SHAPE_ELLIPSE`) to `shape_out`; a
+// state overwritten by hand with another value gets it back, and every call that flies a shape
+// refuses that state with `GVF_DCF_STATUS_SHAPE_MISMATCH`.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `shape_out` is NULL or writable.
+gvf_dcf_status gvf_dcf_get_shape(const gvf_dcf_state *state,
+                                 uint32_t *shape_out);
+
+// Writes the radius of the confinement disc about the centre for `neighbors` neighbours on the
+// state's shape and configuration to `radius_out` `[m]`: the largest distance from the centre of
+// the largest member the formation can command, `outer(r + pi k N)` (a circle: `r + pi k N`; an
+// ellipse: `max(1, b/a)(a + pi k N)`). No commanded member ever leaves it.
+// `GVF_DCF_STATUS_OUT_OF_RANGE` for `neighbors > GVF_DCF_MAX_NEIGHBORS`.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `radius_out` is NULL or writable.
+gvf_dcf_status gvf_dcf_get_confinement_radius(const gvf_dcf_state *state,
+                                              uint32_t neighbors,
+                                              float *radius_out);
+
+// Writes the radius of the confinement disc `r + pi k N` of a circle formation for `neighbors`
+// neighbours under `config` to `radius_out` `[m]`: no aircraft's radius command ever leaves it
+// (`gvf_dcf_get_confinement_radius` gives it for a state's shape).
+//
+// # Safety
+// `config` is NULL or readable; `radius_out` is NULL or writable.
+gvf_dcf_status gvf_dcf_confinement_radius(const struct gvf_dcf_config *config,
+                                          uint32_t neighbors,
+                                          float *radius_out);
+
+// Writes this aircraft's id (the `own_id` of `gvf_dcf_init`) to `own_id_out`.
+//
+// # Safety
+// `state` is NULL or points to a readable `gvf_dcf_state`; `own_id_out` is NULL or writable.
+gvf_dcf_status gvf_dcf_get_own_id(const gvf_dcf_state *state,
+                                  uint8_t *own_id_out);
+
+// Initialises `input_out`: its `struct_size`, every value 0.
+//
+// # Safety
+// `input_out` is NULL or points to writable memory for a `gvf_dcf_tick_input`.
+gvf_dcf_status gvf_dcf_tick_input_init(struct gvf_dcf_tick_input *input_out);
+
+// Initialises `output_out`: its `struct_size`, every value 0.
+//
+// # Safety
+// `output_out` is NULL or points to writable memory for a `gvf_dcf_tick_output`.
+gvf_dcf_status gvf_dcf_tick_output_init(struct gvf_dcf_tick_output *output_out);
 
 // One navigation tick of a state flying circles: the formation step on the aircraft's phase about
 // the centre, then the GVF tracker on the commanded circle. Writes `output_out` and returns
@@ -674,7 +683,7 @@ gvf_dcf_status gvf_dcf_get_neighbor(const struct gvf_dcf_state *state,
 // # Safety
 // `state` and `input` are NULL or point to readable values; `output_out` is NULL or points to a
 // readable and writable `gvf_dcf_tick_output` whose `struct_size` is set, and overlaps neither.
-gvf_dcf_status gvf_dcf_step(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_step(const gvf_dcf_state *state,
                             const struct gvf_dcf_tick_input *input,
                             struct gvf_dcf_tick_output *output_out);
 
@@ -685,7 +694,7 @@ gvf_dcf_status gvf_dcf_step(const struct gvf_dcf_state *state,
 //
 // # Safety
 // As `gvf_dcf_step`.
-gvf_dcf_status gvf_dcf_step_ellipse(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_step_ellipse(const gvf_dcf_state *state,
                                     const struct gvf_dcf_tick_input *input,
                                     struct gvf_dcf_tick_output *output_out);
 
@@ -701,7 +710,7 @@ gvf_dcf_status gvf_dcf_step_ellipse(const struct gvf_dcf_state *state,
 //
 // # Safety
 // As `gvf_dcf_step`.
-gvf_dcf_status gvf_dcf_step_wind(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_step_wind(const gvf_dcf_state *state,
                                  const struct gvf_dcf_tick_input *input,
                                  struct gvf_dcf_tick_output *output_out);
 
@@ -715,7 +724,7 @@ gvf_dcf_status gvf_dcf_step_wind(const struct gvf_dcf_state *state,
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call; `wind`
 // is NULL or points to a readable `gvf_dcf_wind`.
-gvf_dcf_status gvf_dcf_set_wind(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_set_wind(gvf_dcf_state *state,
                                 const struct gvf_dcf_wind *wind);
 
 // Copies the wind last set (`gvf_dcf_set_wind`, as given) to `wind_out`, and writes 1 to
@@ -727,7 +736,7 @@ gvf_dcf_status gvf_dcf_set_wind(struct gvf_dcf_state *state,
 // `state` is NULL or points to a readable `gvf_dcf_state`; `wind_out` is NULL or points to a
 // readable and writable `gvf_dcf_wind` whose `struct_size` is set; `active_out` is NULL or
 // writable.
-gvf_dcf_status gvf_dcf_get_wind(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_wind(const gvf_dcf_state *state,
                                 struct gvf_dcf_wind *wind_out,
                                 uint32_t *active_out);
 
@@ -747,7 +756,7 @@ gvf_dcf_status gvf_dcf_wind_init(struct gvf_dcf_wind *wind_out);
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_set_wind_bound(struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_set_wind_bound(gvf_dcf_state *state,
                                       float ratio_max);
 
 // Writes the wind bound of `gvf_dcf_set_wind_bound` to `ratio_out` (`GVF_DCF_STATUS_OUT_OF_RANGE`
@@ -755,7 +764,7 @@ gvf_dcf_status gvf_dcf_set_wind_bound(struct gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `ratio_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_get_wind_bound(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_wind_bound(const gvf_dcf_state *state,
                                       float *ratio_out);
 
 // Initialises `estimator_out`, an on-board wind estimate from the ground velocity alone (at
@@ -802,82 +811,10 @@ gvf_dcf_status gvf_dcf_wind_estimator_get(const struct gvf_dcf_wind_estimator *e
 // # Safety
 // `state` is NULL or points to a readable `gvf_dcf_state`; `east_m_out` and `north_m_out` are NULL
 // or writable.
-gvf_dcf_status gvf_dcf_get_wind_center(const struct gvf_dcf_state *state,
+gvf_dcf_status gvf_dcf_get_wind_center(const gvf_dcf_state *state,
                                        float radius_m,
                                        float *east_m_out,
                                        float *north_m_out);
-
-// Sets how received phases are aged and checked: `latency_ms`, how long before its arrival a
-// phase was measured (at most `GVF_DCF_MAX_LATENCY_MS` and the configuration's timeout: the age,
-// so the prediction and the freshness, include it), and `phase_gate_rad` in `[0, pi]` (0, the
-// default, is off): how far a phase passed to `gvf_dcf_receive_phase_gated` may be from the
-// prediction of the neighbour's fresh record. Refused, and nothing changed:
-// `GVF_DCF_STATUS_NOT_FINITE`, `GVF_DCF_STATUS_INVALID_CONFIG`.
-//
-// # Safety
-// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call.
-gvf_dcf_status gvf_dcf_set_link(struct gvf_dcf_state *state,
-                                uint32_t latency_ms,
-                                float phase_gate_rad);
-
-// Writes the link latency `[ms]` and the phase gate `[rad]` of `gvf_dcf_set_link`
-// (`GVF_DCF_STATUS_OUT_OF_RANGE` for a state overwritten by hand with values outside their ranges).
-//
-// # Safety
-// `state` is NULL or points to a readable `gvf_dcf_state`; `latency_ms_out` and
-// `phase_gate_rad_out` are NULL or writable.
-gvf_dcf_status gvf_dcf_get_link(const struct gvf_dcf_state *state,
-                                uint32_t *latency_ms_out,
-                                float *phase_gate_rad_out);
-
-// A plain GVF circle of `radius_m` around (`center_east_m`, `center_north_m`), for standby orbits.
-// Writes `output_out` and returns `GVF_DCF_STATUS_OK` or `GVF_DCF_STATUS_DEGENERATE` (safe command).
-//
-// # Safety
-// `params` and `vehicle` are NULL or readable; `output_out` is NULL or points to a readable and
-// writable `gvf_dcf_gvf_output` whose `struct_size` is set.
-gvf_dcf_status gvf_dcf_gvf_circle(const struct gvf_dcf_gvf_params *params,
-                                  float center_east_m,
-                                  float center_north_m,
-                                  float radius_m,
-                                  const struct gvf_dcf_vehicle *vehicle,
-                                  struct gvf_dcf_gvf_output *output_out);
-
-// A plain GVF ellipse, for standby orbits. Writes `output_out` and returns `GVF_DCF_STATUS_OK` or
-// `GVF_DCF_STATUS_DEGENERATE` (safe command). Semi-axes below 1 m are refused
-// (`GVF_DCF_STATUS_INVALID_CONFIG`), where upstream silently flies 60 m.
-//
-// # Safety
-// `params`, `ellipse` and `vehicle` are NULL or readable; `output_out` is NULL or points to a
-// readable and writable `gvf_dcf_gvf_output` whose `struct_size` is set.
-gvf_dcf_status gvf_dcf_gvf_ellipse(const struct gvf_dcf_gvf_params *params,
-                                   const struct gvf_dcf_ellipse *ellipse,
-                                   const struct gvf_dcf_vehicle *vehicle,
-                                   struct gvf_dcf_gvf_output *output_out);
-
-// The ENU ground velocity for a ground speed `speed_mps` and a course `course_rad` (clockwise from
-// north, as `stateGetHorizontalSpeedDir_f()` gives it): east = v sin(course), north = v cos(course).
-//
-// # Safety
-// `east_out` and `north_out` are NULL or writable.
-gvf_dcf_status gvf_dcf_velocity_from_course(float speed_mps,
-                                            float course_rad,
-                                            float *east_out,
-                                            float *north_out);
-
-// Writes the radius of the confinement disc `r + pi k N` of a circle formation for `neighbors`
-// neighbours under `config` to `radius_out` `[m]`: no aircraft's radius command ever leaves it
-// (`gvf_dcf_get_confinement_radius` gives it for a state's shape).
-//
-// # Safety
-// `config` is NULL or readable; `radius_out` is NULL or writable.
-gvf_dcf_status gvf_dcf_confinement_radius(const struct gvf_dcf_config *config,
-                                          uint32_t neighbors,
-                                          float *radius_out);
-
-// The name of a status (`"GVF_DCF_STATUS_OK"`, ...), or `"GVF_DCF_STATUS_UNKNOWN"`: a static,
-// NUL-terminated string, never NULL.
-const char *gvf_dcf_status_name(gvf_dcf_status status);
 
 #ifdef __cplusplus
 }  // extern "C"

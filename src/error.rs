@@ -30,7 +30,8 @@ pub enum Error {
     /// A struct's `struct_size` is not the size of any version this library knows.
     StructSize = 13,
     /// The call is for the other shape: the state flies circles and the call is for ellipses, or
-    /// the other way round.
+    /// the other way round; or the state holds a shape value no setter writes (overwritten by
+    /// hand), which no call flies.
     ShapeMismatch = 14,
     /// The on-board wind estimate has not seen enough headings yet to give a wind.
     NotReady = 15,
