@@ -7,10 +7,10 @@
  * Each count is the largest over 16 positions around the circle (the branches of atan2 and of
  * the wraps depend on the data); the first position's count is printed too.
  * RESULT keys: step_insn_N (max), step_insn_N_first, step_stack_bytes.
- * On mps2-an386 the budget is reported (BUDGET ok/over lines, RESULT budget_over N):
- *   <= 350 instructions with no neighbour, <= 500 with four, <= 40 per extra neighbour,
- *   < 512 bytes of stack; built with -DBENCH_ENFORCE_BUDGET (scripts/firmware-test --budget)
- * the guest fails when it is exceeded.
+ * On mps2-an386 the budget is reported (BUDGET ok/over lines, RESULT budget_over N): the
+ *   instructions with no neighbour, with four and per extra neighbour of this float ABI's
+ *   BUDGET_* below, < 512 bytes of stack; built with -DBENCH_ENFORCE_BUDGET (scripts/firmware-test
+ *   --budget) the guest fails when one is exceeded.
  * SPDX-License-Identifier: MIT OR Apache-2.0 */
 #include <stdint.h>
 #include <string.h>
@@ -19,6 +19,29 @@
 #include "gvf_dcf.h"
 
 #define N_POSITIONS 16
+
+/* The per-tick budgets [instructions], one set per float ABI (scripts/firmware-test shows the same
+ * rows beside the figures): at least 5 % above what each ABI measures (docs/figures.md), so that a
+ * change is caught and the figures' own drift is not. Hard float (the Lisa/MX's, -mfloat-abi=hard)
+ * passes floats in FPU registers; softfp (the Apogee's) moves them through core registers at every
+ * call into the library, hence its higher rows. */
+#if defined(__ARM_PCS_VFP)
+#define BUDGET_CIRCLE_INSN_0 365
+#define BUDGET_CIRCLE_INSN_4 525
+#define BUDGET_WIND_INSN_0 375
+#define BUDGET_WIND_INSN_4 535
+#define BUDGET_ELLIPSE_INSN_0 460
+#define BUDGET_ELLIPSE_INSN_4 620
+#define BUDGET_INSN_PER_NEIGHBOR 40
+#else
+#define BUDGET_CIRCLE_INSN_0 400
+#define BUDGET_CIRCLE_INSN_4 570
+#define BUDGET_WIND_INSN_0 410
+#define BUDGET_WIND_INSN_4 580
+#define BUDGET_ELLIPSE_INSN_0 510
+#define BUDGET_ELLIPSE_INSN_4 680
+#define BUDGET_INSN_PER_NEIGHBOR 42
+#endif
 #ifdef BENCH_ELLIPSE
 /* bench_ellipse.c: the ellipse tick on semi-axes 160 m x 80 m turned ALPHA clockwise */
 #define BENCH_NAME "bench_ellipse"
@@ -28,23 +51,22 @@
 #define ELLIPSE_ALPHA_RAD 0.5f
 #define SIN_ALPHA 0.47942554f /* sin(0.5), cos(0.5): constants, no libm in the image */
 #define COS_ALPHA 0.87758256f
-#define BUDGET_INSN_0 450
-#define BUDGET_INSN_4 (450 + 4 * 40)
+#define BUDGET_INSN_0 BUDGET_ELLIPSE_INSN_0
+#define BUDGET_INSN_4 BUDGET_ELLIPSE_INSN_4
 #elif defined(BENCH_WIND)
 /* bench_wind.c: the wind tick, with the wind below and the airspeed unknown */
 #define BENCH_NAME "bench_wind"
 #define BENCH_CALL gvf_dcf_step_wind
-#define BUDGET_INSN_0 (350 + 60)
-#define BUDGET_INSN_4 (500 + 60)
+#define BUDGET_INSN_0 BUDGET_WIND_INSN_0
+#define BUDGET_INSN_4 BUDGET_WIND_INSN_4
 static const gvf_dcf_wind bench_wind = {
     .struct_size = sizeof(gvf_dcf_wind), .east_mps = 4.7f, .north_mps = 1.7f, .airspeed_mps = 13.0f};
 #else
 #define BENCH_NAME "bench_step"
 #define BENCH_CALL gvf_dcf_step
-#define BUDGET_INSN_0 350
-#define BUDGET_INSN_4 500
+#define BUDGET_INSN_0 BUDGET_CIRCLE_INSN_0
+#define BUDGET_INSN_4 BUDGET_CIRCLE_INSN_4
 #endif
-#define BUDGET_INSN_PER_NEIGHBOR 40
 #define BUDGET_STACK_BYTES 512
 
 static const int neighbor_counts[] = {0, 1, 2, 4, 8};
