@@ -1,4 +1,4 @@
-//! The Paparazzi glue (`paparazzi_module/modules/gvf_dcf/gvf_dcf_pprz.c`) without a
+//! The Paparazzi glue (the C files of `paparazzi_module/modules/gvf_dcf/`) without a
 //! Paparazzi checkout: compiled with the host C compiler (C99, `-Wall -Wextra -Wpedantic -Werror`)
 //! against the stubs in `tests/paparazzi/include` (Paparazzi's API with its real signatures) and the
 //! real header, linked with the release staticlib and run. The C programs check the handlers, the
@@ -11,7 +11,16 @@ mod support;
 
 use std::collections::BTreeMap;
 
-const GLUE: &str = "paparazzi_module/modules/gvf_dcf/gvf_dcf_pprz.c";
+/// The glue's files, as the module XML's `<makefile>` lists them (checked below).
+const GLUE: [&str; 7] = [
+    "paparazzi_module/modules/gvf_dcf/gvf_dcf_pprz.c",
+    "paparazzi_module/modules/gvf_dcf/gvf_dcf_nav.c",
+    "paparazzi_module/modules/gvf_dcf/gvf_dcf_control.c",
+    "paparazzi_module/modules/gvf_dcf/gvf_dcf_datalink.c",
+    "paparazzi_module/modules/gvf_dcf/gvf_dcf_settings.c",
+    "paparazzi_module/modules/gvf_dcf/gvf_dcf_wind.c",
+    "paparazzi_module/modules/gvf_dcf/gvf_dcf_telemetry.c",
+];
 const STUBS: &str = "tests/paparazzi/pprz_stub.c";
 /// Strong definitions of the GVF module's globals: linked only into the "GVF module loaded" variant.
 const GVF_MODULE: &str = "tests/paparazzi/gvf_module_stub.c";
@@ -136,7 +145,8 @@ fn build_and_run_in(
     flags.extend(defines.iter().map(|d| d.to_string()));
     let flags: Vec<&str> = flags.iter().map(String::as_str).collect();
     let mut all = sources.to_vec();
-    all.extend([STUBS, GLUE]);
+    all.push(STUBS);
+    all.extend(GLUE);
     let exe = support::build_c_program_linked(name, &all, &flags, &["-lm", "-lc"]);
     let output = support::run_program(&exe, &[]);
     String::from_utf8(output.stdout).expect("UTF-8 output")
@@ -501,28 +511,69 @@ fn gvf_layout_since_2025_with_gvf_classic_its_gains_are_followed() {
     gvf_common_program(true, true);
 }
 
-/// Compiles the glue alone (`-c`) with `first_includes` ahead of the stubs and `flags`; returns the
-/// compiler's success and its messages.
+/// Compiles the glue's files alone (`-c`, each to its object) with `first_includes` ahead of the
+/// stubs and `flags`; returns whether every file compiled, and the compiler's messages.
 fn compile_glue(name: &str, first_includes: &[&str], flags: &[&str]) -> (bool, String) {
-    let out = support::scratch_dir("c-programs").join(format!("gvf_dcf_pprz_{name}.o"));
-    let mut command = support::c_compiler().to_command();
-    command.args(support::C_FLAGS);
-    for dir in first_includes {
-        command.arg(format!("-I{}", support::repo_path(dir).display()));
+    let dir = support::scratch_dir("c-programs");
+    let mut ok = true;
+    let mut messages = String::new();
+    for source in GLUE {
+        let stem = std::path::Path::new(source)
+            .file_stem()
+            .and_then(|s| s.to_str())
+            .expect("a file name");
+        let out = dir.join(format!("{stem}_{name}.o"));
+        let mut command = support::c_compiler().to_command();
+        command.args(support::C_FLAGS);
+        for dir in first_includes {
+            command.arg(format!("-I{}", support::repo_path(dir).display()));
+        }
+        command
+            .args(include_flags())
+            .arg(format!("-I{}", support::repo_path("include").display()))
+            .args(flags)
+            .arg("-c")
+            .arg(support::repo_path(source))
+            .arg("-o")
+            .arg(&out);
+        let output = command.output().expect("run the C compiler");
+        ok &= output.status.success();
+        messages.push_str(&String::from_utf8_lossy(&output.stderr));
     }
-    command
-        .args(include_flags())
-        .arg(format!("-I{}", support::repo_path("include").display()))
-        .args(flags)
-        .arg("-c")
-        .arg(support::repo_path(GLUE))
-        .arg("-o")
-        .arg(&out);
-    let output = command.output().expect("run the C compiler");
-    (
-        output.status.success(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
+    (ok, messages)
+}
+
+#[test]
+fn the_module_xml_builds_exactly_the_glue_files() {
+    let xml = std::fs::read_to_string(support::repo_path(
+        "paparazzi_module/modules/gvf_dcf/gvf_dcf.xml",
+    ))
+    .expect("the module XML");
+    let (_, makefile) = xml
+        .split_once(r#"<makefile target="ap|nps">"#)
+        .expect("the module's common makefile section");
+    let (makefile, _) = makefile.split_once("</makefile>").expect("its end");
+    let listed: Vec<String> = makefile
+        .split(r#"<file name=""#)
+        .skip(1)
+        .map(|rest| rest.split_once('"').expect("a closing quote").0.to_string())
+        .collect();
+    let glue: Vec<String> = GLUE
+        .iter()
+        .map(|path| path.rsplit_once('/').expect("a folder").1.to_string())
+        .collect();
+    assert_eq!(listed, glue, "the XML's sources and the tests' differ");
+    let mut on_disk: Vec<String> = std::fs::read_dir(support::repo_path(
+        "paparazzi_module/modules/gvf_dcf",
+    ))
+    .expect("the module folder")
+    .map(|entry| entry.expect("an entry").file_name().to_string_lossy().into_owned())
+    .filter(|name| name.ends_with(".c"))
+    .collect();
+    on_disk.sort();
+    let mut sorted = glue.clone();
+    sorted.sort();
+    assert_eq!(on_disk, sorted, "a C file of the module folder is not built");
 }
 
 /// Compiles the glue as Paparazzi's rover firmware would (`include-rover` after `first_includes`,

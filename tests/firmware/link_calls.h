@@ -1,4 +1,4 @@
-/* The functions of the library that the Paparazzi glue (paparazzi_module/modules/gvf_dcf/gvf_dcf_pprz.c)
+/* The functions of the library that the Paparazzi glue (the C files of paparazzi_module/modules/gvf_dcf/)
  * calls, as X-macro lists, for the link-size images link_circle and link_glue: their Rust .text is what
  * a firmware links. scripts/firmware-test fails when the two lists together differ from the calls it
  * finds in the glue.

@@ -285,7 +285,11 @@ int main(void)
 {
   stub_time_ms = 1000;
   gvf_dcf_pprz_init();
-  CHECK_EQ_INT(gvf_dcf_pprz_state.own_id, AC_ID, "own id");
+  /* the state's own id is AC_ID: a clear for another aircraft is not addressed to it, one for AC_ID
+   * is (through the library's calls only: the state's layout is the library's) */
+  CHECK_EQ_INT(gvf_dcf_handle_reg_table(&gvf_dcf_pprz_state, AC_ID + 1, 0, 0), GVF_DCF_STATUS_NOT_ADDRESSED,
+               "own id: another aircraft's table");
+  CHECK_EQ_INT(gvf_dcf_handle_reg_table(&gvf_dcf_pprz_state, AC_ID, 0, 0), GVF_DCF_STATUS_OK, "own id");
   CHECK_NEAR(dcf_control.k, 1.f, 0.f, "k from -DDCF_GAIN_K");
   CHECK_NEAR(dcf_control.radius, 80.f, 0.f, "default radius");
   CHECK_EQ_INT(dcf_control.broadtime, 200, "default broadtime");

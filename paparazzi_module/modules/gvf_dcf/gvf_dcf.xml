@@ -87,6 +87,8 @@ staticlib/ folder, for the RUST_ARCH this module chooses from the board's float 
     <recommends>gvf_common</recommends>
   </dep>
   <header>
+    <!-- includes gvf_dcf_nav.h, gvf_dcf_datalink.h and gvf_dcf_settings.h: the settings' header
+         "gvf_dcf/gvf_dcf_pprz" declares every handler -->
     <file name="gvf_dcf_pprz.h"/>
   </header>
   <init fun="gvf_dcf_pprz_init()"/>
@@ -95,7 +97,16 @@ staticlib/ folder, for the RUST_ARCH this module chooses from the board's float 
   <makefile target="ap|nps">
     <configure name="GVF_DCF_CRATE_DIR" default="$(PAPARAZZI_HOME)/sw/ext/gvf_dcf"/>
     <include name="$(GVF_DCF_CRATE_DIR)/include"/>
+    <!-- the module's file (state, airframe defines, init) and one file per job, as Paparazzi splits a
+         module: flight-plan functions, the aircraft side of a tick, datalink, settings, wind source,
+         telemetry -->
     <file name="gvf_dcf_pprz.c"/>
+    <file name="gvf_dcf_nav.c"/>
+    <file name="gvf_dcf_control.c"/>
+    <file name="gvf_dcf_datalink.c"/>
+    <file name="gvf_dcf_settings.c"/>
+    <file name="gvf_dcf_wind.c"/>
+    <file name="gvf_dcf_telemetry.c"/>
     <raw>
 # Paparazzi's cargo step (Makefile.ac, build_rust_modules) runs
 #   cargo build --target $(RUST_ARCH) --release --features use_std|not_std

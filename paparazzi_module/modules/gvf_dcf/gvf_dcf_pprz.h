@@ -71,44 +71,38 @@ extern struct gvf_dcf_state gvf_dcf_pprz_state;
 /** Output of the last successful formation tick (DCF telemetry reads its errors). */
 extern struct gvf_dcf_tick_output gvf_dcf_pprz_last;
 
-/** Module init: builds the configuration from the DCF_* airframe defines. */
+/** Module init: builds the configuration from the DCF_* airframe defines and registers the
+ *  telemetry. */
 extern void gvf_dcf_pprz_init(void);
 
-/** Flight-plan function (upstream name and signature): fly the formation circle of radius
- *  dcf_control.radius around `wp`. Always returns true (keep calling). */
-extern bool distributed_circular(uint8_t wp);
+/* Shared by the module's files (gvf_dcf_pprz.c). */
 
-/** Flight-plan function: fly the formation on the ellipse around `wp` of semi-axes `a` (along east
- *  before the rotation) and `b` [m], turned clockwise by `alpha` [rad] (the unit and sense of the
- *  GVF module's gvf_ellipse_wp and of its GVF telemetry). The formation scales it: each aircraft
- *  tracks a + u, (b/a)(a + u); the phase sent in DCF_THETA is the share of the perimeter. Every
- *  aircraft of the formation must fly the same ellipse. The library tabulates the ellipse when the
- *  arguments change; a refused one (axes out of range, b/a outside [0.05, 20], or the confinement
- *  bound min(1, b/a)(a - pi k N) >= 1 m) is reported with an INFO_MSG and the aircraft keeps the
- *  formation it flies. Always returns true. */
-extern bool distributed_elliptical(uint8_t wp, float a, float b, float alpha);
+/** Tells the ground, with an INFO_MSG, that the library refused `what` (kept in
+ *  gvf_dcf_pprz.last_refusal). */
+extern void gvf_dcf_pprz_report_refusal(const char *what, gvf_dcf_status status);
 
-/** Flight-plan functions for standby orbits: a plain GVF circle of `radius` [m] around `wp`, and an
- *  ellipse of semi-axes `a`, `b` [m] rotated clockwise by `alpha` [rad] (as gvf_ellipse_wp), flown
- *  with the module's ke, kn and s. (The library's own gvf_dcf_gvf_circle/gvf_dcf_gvf_ellipse are the
- *  C API these call.) Always return true. */
-extern bool gvf_dcf_circle_wp(uint8_t wp, float radius);
-extern bool gvf_dcf_ellipse_wp(uint8_t wp, float a, float b, float alpha);
+/** A refused setting: counted in gvf_dcf_pprz.refused_settings and reported. */
+extern void gvf_dcf_pprz_refuse_setting(const char *what, gvf_dcf_status status);
 
-/** Datalink handlers: `buf` points at the SENDER byte of the pprzlink v2 frame. */
-extern void gvf_dcf_pprz_parse_reg_table(uint8_t *buf);
-extern void gvf_dcf_pprz_parse_theta(uint8_t *buf);
+/** The shape the library's state flies (GVF_DCF_SHAPE_CIRCLE or GVF_DCF_SHAPE_ELLIPSE): whatever the
+ *  last change it accepted made it. */
+extern uint32_t gvf_dcf_pprz_shape(void);
 
-/** GCS settings handlers (`header="gvf_dcf/gvf_dcf_pprz" handler="SetX"` in the module XML). */
-extern void gvf_dcf_pprz_SetK(float k);
-extern void gvf_dcf_pprz_SetRadius(float radius);
-extern void gvf_dcf_pprz_SetTimeout(float timeout);
-extern void gvf_dcf_pprz_SetBroadtime(float broadtime);
-extern void gvf_dcf_pprz_SetKe(float ke);
-extern void gvf_dcf_pprz_SetKn(float kn);
-extern void gvf_dcf_pprz_SetS(float s);
-extern void gvf_dcf_pprz_SetWindSource(float source);
-extern void gvf_dcf_pprz_SetLatency(float latency);
-extern void gvf_dcf_pprz_SetGate(float gate);
+/** Bitwise equality: a NaN value the library refused once compares equal to itself. */
+extern bool gvf_dcf_pprz_same_float(float a, float b);
+
+/* The module's other files (the way Paparazzi splits a module; all beside this header):
+ *   gvf_dcf_nav.c        flight-plan functions: distributed_circular, distributed_elliptical and the
+ *                        standby orbits gvf_dcf_circle_wp, gvf_dcf_ellipse_wp;
+ *   gvf_dcf_control.c    the aircraft side of a tick: the state estimate in, the command out (firmware
+ *                        and GVF layout);
+ *   gvf_dcf_datalink.c   DCF_REG_TABLE and DCF_THETA in, DCF_THETA out;
+ *   gvf_dcf_settings.c   the GCS settings (one setter each) and the mirror of the library's config;
+ *   gvf_dcf_wind.c       the circle formation's wind source (DCF_WIND_SOURCE);
+ *   gvf_dcf_telemetry.c  the DCF and GVF telemetry messages.
+ * This header declares everything a flight plan, the settings and the datalink call. */
+#include "gvf_dcf_nav.h"
+#include "gvf_dcf_datalink.h"
+#include "gvf_dcf_settings.h"
 
 #endif /* GVF_DCF_PPRZ_H */
