@@ -5,7 +5,7 @@
 //! settings and the flown formation themselves; this file also decodes, independently, every
 //! pprzlink v2 frame the glue sent. The programs are built in variants: against the GVF message of
 //! pprzlink 2025 (10 fields) and of older pprzlink (5 fields), and with or without Paparazzi's GVF
-//! module linked (its `gvf_control` and `gvf_ellipse_par`, which the glue references weakly).
+//! module loaded (its `gvf_control` and `gvf_ellipse_par`, which the glue then follows).
 
 mod support;
 
@@ -563,17 +563,25 @@ fn the_module_xml_builds_exactly_the_glue_files() {
         .map(|path| path.rsplit_once('/').expect("a folder").1.to_string())
         .collect();
     assert_eq!(listed, glue, "the XML's sources and the tests' differ");
-    let mut on_disk: Vec<String> = std::fs::read_dir(support::repo_path(
-        "paparazzi_module/modules/gvf_dcf",
-    ))
-    .expect("the module folder")
-    .map(|entry| entry.expect("an entry").file_name().to_string_lossy().into_owned())
-    .filter(|name| name.ends_with(".c"))
-    .collect();
+    let mut on_disk: Vec<String> =
+        std::fs::read_dir(support::repo_path("paparazzi_module/modules/gvf_dcf"))
+            .expect("the module folder")
+            .map(|entry| {
+                entry
+                    .expect("an entry")
+                    .file_name()
+                    .to_string_lossy()
+                    .into_owned()
+            })
+            .filter(|name| name.ends_with(".c"))
+            .collect();
     on_disk.sort();
     let mut sorted = glue.clone();
     sorted.sort();
-    assert_eq!(on_disk, sorted, "a C file of the module folder is not built");
+    assert_eq!(
+        on_disk, sorted,
+        "a C file of the module folder is not built"
+    );
 }
 
 /// Compiles the glue as Paparazzi's rover firmware would (`include-rover` after `first_includes`,

@@ -1,7 +1,8 @@
 /*
  * gvf_dcf Paparazzi glue with and without Paparazzi's GVF module (gvf_module).
  *
- * The glue declares the GVF module's `gvf_control` and `gvf_ellipse_par` weak. Built twice:
+ * The glue reads the GVF module's `gvf_control` and `gvf_ellipse_par` only when the module's headers
+ * are among the loaded ones (generated/modules.h); this test declares them weak. Built twice:
  *   -DSTUB_GVF_MODULE=1 and linked with gvf_module_stub.c (the strong definitions the GVF module
  *     makes): every flight-plan function first takes gvf_ellipse_par.ke/.kn and gvf_control.s into
  *     the library's configuration; a set the library refuses is reported once, not every tick;

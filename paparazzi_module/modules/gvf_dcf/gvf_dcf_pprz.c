@@ -32,8 +32,9 @@
 #include "generated/airframe.h"
 #include "modules/datalink/downlink.h"
 
-/* Airframe defines (section prefix DCF_), upstream names and defaults; all of them here, beside the
- * init that reads them (the module XML documents the same defaults). */
+/* Airframe defines (section prefix DCF_), upstream names and defaults: those of the module XML's DCF
+ * section, with the same defaults, here beside the init that reads them (a rover's
+ * DCF_ROVER_MIN_SPEED is gvf_dcf_control.c's). */
 #ifndef DCF_MAX_NEIGHBORS
 #define DCF_MAX_NEIGHBORS 4
 #endif

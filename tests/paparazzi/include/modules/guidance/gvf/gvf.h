@@ -2,8 +2,8 @@
  * Host stub of Paparazzi's modules/guidance/gvf/gvf.h (the GVF module) for the gvf_dcf glue tests.
  * Declares only what the glue uses, with Paparazzi's types (written for these tests).
  *
- * The glue declares gvf_control weak: a test program that stands for "GVF module loaded" links
- * tests/paparazzi/gvf_module_stub.c, which defines it; the others leave it undefined (address NULL).
+ * Included (through generated/modules.h) only in the "GVF module loaded" variants, which link
+ * tests/paparazzi/gvf_module_stub.c, the definition of gvf_control.
  * SPDX-License-Identifier: MIT OR Apache-2.0
  */
 #ifndef GVF_H
