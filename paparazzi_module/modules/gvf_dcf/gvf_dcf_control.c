@@ -23,6 +23,7 @@
  */
 
 #include "gvf_dcf_control.h"
+#include "gvf_dcf_pprz.h"
 
 #include <math.h>
 
@@ -65,12 +66,6 @@
 #define GVF_DCF_AUTO2 AP_MODE_AUTO2
 #endif
 
-/* A rover's course is its heading (psi), whatever its speed: below this speed the glue hands the
- * library this speed along the heading, so that the course stays defined when it stops [m/s] */
-#ifndef DCF_ROVER_MIN_SPEED
-#define DCF_ROVER_MIN_SPEED 0.1f
-#endif
-
 void gvf_dcf_pprz_read_vehicle(struct gvf_dcf_vehicle *vehicle)
 {
   struct EnuCoor_f *pos = stateGetPositionEnu_f();
@@ -82,8 +77,8 @@ void gvf_dcf_pprz_read_vehicle(struct gvf_dcf_vehicle *vehicle)
     /* a rover drives where it points: its course is its heading (as gvf_common takes it), which stays
      * meaningful when it is slow or stopped, where the direction of the ground velocity is noise */
     float speed = stateGetHorizontalSpeedNorm_f();
-    if (!(speed >= DCF_ROVER_MIN_SPEED)) {
-      speed = DCF_ROVER_MIN_SPEED;
+    if (!(speed >= gvf_dcf_pprz_rover_min_speed_mps)) {
+      speed = gvf_dcf_pprz_rover_min_speed_mps;
     }
     vehicle->velocity_east_mps = speed * sinf(att->psi);
     vehicle->velocity_north_mps = speed * cosf(att->psi);

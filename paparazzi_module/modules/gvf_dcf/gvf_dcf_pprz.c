@@ -32,9 +32,8 @@
 #include "generated/airframe.h"
 #include "modules/datalink/downlink.h"
 
-/* Airframe defines (section prefix DCF_), upstream names and defaults: those of the module XML's DCF
- * section, with the same defaults, here beside the init that reads them (a rover's
- * DCF_ROVER_MIN_SPEED is gvf_dcf_control.c's). */
+/* Airframe defines (section prefix DCF_), upstream names and defaults: all of them here, beside the
+ * init that reads them (the module XML's DCF section documents the same defaults). */
 #ifndef DCF_MAX_NEIGHBORS
 #define DCF_MAX_NEIGHBORS 4
 #endif
@@ -119,6 +118,13 @@
 #define DCF_SEND_GVF_TELEMETRY TRUE
 #endif
 
+/* A rover's course is its heading (psi), whatever its speed: below this speed the glue hands the
+ * library this speed along the heading, so that the course stays defined when it stops [m/s] */
+#ifndef DCF_ROVER_MIN_SPEED
+#define DCF_ROVER_MIN_SPEED 0.1f
+#endif
+
+const float gvf_dcf_pprz_rover_min_speed_mps = DCF_ROVER_MIN_SPEED;
 struct GvfDcfControl dcf_control;
 struct GvfDcfPprz gvf_dcf_pprz;
 struct gvf_dcf_state gvf_dcf_pprz_state;

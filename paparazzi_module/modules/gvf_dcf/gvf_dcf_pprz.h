@@ -71,6 +71,10 @@ extern struct gvf_dcf_state gvf_dcf_pprz_state;
 /** Output of the last successful formation tick (DCF telemetry reads its errors). */
 extern struct gvf_dcf_tick_output gvf_dcf_pprz_last;
 
+/** A rover's speed floor (airframe define DCF_ROVER_MIN_SPEED) [m/s]: below it the glue hands the
+ *  library this speed along the heading (gvf_dcf_control.c). */
+extern const float gvf_dcf_pprz_rover_min_speed_mps;
+
 /** Module init: builds the configuration from the DCF_* airframe defines and registers the
  *  telemetry. */
 extern void gvf_dcf_pprz_init(void);
