@@ -1,5 +1,5 @@
 //! The ellipse phase of the library against the table the ground tools are tested with
-//! (`paparazzi_module/tools/testdata/ellipse_phase.txt`, also read by `test_dcf_tools.py`): the NPS
+//! (`paparazzi_module/tools/testdata/ellipse_phase.txt`, also read by `test_dcf_flight.py`): the NPS
 //! flight's errors (`dcf_flight.py export`) are judged on the phase the aircraft fly by.
 
 use gvf_dcf::ClosedCurve;
