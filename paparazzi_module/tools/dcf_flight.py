@@ -23,6 +23,7 @@ import math
 import os
 import statistics
 import sys
+import types
 import xml.etree.ElementTree as ET
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -202,268 +203,247 @@ def survivors(ids, topology, angles, killed, keep=None):
     return keep, [[rows[i][k] for k in cols] for i in keep], [angles[edges[k]] for k in cols]
 
 
-def export(args):
-    af = airframe_params(args.airframe)
-    ground = flight_plan_ground_alt(args.flight_plan)
-    series, events = read_record(args.record)
-    ev = {e["event"]: e for e in events}
+def load_flight(args):
+    """The recording and what the export needs around it, as one namespace: the airframe, the
+    formation at the switch (the survivors after a --kill, from the last stop), each aircraft's
+    telemetry."""
+    f = types.SimpleNamespace(af=airframe_params(args.airframe), ground=flight_plan_ground_alt(args.flight_plan))
+    f.series, f.events = read_record(args.record)
+    ev = {e["event"]: e for e in f.events}
     if "formation_switch" not in ev:
         raise FlightError("%s: the relay never switched to the formation (no formation_switch event)" % args.record)
-    start, sw = ev["start"], ev["formation_switch"]
-    stats = ev.get("stats", {})
-    blocks = start["blocks"]
-    ids = sw["ids"]
-    topology = sw["topology"]
-    angles = sw["angles_ddeg"]
-    t_sw = sw["t"]
+    f.start, f.sw = ev["start"], ev["formation_switch"]
+    f.stats = ev.get("stats", {})
+    f.blocks = f.start["blocks"]
+    f.ids, f.topology, f.angles, f.t_sw = f.sw["ids"], f.sw["topology"], f.sw["angles_ddeg"], f.sw["t"]
     # aircraft stopped in flight (dcf_relay.py --kill): the survivors are judged from the last stop
-    kills = [e for e in events if e["event"] == "kill"]
-    killed = sorted(e["ac"] for e in kills)
-    t0 = t_sw + max(e["t_formation"] for e in kills) if kills else t_sw
+    f.kills = [e for e in f.events if e["event"] == "kill"]
+    killed = sorted(e["ac"] for e in f.kills)
+    f.t0 = f.t_sw + max(e["t_formation"] for e in f.kills) if f.kills else f.t_sw
     keep = [int(x) for x in args.ids.split(",")] if args.ids else None
-    if kills or keep:
-        ids, topology, angles = survivors(ids, topology, angles, killed, keep)
-        if len(ids) < 2:
-            raise FlightError("aircraft %s alone: no inter-vehicle error to judge" % ids)
-    fblock = blocks.index(args.formation_block)
-    s = 1.0 if af["S"] >= 0 else -1.0
-    for i in ids:
-        if i not in series and str(i) not in series:
+    if f.kills or keep:
+        f.ids, f.topology, f.angles = survivors(f.ids, f.topology, f.angles, killed, keep)
+        if len(f.ids) < 2:
+            raise FlightError("aircraft %s alone: no inter-vehicle error to judge" % f.ids)
+    f.fblock = f.blocks.index(args.formation_block)
+    f.s = 1.0 if f.af["S"] >= 0 else -1.0
+    for i in f.ids:
+        if i not in f.series and str(i) not in f.series:
             raise FlightError("no telemetry from aircraft %d" % i)
-    ser = {i: series.get(i) or series.get(str(i)) for i in ids}
-    vehicle = args.vehicle or start.get("vehicle", "fixedwing")
-    steering_index = (start.get("poll_settings") or {}).get("sr_delta")
-    if vehicle == "rover" and steering_index is None:
+    f.ser = {i: f.series.get(i) or f.series.get(str(i)) for i in f.ids}
+    f.vehicle = args.vehicle or f.start.get("vehicle", "fixedwing")
+    steering_index = (f.start.get("poll_settings") or {}).get("sr_delta")
+    if f.vehicle == "rover" and steering_index is None:
         raise FlightError("%s: a rover flight needs the steering angle (dcf_relay.py --poll-setting sr_delta)"
                           % args.record)
-    tel = {i: Telemetry(ser[i], vehicle, ground, steering_index) for i in ids}
-    nav_period = args.nav_period or POSITION_PERIOD_S[vehicle]
+    f.tel = {i: Telemetry(f.ser[i], f.vehicle, f.ground, steering_index) for i in f.ids}
+    f.nav_period = args.nav_period or POSITION_PERIOD_S[f.vehicle]
+    return f
 
-    # the formation centre: GVF p[0], p[1] while flying the formation block
+
+def flown_shape(f, args):
+    """The formation's centre (GVF p[0], p[1] while flying the formation block), the shape flown
+    (p = centre, a, b, alpha: circles have a = b, alpha 0), its phase and the wind."""
     centres, shapes = [], []
-    for i in ids:
-        g = [(t, f) for t, f in ser[i].get("GVF", []) if t >= t_sw + 2.0]
+    for i in f.ids:
+        g = [(t, m) for t, m in f.ser[i].get("GVF", []) if t >= f.t_sw + 2.0]
         if not g:
             raise FlightError("aircraft %d sent no GVF telemetry in the formation" % i)
         centres.append((g[0][1]["p"][0], g[0][1]["p"][1]))
         shapes.append(tuple(g[-1][1]["p"][2:5]) if len(g[-1][1]["p"]) >= 5 else None)
-    cx, cy = centres[0]
-    if any(math.hypot(x - cx, y - cy) > 0.5 for x, y in centres):
+    f.cx, f.cy = centres[0]
+    if any(math.hypot(x - f.cx, y - f.cy) > 0.5 for x, y in centres):
         raise FlightError("the aircraft fly around different centres: %s" % centres)
-    # the shape flown, from the GVF telemetry (p = centre, a, b, alpha): circles have a = b, alpha 0
-    ellipse = None
+    f.ellipse = None
     if shapes[0] is not None and (abs(shapes[0][0] - shapes[0][1]) > 1e-3 * shapes[0][0] or abs(shapes[0][2]) > 1e-6):
         a0, b0, alpha0 = shapes[0]
         for sh in shapes[1:]:
             if sh is None or abs(sh[1] / sh[0] - b0 / a0) > 1e-3 or abs(sh[2] - alpha0) > 1e-4:
                 raise FlightError("the aircraft fly different ellipse families: %s" % shapes)
-        ellipse = {"aspect": b0 / a0, "alpha_rad": alpha0, "a_m": a0, "b_m": b0}
-    phase_of = EllipsePhase(ellipse["aspect"], ellipse["alpha_rad"]).phase_rad if ellipse else circle_phase_rad
-    wind = wind_vector(args.wind) if args.wind else None
+        f.ellipse = {"aspect": b0 / a0, "alpha_rad": alpha0, "a_m": a0, "b_m": b0}
+    f.phase_of = (EllipsePhase(f.ellipse["aspect"], f.ellipse["alpha_rad"]).phase_rad if f.ellipse
+                  else circle_phase_rad)
+    f.wind = wind_vector(args.wind) if args.wind else None
+    f.size_m = nominal_size_m(f.af, args.ellipse)
 
-    nav = {}
-    for i in ids:
-        n = tel[i].pos
+
+def positions(f, args):
+    """Each aircraft's positions around the centre on the times they were sent, the window judged
+    (f.duration from f.t0) and the formation's edges."""
+    f.nav = {}
+    for i in f.ids:
+        n = f.tel[i].pos
         if not n:
             raise FlightError("no position telemetry from aircraft %d" % i)
-        if vehicle == "rover":
+        if f.vehicle == "rover":
             times = motion_slotted_times([t for t, _, _ in n], [(x, y) for _, x, y in n],
-                                         [v for _, v in tel[i].speed], nav_period)
+                                         [v for _, v in f.tel[i].speed], f.nav_period)
         else:
-            times = regular_times([t for t, _, _ in n], nav_period)
-        nav[i] = (times, [x - cx for _, x, _ in n], [y - cy for _, _, y in n])
-    t_end = min(nav[i][0][-1] for i in ids)
-    duration = min(args.duration - (t0 - t_sw), t_end - t0) if args.duration else t_end - t0
-    if duration < 60:
+            times = regular_times([t for t, _, _ in n], f.nav_period)
+        f.nav[i] = (times, [x - f.cx for _, x, _ in n], [y - f.cy for _, _, y in n])
+    t_end = min(f.nav[i][0][-1] for i in f.ids)
+    f.duration = min(args.duration - (f.t0 - f.t_sw), t_end - f.t0) if args.duration else t_end - f.t0
+    if f.duration < 60:
         raise FlightError("only %.0f s recorded after the formation switch%s" % (
-            duration, " and the last aircraft stopped" if kills else ""))
-    dt = 1.0 / args.hz
-    edges = []
-    for k in range(len(angles)):
-        tail = next(r for r in range(len(ids)) if topology[r][k] == 1)
-        head = next(r for r in range(len(ids)) if topology[r][k] == -1)
-        edges.append((tail, head, math.radians(angles[k] / 10.0)))
+            f.duration, " and the last aircraft stopped" if f.kills else ""))
+    f.edges = []
+    for k in range(len(f.angles)):
+        tail = next(r for r in range(len(f.ids)) if f.topology[r][k] == 1)
+        head = next(r for r in range(len(f.ids)) if f.topology[r][k] == -1)
+        f.edges.append((tail, head, math.radians(f.angles[k] / 10.0)))
 
-    def lookup(i, m, after):
-        smp = [(t, f) for t, f in ser[i].get(m, []) if t >= after]
+
+def csv_header(f):
+    head = ["t_s"]
+    for i in f.ids:
+        head += ["east_%d_m" % i, "north_%d_m" % i, "distance_%d_m" % i, "radius_cmd_%d_m" % i, "roll_%d_deg" % i]
+        if f.vehicle == "rover":
+            head.append("steering_%d_deg" % i)
+    for k, (a, b, _) in enumerate(f.edges):
+        head.append("e%d_%d_%d_deg" % (k + 1, f.ids[a], f.ids[b]))
+    for k, (a, b, _) in enumerate(f.edges):
+        head.append("onboard_e%d_%d_%d_deg" % (k + 1, f.ids[a], f.ids[b]))
+    head.append("error_norm_deg")
+    return head + ["fresh_%d" % i for i in f.ids]
+
+
+def fresh_slots(table, timeout):
+    """The DCF telemetry's table (id, ..., age per slot): the slots of a neighbour whose phase is
+    younger than the timeout."""
+    return [slot for slot in range(len(table) // 4) if table[4 * slot] > 0 and table[4 * slot + 3] <= timeout]
+
+
+def csv_rows(f, args):
+    """timeseries.csv's rows at args.hz over the judged window: positions, size commands, set
+    points, the edge errors from the positions (on the phase flown) and as computed on board."""
+
+    def since(samples, after):
+        smp = [(t, v) for t, v in samples if t >= after]
         return smp, [t for t, _ in smp]
 
     # the formation's GVF telemetry only (around its centre): the first samples after the switch can
     # still be the standby orbit's; before the first, the size command is the nominal one
-    gvf = {}
-    for i in ids:
-        smp = [(t, f) for t, f in ser[i].get("GVF", []) if t >= t_sw and len(f["p"]) >= 3
-               and math.hypot(f["p"][0] - cx, f["p"][1] - cy) <= 0.5]
-        gvf[i] = (smp, [t for t, _ in smp])
-    size_m = nominal_size_m(af, args.ellipse)
-    des = {}
-    for i in ids:
-        smp = [(t, v) for t, v in tel[i].setpoint if t >= t_sw - 5]
-        des[i] = (smp, [t for t, _ in smp])
-    dcf = {i: lookup(i, "DCF", t_sw) for i in ids}
-    timeout = af["TIMEOUT"]
-
-    head = ["t_s"]
-    for i in ids:
-        head += ["east_%d_m" % i, "north_%d_m" % i, "distance_%d_m" % i, "radius_cmd_%d_m" % i, "roll_%d_deg" % i]
-        if vehicle == "rover":
-            head.append("steering_%d_deg" % i)
-    for k, (a, b, _) in enumerate(edges):
-        head.append("e%d_%d_%d_deg" % (k + 1, ids[a], ids[b]))
-    for k, (a, b, _) in enumerate(edges):
-        head.append("onboard_e%d_%d_%d_deg" % (k + 1, ids[a], ids[b]))
-    head.append("error_norm_deg")
-    head += ["fresh_%d" % i for i in ids]
+    gvf = {i: since([(t, m) for t, m in f.ser[i].get("GVF", []) if len(m["p"]) >= 3
+                     and math.hypot(m["p"][0] - f.cx, m["p"][1] - f.cy) <= 0.5], f.t_sw) for i in f.ids}
+    des = {i: since(f.tel[i].setpoint, f.t_sw - 5) for i in f.ids}
+    dcf = {i: since(f.ser[i].get("DCF", []), f.t_sw) for i in f.ids}
+    timeout = f.af["TIMEOUT"]
+    dt = 1.0 / args.hz
     rows = []
-    n_steps = int(math.floor(duration / dt + 1e-9)) + 1
-    for step in range(n_steps):
-        t = t0 + step * dt
+    for step in range(int(math.floor(f.duration / dt + 1e-9)) + 1):
+        t = f.t0 + step * dt
         pos = {}
-        for i in ids:
-            ts, xs, ys = nav[i]
-            x, y = interp(ts, xs, t), interp(ts, ys, t)
-            if x is None or y is None:
-                pos = None
-                break
-            pos[i] = (x, y)
-        if pos is None:
+        for i in f.ids:
+            ts, xs, ys = f.nav[i]
+            pos[i] = (interp(ts, xs, t), interp(ts, ys, t))
+        if any(x is None or y is None for x, y in pos.values()):
             continue
         row = ["%.2f" % (step * dt)]
-        for i in ids:
+        for i in f.ids:
             x, y = pos[i]
             g = last_before(*gvf[i], t)
-            r = g["p"][2] if g else size_m
+            r = g["p"][2] if g else f.size_m
             d = last_before(*des[i], t)
             sp = d if d is not None else 0.0
-            if vehicle == "rover":
-                # a rover does not roll: roll 0, and its steering angle in a column of its own
-                row += ["%.2f" % x, "%.2f" % y, "%.2f" % math.hypot(x, y), "%.2f" % r, "0.00", "%.2f" % sp]
-            else:
-                row += ["%.2f" % x, "%.2f" % y, "%.2f" % math.hypot(x, y), "%.2f" % r, "%.2f" % sp]
-        phase = {i: phase_of(pos[i][0], pos[i][1]) for i in ids}
-        errs = []
-        for a, b, ang in edges:
-            errs.append(math.degrees(wrap(wrap(phase[ids[a]] - phase[ids[b]]) - s * ang)))
+            row += ["%.2f" % x, "%.2f" % y, "%.2f" % math.hypot(x, y), "%.2f" % r]
+            # a rover does not roll: roll 0, and its steering angle in a column of its own
+            row += ["0.00", "%.2f" % sp] if f.vehicle == "rover" else ["%.2f" % sp]
+        phase = {i: f.phase_of(pos[i][0], pos[i][1]) for i in f.ids}
+        errs = [math.degrees(wrap(wrap(phase[f.ids[a]] - phase[f.ids[b]]) - f.s * ang)) for a, b, ang in f.edges]
         row += ["%.3f" % e for e in errs]
-        for a, b, _ in edges:
-            m = last_before(*dcf[ids[a]], t)
-            val = ""
-            if m:
-                tab, er = m["table"], m["errors"]
-                for slot in range(len(er)):
-                    if tab[4 * slot] == ids[b] and tab[4 * slot + 3] <= timeout:
-                        val = "%.3f" % (er[slot] / 10.0)
-            row.append(val)
+        for a, b, _ in f.edges:
+            m = last_before(*dcf[f.ids[a]], t)
+            slots = [k for k in fresh_slots(m["table"], timeout) if m["table"][4 * k] == f.ids[b]
+                     and k < len(m["errors"])] if m else []
+            row.append("%.3f" % (m["errors"][slots[-1]] / 10.0) if slots else "")
         row.append("%.3f" % math.sqrt(sum(e * e for e in errs)))
-        for i in ids:
+        for i in f.ids:
             m = last_before(*dcf[i], t)
-            fresh = 0
-            if m:
-                tab = m["table"]
-                fresh = sum(1 for slot in range(len(tab) // 4)
-                            if tab[4 * slot] > 0 and tab[4 * slot + 3] <= timeout)
-            row.append(str(fresh))
+            row.append(str(len(fresh_slots(m["table"], timeout)) if m else 0))
         rows.append(row)
-    os.makedirs(args.out, exist_ok=True)
-    with open(os.path.join(args.out, "timeseries.csv"), "w") as f:
-        f.write(",".join(head) + "\n")
-        for r in rows:
-            f.write(",".join(r) + "\n")
+    return rows
 
-    # what the CSV does not carry
-    per = {}
-    speeds, airspeeds = [], []
-    for i in ids:
-        n = tel[i].block
-        seen = []
-        for _, b in n:
-            if not seen or seen[-1] != b:
-                seen.append(b)
-        # the first block report in the formation block after the switch, and any later one elsewhere
-        k0 = next((k for k, (t, b) in enumerate(n) if t >= t_sw and b == fblock), None)
-        entry = n[k0][0] - t_sw if k0 is not None else None
-        left = [] if k0 is None else [round(t - t_sw, 1) for t, b in n[k0 + 1:]
-                                      if t <= t0 + duration and b != fblock]
-        sp = [v for t, v in tel[i].speed if t0 <= t <= t0 + duration]
-        speeds += sp
-        if wind:
-            # the air velocity: the ground velocity less the wind NPS blew
-            airspeeds += [math.hypot(ve - wind[2][0], vn - wind[2][1]) for t, ve, vn in tel[i].velocity
-                          if t0 <= t <= t0 + duration]
-        alt = [v for t, v in tel[i].alt if t0 <= t <= t0 + duration]
-        roll_all = [abs(v) for t, v in tel[i].setpoint]
-        roll_form = [abs(v) for t, v in tel[i].setpoint if t0 <= t <= t0 + duration]
-        n_form = sum(1 for t, _, _ in tel[i].pos if t0 <= t <= t0 + duration)
-        # the position message comes every nav_period s of the aircraft's simulated time: its count
-        # over the window against the relay's clock tells whether NPS kept the time factor
-        pacing = n_form * nav_period / duration
-        radii = [fl["p"][2] for t, fl in ser[i].get("GVF", []) if max(t_sw + 2, t0) <= t <= t0 + duration]
-        per[str(i)] = {
-            "blocks_seen": [blocks[b] if b < len(blocks) else str(b) for b in seen],
-            "formation_entry_s": entry,
-            "left_formation_at_s": left[:20],
-            "left_formation_samples": len(left),
-            "altitude_above_ground_m": {"mean": round(statistics.mean(alt), 2), "min": round(min(alt), 2),
-                                        "max": round(max(alt), 2)} if alt else None,
-            "ground_speed_mps": {"mean": round(statistics.mean(sp), 3), "min": min(sp), "max": max(sp)} if sp else None,
-            ("steering_max_deg" if vehicle == "rover" else "roll_setpoint_max_deg"):
-                round(max(roll_all), 2) if roll_all else None,
-            ("steering_max_in_formation_deg" if vehicle == "rover" else "roll_setpoint_max_in_formation_deg"):
-                round(max(roll_form), 2) if roll_form else None,
-            "setpoint_samples_in_formation": len(roll_form),
-            "radius_command_m": {"min": round(min(radii), 2), "max": round(max(radii), 2)} if radii else None,
-            "pacing": round(pacing, 4),
-        }
-    speed = statistics.mean(speeds) if speeds else (1.5 if vehicle == "rover" else af["NOMINAL_AIRSPEED"])
-    # the twin's airspeed: the measured one in wind, else the ground speed (the same without wind)
-    airspeed = statistics.mean(airspeeds) if airspeeds else speed
-    info = stats.get("info_msgs", [])
-    flight = {
-        "ids": ids, "topology": topology, "angles_ddeg": angles, "vehicle": vehicle, "time_factor": start.get("time_factor"), "formation_switch_s": t_sw,
-        "duration_s": duration, "center_m": [cx, cy], "ground_alt_m": ground,
-        "killed": [{"ac": e["ac"], "t_formation_s": e["t_formation"]} for e in kills],
-        "judged_from_s": round(t0 - t_sw, 3),
-        "predict_phase": args.predict_phase, "airframe": af, "aircraft": per,
-        "mean_ground_speed_mps": round(speed, 3),
-        "mean_airspeed_mps": round(airspeed, 3),
-        "ellipse": ellipse,
+
+def in_window(f, samples):
+    return [s for s in samples if f.t0 <= s[0] <= f.t0 + f.duration]
+
+
+def aircraft_summary(f, i):
+    """flight.json's record of aircraft i: blocks, formation entry and exits, altitude, speed, set
+    points, size commands and NPS's pacing."""
+    n = f.tel[i].block
+    seen = []
+    for _, b in n:
+        if not seen or seen[-1] != b:
+            seen.append(b)
+    # the first block report in the formation block after the switch, and any later one elsewhere
+    k0 = next((k for k, (t, b) in enumerate(n) if t >= f.t_sw and b == f.fblock), None)
+    entry = n[k0][0] - f.t_sw if k0 is not None else None
+    left = [] if k0 is None else [round(t - f.t_sw, 1) for t, b in n[k0 + 1:]
+                                  if t <= f.t0 + f.duration and b != f.fblock]
+    sp = [v for _, v in in_window(f, f.tel[i].speed)]
+    alt = [v for _, v in in_window(f, f.tel[i].alt)]
+    roll_all = [abs(v) for t, v in f.tel[i].setpoint]
+    roll_form = [abs(v) for _, v in in_window(f, f.tel[i].setpoint)]
+    # the position message comes every nav_period s of the aircraft's simulated time: its count
+    # over the window against the relay's clock tells whether NPS kept the time factor
+    pacing = len(in_window(f, f.tel[i].pos)) * f.nav_period / f.duration
+    radii = [m["p"][2] for t, m in f.ser[i].get("GVF", []) if max(f.t_sw + 2, f.t0) <= t <= f.t0 + f.duration]
+    rover = f.vehicle == "rover"
+    return {
+        "blocks_seen": [f.blocks[b] if b < len(f.blocks) else str(b) for b in seen],
+        "formation_entry_s": entry,
+        "left_formation_at_s": left[:20],
+        "left_formation_samples": len(left),
+        "altitude_above_ground_m": {"mean": round(statistics.mean(alt), 2), "min": round(min(alt), 2),
+                                    "max": round(max(alt), 2)} if alt else None,
+        "ground_speed_mps": {"mean": round(statistics.mean(sp), 3), "min": min(sp), "max": max(sp)} if sp else None,
+        ("steering_max_deg" if rover else "roll_setpoint_max_deg"): round(max(roll_all), 2) if roll_all else None,
+        ("steering_max_in_formation_deg" if rover else "roll_setpoint_max_in_formation_deg"):
+            round(max(roll_form), 2) if roll_form else None,
+        "setpoint_samples_in_formation": len(roll_form),
+        "radius_command_m": {"min": round(min(radii), 2), "max": round(max(radii), 2)} if radii else None,
+        "pacing": round(pacing, 4),
+    }
+
+
+def speeds(f):
+    """The mean ground speed over the window, and the twin's airspeed: the measured one in wind
+    (the ground velocity less the wind NPS blew), else the ground speed (the same without wind)."""
+    ground = [v for i in f.ids for _, v in in_window(f, f.tel[i].speed)]
+    speed = statistics.mean(ground) if ground else (1.5 if f.vehicle == "rover" else f.af["NOMINAL_AIRSPEED"])
+    air = [math.hypot(ve - f.wind[2][0], vn - f.wind[2][1]) for i in f.ids
+           for _, ve, vn in in_window(f, f.tel[i].velocity)] if f.wind else []
+    return speed, statistics.mean(air) if air else speed
+
+
+def flight_record(f, args):
+    """flight.json: what the CSV does not carry."""
+    info = f.stats.get("info_msgs", [])
+    wind = f.wind
+    return {
+        "ids": f.ids, "topology": f.topology, "angles_ddeg": f.angles, "vehicle": f.vehicle,
+        "time_factor": f.start.get("time_factor"), "formation_switch_s": f.t_sw,
+        "duration_s": f.duration, "center_m": [f.cx, f.cy], "ground_alt_m": f.ground,
+        "killed": [{"ac": e["ac"], "t_formation_s": e["t_formation"]} for e in f.kills],
+        "judged_from_s": round(f.t0 - f.t_sw, 3),
+        "predict_phase": args.predict_phase, "airframe": f.af,
+        "aircraft": {str(i): aircraft_summary(f, i) for i in f.ids},
+        "mean_ground_speed_mps": round(f.speed, 3),
+        "mean_airspeed_mps": round(f.airspeed, 3),
+        "ellipse": f.ellipse,
         "wind": {"speed_mps": wind[0], "from_deg": wind[1], "east_mps": round(wind[2][0], 4),
                  "north_mps": round(wind[2][1], 4), "source": args.wind_source} if wind else None,
         "info_msgs": info, "refusals": [m for m in info if "refused" in m.get("msg", "")],
-        "relay": {k: stats.get(k) for k in ("theta_frames_heard", "link", "pings", "setting_polls", "bad_frames",
-                                             "unknown_frames", "registration_tries", "theta_per_link",
-                                             "block_requests")},
-        "link": {"loss": sw.get("loss"), "latency_ms": sw.get("latency_ms"), "jitter_ms": sw.get("jitter_ms"),
-                 "blackouts_s": sw.get("blackouts")},
+        "relay": {k: f.stats.get(k) for k in ("theta_frames_heard", "link", "pings", "setting_polls", "bad_frames",
+                                               "unknown_frames", "registration_tries", "theta_per_link",
+                                               "block_requests")},
+        "link": {"loss": f.sw.get("loss"), "latency_ms": f.sw.get("latency_ms"), "jitter_ms": f.sw.get("jitter_ms"),
+                 "blackouts_s": f.sw.get("blackouts")},
     }
-    with open(os.path.join(args.out, "flight.json"), "w") as f:
-        json.dump(flight, f, indent=2)
-        f.write("\n")
 
-    # the same flight for dcf-sim: start where the aircraft were at the switch
-    first = rows[0]
-    positions, headings = [], []
-    for i in ids:
-        ts, xs, ys = nav[i]
-        x0, y0 = interp(ts, xs, t0), interp(ts, ys, t0)
-        x1, y1 = interp(ts, xs, t0 + 1.0), interp(ts, ys, t0 + 1.0)
-        positions.append([round(x0, 2), round(y0, 2)])
-        headings.append(round(math.degrees(math.atan2(x1 - x0, y1 - y0)) % 360.0, 2))
-    del first
-    id_list = ", ".join(str(i) for i in ids)
-    if vehicle == "rover":
-        # dcf-sim's rover: NPS's kinematic bicycle under the steering guidance, at the measured speed
-        vehicle_toml = ('[vehicle]\nkind = "rover"\nspeed_mps = %.3f\nmax_steering_deg = %.2f\nwheelbase_m = %.3f\n\n'
-                        '[aircraft]\nids = [%s]\n' % (speed, af["MAX_DELTA"], af["DRIVE_SHAFT_DISTANCE"], id_list))
-        roll_toml = ""
-    else:
-        vehicle_toml = "[aircraft]\nids = [%s]\nairspeed_mps = %.3f\nroll_time_constant_s = 0.5\n" % (id_list, airspeed)
-        roll_toml = "roll_max_rad = %.4f\n" % math.radians(af["ROLL_MAX_SETPOINT"])
-    # the blackouts on the clock of the judged window (from the last stop with --kill)
-    shift = t0 - t_sw
-    bl = ", ".join("[%.1f, %.1f]" % (max(0.0, a - shift), b - shift) for a, b in (sw.get("blackouts") or [])
-                   if b - shift > 0)
-    toml = """# The NPS formation flight of dcf_relay.py (%s) as a dcf-sim scenario: same radius, gain,
+
+TWIN_TOML = """# The NPS formation flight of dcf_relay.py (%s) as a dcf-sim scenario: same radius, gain,
 # gains, roll limit, measured ground speed, phase rate (DCF_BROADTIME), loss, latency and blackouts,
 # starting where the NPS aircraft were at the formation switch (positions relative to the centre).
 name = "%s"
@@ -482,7 +462,7 @@ headings_deg = [%s]
 center_m = [0.0, 0.0]
 radius_m = %.1f
 direction = "%s"
-
+%s
 [gains]
 k = %.3f
 ke = %.3f
@@ -501,22 +481,65 @@ loss = %.3f
 latency_ms = %.1f
 jitter_ms = %.1f
 blackouts_s = [%s]
-""" % (os.path.basename(args.record), args.name, math.floor(duration * 10) / 10, args.seed, args.hz,
-       vehicle_toml,
-       ", ".join("[%.2f, %.2f]" % tuple(p) for p in positions), ", ".join("%.2f" % h for h in headings),
-       size_m, "clockwise" if s > 0 else "counter_clockwise",
-       af["GAIN_K"], af["KE"], af["KN"], roll_toml, int(af["TIMEOUT"]),
-       int(af["MAX_NEIGHBORS"]), "true" if args.predict_phase else "false",
-       ", ".join("[%s]" % ", ".join(str(int(v)) for v in r) for r in topology),
-       ", ".join(str(a) for a in angles),
-       1000.0 / af["BROADTIME"], sw.get("loss") or 0.0, sw.get("latency_ms") or 0.0,
-       sw.get("jitter_ms") or 0.0, bl)
-    toml = toml.replace("\n[gains]\n", shape_toml(ellipse, args.ellipse) + "\n[gains]\n", 1)
-    toml += wind_toml(wind, args.wind_source, af)
-    with open(os.path.join(args.out, "scenario.toml"), "w") as f:
-        f.write(toml)
+"""
+
+
+def twin_toml(f, args):
+    """scenario.toml: the same flight for dcf-sim, started where the aircraft were at the switch
+    (from the last stop with --kill), with the shape, the wind and the tick they flew."""
+    af, starts, headings = f.af, [], []
+    for i in f.ids:
+        ts, xs, ys = f.nav[i]
+        x0, y0 = interp(ts, xs, f.t0), interp(ts, ys, f.t0)
+        x1, y1 = interp(ts, xs, f.t0 + 1.0), interp(ts, ys, f.t0 + 1.0)
+        starts.append([round(x0, 2), round(y0, 2)])
+        headings.append(round(math.degrees(math.atan2(x1 - x0, y1 - y0)) % 360.0, 2))
+    id_list = ", ".join(str(i) for i in f.ids)
+    if f.vehicle == "rover":
+        # dcf-sim's rover: NPS's kinematic bicycle under the steering guidance, at the measured speed
+        vehicle_toml = ('[vehicle]\nkind = "rover"\nspeed_mps = %.3f\nmax_steering_deg = %.2f\nwheelbase_m = %.3f\n\n'
+                        '[aircraft]\nids = [%s]\n' % (f.speed, af["MAX_DELTA"], af["DRIVE_SHAFT_DISTANCE"], id_list))
+        roll_toml = ""
+    else:
+        vehicle_toml = "[aircraft]\nids = [%s]\nairspeed_mps = %.3f\nroll_time_constant_s = 0.5\n" % (id_list, f.airspeed)
+        roll_toml = "roll_max_rad = %.4f\n" % math.radians(af["ROLL_MAX_SETPOINT"])
+    # the blackouts on the clock of the judged window (from the last stop with --kill)
+    shift = f.t0 - f.t_sw
+    bl = ", ".join("[%.1f, %.1f]" % (max(0.0, a - shift), b - shift) for a, b in (f.sw.get("blackouts") or [])
+                   if b - shift > 0)
+    sw = f.sw
+    toml = TWIN_TOML % (
+        os.path.basename(args.record), args.name, math.floor(f.duration * 10) / 10, args.seed, args.hz,
+        vehicle_toml,
+        ", ".join("[%.2f, %.2f]" % tuple(p) for p in starts), ", ".join("%.2f" % h for h in headings),
+        f.size_m, "clockwise" if f.s > 0 else "counter_clockwise", shape_toml(f.ellipse, args.ellipse),
+        af["GAIN_K"], af["KE"], af["KN"], roll_toml, int(af["TIMEOUT"]),
+        int(af["MAX_NEIGHBORS"]), "true" if args.predict_phase else "false",
+        ", ".join("[%s]" % ", ".join(str(int(v)) for v in r) for r in f.topology),
+        ", ".join(str(a) for a in f.angles),
+        1000.0 / af["BROADTIME"], sw.get("loss") or 0.0, sw.get("latency_ms") or 0.0,
+        sw.get("jitter_ms") or 0.0, bl)
+    return toml + wind_toml(f.wind, args.wind_source, af)
+
+
+def export(args):
+    f = load_flight(args)
+    flown_shape(f, args)
+    positions(f, args)
+    rows = csv_rows(f, args)
+    os.makedirs(args.out, exist_ok=True)
+    with open(os.path.join(args.out, "timeseries.csv"), "w") as out:
+        out.write(",".join(csv_header(f)) + "\n")
+        for r in rows:
+            out.write(",".join(r) + "\n")
+    f.speed, f.airspeed = speeds(f)
+    with open(os.path.join(args.out, "flight.json"), "w") as out:
+        json.dump(flight_record(f, args), out, indent=2)
+        out.write("\n")
+    with open(os.path.join(args.out, "scenario.toml"), "w") as out:
+        out.write(twin_toml(f, args))
     print("dcf_flight: %s: %d samples over %.0f s after the switch, centre (%.1f, %.1f), %.2f m/s"
-          % (args.out, len(rows), duration, cx, cy, speed))
+          % (args.out, len(rows), f.duration, f.cx, f.cy, f.speed))
     return 0
 
 
