@@ -403,11 +403,11 @@ impl Harness {
         }
     }
 
-    /// The phase of a tick that succeeded: the wind tick's ([`Harness::check_wind_phase`]), the
+    /// The phase of a tick that succeeded: the wind tick's ([`Harness::check_moved_circle_phase`]), the
     /// share of the ellipse's perimeter where the model knows the ellipse, else the polar angle.
     fn check_tick_phase(&self, op: &Op, input: &TickInput, o: &TickOutput, kind: TickKind) {
         let v = &input.vehicle;
-        if kind == TickKind::Wind && self.check_wind_phase(op, input, o) {
+        if kind == TickKind::Wind && self.check_moved_circle_phase(op, input, o) {
             return;
         }
         if kind == TickKind::Ellipse {

@@ -525,7 +525,12 @@ impl Harness {
     /// centre, bit for bit the library's `atan2` of the `f32` offset (the plain tick's), and the
     /// level-set error is the one of the circle of the commanded radius `S` moved by
     /// `sigma k S (w_n, -w_e) / |w|` across the wind.
-    pub(crate) fn check_wind_phase(&self, op: &Op, input: &TickInput, o: &TickOutput) -> bool {
+    pub(crate) fn check_moved_circle_phase(
+        &self,
+        op: &Op,
+        input: &TickInput,
+        o: &TickOutput,
+    ) -> bool {
         let Some((_, active)) = self.read_wind() else {
             return true;
         };
@@ -570,7 +575,7 @@ impl Harness {
 
     /// `gvf_dcf_get_wind_center`: both outputs, then the state, then its magic and a finite
     /// radius; written only on success, finite, `(0, 0)` while the wind tick accounts for no wind,
-    /// and with a model the centre [`Harness::check_wind_phase`] checks the wind tick against:
+    /// and with a model the centre [`Harness::check_moved_circle_phase`] checks the wind tick against:
     /// `sigma k S (w_n, -w_e) / |w|` for `S = radius_m`.
     pub(crate) fn get_wind_center(
         &mut self,
