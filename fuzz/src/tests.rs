@@ -385,6 +385,36 @@ fn harness_findings_wind_center_with_a_subnormal_ratio() {
 }
 
 #[test]
+fn harness_finding_confinement_of_a_shape_no_setter_writes() {
+    // A raw state whose shape tag no setter writes: the confinement disc is refused with
+    // SHAPE_MISMATCH (no call flies that shape), which the harness did not yet allow.
+    crate::run_raw_state(
+        include_bytes!("../regressions/raw_state_confinement_of_an_unknown_shape"),
+        512,
+    );
+}
+
+#[test]
+fn harness_finding_gated_phase_on_a_wind_no_setter_writes() {
+    // A raw state whose wind tag no setter writes: the gated phase's prediction reads the wind
+    // and refuses it with OUT_OF_RANGE, as gvf_dcf_get_wind does; the harness did not allow it.
+    crate::run_raw_state(
+        include_bytes!("../regressions/raw_state_gated_phase_of_an_unknown_wind"),
+        512,
+    );
+}
+
+#[test]
+fn harness_finding_get_shape_reports_a_shape_no_setter_writes() {
+    // gvf_dcf_get_shape gives a stored shape back as it is, and no call flies one no setter
+    // writes (its confinement disc is refused); the harness took it for an undocumented value.
+    crate::run_raw_state(
+        include_bytes!("../regressions/raw_state_get_shape_of_an_unknown_shape"),
+        512,
+    );
+}
+
+#[test]
 fn finding_getters_pass_on_nan_from_a_corrupted_state() {
     let mut h = Harness::with_raw_state(&[0xFF; size_of::<State>()], true);
     for op in [

@@ -2,7 +2,7 @@
 //! latency and the phase gate.
 
 use crate::PI;
-use crate::abi::{GATE_MAX_REJECTS, MAX_LATENCY_MS, Neighbor};
+use crate::abi::{GATE_MAX_REJECTS, MAX_LATENCY_MS, Neighbor, Wind};
 use crate::args::{Buf, Latency, Ptr, U};
 use crate::encode::Encoder;
 use crate::harness::Harness;
@@ -17,7 +17,7 @@ use gvf_dcf::ffi::{
     GVF_DCF_STATUS_INVALID_CONFIG, GVF_DCF_STATUS_NOT_FINITE, GVF_DCF_STATUS_NOT_INITIALIZED,
     GVF_DCF_STATUS_NULL_POINTER, GVF_DCF_STATUS_OK, GVF_DCF_STATUS_OUT_OF_RANGE,
     GVF_DCF_STATUS_PHASE_GATED, GVF_DCF_STATUS_UNKNOWN_NEIGHBOR, gvf_dcf_get_link,
-    gvf_dcf_get_neighbor, gvf_dcf_receive_phase_gated, gvf_dcf_set_link,
+    gvf_dcf_get_neighbor, gvf_dcf_get_wind, gvf_dcf_receive_phase_gated, gvf_dcf_set_link,
 };
 use gvf_dcf::{Config, MAX_NEIGHBORS, NeighborInfo, State};
 use std::mem::size_of;
@@ -290,10 +290,24 @@ impl Harness {
                 GVF_DCF_STATUS_NOT_FINITE,
                 GVF_DCF_STATUS_UNKNOWN_NEIGHBOR,
                 GVF_DCF_STATUS_PHASE_GATED,
+                GVF_DCF_STATUS_OUT_OF_RANGE,
             ]
             .contains(&st),
             "receive_phase_gated gave {st}"
         );
+        if st == GVF_DCF_STATUS_OUT_OF_RANGE {
+            // only a state overwritten with a wind tag no setter writes: the prediction's speed
+            // reads the wind, and gvf_dcf_get_wind refuses that state the same way
+            let mut wind: Wind = out_value(Buf::OK);
+            let mut active: u32 = sentinel();
+            // SAFETY: valid pointers to live values.
+            let gw = unsafe { gvf_dcf_get_wind(&self.state, &mut wind, &mut active) };
+            ensure!(
+                op,
+                gw == GVF_DCF_STATUS_OUT_OF_RANGE,
+                "receive_phase_gated gave OUT_OF_RANGE on a state whose wind get_wind reads ({gw})"
+            );
+        }
         if self.check_init_status(op, st, state == Ptr::Valid) {
             let expected = expected.expect("a model state");
             ensure!(

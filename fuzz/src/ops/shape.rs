@@ -15,8 +15,9 @@ use arbitrary::{Result, Unstructured};
 use gvf_dcf::ffi::{
     GVF_DCF_STATUS_CONFINEMENT, GVF_DCF_STATUS_INVALID_CONFIG, GVF_DCF_STATUS_NOT_FINITE,
     GVF_DCF_STATUS_NOT_INITIALIZED, GVF_DCF_STATUS_NULL_POINTER, GVF_DCF_STATUS_OK,
-    GVF_DCF_STATUS_OUT_OF_RANGE, gvf_dcf_get_config, gvf_dcf_get_confinement_radius,
-    gvf_dcf_get_shape, gvf_dcf_get_wind_bound, gvf_dcf_set_circle, gvf_dcf_set_ellipse,
+    GVF_DCF_STATUS_OUT_OF_RANGE, GVF_DCF_STATUS_SHAPE_MISMATCH, gvf_dcf_get_config,
+    gvf_dcf_get_confinement_radius, gvf_dcf_get_shape, gvf_dcf_get_wind_bound, gvf_dcf_set_circle,
+    gvf_dcf_set_ellipse,
 };
 use gvf_dcf::{Config, MAX_NEIGHBORS, State};
 use std::rc::Rc;
@@ -224,11 +225,16 @@ impl Harness {
                 "get_shape gave {st} and {o}, expected {kind}"
             );
         }
-        if st == GVF_DCF_STATUS_OK {
+        if st == GVF_DCF_STATUS_OK && o != SHAPE_CIRCLE && o != SHAPE_ELLIPSE {
+            // a state overwritten with a shape no setter writes gets it back, and no call flies
+            // it: the confinement disc of that state is refused
+            let mut r: f32 = sentinel();
+            // SAFETY: valid pointers to live values.
+            let sc = unsafe { gvf_dcf_get_confinement_radius(&self.state, 0, &mut r) };
             ensure!(
                 op,
-                o == SHAPE_CIRCLE || o == SHAPE_ELLIPSE,
-                "undocumented shape {o}"
+                sc != GVF_DCF_STATUS_OK && is_sentinel(&r),
+                "shape {o} that no setter writes has a confinement disc ({sc})"
             );
         }
     }
@@ -290,11 +296,23 @@ impl Harness {
                 GVF_DCF_STATUS_OK,
                 GVF_DCF_STATUS_NULL_POINTER,
                 GVF_DCF_STATUS_NOT_INITIALIZED,
-                GVF_DCF_STATUS_OUT_OF_RANGE
+                GVF_DCF_STATUS_OUT_OF_RANGE,
+                GVF_DCF_STATUS_SHAPE_MISMATCH
             ]
             .contains(&st),
             "get_confinement_radius gave {st}"
         );
+        if st == GVF_DCF_STATUS_SHAPE_MISMATCH {
+            // only a state overwritten with a shape no setter writes has no disc
+            let mut kind: u32 = sentinel();
+            // SAFETY: valid pointers to live values.
+            let gs = unsafe { gvf_dcf_get_shape(&self.state, &mut kind) };
+            ensure!(
+                op,
+                gs == GVF_DCF_STATUS_OK && kind != SHAPE_CIRCLE && kind != SHAPE_ELLIPSE,
+                "get_confinement_radius gave SHAPE_MISMATCH on a state get_shape says flies {kind} ({gs})"
+            );
+        }
         let n = neighbors.0 as usize;
         if st == GVF_DCF_STATUS_OK {
             ensure!(op, n <= MAX_NEIGHBORS, "{n} neighbours accepted");
