@@ -192,24 +192,33 @@ fn cos_unit(x: f32) -> f32 {
 /// pi/4 (`sin(pi/2 - t) = cos(t)`, `sin(pi - t) = sin(t)`, ...), where one polynomial each holds; the
 /// folds subtract pi/2 and pi in two parts (the `f32` constant and its remainder), so each adds one
 /// rounding and nothing else.
-#[inline]
+///
+/// Out of line: no tick calls it, and each setup path that does (the ellipse's table, the plain
+/// ellipse, a course into a velocity) then links one copy.
+#[inline(never)]
 pub fn sin_cos(angle_rad: f32) -> (f32, f32) {
     let x = wrap_pi(angle_rad);
     let a = x.abs();
     // One octant of [0, pi] each: the subtraction from the octant's edge is exact (the two are
-    // within a factor of two), and adding the edge's remainder is the one rounding.
-    let (sin_a, cos_a) = if a <= FRAC_PI_4 {
-        (sin_octant(a), cos_octant(a))
+    // within a factor of two), and adding the edge's remainder is the one rounding. The octant
+    // picks the argument and how the two polynomials' values are placed; the polynomials are
+    // written once (the same operations in every octant, the code of one).
+    let (t, swapped, cos_negated) = if a <= FRAC_PI_4 {
+        (a, false, false)
     } else if a <= FRAC_PI_2 {
-        let t = (FRAC_PI_2 - a) + FRAC_PI_2_LO;
-        (cos_octant(t), sin_octant(t))
+        ((FRAC_PI_2 - a) + FRAC_PI_2_LO, true, false)
     } else if a <= 3.0 * FRAC_PI_4 {
-        let t = (a - FRAC_PI_2) - FRAC_PI_2_LO;
-        (cos_octant(t), -sin_octant(t))
+        ((a - FRAC_PI_2) - FRAC_PI_2_LO, true, true)
     } else {
-        let t = (PI - a) + PI_LO;
-        (sin_octant(t), -cos_octant(t))
+        ((PI - a) + PI_LO, false, true)
     };
+    let (sin_t, cos_t) = (sin_octant(t), cos_octant(t));
+    let (sin_a, cos_a) = if swapped {
+        (cos_t, sin_t)
+    } else {
+        (sin_t, cos_t)
+    };
+    let cos_a = if cos_negated { -cos_a } else { cos_a };
     (sin_a.copysign(x), cos_a)
 }
 

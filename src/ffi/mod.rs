@@ -25,7 +25,7 @@
 #![allow(unsafe_code)]
 #![allow(non_camel_case_types)]
 
-use core::ffi::{CStr, c_char};
+use core::ffi::c_char;
 
 use crate::controller::{
     Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Vehicle, Versioned,
@@ -381,36 +381,105 @@ fn status_of_tracked(degenerate: Option<crate::gvf::DegenerateKind>) -> gvf_dcf_
     }
 }
 
+/// Every status name, NUL-terminated, in status order from `GVF_DCF_STATUS_OK` (0) to
+/// `GVF_DCF_STATUS_PHASE_GATED`, then the name of any other value: one string, so that the names
+/// take their bytes and nothing else (a table of pointers would add four bytes a name).
+const STATUS_NAMES: &[u8] = b"GVF_DCF_STATUS_OK\0\
+GVF_DCF_STATUS_NULL_POINTER\0\
+GVF_DCF_STATUS_NOT_FINITE\0\
+GVF_DCF_STATUS_OUT_OF_RANGE\0\
+GVF_DCF_STATUS_INVALID_CONFIG\0\
+GVF_DCF_STATUS_NOT_INITIALIZED\0\
+GVF_DCF_STATUS_INVALID_ID\0\
+GVF_DCF_STATUS_TABLE_FULL\0\
+GVF_DCF_STATUS_CONFINEMENT\0\
+GVF_DCF_STATUS_UNKNOWN_NEIGHBOR\0\
+GVF_DCF_STATUS_NOT_ADDRESSED\0\
+GVF_DCF_STATUS_DEGENERATE\0\
+GVF_DCF_STATUS_EMPTY_SLOT\0\
+GVF_DCF_STATUS_STRUCT_SIZE\0\
+GVF_DCF_STATUS_SHAPE_MISMATCH\0\
+GVF_DCF_STATUS_NOT_READY\0\
+GVF_DCF_STATUS_PHASE_GATED\0\
+GVF_DCF_STATUS_UNKNOWN\0";
+
+/// Where each name of [`STATUS_NAMES`] starts, less 16 bytes a name before it (every name is
+/// longer than 16 bytes, so the rest fits a byte): the start of name `n` is `16 n + STARTS[n]`.
+const STATUS_NAME_STARTS: [u8; 18] = {
+    let mut starts = [0u8; 18];
+    let (mut at, mut name) = (0, 1);
+    while at + 1 < STATUS_NAMES.len() {
+        if STATUS_NAMES[at] == 0 {
+            let rest = at + 1 - 16 * name;
+            assert!(rest <= u8::MAX as usize);
+            starts[name] = rest as u8;
+            name += 1;
+        }
+        at += 1;
+    }
+    assert!(name == starts.len());
+    starts
+};
+
 /// The name of a status (`"GVF_DCF_STATUS_OK"`, ...), or `"GVF_DCF_STATUS_UNKNOWN"`: a static,
 /// NUL-terminated string, never NULL.
 #[unsafe(no_mangle)]
 pub extern "C" fn gvf_dcf_status_name(status: gvf_dcf_status) -> *const c_char {
-    let name: &CStr = match status {
-        GVF_DCF_STATUS_OK => c"GVF_DCF_STATUS_OK",
-        GVF_DCF_STATUS_NULL_POINTER => c"GVF_DCF_STATUS_NULL_POINTER",
-        GVF_DCF_STATUS_NOT_FINITE => c"GVF_DCF_STATUS_NOT_FINITE",
-        GVF_DCF_STATUS_OUT_OF_RANGE => c"GVF_DCF_STATUS_OUT_OF_RANGE",
-        GVF_DCF_STATUS_INVALID_CONFIG => c"GVF_DCF_STATUS_INVALID_CONFIG",
-        GVF_DCF_STATUS_NOT_INITIALIZED => c"GVF_DCF_STATUS_NOT_INITIALIZED",
-        GVF_DCF_STATUS_INVALID_ID => c"GVF_DCF_STATUS_INVALID_ID",
-        GVF_DCF_STATUS_TABLE_FULL => c"GVF_DCF_STATUS_TABLE_FULL",
-        GVF_DCF_STATUS_CONFINEMENT => c"GVF_DCF_STATUS_CONFINEMENT",
-        GVF_DCF_STATUS_UNKNOWN_NEIGHBOR => c"GVF_DCF_STATUS_UNKNOWN_NEIGHBOR",
-        GVF_DCF_STATUS_NOT_ADDRESSED => c"GVF_DCF_STATUS_NOT_ADDRESSED",
-        GVF_DCF_STATUS_DEGENERATE => c"GVF_DCF_STATUS_DEGENERATE",
-        GVF_DCF_STATUS_EMPTY_SLOT => c"GVF_DCF_STATUS_EMPTY_SLOT",
-        GVF_DCF_STATUS_STRUCT_SIZE => c"GVF_DCF_STATUS_STRUCT_SIZE",
-        GVF_DCF_STATUS_SHAPE_MISMATCH => c"GVF_DCF_STATUS_SHAPE_MISMATCH",
-        GVF_DCF_STATUS_NOT_READY => c"GVF_DCF_STATUS_NOT_READY",
-        GVF_DCF_STATUS_PHASE_GATED => c"GVF_DCF_STATUS_PHASE_GATED",
-        _ => c"GVF_DCF_STATUS_UNKNOWN",
+    // The names in order, the unknown one last.
+    let index = if (GVF_DCF_STATUS_OK..=GVF_DCF_STATUS_PHASE_GATED).contains(&status) {
+        status.unsigned_abs() as usize
+    } else {
+        STATUS_NAME_STARTS.len() - 1
     };
-    name.as_ptr()
+    let start = STATUS_NAME_STARTS
+        .get(index)
+        .map_or(0, |&rest| 16 * index + usize::from(rest));
+    STATUS_NAMES.as_ptr().wrapping_add(start).cast()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_status_has_its_name_and_any_other_value_the_unknown_one() {
+        let named = [
+            (GVF_DCF_STATUS_OK, "OK"),
+            (GVF_DCF_STATUS_NULL_POINTER, "NULL_POINTER"),
+            (GVF_DCF_STATUS_NOT_FINITE, "NOT_FINITE"),
+            (GVF_DCF_STATUS_OUT_OF_RANGE, "OUT_OF_RANGE"),
+            (GVF_DCF_STATUS_INVALID_CONFIG, "INVALID_CONFIG"),
+            (GVF_DCF_STATUS_NOT_INITIALIZED, "NOT_INITIALIZED"),
+            (GVF_DCF_STATUS_INVALID_ID, "INVALID_ID"),
+            (GVF_DCF_STATUS_TABLE_FULL, "TABLE_FULL"),
+            (GVF_DCF_STATUS_CONFINEMENT, "CONFINEMENT"),
+            (GVF_DCF_STATUS_UNKNOWN_NEIGHBOR, "UNKNOWN_NEIGHBOR"),
+            (GVF_DCF_STATUS_NOT_ADDRESSED, "NOT_ADDRESSED"),
+            (GVF_DCF_STATUS_DEGENERATE, "DEGENERATE"),
+            (GVF_DCF_STATUS_EMPTY_SLOT, "EMPTY_SLOT"),
+            (GVF_DCF_STATUS_STRUCT_SIZE, "STRUCT_SIZE"),
+            (GVF_DCF_STATUS_SHAPE_MISMATCH, "SHAPE_MISMATCH"),
+            (GVF_DCF_STATUS_NOT_READY, "NOT_READY"),
+            (GVF_DCF_STATUS_PHASE_GATED, "PHASE_GATED"),
+            (GVF_DCF_STATUS_PHASE_GATED + 1, "UNKNOWN"),
+            (-1, "UNKNOWN"),
+            (i32::MIN, "UNKNOWN"),
+            (i32::MAX, "UNKNOWN"),
+        ];
+        for (status, suffix) in named {
+            // SAFETY: a static NUL-terminated string (the function's contract, tested here).
+            let name = unsafe { core::ffi::CStr::from_ptr(gvf_dcf_status_name(status)) };
+            assert_eq!(
+                name.to_str(),
+                Ok(format!("GVF_DCF_STATUS_{suffix}").as_str()),
+                "status {status}"
+            );
+        }
+        // One name per status and the unknown one: nothing after the last NUL.
+        let nuls = STATUS_NAMES.iter().filter(|&&b| b == 0).count();
+        assert_eq!(nuls, 18);
+        assert_eq!(STATUS_NAMES.last(), Some(&0));
+    }
 
     #[test]
     fn every_error_discriminant_is_its_status() {
