@@ -77,6 +77,10 @@ pub(crate) fn in_range(value: f32, low: f32, high: f32) -> bool {
 
 impl Config {
     /// Checks the struct size and every field against its documented range.
+    ///
+    /// Out of line: `gvf_dcf_init`, `gvf_dcf_set_config` and the shape setters share it (none is
+    /// per tick).
+    #[inline(never)]
     pub fn validate(&self) -> Result<(), Error> {
         self.check_struct_size()?;
         if !all_finite(&[

@@ -5,7 +5,7 @@ use nalgebra::Vector2;
 use super::*;
 use crate::error::Error;
 use crate::gvf::{DegenerateKind, GvfGains, Kinematics, normalize_bounded, track_with_velocity};
-use crate::level_set::{AlignedEllipse, MIN_AXIS_M, inverse_square, to_ellipse_axes};
+use crate::level_set::{AlignedEllipse, inverse_square, to_ellipse_axes};
 use crate::math::sin_cos;
 
 /// A plain GVF circle of `radius_m` around `(center_east_m, center_north_m)`.
@@ -30,6 +30,10 @@ pub fn gvf_circle(
 
 /// [`gvf_circle`] writing its output into `output` (only on success), and returning whether it is
 /// the degenerate case's safe command.
+///
+/// The circle is the ellipse with `a = b = radius_m`, not turned (its rotation's sine and cosine
+/// are exactly 0 and 1): one path for both plain orbits, with the same checks in the same order
+/// (the radius is checked as both semi-axes).
 pub fn gvf_circle_into(
     params: &GvfParams,
     center_east_m: f32,
@@ -38,33 +42,29 @@ pub fn gvf_circle_into(
     vehicle: &Vehicle,
     output: &mut GvfOutput,
 ) -> Result<Option<DegenerateKind>, Error> {
-    let gains = params.gains()?;
-    let center = center_of(center_east_m, center_north_m)?;
-    if !radius_m.is_finite() {
-        return Err(Error::NotFinite);
-    }
-    if !in_range(radius_m, MIN_AXIS_M, MAX_RADIUS_M) {
-        return Err(Error::InvalidConfig);
-    }
-    let kinematics = vehicle.validate()?;
-    let inv_radius_sq = inverse_square(radius_m).ok_or(Error::InvalidConfig)?;
-    // The circle is the ellipse with a = b, not turned: one tracker for both plain orbits.
-    track_plain(
-        &gains,
-        center,
-        Vector2::new(inv_radius_sq, inv_radius_sq),
-        (0.0, 1.0),
-        &kinematics,
+    gvf_ellipse_into(
+        params,
+        &circle_as_ellipse(center_east_m, center_north_m, radius_m),
+        vehicle,
         output,
     )
 }
 
+/// The circle of `radius_m` about the centre as the plain ellipse that flies it.
+fn circle_as_ellipse(center_east_m: f32, center_north_m: f32, radius_m: f32) -> EllipseParams {
+    EllipseParams {
+        struct_size: EllipseParams::STRUCT_SIZE,
+        center_east_m,
+        center_north_m,
+        a_m: radius_m,
+        b_m: radius_m,
+        alpha_rad: 0.0,
+    }
+}
+
 /// The plain orbits' tracker: the ellipse law in the ellipse's own axes (centred at `center`,
 /// `(1 / a^2, 1 / b^2) = inv_axes_sq`, turned clockwise by the angle of `(sin, cos) = rotation`),
-/// where its gradient and Hessian need no rotation and the command is the one in ENU. Out of line:
-/// `gvf_dcf_gvf_circle` and `gvf_dcf_gvf_ellipse` share it (neither is a formation tick, whose
-/// laws are inlined for speed).
-#[inline(never)]
+/// where its gradient and Hessian need no rotation and the command is the one in ENU.
 fn track_plain(
     gains: &GvfGains,
     center: Vector2<f32>,
@@ -99,7 +99,8 @@ pub fn gvf_ellipse(
 }
 
 /// [`gvf_ellipse`] writing its output into `output` (only on success), and returning whether it
-/// is the degenerate case's safe command.
+/// is the degenerate case's safe command. Out of line: both plain orbits call it.
+#[inline(never)]
 pub fn gvf_ellipse_into(
     params: &GvfParams,
     ellipse: &EllipseParams,

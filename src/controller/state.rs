@@ -2,7 +2,7 @@
 
 use super::*;
 use crate::curve::{
-    CircleFamily, ClosedCurve, EllipseFamily, Shape, confinement_holds_with, confinement_radius_m,
+    CircleFamily, EllipseFamily, Shape, confinement_holds_with, confinement_radius_m,
 };
 use crate::error::Error;
 use crate::formation::{MAX_NEIGHBORS, NeighborTable};
@@ -41,26 +41,38 @@ pub struct State {
 /// `Ok` when `shape`'s member of `size_m` can be flown with `neighbors` neighbours at gain
 /// `gain_k`: it is flyable ([`Error::InvalidConfig`] otherwise) and so is the smallest one the
 /// formation can command ([`Error::Confinement`]).
-pub(crate) fn check_shape<C: ClosedCurve>(
-    shape: &C,
+pub(crate) fn check_shape(
+    shape: &Shape<'_>,
     size_m: f32,
     gain_k: f32,
     neighbors: usize,
 ) -> Result<(), Error> {
-    check_inner(|size| shape.inner_radius_m(size), size_m, gain_k, neighbors)
+    check_inner(inner_aspect(shape), size_m, gain_k, neighbors)
 }
 
-/// [`check_shape`] for a family given by its inner radius alone (checked before it is built).
+/// The aspect whose [`EllipseFamily::inner_radius_of`] is `shape`'s inner radius: the ellipses'
+/// own, 1 for circles (whose inner radius is the size itself, as the ellipses' of aspect 1).
+fn inner_aspect(shape: &Shape<'_>) -> f32 {
+    match shape {
+        Shape::Circle => 1.0,
+        Shape::Ellipse(family) => family.aspect(),
+    }
+}
+
+/// [`check_shape`] for the shape of inner radius [`EllipseFamily::inner_radius_of`] `aspect`
+/// (checked before it is built). Out of line: every setter checks through it.
+#[inline(never)]
 pub(crate) fn check_inner(
-    inner_radius_m: impl Fn(f32) -> f32,
+    aspect: f32,
     size_m: f32,
     gain_k: f32,
     neighbors: usize,
 ) -> Result<(), Error> {
-    if !confinement_holds_with(&inner_radius_m, size_m, 0.0, 0) {
+    let inner_radius_m = |size| EllipseFamily::inner_radius_of(aspect, size);
+    if !confinement_holds_with(inner_radius_m, size_m, 0.0, 0) {
         return Err(Error::InvalidConfig);
     }
-    if neighbors > 0 && !confinement_holds_with(&inner_radius_m, size_m, gain_k, neighbors) {
+    if neighbors > 0 && !confinement_holds_with(inner_radius_m, size_m, gain_k, neighbors) {
         return Err(Error::Confinement);
     }
     Ok(())
@@ -156,6 +168,24 @@ impl State {
         Ok(config)
     }
 
+    /// The shape setters' one check: the configuration resized to `size_m`
+    /// ([`State::resized_config`]), then the shape of inner radius
+    /// [`EllipseFamily::inner_radius_of`] `aspect` with the registered neighbours
+    /// ([`check_inner`]). Out of line: the circle's and the ellipses' setters share it; it
+    /// returns no configuration (a returned one is copied through a `memcpy` call):
+    /// [`State::resize`] makes the one it checked.
+    #[inline(never)]
+    fn check_resized(&self, size_m: f32, aspect: f32) -> Result<(), Error> {
+        let config = self.resized_config(size_m)?;
+        check_inner(aspect, size_m, config.gain_k, self.table.len())
+    }
+
+    /// Makes the configuration the one [`State::resized_config`] gives for `size_m`, in place.
+    fn resize(&mut self, size_m: f32) {
+        self.config.struct_size = Config::STRUCT_SIZE;
+        self.config.radius_m = size_m;
+    }
+
     /// Makes the state fly the members of `shape` with nominal size `size_m` (the radius, or the
     /// ellipse's semi-axis `a`), keeping the neighbours and every other setting. Refused, and
     /// nothing changed, if `size_m` is out of the configuration's range or the nominal member not
@@ -167,9 +197,8 @@ impl State {
     #[inline]
     pub fn set_shape(&mut self, shape: Shape<'_>, size_m: f32) -> Result<(), Error> {
         self.check_initialized()?;
-        let config = self.resized_config(size_m)?;
-        check_shape(&shape, size_m, config.gain_k, self.table.len())?;
-        self.config = config;
+        self.check_resized(size_m, inner_aspect(&shape))?;
+        self.resize(size_m);
         self.store_shape(shape);
         Ok(())
     }
@@ -187,19 +216,13 @@ impl State {
         if !EllipseFamily::accepts(aspect, alpha_rad) {
             return Err(Error::InvalidConfig);
         }
-        let config = self.resized_config(a_m)?;
-        check_inner(
-            |size| EllipseFamily::inner_radius_of(aspect, size),
-            a_m,
-            config.gain_k,
-            self.table.len(),
-        )?;
+        self.check_resized(a_m, aspect)?;
         // Every check passed: the table is written in place (`fill` refuses, writing nothing,
         // only what `accepts` refused above).
         if !self.track.fill_ellipse(aspect, alpha_rad) {
             return Err(Error::InvalidConfig);
         }
-        self.config = config;
+        self.resize(a_m);
         self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.track.shape()?);
         Ok(())
     }

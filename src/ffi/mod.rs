@@ -29,7 +29,7 @@ use core::ffi::c_char;
 
 use crate::controller::{
     Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Vehicle, Versioned,
-    Wind, gvf_circle_into, gvf_ellipse_into,
+    Wind, gvf_ellipse_into,
 };
 use crate::curve::{CircleFamily, Shape, confinement_radius_m};
 use crate::error::Error;

@@ -48,27 +48,18 @@ pub unsafe extern "C" fn gvf_dcf_gvf_circle(
     vehicle: *const Vehicle,
     output_out: *mut GvfOutput,
 ) -> gvf_dcf_status {
-    run(|| {
-        // SAFETY: readable and writable per the contract.
-        let out = unsafe { out_versioned(output_out) }?;
-        // SAFETY: readable per the contract.
-        let (params, vehicle) = unsafe { (read_versioned(params)?, read(vehicle)?) };
-        // SAFETY: checked by out_versioned; writable per the contract, and not accessed elsewhere
-        // during the call; written only on success.
-        let degenerate = unsafe {
-            out.fill(|out| {
-                Ok(gvf_circle_into(
-                    &params,
-                    center_east_m,
-                    center_north_m,
-                    radius_m,
-                    &vehicle,
-                    out,
-                )?)
-            })
-        }?;
-        Ok(status_of_tracked(degenerate))
-    })
+    // The circle is the ellipse with a = b, not turned: the same path, the same checks in the
+    // same order (the output, the gains, then the vehicle; the radius is checked as the semi-axes).
+    let ellipse = EllipseParams {
+        struct_size: EllipseParams::STRUCT_SIZE,
+        center_east_m,
+        center_north_m,
+        a_m: radius_m,
+        b_m: radius_m,
+        alpha_rad: 0.0,
+    };
+    // SAFETY: forwarded; the ellipse is a local, readable.
+    unsafe { plain_orbit(params, &ellipse, vehicle, output_out) }
 }
 
 /// A plain GVF ellipse, for standby orbits. Writes `output_out` and returns `GVF_DCF_STATUS_OK` or
@@ -85,6 +76,21 @@ pub unsafe extern "C" fn gvf_dcf_gvf_ellipse(
     vehicle: *const Vehicle,
     output_out: *mut GvfOutput,
 ) -> gvf_dcf_status {
+    // SAFETY: forwarded.
+    unsafe { plain_orbit(params, ellipse, vehicle, output_out) }
+}
+
+/// The body of `gvf_dcf_gvf_ellipse`, which `gvf_dcf_gvf_circle` shares (out of line: one copy).
+///
+/// # Safety
+/// As `gvf_dcf_gvf_ellipse`.
+#[inline(never)]
+unsafe fn plain_orbit(
+    params: *const GvfParams,
+    ellipse: *const EllipseParams,
+    vehicle: *const Vehicle,
+    output_out: *mut GvfOutput,
+) -> gvf_dcf_status {
     run(|| {
         // SAFETY: readable and writable per the contract.
         let out = unsafe { out_versioned(output_out) }?;
@@ -96,7 +102,8 @@ pub unsafe extern "C" fn gvf_dcf_gvf_ellipse(
                 read(vehicle)?,
             )
         };
-        // SAFETY: as in gvf_dcf_gvf_circle.
+        // SAFETY: checked by out_versioned; writable per the contract, and not accessed elsewhere
+        // during the call; written only on success.
         let degenerate =
             unsafe { out.fill(|out| Ok(gvf_ellipse_into(&params, &ellipse, &vehicle, out)?)) }?;
         Ok(status_of_tracked(degenerate))
