@@ -65,6 +65,7 @@ fn circle_as_ellipse(center_east_m: f32, center_north_m: f32, radius_m: f32) -> 
 /// The plain orbits' tracker: the ellipse law in the ellipse's own axes (centred at `center`,
 /// `(1 / a^2, 1 / b^2) = inv_axes_sq`, turned clockwise by the angle of `(sin, cos) = rotation`),
 /// where its gradient and Hessian need no rotation and the command is the one in ENU.
+#[inline(always)]
 fn track_plain(
     gains: &GvfGains,
     center: Vector2<f32>,
@@ -99,8 +100,7 @@ pub fn gvf_ellipse(
 }
 
 /// [`gvf_ellipse`] writing its output into `output` (only on success), and returning whether it
-/// is the degenerate case's safe command. Out of line: both plain orbits call it.
-#[inline(never)]
+/// is the degenerate case's safe command (the one path of both plain orbits).
 pub fn gvf_ellipse_into(
     params: &GvfParams,
     ellipse: &EllipseParams,
