@@ -3,7 +3,7 @@
 use nalgebra::Vector2;
 
 use super::*;
-use crate::curve::{ClosedCurve, WindCircleFamily};
+use crate::curve::{ClosedCurve, Shape, WindCircleFamily};
 use crate::error::Error;
 use crate::formation::MAX_NEIGHBORS;
 use crate::gvf::{Degenerate, DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics};
@@ -108,8 +108,10 @@ impl Config {
     /// The phase rate per unit ground speed on the nominal member of `curve`,
     /// `-s / (1000 L(r))` with `L` the curve's length per radian of phase `[rad/ms / (m/s)]` (a
     /// neighbour on a circle of radius `r` at speed `v` moves by `-s v / r` rad/s), or 0 with
-    /// prediction off.
-    pub(crate) fn phase_rate_per_mps<C: ClosedCurve>(&self, curve: &C) -> f32 {
+    /// prediction off. Out of line, for the state's shape: `gvf_dcf_init`, `gvf_dcf_set_config`
+    /// and the shape setters share it.
+    #[inline(never)]
+    pub(crate) fn phase_rate_per_mps(&self, curve: &Shape<'_>) -> f32 {
         let s = Direction::from_sign(self.direction).map_or(0.0, Direction::sign);
         if self.predict_phase == 0 {
             0.0

@@ -1,9 +1,7 @@
 //! The formation state: its storage, construction, configuration and shape.
 
 use super::*;
-use crate::curve::{
-    CircleFamily, EllipseFamily, Shape, confinement_holds_with, confinement_radius_m,
-};
+use crate::curve::{EllipseFamily, Shape, confinement_holds_with, confinement_radius_m};
 use crate::error::Error;
 use crate::formation::{MAX_NEIGHBORS, NeighborTable};
 use crate::track::{Flown, TrackStore, bounded};
@@ -115,7 +113,7 @@ impl State {
         self.own_id = own_id;
         self.reserved = [0; 3];
         self.config = *config;
-        self.phase_rate_per_mps = config.phase_rate_per_mps(&CircleFamily);
+        self.phase_rate_per_mps = config.phase_rate_per_mps(&Shape::Circle);
         self.table.clear();
         self.track.clear();
         self.link_latency_ms = 0;
