@@ -61,6 +61,8 @@ pub struct EllipseFamily {
 }
 
 /// `ds / dE` of the unit member with aspect `q` at eccentric angle `e`: `sqrt(sin^2 + q^2 cos^2)`.
+/// Out of line: the table's construction calls it at three places (no tick does).
+#[inline(never)]
 fn arc_rate(q: f32, e: f32) -> f32 {
     let (s, c) = sin_cos(e);
     sqrt(s * s + q * q * c * c)
