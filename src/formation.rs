@@ -95,7 +95,7 @@ pub struct NeighborInfo {
 }
 
 // The first published size (see `crate::controller`'s list).
-versioned!(NeighborInfo => 20);
+versioned!(NeighborInfo => 20; zeroed);
 
 impl Default for NeighborInfo {
     /// No neighbour: id 0, no phase.

@@ -16,6 +16,9 @@ pub trait Versioned: Copy + Default {
     const STRUCT_SIZE: u32;
     /// The size of the struct's first published version `[bytes]`.
     const FIRST_STRUCT_SIZE: u32;
+    /// `true` when the [`Default`] value is all zero bytes but its `struct_size` (its `_init`
+    /// function then clears the memory and stores the size: one shared body for all such structs).
+    const ZEROED_DEFAULT: bool;
     /// The size the caller stored `[bytes]`.
     fn struct_size(&self) -> u32;
     /// Sets the stored size `[bytes]`.
@@ -91,13 +94,17 @@ pub unsafe fn write_prefix<T: Versioned>(target: *mut T, size: u32, mut value: T
 }
 
 /// Implements [`Versioned`] for structs whose first field is `struct_size: u32`, each given with the
-/// size of its first published version: `Type => first_size`.
+/// size of its first published version: `Type => first_size`, followed by `zeroed` when its
+/// default is zero bytes but the size ([`Versioned::ZEROED_DEFAULT`]; a test checks the claim).
 macro_rules! versioned {
-    ($($name:ty => $first:expr),* $(,)?) => {
+    (@zeroed) => { false };
+    (@zeroed zeroed) => { true };
+    ($($name:ty => $first:expr $(; $zeroed:ident)?),* $(,)?) => {
         $(
             impl $crate::versioned::Versioned for $name {
                 const STRUCT_SIZE: u32 = core::mem::size_of::<$name>() as u32;
                 const FIRST_STRUCT_SIZE: u32 = $first;
+                const ZEROED_DEFAULT: bool = $crate::versioned::versioned!(@zeroed $($zeroed)?);
                 #[inline(always)]
                 fn struct_size(&self) -> u32 {
                     self.struct_size

@@ -16,11 +16,11 @@ use crate::versioned::versioned;
 versioned!(
     Config => 40,
     GvfParams => 20,
-    EllipseParams => 24,
-    GvfOutput => 32,
-    TickInput => 36,
+    EllipseParams => 24; zeroed,
+    GvfOutput => 32; zeroed,
+    TickInput => 36; zeroed,
     TickOutput => 84,
-    Wind => 16,
+    Wind => 16; zeroed,
 );
 
 /// Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).

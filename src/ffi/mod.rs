@@ -359,6 +359,16 @@ impl<T: Versioned> VersionedOut<T> {
 /// # Safety
 /// `ptr` is NULL or points to writable memory for the first published version of a `T`.
 unsafe fn init<T: Versioned>(ptr: *mut T) -> gvf_dcf_status {
+    if T::ZEROED_DEFAULT {
+        // SAFETY: forwarded; the default is zero bytes but the size (`ZEROED_DEFAULT`).
+        return unsafe {
+            init_zeroed(
+                ptr.cast::<u32>(),
+                core::mem::align_of::<T>() - 1,
+                T::FIRST_STRUCT_SIZE,
+            )
+        };
+    }
     run(|| {
         let out = out_ptr(ptr)?;
         if T::FIRST_STRUCT_SIZE == T::STRUCT_SIZE {
@@ -370,6 +380,26 @@ unsafe fn init<T: Versioned>(ptr: *mut T) -> gvf_dcf_status {
         }
         Ok(GVF_DCF_STATUS_OK)
     })
+}
+
+/// [`init`] for a struct whose default is zero bytes but its size: the pointer checked (NULL, or
+/// an address with a bit of `align_mask` set, is refused), `size` bytes cleared and the size
+/// stored in the first word. Out of line: every such `_init` function is this one body.
+///
+/// # Safety
+/// `ptr` is NULL or points to `size` writable bytes (a multiple of four, at least four).
+#[inline(never)]
+unsafe fn init_zeroed(ptr: *mut u32, align_mask: usize, size: u32) -> gvf_dcf_status {
+    if ptr.is_null() || ptr.addr() & align_mask != 0 {
+        return GVF_DCF_STATUS_NULL_POINTER;
+    }
+    // SAFETY: non-NULL and aligned for the struct (so for its words); `size` bytes writable per
+    // the contract.
+    unsafe {
+        ptr.write_bytes(0, size as usize / 4);
+        ptr.write(size);
+    }
+    GVF_DCF_STATUS_OK
 }
 
 /// The status of a tracker result: `GVF_DCF_STATUS_DEGENERATE` for the safe command.
@@ -479,6 +509,54 @@ mod tests {
         let nuls = STATUS_NAMES.iter().filter(|&&b| b == 0).count();
         assert_eq!(nuls, 18);
         assert_eq!(STATUS_NAMES.last(), Some(&0));
+    }
+
+    /// `true` when `T`'s default, past its `struct_size`, is all zero bytes.
+    fn default_is_zeroed<T: Versioned>() -> bool {
+        let value = T::default();
+        // SAFETY: plain data of `size_of::<T>()` bytes, read as bytes.
+        let bytes = unsafe {
+            core::slice::from_raw_parts((&raw const value).cast::<u8>(), core::mem::size_of::<T>())
+        };
+        bytes.iter().skip(4).all(|&b| b == 0)
+    }
+
+    #[test]
+    fn a_struct_marked_zeroed_has_a_zero_default_and_its_init_writes_it() {
+        fn check<T: Versioned + PartialEq + core::fmt::Debug>() {
+            assert_eq!(default_is_zeroed::<T>(), T::ZEROED_DEFAULT);
+            // The init function's result, in memory holding anything: the first version's
+            // size, the default elsewhere, nothing written past the first version.
+            let mut memory = [0xA5A5_A5A5u32; 64];
+            let ptr = memory.as_mut_ptr().cast::<T>();
+            // SAFETY: 256 writable bytes, aligned for every struct here (4 bytes).
+            assert_eq!(unsafe { init(ptr) }, GVF_DCF_STATUS_OK);
+            let first = T::FIRST_STRUCT_SIZE as usize / 4;
+            assert_eq!(memory[0], T::FIRST_STRUCT_SIZE);
+            assert!(memory[first..].iter().all(|&w| w == 0xA5A5_A5A5));
+            // SAFETY: the first version's bytes were written, the rest of the struct is plain data.
+            let mut value = unsafe { ptr.read() };
+            value.set_struct_size(T::STRUCT_SIZE);
+            if T::FIRST_STRUCT_SIZE == T::STRUCT_SIZE {
+                assert_eq!(value, T::default());
+            }
+            // SAFETY: NULL and a misaligned pointer are refused before any write.
+            assert_eq!(
+                unsafe { init(core::ptr::null_mut::<T>()) },
+                GVF_DCF_STATUS_NULL_POINTER
+            );
+            let misaligned = memory.as_mut_ptr().cast::<u8>().wrapping_add(1).cast::<T>();
+            // SAFETY: refused before any write.
+            assert_eq!(unsafe { init(misaligned) }, GVF_DCF_STATUS_NULL_POINTER);
+        }
+        check::<Config>();
+        check::<GvfParams>();
+        check::<EllipseParams>();
+        check::<GvfOutput>();
+        check::<TickInput>();
+        check::<TickOutput>();
+        check::<Wind>();
+        check::<NeighborInfo>();
     }
 
     #[test]
