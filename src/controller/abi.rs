@@ -466,7 +466,8 @@ impl Default for Wind {
 impl Wind {
     /// `Ok` when the size is this version's, every value finite ([`Error::NotFinite`]), the
     /// components at most 1000 m/s in magnitude and the airspeed in `[0, 1000]`
-    /// ([`Error::OutOfRange`]).
+    /// ([`Error::OutOfRange`]). Out of line: `gvf_dcf_set_wind` and `gvf_dcf_get_wind` share it.
+    #[inline(never)]
     pub(crate) fn validate(&self) -> Result<(), Error> {
         self.check_struct_size()?;
         if !all_finite(&[self.east_mps, self.north_mps, self.airspeed_mps]) {
@@ -548,7 +549,9 @@ impl TickOutput {
 }
 
 /// The arguments of an ellipse: semi-axes `a_m`, `b_m` and rotation `alpha_rad` finite
-/// ([`Error::NotFinite`]), the semi-axes in `[1, 10000]` m ([`Error::InvalidConfig`]).
+/// ([`Error::NotFinite`]), the semi-axes in `[1, 10000]` m ([`Error::InvalidConfig`]). Out of
+/// line: `gvf_dcf_set_ellipse` and the plain orbits share it.
+#[inline(never)]
 pub(crate) fn check_ellipse_args(a_m: f32, b_m: f32, alpha_rad: f32) -> Result<(), Error> {
     if !all_finite(&[a_m, b_m, alpha_rad]) {
         return Err(Error::NotFinite);
