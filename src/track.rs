@@ -332,7 +332,9 @@ impl TrackStore {
         Ok(())
     }
 
-    /// The circles from the stored wind, the bound and the direction of `config`.
+    /// The circles from the stored wind, the bound and the direction of `config` (out of line:
+    /// both wind setters end here).
+    #[inline(never)]
     fn refresh_wind(&mut self, config: &Config) {
         let s = config.direction as f32;
         match self.wind.family(self.wind_ratio_max, s) {

@@ -69,9 +69,6 @@ impl WindCircleFamily {
     /// `ratio_max` itself (`None` when that is 0). The ratio is bounded, not the wind vector scaled:
     /// the ratio of a scaled vector rounds above the bound about one time in two, which at the
     /// largest bound refused the wind (found by fuzzing).
-    ///
-    /// Out of line: the wind's setters (the wind, its bound) share it; no tick calls it.
-    #[inline(never)]
     pub fn bounded(
         wind_mps: Vector2<f32>,
         airspeed_mps: f32,
