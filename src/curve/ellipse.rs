@@ -120,7 +120,7 @@ impl EllipseFamily {
         // From arc lengths to phases: the perimeter is at least 4 (the aspect is at least 0.05).
         let to_phase = 2.0 * PI / total;
         // The node count hidden from the optimiser (`black_box`): a loop over arrays of a known
-        // length is unrolled, a few hundred bytes of set-up code for no gain.
+        // length is unrolled, set-up code many times the loop's size for no gain.
         let nodes = core::hint::black_box(ELLIPSE_TABLE_NODES);
         for (p, m) in self.phase.iter_mut().zip(self.slope.iter_mut()).take(nodes) {
             *p *= to_phase;

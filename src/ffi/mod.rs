@@ -413,7 +413,7 @@ fn status_of_tracked(degenerate: Option<crate::gvf::DegenerateKind>) -> gvf_dcf_
 
 /// Every status name, NUL-terminated, in status order from `GVF_DCF_STATUS_OK` (0) to
 /// `GVF_DCF_STATUS_PHASE_GATED`, then the name of any other value: one string, so that the names
-/// take their bytes and nothing else (a table of pointers would add four bytes a name).
+/// take their bytes and nothing else (a table of pointers would add a pointer per name).
 const STATUS_NAMES: &[u8] = b"GVF_DCF_STATUS_OK\0\
 GVF_DCF_STATUS_NULL_POINTER\0\
 GVF_DCF_STATUS_NOT_FINITE\0\
