@@ -3,7 +3,7 @@
 use nalgebra::Vector2;
 
 use super::*;
-use crate::curve::{ClosedCurve, WindCircleFamily};
+use crate::curve::{ClosedCurve, Shape, WindCircleFamily};
 use crate::error::Error;
 use crate::formation::MAX_NEIGHBORS;
 use crate::gvf::{Degenerate, DegenerateKind, Direction, GvfCommand, GvfGains, Kinematics};
@@ -16,11 +16,11 @@ use crate::versioned::versioned;
 versioned!(
     Config => 40,
     GvfParams => 20,
-    EllipseParams => 24,
-    GvfOutput => 32,
-    TickInput => 36,
+    EllipseParams => 24; zeroed,
+    GvfOutput => 32; zeroed,
+    TickInput => 36; zeroed,
     TickOutput => 84,
-    Wind => 16,
+    Wind => 16; zeroed,
 );
 
 /// Formation and tracker configuration (the airframe's `DCF_*` defines and the GCS settings).
@@ -77,6 +77,10 @@ pub(crate) fn in_range(value: f32, low: f32, high: f32) -> bool {
 
 impl Config {
     /// Checks the struct size and every field against its documented range.
+    ///
+    /// Out of line: `gvf_dcf_init`, `gvf_dcf_set_config` and the shape setters share it (none is
+    /// per tick).
+    #[inline(never)]
     pub fn validate(&self) -> Result<(), Error> {
         self.check_struct_size()?;
         if !all_finite(&[
@@ -104,8 +108,10 @@ impl Config {
     /// The phase rate per unit ground speed on the nominal member of `curve`,
     /// `-s / (1000 L(r))` with `L` the curve's length per radian of phase `[rad/ms / (m/s)]` (a
     /// neighbour on a circle of radius `r` at speed `v` moves by `-s v / r` rad/s), or 0 with
-    /// prediction off.
-    pub(crate) fn phase_rate_per_mps<C: ClosedCurve>(&self, curve: &C) -> f32 {
+    /// prediction off. Out of line, for the state's shape: `gvf_dcf_init`, `gvf_dcf_set_config`
+    /// and the shape setters share it.
+    #[inline(never)]
+    pub(crate) fn phase_rate_per_mps(&self, curve: &Shape<'_>) -> f32 {
         let s = Direction::from_sign(self.direction).map_or(0.0, Direction::sign);
         if self.predict_phase == 0 {
             0.0
@@ -460,7 +466,8 @@ impl Default for Wind {
 impl Wind {
     /// `Ok` when the size is this version's, every value finite ([`Error::NotFinite`]), the
     /// components at most 1000 m/s in magnitude and the airspeed in `[0, 1000]`
-    /// ([`Error::OutOfRange`]).
+    /// ([`Error::OutOfRange`]). Out of line: `gvf_dcf_set_wind` and `gvf_dcf_get_wind` share it.
+    #[inline(never)]
     pub(crate) fn validate(&self) -> Result<(), Error> {
         self.check_struct_size()?;
         if !all_finite(&[self.east_mps, self.north_mps, self.airspeed_mps]) {
@@ -542,7 +549,9 @@ impl TickOutput {
 }
 
 /// The arguments of an ellipse: semi-axes `a_m`, `b_m` and rotation `alpha_rad` finite
-/// ([`Error::NotFinite`]), the semi-axes in `[1, 10000]` m ([`Error::InvalidConfig`]).
+/// ([`Error::NotFinite`]), the semi-axes in `[1, 10000]` m ([`Error::InvalidConfig`]). Out of
+/// line: `gvf_dcf_set_ellipse` and the plain orbits share it.
+#[inline(never)]
 pub(crate) fn check_ellipse_args(a_m: f32, b_m: f32, alpha_rad: f32) -> Result<(), Error> {
     if !all_finite(&[a_m, b_m, alpha_rad]) {
         return Err(Error::NotFinite);

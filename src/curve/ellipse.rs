@@ -61,6 +61,8 @@ pub struct EllipseFamily {
 }
 
 /// `ds / dE` of the unit member with aspect `q` at eccentric angle `e`: `sqrt(sin^2 + q^2 cos^2)`.
+/// Out of line: the table's construction calls it at three places (no tick does).
+#[inline(never)]
 fn arc_rate(q: f32, e: f32) -> f32 {
     let (s, c) = sin_cos(e);
     sqrt(s * s + q * q * c * c)
@@ -117,7 +119,10 @@ impl EllipseFamily {
         }
         // From arc lengths to phases: the perimeter is at least 4 (the aspect is at least 0.05).
         let to_phase = 2.0 * PI / total;
-        for (p, m) in self.phase.iter_mut().zip(self.slope.iter_mut()) {
+        // The node count hidden from the optimiser (`black_box`): a loop over arrays of a known
+        // length is unrolled, set-up code many times the loop's size for no gain.
+        let nodes = core::hint::black_box(ELLIPSE_TABLE_NODES);
+        for (p, m) in self.phase.iter_mut().zip(self.slope.iter_mut()).take(nodes) {
             *p *= to_phase;
             *m *= to_phase * STEP_RAD;
         }

@@ -25,11 +25,11 @@
 #![allow(unsafe_code)]
 #![allow(non_camel_case_types)]
 
-use core::ffi::{CStr, c_char};
+use core::ffi::c_char;
 
 use crate::controller::{
     Config, EllipseParams, GvfOutput, GvfParams, State, TickInput, TickOutput, Vehicle, Versioned,
-    Wind, gvf_circle_into, gvf_ellipse_into,
+    Wind, gvf_ellipse_into,
 };
 use crate::curve::{CircleFamily, Shape, confinement_radius_m};
 use crate::error::Error;
@@ -359,6 +359,16 @@ impl<T: Versioned> VersionedOut<T> {
 /// # Safety
 /// `ptr` is NULL or points to writable memory for the first published version of a `T`.
 unsafe fn init<T: Versioned>(ptr: *mut T) -> gvf_dcf_status {
+    if T::ZEROED_DEFAULT {
+        // SAFETY: forwarded; the default is zero bytes but the size (`ZEROED_DEFAULT`).
+        return unsafe {
+            init_zeroed(
+                ptr.cast::<u32>(),
+                core::mem::align_of::<T>() - 1,
+                T::FIRST_STRUCT_SIZE,
+            )
+        };
+    }
     run(|| {
         let out = out_ptr(ptr)?;
         if T::FIRST_STRUCT_SIZE == T::STRUCT_SIZE {
@@ -372,6 +382,26 @@ unsafe fn init<T: Versioned>(ptr: *mut T) -> gvf_dcf_status {
     })
 }
 
+/// [`init`] for a struct whose default is zero bytes but its size: the pointer checked (NULL, or
+/// an address with a bit of `align_mask` set, is refused), `size` bytes cleared and the size
+/// stored in the first word. Out of line: every such `_init` function is this one body.
+///
+/// # Safety
+/// `ptr` is NULL or points to `size` writable bytes (a multiple of four, at least four).
+#[inline(never)]
+unsafe fn init_zeroed(ptr: *mut u32, align_mask: usize, size: u32) -> gvf_dcf_status {
+    if ptr.is_null() || ptr.addr() & align_mask != 0 {
+        return GVF_DCF_STATUS_NULL_POINTER;
+    }
+    // SAFETY: non-NULL and aligned for the struct (so for its words); `size` bytes writable per
+    // the contract.
+    unsafe {
+        ptr.write_bytes(0, size as usize / 4);
+        ptr.write(size);
+    }
+    GVF_DCF_STATUS_OK
+}
+
 /// The status of a tracker result: `GVF_DCF_STATUS_DEGENERATE` for the safe command.
 fn status_of_tracked(degenerate: Option<crate::gvf::DegenerateKind>) -> gvf_dcf_status {
     if degenerate.is_some() {
@@ -381,36 +411,153 @@ fn status_of_tracked(degenerate: Option<crate::gvf::DegenerateKind>) -> gvf_dcf_
     }
 }
 
+/// Every status name, NUL-terminated, in status order from `GVF_DCF_STATUS_OK` (0) to
+/// `GVF_DCF_STATUS_PHASE_GATED`, then the name of any other value: one string, so that the names
+/// take their bytes and nothing else (a table of pointers would add a pointer per name).
+const STATUS_NAMES: &[u8] = b"GVF_DCF_STATUS_OK\0\
+GVF_DCF_STATUS_NULL_POINTER\0\
+GVF_DCF_STATUS_NOT_FINITE\0\
+GVF_DCF_STATUS_OUT_OF_RANGE\0\
+GVF_DCF_STATUS_INVALID_CONFIG\0\
+GVF_DCF_STATUS_NOT_INITIALIZED\0\
+GVF_DCF_STATUS_INVALID_ID\0\
+GVF_DCF_STATUS_TABLE_FULL\0\
+GVF_DCF_STATUS_CONFINEMENT\0\
+GVF_DCF_STATUS_UNKNOWN_NEIGHBOR\0\
+GVF_DCF_STATUS_NOT_ADDRESSED\0\
+GVF_DCF_STATUS_DEGENERATE\0\
+GVF_DCF_STATUS_EMPTY_SLOT\0\
+GVF_DCF_STATUS_STRUCT_SIZE\0\
+GVF_DCF_STATUS_SHAPE_MISMATCH\0\
+GVF_DCF_STATUS_NOT_READY\0\
+GVF_DCF_STATUS_PHASE_GATED\0\
+GVF_DCF_STATUS_UNKNOWN\0";
+
+/// Where each name of [`STATUS_NAMES`] starts, less 16 bytes a name before it (every name is
+/// longer than 16 bytes, so the rest fits a byte): the start of name `n` is `16 n + STARTS[n]`.
+const STATUS_NAME_STARTS: [u8; 18] = {
+    let mut starts = [0u8; 18];
+    let (mut at, mut name) = (0, 1);
+    while at + 1 < STATUS_NAMES.len() {
+        if STATUS_NAMES[at] == 0 {
+            let rest = at + 1 - 16 * name;
+            assert!(rest <= u8::MAX as usize);
+            starts[name] = rest as u8;
+            name += 1;
+        }
+        at += 1;
+    }
+    assert!(name == starts.len());
+    starts
+};
+
 /// The name of a status (`"GVF_DCF_STATUS_OK"`, ...), or `"GVF_DCF_STATUS_UNKNOWN"`: a static,
 /// NUL-terminated string, never NULL.
 #[unsafe(no_mangle)]
 pub extern "C" fn gvf_dcf_status_name(status: gvf_dcf_status) -> *const c_char {
-    let name: &CStr = match status {
-        GVF_DCF_STATUS_OK => c"GVF_DCF_STATUS_OK",
-        GVF_DCF_STATUS_NULL_POINTER => c"GVF_DCF_STATUS_NULL_POINTER",
-        GVF_DCF_STATUS_NOT_FINITE => c"GVF_DCF_STATUS_NOT_FINITE",
-        GVF_DCF_STATUS_OUT_OF_RANGE => c"GVF_DCF_STATUS_OUT_OF_RANGE",
-        GVF_DCF_STATUS_INVALID_CONFIG => c"GVF_DCF_STATUS_INVALID_CONFIG",
-        GVF_DCF_STATUS_NOT_INITIALIZED => c"GVF_DCF_STATUS_NOT_INITIALIZED",
-        GVF_DCF_STATUS_INVALID_ID => c"GVF_DCF_STATUS_INVALID_ID",
-        GVF_DCF_STATUS_TABLE_FULL => c"GVF_DCF_STATUS_TABLE_FULL",
-        GVF_DCF_STATUS_CONFINEMENT => c"GVF_DCF_STATUS_CONFINEMENT",
-        GVF_DCF_STATUS_UNKNOWN_NEIGHBOR => c"GVF_DCF_STATUS_UNKNOWN_NEIGHBOR",
-        GVF_DCF_STATUS_NOT_ADDRESSED => c"GVF_DCF_STATUS_NOT_ADDRESSED",
-        GVF_DCF_STATUS_DEGENERATE => c"GVF_DCF_STATUS_DEGENERATE",
-        GVF_DCF_STATUS_EMPTY_SLOT => c"GVF_DCF_STATUS_EMPTY_SLOT",
-        GVF_DCF_STATUS_STRUCT_SIZE => c"GVF_DCF_STATUS_STRUCT_SIZE",
-        GVF_DCF_STATUS_SHAPE_MISMATCH => c"GVF_DCF_STATUS_SHAPE_MISMATCH",
-        GVF_DCF_STATUS_NOT_READY => c"GVF_DCF_STATUS_NOT_READY",
-        GVF_DCF_STATUS_PHASE_GATED => c"GVF_DCF_STATUS_PHASE_GATED",
-        _ => c"GVF_DCF_STATUS_UNKNOWN",
+    // The names in order, the unknown one last.
+    let index = if (GVF_DCF_STATUS_OK..=GVF_DCF_STATUS_PHASE_GATED).contains(&status) {
+        status.unsigned_abs() as usize
+    } else {
+        STATUS_NAME_STARTS.len() - 1
     };
-    name.as_ptr()
+    let start = STATUS_NAME_STARTS
+        .get(index)
+        .map_or(0, |&rest| 16 * index + usize::from(rest));
+    STATUS_NAMES.as_ptr().wrapping_add(start).cast()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_status_has_its_name_and_any_other_value_the_unknown_one() {
+        let named = [
+            (GVF_DCF_STATUS_OK, "OK"),
+            (GVF_DCF_STATUS_NULL_POINTER, "NULL_POINTER"),
+            (GVF_DCF_STATUS_NOT_FINITE, "NOT_FINITE"),
+            (GVF_DCF_STATUS_OUT_OF_RANGE, "OUT_OF_RANGE"),
+            (GVF_DCF_STATUS_INVALID_CONFIG, "INVALID_CONFIG"),
+            (GVF_DCF_STATUS_NOT_INITIALIZED, "NOT_INITIALIZED"),
+            (GVF_DCF_STATUS_INVALID_ID, "INVALID_ID"),
+            (GVF_DCF_STATUS_TABLE_FULL, "TABLE_FULL"),
+            (GVF_DCF_STATUS_CONFINEMENT, "CONFINEMENT"),
+            (GVF_DCF_STATUS_UNKNOWN_NEIGHBOR, "UNKNOWN_NEIGHBOR"),
+            (GVF_DCF_STATUS_NOT_ADDRESSED, "NOT_ADDRESSED"),
+            (GVF_DCF_STATUS_DEGENERATE, "DEGENERATE"),
+            (GVF_DCF_STATUS_EMPTY_SLOT, "EMPTY_SLOT"),
+            (GVF_DCF_STATUS_STRUCT_SIZE, "STRUCT_SIZE"),
+            (GVF_DCF_STATUS_SHAPE_MISMATCH, "SHAPE_MISMATCH"),
+            (GVF_DCF_STATUS_NOT_READY, "NOT_READY"),
+            (GVF_DCF_STATUS_PHASE_GATED, "PHASE_GATED"),
+            (GVF_DCF_STATUS_PHASE_GATED + 1, "UNKNOWN"),
+            (-1, "UNKNOWN"),
+            (i32::MIN, "UNKNOWN"),
+            (i32::MAX, "UNKNOWN"),
+        ];
+        for (status, suffix) in named {
+            // SAFETY: a static NUL-terminated string (the function's contract, tested here).
+            let name = unsafe { core::ffi::CStr::from_ptr(gvf_dcf_status_name(status)) };
+            assert_eq!(
+                name.to_str(),
+                Ok(format!("GVF_DCF_STATUS_{suffix}").as_str()),
+                "status {status}"
+            );
+        }
+        // One name per status and the unknown one: nothing after the last NUL.
+        let nuls = STATUS_NAMES.iter().filter(|&&b| b == 0).count();
+        assert_eq!(nuls, 18);
+        assert_eq!(STATUS_NAMES.last(), Some(&0));
+    }
+
+    /// `true` when `T`'s default, past its `struct_size`, is all zero bytes.
+    fn default_is_zeroed<T: Versioned>() -> bool {
+        let value = T::default();
+        // SAFETY: plain data of `size_of::<T>()` bytes, read as bytes.
+        let bytes = unsafe {
+            core::slice::from_raw_parts((&raw const value).cast::<u8>(), core::mem::size_of::<T>())
+        };
+        bytes.iter().skip(4).all(|&b| b == 0)
+    }
+
+    #[test]
+    fn a_struct_marked_zeroed_has_a_zero_default_and_its_init_writes_it() {
+        fn check<T: Versioned + PartialEq + core::fmt::Debug>() {
+            assert_eq!(default_is_zeroed::<T>(), T::ZEROED_DEFAULT);
+            // The init function's result, in memory holding anything: the first version's
+            // size, the default elsewhere, nothing written past the first version.
+            let mut memory = [0xA5A5_A5A5u32; 64];
+            let ptr = memory.as_mut_ptr().cast::<T>();
+            // SAFETY: 256 writable bytes, aligned for every struct here (4 bytes).
+            assert_eq!(unsafe { init(ptr) }, GVF_DCF_STATUS_OK);
+            let first = T::FIRST_STRUCT_SIZE as usize / 4;
+            assert_eq!(memory[0], T::FIRST_STRUCT_SIZE);
+            assert!(memory[first..].iter().all(|&w| w == 0xA5A5_A5A5));
+            // SAFETY: the first version's bytes were written, the rest of the struct is plain data.
+            let mut value = unsafe { ptr.read() };
+            value.set_struct_size(T::STRUCT_SIZE);
+            if T::FIRST_STRUCT_SIZE == T::STRUCT_SIZE {
+                assert_eq!(value, T::default());
+            }
+            // SAFETY: NULL and a misaligned pointer are refused before any write.
+            assert_eq!(
+                unsafe { init(core::ptr::null_mut::<T>()) },
+                GVF_DCF_STATUS_NULL_POINTER
+            );
+            let misaligned = memory.as_mut_ptr().cast::<u8>().wrapping_add(1).cast::<T>();
+            // SAFETY: refused before any write.
+            assert_eq!(unsafe { init(misaligned) }, GVF_DCF_STATUS_NULL_POINTER);
+        }
+        check::<Config>();
+        check::<GvfParams>();
+        check::<EllipseParams>();
+        check::<GvfOutput>();
+        check::<TickInput>();
+        check::<TickOutput>();
+        check::<Wind>();
+        check::<NeighborInfo>();
+    }
 
     #[test]
     fn every_error_discriminant_is_its_status() {
