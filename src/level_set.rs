@@ -258,6 +258,14 @@ impl AlignedEllipse {
     }
 }
 
+impl AlignedEllipse {
+    /// `(1 / a^2, 1 / b^2)` `[1/m^2]`.
+    #[inline(always)]
+    pub fn inverse_squares(&self) -> (f32, f32) {
+        (self.inv_axes_sq.x, self.inv_axes_sq.y)
+    }
+}
+
 impl LevelSet for AlignedEllipse {
     #[inline]
     fn evaluate(&self, position: Vector2<f32>) -> LevelValue {

@@ -11,22 +11,29 @@
 //! axes are the ENU axes turned clockwise by `alpha`, so for `alpha = 0` and `q = 1` it is the circle's
 //! phase.
 //!
-//! The arc length of the unit member (`a = 1`) is integrated once, at construction, at
-//! [`ELLIPSE_TABLE_LEN`] equal steps of `E` (where `ds/dE = sqrt(sin^2 E + q^2 cos^2 E)` is smooth even
-//! for thin ellipses), and tabulated already as a phase, `2 pi s / L`, with its slope per step: a
-//! cubic Hermite interpolation between nodes (in Horner form) gives the phase in a few
-//! multiplications per tick.
+//! The ellipse is symmetric about both its axes, so the table covers one quarter, from `+x` to `+y`,
+//! and the tick restores the quadrant by reflections, as an arctangent restores its octant. It is
+//! keyed not on `E` but on `u = |y| / (|q x| + |y|) = tan E / (1 + tan E)`, which runs from 0 to 1
+//! over the quarter: the tick finds it with one division, with neither an arctangent nor an octant
+//! to choose. The arc length of the unit member (`a = 1`) is integrated once, at construction, at
+//! [`ELLIPSE_TABLE_LEN`] equal steps of `u` (`ds/du` is smooth even for thin ellipses, and a step of
+//! `u` is one of `E` or less: `dE/du` is between 1 and 2), and tabulated already as a phase,
+//! `2 pi s / L`, with its slope per step: a cubic Hermite interpolation between nodes (in Horner
+//! form) gives the phase in a few multiplications per tick.
+
+use core::f32::consts::FRAC_PI_2;
 
 use nalgebra::Vector2;
 
 use super::ClosedCurve;
-use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics, Normalized, track_with_velocity};
+use crate::gvf::{Degenerate, DegenerateKind, GvfCommand, GvfGains, Kinematics, cross};
+use crate::gvf::roll_from_turn_rate;
 use crate::level_set::{AlignedEllipse, is_flyable_axis, to_ellipse_axes};
-use crate::math::{PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
+use crate::math::{EPSILON, PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
-/// Intervals of the arc-length table over a full turn of the eccentric angle.
+/// Intervals of the phase table over a quarter of the ellipse (its key `u` from 0 to 1).
 pub const ELLIPSE_TABLE_LEN: usize = 64;
-/// Nodes of the arc-length table: one more than its intervals.
+/// Nodes of the phase table: one more than its intervals.
 pub const ELLIPSE_TABLE_NODES: usize = 65;
 const _: () = assert!(ELLIPSE_TABLE_NODES == ELLIPSE_TABLE_LEN + 1);
 
@@ -35,8 +42,15 @@ pub const MIN_ASPECT: f32 = 0.05;
 /// Largest aspect `b / a` accepted.
 pub const MAX_ASPECT: f32 = 20.0;
 
-/// Step of the table in eccentric angle `[rad]`.
-const STEP_RAD: f32 = 2.0 * PI / ELLIPSE_TABLE_LEN as f32;
+/// Step of the table in its key `u` (dimensionless).
+const STEP_U: f32 = 1.0 / ELLIPSE_TABLE_LEN as f32;
+/// Steps of the table per unit of `u`.
+const STEPS_PER_U: f32 = ELLIPSE_TABLE_LEN as f32;
+/// The largest `f32` below `pi`: the phase of the quadrants beyond the `y` axis is this minus the
+/// table's, so that no rounding takes it to `-pi` on the `-x` axis (the range is `(-pi, pi]`; the
+/// phase moves by an ulp of `pi` there, well within the table's own error).
+const PI_BELOW: f32 = 3.141_592_5;
+const _: () = assert!(PI_BELOW < PI && PI_BELOW.to_bits() + 1 == PI.to_bits());
 
 /// The family of ellipses. Plain data so that C can hold it inside a `gvf_dcf_state` (set by
 /// `gvf_dcf_set_ellipse`); use the functions, not the fields.
@@ -53,17 +67,40 @@ pub struct EllipseFamily {
     inv_aspect_sq: f32,
     /// Perimeter of the unit member (`a = 1`) `[m per m of a]`.
     unit_perimeter: f32,
-    /// The phase plus `pi`, `2 pi s / L`, at each node (the share of the perimeter from the
-    /// eccentric angle `-pi`, as an angle in `[0, 2 pi]`) `[rad]`.
-    phase: [f32; ELLIPSE_TABLE_NODES],
-    /// The phase's derivative by `E` at each node, times the step: the Hermite slope `[rad]`.
-    slope: [f32; ELLIPSE_TABLE_NODES],
+    /// Node by node over the quarter from `+x` (`u = 0`) to `+y` (`u = 1`), two values each: the
+    /// phase `2 pi s / L`, in `[0, pi/2]`, and its derivative by `u` times the step (the Hermite
+    /// slope) `[rad]`. Interleaved, so that an interval's four values lie together (the tick loads
+    /// them from one address).
+    table: [f32; 2 * ELLIPSE_TABLE_NODES],
 }
 
-/// `ds / dE` of the unit member with aspect `q` at eccentric angle `e`: `sqrt(sin^2 + q^2 cos^2)`.
-fn arc_rate(q: f32, e: f32) -> f32 {
-    let (s, c) = sin_cos(e);
-    sqrt(s * s + q * q * c * c)
+/// `(cos E, sin E)` of the eccentric angle `E` at the table's key `u` in `[0, 1]`, and `r^2`: the
+/// ray's direction `(1 - u, u)` (`tan E = u / (1 - u)`) over its length `r`.
+fn direction_at(u: f32) -> (f32, f32, f32) {
+    let (x, y) = (1.0 - u, u);
+    let r_sq = x * x + y * y;
+    // r^2 >= 1/2: nothing to guard.
+    let inv_r = 1.0 / sqrt(r_sq);
+    (x * inv_r, y * inv_r, r_sq)
+}
+
+/// `ds / du` of the unit member with aspect `q` at the table's key `u` in `[0, 1]`:
+/// `ds/dE = sqrt(sin^2 E + q^2 cos^2 E)` and `dE/du = 1 / r^2` ([`direction_at`]).
+fn arc_rate_per_u(q: f32, u: f32) -> f32 {
+    let (cos_e, sin_e, r_sq) = direction_at(u);
+    // r^2 >= 1/2: nothing to guard.
+    sqrt(sin_e * sin_e + q * q * cos_e * cos_e) / r_sq
+}
+
+/// The cubic Hermite interpolant at `t` in `[0, 1]` between nodes of values `s0`, `s1` and slopes
+/// per step `m0`, `m1`, in Horner form: `s0 + t (m0 + t (c2 + t c3))`.
+#[inline(always)]
+fn hermite(s0: f32, s1: f32, m0: f32, m1: f32, t: f32) -> f32 {
+    let d = s1 - s0;
+    let c3 = m0 + m1 - 2.0 * d;
+    // 3 d - 2 m0 - m1, from c3.
+    let c2 = d - m0 - c3;
+    s0 + t * (m0 + t * (c2 + t * c3))
 }
 
 impl EllipseFamily {
@@ -75,8 +112,7 @@ impl EllipseFamily {
         cos_alpha: 0.0,
         inv_aspect_sq: 0.0,
         unit_perimeter: 0.0,
-        phase: [0.0; ELLIPSE_TABLE_NODES],
-        slope: [0.0; ELLIPSE_TABLE_NODES],
+        table: [0.0; 2 * ELLIPSE_TABLE_NODES],
     };
 
     /// The ellipses of aspect `b / a = aspect` turned clockwise by `alpha_rad`; `None` unless both are
@@ -100,32 +136,33 @@ impl EllipseFamily {
         }
         let (sin_alpha, cos_alpha) = sin_cos(alpha_rad);
         let mut total = 0.0f32;
-        let mut previous = arc_rate(aspect, -PI);
-        self.phase[0] = 0.0;
-        self.slope[0] = previous;
-        for k in 1..=ELLIPSE_TABLE_LEN {
-            let phi = -PI + k as f32 * STEP_RAD;
-            let middle = arc_rate(aspect, phi - 0.5 * STEP_RAD);
-            let here = arc_rate(aspect, phi);
-            // Simpson's rule on each step: the integrand is smooth and periodic.
-            total += STEP_RAD / 6.0 * (previous + 4.0 * middle + here);
-            if let (Some(p), Some(m)) = (self.phase.get_mut(k), self.slope.get_mut(k)) {
-                *p = total;
-                *m = here;
-            }
+        let mut previous = arc_rate_per_u(aspect, 0.0);
+        for (k, node) in self.table.chunks_exact_mut(2).enumerate() {
+            let here = if k == 0 {
+                previous
+            } else {
+                let u = k as f32 * STEP_U;
+                let middle = arc_rate_per_u(aspect, u - 0.5 * STEP_U);
+                let here = arc_rate_per_u(aspect, u);
+                // Simpson's rule on each step: the integrand is smooth.
+                total += STEP_U / 6.0 * (previous + 4.0 * middle + here);
+                here
+            };
+            node.copy_from_slice(&[total, here]);
             previous = here;
         }
-        // From arc lengths to phases: the perimeter is at least 4 (the aspect is at least 0.05).
-        let to_phase = 2.0 * PI / total;
-        for (p, m) in self.phase.iter_mut().zip(self.slope.iter_mut()) {
-            *p *= to_phase;
-            *m *= to_phase * STEP_RAD;
+        // From arc lengths to phases: the quarter perimeter is at least 1 (the longer semi-axis is
+        // at least 1 on the unit member).
+        let to_phase = FRAC_PI_2 / total;
+        for node in self.table.chunks_exact_mut(2) {
+            node[0] *= to_phase;
+            node[1] *= to_phase * STEP_U;
         }
         self.aspect = aspect;
         self.sin_alpha = sin_alpha;
         self.cos_alpha = cos_alpha;
         self.inv_aspect_sq = 1.0 / (aspect * aspect);
-        self.unit_perimeter = total;
+        self.unit_perimeter = 4.0 * total;
         true
     }
 
@@ -169,27 +206,27 @@ impl EllipseFamily {
         to_ellipse_axes(self.sin_alpha, self.cos_alpha, offset)
     }
 
-    /// The phase plus `pi` at eccentric angle `e` in `[-pi, pi]` (cubic Hermite between nodes, in
-    /// Horner form: `s0 + t (m0 + t (c2 + t c3))`) `[rad]`.
+    /// The phase of the nodes at both ends of the table's interval `k` (clamped into the table),
+    /// with their slopes: `[s0, m0, s1, m1]`.
     #[inline(always)]
-    fn phase_at(&self, e: f32) -> f32 {
-        let u = (e + PI) * (1.0 / STEP_RAD);
-        // Clamped into the table (a NaN angle gives slot 0 and stays NaN through `t`): `k + 1` is at
-        // most ELLIPSE_TABLE_LEN, every `get` succeeds (and the compiler drops the checks).
-        let k = (u as usize).min(ELLIPSE_TABLE_LEN - 1);
-        let t = u - k as f32;
-        let (Some(&s0), Some(&s1), Some(&m0), Some(&m1)) = (
-            self.phase.get(k),
-            self.phase.get(k + 1),
-            self.slope.get(k),
-            self.slope.get(k + 1),
-        ) else {
-            return f32::NAN;
-        };
-        let d = s1 - s0;
-        let c2 = 3.0 * d - 2.0 * m0 - m1;
-        let c3 = m0 + m1 - 2.0 * d;
-        s0 + t * (m0 + t * (c2 + t * c3))
+    fn interval(&self, k: usize) -> Option<[f32; 4]> {
+        let first = 2 * k.min(ELLIPSE_TABLE_LEN - 1);
+        <[f32; 4]>::try_from(self.table.get(first..first + 4)?).ok()
+    }
+
+    /// The phase at the table's key `u` in `[0, 1]`, in `[0, pi/2]` `[rad]`.
+    #[inline(always)]
+    fn quarter_phase(&self, u: f32) -> f32 {
+        let steps = u * STEPS_PER_U;
+        // Clamped into the table (a NaN key gives interval 0 and stays NaN through `t`): the
+        // interval's last value is the table's at most, every `get` succeeds (and the compiler
+        // drops the checks).
+        let k = (steps as usize).min(ELLIPSE_TABLE_LEN - 1);
+        let t = steps - k as f32;
+        match self.interval(k) {
+            Some([s0, m0, s1, m1]) => hermite(s0, s1, m0, m1, t),
+            None => f32::NAN,
+        }
     }
 }
 
@@ -199,14 +236,28 @@ impl ClosedCurve for EllipseFamily {
 
     fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
         let local = self.local(offset);
-        let e = atan2(local.y, self.aspect * local.x);
-        let theta = self.phase_at(e) - PI;
-        // The table grows from 0 to 2 pi: theta lies in [-pi, pi] up to rounding. -pi is the angle
-        // of pi, the documented range (-pi, pi]; a NaN passes (and the tick refuses it).
-        if theta <= -PI || theta > PI {
-            PI
-        } else {
+        // The direction of the eccentric angle, (q x, y), in the first quadrant: the table's key
+        // (one division, as an arctangent's).
+        let (x, y) = (self.aspect * local.x, local.y);
+        let (ax, ay) = (x.abs(), y.abs());
+        // At the centre (closer than the epsilon in both): phase 0, as the circle's atan2.
+        let Some(u) = checked_div(ay, ax + ay) else {
+            return 0.0;
+        };
+        let mut theta = self.quarter_phase(u);
+        // The quadrant by reflections, as atan2's: about the y axis, then the x axis.
+        if x < 0.0 {
+            theta = PI_BELOW - theta;
+        }
+        if y < 0.0 {
+            theta = -theta;
+        }
+        // The table lies in [0, pi/2]: theta in [-PI_BELOW, PI_BELOW]. Only a family overwritten
+        // by hand takes it beyond, or to NaN.
+        if theta.abs() < PI {
             theta
+        } else {
+            out_of_range_phase(theta)
         }
     }
 
@@ -245,12 +296,13 @@ impl ClosedCurve for EllipseFamily {
             velocity: self.local(kinematics.velocity),
             pitch_rad: kinematics.pitch_rad,
         };
-        let velocity = checked_div(1.0, speed_mps).map(|inverse_norm| Normalized {
+        let velocity = checked_div(1.0, speed_mps).map(|inverse_norm| crate::gvf::Normalized {
             unit: relative.velocity * inverse_norm,
             norm: speed_mps,
             inverse_norm,
         });
-        Some(track_with_velocity(&set, gains, &relative, velocity))
+        let _ = track_aligned;
+        Some(crate::gvf::track_with_velocity(&set, gains, &relative, velocity))
     }
 
     fn outer_radius_m(&self, size_m: f32) -> f32 {
@@ -262,32 +314,129 @@ impl ClosedCurve for EllipseFamily {
     }
 
     fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
-        // The arc length wanted, then the eccentric angle by bisection on the (increasing) table and
-        // a few Newton steps on the interpolation itself, so that the phase of the point comes back.
-        let target = wrap_pi(phase_rad) + PI;
-        let to_phase = 2.0 * PI / self.unit_perimeter;
+        // The quarter's phase wanted, its interval by bisection on the (increasing) table, then the
+        // interval's cubic solved by a few Newton steps, so that the phase of the point comes back.
+        let phase = wrap_pi(phase_rad);
+        let back = phase.abs() > FRAC_PI_2;
+        let target = if back {
+            PI - phase.abs()
+        } else {
+            phase.abs()
+        };
         let (mut low, mut high) = (0usize, ELLIPSE_TABLE_LEN);
         while high - low > 1 {
             let mid = (low + high) / 2;
-            if self.phase.get(mid).is_some_and(|&s| s <= target) {
+            if self.table.get(2 * mid).is_some_and(|&s| s <= target) {
                 low = mid;
             } else {
                 high = mid;
             }
         }
-        let mut phi = -PI + (low as f32 + 0.5) * STEP_RAD;
-        for _ in 0..4 {
-            let rate = arc_rate(self.aspect, phi) * to_phase;
-            if rate > 0.0 {
-                phi = (phi - (self.phase_at(phi) - target) / rate).clamp(-PI, PI);
+        let mut t = 0.5f32;
+        if let Some([s0, m0, s1, m1]) = self.interval(low) {
+            for _ in 0..4 {
+                // The cubic's derivative by t: m0 + t (2 c2 + 3 t c3), with c2, c3 as in `hermite`.
+                let d = s1 - s0;
+                let c3 = m0 + m1 - 2.0 * d;
+                let c2 = d - m0 - c3;
+                let rate = m0 + t * (2.0 * c2 + 3.0 * t * c3);
+                let miss = hermite(s0, s1, m0, m1, t) - target;
+                if let Some(step) = checked_div(miss, rate) {
+                    t = (t - step).clamp(0.0, 1.0);
+                }
             }
         }
-        let (s, c) = sin_cos(phi);
-        let local = Vector2::new(c, self.aspect * s) * size_m;
+        let (cos_e, sin_e, _) = direction_at((low as f32 + t) * STEP_U);
+        let local = Vector2::new(
+            if back { -cos_e } else { cos_e },
+            if phase < 0.0 { -sin_e } else { sin_e } * self.aspect,
+        ) * size_m;
         // Back to ENU: the transpose of the rotation.
         let (sa, ca) = (self.sin_alpha, self.cos_alpha);
         Vector2::new(ca * local.x + sa * local.y, -sa * local.x + ca * local.y)
     }
+}
+
+/// The phase of a family overwritten by hand whose table gives `theta` beyond `(-pi, pi]`: pi, or
+/// NaN for a NaN (which the tick refuses).
+#[cold]
+#[inline(never)]
+fn out_of_range_phase(theta: f32) -> f32 {
+    if theta.is_nan() { theta } else { PI }
+}
+
+/// The tracking law on an ellipse in its own axes, in closed form: [`crate::gvf::track`] on the
+/// [`AlignedEllipse`] with `(1 / a^2, 1 / b^2) = (ka, kb)`, its gradient and Hessian put in by hand.
+///
+/// With `p` the position and `v` the velocity in the ellipse's axes, `N = (ka x, kb y)` (half the
+/// gradient), `e = p . N - 1`, `g = |N|`, `c = ke e` and `h = sqrt(1 + c^2)`: `|n| = 2 g`, `|pd| =
+/// |n| h` (`E n` is orthogonal to `n`), `m x md = (c (N x v) - s (N . v)) / (g h |v|)` and
+/// `omega_d = ka kb (p x v) / g^2 - 2 s ke (N . v) / h^2` (the field's matrix `s E - c I` is `h`
+/// times a rotation, so it scales cross products by `h^2`). One division, by `|pd| |v|` after
+/// testing both factors against the epsilon, gives every reciprocal. Below it, `VanishingField` (at
+/// the centre) or `NoGroundSpeed`, and the safe command. For `ka = kb` it is the circle's law.
+#[inline(always)]
+fn track_aligned(
+    set: &AlignedEllipse,
+    position: Vector2<f32>,
+    velocity: Vector2<f32>,
+    gains: &GvfGains,
+    pitch_rad: f32,
+    speed_mps: f32,
+) -> Result<GvfCommand, Degenerate> {
+    let (ka, kb) = set.inverse_squares();
+    let s = gains.direction.sign();
+    let half_n = Vector2::new(ka * position.x, kb * position.y);
+    let error = position.dot(&half_n) - 1.0;
+    let g = sqrt(half_n.norm_squared());
+    let t_norm = 2.0 * g;
+    let c = gains.ke * error;
+    let n_norm = c.abs() * t_norm;
+    let h = sqrt(1.0 + c * c);
+    let pd_norm = t_norm * h;
+    if pd_norm < EPSILON || speed_mps < EPSILON {
+        let kind = if pd_norm < EPSILON {
+            DegenerateKind::VanishingField
+        } else {
+            DegenerateKind::NoGroundSpeed
+        };
+        return Err(Degenerate {
+            kind,
+            safe_command: GvfCommand {
+                error,
+                n_norm,
+                t_norm,
+                ..GvfCommand::default()
+            },
+        });
+    }
+    // Both factors are at least EPSILON (checked just above): the one division of the law.
+    let inv_pd_speed = 1.0 / (pd_norm * speed_mps);
+    let n_cross_v = cross(half_n, velocity);
+    let n_dot_v = half_n.dot(&velocity);
+    // 1 / (g h |v|), then 1 / (g h), 1 / g and 1 / h from it.
+    let scale_per_speed = 2.0 * inv_pd_speed;
+    let scale = scale_per_speed * speed_mps;
+    let inv_g = scale * h;
+    let inv_h = scale * g;
+    let heading_error = (c * n_cross_v - s * n_dot_v) * scale_per_speed;
+    let omega_d_rad_s = ka * kb * cross(position, velocity) * (inv_g * inv_g)
+        - 2.0 * s * gains.ke * n_dot_v * (inv_h * inv_h);
+    let omega_rad_s = omega_d_rad_s + gains.kn_per_s * heading_error;
+    Ok(GvfCommand {
+        error,
+        omega_rad_s,
+        omega_d_rad_s,
+        heading_error,
+        n_norm,
+        t_norm,
+        roll_setpoint_rad: roll_from_turn_rate(
+            omega_rad_s,
+            speed_mps,
+            pitch_rad,
+            gains.roll_max_rad,
+        ),
+    })
 }
 
 #[cfg(test)]
