@@ -11,27 +11,26 @@
 //! axes are the ENU axes turned clockwise by `alpha`, so for `alpha = 0` and `q = 1` it is the circle's
 //! phase.
 //!
-//! The ellipse is symmetric about both its axes, so the table covers one quarter, from `+x` to `+y`,
-//! and the tick restores the quadrant by reflections, as an arctangent restores its octant. It is
-//! keyed not on `E` but on `u = |y| / (|q x| + |y|) = tan E / (1 + tan E)`, which runs from 0 to 1
-//! over the quarter: the tick finds it with one division, with neither an arctangent nor an octant
-//! to choose. The arc length of the unit member (`a = 1`) is integrated once, at construction, at
-//! [`ELLIPSE_TABLE_LEN`] equal steps of `u` (`ds/du` is smooth even for thin ellipses, and a step of
-//! `u` is one of `E` or less: `dE/du` is between 1 and 2), and tabulated already as a phase,
-//! `2 pi s / L`, with its slope per step: a cubic Hermite interpolation between nodes (in Horner
-//! form) gives the phase in a few multiplications per tick.
-
-use core::f32::consts::FRAC_PI_2;
+//! The ellipse is symmetric about its `x` axis, so the table covers the half from `+x` to `-x`
+//! through `+y`, and the tick restores the other half by the phase's sign. It is keyed not on `E`
+//! but on `v = 1 - q x / (|q x| + |y|)`, which runs from 0 on `+x` through 1 on `+y` to 2 on `-x`
+//! (`v = tan E / (1 + tan E)` in the first quadrant): the tick finds it with one division, with
+//! neither an arctangent nor an octant or a quadrant to choose. The arc length of the unit member
+//! (`a = 1`) is integrated once, at construction, at [`ELLIPSE_TABLE_LEN`] equal steps of `v`
+//! (`ds/dv` is smooth even for thin ellipses, and a step of `v` is one of `E` or less: `dE/dv` is
+//! between 1 and 2), and tabulated already as a phase, `2 pi s / L`, with its slope per step: a
+//! cubic Hermite interpolation between nodes (in Horner form) gives the phase in a few
+//! multiplications per tick.
 
 use nalgebra::Vector2;
 
 use super::ClosedCurve;
-use crate::gvf::{Degenerate, DegenerateKind, GvfCommand, GvfGains, Kinematics, cross};
 use crate::gvf::roll_from_turn_rate;
+use crate::gvf::{Degenerate, DegenerateKind, GvfCommand, GvfGains, Kinematics, cross};
 use crate::level_set::{AlignedEllipse, is_flyable_axis, to_ellipse_axes};
 use crate::math::{EPSILON, PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
-/// Intervals of the phase table over a quarter of the ellipse (its key `u` from 0 to 1).
+/// Intervals of the phase table over half the ellipse (its key `v` from 0 to 2).
 pub const ELLIPSE_TABLE_LEN: usize = 64;
 /// Nodes of the phase table: one more than its intervals.
 pub const ELLIPSE_TABLE_NODES: usize = 65;
@@ -42,13 +41,15 @@ pub const MIN_ASPECT: f32 = 0.05;
 /// Largest aspect `b / a` accepted.
 pub const MAX_ASPECT: f32 = 20.0;
 
-/// Step of the table in its key `u` (dimensionless).
-const STEP_U: f32 = 1.0 / ELLIPSE_TABLE_LEN as f32;
-/// Steps of the table per unit of `u`.
-const STEPS_PER_U: f32 = ELLIPSE_TABLE_LEN as f32;
-/// The largest `f32` below `pi`: the phase of the quadrants beyond the `y` axis is this minus the
-/// table's, so that no rounding takes it to `-pi` on the `-x` axis (the range is `(-pi, pi]`; the
-/// phase moves by an ulp of `pi` there, well within the table's own error).
+/// Step of the table in its key `v` (dimensionless).
+const STEP_V: f32 = 2.0 / ELLIPSE_TABLE_LEN as f32;
+/// The sign bit of an `f32`.
+const SIGN_BIT: u32 = 0x8000_0000;
+/// Steps of the table per unit of `v`.
+const STEPS_PER_V: f32 = ELLIPSE_TABLE_LEN as f32 / 2.0;
+/// The largest `f32` below `pi`: the table's last phase, on `-x` (the half's phases are scaled to
+/// it from pi, by less than an ulp of pi), so that the phase of the half below the `x` axis, the
+/// table's negated, never reaches `-pi`: the range is `(-pi, pi]` with no test for `-pi`.
 const PI_BELOW: f32 = 3.141_592_5;
 const _: () = assert!(PI_BELOW < PI && PI_BELOW.to_bits() + 1 == PI.to_bits());
 
@@ -67,27 +68,28 @@ pub struct EllipseFamily {
     inv_aspect_sq: f32,
     /// Perimeter of the unit member (`a = 1`) `[m per m of a]`.
     unit_perimeter: f32,
-    /// Node by node over the quarter from `+x` (`u = 0`) to `+y` (`u = 1`), two values each: the
-    /// phase `2 pi s / L`, in `[0, pi/2]`, and its derivative by `u` times the step (the Hermite
+    /// Node by node over the half from `+x` (`v = 0`) to `-x` (`v = 2`), two values each: the
+    /// phase `2 pi s / L`, in `[0, PI_BELOW]`, and its derivative by `v` times the step (the Hermite
     /// slope) `[rad]`. Interleaved, so that an interval's four values lie together (the tick loads
     /// them from one address).
     table: [f32; 2 * ELLIPSE_TABLE_NODES],
 }
 
-/// `(cos E, sin E)` of the eccentric angle `E` at the table's key `u` in `[0, 1]`, and `r^2`: the
-/// ray's direction `(1 - u, u)` (`tan E = u / (1 - u)`) over its length `r`.
-fn direction_at(u: f32) -> (f32, f32, f32) {
-    let (x, y) = (1.0 - u, u);
+/// `(cos E, sin E)` of the eccentric angle `E` at the table's key `v` in `[0, 2]`, and `r^2`: the
+/// ray's direction `(w, 1 - |w|)` for `w = 1 - v` over its length `r`.
+fn direction_at(v: f32) -> (f32, f32, f32) {
+    let w = 1.0 - v;
+    let (x, y) = (w, 1.0 - w.abs());
     let r_sq = x * x + y * y;
     // r^2 >= 1/2: nothing to guard.
     let inv_r = 1.0 / sqrt(r_sq);
     (x * inv_r, y * inv_r, r_sq)
 }
 
-/// `ds / du` of the unit member with aspect `q` at the table's key `u` in `[0, 1]`:
-/// `ds/dE = sqrt(sin^2 E + q^2 cos^2 E)` and `dE/du = 1 / r^2` ([`direction_at`]).
-fn arc_rate_per_u(q: f32, u: f32) -> f32 {
-    let (cos_e, sin_e, r_sq) = direction_at(u);
+/// `ds / dv` of the unit member with aspect `q` at the table's key `v` in `[0, 2]`:
+/// `ds/dE = sqrt(sin^2 E + q^2 cos^2 E)` and `dE/dv = 1 / r^2` ([`direction_at`]).
+fn arc_rate_per_v(q: f32, v: f32) -> f32 {
+    let (cos_e, sin_e, r_sq) = direction_at(v);
     // r^2 >= 1/2: nothing to guard.
     sqrt(sin_e * sin_e + q * q * cos_e * cos_e) / r_sq
 }
@@ -136,33 +138,33 @@ impl EllipseFamily {
         }
         let (sin_alpha, cos_alpha) = sin_cos(alpha_rad);
         let mut total = 0.0f32;
-        let mut previous = arc_rate_per_u(aspect, 0.0);
+        let mut previous = arc_rate_per_v(aspect, 0.0);
         for (k, node) in self.table.chunks_exact_mut(2).enumerate() {
             let here = if k == 0 {
                 previous
             } else {
-                let u = k as f32 * STEP_U;
-                let middle = arc_rate_per_u(aspect, u - 0.5 * STEP_U);
-                let here = arc_rate_per_u(aspect, u);
+                let v = k as f32 * STEP_V;
+                let middle = arc_rate_per_v(aspect, v - 0.5 * STEP_V);
+                let here = arc_rate_per_v(aspect, v);
                 // Simpson's rule on each step: the integrand is smooth.
-                total += STEP_U / 6.0 * (previous + 4.0 * middle + here);
+                total += STEP_V / 6.0 * (previous + 4.0 * middle + here);
                 here
             };
             node.copy_from_slice(&[total, here]);
             previous = here;
         }
-        // From arc lengths to phases: the quarter perimeter is at least 1 (the longer semi-axis is
-        // at least 1 on the unit member).
-        let to_phase = FRAC_PI_2 / total;
+        // From arc lengths to phases: half the perimeter is at least 2 (the longer semi-axis is at
+        // least 1 on the unit member).
+        let to_phase = PI_BELOW / total;
         for node in self.table.chunks_exact_mut(2) {
             node[0] *= to_phase;
-            node[1] *= to_phase * STEP_U;
+            node[1] *= to_phase * STEP_V;
         }
         self.aspect = aspect;
         self.sin_alpha = sin_alpha;
         self.cos_alpha = cos_alpha;
         self.inv_aspect_sq = 1.0 / (aspect * aspect);
-        self.unit_perimeter = 4.0 * total;
+        self.unit_perimeter = 2.0 * total;
         true
     }
 
@@ -214,10 +216,10 @@ impl EllipseFamily {
         <[f32; 4]>::try_from(self.table.get(first..first + 4)?).ok()
     }
 
-    /// The phase at the table's key `u` in `[0, 1]`, in `[0, pi/2]` `[rad]`.
+    /// The phase at `steps` steps of the table from `+x` (its key `v` times [`STEPS_PER_V`]), for
+    /// `v` in `[0, 2]`: in `[0, PI_BELOW]` `[rad]`.
     #[inline(always)]
-    fn quarter_phase(&self, u: f32) -> f32 {
-        let steps = u * STEPS_PER_U;
+    fn half_phase(&self, steps: f32) -> f32 {
         // Clamped into the table (a NaN key gives interval 0 and stays NaN through `t`): the
         // interval's last value is the table's at most, every `get` succeeds (and the compiler
         // drops the checks).
@@ -236,28 +238,22 @@ impl ClosedCurve for EllipseFamily {
 
     fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
         let local = self.local(offset);
-        // The direction of the eccentric angle, (q x, y), in the first quadrant: the table's key
-        // (one division, as an arctangent's).
+        // The direction of the eccentric angle, (q x, y): the table's key v = 1 - q x / (|q x| +
+        // |y|), by one division. The denominator holds the epsilon: at the centre (0, 0) the key
+        // is 0, the phase 0 (as the circle's atan2), and elsewhere the key moves by a share of
+        // the epsilon per metre of offset, far below the table's error.
         let (x, y) = (self.aspect * local.x, local.y);
-        let (ax, ay) = (x.abs(), y.abs());
-        // At the centre (closer than the epsilon in both): phase 0, as the circle's atan2.
-        let Some(u) = checked_div(ay, ax + ay) else {
-            return 0.0;
-        };
-        let mut theta = self.quarter_phase(u);
-        // The quadrant by reflections, as atan2's: about the y axis, then the x axis.
-        if x < 0.0 {
-            theta = PI_BELOW - theta;
-        }
-        if y < 0.0 {
-            theta = -theta;
-        }
-        // The table lies in [0, pi/2]: theta in [-PI_BELOW, PI_BELOW]. Only a family overwritten
-        // by hand takes it beyond, or to NaN.
-        if theta.abs() < PI {
-            theta
+        let den = x.abs() + y.abs() + EPSILON;
+        let phase = self.half_phase((den - x) * STEPS_PER_V / den);
+        // In [0, PI_BELOW] (and -0 never: the interpolation of non-negative values from +0):
+        // below pi as an unsigned integer. Only a family overwritten by hand takes it beyond,
+        // negative, or to NaN.
+        let bits = phase.to_bits();
+        if bits < PI.to_bits() {
+            // The half below the x axis by the sign of y (the sign bit: phase is positive).
+            f32::from_bits(bits | (y.to_bits() & SIGN_BIT))
         } else {
-            out_of_range_phase(theta)
+            out_of_range_phase(phase)
         }
     }
 
@@ -291,18 +287,16 @@ impl ClosedCurve for EllipseFamily {
         let set = AlignedEllipse::scaled(size_m, self.inv_aspect_sq);
         // In the ellipse's axes: no rotation of the gradient and Hessian (the command is the same
         // in any frame turned from ENU). The speed is the caller's (the tick needs it already).
-        let relative = Kinematics {
-            position: self.local(offset),
-            velocity: self.local(kinematics.velocity),
-            pitch_rad: kinematics.pitch_rad,
-        };
-        let velocity = checked_div(1.0, speed_mps).map(|inverse_norm| crate::gvf::Normalized {
-            unit: relative.velocity * inverse_norm,
-            norm: speed_mps,
-            inverse_norm,
-        });
-        let _ = track_aligned;
-        Some(crate::gvf::track_with_velocity(&set, gains, &relative, velocity))
+        let position = self.local(offset);
+        let velocity = self.local(kinematics.velocity);
+        Some(track_aligned(
+            &set,
+            position,
+            velocity,
+            gains,
+            kinematics.pitch_rad,
+            speed_mps,
+        ))
     }
 
     fn outer_radius_m(&self, size_m: f32) -> f32 {
@@ -314,15 +308,10 @@ impl ClosedCurve for EllipseFamily {
     }
 
     fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
-        // The quarter's phase wanted, its interval by bisection on the (increasing) table, then the
+        // The half's phase wanted, its interval by bisection on the (increasing) table, then the
         // interval's cubic solved by a few Newton steps, so that the phase of the point comes back.
         let phase = wrap_pi(phase_rad);
-        let back = phase.abs() > FRAC_PI_2;
-        let target = if back {
-            PI - phase.abs()
-        } else {
-            phase.abs()
-        };
+        let target = phase.abs();
         let (mut low, mut high) = (0usize, ELLIPSE_TABLE_LEN);
         while high - low > 1 {
             let mid = (low + high) / 2;
@@ -346,9 +335,9 @@ impl ClosedCurve for EllipseFamily {
                 }
             }
         }
-        let (cos_e, sin_e, _) = direction_at((low as f32 + t) * STEP_U);
+        let (cos_e, sin_e, _) = direction_at((low as f32 + t) * STEP_V);
         let local = Vector2::new(
-            if back { -cos_e } else { cos_e },
+            cos_e,
             if phase < 0.0 { -sin_e } else { sin_e } * self.aspect,
         ) * size_m;
         // Back to ENU: the transpose of the rotation.
@@ -357,12 +346,16 @@ impl ClosedCurve for EllipseFamily {
     }
 }
 
-/// The phase of a family overwritten by hand whose table gives `theta` beyond `(-pi, pi]`: pi, or
-/// NaN for a NaN (which the tick refuses).
+/// The phase for a table's value `phase` outside `[+0, pi)` (only a family overwritten by hand
+/// gives one): 0 for -0, NaN for a NaN (which the tick refuses), pi for anything else.
 #[cold]
 #[inline(never)]
-fn out_of_range_phase(theta: f32) -> f32 {
-    if theta.is_nan() { theta } else { PI }
+fn out_of_range_phase(phase: f32) -> f32 {
+    if phase == 0.0 || phase.is_nan() {
+        phase.abs()
+    } else {
+        PI
+    }
 }
 
 /// The tracking law on an ellipse in its own axes, in closed form: [`crate::gvf::track`] on the
