@@ -27,6 +27,16 @@ pub fn is_flyable_axis(radius_m: f32) -> bool {
     above_one < f32::INFINITY.to_bits() - MIN_AXIS_M.to_bits()
 }
 
+/// `true` when both `a_m` and `b_m` are [`is_flyable_axis`] `[m]`, in one test: each one's offset
+/// from [`MIN_AXIS_M`]'s bits is below a power of two, so their bitwise or is.
+#[inline(always)]
+pub fn are_flyable_axes(a_m: f32, b_m: f32) -> bool {
+    const LIMIT: u32 = f32::INFINITY.to_bits() - MIN_AXIS_M.to_bits();
+    const { assert!(LIMIT.is_power_of_two()) };
+    let above_one = |x: f32| x.to_bits().wrapping_sub(MIN_AXIS_M.to_bits());
+    above_one(a_m) | above_one(b_m) < LIMIT
+}
+
 /// `1 / r^2` for a radius or semi-axis `r` in `[1, inf)` (at least [`MIN_AXIS_M`]: `r^2 >= 1`,
 /// nothing to guard); `None` for anything else, NaN included ([`is_flyable_axis`]).
 #[inline(always)]

@@ -27,7 +27,7 @@ use nalgebra::Vector2;
 use super::ClosedCurve;
 use crate::gvf::roll_from_turn_rate;
 use crate::gvf::{Degenerate, DegenerateKind, GvfCommand, GvfGains, Kinematics, cross};
-use crate::level_set::{AlignedEllipse, is_flyable_axis, to_ellipse_axes};
+use crate::level_set::{AlignedEllipse, are_flyable_axes, to_ellipse_axes};
 use crate::math::{EPSILON, PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
 /// Intervals of the phase table over half the ellipse (its key `v` from 0 to 2).
@@ -66,6 +66,9 @@ pub struct EllipseFamily {
     cos_alpha: f32,
     /// `1 / aspect^2`: the tracker's `1 / b^2` is `inv_aspect_sq / a^2` (one division per tick).
     inv_aspect_sq: f32,
+    /// `min(1, aspect)`: the inner radius of the member of size `a` is `a` times it, by one
+    /// multiplication per tick, with the bits of [`EllipseFamily::inner_radius_of`].
+    inner_scale: f32,
     /// Perimeter of the unit member (`a = 1`) `[m per m of a]`.
     unit_perimeter: f32,
     /// Node by node over the half from `+x` (`v = 0`) to `-x` (`v = 2`), two values each: the
@@ -113,6 +116,7 @@ impl EllipseFamily {
         sin_alpha: 0.0,
         cos_alpha: 0.0,
         inv_aspect_sq: 0.0,
+        inner_scale: 0.0,
         unit_perimeter: 0.0,
         table: [0.0; 2 * ELLIPSE_TABLE_NODES],
     };
@@ -164,6 +168,7 @@ impl EllipseFamily {
         self.sin_alpha = sin_alpha;
         self.cos_alpha = cos_alpha;
         self.inv_aspect_sq = 1.0 / (aspect * aspect);
+        self.inner_scale = Self::inner_radius_of(aspect, 1.0);
         self.unit_perimeter = 2.0 * total;
         true
     }
@@ -222,8 +227,9 @@ impl EllipseFamily {
     fn half_phase(&self, steps: f32) -> f32 {
         // Clamped into the table (a NaN key gives interval 0 and stays NaN through `t`): the
         // interval's last value is the table's at most, every `get` succeeds (and the compiler
-        // drops the checks).
-        let k = (steps as usize).min(ELLIPSE_TABLE_LEN - 1);
+        // drops the checks). A signed clamp to [0, 2^n - 1]: one saturation instruction on the
+        // flight processor.
+        let k = (steps as i32).clamp(0, ELLIPSE_TABLE_LEN as i32 - 1) as usize;
         let t = steps - k as f32;
         match self.interval(k) {
             Some([s0, m0, s1, m1]) => hermite(s0, s1, m0, m1, t),
@@ -278,10 +284,9 @@ impl ClosedCurve for EllipseFamily {
         // Flyable by the same f32 expression the configuration was accepted with (min(a, b) >= 1 m:
         // a command clamped to its bound equals the accepted one exactly); NaN fails, and so does
         // an infinite size (a state overwritten by hand with a huge gain commands one; it left the
-        // library as the radius command until fuzzing found it). It implies a >= 1 m and a finite
-        // a: the inner radius is a times min(1, aspect), with the aspect in (0, inf).
-        let flyable = is_flyable_axis(self.inner_radius_m(size_m));
-        if !flyable {
+        // library as the radius command until fuzzing found it). With a >= 1 m too (implied for
+        // a family's min(1, aspect), tested for one overwritten by hand), for `scaled`'s division.
+        if !are_flyable_axes(size_m, self.inner_radius_m(size_m)) {
             return None;
         }
         let set = AlignedEllipse::scaled(size_m, self.inv_aspect_sq);
@@ -303,8 +308,11 @@ impl ClosedCurve for EllipseFamily {
         size_m * self.aspect.max(1.0)
     }
 
+    /// `size_m` times `min(1, aspect)`: [`EllipseFamily::inner_radius_of`] bit for bit (`size`
+    /// times 1 is `size`).
+    #[inline(always)]
     fn inner_radius_m(&self, size_m: f32) -> f32 {
-        Self::inner_radius_of(self.aspect, size_m)
+        size_m * self.inner_scale
     }
 
     fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
@@ -358,6 +366,27 @@ fn out_of_range_phase(phase: f32) -> f32 {
     }
 }
 
+/// The safe command of [`track_aligned`] where `|pd| = pd_norm` or the speed is below the epsilon:
+/// `VanishingField` for the former (whatever the speed), else `NoGroundSpeed`.
+#[cold]
+#[inline(never)]
+fn degenerate(pd_norm: f32, error: f32, n_norm: f32, t_norm: f32) -> Degenerate {
+    let kind = if pd_norm < EPSILON {
+        DegenerateKind::VanishingField
+    } else {
+        DegenerateKind::NoGroundSpeed
+    };
+    Degenerate {
+        kind,
+        safe_command: GvfCommand {
+            error,
+            n_norm,
+            t_norm,
+            ..GvfCommand::default()
+        },
+    }
+}
+
 /// The tracking law on an ellipse in its own axes, in closed form: [`crate::gvf::track`] on the
 /// [`AlignedEllipse`] with `(1 / a^2, 1 / b^2) = (ka, kb)`, its gradient and Hessian put in by hand.
 ///
@@ -387,21 +416,10 @@ fn track_aligned(
     let n_norm = c.abs() * t_norm;
     let h = sqrt(1.0 + c * c);
     let pd_norm = t_norm * h;
+    // One test and branch each (a combined test costs flag juggling on the tick's path), to one
+    // out-of-line safe command (so that its zeros are not set up on the tick's path).
     if pd_norm < EPSILON || speed_mps < EPSILON {
-        let kind = if pd_norm < EPSILON {
-            DegenerateKind::VanishingField
-        } else {
-            DegenerateKind::NoGroundSpeed
-        };
-        return Err(Degenerate {
-            kind,
-            safe_command: GvfCommand {
-                error,
-                n_norm,
-                t_norm,
-                ..GvfCommand::default()
-            },
-        });
+        return Err(degenerate(pd_norm, error, n_norm, t_norm));
     }
     // Both factors are at least EPSILON (checked just above): the one division of the law.
     let inv_pd_speed = 1.0 / (pd_norm * speed_mps);
