@@ -45,10 +45,10 @@
 // The shape value of a state flying ellipses (`gvf_dcf_set_ellipse`).
 #define GVF_DCF_SHAPE_ELLIPSE 1
 
-// Intervals of the arc-length table over a full turn of the eccentric angle.
+// Intervals of the phase table over half the ellipse (its key `v` from 0 to 2).
 #define GVF_DCF_ELLIPSE_TABLE_LEN 64
 
-// Nodes of the arc-length table: one more than its intervals.
+// Nodes of the phase table: one more than its intervals.
 #define GVF_DCF_ELLIPSE_TABLE_NODES 65
 
 // Smallest aspect `b / a` accepted.

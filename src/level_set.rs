@@ -224,6 +224,32 @@ mod tests {
         assert!(Ellipse::new(Vector2::zeros(), 50.0, 0.0, 0.0).is_none());
         assert!(Ellipse::new(Vector2::zeros(), 50.0, 50.0, f32::NAN).is_none());
     }
+
+    #[test]
+    fn both_axes_are_flyable_exactly_when_each_is() {
+        let values = [
+            -1.0,
+            0.0,
+            0.999_999_94,
+            1.0,
+            1.5,
+            1e4,
+            f32::MAX,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ];
+        for a in values {
+            for b in values {
+                assert_eq!(
+                    are_flyable_axes(a, b),
+                    is_flyable_axis(a) && is_flyable_axis(b),
+                    "{a}, {b}"
+                );
+            }
+        }
+        assert!(are_flyable_axes(1.0, f32::MAX) && !are_flyable_axes(2.0, 0.5));
+    }
 }
 
 /// An ellipse centred at the origin with its semi-axes along the x and y axes: [`Ellipse`] in the

@@ -245,9 +245,10 @@ impl ClosedCurve for EllipseFamily {
     fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
         let local = self.local(offset);
         // The direction of the eccentric angle, (q x, y): the table's key v = 1 - q x / (|q x| +
-        // |y|), by one division. The denominator holds the epsilon: at the centre (0, 0) the key
-        // is 0, the phase 0 (as the circle's atan2), and elsewhere the key moves by a share of
-        // the epsilon per metre of offset, far below the table's error.
+        // |y|), by one division. The denominator holds the epsilon: at the centre (0, 0), where a
+        // direction means nothing (the tracker flies its safe command there), the key is 1 and
+        // the phase pi/2; elsewhere the key moves by a share of the epsilon per metre of offset,
+        // far below the table's error.
         let (x, y) = (self.aspect * local.x, local.y);
         let den = x.abs() + y.abs() + EPSILON;
         let phase = self.half_phase((den - x) * STEPS_PER_V / den);
@@ -595,5 +596,177 @@ mod tests {
                 .is_some(),
             "the largest finite size is a member"
         );
+    }
+
+    /// The closed-form law against the general one on the level set, field by field, for thin and
+    /// tall ellipses, both directions and positions all round (inside and outside), and the safe
+    /// commands at the centre and without ground speed.
+    #[test]
+    fn given_ellipses_all_round_when_tracking_then_every_term_is_the_general_laws() {
+        let close = |a: f32, b: f32| (a - b).abs() <= 2e-6 + 2e-5 * b.abs();
+        for (aspect, alpha) in [(0.5, 0.3), (0.05, -1.2), (20.0, 2.5), (1.0, 0.0)] {
+            let family = EllipseFamily::new(aspect, alpha).expect("valid");
+            let size = 100.0;
+            let set = Ellipse::new(Vector2::zeros(), size, size * aspect, alpha).expect("valid");
+            for direction in [Direction::Clockwise, Direction::CounterClockwise] {
+                let gains = GvfGains {
+                    ke: 0.7,
+                    kn_per_s: 1.3,
+                    direction,
+                    roll_max_rad: 0.7,
+                };
+                for i in 0..24 {
+                    let (s, c) = sin_cos(i as f32 * PI / 12.0 + 0.1);
+                    let reach = 0.3 + 0.1 * i as f32;
+                    let kinematics = Kinematics {
+                        position: Vector2::new(c * size, s * size * aspect) * reach,
+                        velocity: Vector2::new(13.0 * s + 2.0, -9.0 * c),
+                        pitch_rad: 0.1,
+                    };
+                    let (got, expected) = (
+                        family.track(
+                            kinematics.position,
+                            size,
+                            &gains,
+                            &kinematics,
+                            kinematics.speed_mps(),
+                        ),
+                        crate::gvf::track(&set, &gains, &kinematics),
+                    );
+                    let (got, expected) = (
+                        got.expect("flyable").expect("regular"),
+                        expected.expect("regular"),
+                    );
+                    for (g, e) in [
+                        (got.error, expected.error),
+                        (got.omega_rad_s, expected.omega_rad_s),
+                        (got.omega_d_rad_s, expected.omega_d_rad_s),
+                        (got.heading_error, expected.heading_error),
+                        (got.n_norm, expected.n_norm),
+                        (got.t_norm, expected.t_norm),
+                        (got.roll_setpoint_rad, expected.roll_setpoint_rad),
+                    ] {
+                        assert!(close(g, e), "aspect {aspect}, {i}: {got:?} vs {expected:?}");
+                    }
+                }
+            }
+            let gains = GvfGains {
+                ke: 1.0,
+                kn_per_s: 1.0,
+                direction: Direction::Clockwise,
+                roll_max_rad: 0.7,
+            };
+            let still = Kinematics {
+                position: Vector2::new(30.0, 20.0),
+                velocity: Vector2::zeros(),
+                pitch_rad: 0.0,
+            };
+            let centre = Kinematics {
+                position: Vector2::zeros(),
+                ..still
+            };
+            for (kinematics, kind) in [
+                (still, DegenerateKind::NoGroundSpeed),
+                (centre, DegenerateKind::VanishingField),
+            ] {
+                let got = family
+                    .track(kinematics.position, size, &gains, &kinematics, 0.0)
+                    .expect("flyable")
+                    .expect_err("degenerate");
+                let expected =
+                    crate::gvf::track(&set, &gains, &kinematics).expect_err("degenerate");
+                assert_eq!(got.kind, kind);
+                assert_eq!(expected.kind, kind);
+                assert!(close(got.safe_command.error, expected.safe_command.error));
+                assert!(close(got.safe_command.t_norm, expected.safe_command.t_norm));
+                assert_eq!(got.safe_command.roll_setpoint_rad, 0.0);
+            }
+        }
+    }
+
+    /// The phase of thin and tall ellipses against the share of the perimeter integrated in `f64`,
+    /// all round (the table's half and its mirror image below the x axis), within 2e-6 rad; on
+    /// the axes it is 0, pi/2, pi (never -pi) and -pi/2.
+    #[test]
+    fn given_thin_ellipses_when_taking_phases_then_they_are_the_perimeter_share() {
+        for aspect in [0.05f32, 0.3, 3.0, 20.0] {
+            let family = EllipseFamily::new(aspect, 0.0).expect("valid");
+            let q = f64::from(aspect);
+            let rate = |e: f64| (e.sin().powi(2) + q * q * e.cos().powi(2)).sqrt();
+            let steps = 20_000;
+            let h = core::f64::consts::PI / f64::from(steps);
+            let mut share = vec![0.0f64];
+            for k in 0..steps {
+                let e = f64::from(k) * h;
+                let next =
+                    share[k as usize] + h / 6.0 * (rate(e) + 4.0 * rate(e + h / 2.0) + rate(e + h));
+                share.push(next);
+            }
+            let half = share[steps as usize];
+            for k in (0..=steps).step_by(97) {
+                let e = f64::from(k) * h;
+                let expected = share[k as usize] / half * core::f64::consts::PI;
+                let point = Vector2::new(e.cos() as f32, (q * e.sin()) as f32) * 150.0;
+                let got = f64::from(family.phase_rad(point));
+                assert!(
+                    (got - expected).abs() < 2e-6,
+                    "aspect {aspect}, E {e}: {got} vs {expected}"
+                );
+                let mirrored = f64::from(family.phase_rad(Vector2::new(point.x, -point.y)));
+                // Below the x axis the phase is negated (on -x: just below -pi's angle).
+                assert!(
+                    wrap_pi((mirrored + expected) as f32).abs() < 2e-6,
+                    "aspect {aspect}, E {e} below: {mirrored}"
+                );
+            }
+            let on_axes = [
+                (1.0, 0.0),
+                (0.0, 1.0),
+                (-1.0, 0.0),
+                (0.0, -1.0),
+                (-1.0, -0.0),
+            ];
+            // On -x with y = -0 (the sign of zero kept): just below -pi's angle, never -pi.
+            let expected = [0.0, PI / 2.0, PI, -PI / 2.0, PI];
+            for ((x, y), want) in on_axes.into_iter().zip(expected) {
+                let got = family.phase_rad(Vector2::new(x, y) * 40.0);
+                assert!(
+                    got > -PI && wrap_pi(got - want).abs() < 1e-6,
+                    "({x}, {y}): {got}"
+                );
+            }
+            // At the centre, where a direction means nothing, the key's epsilon gives +y.
+            assert!((family.phase_rad(Vector2::zeros()) - PI / 2.0).abs() < 1e-6);
+        }
+    }
+
+    /// A table overwritten by hand: the phase stays in `(-pi, pi]` for finite values, or is NaN
+    /// (which the tick refuses) where the interpolation of infinities or NaN gives NaN.
+    #[test]
+    fn given_a_table_overwritten_by_hand_when_taking_phases_then_they_stay_in_range() {
+        for value in [
+            1e30f32,
+            -1e30,
+            -4.0,
+            4.0,
+            -0.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ] {
+            let mut family = EllipseFamily::new(0.5, 0.2).expect("valid");
+            family.table.fill(value);
+            for i in 0..32 {
+                let (s, c) = sin_cos(i as f32 * PI / 16.0);
+                let phase = family.phase_rad(Vector2::new(c, s) * 90.0);
+                let in_range = phase > -PI && phase <= PI;
+                assert!(
+                    in_range || (phase.is_nan() && value.is_infinite()),
+                    "table {value}, {i}: {phase}"
+                );
+            }
+        }
+        let mut family = EllipseFamily::new(0.5, 0.2).expect("valid");
+        family.table.fill(f32::NAN);
+        assert!(family.phase_rad(Vector2::new(30.0, 40.0)).is_nan());
     }
 }
