@@ -46,10 +46,11 @@
 #define GVF_DCF_SHAPE_ELLIPSE 1
 
 // Intervals of the phase table over half the ellipse (its key `v` from 0 to 2).
-#define GVF_DCF_ELLIPSE_TABLE_LEN 64
+#define GVF_DCF_ELLIPSE_TABLE_LEN 32
 
-// Nodes of the phase table: one more than its intervals.
-#define GVF_DCF_ELLIPSE_TABLE_NODES 65
+// Nodes of the phase table: one more than its intervals (the table stores, per interval, the four
+// coefficients of the cubic between two nodes).
+#define GVF_DCF_ELLIPSE_TABLE_NODES 33
 
 // Smallest aspect `b / a` accepted.
 #define GVF_DCF_MIN_ASPECT 0.05

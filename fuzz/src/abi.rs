@@ -5,7 +5,7 @@
 pub(crate) use gvf_dcf::controller::{MAX_LATENCY_MS, Wind};
 /// The state's layout, for the tests that overwrite parts of it by hand.
 #[cfg(test)]
-pub(crate) use gvf_dcf::curve::{ELLIPSE_TABLE_NODES, WindCircleFamily};
+pub(crate) use gvf_dcf::curve::{ELLIPSE_TABLE_LEN, WindCircleFamily};
 pub(crate) use gvf_dcf::curve::{
     MAX_ASPECT, MAX_WIND_RATIO, MIN_ASPECT, SHAPE_CIRCLE, SHAPE_ELLIPSE,
 };

@@ -1,7 +1,7 @@
 //! The seeds, the committed corpus and the regressions against the harness, and the library
 //! findings of the harness kept as tests.
 
-use crate::abi::{ELLIPSE_TABLE_NODES, Wind, WindCircleFamily};
+use crate::abi::{ELLIPSE_TABLE_LEN, Wind, WindCircleFamily};
 use crate::args::{
     Axis, Buf, ConfigIn, Dt, F, Id, LapIn, Ptr, Ratio, TickArgs, Time, VehicleIn, WindIn,
 };
@@ -233,12 +233,12 @@ fn finding_corrupted_ellipse_table_nan_phase() {
         },
     ];
     let mut bytes = state_after(&made);
-    // The ellipse's phase and slope tables: the 2 x 65 floats before the wind's and the
+    // The ellipse's phase table: the 4 x 32 floats before the wind's and the
     // link's fields (the bound, the wind, its flag and phase, the latency and the gate: all
     // zero here, as init left them).
     let tail = 4 + size_of::<Wind>() + 4 + size_of::<WindCircleFamily>() + 8;
     let n = bytes.len();
-    let table = n - tail - 2 * ELLIPSE_TABLE_NODES * 4..n - tail;
+    let table = n - tail - 4 * ELLIPSE_TABLE_LEN * 4..n - tail;
     let circle = state_after(&made[..1]);
     assert_eq!(
         bytes[n - tail..],

@@ -18,9 +18,9 @@
 //! neither an arctangent nor an octant or a quadrant to choose. The arc length of the unit member
 //! (`a = 1`) is integrated once, at construction, at [`ELLIPSE_TABLE_LEN`] equal steps of `v`
 //! (`ds/dv` is smooth even for thin ellipses, and a step of `v` is one of `E` or less: `dE/dv` is
-//! between 1 and 2), and tabulated already as a phase, `2 pi s / L`, with its slope per step: a
-//! cubic Hermite interpolation between nodes (in Horner form) gives the phase in a few
-//! multiplications per tick.
+//! between 1 and 2), and tabulated already as a phase, `2 pi s / L`: the cubic Hermite
+//! interpolation between each two nodes (their phases and slopes) is stored as its four
+//! coefficients, so that the tick evaluates it in three multiply-adds (Horner form).
 
 use nalgebra::Vector2;
 
@@ -31,10 +31,13 @@ use crate::level_set::{AlignedEllipse, are_flyable_axes, to_ellipse_axes};
 use crate::math::{EPSILON, PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
 /// Intervals of the phase table over half the ellipse (its key `v` from 0 to 2).
-pub const ELLIPSE_TABLE_LEN: usize = 64;
-/// Nodes of the phase table: one more than its intervals.
-pub const ELLIPSE_TABLE_NODES: usize = 65;
+pub const ELLIPSE_TABLE_LEN: usize = 32;
+/// Nodes of the phase table: one more than its intervals (the table stores, per interval, the four
+/// coefficients of the cubic between two nodes).
+pub const ELLIPSE_TABLE_NODES: usize = 33;
 const _: () = assert!(ELLIPSE_TABLE_NODES == ELLIPSE_TABLE_LEN + 1);
+/// Floats of the phase table: four per interval.
+const TABLE_FLOATS: usize = 4 * ELLIPSE_TABLE_LEN;
 
 /// Smallest aspect `b / a` accepted.
 pub const MIN_ASPECT: f32 = 0.05;
@@ -71,11 +74,11 @@ pub struct EllipseFamily {
     inner_scale: f32,
     /// Perimeter of the unit member (`a = 1`) `[m per m of a]`.
     unit_perimeter: f32,
-    /// Node by node over the half from `+x` (`v = 0`) to `-x` (`v = 2`), two values each: the
-    /// phase `2 pi s / L`, in `[0, PI_BELOW]`, and its derivative by `v` times the step (the Hermite
-    /// slope) `[rad]`. Interleaved, so that an interval's four values lie together (the tick loads
-    /// them from one address).
-    table: [f32; 2 * ELLIPSE_TABLE_NODES],
+    /// Interval by interval over the half from `+x` (`v = 0`) to `-x` (`v = 2`), the coefficients
+    /// `c0..c3` of the phase `2 pi s / L` (in `[0, PI_BELOW]`) as the cubic `c0 + t (c1 + t (c2 +
+    /// t c3))` of the share `t` of the step: the Hermite interpolation of the phases and slopes
+    /// per step at both ends `[rad]`.
+    table: [f32; TABLE_FLOATS],
 }
 
 /// `(cos E, sin E)` of the eccentric angle `E` at the table's key `v` in `[0, 2]`, and `r^2`: the
@@ -97,15 +100,20 @@ fn arc_rate_per_v(q: f32, v: f32) -> f32 {
     sqrt(sin_e * sin_e + q * q * cos_e * cos_e) / r_sq
 }
 
-/// The cubic Hermite interpolant at `t` in `[0, 1]` between nodes of values `s0`, `s1` and slopes
-/// per step `m0`, `m1`, in Horner form: `s0 + t (m0 + t (c2 + t c3))`.
-#[inline(always)]
-fn hermite(s0: f32, s1: f32, m0: f32, m1: f32, t: f32) -> f32 {
+/// The coefficients `[c0, c1, c2, c3]` of the cubic Hermite interpolant `c0 + t (c1 + t (c2 +
+/// t c3))`, `t` in `[0, 1]`, between nodes of values `s0`, `s1` and slopes per step `m0`, `m1`.
+fn hermite(s0: f32, s1: f32, m0: f32, m1: f32) -> [f32; 4] {
     let d = s1 - s0;
     let c3 = m0 + m1 - 2.0 * d;
     // 3 d - 2 m0 - m1, from c3.
     let c2 = d - m0 - c3;
-    s0 + t * (m0 + t * (c2 + t * c3))
+    [s0, m0, c2, c3]
+}
+
+/// The cubic of coefficients `c` at `t`, in Horner form.
+#[inline(always)]
+fn cubic(c: [f32; 4], t: f32) -> f32 {
+    c[0] + t * (c[1] + t * (c[2] + t * c[3]))
 }
 
 impl EllipseFamily {
@@ -118,7 +126,7 @@ impl EllipseFamily {
         inv_aspect_sq: 0.0,
         inner_scale: 0.0,
         unit_perimeter: 0.0,
-        table: [0.0; 2 * ELLIPSE_TABLE_NODES],
+        table: [0.0; TABLE_FLOATS],
     };
 
     /// The ellipses of aspect `b / a = aspect` turned clockwise by `alpha_rad`; `None` unless both are
@@ -141,28 +149,32 @@ impl EllipseFamily {
             return false;
         }
         let (sin_alpha, cos_alpha) = sin_cos(alpha_rad);
+        // Each interval's arc lengths and rates at both ends, then (once the total is known) its
+        // cubic.
         let mut total = 0.0f32;
         let mut previous = arc_rate_per_v(aspect, 0.0);
-        for (k, node) in self.table.chunks_exact_mut(2).enumerate() {
-            let here = if k == 0 {
-                previous
-            } else {
-                let v = k as f32 * STEP_V;
-                let middle = arc_rate_per_v(aspect, v - 0.5 * STEP_V);
-                let here = arc_rate_per_v(aspect, v);
-                // Simpson's rule on each step: the integrand is smooth.
-                total += STEP_V / 6.0 * (previous + 4.0 * middle + here);
-                here
-            };
-            node.copy_from_slice(&[total, here]);
+        for (k, interval) in self.table.chunks_exact_mut(4).enumerate() {
+            let v = (k + 1) as f32 * STEP_V;
+            let middle = arc_rate_per_v(aspect, v - 0.5 * STEP_V);
+            let here = arc_rate_per_v(aspect, v);
+            let start = total;
+            // Simpson's rule on each step: the integrand is smooth.
+            total += STEP_V / 6.0 * (previous + 4.0 * middle + here);
+            interval.copy_from_slice(&[start, previous, total, here]);
             previous = here;
         }
         // From arc lengths to phases: half the perimeter is at least 2 (the longer semi-axis is at
         // least 1 on the unit member).
         let to_phase = PI_BELOW / total;
-        for node in self.table.chunks_exact_mut(2) {
-            node[0] *= to_phase;
-            node[1] *= to_phase * STEP_V;
+        for interval in self.table.chunks_exact_mut(4) {
+            let [s0, m0, s1, m1] = [interval[0], interval[1], interval[2], interval[3]];
+            let per_step = to_phase * STEP_V;
+            interval.copy_from_slice(&hermite(
+                s0 * to_phase,
+                s1 * to_phase,
+                m0 * per_step,
+                m1 * per_step,
+            ));
         }
         self.aspect = aspect;
         self.sin_alpha = sin_alpha;
@@ -213,11 +225,10 @@ impl EllipseFamily {
         to_ellipse_axes(self.sin_alpha, self.cos_alpha, offset)
     }
 
-    /// The phase of the nodes at both ends of the table's interval `k` (clamped into the table),
-    /// with their slopes: `[s0, m0, s1, m1]`.
+    /// The cubic's coefficients of the table's interval `k` (clamped into the table).
     #[inline(always)]
     fn interval(&self, k: usize) -> Option<[f32; 4]> {
-        let first = 2 * k.min(ELLIPSE_TABLE_LEN - 1);
+        let first = 4 * k.min(ELLIPSE_TABLE_LEN - 1);
         <[f32; 4]>::try_from(self.table.get(first..first + 4)?).ok()
     }
 
@@ -232,7 +243,7 @@ impl EllipseFamily {
         let k = (steps as i32).clamp(0, ELLIPSE_TABLE_LEN as i32 - 1) as usize;
         let t = steps - k as f32;
         match self.interval(k) {
-            Some([s0, m0, s1, m1]) => hermite(s0, s1, m0, m1, t),
+            Some(c) => cubic(c, t),
             None => f32::NAN,
         }
     }
@@ -324,21 +335,18 @@ impl ClosedCurve for EllipseFamily {
         let (mut low, mut high) = (0usize, ELLIPSE_TABLE_LEN);
         while high - low > 1 {
             let mid = (low + high) / 2;
-            if self.table.get(2 * mid).is_some_and(|&s| s <= target) {
+            if self.table.get(4 * mid).is_some_and(|&s| s <= target) {
                 low = mid;
             } else {
                 high = mid;
             }
         }
         let mut t = 0.5f32;
-        if let Some([s0, m0, s1, m1]) = self.interval(low) {
+        if let Some(c) = self.interval(low) {
             for _ in 0..4 {
-                // The cubic's derivative by t: m0 + t (2 c2 + 3 t c3), with c2, c3 as in `hermite`.
-                let d = s1 - s0;
-                let c3 = m0 + m1 - 2.0 * d;
-                let c2 = d - m0 - c3;
-                let rate = m0 + t * (2.0 * c2 + 3.0 * t * c3);
-                let miss = hermite(s0, s1, m0, m1, t) - target;
+                // The cubic's derivative by t.
+                let rate = c[1] + t * (2.0 * c[2] + 3.0 * t * c[3]);
+                let miss = cubic(c, t) - target;
                 if let Some(step) = checked_div(miss, rate) {
                     t = (t - step).clamp(0.0, 1.0);
                 }
@@ -685,7 +693,7 @@ mod tests {
     }
 
     /// The phase of thin and tall ellipses against the share of the perimeter integrated in `f64`,
-    /// all round (the table's half and its mirror image below the x axis), within 2e-6 rad; on
+    /// all round (the table's half and its mirror image below the x axis), within 2e-5 rad; on
     /// the axes it is 0, pi/2, pi (never -pi) and -pi/2.
     #[test]
     fn given_thin_ellipses_when_taking_phases_then_they_are_the_perimeter_share() {
@@ -709,13 +717,13 @@ mod tests {
                 let point = Vector2::new(e.cos() as f32, (q * e.sin()) as f32) * 150.0;
                 let got = f64::from(family.phase_rad(point));
                 assert!(
-                    (got - expected).abs() < 2e-6,
+                    (got - expected).abs() < 2e-5,
                     "aspect {aspect}, E {e}: {got} vs {expected}"
                 );
                 let mirrored = f64::from(family.phase_rad(Vector2::new(point.x, -point.y)));
                 // Below the x axis the phase is negated (on -x: just below -pi's angle).
                 assert!(
-                    wrap_pi((mirrored + expected) as f32).abs() < 2e-6,
+                    wrap_pi((mirrored + expected) as f32).abs() < 2e-5,
                     "aspect {aspect}, E {e} below: {mirrored}"
                 );
             }
