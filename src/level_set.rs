@@ -27,6 +27,16 @@ pub fn is_flyable_axis(radius_m: f32) -> bool {
     above_one < f32::INFINITY.to_bits() - MIN_AXIS_M.to_bits()
 }
 
+/// `true` when both `a_m` and `b_m` are [`is_flyable_axis`] `[m]`, in one test: each one's offset
+/// from [`MIN_AXIS_M`]'s bits is below a power of two, so their bitwise or is.
+#[inline(always)]
+pub fn are_flyable_axes(a_m: f32, b_m: f32) -> bool {
+    const LIMIT: u32 = f32::INFINITY.to_bits() - MIN_AXIS_M.to_bits();
+    const { assert!(LIMIT.is_power_of_two()) };
+    let above_one = |x: f32| x.to_bits().wrapping_sub(MIN_AXIS_M.to_bits());
+    above_one(a_m) | above_one(b_m) < LIMIT
+}
+
 /// `1 / r^2` for a radius or semi-axis `r` in `[1, inf)` (at least [`MIN_AXIS_M`]: `r^2 >= 1`,
 /// nothing to guard); `None` for anything else, NaN included ([`is_flyable_axis`]).
 #[inline(always)]
@@ -214,6 +224,32 @@ mod tests {
         assert!(Ellipse::new(Vector2::zeros(), 50.0, 0.0, 0.0).is_none());
         assert!(Ellipse::new(Vector2::zeros(), 50.0, 50.0, f32::NAN).is_none());
     }
+
+    #[test]
+    fn both_axes_are_flyable_exactly_when_each_is() {
+        let values = [
+            -1.0,
+            0.0,
+            0.999_999_94,
+            1.0,
+            1.5,
+            1e4,
+            f32::MAX,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ];
+        for a in values {
+            for b in values {
+                assert_eq!(
+                    are_flyable_axes(a, b),
+                    is_flyable_axis(a) && is_flyable_axis(b),
+                    "{a}, {b}"
+                );
+            }
+        }
+        assert!(are_flyable_axes(1.0, f32::MAX) && !are_flyable_axes(2.0, 0.5));
+    }
 }
 
 /// An ellipse centred at the origin with its semi-axes along the x and y axes: [`Ellipse`] in the
@@ -255,6 +291,14 @@ impl AlignedEllipse {
         AlignedEllipse {
             inv_axes_sq: Vector2::new(inv_a_sq, inv_a_sq * inv_aspect_sq),
         }
+    }
+}
+
+impl AlignedEllipse {
+    /// `(1 / a^2, 1 / b^2)` `[1/m^2]`.
+    #[inline(always)]
+    pub fn inverse_squares(&self) -> (f32, f32) {
+        (self.inv_axes_sq.x, self.inv_axes_sq.y)
     }
 }
 

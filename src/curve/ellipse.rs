@@ -11,32 +11,50 @@
 //! axes are the ENU axes turned clockwise by `alpha`, so for `alpha = 0` and `q = 1` it is the circle's
 //! phase.
 //!
-//! The arc length of the unit member (`a = 1`) is integrated once, at construction, at
-//! [`ELLIPSE_TABLE_LEN`] equal steps of `E` (where `ds/dE = sqrt(sin^2 E + q^2 cos^2 E)` is smooth even
-//! for thin ellipses), and tabulated already as a phase, `2 pi s / L`, with its slope per step: a
-//! cubic Hermite interpolation between nodes (in Horner form) gives the phase in a few
-//! multiplications per tick.
+//! The ellipse is symmetric about its `x` axis, so the table covers the half from `+x` to `-x`
+//! through `+y`, and the tick restores the other half by the phase's sign. It is keyed not on `E`
+//! but on `v = 1 - q x / (|q x| + |y|)`, which runs from 0 on `+x` through 1 on `+y` to 2 on `-x`
+//! (`v = tan E / (1 + tan E)` in the first quadrant): the tick finds it with one division, with
+//! neither an arctangent nor an octant or a quadrant to choose. The arc length of the unit member
+//! (`a = 1`) is integrated once, at construction, at [`ELLIPSE_TABLE_LEN`] equal steps of `v`
+//! (`ds/dv` is smooth even for thin ellipses, and a step of `v` is one of `E` or less: `dE/dv` is
+//! between 1 and 2), and tabulated already as a phase, `2 pi s / L`: the cubic Hermite
+//! interpolation between each two nodes (their phases and slopes) is stored as its four
+//! coefficients, so that the tick evaluates it in three multiply-adds (Horner form).
 
 use nalgebra::Vector2;
 
 use super::ClosedCurve;
-use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics, Normalized, track_with_velocity};
-use crate::level_set::{AlignedEllipse, is_flyable_axis, to_ellipse_axes};
-use crate::math::{PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
+use crate::gvf::roll_from_turn_rate;
+use crate::gvf::{Degenerate, DegenerateKind, GvfCommand, GvfGains, Kinematics, cross};
+use crate::level_set::{AlignedEllipse, are_flyable_axes, to_ellipse_axes};
+use crate::math::{EPSILON, PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
-/// Intervals of the arc-length table over a full turn of the eccentric angle.
-pub const ELLIPSE_TABLE_LEN: usize = 64;
-/// Nodes of the arc-length table: one more than its intervals.
-pub const ELLIPSE_TABLE_NODES: usize = 65;
+/// Intervals of the phase table over half the ellipse (its key `v` from 0 to 2).
+pub const ELLIPSE_TABLE_LEN: usize = 32;
+/// Nodes of the phase table: one more than its intervals (the table stores, per interval, the four
+/// coefficients of the cubic between two nodes).
+pub const ELLIPSE_TABLE_NODES: usize = 33;
 const _: () = assert!(ELLIPSE_TABLE_NODES == ELLIPSE_TABLE_LEN + 1);
+/// Floats of the phase table: four per interval.
+const TABLE_FLOATS: usize = 4 * ELLIPSE_TABLE_LEN;
 
 /// Smallest aspect `b / a` accepted.
 pub const MIN_ASPECT: f32 = 0.05;
 /// Largest aspect `b / a` accepted.
 pub const MAX_ASPECT: f32 = 20.0;
 
-/// Step of the table in eccentric angle `[rad]`.
-const STEP_RAD: f32 = 2.0 * PI / ELLIPSE_TABLE_LEN as f32;
+/// Step of the table in its key `v` (dimensionless).
+const STEP_V: f32 = 2.0 / ELLIPSE_TABLE_LEN as f32;
+/// The sign bit of an `f32`.
+const SIGN_BIT: u32 = 0x8000_0000;
+/// Steps of the table per unit of `v`.
+const STEPS_PER_V: f32 = ELLIPSE_TABLE_LEN as f32 / 2.0;
+/// The largest `f32` below `pi`: the table's last phase, on `-x` (the half's phases are scaled to
+/// it from pi, by less than an ulp of pi), so that the phase of the half below the `x` axis, the
+/// table's negated, never reaches `-pi`: the range is `(-pi, pi]` with no test for `-pi`.
+const PI_BELOW: f32 = 3.141_592_5;
+const _: () = assert!(PI_BELOW < PI && PI_BELOW.to_bits() + 1 == PI.to_bits());
 
 /// The family of ellipses. Plain data so that C can hold it inside a `gvf_dcf_state` (set by
 /// `gvf_dcf_set_ellipse`); use the functions, not the fields.
@@ -51,21 +69,53 @@ pub struct EllipseFamily {
     cos_alpha: f32,
     /// `1 / aspect^2`: the tracker's `1 / b^2` is `inv_aspect_sq / a^2` (one division per tick).
     inv_aspect_sq: f32,
+    /// `min(1, aspect)`: the inner radius of the member of size `a` is `a` times it, by one
+    /// multiplication per tick, with the bits of [`EllipseFamily::inner_radius_of`].
+    inner_scale: f32,
     /// Perimeter of the unit member (`a = 1`) `[m per m of a]`.
     unit_perimeter: f32,
-    /// The phase plus `pi`, `2 pi s / L`, at each node (the share of the perimeter from the
-    /// eccentric angle `-pi`, as an angle in `[0, 2 pi]`) `[rad]`.
-    phase: [f32; ELLIPSE_TABLE_NODES],
-    /// The phase's derivative by `E` at each node, times the step: the Hermite slope `[rad]`.
-    slope: [f32; ELLIPSE_TABLE_NODES],
+    /// Interval by interval over the half from `+x` (`v = 0`) to `-x` (`v = 2`), the coefficients
+    /// `c0..c3` of the phase `2 pi s / L` (in `[0, PI_BELOW]`) as the cubic `c0 + t (c1 + t (c2 +
+    /// t c3))` of the share `t` of the step: the Hermite interpolation of the phases and slopes
+    /// per step at both ends `[rad]`.
+    table: [f32; TABLE_FLOATS],
 }
 
-/// `ds / dE` of the unit member with aspect `q` at eccentric angle `e`: `sqrt(sin^2 + q^2 cos^2)`.
-/// Out of line: the table's construction calls it at three places (no tick does).
+/// `(cos E, sin E)` of the eccentric angle `E` at the table's key `v` in `[0, 2]`, and `r^2`: the
+/// ray's direction `(w, 1 - |w|)` for `w = 1 - v` over its length `r`.
+fn direction_at(v: f32) -> (f32, f32, f32) {
+    let w = 1.0 - v;
+    let (x, y) = (w, 1.0 - w.abs());
+    let r_sq = x * x + y * y;
+    // r^2 >= 1/2: nothing to guard.
+    let inv_r = 1.0 / sqrt(r_sq);
+    (x * inv_r, y * inv_r, r_sq)
+}
+
+/// `ds / dv` of the unit member with aspect `q` at the table's key `v` in `[0, 2]`:
+/// `ds/dE = sqrt(sin^2 E + q^2 cos^2 E)` and `dE/dv = 1 / r^2` ([`direction_at`]).
+/// Out of line: the table's construction calls it at two places (no tick does).
 #[inline(never)]
-fn arc_rate(q: f32, e: f32) -> f32 {
-    let (s, c) = sin_cos(e);
-    sqrt(s * s + q * q * c * c)
+fn arc_rate_per_v(q: f32, v: f32) -> f32 {
+    let (cos_e, sin_e, r_sq) = direction_at(v);
+    // r^2 >= 1/2: nothing to guard.
+    sqrt(sin_e * sin_e + q * q * cos_e * cos_e) / r_sq
+}
+
+/// The coefficients `[c0, c1, c2, c3]` of the cubic Hermite interpolant `c0 + t (c1 + t (c2 +
+/// t c3))`, `t` in `[0, 1]`, between nodes of values `s0`, `s1` and slopes per step `m0`, `m1`.
+fn hermite(s0: f32, s1: f32, m0: f32, m1: f32) -> [f32; 4] {
+    let d = s1 - s0;
+    let c3 = m0 + m1 - 2.0 * d;
+    // 3 d - 2 m0 - m1, from c3.
+    let c2 = d - m0 - c3;
+    [s0, m0, c2, c3]
+}
+
+/// The cubic of coefficients `c` at `t`, in Horner form.
+#[inline(always)]
+fn cubic(c: [f32; 4], t: f32) -> f32 {
+    c[0] + t * (c[1] + t * (c[2] + t * c[3]))
 }
 
 impl EllipseFamily {
@@ -76,9 +126,9 @@ impl EllipseFamily {
         sin_alpha: 0.0,
         cos_alpha: 0.0,
         inv_aspect_sq: 0.0,
+        inner_scale: 0.0,
         unit_perimeter: 0.0,
-        phase: [0.0; ELLIPSE_TABLE_NODES],
-        slope: [0.0; ELLIPSE_TABLE_NODES],
+        table: [0.0; TABLE_FLOATS],
     };
 
     /// The ellipses of aspect `b / a = aspect` turned clockwise by `alpha_rad`; `None` unless both are
@@ -101,36 +151,39 @@ impl EllipseFamily {
             return false;
         }
         let (sin_alpha, cos_alpha) = sin_cos(alpha_rad);
+        // Each interval's arc lengths and rates at both ends, then (once the total is known) its
+        // cubic.
         let mut total = 0.0f32;
-        let mut previous = arc_rate(aspect, -PI);
-        self.phase[0] = 0.0;
-        self.slope[0] = previous;
-        for k in 1..=ELLIPSE_TABLE_LEN {
-            let phi = -PI + k as f32 * STEP_RAD;
-            let middle = arc_rate(aspect, phi - 0.5 * STEP_RAD);
-            let here = arc_rate(aspect, phi);
-            // Simpson's rule on each step: the integrand is smooth and periodic.
-            total += STEP_RAD / 6.0 * (previous + 4.0 * middle + here);
-            if let (Some(p), Some(m)) = (self.phase.get_mut(k), self.slope.get_mut(k)) {
-                *p = total;
-                *m = here;
-            }
+        let mut previous = arc_rate_per_v(aspect, 0.0);
+        for (k, interval) in self.table.chunks_exact_mut(4).enumerate() {
+            let v = (k + 1) as f32 * STEP_V;
+            let middle = arc_rate_per_v(aspect, v - 0.5 * STEP_V);
+            let here = arc_rate_per_v(aspect, v);
+            let start = total;
+            // Simpson's rule on each step: the integrand is smooth.
+            total += STEP_V / 6.0 * (previous + 4.0 * middle + here);
+            interval.copy_from_slice(&[start, previous, total, here]);
             previous = here;
         }
-        // From arc lengths to phases: the perimeter is at least 4 (the aspect is at least 0.05).
-        let to_phase = 2.0 * PI / total;
-        // The node count hidden from the optimiser (`black_box`): a loop over arrays of a known
-        // length is unrolled, set-up code many times the loop's size for no gain.
-        let nodes = core::hint::black_box(ELLIPSE_TABLE_NODES);
-        for (p, m) in self.phase.iter_mut().zip(self.slope.iter_mut()).take(nodes) {
-            *p *= to_phase;
-            *m *= to_phase * STEP_RAD;
+        // From arc lengths to phases: half the perimeter is at least 2 (the longer semi-axis is at
+        // least 1 on the unit member).
+        let to_phase = PI_BELOW / total;
+        for interval in self.table.chunks_exact_mut(4) {
+            let [s0, m0, s1, m1] = [interval[0], interval[1], interval[2], interval[3]];
+            let per_step = to_phase * STEP_V;
+            interval.copy_from_slice(&hermite(
+                s0 * to_phase,
+                s1 * to_phase,
+                m0 * per_step,
+                m1 * per_step,
+            ));
         }
         self.aspect = aspect;
         self.sin_alpha = sin_alpha;
         self.cos_alpha = cos_alpha;
         self.inv_aspect_sq = 1.0 / (aspect * aspect);
-        self.unit_perimeter = total;
+        self.inner_scale = Self::inner_radius_of(aspect, 1.0);
+        self.unit_perimeter = 2.0 * total;
         true
     }
 
@@ -174,27 +227,27 @@ impl EllipseFamily {
         to_ellipse_axes(self.sin_alpha, self.cos_alpha, offset)
     }
 
-    /// The phase plus `pi` at eccentric angle `e` in `[-pi, pi]` (cubic Hermite between nodes, in
-    /// Horner form: `s0 + t (m0 + t (c2 + t c3))`) `[rad]`.
+    /// The cubic's coefficients of the table's interval `k` (clamped into the table).
     #[inline(always)]
-    fn phase_at(&self, e: f32) -> f32 {
-        let u = (e + PI) * (1.0 / STEP_RAD);
-        // Clamped into the table (a NaN angle gives slot 0 and stays NaN through `t`): `k + 1` is at
-        // most ELLIPSE_TABLE_LEN, every `get` succeeds (and the compiler drops the checks).
-        let k = (u as usize).min(ELLIPSE_TABLE_LEN - 1);
-        let t = u - k as f32;
-        let (Some(&s0), Some(&s1), Some(&m0), Some(&m1)) = (
-            self.phase.get(k),
-            self.phase.get(k + 1),
-            self.slope.get(k),
-            self.slope.get(k + 1),
-        ) else {
-            return f32::NAN;
-        };
-        let d = s1 - s0;
-        let c2 = 3.0 * d - 2.0 * m0 - m1;
-        let c3 = m0 + m1 - 2.0 * d;
-        s0 + t * (m0 + t * (c2 + t * c3))
+    fn interval(&self, k: usize) -> Option<[f32; 4]> {
+        let first = 4 * k.min(ELLIPSE_TABLE_LEN - 1);
+        <[f32; 4]>::try_from(self.table.get(first..first + 4)?).ok()
+    }
+
+    /// The phase at `steps` steps of the table from `+x` (its key `v` times [`STEPS_PER_V`]), for
+    /// `v` in `[0, 2]`: in `[0, PI_BELOW]` `[rad]`.
+    #[inline(always)]
+    fn half_phase(&self, steps: f32) -> f32 {
+        // Clamped into the table (a NaN key gives interval 0 and stays NaN through `t`): the
+        // interval's last value is the table's at most, every `get` succeeds (and the compiler
+        // drops the checks). A signed clamp to [0, 2^n - 1]: one saturation instruction on the
+        // flight processor.
+        let k = (steps as i32).clamp(0, ELLIPSE_TABLE_LEN as i32 - 1) as usize;
+        let t = steps - k as f32;
+        match self.interval(k) {
+            Some(c) => cubic(c, t),
+            None => f32::NAN,
+        }
     }
 }
 
@@ -204,14 +257,23 @@ impl ClosedCurve for EllipseFamily {
 
     fn phase_rad(&self, offset: Vector2<f32>) -> f32 {
         let local = self.local(offset);
-        let e = atan2(local.y, self.aspect * local.x);
-        let theta = self.phase_at(e) - PI;
-        // The table grows from 0 to 2 pi: theta lies in [-pi, pi] up to rounding. -pi is the angle
-        // of pi, the documented range (-pi, pi]; a NaN passes (and the tick refuses it).
-        if theta <= -PI || theta > PI {
-            PI
+        // The direction of the eccentric angle, (q x, y): the table's key v = 1 - q x / (|q x| +
+        // |y|), by one division. The denominator holds the epsilon: at the centre (0, 0), where a
+        // direction means nothing (the tracker flies its safe command there), the key is 1 and
+        // the phase pi/2; elsewhere the key moves by a share of the epsilon per metre of offset,
+        // far below the table's error.
+        let (x, y) = (self.aspect * local.x, local.y);
+        let den = x.abs() + y.abs() + EPSILON;
+        let phase = self.half_phase((den - x) * STEPS_PER_V / den);
+        // In [0, PI_BELOW] (and -0 never: the interpolation of non-negative values from +0):
+        // below pi as an unsigned integer. Only a family overwritten by hand takes it beyond,
+        // negative, or to NaN.
+        let bits = phase.to_bits();
+        if bits < PI.to_bits() {
+            // The half below the x axis by the sign of y (the sign bit: phase is positive).
+            f32::from_bits(bits | (y.to_bits() & SIGN_BIT))
         } else {
-            theta
+            out_of_range_phase(phase)
         }
     }
 
@@ -236,63 +298,167 @@ impl ClosedCurve for EllipseFamily {
         // Flyable by the same f32 expression the configuration was accepted with (min(a, b) >= 1 m:
         // a command clamped to its bound equals the accepted one exactly); NaN fails, and so does
         // an infinite size (a state overwritten by hand with a huge gain commands one; it left the
-        // library as the radius command until fuzzing found it). It implies a >= 1 m and a finite
-        // a: the inner radius is a times min(1, aspect), with the aspect in (0, inf).
-        let flyable = is_flyable_axis(self.inner_radius_m(size_m));
-        if !flyable {
+        // library as the radius command until fuzzing found it). With a >= 1 m too (implied for
+        // a family's min(1, aspect), tested for one overwritten by hand), for `scaled`'s division.
+        if !are_flyable_axes(size_m, self.inner_radius_m(size_m)) {
             return None;
         }
         let set = AlignedEllipse::scaled(size_m, self.inv_aspect_sq);
         // In the ellipse's axes: no rotation of the gradient and Hessian (the command is the same
         // in any frame turned from ENU). The speed is the caller's (the tick needs it already).
-        let relative = Kinematics {
-            position: self.local(offset),
-            velocity: self.local(kinematics.velocity),
-            pitch_rad: kinematics.pitch_rad,
-        };
-        let velocity = checked_div(1.0, speed_mps).map(|inverse_norm| Normalized {
-            unit: relative.velocity * inverse_norm,
-            norm: speed_mps,
-            inverse_norm,
-        });
-        Some(track_with_velocity(&set, gains, &relative, velocity))
+        let position = self.local(offset);
+        let velocity = self.local(kinematics.velocity);
+        Some(track_aligned(
+            &set,
+            position,
+            velocity,
+            gains,
+            kinematics.pitch_rad,
+            speed_mps,
+        ))
     }
 
     fn outer_radius_m(&self, size_m: f32) -> f32 {
         size_m * self.aspect.max(1.0)
     }
 
+    /// `size_m` times `min(1, aspect)`: [`EllipseFamily::inner_radius_of`] bit for bit (`size`
+    /// times 1 is `size`).
+    #[inline(always)]
     fn inner_radius_m(&self, size_m: f32) -> f32 {
-        Self::inner_radius_of(self.aspect, size_m)
+        size_m * self.inner_scale
     }
 
     fn point_m(&self, phase_rad: f32, size_m: f32) -> Vector2<f32> {
-        // The arc length wanted, then the eccentric angle by bisection on the (increasing) table and
-        // a few Newton steps on the interpolation itself, so that the phase of the point comes back.
-        let target = wrap_pi(phase_rad) + PI;
-        let to_phase = 2.0 * PI / self.unit_perimeter;
+        // The half's phase wanted, its interval by bisection on the (increasing) table, then the
+        // interval's cubic solved by a few Newton steps, so that the phase of the point comes back.
+        let phase = wrap_pi(phase_rad);
+        let target = phase.abs();
         let (mut low, mut high) = (0usize, ELLIPSE_TABLE_LEN);
         while high - low > 1 {
             let mid = (low + high) / 2;
-            if self.phase.get(mid).is_some_and(|&s| s <= target) {
+            if self.table.get(4 * mid).is_some_and(|&s| s <= target) {
                 low = mid;
             } else {
                 high = mid;
             }
         }
-        let mut phi = -PI + (low as f32 + 0.5) * STEP_RAD;
-        for _ in 0..4 {
-            let rate = arc_rate(self.aspect, phi) * to_phase;
-            if rate > 0.0 {
-                phi = (phi - (self.phase_at(phi) - target) / rate).clamp(-PI, PI);
+        let mut t = 0.5f32;
+        if let Some(c) = self.interval(low) {
+            for _ in 0..4 {
+                // The cubic's derivative by t.
+                let rate = c[1] + t * (2.0 * c[2] + 3.0 * t * c[3]);
+                let miss = cubic(c, t) - target;
+                if let Some(step) = checked_div(miss, rate) {
+                    t = (t - step).clamp(0.0, 1.0);
+                }
             }
         }
-        let (s, c) = sin_cos(phi);
-        let local = Vector2::new(c, self.aspect * s) * size_m;
+        let (cos_e, sin_e, _) = direction_at((low as f32 + t) * STEP_V);
+        let local = Vector2::new(
+            cos_e,
+            if phase < 0.0 { -sin_e } else { sin_e } * self.aspect,
+        ) * size_m;
         // Back to ENU: the transpose of the rotation.
         let (sa, ca) = (self.sin_alpha, self.cos_alpha);
         Vector2::new(ca * local.x + sa * local.y, -sa * local.x + ca * local.y)
     }
+}
+
+/// The phase for a table's value `phase` outside `[+0, pi)` (only a family overwritten by hand
+/// gives one): 0 for -0, NaN for a NaN (which the tick refuses), pi for anything else.
+#[cold]
+#[inline(never)]
+fn out_of_range_phase(phase: f32) -> f32 {
+    if phase == 0.0 || phase.is_nan() {
+        phase.abs()
+    } else {
+        PI
+    }
+}
+
+/// The safe command of [`track_aligned`] where `|pd| = pd_norm` or the speed is below the epsilon:
+/// `VanishingField` for the former (whatever the speed), else `NoGroundSpeed`.
+#[cold]
+#[inline(never)]
+fn degenerate(pd_norm: f32, error: f32, n_norm: f32, t_norm: f32) -> Degenerate {
+    let kind = if pd_norm < EPSILON {
+        DegenerateKind::VanishingField
+    } else {
+        DegenerateKind::NoGroundSpeed
+    };
+    Degenerate {
+        kind,
+        safe_command: GvfCommand {
+            error,
+            n_norm,
+            t_norm,
+            ..GvfCommand::default()
+        },
+    }
+}
+
+/// The tracking law on an ellipse in its own axes, in closed form: [`crate::gvf::track`] on the
+/// [`AlignedEllipse`] with `(1 / a^2, 1 / b^2) = (ka, kb)`, its gradient and Hessian put in by hand.
+///
+/// With `p` the position and `v` the velocity in the ellipse's axes, `N = (ka x, kb y)` (half the
+/// gradient), `e = p . N - 1`, `g = |N|`, `c = ke e` and `h = sqrt(1 + c^2)`: `|n| = 2 g`, `|pd| =
+/// |n| h` (`E n` is orthogonal to `n`), `m x md = (c (N x v) - s (N . v)) / (g h |v|)` and
+/// `omega_d = ka kb (p x v) / g^2 - 2 s ke (N . v) / h^2` (the field's matrix `s E - c I` is `h`
+/// times a rotation, so it scales cross products by `h^2`). One division, by `|pd| |v|` after
+/// testing both factors against the epsilon, gives every reciprocal. Below it, `VanishingField` (at
+/// the centre) or `NoGroundSpeed`, and the safe command. For `ka = kb` it is the circle's law.
+#[inline(always)]
+fn track_aligned(
+    set: &AlignedEllipse,
+    position: Vector2<f32>,
+    velocity: Vector2<f32>,
+    gains: &GvfGains,
+    pitch_rad: f32,
+    speed_mps: f32,
+) -> Result<GvfCommand, Degenerate> {
+    let (ka, kb) = set.inverse_squares();
+    let s = gains.direction.sign();
+    let half_n = Vector2::new(ka * position.x, kb * position.y);
+    let error = position.dot(&half_n) - 1.0;
+    let g = sqrt(half_n.norm_squared());
+    let t_norm = 2.0 * g;
+    let c = gains.ke * error;
+    let n_norm = c.abs() * t_norm;
+    let h = sqrt(1.0 + c * c);
+    let pd_norm = t_norm * h;
+    // One test and branch each (a combined test costs flag juggling on the tick's path), to one
+    // out-of-line safe command (so that its zeros are not set up on the tick's path).
+    if pd_norm < EPSILON || speed_mps < EPSILON {
+        return Err(degenerate(pd_norm, error, n_norm, t_norm));
+    }
+    // Both factors are at least EPSILON (checked just above): the one division of the law.
+    let inv_pd_speed = 1.0 / (pd_norm * speed_mps);
+    let n_cross_v = cross(half_n, velocity);
+    let n_dot_v = half_n.dot(&velocity);
+    // 1 / (g h |v|), then 1 / (g h), 1 / g and 1 / h from it.
+    let scale_per_speed = 2.0 * inv_pd_speed;
+    let scale = scale_per_speed * speed_mps;
+    let inv_g = scale * h;
+    let inv_h = scale * g;
+    let heading_error = (c * n_cross_v - s * n_dot_v) * scale_per_speed;
+    let omega_d_rad_s = ka * kb * cross(position, velocity) * (inv_g * inv_g)
+        - 2.0 * s * gains.ke * n_dot_v * (inv_h * inv_h);
+    let omega_rad_s = omega_d_rad_s + gains.kn_per_s * heading_error;
+    Ok(GvfCommand {
+        error,
+        omega_rad_s,
+        omega_d_rad_s,
+        heading_error,
+        n_norm,
+        t_norm,
+        roll_setpoint_rad: roll_from_turn_rate(
+            omega_rad_s,
+            speed_mps,
+            pitch_rad,
+            gains.roll_max_rad,
+        ),
+    })
 }
 
 #[cfg(test)]
@@ -440,5 +606,177 @@ mod tests {
                 .is_some(),
             "the largest finite size is a member"
         );
+    }
+
+    /// The closed-form law against the general one on the level set, field by field, for thin and
+    /// tall ellipses, both directions and positions all round (inside and outside), and the safe
+    /// commands at the centre and without ground speed.
+    #[test]
+    fn given_ellipses_all_round_when_tracking_then_every_term_is_the_general_laws() {
+        let close = |a: f32, b: f32| (a - b).abs() <= 2e-6 + 2e-5 * b.abs();
+        for (aspect, alpha) in [(0.5, 0.3), (0.05, -1.2), (20.0, 2.5), (1.0, 0.0)] {
+            let family = EllipseFamily::new(aspect, alpha).expect("valid");
+            let size = 100.0;
+            let set = Ellipse::new(Vector2::zeros(), size, size * aspect, alpha).expect("valid");
+            for direction in [Direction::Clockwise, Direction::CounterClockwise] {
+                let gains = GvfGains {
+                    ke: 0.7,
+                    kn_per_s: 1.3,
+                    direction,
+                    roll_max_rad: 0.7,
+                };
+                for i in 0..24 {
+                    let (s, c) = sin_cos(i as f32 * PI / 12.0 + 0.1);
+                    let reach = 0.3 + 0.1 * i as f32;
+                    let kinematics = Kinematics {
+                        position: Vector2::new(c * size, s * size * aspect) * reach,
+                        velocity: Vector2::new(13.0 * s + 2.0, -9.0 * c),
+                        pitch_rad: 0.1,
+                    };
+                    let (got, expected) = (
+                        family.track(
+                            kinematics.position,
+                            size,
+                            &gains,
+                            &kinematics,
+                            kinematics.speed_mps(),
+                        ),
+                        crate::gvf::track(&set, &gains, &kinematics),
+                    );
+                    let (got, expected) = (
+                        got.expect("flyable").expect("regular"),
+                        expected.expect("regular"),
+                    );
+                    for (g, e) in [
+                        (got.error, expected.error),
+                        (got.omega_rad_s, expected.omega_rad_s),
+                        (got.omega_d_rad_s, expected.omega_d_rad_s),
+                        (got.heading_error, expected.heading_error),
+                        (got.n_norm, expected.n_norm),
+                        (got.t_norm, expected.t_norm),
+                        (got.roll_setpoint_rad, expected.roll_setpoint_rad),
+                    ] {
+                        assert!(close(g, e), "aspect {aspect}, {i}: {got:?} vs {expected:?}");
+                    }
+                }
+            }
+            let gains = GvfGains {
+                ke: 1.0,
+                kn_per_s: 1.0,
+                direction: Direction::Clockwise,
+                roll_max_rad: 0.7,
+            };
+            let still = Kinematics {
+                position: Vector2::new(30.0, 20.0),
+                velocity: Vector2::zeros(),
+                pitch_rad: 0.0,
+            };
+            let centre = Kinematics {
+                position: Vector2::zeros(),
+                ..still
+            };
+            for (kinematics, kind) in [
+                (still, DegenerateKind::NoGroundSpeed),
+                (centre, DegenerateKind::VanishingField),
+            ] {
+                let got = family
+                    .track(kinematics.position, size, &gains, &kinematics, 0.0)
+                    .expect("flyable")
+                    .expect_err("degenerate");
+                let expected =
+                    crate::gvf::track(&set, &gains, &kinematics).expect_err("degenerate");
+                assert_eq!(got.kind, kind);
+                assert_eq!(expected.kind, kind);
+                assert!(close(got.safe_command.error, expected.safe_command.error));
+                assert!(close(got.safe_command.t_norm, expected.safe_command.t_norm));
+                assert_eq!(got.safe_command.roll_setpoint_rad, 0.0);
+            }
+        }
+    }
+
+    /// The phase of thin and tall ellipses against the share of the perimeter integrated in `f64`,
+    /// all round (the table's half and its mirror image below the x axis), within 2e-5 rad; on
+    /// the axes it is 0, pi/2, pi (never -pi) and -pi/2.
+    #[test]
+    fn given_thin_ellipses_when_taking_phases_then_they_are_the_perimeter_share() {
+        for aspect in [0.05f32, 0.3, 3.0, 20.0] {
+            let family = EllipseFamily::new(aspect, 0.0).expect("valid");
+            let q = f64::from(aspect);
+            let rate = |e: f64| (e.sin().powi(2) + q * q * e.cos().powi(2)).sqrt();
+            let steps = 20_000;
+            let h = core::f64::consts::PI / f64::from(steps);
+            let mut share = vec![0.0f64];
+            for k in 0..steps {
+                let e = f64::from(k) * h;
+                let next =
+                    share[k as usize] + h / 6.0 * (rate(e) + 4.0 * rate(e + h / 2.0) + rate(e + h));
+                share.push(next);
+            }
+            let half = share[steps as usize];
+            for k in (0..=steps).step_by(97) {
+                let e = f64::from(k) * h;
+                let expected = share[k as usize] / half * core::f64::consts::PI;
+                let point = Vector2::new(e.cos() as f32, (q * e.sin()) as f32) * 150.0;
+                let got = f64::from(family.phase_rad(point));
+                assert!(
+                    (got - expected).abs() < 2e-5,
+                    "aspect {aspect}, E {e}: {got} vs {expected}"
+                );
+                let mirrored = f64::from(family.phase_rad(Vector2::new(point.x, -point.y)));
+                // Below the x axis the phase is negated (on -x: just below -pi's angle).
+                assert!(
+                    wrap_pi((mirrored + expected) as f32).abs() < 2e-5,
+                    "aspect {aspect}, E {e} below: {mirrored}"
+                );
+            }
+            let on_axes = [
+                (1.0, 0.0),
+                (0.0, 1.0),
+                (-1.0, 0.0),
+                (0.0, -1.0),
+                (-1.0, -0.0),
+            ];
+            // On -x with y = -0 (the sign of zero kept): just below -pi's angle, never -pi.
+            let expected = [0.0, PI / 2.0, PI, -PI / 2.0, PI];
+            for ((x, y), want) in on_axes.into_iter().zip(expected) {
+                let got = family.phase_rad(Vector2::new(x, y) * 40.0);
+                assert!(
+                    got > -PI && wrap_pi(got - want).abs() < 1e-6,
+                    "({x}, {y}): {got}"
+                );
+            }
+            // At the centre, where a direction means nothing, the key's epsilon gives +y.
+            assert!((family.phase_rad(Vector2::zeros()) - PI / 2.0).abs() < 1e-6);
+        }
+    }
+
+    /// A table overwritten by hand: the phase stays in `(-pi, pi]` for finite values, or is NaN
+    /// (which the tick refuses) where the interpolation of infinities or NaN gives NaN.
+    #[test]
+    fn given_a_table_overwritten_by_hand_when_taking_phases_then_they_stay_in_range() {
+        for value in [
+            1e30f32,
+            -1e30,
+            -4.0,
+            4.0,
+            -0.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+        ] {
+            let mut family = EllipseFamily::new(0.5, 0.2).expect("valid");
+            family.table.fill(value);
+            for i in 0..32 {
+                let (s, c) = sin_cos(i as f32 * PI / 16.0);
+                let phase = family.phase_rad(Vector2::new(c, s) * 90.0);
+                let in_range = phase > -PI && phase <= PI;
+                assert!(
+                    in_range || (phase.is_nan() && value.is_infinite()),
+                    "table {value}, {i}: {phase}"
+                );
+            }
+        }
+        let mut family = EllipseFamily::new(0.5, 0.2).expect("valid");
+        family.table.fill(f32::NAN);
+        assert!(family.phase_rad(Vector2::new(30.0, 40.0)).is_nan());
     }
 }
