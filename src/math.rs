@@ -95,46 +95,44 @@ const ROUNDING_SHIFT: f32 = 12_582_912.0;
 ///
 /// A vector shorter than [`EPSILON`] in both components has angle 0 (like `atan2(0, 0) = 0`): its
 /// direction is noise. With `x >= 0` this is `atan(y / x)`, and a quarter-turn towards `y` where `x`
-/// vanishes. The ratio of the smaller to the larger component, in `[0, 1]`, goes through one
-/// polynomial (`atan_unit`); the octant is restored by reflections, without a branch on the data
-/// for the polynomial itself.
+/// vanishes. The signed ratio of the smaller to the larger component, in `[-1, 1]`, goes through
+/// one odd rational function (`atan_kernel`, which keeps the ratio's sign: no reflection of the
+/// sign); the quadrant is restored by one add.
 #[inline(always)]
 pub fn atan2(y: f32, x: f32) -> f32 {
     let (ax, ay) = (x.abs(), y.abs());
     let steep = ay > ax;
-    let (small, large) = if steep { (ax, ay) } else { (ay, ax) };
-    let Some(ratio) = checked_div(small, large) else {
+    // The division's guard is the larger magnitude, the denominator's own.
+    let (numerator, denominator, larger) = if steep { (x, y, ay) } else { (y, x, ax) };
+    if larger < EPSILON {
         return 0.0;
-    };
-    let mut angle = atan_unit(ratio);
+    }
+    let angle = atan_kernel(numerator / denominator);
     if steep {
-        angle = FRAC_PI_2 - angle;
+        // atan2(y, x) = +-pi/2 - atan(x / y), the sign of y's.
+        FRAC_PI_2.copysign(y) - angle
+    } else if x < 0.0 {
+        // atan(y / x) + pi on the upper side (y = -0 included: the negative x axis is +pi).
+        angle + if y < 0.0 { -PI } else { PI }
+    } else {
+        angle
     }
-    if x < 0.0 {
-        angle = PI - angle;
-    }
-    if y < 0.0 { -angle } else { angle }
 }
 
-/// atan(t) for t in `[0, 1]`, within 8.4e-8 rad in `f32` (an ulp of pi/4 is 6e-8): `t + t^3
-/// P(t^2)`, with `P` the degree-7 minimax polynomial of `(atan(t) - t) / t^3` on `[0, 1]` (fitted by
-/// the Remez exchange algorithm for this library; 7.4e-9 rad in exact arithmetic).
-#[inline]
-fn atan_unit(t: f32) -> f32 {
-    const P: [f32; 8] = [
-        -3.333_298_6e-1,
-        1.999_039_6e-1,
-        -1.418_597_5e-1,
-        1.057_393_3e-1,
-        -7.366_706e-2,
-        4.112_186_3e-2,
-        -1.513_253_7e-2,
-        2.622_244_9e-3,
-    ];
+/// atan(t) for t in `[-1, 1]`, within 1.7e-7 rad in `f32`: `t P(t^2) / Q(t^2)`, the odd rational
+/// minimax function of type (7, 4) for the relative error on `[0, 1]` with `P(0) = Q(0) = 1`
+/// (fitted by the Remez exchange algorithm for this library; 3.1e-8 relative in exact arithmetic).
+/// The one division costs an instruction like a multiplication, and takes the place of the five
+/// further terms a polynomial needs for the same accuracy. Odd as evaluated: `atan_kernel(-t) =
+/// -atan_kernel(t)` to the bit, and `t` itself for `|t|` below about 1e-4.
+#[inline(always)]
+fn atan_kernel(t: f32) -> f32 {
+    const P: [f32; 3] = [8.251_150_3e-1, 8.982_129e-2, -2.920_375_2e-3];
+    const Q: [f32; 2] = [1.158_446_4, 2.760_079_8e-1];
     let z = t * t;
-    let p = P[0]
-        + z * (P[1] + z * (P[2] + z * (P[3] + z * (P[4] + z * (P[5] + z * (P[6] + z * P[7]))))));
-    t + (t * z) * p
+    let numerator = t + (t * z) * (P[0] + z * (P[1] + z * P[2]));
+    let denominator = 1.0 + z * (Q[0] + z * Q[1]);
+    numerator / denominator
 }
 
 /// `|cos(angle)|` `[rad -> 1]`, in `f32` arithmetic only, within 2.5e-7 of the true value for angles in
