@@ -18,7 +18,7 @@
 use nalgebra::{Matrix2, Vector2};
 
 use crate::level_set::{LevelSet, LevelValue};
-use crate::math::{EPSILON, GRAVITY_MPS2, abs_cos, atan2, checked_div, clamp, sqrt};
+use crate::math::{EPSILON, GRAVITY_MPS2, abs_cos, atan2_right, checked_div, clamp, sqrt};
 
 /// Which way the level set is flown.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -222,7 +222,8 @@ pub fn field_rate(level: &LevelValue, s: f32, ke: f32, velocity: Vector2<f32>) -
 ///
 /// Computed as `-atan2(omega v, g |cos(pitch)|)`, which is the same where the lift term is positive
 /// and never divides by a vanishing `cos(pitch)`: at a vertical pitch the result is a quarter-turn
-/// towards the turn (so the roll limit), and 0 without a turn.
+/// towards the turn (so the roll limit), and 0 without a turn. The lift term is never negative: the
+/// right half-plane's arctangent ([`atan2_right`]).
 #[inline(always)]
 pub fn roll_from_turn_rate(
     omega_rad_s: f32,
@@ -231,7 +232,7 @@ pub fn roll_from_turn_rate(
     roll_max_rad: f32,
 ) -> f32 {
     let lift = GRAVITY_MPS2 * abs_cos(pitch_rad);
-    let roll = -atan2(omega_rad_s * speed_mps, lift);
+    let roll = -atan2_right(omega_rad_s * speed_mps, lift);
     clamp(roll, -roll_max_rad, roll_max_rad)
 }
 

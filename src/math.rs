@@ -93,20 +93,21 @@ const ROUNDING_SHIFT: f32 = 12_582_912.0;
 /// Four-quadrant arctangent of `y / x` `[rad]`, in `(-pi, pi]`, within 4e-7 rad (about an ulp and a
 /// half of pi); `f32` arithmetic only, so it gives the same bits on every IEEE target.
 ///
-/// A vector shorter than [`EPSILON`] in both components has angle 0 (like `atan2(0, 0) = 0`): its
-/// direction is noise. With `x >= 0` this is `atan(y / x)`, and a quarter-turn towards `y` where `x`
+/// A vector whose components' magnitudes add up to less than [`EPSILON`] has angle 0 (like
+/// `atan2(0, 0) = 0`): its direction is noise. With `x >= 0` this is `atan(y / x)`, and a quarter-turn towards `y` where `x`
 /// vanishes. The signed ratio of the smaller to the larger component, in `[-1, 1]`, goes through
 /// one odd rational function (`atan_kernel`, which keeps the ratio's sign: no reflection of the
 /// sign); the quadrant is restored by one add.
 #[inline(always)]
 pub fn atan2(y: f32, x: f32) -> f32 {
     let (ax, ay) = (x.abs(), y.abs());
-    let steep = ay > ax;
-    // The division's guard is the larger magnitude, the denominator's own.
-    let (numerator, denominator, larger) = if steep { (x, y, ay) } else { (y, x, ax) };
-    if larger < EPSILON {
+    // The division's guard: the denominator, the larger magnitude, is at least half the sum (a
+    // test of the sum needs no choice of the larger one first).
+    if ax + ay < EPSILON {
         return 0.0;
     }
+    let steep = ay > ax;
+    let (numerator, denominator) = if steep { (x, y) } else { (y, x) };
     let angle = atan_kernel(numerator / denominator);
     if steep {
         // atan2(y, x) = +-pi/2 - atan(x / y), the sign of y's.
@@ -119,20 +120,45 @@ pub fn atan2(y: f32, x: f32) -> f32 {
     }
 }
 
-/// atan(t) for t in `[-1, 1]`, within 1.7e-7 rad in `f32`: `t P(t^2) / Q(t^2)`, the odd rational
-/// minimax function of type (7, 4) for the relative error on `[0, 1]` with `P(0) = Q(0) = 1`
-/// (fitted by the Remez exchange algorithm for this library; 3.1e-8 relative in exact arithmetic).
-/// The one division costs an instruction like a multiplication, and takes the place of the five
-/// further terms a polynomial needs for the same accuracy. Odd as evaluated: `atan_kernel(-t) =
-/// -atan_kernel(t)` to the bit, and `t` itself for `|t|` below about 1e-4.
+/// [`atan2`] in the right half-plane (`x >= 0`), within 5e-7 rad: by the half angle,
+/// `2 atan(y / (|(x, y)| + x))` (no swap of the components, no quadrant to restore). A vector
+/// shorter than [`EPSILON`] (`|(x, y)| + x` below it), a length that overflows (components beyond
+/// 1e19) and NaN take [`atan2`] itself, off the common path.
+#[inline(always)]
+pub fn atan2_right(y: f32, x: f32) -> f32 {
+    let denominator = sqrt(x * x + y * y) + x;
+    // `(d - d) + d` is `d` when finite and NaN when infinite or NaN: one compare tests both ends
+    // of `[EPSILON, inf)`.
+    if (denominator - denominator) + denominator >= EPSILON {
+        let half = atan_kernel(y / denominator);
+        half + half
+    } else {
+        atan2_far(y, x)
+    }
+}
+
+/// [`atan2`] out of line: the cases [`atan2_right`] does not take.
+#[cold]
+#[inline(never)]
+fn atan2_far(y: f32, x: f32) -> f32 {
+    atan2(y, x)
+}
+
+/// atan(t) for t in `[-1, 1]`, within 1e-7 rad in `f32`: `t + t^3 N(t^2) / D(t^2)`, with `N / D` the
+/// rational minimax function of type (2, 2) for the relative error of atan on `[0, 1]` (`D(0) = 1`;
+/// fitted by the Remez exchange algorithm for this library; 3.1e-8 relative in exact arithmetic).
+/// The one division costs an instruction like a multiplication, and takes the place of the three
+/// further terms a polynomial needs for the same accuracy; the quotient is only the correction to
+/// `t` (at most a quarter of it), so its rounding stays small. Odd as evaluated:
+/// `atan_kernel(-t) = -atan_kernel(t)` to the bit, and `t` itself for `|t|` below about 1e-4.
 #[inline(always)]
 fn atan_kernel(t: f32) -> f32 {
-    const P: [f32; 3] = [8.251_150_3e-1, 8.982_129e-2, -2.920_375_2e-3];
-    const Q: [f32; 2] = [1.158_446_4, 2.760_079_8e-1];
+    const N: [f32; 3] = [-3.333_314e-1, -1.861_867e-1, -2.920_375_2e-3];
+    const D: [f32; 2] = [1.158_446_4, 2.760_079_8e-1];
     let z = t * t;
-    let numerator = t + (t * z) * (P[0] + z * (P[1] + z * P[2]));
-    let denominator = 1.0 + z * (Q[0] + z * Q[1]);
-    numerator / denominator
+    let numerator = N[0] + z * (N[1] + z * N[2]);
+    let denominator = 1.0 + z * (D[0] + z * D[1]);
+    t + (t * z) * (numerator / denominator)
 }
 
 /// `|cos(angle)|` `[rad -> 1]`, in `f32` arithmetic only, within 2.5e-7 of the true value for angles in
@@ -275,7 +301,15 @@ pub fn clamp(value: f32, low: f32, high: f32) -> f32 {
 pub fn all_finite(values: &[f32]) -> bool {
     // x * 0 is 0 for every finite x and NaN for NaN and the infinities: one multiply-add per value
     // and a single comparison, instead of a test and a branch per value.
-    values.iter().fold(0.0f32, |sum, value| sum + value * 0.0) == 0.0
+    // The first product starts the sum (no add of a zero).
+    match values.split_first() {
+        Some((first, rest)) => {
+            rest.iter()
+                .fold(first * 0.0, |sum, value| sum + value * 0.0)
+                == 0.0
+        }
+        None => true,
+    }
 }
 
 #[cfg(test)]
@@ -453,6 +487,44 @@ mod tests {
             1.0e-5,
             "small angles are exact to the bit"
         );
+    }
+
+    #[test]
+    fn atan2_right_matches_f64_on_the_right_half_plane() {
+        let mut worst = 0.0f64;
+        for i in 0..20_000 {
+            let a = FRAC_PI_2 * (2.0 * (i as f32 + 0.5) / 20_000.0 - 1.0);
+            for &r in &[1.0e-5f32, 0.3, 1.0, 80.0, 1.0e5, 1.0e17] {
+                let (y, x) = (r * sin_cos(a).0, r * sin_cos(a).1.abs());
+                let exact = f64::from(y).atan2(f64::from(x));
+                worst = worst.max((f64::from(atan2_right(y, x)) - exact).abs());
+            }
+        }
+        assert!(worst < 5.0e-7, "largest error {worst:e}");
+        // Off the common path: as atan2.
+        for (y, x) in [
+            (1.0e30f32, 1.0),
+            (-3.0e38, 9.8),
+            (1.0e-7, 1.0e-7),
+            (0.0, 0.0),
+        ] {
+            assert_eq!(atan2_right(y, x), atan2(y, x), "({y}, {x})");
+        }
+        assert!(atan2_right(f32::NAN, 1.0).is_nan() && atan2_right(1.0, f32::NAN).is_nan());
+        assert_eq!(atan2_right(1.0e-5, 9.806), atan2(1.0e-5, 9.806));
+    }
+
+    #[test]
+    fn all_finite_tests_every_value() {
+        assert!(all_finite(&[]));
+        assert!(all_finite(&[-0.0, 1.0, f32::MAX, -f32::MAX]));
+        for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            for at in 0..3 {
+                let mut values = [1.0f32, -2.0, 0.0];
+                values[at] = bad;
+                assert!(!all_finite(&values), "{bad} at {at}");
+            }
+        }
     }
 
     #[test]

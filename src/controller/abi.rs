@@ -371,11 +371,31 @@ pub(crate) fn tracked_output(
             degenerate: Some(degenerate.kind),
         },
     };
-    if tracked.output.is_finite() {
+    if law_output_is_finite(&tracked.output) {
         Ok(tracked)
     } else {
         Err(Error::OutOfRange)
     }
+}
+
+/// `true` when every value of `output` is finite, for an output of the tracking law
+/// ([`crate::gvf::track_circle`], [`crate::gvf::track_with_velocity`]) on validated kinematics, or of
+/// its safe command: four of its seven values are tested.
+///
+/// The law makes `omega = omega_d + kn (m x md)`, and a sum is finite only when both terms are (an
+/// infinite or NaN term makes it infinite or NaN; `kn h` is finite only for a finite `h`), so a
+/// finite `omega` has a finite `omega_d` and heading error. The roll is
+/// `roll_from_turn_rate(omega, v, pitch)`, finite for a finite `omega` at a finite speed and pitch
+/// (an `omega v` that overflows gives a quarter-turn, clamped). The safe command's other values
+/// are zeros.
+#[inline(always)]
+fn law_output_is_finite(output: &GvfOutput) -> bool {
+    all_finite(&[
+        output.error,
+        output.omega_rad_s,
+        output.n_norm,
+        output.t_norm,
+    ])
 }
 
 /// `u` brought back to `+-margin_m` (only f32 rounding can take it beyond) `[m]`.
