@@ -120,12 +120,13 @@ pub fn atan2(y: f32, x: f32) -> f32 {
     }
 }
 
-/// [`atan2`] in the right half-plane (`x >= 0`), within 5e-7 rad: by the half angle,
-/// `2 atan(y / (|(x, y)| + x))` (no swap of the components, no quadrant to restore). A vector
-/// shorter than [`EPSILON`] (`|(x, y)| + x` below it), a length that overflows (components beyond
-/// 1e19) and NaN take [`atan2`] itself, off the common path.
+/// [`atan2`] in the right half-plane, for `0 <= x <= 1e6` (the roll's lift term is at most `g`),
+/// within 5e-7 rad: by the half angle, `2 atan(y / (|(x, y)| + x))` (no swap of the components, no
+/// quadrant to restore). Off the common path: a vector shorter than [`EPSILON`]
+/// (`|(x, y)| + x` below it) has angle 0, one whose length overflows (`|y|` beyond 1e19, so
+/// `x / |y|` below 1e-13) a quarter-turn towards `y`, and NaN stays NaN.
 #[inline(always)]
-pub fn atan2_right(y: f32, x: f32) -> f32 {
+pub(crate) fn atan2_right(y: f32, x: f32) -> f32 {
     let denominator = sqrt(x * x + y * y) + x;
     // `(d - d) + d` is `d` when finite and NaN when infinite or NaN: one compare tests both ends
     // of `[EPSILON, inf)`.
@@ -133,15 +134,21 @@ pub fn atan2_right(y: f32, x: f32) -> f32 {
         let half = atan_kernel(y / denominator);
         half + half
     } else {
-        atan2_far(y, x)
+        atan2_right_far(y, denominator)
     }
 }
 
-/// [`atan2`] out of line: the cases [`atan2_right`] does not take.
+/// [`atan2_right`] off its common path, given `|(x, y)| + x`.
 #[cold]
 #[inline(never)]
-fn atan2_far(y: f32, x: f32) -> f32 {
-    atan2(y, x)
+fn atan2_right_far(y: f32, denominator: f32) -> f32 {
+    if denominator < EPSILON {
+        0.0
+    } else if denominator.is_nan() {
+        denominator
+    } else {
+        FRAC_PI_2.copysign(y)
+    }
 }
 
 /// atan(t) for t in `[-1, 1]`, within 1e-7 rad in `f32`: `t + t^3 N(t^2) / D(t^2)`, with `N / D` the
@@ -494,7 +501,7 @@ mod tests {
         let mut worst = 0.0f64;
         for i in 0..20_000 {
             let a = FRAC_PI_2 * (2.0 * (i as f32 + 0.5) / 20_000.0 - 1.0);
-            for &r in &[1.0e-5f32, 0.3, 1.0, 80.0, 1.0e5, 1.0e17] {
+            for &r in &[1.0e-5f32, 0.3, 1.0, 80.0, 1.0e5, 1.0e6] {
                 let (y, x) = (r * sin_cos(a).0, r * sin_cos(a).1.abs());
                 let exact = f64::from(y).atan2(f64::from(x));
                 worst = worst.max((f64::from(atan2_right(y, x)) - exact).abs());
@@ -510,6 +517,7 @@ mod tests {
         ] {
             assert_eq!(atan2_right(y, x), atan2(y, x), "({y}, {x})");
         }
+        assert_eq!(atan2_right(f32::NEG_INFINITY, 9.8), -FRAC_PI_2);
         assert!(atan2_right(f32::NAN, 1.0).is_nan() && atan2_right(1.0, f32::NAN).is_nan());
         assert_eq!(atan2_right(1.0e-5, 9.806), atan2(1.0e-5, 9.806));
     }
