@@ -322,20 +322,7 @@ pub fn track_circle(
     let h = sqrt(1.0 + a * a);
     let pd_norm = t_norm * h;
     if pd_norm < EPSILON || speed_mps < EPSILON {
-        let kind = if pd_norm < EPSILON {
-            DegenerateKind::VanishingField
-        } else {
-            DegenerateKind::NoGroundSpeed
-        };
-        return Err(Degenerate {
-            kind,
-            safe_command: GvfCommand {
-                error,
-                n_norm,
-                t_norm,
-                ..GvfCommand::default()
-            },
-        });
+        return Err(circle_degenerate(pd_norm, error, n_norm, t_norm));
     }
     // Both factors are at least EPSILON (checked just above): the one division of the law.
     let inv_pd_speed = 1.0 / (pd_norm * speed_mps);
@@ -365,6 +352,27 @@ pub fn track_circle(
             gains.roll_max_rad,
         ),
     })
+}
+
+/// The degenerate case of [`track_circle`] (its field vanishes below the epsilon at `pd_norm`, or
+/// the ground speed does): out of line, so that the safe command's zeros are set on its own path.
+#[cold]
+#[inline(never)]
+fn circle_degenerate(pd_norm: f32, error: f32, n_norm: f32, t_norm: f32) -> Degenerate {
+    let kind = if pd_norm < EPSILON {
+        DegenerateKind::VanishingField
+    } else {
+        DegenerateKind::NoGroundSpeed
+    };
+    Degenerate {
+        kind,
+        safe_command: GvfCommand {
+            error,
+            n_norm,
+            t_norm,
+            ..GvfCommand::default()
+        },
+    }
 }
 
 #[cfg(test)]
