@@ -223,7 +223,7 @@ pub fn field_rate(level: &LevelValue, s: f32, ke: f32, velocity: Vector2<f32>) -
 /// Computed as `-atan2(omega v, g |cos(pitch)|)`, which is the same where the lift term is positive
 /// and never divides by a vanishing `cos(pitch)`: at a vertical pitch the result is a quarter-turn
 /// towards the turn (so the roll limit), and 0 without a turn. The lift term is never negative: the
-/// right half-plane's arctangent ([`atan2_right`]).
+/// right half-plane's arctangent, by the half angle `2 atan(y / (|(x, y)| + x))`.
 #[inline(always)]
 pub fn roll_from_turn_rate(
     omega_rad_s: f32,

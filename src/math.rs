@@ -130,7 +130,12 @@ pub(crate) fn atan2_right(y: f32, x: f32) -> f32 {
     let denominator = sqrt(x * x + y * y) + x;
     // `(d - d) + d` is `d` when finite and NaN when infinite or NaN: one compare tests both ends
     // of `[EPSILON, inf)`.
-    if (denominator - denominator) + denominator >= EPSILON {
+    #[expect(
+        clippy::eq_op,
+        reason = "d - d is 0 only for a finite d: the finiteness test"
+    )]
+    let finite_or_nan = (denominator - denominator) + denominator;
+    if finite_or_nan >= EPSILON {
         let half = atan_kernel(y / denominator);
         half + half
     } else {
