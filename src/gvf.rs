@@ -18,7 +18,7 @@
 use nalgebra::{Matrix2, Vector2};
 
 use crate::level_set::{LevelSet, LevelValue};
-use crate::math::{EPSILON, GRAVITY_MPS2, abs_cos, atan2, checked_div, clamp, sqrt};
+use crate::math::{EPSILON, GRAVITY_MPS2, abs_cos, atan2_right, checked_div, clamp, sqrt};
 
 /// Which way the level set is flown.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -222,7 +222,8 @@ pub fn field_rate(level: &LevelValue, s: f32, ke: f32, velocity: Vector2<f32>) -
 ///
 /// Computed as `-atan2(omega v, g |cos(pitch)|)`, which is the same where the lift term is positive
 /// and never divides by a vanishing `cos(pitch)`: at a vertical pitch the result is a quarter-turn
-/// towards the turn (so the roll limit), and 0 without a turn.
+/// towards the turn (so the roll limit), and 0 without a turn. The lift term is never negative: the
+/// right half-plane's arctangent, by the half angle `2 atan(y / (|(x, y)| + x))`.
 #[inline(always)]
 pub fn roll_from_turn_rate(
     omega_rad_s: f32,
@@ -231,7 +232,7 @@ pub fn roll_from_turn_rate(
     roll_max_rad: f32,
 ) -> f32 {
     let lift = GRAVITY_MPS2 * abs_cos(pitch_rad);
-    let roll = -atan2(omega_rad_s * speed_mps, lift);
+    let roll = -atan2_right(omega_rad_s * speed_mps, lift);
     clamp(roll, -roll_max_rad, roll_max_rad)
 }
 
@@ -321,20 +322,7 @@ pub fn track_circle(
     let h = sqrt(1.0 + a * a);
     let pd_norm = t_norm * h;
     if pd_norm < EPSILON || speed_mps < EPSILON {
-        let kind = if pd_norm < EPSILON {
-            DegenerateKind::VanishingField
-        } else {
-            DegenerateKind::NoGroundSpeed
-        };
-        return Err(Degenerate {
-            kind,
-            safe_command: GvfCommand {
-                error,
-                n_norm,
-                t_norm,
-                ..GvfCommand::default()
-            },
-        });
+        return Err(circle_degenerate(pd_norm, error, n_norm, t_norm));
     }
     // Both factors are at least EPSILON (checked just above): the one division of the law.
     let inv_pd_speed = 1.0 / (pd_norm * speed_mps);
@@ -364,6 +352,27 @@ pub fn track_circle(
             gains.roll_max_rad,
         ),
     })
+}
+
+/// The degenerate case of [`track_circle`] (its field vanishes below the epsilon at `pd_norm`, or
+/// the ground speed does): out of line, so that the safe command's zeros are set on its own path.
+#[cold]
+#[inline(never)]
+fn circle_degenerate(pd_norm: f32, error: f32, n_norm: f32, t_norm: f32) -> Degenerate {
+    let kind = if pd_norm < EPSILON {
+        DegenerateKind::VanishingField
+    } else {
+        DegenerateKind::NoGroundSpeed
+    };
+    Degenerate {
+        kind,
+        safe_command: GvfCommand {
+            error,
+            n_norm,
+            t_norm,
+            ..GvfCommand::default()
+        },
+    }
 }
 
 #[cfg(test)]

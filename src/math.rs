@@ -93,48 +93,84 @@ const ROUNDING_SHIFT: f32 = 12_582_912.0;
 /// Four-quadrant arctangent of `y / x` `[rad]`, in `(-pi, pi]`, within 4e-7 rad (about an ulp and a
 /// half of pi); `f32` arithmetic only, so it gives the same bits on every IEEE target.
 ///
-/// A vector shorter than [`EPSILON`] in both components has angle 0 (like `atan2(0, 0) = 0`): its
-/// direction is noise. With `x >= 0` this is `atan(y / x)`, and a quarter-turn towards `y` where `x`
-/// vanishes. The ratio of the smaller to the larger component, in `[0, 1]`, goes through one
-/// polynomial (`atan_unit`); the octant is restored by reflections, without a branch on the data
-/// for the polynomial itself.
+/// A vector whose components' magnitudes add up to less than [`EPSILON`] has angle 0 (like
+/// `atan2(0, 0) = 0`): its direction is noise. With `x >= 0` this is `atan(y / x)`, and a quarter-turn towards `y` where `x`
+/// vanishes. The signed ratio of the smaller to the larger component, in `[-1, 1]`, goes through
+/// one odd rational function (`atan_kernel`, which keeps the ratio's sign: no reflection of the
+/// sign); the quadrant is restored by one add.
 #[inline(always)]
 pub fn atan2(y: f32, x: f32) -> f32 {
     let (ax, ay) = (x.abs(), y.abs());
-    let steep = ay > ax;
-    let (small, large) = if steep { (ax, ay) } else { (ay, ax) };
-    let Some(ratio) = checked_div(small, large) else {
+    // The division's guard: the denominator, the larger magnitude, is at least half the sum (a
+    // test of the sum needs no choice of the larger one first).
+    if ax + ay < EPSILON {
         return 0.0;
-    };
-    let mut angle = atan_unit(ratio);
+    }
+    let steep = ay > ax;
+    let (numerator, denominator) = if steep { (x, y) } else { (y, x) };
+    let angle = atan_kernel(numerator / denominator);
     if steep {
-        angle = FRAC_PI_2 - angle;
+        // atan2(y, x) = +-pi/2 - atan(x / y), the sign of y's.
+        FRAC_PI_2.copysign(y) - angle
+    } else if x < 0.0 {
+        // atan(y / x) + pi on the upper side (y = -0 included: the negative x axis is +pi).
+        angle + if y < 0.0 { -PI } else { PI }
+    } else {
+        angle
     }
-    if x < 0.0 {
-        angle = PI - angle;
-    }
-    if y < 0.0 { -angle } else { angle }
 }
 
-/// atan(t) for t in `[0, 1]`, within 8.4e-8 rad in `f32` (an ulp of pi/4 is 6e-8): `t + t^3
-/// P(t^2)`, with `P` the degree-7 minimax polynomial of `(atan(t) - t) / t^3` on `[0, 1]` (fitted by
-/// the Remez exchange algorithm for this library; 7.4e-9 rad in exact arithmetic).
-#[inline]
-fn atan_unit(t: f32) -> f32 {
-    const P: [f32; 8] = [
-        -3.333_298_6e-1,
-        1.999_039_6e-1,
-        -1.418_597_5e-1,
-        1.057_393_3e-1,
-        -7.366_706e-2,
-        4.112_186_3e-2,
-        -1.513_253_7e-2,
-        2.622_244_9e-3,
-    ];
+/// [`atan2`] in the right half-plane, for `0 <= x <= 1e6` (the roll's lift term is at most `g`),
+/// within 5e-7 rad: by the half angle, `2 atan(y / (|(x, y)| + x))` (no swap of the components, no
+/// quadrant to restore). Off the common path: a vector shorter than [`EPSILON`]
+/// (`|(x, y)| + x` below it) has angle 0, one whose length overflows (`|y|` beyond 1e19, so
+/// `x / |y|` below 1e-13) a quarter-turn towards `y`, and NaN stays NaN.
+#[inline(always)]
+pub(crate) fn atan2_right(y: f32, x: f32) -> f32 {
+    let denominator = sqrt(x * x + y * y) + x;
+    // `(d - d) + d` is `d` when finite and NaN when infinite or NaN: one compare tests both ends
+    // of `[EPSILON, inf)`.
+    #[expect(
+        clippy::eq_op,
+        reason = "d - d is 0 only for a finite d: the finiteness test"
+    )]
+    let finite_or_nan = (denominator - denominator) + denominator;
+    if finite_or_nan >= EPSILON {
+        let half = atan_kernel(y / denominator);
+        half + half
+    } else {
+        atan2_right_far(y, denominator)
+    }
+}
+
+/// [`atan2_right`] off its common path, given `|(x, y)| + x`.
+#[cold]
+#[inline(never)]
+fn atan2_right_far(y: f32, denominator: f32) -> f32 {
+    if denominator < EPSILON {
+        0.0
+    } else if denominator.is_nan() {
+        denominator
+    } else {
+        FRAC_PI_2.copysign(y)
+    }
+}
+
+/// atan(t) for t in `[-1, 1]`, within 1e-7 rad in `f32`: `t + t^3 N(t^2) / D(t^2)`, with `N / D` the
+/// rational minimax function of type (2, 2) for the relative error of atan on `[0, 1]` (`D(0) = 1`;
+/// fitted by the Remez exchange algorithm for this library; 3.1e-8 relative in exact arithmetic).
+/// The one division costs an instruction like a multiplication, and takes the place of the three
+/// further terms a polynomial needs for the same accuracy; the quotient is only the correction to
+/// `t` (at most a quarter of it), so its rounding stays small. Odd as evaluated:
+/// `atan_kernel(-t) = -atan_kernel(t)` to the bit, and `t` itself for `|t|` below about 1e-4.
+#[inline(always)]
+fn atan_kernel(t: f32) -> f32 {
+    const N: [f32; 3] = [-3.333_314e-1, -1.861_867e-1, -2.920_375_2e-3];
+    const D: [f32; 2] = [1.158_446_4, 2.760_079_8e-1];
     let z = t * t;
-    let p = P[0]
-        + z * (P[1] + z * (P[2] + z * (P[3] + z * (P[4] + z * (P[5] + z * (P[6] + z * P[7]))))));
-    t + (t * z) * p
+    let numerator = N[0] + z * (N[1] + z * N[2]);
+    let denominator = 1.0 + z * (D[0] + z * D[1]);
+    t + (t * z) * (numerator / denominator)
 }
 
 /// `|cos(angle)|` `[rad -> 1]`, in `f32` arithmetic only, within 2.5e-7 of the true value for angles in
@@ -286,7 +322,15 @@ pub fn clamp(value: f32, low: f32, high: f32) -> f32 {
 pub fn all_finite(values: &[f32]) -> bool {
     // x * 0 is 0 for every finite x and NaN for NaN and the infinities: one multiply-add per value
     // and a single comparison, instead of a test and a branch per value.
-    values.iter().fold(0.0f32, |sum, value| sum + value * 0.0) == 0.0
+    // The first product starts the sum (no add of a zero).
+    match values.split_first() {
+        Some((first, rest)) => {
+            rest.iter()
+                .fold(first * 0.0, |sum, value| sum + value * 0.0)
+                == 0.0
+        }
+        None => true,
+    }
 }
 
 #[cfg(test)]
@@ -464,6 +508,45 @@ mod tests {
             1.0e-5,
             "small angles are exact to the bit"
         );
+    }
+
+    #[test]
+    fn atan2_right_matches_f64_on_the_right_half_plane() {
+        let mut worst = 0.0f64;
+        for i in 0..20_000 {
+            let a = FRAC_PI_2 * (2.0 * (i as f32 + 0.5) / 20_000.0 - 1.0);
+            for &r in &[1.0e-5f32, 0.3, 1.0, 80.0, 1.0e5, 1.0e6] {
+                let (y, x) = (r * sin_cos(a).0, r * sin_cos(a).1.abs());
+                let exact = f64::from(y).atan2(f64::from(x));
+                worst = worst.max((f64::from(atan2_right(y, x)) - exact).abs());
+            }
+        }
+        assert!(worst < 5.0e-7, "largest error {worst:e}");
+        // Off the common path: as atan2.
+        for (y, x) in [
+            (1.0e30f32, 1.0),
+            (-3.0e38, 9.8),
+            (1.0e-7, 1.0e-7),
+            (0.0, 0.0),
+        ] {
+            assert_eq!(atan2_right(y, x), atan2(y, x), "({y}, {x})");
+        }
+        assert_eq!(atan2_right(f32::NEG_INFINITY, 9.8), -FRAC_PI_2);
+        assert!(atan2_right(f32::NAN, 1.0).is_nan() && atan2_right(1.0, f32::NAN).is_nan());
+        assert_eq!(atan2_right(1.0e-5, 9.806), atan2(1.0e-5, 9.806));
+    }
+
+    #[test]
+    fn all_finite_tests_every_value() {
+        assert!(all_finite(&[]));
+        assert!(all_finite(&[-0.0, 1.0, f32::MAX, -f32::MAX]));
+        for bad in [f32::NAN, f32::INFINITY, f32::NEG_INFINITY] {
+            for at in 0..3 {
+                let mut values = [1.0f32, -2.0, 0.0];
+                values[at] = bad;
+                assert!(!all_finite(&values), "{bad} at {at}");
+            }
+        }
     }
 
     #[test]
