@@ -9,8 +9,9 @@
  * RESULT keys: step_insn_N (max), step_insn_N_first, step_stack_bytes.
  * On mps2-an386 the budget is reported (BUDGET ok/over lines, RESULT budget_over N): the
  *   instructions with no neighbour, with four and per extra neighbour of this float ABI's
- *   BUDGET_* below, < 512 bytes of stack; built with -DBENCH_ENFORCE_BUDGET (scripts/firmware-test
- *   --budget) the guest fails when one is exceeded.
+ *   BUDGET_* below, and the stack; built with -DBENCH_ENFORCE_BUDGET (scripts/firmware-test
+ *   --budget) the guest fails when one is exceeded. The targets (TARGET_* below) are reported
+ *   beside them (TARGET met/missed lines, RESULT target_missed N).
  * SPDX-License-Identifier: MIT OR Apache-2.0 */
 #include <stdint.h>
 #include <string.h>
@@ -20,28 +21,37 @@
 
 #define N_POSITIONS 16
 
-/* The per-tick budgets [instructions], one set per float ABI (scripts/firmware-test shows the same
- * rows beside the figures): at least 5 % above what each ABI measures (docs/figures.md), so that a
- * change is caught and the figures' own drift is not. Hard float (the Lisa/MX's, -mfloat-abi=hard)
- * passes floats in FPU registers; softfp (the Apogee's) moves them through core registers at every
- * call into the library, hence its higher rows. */
+/* The per-tick targets, the same for every tick and both float ABIs: at most TARGET_INSN_0
+ * instructions with no neighbour and TARGET_INSN_PER_NEIGHBOR per fresh neighbour, less than
+ * TARGET_STACK_BYTES of stack, each met only with TARGET_HEADROOM_PERCENT to spare (TARGET met /
+ * missed lines, RESULT target_missed N). */
+#define TARGET_INSN_0 300
+#define TARGET_INSN_PER_NEIGHBOR 25
+#define TARGET_STACK_BYTES 256
+#define TARGET_HEADROOM_PERCENT 5
+/* The enforced budgets [instructions, bytes], one set per float ABI (scripts/firmware-test shows the
+ * same rows beside the figures): a figure that meets its target is held to the target less the
+ * headroom; one that does not is held at least 5 % above what it measures (docs/figures.md), so
+ * that growth is caught. Hard float (the Lisa/MX's, -mfloat-abi=hard) passes floats in FPU registers;
+ * softfp (the Apogee's) moves them through core registers at every call into the library. */
 #if defined(__ARM_PCS_VFP)
-#define BUDGET_CIRCLE_INSN_0 365
-#define BUDGET_CIRCLE_INSN_4 525
-#define BUDGET_WIND_INSN_0 375
-#define BUDGET_WIND_INSN_4 535
-#define BUDGET_ELLIPSE_INSN_0 460
-#define BUDGET_ELLIPSE_INSN_4 620
+#define BUDGET_CIRCLE_INSN_0 327
+#define BUDGET_CIRCLE_INSN_4 487
+#define BUDGET_WIND_INSN_0 335
+#define BUDGET_WIND_INSN_4 495
+#define BUDGET_ELLIPSE_INSN_0 362
+#define BUDGET_ELLIPSE_INSN_4 522
 #define BUDGET_INSN_PER_NEIGHBOR 40
 #else
-#define BUDGET_CIRCLE_INSN_0 400
-#define BUDGET_CIRCLE_INSN_4 570
-#define BUDGET_WIND_INSN_0 410
-#define BUDGET_WIND_INSN_4 580
-#define BUDGET_ELLIPSE_INSN_0 510
-#define BUDGET_ELLIPSE_INSN_4 680
+#define BUDGET_CIRCLE_INSN_0 352
+#define BUDGET_CIRCLE_INSN_4 520
+#define BUDGET_WIND_INSN_0 364
+#define BUDGET_WIND_INSN_4 532
+#define BUDGET_ELLIPSE_INSN_0 381
+#define BUDGET_ELLIPSE_INSN_4 549
 #define BUDGET_INSN_PER_NEIGHBOR 42
 #endif
+#define BUDGET_STACK_BYTES (TARGET_STACK_BYTES * 100 / (100 + TARGET_HEADROOM_PERCENT))
 #ifdef BENCH_ELLIPSE
 /* bench_ellipse.c: the ellipse tick on semi-axes 160 m x 80 m turned ALPHA clockwise */
 #define BENCH_NAME "bench_ellipse"
@@ -67,7 +77,6 @@ static const gvf_dcf_wind bench_wind = {
 #define BUDGET_INSN_0 BUDGET_CIRCLE_INSN_0
 #define BUDGET_INSN_4 BUDGET_CIRCLE_INSN_4
 #endif
-#define BUDGET_STACK_BYTES 512
 
 static const int neighbor_counts[] = {0, 1, 2, 4, 8};
 #define N_COUNTS (int)(sizeof neighbor_counts / sizeof neighbor_counts[0])
@@ -173,6 +182,15 @@ static int budget(const char *what, uint32_t value, uint32_t limit)
 #endif
     return value > limit;
 }
+
+/* Prints one target line: met when the figure leaves the headroom below the target. */
+static int target(const char *what, uint32_t value, uint32_t goal)
+{
+    int met = value * (100u + TARGET_HEADROOM_PERCENT) <= goal * 100u;
+    printf("TARGET %s %s %s: %lu (target %lu, met only with %d %% to spare)\n", met ? "met" : "missed", BENCH_NAME,
+           what, (unsigned long)value, (unsigned long)goal, TARGET_HEADROOM_PERCENT);
+    return !met;
+}
 #endif
 
 int main(void)
@@ -251,7 +269,7 @@ int main(void)
 #endif
 
 #ifdef BENCH_CHECK_BUDGET
-    int over = 0;
+    int over = 0, missed = 0;
     over += budget("no neighbour", insn[0], BUDGET_INSN_0);
     over += budget("four neighbours", insn[3], BUDGET_INSN_4);
     for (int c = 1; c < N_COUNTS; c++) {
@@ -260,9 +278,13 @@ int main(void)
                        (uint32_t)(neighbor_counts[c] - neighbor_counts[c - 1]);
         snprintf(key, sizeof key, "per extra neighbour %d->%d", neighbor_counts[c - 1], neighbor_counts[c]);
         over += budget(key, per, BUDGET_INSN_PER_NEIGHBOR);
+        missed += target(key, per, TARGET_INSN_PER_NEIGHBOR);
     }
-    over += budget("stack bytes", stack, BUDGET_STACK_BYTES - 1);
+    over += budget("stack bytes", stack, BUDGET_STACK_BYTES);
+    missed += target("no neighbour", insn[0], TARGET_INSN_0);
+    missed += target("stack bytes", stack, TARGET_STACK_BYTES);
     fw_result("budget_over", over);
+    fw_result("target_missed", missed);
 #endif
     return fw_test_summary(BENCH_NAME);
 }
