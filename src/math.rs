@@ -35,19 +35,15 @@ pub fn checked_div(numerator: f32, denominator: f32) -> Option<f32> {
 /// and huge angles take a cold path (`wrap_pi_far`): a non-finite input comes back NaN.
 #[inline]
 pub fn wrap_pi(angle_rad: f32) -> f32 {
-    let reduced = minus_nearest_turn(angle_rad);
+    let turns = round_small(angle_rad * FRAC_1_TAU);
+    let reduced = angle_rad - TAU * turns;
     if reduced.abs() < PI {
         reduced
     } else {
-        wrap_pi_far(angle_rad)
+        // Given what the fast path computed, not the angle: the angle need not be kept (in a
+        // loop, a register copy less per angle).
+        wrap_pi_far(reduced, turns)
     }
-}
-
-/// `angle - 2 pi n` for the whole number of turns `n` nearest to `angle / 2 pi` (for `|angle|` below
-/// 2^24 rad) `[rad]`.
-#[inline]
-fn minus_nearest_turn(angle_rad: f32) -> f32 {
-    angle_rad - TAU * round_small(angle_rad * FRAC_1_TAU)
 }
 
 /// `value` rounded to the nearest integer (ties to even) for `|value| < 2^22`: adding and subtracting
@@ -57,34 +53,35 @@ fn round_small(value: f32) -> f32 {
     (value + ROUNDING_SHIFT) - ROUNDING_SHIFT
 }
 
-/// The slow path of [`wrap_pi`]: an angle at an odd multiple of `pi`, a non-finite or a huge one.
+/// The slow path of [`wrap_pi`], from the angle less `turns` whole turns (the nearest number to
+/// it, as the fast path rounds), `reduced_rad`: an angle at an odd multiple of `pi`, a non-finite
+/// or a huge one.
 ///
-/// The nearest whole number of turns is subtracted as in the fast path (exactly below `3 pi`, where
-/// `x - 2 pi` is exact by Sterbenz's lemma; within an ulp of the angle beyond), then one add or
-/// subtract lands a tie in `(-pi, pi]`. Beyond [`FAR_LIMIT_RAD`] (2^24 rad) the spacing of `f32`
-/// values exceeds two radians, so such a value carries no phase: it maps to 0. A non-finite angle
-/// comes back NaN.
+/// The nearest whole number of turns was subtracted exactly below `3 pi` (`x - 2 pi` is exact there
+/// by Sterbenz's lemma), within an ulp of the angle beyond; one add or subtract lands a tie in
+/// `(-pi, pi]`. A non-finite angle has a non-finite number of turns and comes back NaN. Beyond
+/// [`FAR_LIMIT_TURNS`] turns (about 2^24 rad) the spacing of `f32` values exceeds two radians, so such
+/// a value carries no phase: it maps to 0.
 #[cold]
 #[inline(never)]
-fn wrap_pi_far(angle_rad: f32) -> f32 {
-    if !angle_rad.is_finite() {
+fn wrap_pi_far(reduced_rad: f32, turns: f32) -> f32 {
+    if !turns.is_finite() {
         return f32::NAN;
     }
-    if angle_rad.abs() >= FAR_LIMIT_RAD {
+    if turns.abs() >= FAR_LIMIT_TURNS {
         return 0.0;
     }
-    let near = minus_nearest_turn(angle_rad);
-    if near > PI {
-        near - TAU
-    } else if near <= -PI {
-        near + TAU
+    if reduced_rad > PI {
+        reduced_rad - TAU
+    } else if reduced_rad <= -PI {
+        reduced_rad + TAU
     } else {
-        near
+        reduced_rad
     }
 }
 
-/// Largest angle magnitude [`wrap_pi`] reduces `[rad]` (2^24).
-const FAR_LIMIT_RAD: f32 = 16_777_216.0;
+/// Largest number of turns [`wrap_pi`] reduces: 2^24 rad, `2^24 / (2 pi)`, rounded up.
+const FAR_LIMIT_TURNS: f32 = 2_670_178.0;
 /// 1 / (2 pi) `[1/rad]`.
 const FRAC_1_TAU: f32 = 0.159_154_94;
 /// 1.5 * 2^23: adding it rounds a float below 2^22 in magnitude to an integer.
@@ -197,7 +194,7 @@ pub fn abs_cos(angle_rad: f32) -> f32 {
 fn abs_cos_far(angle_rad: f32) -> f32 {
     let mut x = angle_rad.abs();
     if x > PI || x.is_nan() {
-        x = wrap_pi_far(angle_rad).abs();
+        x = wrap_pi(angle_rad).abs();
     }
     if x > FRAC_PI_2 {
         x = PI - x;
