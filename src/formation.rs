@@ -365,29 +365,29 @@ pub fn formation_step_into(
 ) -> FormationTotals {
     let mut error_sum = 0.0;
     let mut fresh_count = 0u8;
-    let mut neighbor_count = MAX_NEIGHBORS as u8;
-    let mut fresh_mask = 0u8;
-    for i in 0..MAX_NEIGHBORS {
-        let (Some(slot), Some(error_out)) = (table.slots.get(i), errors_rad.get_mut(i)) else {
-            break;
-        };
+    let mut mask = 0u32;
+    // The slot's mask bit runs along with it (no shift by the index), and ends as the bit of the
+    // first slot past the neighbours: its index is their count (no counter).
+    let mut bit = 1u32;
+    for (slot, error_out) in table.slots.iter().zip(errors_rad.iter_mut()) {
         if slot.id == 0 {
             // Registered neighbours occupy the first slots (`register` fills the first free one and
             // only `clear` frees slots): the rest of the table is empty.
-            neighbor_count = i as u8;
             break;
         }
-        if slot.has_phase == 0 || !is_fresh(slot.received_ms, now_ms, params.timeout_ms) {
-            continue;
+        if slot.has_phase != 0 && is_fresh(slot.received_ms, now_ms, params.timeout_ms) {
+            let age_ms = now_ms.wrapping_sub(slot.received_ms);
+            let predicted = slot.theta_rad + params.phase_rate_rad_per_ms * age_ms as f32;
+            let e = phase_error(theta_i_rad, predicted, params.s, slot.sigma_rad);
+            *error_out = e;
+            mask |= bit;
+            fresh_count += 1;
+            error_sum += e;
         }
-        let age_ms = now_ms.wrapping_sub(slot.received_ms);
-        let predicted = slot.theta_rad + params.phase_rate_rad_per_ms * age_ms as f32;
-        let e = phase_error(theta_i_rad, predicted, params.s, slot.sigma_rad);
-        *error_out = e;
-        fresh_mask |= 1 << i;
-        fresh_count += 1;
-        error_sum += e;
+        bit <<= 1;
     }
+    // At most `MAX_NEIGHBORS` (8) slots: the bit is at most 1 << 8, the mask within 8 bits.
+    let (fresh_mask, neighbor_count) = (mask as u8, bit.trailing_zeros() as u8);
     FormationTotals {
         u_m: -params.s * params.gain_k * error_sum,
         fresh_mask,
