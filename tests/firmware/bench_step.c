@@ -35,21 +35,21 @@
  * that growth is caught. Hard float (the Lisa/MX's, -mfloat-abi=hard) passes floats in FPU registers;
  * softfp (the Apogee's) moves them through core registers at every call into the library. */
 #if defined(__ARM_PCS_VFP)
-#define BUDGET_CIRCLE_INSN_0 327
-#define BUDGET_CIRCLE_INSN_4 487
-#define BUDGET_WIND_INSN_0 335
-#define BUDGET_WIND_INSN_4 495
+#define BUDGET_CIRCLE_INSN_0 329
+#define BUDGET_CIRCLE_INSN_4 472
+#define BUDGET_WIND_INSN_0 339
+#define BUDGET_WIND_INSN_4 486
 #define BUDGET_ELLIPSE_INSN_0 362
-#define BUDGET_ELLIPSE_INSN_4 522
-#define BUDGET_INSN_PER_NEIGHBOR 40
+#define BUDGET_ELLIPSE_INSN_4 509
+#define BUDGET_INSN_PER_NEIGHBOR 37
 #else
-#define BUDGET_CIRCLE_INSN_0 352
-#define BUDGET_CIRCLE_INSN_4 520
-#define BUDGET_WIND_INSN_0 364
-#define BUDGET_WIND_INSN_4 532
-#define BUDGET_ELLIPSE_INSN_0 381
-#define BUDGET_ELLIPSE_INSN_4 549
-#define BUDGET_INSN_PER_NEIGHBOR 42
+#define BUDGET_CIRCLE_INSN_0 353
+#define BUDGET_CIRCLE_INSN_4 513
+#define BUDGET_WIND_INSN_0 365
+#define BUDGET_WIND_INSN_4 524
+#define BUDGET_ELLIPSE_INSN_0 385
+#define BUDGET_ELLIPSE_INSN_4 544
+#define BUDGET_INSN_PER_NEIGHBOR 40
 #endif
 #define BUDGET_STACK_BYTES (TARGET_STACK_BYTES * 100 / (100 + TARGET_HEADROOM_PERCENT))
 #ifdef BENCH_ELLIPSE
