@@ -156,9 +156,11 @@ fn atan2_right_far(y: f32, denominator: f32) -> f32 {
 /// atan(t) for t in `[-1, 1]`, within 1e-7 rad in `f32`: `t + t^3 N(t^2) / D(t^2)`, with `N / D` the
 /// rational minimax function of type (2, 2) for the relative error of atan on `[0, 1]` (`D(0) = 1`;
 /// fitted by the Remez exchange algorithm for this library; 3.1e-8 relative in exact arithmetic).
-/// The one division costs an instruction like a multiplication, and takes the place of the three
-/// further terms a polynomial needs for the same accuracy; the quotient is only the correction to
-/// `t` (at most a quarter of it), so its rounding stays small. Odd as evaluated:
+/// The one division is one instruction in place of the three further terms (and their constant
+/// loads) a polynomial needs for the same accuracy; in time it is no saving on the Cortex-M4, whose
+/// FPU takes 14 cycles to divide. The denominator is at least 1 (`z >= 0`, positive
+/// coefficients): no guard. The quotient is only the correction to `t` (at most a quarter of it), so
+/// its rounding stays small. Odd as evaluated:
 /// `atan_kernel(-t) = -atan_kernel(t)` to the bit, and `t` itself for `|t|` below about 1e-4.
 #[inline(always)]
 fn atan_kernel(t: f32) -> f32 {
