@@ -322,7 +322,7 @@ pub fn track_circle(
     let h = sqrt(1.0 + a * a);
     let pd_norm = t_norm * h;
     if pd_norm < EPSILON || speed_mps < EPSILON {
-        return Err(circle_degenerate(pd_norm, error, n_norm, t_norm));
+        return Err(degenerate_command(pd_norm, error, n_norm, t_norm));
     }
     // Both factors are at least EPSILON (checked just above): the one division of the law.
     let inv_pd_speed = 1.0 / (pd_norm * speed_mps);
@@ -354,11 +354,13 @@ pub fn track_circle(
     })
 }
 
-/// The degenerate case of [`track_circle`] (its field vanishes below the epsilon at `pd_norm`, or
-/// the ground speed does): out of line, so that the safe command's zeros are set on its own path.
+/// The degenerate case of the tracking law in closed form ([`track_circle`], and the ellipse's in its
+/// own axes): `VanishingField` where the field's norm `pd_norm` is below the epsilon (whatever the
+/// speed), else `NoGroundSpeed`, with the safe command. Out of line, so that the safe command's
+/// zeros are set on its own path.
 #[cold]
 #[inline(never)]
-fn circle_degenerate(pd_norm: f32, error: f32, n_norm: f32, t_norm: f32) -> Degenerate {
+pub(crate) fn degenerate_command(pd_norm: f32, error: f32, n_norm: f32, t_norm: f32) -> Degenerate {
     let kind = if pd_norm < EPSILON {
         DegenerateKind::VanishingField
     } else {

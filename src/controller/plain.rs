@@ -44,21 +44,24 @@ pub fn gvf_circle_into(
 ) -> Result<Option<DegenerateKind>, Error> {
     gvf_ellipse_into(
         params,
-        &circle_as_ellipse(center_east_m, center_north_m, radius_m),
+        &EllipseParams::circle(center_east_m, center_north_m, radius_m),
         vehicle,
         output,
     )
 }
 
-/// The circle of `radius_m` about the centre as the plain ellipse that flies it.
-fn circle_as_ellipse(center_east_m: f32, center_north_m: f32, radius_m: f32) -> EllipseParams {
-    EllipseParams {
-        struct_size: EllipseParams::STRUCT_SIZE,
-        center_east_m,
-        center_north_m,
-        a_m: radius_m,
-        b_m: radius_m,
-        alpha_rad: 0.0,
+impl EllipseParams {
+    /// The circle of `radius_m` about the centre as the plain ellipse that flies it (`a = b`, not
+    /// turned).
+    pub(crate) fn circle(center_east_m: f32, center_north_m: f32, radius_m: f32) -> EllipseParams {
+        EllipseParams {
+            struct_size: EllipseParams::STRUCT_SIZE,
+            center_east_m,
+            center_north_m,
+            a_m: radius_m,
+            b_m: radius_m,
+            alpha_rad: 0.0,
+        }
     }
 }
 

@@ -26,7 +26,7 @@ use nalgebra::Vector2;
 
 use super::ClosedCurve;
 use crate::gvf::roll_from_turn_rate;
-use crate::gvf::{Degenerate, DegenerateKind, GvfCommand, GvfGains, Kinematics, cross};
+use crate::gvf::{Degenerate, GvfCommand, GvfGains, Kinematics, cross, degenerate_command};
 use crate::level_set::{AlignedEllipse, are_flyable_axes, to_ellipse_axes};
 use crate::math::{EPSILON, PI, atan2, checked_div, sin_cos, sqrt, wrap_pi};
 
@@ -377,27 +377,6 @@ fn out_of_range_phase(phase: f32) -> f32 {
     }
 }
 
-/// The safe command of [`track_aligned`] where `|pd| = pd_norm` or the speed is below the epsilon:
-/// `VanishingField` for the former (whatever the speed), else `NoGroundSpeed`.
-#[cold]
-#[inline(never)]
-fn degenerate(pd_norm: f32, error: f32, n_norm: f32, t_norm: f32) -> Degenerate {
-    let kind = if pd_norm < EPSILON {
-        DegenerateKind::VanishingField
-    } else {
-        DegenerateKind::NoGroundSpeed
-    };
-    Degenerate {
-        kind,
-        safe_command: GvfCommand {
-            error,
-            n_norm,
-            t_norm,
-            ..GvfCommand::default()
-        },
-    }
-}
-
 /// The tracking law on an ellipse in its own axes, in closed form: [`crate::gvf::track`] on the
 /// [`AlignedEllipse`] with `(1 / a^2, 1 / b^2) = (ka, kb)`, its gradient and Hessian put in by hand.
 ///
@@ -430,7 +409,7 @@ fn track_aligned(
     // One test and branch each (a combined test costs flag juggling on the tick's path), to one
     // out-of-line safe command (so that its zeros are not set up on the tick's path).
     if pd_norm < EPSILON || speed_mps < EPSILON {
-        return Err(degenerate(pd_norm, error, n_norm, t_norm));
+        return Err(degenerate_command(pd_norm, error, n_norm, t_norm));
     }
     // Both factors are at least EPSILON (checked just above): the one division of the law.
     let inv_pd_speed = 1.0 / (pd_norm * speed_mps);
@@ -464,7 +443,7 @@ fn track_aligned(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gvf::Direction;
+    use crate::gvf::{DegenerateKind, Direction};
     use crate::level_set::Ellipse;
 
     /// The perimeter of the ellipse with semi-axes 1 and `q`, by the midpoint rule in `f64` on 20,000

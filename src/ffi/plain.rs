@@ -50,14 +50,7 @@ pub unsafe extern "C" fn gvf_dcf_gvf_circle(
 ) -> gvf_dcf_status {
     // The circle is the ellipse with a = b, not turned: the same path, the same checks in the
     // same order (the output, the gains, then the vehicle; the radius is checked as the semi-axes).
-    let ellipse = EllipseParams {
-        struct_size: EllipseParams::STRUCT_SIZE,
-        center_east_m,
-        center_north_m,
-        a_m: radius_m,
-        b_m: radius_m,
-        alpha_rad: 0.0,
-    };
+    let ellipse = EllipseParams::circle(center_east_m, center_north_m, radius_m);
     // SAFETY: forwarded; the ellipse is a local, readable.
     unsafe { plain_orbit(params, &ellipse, vehicle, output_out) }
 }
