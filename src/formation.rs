@@ -120,25 +120,18 @@ pub struct NeighborTable {
 }
 
 impl NeighborTable {
-    /// The slots for the configuration calls (register, receive, count), behind a length the
-    /// compiler cannot see: the scans stay loops instead of being unrolled eight times (they run
-    /// when a message arrives, not per tick; the tick's loop is `formation_step_into`).
-    #[inline(always)]
-    fn scan(&self) -> &[Neighbor] {
-        let len = core::hint::black_box(MAX_NEIGHBORS);
-        self.slots.get(..len).unwrap_or(&[])
-    }
-
-    /// [`NeighborTable::scan`], mutable.
-    #[inline(always)]
-    fn scan_mut(&mut self) -> &mut [Neighbor] {
-        let len = core::hint::black_box(MAX_NEIGHBORS);
-        self.slots.get_mut(..len).unwrap_or(&mut [])
-    }
-
-    /// Number of registered neighbours.
+    /// Number of registered neighbours. Out of line, its index through `black_box` (the trip
+    /// count hidden, the loop not unrolled): one small count that registering and the
+    /// configuration's checks share (they run when a message arrives, not per tick; the tick's
+    /// loop is `formation_step_into`).
+    #[inline(never)]
     pub fn len(&self) -> usize {
-        self.scan().iter().filter(|slot| slot.id != 0).count()
+        let (mut index, mut count) = (0, 0);
+        while let Some(slot) = self.slots.get(index) {
+            count += usize::from(slot.id != 0);
+            index = core::hint::black_box(index + 1);
+        }
+        count
     }
 
     /// `true` when no neighbour is registered.
@@ -175,34 +168,41 @@ impl NeighborTable {
         if !sigma_rad.is_finite() {
             return Err(Error::NotFinite);
         }
-        let sigma_rad = wrap_pi(sigma_rad);
-        // One pass: the neighbour's own slot, or the count and the first free slot.
-        let mut count = 0;
-        let mut free = None;
-        for slot in self.scan_mut() {
-            if slot.id == id {
-                slot.sigma_rad = sigma_rad;
-                return Ok(());
-            }
-            if slot.id != 0 {
-                count += 1;
-            } else if free.is_none() {
-                free = Some(slot);
-            }
+        let sigma_rad = wrap_stored(sigma_rad);
+        if let Some(slot) = self.slot_mut(id) {
+            slot.sigma_rad = sigma_rad;
+            return Ok(());
         }
+        let count = self.len();
         if count >= max_neighbors.min(MAX_NEIGHBORS) {
             return Err(Error::TableFull);
         }
         if !confinement_holds(curve, size_m, gain_k, count + 1) {
             return Err(Error::Confinement);
         }
-        let slot = free.ok_or(Error::TableFull)?;
+        // Id 0 marks a free slot: the first one.
+        let slot = self.slot_mut(0).ok_or(Error::TableFull)?;
         *slot = Neighbor {
             id,
             sigma_rad,
             ..Neighbor::default()
         };
         Ok(())
+    }
+
+    /// The first slot whose id is `id` (0: the first free slot). Out of line, and its index
+    /// passed through `black_box` so that the compiler neither sees the trip count nor unrolls
+    /// the search: one small loop that registering and receiving share.
+    #[inline(never)]
+    fn slot_mut(&mut self, id: u8) -> Option<&mut Neighbor> {
+        let mut index = 0;
+        while let Some(slot) = self.slots.get(index) {
+            if slot.id == id {
+                return self.slots.get_mut(index);
+            }
+            index = core::hint::black_box(index + 1);
+        }
+        None
     }
 
     /// The slot of neighbour `id`, for a finite received phase: [`Error::NotFinite`],
@@ -212,17 +212,17 @@ impl NeighborTable {
         if !theta_rad.is_finite() {
             return Err(Error::NotFinite);
         }
-        self.slots
-            .iter_mut()
-            .find(|slot| id != 0 && slot.id == id)
-            .ok_or(Error::UnknownNeighbor)
+        if id == 0 {
+            return Err(Error::UnknownNeighbor);
+        }
+        self.slot_mut(id).ok_or(Error::UnknownNeighbor)
     }
 
     /// Stores the phase `theta_rad` that neighbour `id` sent, measured at `measured_ms` (its arrival
     /// time less the link latency), with no gate.
     pub fn receive_phase(&mut self, id: u8, theta_rad: f32, measured_ms: u32) -> Result<(), Error> {
         self.receiving_slot(id, theta_rad)?
-            .store(wrap_pi(theta_rad), measured_ms);
+            .store(wrap_stored(theta_rad), measured_ms);
         Ok(())
     }
 
@@ -239,7 +239,7 @@ impl NeighborTable {
         params: &ReceiveParams,
     ) -> Result<(), Error> {
         let slot = self.receiving_slot(id, theta_rad)?;
-        let theta_rad = wrap_pi(theta_rad);
+        let theta_rad = wrap_stored(theta_rad);
         let measured_ms = now_ms.wrapping_sub(params.latency_ms);
         let gated = params.gate_rad > 0.0
             && slot.has_phase != 0
@@ -249,7 +249,7 @@ impl NeighborTable {
             // Signed: a latency raised since the record was stored can put it after this phase.
             let age_ms = measured_ms.wrapping_sub(slot.received_ms) as i32;
             let predicted = slot.theta_rad + params.phase_rate_rad_per_ms * age_ms as f32;
-            if wrap_pi(theta_rad - predicted).abs() > params.gate_rad {
+            if wrap_stored(theta_rad - predicted).abs() > params.gate_rad {
                 slot.gated_in_row += 1;
                 return Err(Error::PhaseGated);
             }
@@ -286,6 +286,13 @@ impl NeighborTable {
             },
         })
     }
+}
+
+/// [`wrap_pi`] for the table's setup calls (register, receive), out of line: one copy that they
+/// share instead of one inlined at each use (the tick inlines its own).
+#[inline(never)]
+fn wrap_stored(angle_rad: f32) -> f32 {
+    wrap_pi(angle_rad)
 }
 
 /// Parameters of one formation step.
