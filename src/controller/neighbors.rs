@@ -121,11 +121,11 @@ impl State {
         self.check_initialized()?;
         // While a wind is set, phases advance at the wind phase's speed (the wind tick's prediction).
         let speed_mps = match self.track.wind_of()? {
-            Some(family) if speed_mps != 0.0 && speed_mps.is_finite() => family.phase_speed_mps(),
+            Some(family) if finite_nonzero(speed_mps) => family.phase_speed_mps(),
             _ => speed_mps,
         };
         let rate = speed_mps * self.phase_rate_per_mps;
-        let gate_rad = if rate.is_finite() && rate != 0.0 {
+        let gate_rad = if finite_nonzero(rate) {
             self.phase_gate_rad
         } else {
             0.0
@@ -147,10 +147,28 @@ impl State {
     }
 }
 
+/// `x` is finite and not zero (of either sign), as one unsigned range test on its bits: the
+/// magnitude's bits lie in `[1, f32::MAX]` (0 is zero, above are the infinities and NaNs), one
+/// compare instead of the normal and subnormal ranges tested apart.
+#[inline(always)]
+fn finite_nonzero(x: f32) -> bool {
+    (x.to_bits() & 0x7fff_ffff).wrapping_sub(1) < f32::MAX.to_bits()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::controller::test_support::*;
+
+    #[test]
+    fn finite_nonzero_takes_every_finite_value_but_zero() {
+        for x in [1.0, -1.0, f32::MAX, f32::MIN, f32::MIN_POSITIVE, 1e-45, -1e-45] {
+            assert!(finite_nonzero(x), "{x}");
+        }
+        for x in [0.0, -0.0, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, -f32::NAN] {
+            assert!(!finite_nonzero(x), "{x}");
+        }
+    }
 
     #[test]
     fn given_a_latency_when_receiving_then_the_phase_is_aged_by_it() {
