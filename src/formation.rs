@@ -152,7 +152,7 @@ impl NeighborTable {
     /// neighbour would break the confinement condition on `curve` of nominal size `size_m`
     /// ([`confinement_holds`]).
     #[allow(clippy::too_many_arguments)]
-    pub fn register<C: ClosedCurve>(
+    pub fn register<C: ClosedCurve + Copy>(
         &mut self,
         own_id: u8,
         id: u8,
@@ -168,6 +168,22 @@ impl NeighborTable {
         if !sigma_rad.is_finite() {
             return Err(Error::NotFinite);
         }
+        self.insert(id, sigma_rad, max_neighbors, *curve, size_m, gain_k)
+    }
+
+    /// [`NeighborTable::register`] once its arguments are checked. Out of line, and given the
+    /// curve by value: the checks before it return with no registers saved, and the call is a
+    /// jump with every argument in a register.
+    #[inline(never)]
+    fn insert<C: ClosedCurve>(
+        &mut self,
+        id: u8,
+        sigma_rad: f32,
+        max_neighbors: usize,
+        curve: C,
+        size_m: f32,
+        gain_k: f32,
+    ) -> Result<(), Error> {
         let sigma_rad = wrap_stored(sigma_rad);
         if let Some(slot) = self.slot_mut(id) {
             slot.sigma_rad = sigma_rad;
@@ -177,7 +193,7 @@ impl NeighborTable {
         if count >= max_neighbors.min(MAX_NEIGHBORS) {
             return Err(Error::TableFull);
         }
-        if !confinement_holds(curve, size_m, gain_k, count + 1) {
+        if !confinement_holds(&curve, size_m, gain_k, count + 1) {
             return Err(Error::Confinement);
         }
         // Id 0 marks a free slot: the first one.

@@ -162,10 +162,25 @@ mod tests {
 
     #[test]
     fn finite_nonzero_takes_every_finite_value_but_zero() {
-        for x in [1.0, -1.0, f32::MAX, f32::MIN, f32::MIN_POSITIVE, 1e-45, -1e-45] {
+        for x in [
+            1.0,
+            -1.0,
+            f32::MAX,
+            f32::MIN,
+            f32::MIN_POSITIVE,
+            1e-45,
+            -1e-45,
+        ] {
             assert!(finite_nonzero(x), "{x}");
         }
-        for x in [0.0, -0.0, f32::INFINITY, f32::NEG_INFINITY, f32::NAN, -f32::NAN] {
+        for x in [
+            0.0,
+            -0.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -f32::NAN,
+        ] {
             assert!(!finite_nonzero(x), "{x}");
         }
     }
