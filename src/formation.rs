@@ -281,7 +281,8 @@ impl NeighborTable {
             return Err(Error::EmptySlot);
         }
         // Angles are wrapped and finite when stored; only a table overwritten by hand holds others.
-        if !(slot.sigma_rad.is_finite() && slot.theta_rad.is_finite()) {
+        // Both finite, in one compare: `x * 0` is a zero for a finite `x` and NaN for the others.
+        if slot.sigma_rad * 0.0 + slot.theta_rad * 0.0 != 0.0 {
             return Err(Error::OutOfRange);
         }
         Ok(NeighborInfo {
@@ -626,6 +627,26 @@ mod tests {
         assert!((info.theta_rad - wrap_pi(10.0)).abs() < 1e-6 && info.age_ms == 2);
         assert_eq!(table.info(1, 0), Err(Error::EmptySlot));
         assert_eq!(table.info(MAX_NEIGHBORS, 0), Err(Error::OutOfRange));
+    }
+
+    #[test]
+    fn given_a_table_overwritten_by_hand_when_reading_a_slot_then_only_finite_angles_are_served() {
+        let mut table = table_with(&[(2, 0.0)]);
+        table.receive_phase(2, 0.5, 0).expect("known");
+        for (sigma, theta) in [
+            (f32::NAN, 0.5),
+            (0.0, f32::INFINITY),
+            (f32::NEG_INFINITY, 0.5),
+        ] {
+            table.slots[0].sigma_rad = sigma;
+            table.slots[0].theta_rad = theta;
+            assert_eq!(table.info(0, 0), Err(Error::OutOfRange), "{sigma} {theta}");
+        }
+        // Finite but unwrapped angles are served as they are.
+        table.slots[0].sigma_rad = 1e30;
+        table.slots[0].theta_rad = -f32::MAX;
+        let info = table.info(0, 0).expect("finite");
+        assert_eq!((info.sigma_rad, info.theta_rad), (1e30, -f32::MAX));
     }
 
     #[test]
