@@ -88,7 +88,18 @@ impl State {
             return self.clear_neighbors();
         }
         let sigma_rad = f32::from(desired_sigma_decideg) * (crate::math::PI / 1800.0);
-        self.register_neighbor(nei_id, sigma_rad)
+        // Tenths of a degree from an `i16` give a finite angle: no finiteness test.
+        let shape = self.track.shape()?;
+        let c = &self.config;
+        self.table.register_finite(
+            self.own_id,
+            nei_id,
+            sigma_rad,
+            c.max_neighbors as usize,
+            shape,
+            c.radius_m,
+            c.gain_k,
+        )
     }
 
     /// Stores a neighbour's phase (a `DCF_THETA` message from `sender_id`) received at `now_ms`.
@@ -183,6 +194,28 @@ mod tests {
         ] {
             assert!(!finite_nonzero(x), "{x}");
         }
+    }
+
+    #[test]
+    fn given_reg_table_messages_when_handled_then_they_register_refuse_and_clear() {
+        let mut state = State::new(1, &Config::default()).expect("valid");
+        assert_eq!(state.handle_reg_table(2, 3, 900), Err(Error::NotAddressed));
+        state.handle_reg_table(1, 3, 900).expect("room");
+        let info = state.neighbor_info(0, 0).expect("slot");
+        assert_eq!(info.id, 3);
+        assert!(
+            (info.sigma_rad - crate::math::PI / 2.0).abs() < 1e-6,
+            "{info:?}"
+        );
+        state.handle_reg_table(1, 3, -1800).expect("an update");
+        let sigma = state.neighbor_info(0, 0).expect("slot").sigma_rad;
+        assert!((sigma - crate::math::PI).abs() < 1e-6, "wrapped: {sigma}");
+        assert_eq!(state.handle_reg_table(1, 1, 0), Err(Error::InvalidId));
+        // r = 80 m, k = 10: two neighbours keep the confinement, a third breaks it.
+        state.handle_reg_table(1, 4, 0).expect("room");
+        assert_eq!(state.handle_reg_table(1, 5, 0), Err(Error::Confinement));
+        state.handle_reg_table(1, 0, 0).expect("clears");
+        assert_eq!(state.neighbor_info(0, 0), Err(Error::EmptySlot));
     }
 
     #[test]
