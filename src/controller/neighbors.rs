@@ -88,7 +88,18 @@ impl State {
             return self.clear_neighbors();
         }
         let sigma_rad = f32::from(desired_sigma_decideg) * (crate::math::PI / 1800.0);
-        self.register_neighbor(nei_id, sigma_rad)
+        // Tenths of a degree from an `i16` give a finite angle: no finiteness test.
+        let shape = self.track.shape()?;
+        let c = &self.config;
+        self.table.register_finite(
+            self.own_id,
+            nei_id,
+            sigma_rad,
+            c.max_neighbors as usize,
+            shape,
+            c.radius_m,
+            c.gain_k,
+        )
     }
 
     /// Stores a neighbour's phase (a `DCF_THETA` message from `sender_id`) received at `now_ms`.
@@ -121,11 +132,11 @@ impl State {
         self.check_initialized()?;
         // While a wind is set, phases advance at the wind phase's speed (the wind tick's prediction).
         let speed_mps = match self.track.wind_of()? {
-            Some(family) if speed_mps != 0.0 && speed_mps.is_finite() => family.phase_speed_mps(),
+            Some(family) if finite_nonzero(speed_mps) => family.phase_speed_mps(),
             _ => speed_mps,
         };
         let rate = speed_mps * self.phase_rate_per_mps;
-        let gate_rad = if rate.is_finite() && rate != 0.0 {
+        let gate_rad = if finite_nonzero(rate) {
             self.phase_gate_rad
         } else {
             0.0
@@ -147,10 +158,65 @@ impl State {
     }
 }
 
+/// `x` is finite and not zero (of either sign), as one unsigned range test on its bits: the
+/// magnitude's bits lie in `[1, f32::MAX]` (0 is zero, above are the infinities and NaNs), one
+/// compare instead of the normal and subnormal ranges tested apart.
+#[inline(always)]
+fn finite_nonzero(x: f32) -> bool {
+    (x.to_bits() & 0x7fff_ffff).wrapping_sub(1) < f32::MAX.to_bits()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::controller::test_support::*;
+
+    #[test]
+    fn finite_nonzero_takes_every_finite_value_but_zero() {
+        for x in [
+            1.0,
+            -1.0,
+            f32::MAX,
+            f32::MIN,
+            f32::MIN_POSITIVE,
+            1e-45,
+            -1e-45,
+        ] {
+            assert!(finite_nonzero(x), "{x}");
+        }
+        for x in [
+            0.0,
+            -0.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -f32::NAN,
+        ] {
+            assert!(!finite_nonzero(x), "{x}");
+        }
+    }
+
+    #[test]
+    fn given_reg_table_messages_when_handled_then_they_register_refuse_and_clear() {
+        let mut state = State::new(1, &Config::default()).expect("valid");
+        assert_eq!(state.handle_reg_table(2, 3, 900), Err(Error::NotAddressed));
+        state.handle_reg_table(1, 3, 900).expect("room");
+        let info = state.neighbor_info(0, 0).expect("slot");
+        assert_eq!(info.id, 3);
+        assert!(
+            (info.sigma_rad - crate::math::PI / 2.0).abs() < 1e-6,
+            "{info:?}"
+        );
+        state.handle_reg_table(1, 3, -1800).expect("an update");
+        let sigma = state.neighbor_info(0, 0).expect("slot").sigma_rad;
+        assert!((sigma - crate::math::PI).abs() < 1e-6, "wrapped: {sigma}");
+        assert_eq!(state.handle_reg_table(1, 1, 0), Err(Error::InvalidId));
+        // r = 80 m, k = 10: two neighbours keep the confinement, a third breaks it.
+        state.handle_reg_table(1, 4, 0).expect("room");
+        assert_eq!(state.handle_reg_table(1, 5, 0), Err(Error::Confinement));
+        state.handle_reg_table(1, 0, 0).expect("clears");
+        assert_eq!(state.neighbor_info(0, 0), Err(Error::EmptySlot));
+    }
 
     #[test]
     fn given_a_latency_when_receiving_then_the_phase_is_aged_by_it() {
