@@ -237,13 +237,14 @@ pub fn sin_cos(angle_rad: f32) -> (f32, f32) {
     // One octant of [0, pi] each: the subtraction from the octant's edge is exact (the two are
     // within a factor of two), and adding the edge's remainder is the one rounding. The octant
     // picks the argument and how the two polynomials' values are placed; the polynomials are
-    // written once (the same operations in every octant, the code of one).
+    // written once (the same operations in every octant, the code of one). The two octants about
+    // pi/2 share one argument, `t = (pi/2 - a) + lo`, negative above pi/2: there `sin a = cos t`
+    // and `cos a = sin t` on both sides, the polynomials being even and odd to the bit (IEEE
+    // rounding is symmetric under negation), so one arm (less code) gives the same bits as two.
     let (t, swapped, cos_negated) = if a <= FRAC_PI_4 {
         (a, false, false)
-    } else if a <= FRAC_PI_2 {
-        ((FRAC_PI_2 - a) + FRAC_PI_2_LO, true, false)
     } else if a <= 3.0 * FRAC_PI_4 {
-        ((a - FRAC_PI_2) - FRAC_PI_2_LO, true, true)
+        ((FRAC_PI_2 - a) + FRAC_PI_2_LO, true, false)
     } else {
         ((PI - a) + PI_LO, false, true)
     };
@@ -459,6 +460,26 @@ mod tests {
         assert!(s.is_nan() && c.is_nan());
         let (s, c) = sin_cos(f32::INFINITY);
         assert!(s.is_nan() && c.is_nan());
+    }
+
+    #[test]
+    fn sin_cos_above_a_quarter_turn_is_its_own_octant_to_the_bit() {
+        // Between pi/2 and 3 pi/4 the argument is shared with the octant below (negated); the
+        // octant's own fold, from pi/2 upwards, must give the same bits.
+        let (first, last) = (FRAC_PI_2.to_bits() + 1, (3.0 * FRAC_PI_4).to_bits());
+        for bits in (first..=last).step_by(13).chain([last]) {
+            let a = f32::from_bits(bits);
+            let t = (a - FRAC_PI_2) - FRAC_PI_2_LO;
+            let own = (cos_octant(t), -sin_octant(t));
+            for x in [a, -a] {
+                let (s, c) = sin_cos(x);
+                assert_eq!(
+                    (s.to_bits(), c.to_bits()),
+                    (own.0.copysign(x).to_bits(), own.1.to_bits()),
+                    "sin_cos({x})"
+                );
+            }
+        }
     }
 
     #[test]

@@ -168,15 +168,14 @@ impl EllipseFamily {
         // From arc lengths to phases: half the perimeter is at least 2 (the longer semi-axis is at
         // least 1 on the unit member).
         let to_phase = PI_BELOW / total;
-        for interval in self.table.chunks_exact_mut(4) {
-            let [s0, m0, s1, m1] = [interval[0], interval[1], interval[2], interval[3]];
+        for interval in self.table.as_chunks_mut::<4>().0 {
+            // Through an operation the compiler cannot see into: it keeps the loop one loop (the
+            // construction runs once per shape, not per tick), where it would unroll it into
+            // several copies of the body.
+            core::hint::black_box(());
+            let [s0, m0, s1, m1] = *interval;
             let per_step = to_phase * STEP_V;
-            interval.copy_from_slice(&hermite(
-                s0 * to_phase,
-                s1 * to_phase,
-                m0 * per_step,
-                m1 * per_step,
-            ));
+            *interval = hermite(s0 * to_phase, s1 * to_phase, m0 * per_step, m1 * per_step);
         }
         self.aspect = aspect;
         self.sin_alpha = sin_alpha;
