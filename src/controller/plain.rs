@@ -5,7 +5,7 @@ use nalgebra::Vector2;
 use super::*;
 use crate::error::Error;
 use crate::gvf::{DegenerateKind, GvfGains, Kinematics, normalize_bounded, track_with_velocity};
-use crate::level_set::{AlignedEllipse, inverse_square, to_ellipse_axes};
+use crate::level_set::{AlignedEllipse, to_ellipse_axes};
 use crate::math::sin_cos;
 
 /// A plain GVF circle of `radius_m` around `(center_east_m, center_north_m)`.
@@ -114,9 +114,11 @@ pub fn gvf_ellipse_into(
     let center = center_of(ellipse.center_east_m, ellipse.center_north_m)?;
     check_ellipse_args(ellipse.a_m, ellipse.b_m, ellipse.alpha_rad)?;
     let kinematics = vehicle.validate()?;
+    // Both semi-axes were checked to be at least MIN_AXIS_M = 1 m (`a^2 >= 1`: nothing to guard):
+    // `inverse_square`'s own test of it again would be code that never refuses.
     let inv_axes_sq = Vector2::new(
-        inverse_square(ellipse.a_m).ok_or(Error::InvalidConfig)?,
-        inverse_square(ellipse.b_m).ok_or(Error::InvalidConfig)?,
+        1.0 / (ellipse.a_m * ellipse.a_m),
+        1.0 / (ellipse.b_m * ellipse.b_m),
     );
     track_plain(
         &gains,
