@@ -183,7 +183,10 @@ fn is_positive_normal(value: f32) -> bool {
 #[cold]
 #[inline(never)]
 fn normalize_scaled(v: Vector2<f32>) -> Option<Normalized> {
-    let scale = v.x.abs().max(v.y.abs());
+    // A compare and a select (`f32::max`'s NaN rule costs more code): a NaN component makes every
+    // field of the result NaN either way.
+    let (x, y) = (v.x.abs(), v.y.abs());
+    let scale = if x > y { x } else { y };
     let scaled = v * checked_div(1.0, scale)?;
     let scaled_norm = sqrt(scaled.norm_squared());
     let norm = scaled_norm * scale;
@@ -411,6 +414,27 @@ mod tests {
             (actual - expected).abs() <= tolerance,
             "{what}: actual {actual} vs expected {expected}"
         );
+    }
+
+    #[test]
+    fn vectors_beyond_the_squared_range_normalise_by_their_larger_component() {
+        for (v, unit) in [
+            (Vector2::new(-4.0e20, 3.0e20), Vector2::new(-0.8, 0.6)),
+            (Vector2::new(3.0e25, -4.0e25), Vector2::new(0.6, -0.8)),
+        ] {
+            let n = normalize(v).expect("normalises");
+            assert_close(n.unit.x, unit.x, "unit x");
+            assert_close(n.unit.y, unit.y, "unit y");
+            assert_close(n.norm * n.inverse_norm, 1.0, "norm and its inverse");
+        }
+        // A NaN component, on either side, leaves nothing finite.
+        for v in [Vector2::new(f32::NAN, 1.0), Vector2::new(1.0, f32::NAN)] {
+            let n = normalize(v).expect("NaN is not below the epsilon");
+            assert!(
+                n.unit.x.is_nan() && n.unit.y.is_nan() && n.norm.is_nan(),
+                "{n:?}"
+            );
+        }
     }
 
     #[test]
