@@ -387,7 +387,7 @@ fn out_of_range_phase(phase: f32) -> f32 {
 /// testing both factors against the epsilon, gives every reciprocal. Below it, `VanishingField` (at
 /// the centre) or `NoGroundSpeed`, and the safe command. For `ka = kb` it is the circle's law.
 #[inline(always)]
-fn track_aligned(
+pub(crate) fn track_aligned(
     set: &AlignedEllipse,
     position: Vector2<f32>,
     velocity: Vector2<f32>,

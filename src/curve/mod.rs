@@ -34,6 +34,7 @@ mod ellipse;
 mod wind;
 
 pub use circle::CircleFamily;
+pub(crate) use ellipse::track_aligned;
 pub use ellipse::{ELLIPSE_TABLE_LEN, ELLIPSE_TABLE_NODES, EllipseFamily, MAX_ASPECT, MIN_ASPECT};
 pub use wind::{MAX_WIND_RATIO, WindBound, WindCircleFamily};
 
