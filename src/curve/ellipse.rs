@@ -169,9 +169,9 @@ impl EllipseFamily {
         // least 1 on the unit member).
         let to_phase = PI_BELOW / total;
         for interval in self.table.as_chunks_mut::<4>().0 {
-            // Through an operation the compiler cannot see into: it keeps the loop one loop (the
-            // construction runs once per shape, not per tick), where it would unroll it into
-            // several copies of the body.
+            // An empty step the compiler cannot see into (it does nothing else): the loop stays
+            // one loop, where it would unroll it into several copies of the body (the
+            // construction runs once per shape, not per tick).
             core::hint::black_box(());
             let [s0, m0, s1, m1] = *interval;
             let per_step = to_phase * STEP_V;
