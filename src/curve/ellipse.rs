@@ -168,15 +168,14 @@ impl EllipseFamily {
         // From arc lengths to phases: half the perimeter is at least 2 (the longer semi-axis is at
         // least 1 on the unit member).
         let to_phase = PI_BELOW / total;
-        for interval in self.table.chunks_exact_mut(4) {
-            let [s0, m0, s1, m1] = [interval[0], interval[1], interval[2], interval[3]];
+        for interval in self.table.as_chunks_mut::<4>().0 {
+            // An empty step the compiler cannot see into (it does nothing else): the loop stays
+            // one loop, where it would unroll it into several copies of the body (the
+            // construction runs once per shape, not per tick).
+            core::hint::black_box(());
+            let [s0, m0, s1, m1] = *interval;
             let per_step = to_phase * STEP_V;
-            interval.copy_from_slice(&hermite(
-                s0 * to_phase,
-                s1 * to_phase,
-                m0 * per_step,
-                m1 * per_step,
-            ));
+            *interval = hermite(s0 * to_phase, s1 * to_phase, m0 * per_step, m1 * per_step);
         }
         self.aspect = aspect;
         self.sin_alpha = sin_alpha;
@@ -388,7 +387,7 @@ fn out_of_range_phase(phase: f32) -> f32 {
 /// testing both factors against the epsilon, gives every reciprocal. Below it, `VanishingField` (at
 /// the centre) or `NoGroundSpeed`, and the safe command. For `ka = kb` it is the circle's law.
 #[inline(always)]
-fn track_aligned(
+pub(crate) fn track_aligned(
     set: &AlignedEllipse,
     position: Vector2<f32>,
     velocity: Vector2<f32>,
