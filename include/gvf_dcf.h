@@ -586,7 +586,7 @@ gvf_dcf_status gvf_dcf_init(gvf_dcf_state *state,
 //
 // # Safety
 // `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call; `config` is
-// NULL or points to a readable `gvf_dcf_config`.
+// NULL or points to a readable `gvf_dcf_config`, not overlapping the state.
 gvf_dcf_status gvf_dcf_set_config(gvf_dcf_state *state,
                                   const struct gvf_dcf_config *config);
 

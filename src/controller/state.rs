@@ -154,34 +154,28 @@ impl State {
         self.phase_rate_per_mps = self.config.phase_rate_per_mps(&shape);
     }
 
-    /// The current configuration with nominal size `size_m`, validated. It carries this version's
-    /// size, whatever a state overwritten by hand holds (the shape setters are passed no config).
-    pub(super) fn resized_config(&self, size_m: f32) -> Result<Config, Error> {
-        let config = Config {
-            struct_size: Config::STRUCT_SIZE,
-            radius_m: size_m,
-            ..self.config
-        };
-        config.validate()?;
-        Ok(config)
-    }
-
-    /// The shape setters' one check: the configuration resized to `size_m`
-    /// ([`State::resized_config`]), then the shape of inner radius
-    /// [`EllipseFamily::inner_radius_of`] `aspect` with the registered neighbours
-    /// ([`check_inner`]). Out of line: the circle's and the ellipses' setters share it; it
-    /// returns no configuration (a returned one is copied through a `memcpy` call):
-    /// [`State::resize`] makes the one it checked.
+    /// The shape setters' one check, which makes the configuration the one it checks: the
+    /// current configuration with nominal size `size_m` (and this version's struct size, whatever
+    /// a state overwritten by hand holds: the shape setters are passed no config) validated, then
+    /// the shape of inner radius [`EllipseFamily::inner_radius_of`] `aspect` with the registered
+    /// neighbours ([`check_inner`]). Refused, it puts the old size and radius back: nothing
+    /// changed. Out of line: the circle's and the ellipses' setters share it; the configuration
+    /// is checked where it lies, resized in place (a resized copy to check would be built on the
+    /// stack, field by field).
     #[inline(never)]
-    fn check_resized(&self, size_m: f32, aspect: f32) -> Result<(), Error> {
-        let config = self.resized_config(size_m)?;
-        check_inner(aspect, size_m, config.gain_k, self.table.len())
-    }
-
-    /// Makes the configuration the one [`State::resized_config`] gives for `size_m`, in place.
-    fn resize(&mut self, size_m: f32) {
+    fn resize_checked(&mut self, size_m: f32, aspect: f32) -> Result<(), Error> {
+        let (struct_size, radius_m) = (self.config.struct_size, self.config.radius_m);
         self.config.struct_size = Config::STRUCT_SIZE;
         self.config.radius_m = size_m;
+        let checked = match self.config.validate() {
+            Ok(()) => check_inner(aspect, size_m, self.config.gain_k, self.table.len()),
+            Err(error) => Err(error),
+        };
+        if checked.is_err() {
+            self.config.struct_size = struct_size;
+            self.config.radius_m = radius_m;
+        }
+        checked
     }
 
     /// Makes the state fly the members of `shape` with nominal size `size_m` (the radius, or the
@@ -195,8 +189,7 @@ impl State {
     #[inline]
     pub fn set_shape(&mut self, shape: Shape<'_>, size_m: f32) -> Result<(), Error> {
         self.check_initialized()?;
-        self.check_resized(size_m, inner_aspect(&shape))?;
-        self.resize(size_m);
+        self.resize_checked(size_m, inner_aspect(&shape))?;
         self.store_shape(shape);
         Ok(())
     }
@@ -214,13 +207,15 @@ impl State {
         if !EllipseFamily::accepts(aspect, alpha_rad) {
             return Err(Error::InvalidConfig);
         }
-        self.check_resized(a_m, aspect)?;
+        let (struct_size, radius_m) = (self.config.struct_size, self.config.radius_m);
+        self.resize_checked(a_m, aspect)?;
         // Every check passed: the table is written in place (`fill` refuses, writing nothing,
-        // only what `accepts` refused above).
+        // only what `accepts` refused above; the old size and radius are then put back).
         if !self.track.fill_ellipse(aspect, alpha_rad) {
+            self.config.struct_size = struct_size;
+            self.config.radius_m = radius_m;
             return Err(Error::InvalidConfig);
         }
-        self.resize(a_m);
         self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.track.shape()?);
         Ok(())
     }

@@ -43,7 +43,7 @@ pub unsafe extern "C" fn gvf_dcf_init(
 ///
 /// # Safety
 /// `state` is NULL or points to a `gvf_dcf_state` not accessed elsewhere during the call; `config` is
-/// NULL or points to a readable `gvf_dcf_config`.
+/// NULL or points to a readable `gvf_dcf_config`, not overlapping the state.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn gvf_dcf_set_config(
     state: *mut State,
@@ -51,8 +51,10 @@ pub unsafe extern "C" fn gvf_dcf_set_config(
 ) -> gvf_dcf_status {
     run(|| {
         // SAFETY: per the contract.
-        let (state, config) = unsafe { (borrow_mut(state)?, read_versioned(config)?) };
-        state.set_config(&config)?;
+        let state = unsafe { borrow_mut(state) }?;
+        // SAFETY: readable per the contract, by its size; read in place (no copy of it on the
+        // stack) when it is this version.
+        unsafe { with_versioned(config, |config| Ok(state.set_config(config)?)) }?;
         Ok(GVF_DCF_STATUS_OK)
     })
 }
