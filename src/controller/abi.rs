@@ -75,34 +75,63 @@ pub(crate) fn in_range(value: f32, low: f32, high: f32) -> bool {
     value >= low && value <= high
 }
 
+/// [`in_range`] for `0 < low <= high`, finite: for positive floats the bit patterns are ordered
+/// like the values, and every other value (negative, NaN, an infinity) lies outside, so the
+/// patterns from `low`'s to `high`'s are one interval and one unsigned comparison tests it.
+#[inline(always)]
+fn bits_within(value: f32, low: f32, high: f32) -> bool {
+    value.to_bits().wrapping_sub(low.to_bits()) <= high.to_bits() - low.to_bits()
+}
+
+/// [`in_range`] from 0 to `high` (finite, non-negative) as one unsigned comparison of the bit
+/// patterns: adding `+0.0` turns `-0.0`, the one negative float in the range, into `+0.0` and
+/// leaves every other value as it is; NaN and the infinities lie above `high`'s pattern.
+#[inline(always)]
+fn bits_at_most(value: f32, high: f32) -> bool {
+    (value + 0.0).to_bits() <= high.to_bits()
+}
+
 impl Config {
     /// Checks the struct size and every field against its documented range.
     ///
     /// Out of line: `gvf_dcf_init`, `gvf_dcf_set_config` and the shape setters share it (none is
-    /// per tick).
+    /// per tick). The ranges are tested on the floats' bit patterns, one integer comparison each
+    /// (a NaN or an infinity falls outside every range); which error a refusal gives is sorted
+    /// out off that path ([`Config::refusal`]).
     #[inline(never)]
     pub fn validate(&self) -> Result<(), Error> {
         self.check_struct_size()?;
-        if !all_finite(&[
+        let valid = bits_within(self.radius_m, MIN_AXIS_M, MAX_RADIUS_M)
+            & bits_at_most(self.gain_k, MAX_GAIN_K)
+            & bits_at_most(self.gain_ke, MAX_GVF_GAIN)
+            & bits_at_most(self.gain_kn, MAX_GVF_GAIN)
+            & (self.timeout_ms <= MAX_TIMEOUT_MS)
+            & (self.max_neighbors as usize <= MAX_NEIGHBORS)
+            & (self.predict_phase <= 1);
+        // The direction and the roll limit (NaN fails both).
+        if valid && self.command_gains().is_ok() {
+            Ok(())
+        } else {
+            Err(self.refusal())
+        }
+    }
+
+    /// Why [`Config::validate`] refused a configuration of this version's size:
+    /// [`Error::NotFinite`] when a float is NaN or infinite, else [`Error::InvalidConfig`].
+    #[cold]
+    #[inline(never)]
+    fn refusal(&self) -> Error {
+        if all_finite(&[
             self.radius_m,
             self.gain_k,
             self.gain_ke,
             self.gain_kn,
             self.roll_max_rad,
         ]) {
-            return Err(Error::NotFinite);
+            Error::InvalidConfig
+        } else {
+            Error::NotFinite
         }
-        let valid = in_range(self.radius_m, MIN_AXIS_M, MAX_RADIUS_M)
-            && in_range(self.gain_k, 0.0, MAX_GAIN_K)
-            && in_range(self.gain_ke, 0.0, MAX_GVF_GAIN)
-            && in_range(self.gain_kn, 0.0, MAX_GVF_GAIN)
-            && self.timeout_ms <= MAX_TIMEOUT_MS
-            && self.max_neighbors as usize <= MAX_NEIGHBORS
-            && self.predict_phase <= 1;
-        if !valid {
-            return Err(Error::InvalidConfig);
-        }
-        self.command_gains().map(|_| ())
     }
 
     /// The phase rate per unit ground speed on the nominal member of `curve`,
@@ -585,6 +614,50 @@ pub(crate) fn check_ellipse_args(a_m: f32, b_m: f32, alpha_rad: f32) -> Result<(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_bit_pattern_range_tests_agree_with_the_float_comparisons() {
+        let values = [
+            0.0,
+            -0.0,
+            f32::from_bits(1),
+            -f32::from_bits(1),
+            f32::MIN_POSITIVE,
+            0.5,
+            1.0,
+            1.0 - f32::EPSILON / 2.0,
+            1.0 + f32::EPSILON,
+            -1.0,
+            99.99999,
+            100.0,
+            100.00001,
+            1000.0,
+            1000.0001,
+            10_000.0,
+            10_000.001,
+            -10_000.0,
+            f32::MAX,
+            f32::MIN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -f32::NAN,
+        ];
+        for value in values {
+            assert_eq!(
+                bits_within(value, MIN_AXIS_M, MAX_RADIUS_M),
+                in_range(value, MIN_AXIS_M, MAX_RADIUS_M),
+                "{value:e}"
+            );
+            for high in [MAX_GAIN_K, MAX_GVF_GAIN] {
+                assert_eq!(
+                    bits_at_most(value, high),
+                    in_range(value, 0.0, high),
+                    "{value:e} <= {high}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn a_tick_output_is_finite_only_when_every_float_is() {
