@@ -516,19 +516,24 @@ impl Wind {
     /// `Ok` when the size is this version's, every value finite ([`Error::NotFinite`]), the
     /// components at most 1000 m/s in magnitude and the airspeed in `[0, 1000]`
     /// ([`Error::OutOfRange`]). Out of line: `gvf_dcf_set_wind` and `gvf_dcf_get_wind` share it.
+    /// The ranges are tested on the floats' bit patterns (a NaN or an infinity falls outside
+    /// every range); which error a refusal gives is sorted out off that path
+    /// ([`refusal_of_three`]).
     #[inline(never)]
     pub(crate) fn validate(&self) -> Result<(), Error> {
         self.check_struct_size()?;
-        if !all_finite(&[self.east_mps, self.north_mps, self.airspeed_mps]) {
-            return Err(Error::NotFinite);
-        }
-        if !(finite_within(self.east_mps, MAX_SPEED_MPS)
-            && finite_within(self.north_mps, MAX_SPEED_MPS)
-            && in_range(self.airspeed_mps, 0.0, MAX_SPEED_MPS))
+        if finite_within(self.east_mps, MAX_SPEED_MPS)
+            & finite_within(self.north_mps, MAX_SPEED_MPS)
+            & bits_at_most(self.airspeed_mps, MAX_SPEED_MPS)
         {
-            return Err(Error::OutOfRange);
+            Ok(())
+        } else {
+            Err(refusal_of_three(
+                self.east_mps,
+                self.north_mps,
+                self.airspeed_mps,
+            ))
         }
-        Ok(())
     }
 
     /// The circles in this (validated) wind ([`crate::curve::WindCircleFamily`]) for travel in the direction
@@ -538,6 +543,20 @@ impl Wind {
     pub(crate) fn family(&self, ratio_max: f32, s: f32) -> Option<WindCircleFamily> {
         let wind = Vector2::new(self.east_mps, self.north_mps);
         WindCircleFamily::bounded(wind, self.airspeed_mps, s, ratio_max)
+    }
+}
+
+/// Why three values failed a range test that every NaN and infinity fails too:
+/// [`Error::NotFinite`] when one is NaN or infinite, else [`Error::OutOfRange`]. The cold path
+/// of [`Wind::validate`] and of [`crate::wind_estimate::WindEstimator::update`]: one body for
+/// both.
+#[cold]
+#[inline(never)]
+pub(crate) fn refusal_of_three(a: f32, b: f32, c: f32) -> Error {
+    if all_finite(&[a, b, c]) {
+        Error::OutOfRange
+    } else {
+        Error::NotFinite
     }
 }
 
@@ -649,7 +668,7 @@ mod tests {
                 in_range(value, MIN_AXIS_M, MAX_RADIUS_M),
                 "{value:e}"
             );
-            for high in [MAX_GAIN_K, MAX_GVF_GAIN] {
+            for high in [MAX_GAIN_K, MAX_GVF_GAIN, MAX_SPEED_MPS] {
                 assert_eq!(
                     bits_at_most(value, high),
                     in_range(value, 0.0, high),

@@ -19,7 +19,9 @@ pub use crate::versioned::{Versioned, check_size};
 pub use abi::{
     Config, EllipseParams, GvfOutput, GvfParams, TickInput, TickOutput, Tracked, Vehicle, Wind,
 };
-pub(crate) use abi::{center_of, check_ellipse_args, in_range, to_margin, tracked_output};
+pub(crate) use abi::{
+    center_of, check_ellipse_args, in_range, refusal_of_three, to_margin, tracked_output,
+};
 pub use plain::{gvf_circle, gvf_circle_into, gvf_ellipse, gvf_ellipse_into};
 pub use state::State;
 

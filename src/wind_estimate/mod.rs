@@ -57,7 +57,7 @@
 //! division and one square root; call it at the rate the wind is wanted, not necessarily every
 //! tick. The instruction counts on the flight processor are in the firmware benchmark's table.
 
-use crate::controller::MAX_SPEED_MPS;
+use crate::controller::{MAX_SPEED_MPS, refusal_of_three};
 use crate::error::Error;
 use crate::math::{all_finite, checked_div, sqrt};
 
@@ -211,7 +211,8 @@ impl WindEstimator {
             && dt_s > 0.0
             && dt_s <= WIND_MAX_DT_S)
         {
-            return Err(refusal(east, north, dt_s));
+            // Which error: the cold path shared with the wind's check.
+            return Err(refusal_of_three(east, north, dt_s));
         }
         // The decayed total weight, floored at the new sample's: the floor is the clamp of the
         // decay `1 - dt / tau` at 0 (a step of `tau` or more keeps only the new sample).
@@ -332,17 +333,6 @@ impl WindEstimator {
 /// fuzz harness's `finding_estimate_wind_as_fast_as_the_airspeed`). The rounding of `|w|^2`, of
 /// `v^2` and of the square root that gives `v` is within `4 epsilon / 2` relative.
 const WIND_BELOW_AIRSPEED: f32 = 1.0 - 4.0 * f32::EPSILON;
-
-/// Why [`WindEstimator::update`] refused a sample (the cold path of its one range test).
-#[cold]
-#[inline(never)]
-fn refusal(east_mps: f32, north_mps: f32, dt_s: f32) -> Error {
-    if all_finite(&[east_mps, north_mps, dt_s]) {
-        Error::OutOfRange
-    } else {
-        Error::NotFinite
-    }
-}
 
 #[cfg(test)]
 mod tests;
