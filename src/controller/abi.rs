@@ -137,15 +137,17 @@ impl Config {
     /// The phase rate per unit ground speed on the nominal member of `curve`,
     /// `-s / (1000 L(r))` with `L` the curve's length per radian of phase `[rad/ms / (m/s)]` (a
     /// neighbour on a circle of radius `r` at speed `v` moves by `-s v / r` rad/s), or 0 with
-    /// prediction off. Out of line, for the state's shape: `gvf_dcf_init`, `gvf_dcf_set_config`
-    /// and the shape setters share it.
+    /// prediction off, of a validated configuration. Out of line, for the state's shape:
+    /// `gvf_dcf_init`, `gvf_dcf_set_config` and the shape setters share it, each on the
+    /// configuration it has just validated.
     #[inline(never)]
     pub(crate) fn phase_rate_per_mps(&self, curve: &Shape<'_>) -> f32 {
-        let s = Direction::from_sign(self.direction).map_or(0.0, Direction::sign);
+        // `-s` as a float: the validated direction is +-1, converted exactly (no decode of it).
+        let minus_s = self.direction.wrapping_neg() as f32;
         if self.predict_phase == 0 {
             0.0
         } else {
-            checked_div(-s, curve.metres_per_rad(self.radius_m) * 1000.0).unwrap_or(0.0)
+            checked_div(minus_s, curve.metres_per_rad(self.radius_m) * 1000.0).unwrap_or(0.0)
         }
     }
 
