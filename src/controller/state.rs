@@ -66,7 +66,11 @@ pub(crate) fn check_inner(
     gain_k: f32,
     neighbors: usize,
 ) -> Result<(), Error> {
-    let inner_radius_m = |size| EllipseFamily::inner_radius_of(aspect, size);
+    // The inner radius is the size times this factor (`aspect` below 1, else 1: a product by 1
+    // is exact, so this is `inner_radius_of(aspect, size)` bit for bit), taken once: the compiler
+    // then tests the aspect once instead of making a copy of the checks for each side of it.
+    let scale = EllipseFamily::inner_radius_of(aspect, 1.0);
+    let inner_radius_m = |size| scale * size;
     if !confinement_holds_with(inner_radius_m, size_m, 0.0, 0) {
         return Err(Error::InvalidConfig);
     }
