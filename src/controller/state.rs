@@ -316,3 +316,45 @@ impl State {
         unsafe { core::slice::from_raw_parts_mut((self as *mut State).cast::<u32>(), len) }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::controller::test_support::flying_state;
+
+    #[test]
+    fn a_refused_shape_leaves_the_state_as_it_was_and_an_accepted_one_resizes_it() {
+        let mut state = flying_state();
+        // Overwritten by hand with another struct size: the setters check this version's, and
+        // a refusal puts the stored one back.
+        state.config_mut().struct_size = 3;
+        let before = state;
+        // One neighbour at k = 10: r - pi k >= 1 m needs r >= 32.5 m.
+        for (size_m, expected) in [
+            (f32::NAN, Error::NotFinite),
+            (0.5, Error::InvalidConfig),
+            (20_000.0, Error::InvalidConfig),
+            (20.0, Error::Confinement),
+        ] {
+            assert_eq!(
+                state.set_shape(Shape::Circle, size_m),
+                Err(expected),
+                "circle {size_m}"
+            );
+            assert_eq!(state, before, "circle {size_m}");
+            if size_m.is_finite() && size_m >= 1.0 && size_m <= 10_000.0 {
+                assert_eq!(
+                    state.set_ellipse(size_m, size_m * 0.5, 0.0),
+                    Err(expected),
+                    "ellipse {size_m}"
+                );
+                assert_eq!(state, before, "ellipse {size_m}");
+            }
+        }
+        state.set_shape(Shape::Circle, 90.0).expect("fits");
+        assert_eq!(state.config().struct_size, Config::STRUCT_SIZE);
+        assert_eq!(state.config().radius_m, 90.0);
+        state.set_ellipse(160.0, 80.0, 0.5).expect("fits");
+        assert_eq!(state.config().radius_m, 160.0);
+    }
+}
