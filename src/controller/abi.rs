@@ -97,7 +97,7 @@ impl Config {
     /// Out of line: `gvf_dcf_init`, `gvf_dcf_set_config` and the shape setters share it (none is
     /// per tick). The ranges are tested on the floats' bit patterns, one integer comparison each
     /// (a NaN or an infinity falls outside every range); which error a refusal gives is sorted
-    /// out off that path ([`Config::refusal`]).
+    /// out off that path, in a cold function.
     #[inline(never)]
     pub fn validate(&self) -> Result<(), Error> {
         self.check_struct_size()?;

@@ -342,7 +342,7 @@ mod tests {
                 "circle {size_m}"
             );
             assert_eq!(state, before, "circle {size_m}");
-            if size_m.is_finite() && size_m >= 1.0 && size_m <= 10_000.0 {
+            if (1.0..=10_000.0).contains(&size_m) {
                 assert_eq!(
                     state.set_ellipse(size_m, size_m * 0.5, 0.0),
                     Err(expected),
