@@ -48,8 +48,10 @@ pub unsafe extern "C" fn gvf_dcf_get_wind(
         // SAFETY: readable per the contract.
         let state = unsafe { borrow(state) }?;
         state.check_initialized()?;
-        let wind = state.checked_wind()?;
+        // Both refusals are OUT_OF_RANGE: the tag first, then the wind (fewer values held
+        // across the wind's check).
         let active_now = state.track_store().wind_of()?.is_some();
+        let wind = state.checked_wind()?;
         // SAFETY: checked by out_versioned and out_ptr; writable per the contract.
         unsafe {
             out.write(wind);
