@@ -66,7 +66,11 @@ pub(crate) fn check_inner(
     gain_k: f32,
     neighbors: usize,
 ) -> Result<(), Error> {
-    let inner_radius_m = |size| EllipseFamily::inner_radius_of(aspect, size);
+    // The inner radius is the size times this factor (`aspect` below 1, else 1: a product by 1
+    // is exact, so this is `inner_radius_of(aspect, size)` bit for bit), taken once: the compiler
+    // then tests the aspect once instead of making a copy of the checks for each side of it.
+    let scale = EllipseFamily::inner_radius_of(aspect, 1.0);
+    let inner_radius_m = |size| scale * size;
     if !confinement_holds_with(inner_radius_m, size_m, 0.0, 0) {
         return Err(Error::InvalidConfig);
     }
@@ -154,34 +158,28 @@ impl State {
         self.phase_rate_per_mps = self.config.phase_rate_per_mps(&shape);
     }
 
-    /// The current configuration with nominal size `size_m`, validated. It carries this version's
-    /// size, whatever a state overwritten by hand holds (the shape setters are passed no config).
-    pub(super) fn resized_config(&self, size_m: f32) -> Result<Config, Error> {
-        let config = Config {
-            struct_size: Config::STRUCT_SIZE,
-            radius_m: size_m,
-            ..self.config
-        };
-        config.validate()?;
-        Ok(config)
-    }
-
-    /// The shape setters' one check: the configuration resized to `size_m`
-    /// ([`State::resized_config`]), then the shape of inner radius
-    /// [`EllipseFamily::inner_radius_of`] `aspect` with the registered neighbours
-    /// ([`check_inner`]). Out of line: the circle's and the ellipses' setters share it; it
-    /// returns no configuration (a returned one is copied through a `memcpy` call):
-    /// [`State::resize`] makes the one it checked.
+    /// The shape setters' one check, which makes the configuration the one it checks: the
+    /// current configuration with nominal size `size_m` (and this version's struct size, whatever
+    /// a state overwritten by hand holds: the shape setters are passed no config) validated, then
+    /// the shape of inner radius [`EllipseFamily::inner_radius_of`] `aspect` with the registered
+    /// neighbours ([`check_inner`]). Refused, it puts the old size and radius back: nothing
+    /// changed. Out of line: the circle's and the ellipses' setters share it; the configuration
+    /// is checked where it lies, resized in place (a resized copy to check would be built on the
+    /// stack, field by field).
     #[inline(never)]
-    fn check_resized(&self, size_m: f32, aspect: f32) -> Result<(), Error> {
-        let config = self.resized_config(size_m)?;
-        check_inner(aspect, size_m, config.gain_k, self.table.len())
-    }
-
-    /// Makes the configuration the one [`State::resized_config`] gives for `size_m`, in place.
-    fn resize(&mut self, size_m: f32) {
+    fn resize_checked(&mut self, size_m: f32, aspect: f32) -> Result<(), Error> {
+        let (struct_size, radius_m) = (self.config.struct_size, self.config.radius_m);
         self.config.struct_size = Config::STRUCT_SIZE;
         self.config.radius_m = size_m;
+        let checked = match self.config.validate() {
+            Ok(()) => check_inner(aspect, size_m, self.config.gain_k, self.table.len()),
+            Err(error) => Err(error),
+        };
+        if checked.is_err() {
+            self.config.struct_size = struct_size;
+            self.config.radius_m = radius_m;
+        }
+        checked
     }
 
     /// Makes the state fly the members of `shape` with nominal size `size_m` (the radius, or the
@@ -195,8 +193,7 @@ impl State {
     #[inline]
     pub fn set_shape(&mut self, shape: Shape<'_>, size_m: f32) -> Result<(), Error> {
         self.check_initialized()?;
-        self.check_resized(size_m, inner_aspect(&shape))?;
-        self.resize(size_m);
+        self.resize_checked(size_m, inner_aspect(&shape))?;
         self.store_shape(shape);
         Ok(())
     }
@@ -214,13 +211,15 @@ impl State {
         if !EllipseFamily::accepts(aspect, alpha_rad) {
             return Err(Error::InvalidConfig);
         }
-        self.check_resized(a_m, aspect)?;
+        let (struct_size, radius_m) = (self.config.struct_size, self.config.radius_m);
+        self.resize_checked(a_m, aspect)?;
         // Every check passed: the table is written in place (`fill` refuses, writing nothing,
-        // only what `accepts` refused above).
+        // only what `accepts` refused above; the old size and radius are then put back).
         if !self.track.fill_ellipse(aspect, alpha_rad) {
+            self.config.struct_size = struct_size;
+            self.config.radius_m = radius_m;
             return Err(Error::InvalidConfig);
         }
-        self.resize(a_m);
         self.phase_rate_per_mps = self.config.phase_rate_per_mps(&self.track.shape()?);
         Ok(())
     }
@@ -315,5 +314,47 @@ impl State {
         let len = core::mem::size_of::<State>() / 4;
         // SAFETY: the state is `len` words of plain data, aligned for `u32`, borrowed mutably.
         unsafe { core::slice::from_raw_parts_mut((self as *mut State).cast::<u32>(), len) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::controller::test_support::flying_state;
+
+    #[test]
+    fn a_refused_shape_leaves_the_state_as_it_was_and_an_accepted_one_resizes_it() {
+        let mut state = flying_state();
+        // Overwritten by hand with another struct size: the setters check this version's, and
+        // a refusal puts the stored one back.
+        state.config_mut().struct_size = 3;
+        let before = state;
+        // One neighbour at k = 10: r - pi k >= 1 m needs r >= 32.5 m.
+        for (size_m, expected) in [
+            (f32::NAN, Error::NotFinite),
+            (0.5, Error::InvalidConfig),
+            (20_000.0, Error::InvalidConfig),
+            (20.0, Error::Confinement),
+        ] {
+            assert_eq!(
+                state.set_shape(Shape::Circle, size_m),
+                Err(expected),
+                "circle {size_m}"
+            );
+            assert_eq!(state, before, "circle {size_m}");
+            if (1.0..=10_000.0).contains(&size_m) {
+                assert_eq!(
+                    state.set_ellipse(size_m, size_m * 0.5, 0.0),
+                    Err(expected),
+                    "ellipse {size_m}"
+                );
+                assert_eq!(state, before, "ellipse {size_m}");
+            }
+        }
+        state.set_shape(Shape::Circle, 90.0).expect("fits");
+        assert_eq!(state.config().struct_size, Config::STRUCT_SIZE);
+        assert_eq!(state.config().radius_m, 90.0);
+        state.set_ellipse(160.0, 80.0, 0.5).expect("fits");
+        assert_eq!(state.config().radius_m, 160.0);
     }
 }
