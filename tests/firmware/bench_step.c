@@ -30,10 +30,11 @@
 #define TARGET_STACK_BYTES 256
 #define TARGET_HEADROOM_PERCENT 5
 /* The enforced budgets [instructions, bytes], one set per float ABI (scripts/firmware-test shows the
- * same rows beside the figures): a figure that meets its target is held to the target less the
- * headroom; one that does not is held at least 5 % above what it measures (docs/figures.md), so
- * that growth is caught. Hard float (the Lisa/MX's, -mfloat-abi=hard) passes floats in FPU registers;
- * softfp (the Apogee's) moves them through core registers at every call into the library. */
+ * limits this program prints beside the figures): a figure that meets its target is held to the
+ * target less the headroom; one that does not is held at least 5 % above what it measures
+ * (docs/figures.md), so that growth is caught. Hard float (the Lisa/MX's, -mfloat-abi=hard) passes
+ * floats in FPU registers; softfp (the Apogee's) moves them through core registers at every call
+ * into the library. */
 #if defined(__ARM_PCS_VFP)
 #define BUDGET_CIRCLE_INSN_0 329
 #define BUDGET_CIRCLE_INSN_4 472
