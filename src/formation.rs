@@ -604,6 +604,14 @@ mod tests {
             table.register(OWN, 2, f32::NAN, 4, &CircleFamily, 80.0, 1.0),
             Err(Error::NotFinite)
         );
+        // A bad id is refused before a bad angle, and neither is stored.
+        for id in [0, OWN] {
+            assert_eq!(
+                table.register(OWN, id, f32::INFINITY, 4, &CircleFamily, 80.0, 1.0),
+                Err(Error::InvalidId)
+            );
+        }
+        assert!(table.is_empty());
         for id in 2..=3 {
             table
                 .register(OWN, id, 0.0, 2, &CircleFamily, 80.0, 1.0)
