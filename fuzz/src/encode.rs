@@ -1,9 +1,11 @@
-//! The encoding of the arguments, the inverse of their decoding (for the seed corpus: each call's
-//! own encoder in `src/ops/` writes its arguments with these).
+//! The encoding of the arguments, the inverse of their decoding (for the seed corpus): every
+//! argument type's [`Encode`] writes the bytes its `Arbitrary` reads, and each call's encoder (the
+//! `call!` of its table entry in `src/ops/`) writes its arguments with them, in the order it reads
+//! them.
 
 use crate::args::{
-    Axis, Buf, ConfigIn, Dir, F, GvfParamsIn, Id, Latency, Ptr, Size, TickArgs, Time, U, VehicleIn,
-    WindIn,
+    Axis, Buf, ConfigIn, Dir, Dt, EllipseIn, F, Gate, GvfParamsIn, Id, Kind, LapIn, Latency, Ptr,
+    Ratio, Size, TickArgs, Time, U, VehicleIn, WindIn,
 };
 
 /// Writes calls in the byte format [`crate::decode_ops`] reads (floats as raw bits, `u32`s as raw values).
@@ -23,161 +25,225 @@ impl Encoder {
     pub(crate) fn u32(&mut self, v: u32) {
         self.bytes.extend_from_slice(&v.to_le_bytes());
     }
-    pub(crate) fn f(&mut self, v: F) {
-        self.u8(0);
-        self.u32(v.0.to_bits());
+    /// Appends `v` as its type's `Arbitrary` reads it.
+    pub(crate) fn put<T: Encode>(&mut self, v: &T) {
+        v.encode(self);
     }
-    pub(crate) fn id(&mut self, v: Id) {
-        match v {
-            Id::Small(n) => self.u8(n % 10),
-            Id::Own => self.u8(0x80),
+}
+
+/// The inverse of an argument type's `Arbitrary`: the bytes that decode to this value.
+pub(crate) trait Encode {
+    /// Appends the bytes to `e`.
+    fn encode(&self, e: &mut Encoder);
+}
+
+impl Encode for u8 {
+    fn encode(&self, e: &mut Encoder) {
+        e.u8(*self);
+    }
+}
+
+impl Encode for i16 {
+    fn encode(&self, e: &mut Encoder) {
+        e.u16(*self as u16);
+    }
+}
+
+impl Encode for F {
+    fn encode(&self, e: &mut Encoder) {
+        e.u8(0);
+        e.u32(self.0.to_bits());
+    }
+}
+
+impl Encode for Id {
+    fn encode(&self, e: &mut Encoder) {
+        match *self {
+            Id::Small(n) => e.u8(n % 10),
+            Id::Own => e.u8(0x80),
             Id::Raw(n) => {
-                self.u8(0xC0);
-                self.u8(n);
+                e.u8(0xC0);
+                e.u8(n);
             }
         }
     }
-    pub(crate) fn time(&mut self, v: Time) {
-        match v {
-            Time::Same => self.u8(0),
+}
+
+impl Encode for Time {
+    fn encode(&self, e: &mut Encoder) {
+        match *self {
+            Time::Same => e.u8(0),
             Time::Advance(d) => {
-                self.u8(1);
-                self.u16(d);
+                e.u8(1);
+                e.u16(d);
             }
             Time::Back(d) => {
-                self.u8(2);
-                self.u16(d);
+                e.u8(2);
+                e.u16(d);
             }
             Time::Set(t) => {
-                self.u8(3);
-                self.u32(t);
+                e.u8(3);
+                e.u32(t);
             }
             Time::NearWrap(d) => {
-                self.u8(4);
-                self.u16(d);
+                e.u8(4);
+                e.u16(d);
             }
         }
     }
-    pub(crate) fn ptr(&mut self, v: Ptr) {
-        self.u8(match v {
+}
+
+impl Encode for Ptr {
+    fn encode(&self, e: &mut Encoder) {
+        e.u8(match self {
             Ptr::Valid => 0,
             Ptr::Null => 0xF0,
             Ptr::Misaligned => 0xF8,
         });
     }
-    pub(crate) fn buf(&mut self, v: Buf) {
-        match v {
-            Buf::Valid(Size::Right) => self.u8(0),
-            Buf::Valid(Size::Zero) => self.u8(0xE0),
-            Buf::Valid(Size::Minus4) => self.u8(0xE4),
-            Buf::Valid(Size::Plus4) => self.u8(0xE8),
-            Buf::Valid(Size::Raw(n)) => {
-                self.u8(0xEC);
-                self.u32(n);
-            }
-            Buf::Null => self.u8(0xF0),
-            Buf::Misaligned => self.u8(0xF8),
-        }
-    }
-    pub(crate) fn dir(&mut self, v: Dir) {
-        match v.0 {
-            1 => self.u8(0),
-            -1 => self.u8(1),
-            0 => self.u8(2),
-            s => {
-                self.u8(3);
-                self.u32(s as u32);
-            }
-        }
-    }
-    pub(crate) fn uval(&mut self, v: U) {
-        self.u8(2);
-        self.u32(v.0);
-    }
-    pub(crate) fn config(&mut self, c: &ConfigIn) {
-        let mask = c.canonical_mask();
-        self.u16(mask);
-        let bit = |i: u32| mask & (1 << i) != 0;
-        if bit(0) {
-            self.f(c.radius);
-        }
-        if bit(1) {
-            self.f(c.k);
-        }
-        if bit(2) {
-            self.f(c.ke);
-        }
-        if bit(3) {
-            self.f(c.kn);
-        }
-        if bit(4) {
-            self.dir(c.direction);
-        }
-        if bit(5) {
-            self.f(c.roll);
-        }
-        if bit(6) {
-            self.uval(c.timeout);
-        }
-        if bit(7) {
-            self.uval(c.max_neighbors);
-        }
-        if bit(8) {
-            self.uval(c.predict);
-        }
-    }
-    pub(crate) fn params(&mut self, p: &GvfParamsIn) {
-        self.u8(0x0F);
-        self.f(p.ke);
-        self.f(p.kn);
-        self.dir(p.direction);
-        self.f(p.roll);
-    }
-    pub(crate) fn axis(&mut self, v: Axis) {
-        match v {
-            Axis::Abs(b) => {
-                self.u8(0);
-                self.f(b);
-            }
-            Axis::Times(q) => {
-                self.u8(0xE0);
-                self.f(q);
-            }
-        }
-    }
-    /// A [`crate::Ratio`], [`crate::Gate`] or [`crate::Dt`]: the tag of an [`crate::F`], then the [`crate::F`].
-    pub(crate) fn bounded(&mut self, v: F) {
-        self.u8(0xFF);
-        self.f(v);
-    }
-    pub(crate) fn latency(&mut self, v: Latency) {
-        match v {
-            Latency::Value(n) => {
-                self.u8(2);
-                self.uval(n);
-            }
-            Latency::Timeout => self.u8(0xC0),
-            Latency::TimeoutPlus1 => self.u8(0xE0),
-        }
-    }
-    pub(crate) fn wind(&mut self, w: &WindIn) {
-        self.f(w.east);
-        self.f(w.north);
-        self.f(w.airspeed);
-    }
-    pub(crate) fn tick_args(&mut self, a: &TickArgs) {
-        self.ptr(a.state);
-        self.vehicle(&a.vehicle);
-        self.f(a.cx);
-        self.f(a.cy);
-        self.time(a.time);
-        self.buf(a.input_ptr);
-        self.buf(a.out);
-    }
+}
 
-    pub(crate) fn vehicle(&mut self, v: &VehicleIn) {
-        for x in [v.east, v.north, v.v_east, v.v_north, v.pitch] {
-            self.f(x);
+impl Encode for Buf {
+    fn encode(&self, e: &mut Encoder) {
+        match *self {
+            Buf::Valid(Size::Right) => e.u8(0),
+            Buf::Valid(Size::Zero) => e.u8(0xE0),
+            Buf::Valid(Size::Minus4) => e.u8(0xE4),
+            Buf::Valid(Size::Plus4) => e.u8(0xE8),
+            Buf::Valid(Size::Raw(n)) => {
+                e.u8(0xEC);
+                e.u32(n);
+            }
+            Buf::Null => e.u8(0xF0),
+            Buf::Misaligned => e.u8(0xF8),
         }
     }
+}
+
+impl Encode for Dir {
+    fn encode(&self, e: &mut Encoder) {
+        match self.0 {
+            1 => e.u8(0),
+            -1 => e.u8(1),
+            0 => e.u8(2),
+            s => {
+                e.u8(3);
+                e.u32(s as u32);
+            }
+        }
+    }
+}
+
+impl Encode for U {
+    fn encode(&self, e: &mut Encoder) {
+        e.u8(2);
+        e.u32(self.0);
+    }
+}
+
+impl Encode for ConfigIn {
+    fn encode(&self, e: &mut Encoder) {
+        let mask = self.canonical_mask();
+        e.u16(mask);
+        let fields: [&dyn Encode; 9] = [
+            &self.radius,
+            &self.k,
+            &self.ke,
+            &self.kn,
+            &self.direction,
+            &self.roll,
+            &self.timeout,
+            &self.max_neighbors,
+            &self.predict,
+        ];
+        for (bit, field) in fields.into_iter().enumerate() {
+            if mask & (1 << bit) != 0 {
+                field.encode(e);
+            }
+        }
+    }
+}
+
+impl Encode for GvfParamsIn {
+    fn encode(&self, e: &mut Encoder) {
+        e.u8(0x0F);
+        e.put(&self.ke);
+        e.put(&self.kn);
+        e.put(&self.direction);
+        e.put(&self.roll);
+    }
+}
+
+impl Encode for Axis {
+    fn encode(&self, e: &mut Encoder) {
+        let (tag, x) = match *self {
+            Axis::Abs(b) => (0, b),
+            Axis::Times(q) => (0xE0, q),
+        };
+        e.u8(tag);
+        e.put(&x);
+    }
+}
+
+/// A [`Ratio`], [`Gate`] or [`Dt`]: the tag of an [`F`], then the [`F`].
+fn bounded(e: &mut Encoder, v: F) {
+    e.u8(0xFF);
+    e.put(&v);
+}
+
+impl Encode for Ratio {
+    fn encode(&self, e: &mut Encoder) {
+        bounded(e, self.0);
+    }
+}
+
+impl Encode for Gate {
+    fn encode(&self, e: &mut Encoder) {
+        bounded(e, self.0);
+    }
+}
+
+impl Encode for Dt {
+    fn encode(&self, e: &mut Encoder) {
+        bounded(e, self.0);
+    }
+}
+
+impl Encode for Latency {
+    fn encode(&self, e: &mut Encoder) {
+        match *self {
+            Latency::Value(n) => {
+                e.u8(2);
+                e.put(&n);
+            }
+            Latency::Timeout => e.u8(0xC0),
+            Latency::TimeoutPlus1 => e.u8(0xE0),
+        }
+    }
+}
+
+impl Encode for Kind {
+    fn encode(&self, e: &mut Encoder) {
+        let index = Kind::ALL.iter().position(|k| k == self).expect("a kind");
+        e.u8(index as u8);
+    }
+}
+
+/// The structs whose `Arbitrary` is derived: their fields in order.
+macro_rules! encode_fields {
+    ($($ty:ty { $($field:ident),* }),* $(,)?) => {
+        $(impl Encode for $ty {
+            fn encode(&self, e: &mut Encoder) {
+                $(e.put(&self.$field);)*
+            }
+        })*
+    };
+}
+
+encode_fields! {
+    WindIn { east, north, airspeed },
+    VehicleIn { east, north, v_east, v_north, pitch },
+    EllipseIn { cx, cy, a, b, alpha },
+    LapIn { wind, dt, heading, turn, count },
+    TickArgs { state, vehicle, cx, cy, time, input_ptr, out },
 }

@@ -344,6 +344,38 @@ pub(crate) struct Call {
     pub(crate) run: fn(&mut Harness, &Op, &State),
 }
 
+/// The table entry of the call `Op::$variant`: its decoder reads the fields listed with their
+/// `Arbitrary`, in that order (the order of the variant's fields); its encoder writes them with
+/// their [`crate::encode::Encode`], in the same order; `$run` is its harness step. A tuple variant
+/// (`Step(..)`) has one field.
+macro_rules! call {
+    ($variant:ident { $($field:ident),* $(,)? }, $run:expr) => {
+        $crate::op::Call {
+            decode: |u| Ok($crate::op::Op::$variant { $($field: u.arbitrary()?),* }),
+            encode: |e, op| {
+                let $crate::op::Op::$variant { $($field),* } = *op else {
+                    $crate::op::not_this(op);
+                };
+                $(e.put(&$field);)*
+            },
+            run: $run,
+        }
+    };
+    ($variant:ident(..), $run:expr) => {
+        $crate::op::Call {
+            decode: |u| Ok($crate::op::Op::$variant(u.arbitrary()?)),
+            encode: |e, op| {
+                let $crate::op::Op::$variant(args) = *op else {
+                    $crate::op::not_this(op);
+                };
+                e.put(&args);
+            },
+            run: $run,
+        }
+    };
+}
+pub(crate) use call;
+
 /// A table entry given another call (the table is in tag order: a test checks it).
 pub(crate) fn not_this(op: &Op) -> ! {
     panic!("the call table is out of tag order at {op:?}")

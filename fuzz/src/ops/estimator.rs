@@ -3,14 +3,12 @@
 
 use crate::abi::{WIND_MAX_DT_S, WIND_MAX_TAU_S, WIND_MIN_TAU_S, Wind};
 use crate::args::{Buf, Ptr};
-use crate::encode::Encoder;
 use crate::harness::Harness;
 use crate::harness::check::{
     Check, bytes_of, check_out, in_range, out_value, outcomes, refusal, size_ok, within,
     zeroed_state,
 };
-use crate::op::{Call, Op, not_this};
-use arbitrary::{Result, Unstructured};
+use crate::op::{Call, Op, call, not_this};
 use gvf_dcf::ffi::{
     GVF_DCF_STATUS_INVALID_CONFIG, GVF_DCF_STATUS_NOT_FINITE, GVF_DCF_STATUS_NOT_READY,
     GVF_DCF_STATUS_NULL_POINTER, GVF_DCF_STATUS_OK, GVF_DCF_STATUS_OUT_OF_RANGE,
@@ -63,26 +61,8 @@ impl EstimatorModel {
 }
 
 /// `gvf_dcf_wind_estimator_init` (on the harness's one estimator) (tag 29).
-pub(crate) const ESTIMATOR_INIT: Call = Call {
-    decode: decode_estimator_init,
-    encode: encode_estimator_init,
-    run: Harness::run_estimator_init,
-};
-
-fn decode_estimator_init(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::EstimatorInit {
-        out: u.arbitrary()?,
-        tau: u.arbitrary()?,
-    })
-}
-
-fn encode_estimator_init(e: &mut Encoder, op: &Op) {
-    let Op::EstimatorInit { out, tau } = *op else {
-        not_this(op);
-    };
-    e.ptr(out);
-    e.f(tau);
-}
+pub(crate) const ESTIMATOR_INIT: Call =
+    call!(EstimatorInit { out, tau }, Harness::run_estimator_init);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -133,36 +113,15 @@ impl Harness {
 }
 
 /// `gvf_dcf_wind_estimator_update` (tag 30).
-pub(crate) const ESTIMATOR_UPDATE: Call = Call {
-    decode: decode_estimator_update,
-    encode: encode_estimator_update,
-    run: Harness::run_estimator_update,
-};
-
-fn decode_estimator_update(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::EstimatorUpdate {
-        estimator: u.arbitrary()?,
-        east: u.arbitrary()?,
-        north: u.arbitrary()?,
-        dt: u.arbitrary()?,
-    })
-}
-
-fn encode_estimator_update(e: &mut Encoder, op: &Op) {
-    let Op::EstimatorUpdate {
+pub(crate) const ESTIMATOR_UPDATE: Call = call!(
+    EstimatorUpdate {
         estimator,
         east,
         north,
-        dt,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(estimator);
-    e.f(east);
-    e.f(north);
-    e.bounded(dt.0);
-}
+        dt
+    },
+    Harness::run_estimator_update
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -186,26 +145,8 @@ impl Harness {
 }
 
 /// `gvf_dcf_wind_estimator_get` (tag 31).
-pub(crate) const ESTIMATOR_GET: Call = Call {
-    decode: decode_estimator_get,
-    encode: encode_estimator_get,
-    run: Harness::run_estimator_get,
-};
-
-fn decode_estimator_get(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::EstimatorGet {
-        estimator: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_estimator_get(e: &mut Encoder, op: &Op) {
-    let Op::EstimatorGet { estimator, out } = *op else {
-        not_this(op);
-    };
-    e.ptr(estimator);
-    e.buf(out);
-}
+pub(crate) const ESTIMATOR_GET: Call =
+    call!(EstimatorGet { estimator, out }, Harness::run_estimator_get);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -218,26 +159,7 @@ impl Harness {
 }
 
 /// `gvf_dcf_wind_estimator_update` `count` times on the samples of a lap (see [`crate::LapIn`]) (tag 32).
-pub(crate) const ESTIMATOR_LAP: Call = Call {
-    decode: decode_estimator_lap,
-    encode: encode_estimator_lap,
-    run: Harness::run_estimator_lap,
-};
-
-fn decode_estimator_lap(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::EstimatorLap(u.arbitrary()?))
-}
-
-fn encode_estimator_lap(e: &mut Encoder, op: &Op) {
-    let Op::EstimatorLap(lap) = *op else {
-        not_this(op);
-    };
-    e.wind(&lap.wind);
-    e.bounded(lap.dt.0);
-    e.f(lap.heading);
-    e.f(lap.turn);
-    e.u8(lap.count);
-}
+pub(crate) const ESTIMATOR_LAP: Call = call!(EstimatorLap(..), Harness::run_estimator_lap);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.

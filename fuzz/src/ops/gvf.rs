@@ -2,15 +2,13 @@
 //! names and the `gvf_dcf_*_init` / `_default` functions.
 
 use crate::args::{Kind, Ptr};
-use crate::encode::Encoder;
 use crate::harness::Harness;
 use crate::harness::check::{
     Check, DOCUMENTED, bytes_of, center_valid, check_gvf_output, check_out, config_valid,
     gvf_params_valid, in_range, is_sentinel, out_value, refusal, sentinel, set_struct_size,
     size_ok, tol, written,
 };
-use crate::op::{Call, Op, not_this};
-use arbitrary::{Result, Unstructured};
+use crate::op::{Call, Op, call, not_this};
 use gvf_dcf::ffi::{
     GVF_DCF_STATUS_DEGENERATE, GVF_DCF_STATUS_NOT_FINITE, GVF_DCF_STATUS_OK,
     gvf_dcf_config_default, gvf_dcf_confinement_radius, gvf_dcf_ellipse_init, gvf_dcf_gvf_circle,
@@ -23,27 +21,8 @@ use std::ffi::CStr;
 use std::mem::size_of;
 
 /// `gvf_dcf_gvf_circle` (tag 10).
-pub(crate) const CIRCLE: Call = Call {
-    decode: decode_circle,
-    encode: encode_circle,
-    run: Harness::run_circle,
-};
-
-fn decode_circle(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::Circle {
-        params: u.arbitrary()?,
-        params_ptr: u.arbitrary()?,
-        cx: u.arbitrary()?,
-        cy: u.arbitrary()?,
-        radius: u.arbitrary()?,
-        vehicle: u.arbitrary()?,
-        vehicle_ptr: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_circle(e: &mut Encoder, op: &Op) {
-    let Op::Circle {
+pub(crate) const CIRCLE: Call = call!(
+    Circle {
         params,
         params_ptr,
         cx,
@@ -51,20 +30,10 @@ fn encode_circle(e: &mut Encoder, op: &Op) {
         radius,
         vehicle,
         vehicle_ptr,
-        out,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.params(&params);
-    e.buf(params_ptr);
-    e.f(cx);
-    e.f(cy);
-    e.f(radius);
-    e.vehicle(&vehicle);
-    e.ptr(vehicle_ptr);
-    e.buf(out);
-}
+        out
+    },
+    Harness::run_circle
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -115,47 +84,18 @@ impl Harness {
 }
 
 /// `gvf_dcf_gvf_ellipse` (tag 11).
-pub(crate) const ELLIPSE: Call = Call {
-    decode: decode_ellipse,
-    encode: encode_ellipse,
-    run: Harness::run_ellipse,
-};
-
-fn decode_ellipse(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::Ellipse {
-        params: u.arbitrary()?,
-        params_ptr: u.arbitrary()?,
-        ellipse: u.arbitrary()?,
-        ellipse_ptr: u.arbitrary()?,
-        vehicle: u.arbitrary()?,
-        vehicle_ptr: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_ellipse(e: &mut Encoder, op: &Op) {
-    let Op::Ellipse {
+pub(crate) const ELLIPSE: Call = call!(
+    Ellipse {
         params,
         params_ptr,
         ellipse,
         ellipse_ptr,
         vehicle,
         vehicle_ptr,
-        out,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.params(&params);
-    e.buf(params_ptr);
-    for x in [ellipse.cx, ellipse.cy, ellipse.a, ellipse.b, ellipse.alpha] {
-        e.f(x);
-    }
-    e.buf(ellipse_ptr);
-    e.vehicle(&vehicle);
-    e.ptr(vehicle_ptr);
-    e.buf(out);
-}
+        out
+    },
+    Harness::run_ellipse
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -217,36 +157,15 @@ impl Harness {
 }
 
 /// `gvf_dcf_confinement_radius` (tag 12).
-pub(crate) const CONFINEMENT: Call = Call {
-    decode: decode_confinement,
-    encode: encode_confinement,
-    run: Harness::run_confinement,
-};
-
-fn decode_confinement(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::Confinement {
-        config: u.arbitrary()?,
-        config_ptr: u.arbitrary()?,
-        neighbors: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_confinement(e: &mut Encoder, op: &Op) {
-    let Op::Confinement {
+pub(crate) const CONFINEMENT: Call = call!(
+    Confinement {
         config,
         config_ptr,
         neighbors,
-        out,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.config(&config);
-    e.buf(config_ptr);
-    e.uval(neighbors);
-    e.ptr(out);
-}
+        out
+    },
+    Harness::run_confinement
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -301,36 +220,15 @@ impl Harness {
 }
 
 /// `gvf_dcf_velocity_from_course` (tag 13).
-pub(crate) const VELOCITY: Call = Call {
-    decode: decode_velocity,
-    encode: encode_velocity,
-    run: Harness::run_velocity,
-};
-
-fn decode_velocity(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::Velocity {
-        speed: u.arbitrary()?,
-        course: u.arbitrary()?,
-        east_out: u.arbitrary()?,
-        north_out: u.arbitrary()?,
-    })
-}
-
-fn encode_velocity(e: &mut Encoder, op: &Op) {
-    let Op::Velocity {
+pub(crate) const VELOCITY: Call = call!(
+    Velocity {
         speed,
         course,
         east_out,
-        north_out,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.f(speed);
-    e.f(course);
-    e.ptr(east_out);
-    e.ptr(north_out);
-}
+        north_out
+    },
+    Harness::run_velocity
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -386,24 +284,7 @@ impl Harness {
 }
 
 /// `gvf_dcf_status_name` (tag 14).
-pub(crate) const STATUS_NAME: Call = Call {
-    decode: decode_status_name,
-    encode: encode_status_name,
-    run: Harness::run_status_name,
-};
-
-fn decode_status_name(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::StatusName {
-        status: u.arbitrary()?,
-    })
-}
-
-fn encode_status_name(e: &mut Encoder, op: &Op) {
-    let Op::StatusName { status } = *op else {
-        not_this(op);
-    };
-    e.uval(status);
-}
+pub(crate) const STATUS_NAME: Call = call!(StatusName { status }, Harness::run_status_name);
 
 impl Harness {
     pub(crate) fn run_status_name(&mut self, op: &Op, _before: &State) {
@@ -427,27 +308,7 @@ impl Harness {
 }
 
 /// One of the `gvf_dcf_*_init` / `_default` functions (tag 15).
-pub(crate) const INIT_STRUCT: Call = Call {
-    decode: decode_init_struct,
-    encode: encode_init_struct,
-    run: Harness::run_init_struct,
-};
-
-fn decode_init_struct(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::InitStruct {
-        kind: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_init_struct(e: &mut Encoder, op: &Op) {
-    let Op::InitStruct { kind, out } = *op else {
-        not_this(op);
-    };
-    let index = Kind::ALL.iter().position(|&k| k == kind).expect("a kind");
-    e.u8(index as u8);
-    e.ptr(out);
-}
+pub(crate) const INIT_STRUCT: Call = call!(InitStruct { kind, out }, Harness::run_init_struct);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.

@@ -4,15 +4,13 @@
 use crate::PI;
 use crate::abi::{GATE_MAX_REJECTS, MAX_LATENCY_MS, Neighbor, Wind};
 use crate::args::{Buf, Latency, Ptr, U};
-use crate::encode::Encoder;
 use crate::harness::Harness;
 use crate::harness::check::{
     Check, angle_between, bytes_of, in_range, is_sentinel, out_value, outcomes, refusal, sentinel,
 };
 use crate::harness::model::{Model, ShapeModel};
-use crate::op::{Call, Op, not_this};
+use crate::op::{Call, Op, call, not_this};
 use crate::ops::wind::wind_effect;
-use arbitrary::{Result, Unstructured};
 use gvf_dcf::ffi::{
     GVF_DCF_STATUS_INVALID_CONFIG, GVF_DCF_STATUS_NOT_FINITE, GVF_DCF_STATUS_NOT_INITIALIZED,
     GVF_DCF_STATUS_NULL_POINTER, GVF_DCF_STATUS_OK, GVF_DCF_STATUS_OUT_OF_RANGE,
@@ -33,33 +31,14 @@ pub(crate) const SLOT_SIZE: usize = size_of::<Neighbor>();
 pub(crate) const GATED_FIELD: usize = 2;
 
 /// `gvf_dcf_set_link` (tag 26).
-pub(crate) const SET_LINK: Call = Call {
-    decode: decode_set_link,
-    encode: encode_set_link,
-    run: Harness::run_set_link,
-};
-
-fn decode_set_link(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::SetLink {
-        state: u.arbitrary()?,
-        latency: u.arbitrary()?,
-        gate: u.arbitrary()?,
-    })
-}
-
-fn encode_set_link(e: &mut Encoder, op: &Op) {
-    let Op::SetLink {
+pub(crate) const SET_LINK: Call = call!(
+    SetLink {
         state,
         latency,
-        gate,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.latency(latency);
-    e.bounded(gate.0);
-}
+        gate
+    },
+    Harness::run_set_link
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -124,33 +103,14 @@ impl Harness {
 }
 
 /// `gvf_dcf_get_link` (tag 27).
-pub(crate) const GET_LINK: Call = Call {
-    decode: decode_get_link,
-    encode: encode_get_link,
-    run: Harness::run_get_link,
-};
-
-fn decode_get_link(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::GetLink {
-        state: u.arbitrary()?,
-        latency_out: u.arbitrary()?,
-        gate_out: u.arbitrary()?,
-    })
-}
-
-fn encode_get_link(e: &mut Encoder, op: &Op) {
-    let Op::GetLink {
+pub(crate) const GET_LINK: Call = call!(
+    GetLink {
         state,
         latency_out,
-        gate_out,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.ptr(latency_out);
-    e.ptr(gate_out);
-}
+        gate_out
+    },
+    Harness::run_get_link
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -215,39 +175,16 @@ impl Harness {
 }
 
 /// `gvf_dcf_receive_phase_gated` (tag 28).
-pub(crate) const RECEIVE_GATED: Call = Call {
-    decode: decode_receive_gated,
-    encode: encode_receive_gated,
-    run: Harness::run_receive_gated,
-};
-
-fn decode_receive_gated(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::ReceiveGated {
-        state: u.arbitrary()?,
-        id: u.arbitrary()?,
-        theta: u.arbitrary()?,
-        time: u.arbitrary()?,
-        speed: u.arbitrary()?,
-    })
-}
-
-fn encode_receive_gated(e: &mut Encoder, op: &Op) {
-    let Op::ReceiveGated {
+pub(crate) const RECEIVE_GATED: Call = call!(
+    ReceiveGated {
         state,
         id,
         theta,
         time,
-        speed,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.id(id);
-    e.f(theta);
-    e.time(time);
-    e.f(speed);
-}
+        speed
+    },
+    Harness::run_receive_gated
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.

@@ -1,5 +1,6 @@
-//! Every call the harness makes, one module per family; each call is one [`Call`] beside its
-//! decoder, encoder and harness step, and [`CALLS`] lists them by tag.
+//! Every call the harness makes, one module per family; each call is one [`Call`] (its decoder and
+//! encoder made by `call!` from the variant's fields) beside its harness step, and [`CALLS`] lists
+//! them by tag.
 
 use crate::op::Call;
 

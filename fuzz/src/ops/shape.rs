@@ -3,15 +3,13 @@
 
 use crate::abi::{SHAPE_CIRCLE, SHAPE_ELLIPSE};
 use crate::args::{Buf, Ptr};
-use crate::encode::Encoder;
 use crate::harness::Harness;
 use crate::harness::check::{
     Check, aspect_ok, config_valid, confinement, in_range, is_sentinel, nominal_flyable, out_value,
     outcomes, refusal, sentinel, tol,
 };
 use crate::harness::model::{EllipseModel, ShapeModel};
-use crate::op::{Call, Op, not_this};
-use arbitrary::{Result, Unstructured};
+use crate::op::{Call, Op, call, not_this};
 use gvf_dcf::ffi::{
     GVF_DCF_STATUS_CONFINEMENT, GVF_DCF_STATUS_INVALID_CONFIG, GVF_DCF_STATUS_NOT_FINITE,
     GVF_DCF_STATUS_NOT_INITIALIZED, GVF_DCF_STATUS_NULL_POINTER, GVF_DCF_STATUS_OK,
@@ -23,30 +21,8 @@ use gvf_dcf::{Config, MAX_NEIGHBORS, State};
 use std::rc::Rc;
 
 /// `gvf_dcf_set_ellipse` (tag 16).
-pub(crate) const SET_ELLIPSE: Call = Call {
-    decode: decode_set_ellipse,
-    encode: encode_set_ellipse,
-    run: Harness::run_set_ellipse,
-};
-
-fn decode_set_ellipse(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::SetEllipse {
-        state: u.arbitrary()?,
-        a: u.arbitrary()?,
-        b: u.arbitrary()?,
-        alpha: u.arbitrary()?,
-    })
-}
-
-fn encode_set_ellipse(e: &mut Encoder, op: &Op) {
-    let Op::SetEllipse { state, a, b, alpha } = *op else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.f(a);
-    e.axis(b);
-    e.f(alpha);
-}
+pub(crate) const SET_ELLIPSE: Call =
+    call!(SetEllipse { state, a, b, alpha }, Harness::run_set_ellipse);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -102,26 +78,7 @@ impl Harness {
 }
 
 /// `gvf_dcf_set_circle` (tag 17).
-pub(crate) const SET_CIRCLE: Call = Call {
-    decode: decode_set_circle,
-    encode: encode_set_circle,
-    run: Harness::run_set_circle,
-};
-
-fn decode_set_circle(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::SetCircle {
-        state: u.arbitrary()?,
-        radius: u.arbitrary()?,
-    })
-}
-
-fn encode_set_circle(e: &mut Encoder, op: &Op) {
-    let Op::SetCircle { state, radius } = *op else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.f(radius);
-}
+pub(crate) const SET_CIRCLE: Call = call!(SetCircle { state, radius }, Harness::run_set_circle);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -170,26 +127,7 @@ impl Harness {
 }
 
 /// `gvf_dcf_get_shape` (tag 18).
-pub(crate) const GET_SHAPE: Call = Call {
-    decode: decode_get_shape,
-    encode: encode_get_shape,
-    run: Harness::run_get_shape,
-};
-
-fn decode_get_shape(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::GetShape {
-        state: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_get_shape(e: &mut Encoder, op: &Op) {
-    let Op::GetShape { state, out } = *op else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.ptr(out);
-}
+pub(crate) const GET_SHAPE: Call = call!(GetShape { state, out }, Harness::run_get_shape);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -241,33 +179,14 @@ impl Harness {
 }
 
 /// `gvf_dcf_get_confinement_radius` (tag 20).
-pub(crate) const STATE_CONFINEMENT: Call = Call {
-    decode: decode_state_confinement,
-    encode: encode_state_confinement,
-    run: Harness::run_state_confinement,
-};
-
-fn decode_state_confinement(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::StateConfinement {
-        state: u.arbitrary()?,
-        neighbors: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_state_confinement(e: &mut Encoder, op: &Op) {
-    let Op::StateConfinement {
+pub(crate) const STATE_CONFINEMENT: Call = call!(
+    StateConfinement {
         state,
         neighbors,
-        out,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.uval(neighbors);
-    e.ptr(out);
-}
+        out
+    },
+    Harness::run_state_confinement
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.

@@ -3,16 +3,14 @@
 //! and the slots.
 
 use crate::args::Ptr;
-use crate::encode::Encoder;
 use crate::harness::Harness;
 use crate::harness::check::{
     Check, angle_ok, check_out, config_finite, config_valid, confinement, nominal_flyable,
     out_value, outcomes, refusal, size_ok, written,
 };
 use crate::harness::model::{Model, Nbr};
-use crate::op::{Call, Op, not_this};
+use crate::op::{Call, Op, call, not_this};
 use crate::{PI, SENTINEL};
-use arbitrary::{Result, Unstructured};
 use gvf_dcf::ffi::{
     GVF_DCF_STATUS_CONFINEMENT, GVF_DCF_STATUS_EMPTY_SLOT, GVF_DCF_STATUS_INVALID_CONFIG,
     GVF_DCF_STATUS_INVALID_ID, GVF_DCF_STATUS_NOT_ADDRESSED, GVF_DCF_STATUS_NOT_FINITE,
@@ -24,36 +22,15 @@ use gvf_dcf::ffi::{
 use gvf_dcf::{Config, MAX_NEIGHBORS, NeighborInfo, State};
 
 /// `gvf_dcf_init` (tag 0).
-pub(crate) const INIT: Call = Call {
-    decode: decode_init,
-    encode: encode_init,
-    run: Harness::run_init,
-};
-
-fn decode_init(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::Init {
-        state: u.arbitrary()?,
-        own: u.arbitrary()?,
-        config: u.arbitrary()?,
-        config_ptr: u.arbitrary()?,
-    })
-}
-
-fn encode_init(e: &mut Encoder, op: &Op) {
-    let Op::Init {
+pub(crate) const INIT: Call = call!(
+    Init {
         state,
         own,
         config,
-        config_ptr,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.id(own);
-    e.config(&config);
-    e.buf(config_ptr);
-}
+        config_ptr
+    },
+    Harness::run_init
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -108,33 +85,14 @@ impl Harness {
 }
 
 /// `gvf_dcf_set_config` (tag 1).
-pub(crate) const SET_CONFIG: Call = Call {
-    decode: decode_set_config,
-    encode: encode_set_config,
-    run: Harness::run_set_config,
-};
-
-fn decode_set_config(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::SetConfig {
-        state: u.arbitrary()?,
-        config: u.arbitrary()?,
-        config_ptr: u.arbitrary()?,
-    })
-}
-
-fn encode_set_config(e: &mut Encoder, op: &Op) {
-    let Op::SetConfig {
+pub(crate) const SET_CONFIG: Call = call!(
+    SetConfig {
         state,
         config,
-        config_ptr,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.config(&config);
-    e.buf(config_ptr);
-}
+        config_ptr
+    },
+    Harness::run_set_config
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -210,26 +168,7 @@ impl Harness {
 }
 
 /// `gvf_dcf_get_config` (tag 2).
-pub(crate) const GET_CONFIG: Call = Call {
-    decode: decode_get_config,
-    encode: encode_get_config,
-    run: Harness::run_get_config,
-};
-
-fn decode_get_config(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::GetConfig {
-        state: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_get_config(e: &mut Encoder, op: &Op) {
-    let Op::GetConfig { state, out } = *op else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.buf(out);
-}
+pub(crate) const GET_CONFIG: Call = call!(GetConfig { state, out }, Harness::run_get_config);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -257,28 +196,7 @@ impl Harness {
 }
 
 /// `gvf_dcf_register_neighbor` (tag 3).
-pub(crate) const REGISTER: Call = Call {
-    decode: decode_register,
-    encode: encode_register,
-    run: Harness::run_register,
-};
-
-fn decode_register(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::Register {
-        state: u.arbitrary()?,
-        id: u.arbitrary()?,
-        sigma: u.arbitrary()?,
-    })
-}
-
-fn encode_register(e: &mut Encoder, op: &Op) {
-    let Op::Register { state, id, sigma } = *op else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.id(id);
-    e.f(sigma);
-}
+pub(crate) const REGISTER: Call = call!(Register { state, id, sigma }, Harness::run_register);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -298,24 +216,7 @@ impl Harness {
 }
 
 /// `gvf_dcf_clear_neighbors` (tag 4).
-pub(crate) const CLEAR: Call = Call {
-    decode: decode_clear,
-    encode: encode_clear,
-    run: Harness::run_clear,
-};
-
-fn decode_clear(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::Clear {
-        state: u.arbitrary()?,
-    })
-}
-
-fn encode_clear(e: &mut Encoder, op: &Op) {
-    let Op::Clear { state } = *op else {
-        not_this(op);
-    };
-    e.ptr(state);
-}
+pub(crate) const CLEAR: Call = call!(Clear { state }, Harness::run_clear);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -337,36 +238,15 @@ impl Harness {
 }
 
 /// `gvf_dcf_handle_reg_table` (tag 5).
-pub(crate) const REG_TABLE: Call = Call {
-    decode: decode_reg_table,
-    encode: encode_reg_table,
-    run: Harness::run_reg_table,
-};
-
-fn decode_reg_table(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::RegTable {
-        state: u.arbitrary()?,
-        ac: u.arbitrary()?,
-        nei: u.arbitrary()?,
-        sigma: u.arbitrary()?,
-    })
-}
-
-fn encode_reg_table(e: &mut Encoder, op: &Op) {
-    let Op::RegTable {
+pub(crate) const REG_TABLE: Call = call!(
+    RegTable {
         state,
         ac,
         nei,
-        sigma,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.id(ac);
-    e.id(nei);
-    e.u16(sigma as u16);
-}
+        sigma
+    },
+    Harness::run_reg_table
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -402,36 +282,15 @@ impl Harness {
 }
 
 /// `gvf_dcf_receive_phase` (tag 6).
-pub(crate) const RECEIVE: Call = Call {
-    decode: decode_receive,
-    encode: encode_receive,
-    run: Harness::run_receive,
-};
-
-fn decode_receive(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::Receive {
-        state: u.arbitrary()?,
-        id: u.arbitrary()?,
-        theta: u.arbitrary()?,
-        time: u.arbitrary()?,
-    })
-}
-
-fn encode_receive(e: &mut Encoder, op: &Op) {
-    let Op::Receive {
+pub(crate) const RECEIVE: Call = call!(
+    Receive {
         state,
         id,
         theta,
-        time,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.id(id);
-    e.f(theta);
-    e.time(time);
-}
+        time
+    },
+    Harness::run_receive
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -479,26 +338,7 @@ impl Harness {
 }
 
 /// `gvf_dcf_neighbor_count` (tag 8).
-pub(crate) const COUNT: Call = Call {
-    decode: decode_count,
-    encode: encode_count,
-    run: Harness::run_count,
-};
-
-fn decode_count(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::Count {
-        state: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_count(e: &mut Encoder, op: &Op) {
-    let Op::Count { state, out } = *op else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.ptr(out);
-}
+pub(crate) const COUNT: Call = call!(Count { state, out }, Harness::run_count);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -531,36 +371,15 @@ impl Harness {
 }
 
 /// `gvf_dcf_get_neighbor` (tag 9).
-pub(crate) const GET_NEIGHBOR: Call = Call {
-    decode: decode_get_neighbor,
-    encode: encode_get_neighbor,
-    run: Harness::run_get_neighbor,
-};
-
-fn decode_get_neighbor(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::GetNeighbor {
-        state: u.arbitrary()?,
-        index: u.arbitrary()?,
-        time: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_get_neighbor(e: &mut Encoder, op: &Op) {
-    let Op::GetNeighbor {
+pub(crate) const GET_NEIGHBOR: Call = call!(
+    GetNeighbor {
         state,
         index,
         time,
-        out,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.uval(index);
-    e.time(time);
-    e.buf(out);
-}
+        out
+    },
+    Harness::run_get_neighbor
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.

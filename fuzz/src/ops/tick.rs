@@ -3,15 +3,13 @@
 
 use crate::abi::{SHAPE_CIRCLE, SHAPE_ELLIPSE};
 use crate::args::{Buf, TickArgs};
-use crate::encode::Encoder;
 use crate::harness::Harness;
 use crate::harness::check::{
     Check, angle_ok, bytes_of, center_valid, check_gvf_output, check_out, config_valid, out_value,
     refusal, sentinel, size_ok, tol, written,
 };
 use crate::harness::model::{Model, ShapeModel};
-use crate::op::{Call, Op, not_this};
-use arbitrary::{Result, Unstructured};
+use crate::op::{Call, Op, call, not_this};
 use gvf_dcf::ffi::{
     GVF_DCF_STATUS_NOT_FINITE, GVF_DCF_STATUS_NOT_INITIALIZED, GVF_DCF_STATUS_OK,
     GVF_DCF_STATUS_OUT_OF_RANGE, GVF_DCF_STATUS_SHAPE_MISMATCH, gvf_dcf_get_config,
@@ -56,22 +54,7 @@ impl TickKind {
 }
 
 /// `gvf_dcf_step` (tag 7).
-pub(crate) const STEP: Call = Call {
-    decode: decode_step,
-    encode: encode_step,
-    run: Harness::run_tick,
-};
-
-fn decode_step(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::Step(u.arbitrary()?))
-}
-
-fn encode_step(e: &mut Encoder, op: &Op) {
-    let Op::Step(args) = *op else {
-        not_this(op);
-    };
-    e.tick_args(&args);
-}
+pub(crate) const STEP: Call = call!(Step(..), Harness::run_tick);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -157,40 +140,10 @@ impl Harness {
 }
 
 /// `gvf_dcf_step_ellipse` (the arguments of `gvf_dcf_step`) (tag 19).
-pub(crate) const STEP_ELLIPSE: Call = Call {
-    decode: decode_step_ellipse,
-    encode: encode_step_ellipse,
-    run: Harness::run_tick,
-};
-
-fn decode_step_ellipse(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::StepEllipse(u.arbitrary()?))
-}
-
-fn encode_step_ellipse(e: &mut Encoder, op: &Op) {
-    let Op::StepEllipse(args) = *op else {
-        not_this(op);
-    };
-    e.tick_args(&args);
-}
+pub(crate) const STEP_ELLIPSE: Call = call!(StepEllipse(..), Harness::run_tick);
 
 /// `gvf_dcf_step_wind` (the arguments of `gvf_dcf_step`) (tag 25).
-pub(crate) const STEP_WIND: Call = Call {
-    decode: decode_step_wind,
-    encode: encode_step_wind,
-    run: Harness::run_tick,
-};
-
-fn decode_step_wind(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::StepWind(u.arbitrary()?))
-}
-
-fn encode_step_wind(e: &mut Encoder, op: &Op) {
-    let Op::StepWind(args) = *op else {
-        not_this(op);
-    };
-    e.tick_args(&args);
-}
+pub(crate) const STEP_WIND: Call = call!(StepWind(..), Harness::run_tick);
 
 impl Harness {
     /// The status of a tick (`shape`: the one its function is for) with valid pointers and sizes

@@ -4,16 +4,14 @@
 
 use crate::abi::{EPSILON, MAX_WIND_RATIO, Wind, atan2};
 use crate::args::{Buf, Ptr};
-use crate::encode::Encoder;
 use crate::harness::check::{
     Check, bytes_of, check_out, in_range, is_sentinel, out_value, outcomes, refusal, sentinel,
     size_ok, within,
 };
 use crate::harness::model::Model;
 use crate::harness::{Harness, fail};
-use crate::op::{Call, Op, not_this};
+use crate::op::{Call, Op, call, not_this};
 use crate::ops::estimator::MAX_SPEED;
-use arbitrary::{Result, Unstructured};
 use gvf_dcf::ffi::{
     GVF_DCF_STATUS_INVALID_CONFIG, GVF_DCF_STATUS_NOT_FINITE, GVF_DCF_STATUS_NOT_INITIALIZED,
     GVF_DCF_STATUS_NULL_POINTER, GVF_DCF_STATUS_OK, GVF_DCF_STATUS_OUT_OF_RANGE,
@@ -68,33 +66,14 @@ pub(crate) fn moved_center(m: &Model, effect: &Effect, size_m: f64) -> (f64, f64
 }
 
 /// `gvf_dcf_set_wind` (tag 21).
-pub(crate) const SET_WIND: Call = Call {
-    decode: decode_set_wind,
-    encode: encode_set_wind,
-    run: Harness::run_set_wind,
-};
-
-fn decode_set_wind(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::SetWind {
-        state: u.arbitrary()?,
-        wind: u.arbitrary()?,
-        wind_ptr: u.arbitrary()?,
-    })
-}
-
-fn encode_set_wind(e: &mut Encoder, op: &Op) {
-    let Op::SetWind {
+pub(crate) const SET_WIND: Call = call!(
+    SetWind {
         state,
         wind,
-        wind_ptr,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.wind(&wind);
-    e.buf(wind_ptr);
-}
+        wind_ptr
+    },
+    Harness::run_set_wind
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -185,33 +164,14 @@ impl Harness {
 }
 
 /// `gvf_dcf_get_wind` (tag 22).
-pub(crate) const GET_WIND: Call = Call {
-    decode: decode_get_wind,
-    encode: encode_get_wind,
-    run: Harness::run_get_wind,
-};
-
-fn decode_get_wind(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::GetWind {
-        state: u.arbitrary()?,
-        out: u.arbitrary()?,
-        active_out: u.arbitrary()?,
-    })
-}
-
-fn encode_get_wind(e: &mut Encoder, op: &Op) {
-    let Op::GetWind {
+pub(crate) const GET_WIND: Call = call!(
+    GetWind {
         state,
         out,
-        active_out,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.buf(out);
-    e.ptr(active_out);
-}
+        active_out
+    },
+    Harness::run_get_wind
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -280,26 +240,8 @@ impl Harness {
 }
 
 /// `gvf_dcf_set_wind_bound` (tag 23).
-pub(crate) const SET_WIND_BOUND: Call = Call {
-    decode: decode_set_wind_bound,
-    encode: encode_set_wind_bound,
-    run: Harness::run_set_wind_bound,
-};
-
-fn decode_set_wind_bound(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::SetWindBound {
-        state: u.arbitrary()?,
-        ratio: u.arbitrary()?,
-    })
-}
-
-fn encode_set_wind_bound(e: &mut Encoder, op: &Op) {
-    let Op::SetWindBound { state, ratio } = *op else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.bounded(ratio.0);
-}
+pub(crate) const SET_WIND_BOUND: Call =
+    call!(SetWindBound { state, ratio }, Harness::run_set_wind_bound);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -348,26 +290,8 @@ impl Harness {
 }
 
 /// `gvf_dcf_get_wind_bound` (tag 24).
-pub(crate) const GET_WIND_BOUND: Call = Call {
-    decode: decode_get_wind_bound,
-    encode: encode_get_wind_bound,
-    run: Harness::run_get_wind_bound,
-};
-
-fn decode_get_wind_bound(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::GetWindBound {
-        state: u.arbitrary()?,
-        out: u.arbitrary()?,
-    })
-}
-
-fn encode_get_wind_bound(e: &mut Encoder, op: &Op) {
-    let Op::GetWindBound { state, out } = *op else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.ptr(out);
-}
+pub(crate) const GET_WIND_BOUND: Call =
+    call!(GetWindBound { state, out }, Harness::run_get_wind_bound);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
@@ -416,36 +340,15 @@ impl Harness {
 }
 
 /// `gvf_dcf_get_wind_center` (tag 33).
-pub(crate) const GET_WIND_CENTER: Call = Call {
-    decode: decode_get_wind_center,
-    encode: encode_get_wind_center,
-    run: Harness::run_get_wind_center,
-};
-
-fn decode_get_wind_center(u: &mut Unstructured<'_>) -> Result<Op> {
-    Ok(Op::GetWindCenter {
-        state: u.arbitrary()?,
-        radius: u.arbitrary()?,
-        east_out: u.arbitrary()?,
-        north_out: u.arbitrary()?,
-    })
-}
-
-fn encode_get_wind_center(e: &mut Encoder, op: &Op) {
-    let Op::GetWindCenter {
+pub(crate) const GET_WIND_CENTER: Call = call!(
+    GetWindCenter {
         state,
         radius,
         east_out,
-        north_out,
-    } = *op
-    else {
-        not_this(op);
-    };
-    e.ptr(state);
-    e.f(radius);
-    e.ptr(east_out);
-    e.ptr(north_out);
-}
+        north_out
+    },
+    Harness::run_get_wind_center
+);
 
 impl Harness {
     /// Makes the call (`before`: the state before it) and checks its contract.
