@@ -69,19 +69,52 @@ pub(crate) enum Check {
     /// A `struct_size` (read only once its pointer passed): wrong gives
     /// `GVF_DCF_STATUS_STRUCT_SIZE`.
     Size(bool),
+    /// A versioned struct's pointer, then at once its `struct_size` (`Ptr`, then `Size`).
+    Versioned(Ptr, bool),
+}
+
+impl Check {
+    /// The pointer of `buf`, then the `struct_size` it stores for a `T`.
+    pub(crate) fn versioned<T: Versioned>(buf: Buf) -> Check {
+        Check::Versioned(buf.ptr(), size_ok::<T>(buf))
+    }
 }
 
 /// The status of the first of `checks` that fails, if one does.
 pub(crate) fn refusal(checks: &[Check]) -> Option<i32> {
     checks.iter().find_map(|&check| match check {
-        Check::Ptr(Ptr::Valid) | Check::Size(true) => None,
-        Check::Ptr(_) => Some(GVF_DCF_STATUS_NULL_POINTER),
-        Check::Size(false) => Some(GVF_DCF_STATUS_STRUCT_SIZE),
+        Check::Ptr(Ptr::Valid) | Check::Size(true) | Check::Versioned(Ptr::Valid, true) => None,
+        Check::Ptr(_) | Check::Versioned(Ptr::Null | Ptr::Misaligned, _) => {
+            Some(GVF_DCF_STATUS_NULL_POINTER)
+        }
+        Check::Size(false) | Check::Versioned(Ptr::Valid, false) => {
+            Some(GVF_DCF_STATUS_STRUCT_SIZE)
+        }
     })
 }
 
 pub(crate) const DOCUMENTED: std::ops::RangeInclusive<i32> =
     GVF_DCF_STATUS_OK..=GVF_DCF_STATUS_PHASE_GATED;
+
+/// The statuses one call may return, and its name (for the message).
+#[derive(Clone, Copy)]
+pub(crate) struct Statuses(pub(crate) &'static str, pub(crate) &'static [i32]);
+
+impl Statuses {
+    /// The call gave one of them.
+    pub(crate) fn check(self, op: &Op, st: i32) {
+        let Statuses(name, statuses) = self;
+        ensure!(op, statuses.contains(&st), "{name} gave {st}");
+    }
+}
+
+/// On any status but OK the outputs are as the caller left them (`untouched`: each still holds
+/// its sentinel bytes).
+pub(crate) fn check_unwritten(op: &Op, st: i32, untouched: bool) {
+    if st != GVF_DCF_STATUS_OK {
+        ensure!(op, untouched, "output written on {st}");
+    }
+}
 
 pub(crate) fn written(status: i32) -> bool {
     status == GVF_DCF_STATUS_OK || status == GVF_DCF_STATUS_DEGENERATE

@@ -5,8 +5,8 @@
 use crate::SENTINEL;
 use crate::args::{Buf, Id, Ptr, Time};
 use crate::harness::check::{
-    Check, DOCUMENTED, bytes_of, config_bits, config_valid, confinement, inner_radius, out_value,
-    refusal, sentinel, set_struct_size, stored_size,
+    Check, DOCUMENTED, Statuses, bytes_of, check_unwritten, config_bits, config_valid, confinement,
+    inner_radius, is_sentinel, out_value, refusal, sentinel, set_struct_size, stored_size,
 };
 use crate::harness::model::Model;
 use crate::op::{Op, decode_ops};
@@ -235,6 +235,30 @@ impl Harness {
                 }
             );
         }
+    }
+
+    /// A getter of one value of the state, `get(state, out)` with the pointers `[state, out]` the
+    /// input chose: the common checks (the output's pointer first, then the state's), the output
+    /// as the caller left it unless OK, and a status of `statuses`. Returns the status, the output
+    /// and whether the model applies ([`Harness::check_init_status`]).
+    pub(crate) fn get_one<T>(
+        &mut self,
+        op: &Op,
+        before: &State,
+        [state, out]: [Ptr; 2],
+        statuses: Statuses,
+        get: impl FnOnce(*mut State, *mut T) -> i32,
+    ) -> (i32, T, bool) {
+        let mut o: T = sentinel();
+        let sp = self.state_ptr(state);
+        let op_ = self.arg(out, &mut o);
+        let st = get(sp, op_);
+        let checks = [Check::Ptr(out), Check::Ptr(state)];
+        self.common(op, st, &checks, before, false);
+        check_unwritten(op, st, is_sentinel(&o));
+        statuses.check(op, st);
+        let model = self.check_init_status(op, st, refusal(&checks).is_none());
+        (st, o, model)
     }
 
     /// For calls on the state with valid pointers: NOT_INITIALIZED exactly when it is known to be.

@@ -5,7 +5,7 @@ use crate::abi::{WIND_MAX_DT_S, WIND_MAX_TAU_S, WIND_MIN_TAU_S, Wind};
 use crate::args::{Buf, Ptr};
 use crate::harness::Harness;
 use crate::harness::check::{
-    Check, bytes_of, check_out, in_range, out_value, outcomes, refusal, size_ok, within,
+    Check, Statuses, bytes_of, check_out, in_range, out_value, outcomes, refusal, within,
     zeroed_state,
 };
 use crate::op::{Call, Op, call, not_this};
@@ -284,11 +284,7 @@ impl Harness {
         let op_ = self.arg(out.ptr(), &mut o);
         // SAFETY: valid, NULL or misaligned pointers: the library checks them.
         let st = unsafe { gvf_dcf_wind_estimator_get(ep, op_) };
-        let checks = [
-            Check::Ptr(out.ptr()),
-            Check::Size(size_ok::<Wind>(out)),
-            Check::Ptr(estimator),
-        ];
+        let checks = [Check::versioned::<Wind>(out), Check::Ptr(estimator)];
         self.common(op, st, &checks, before, false);
         check_out(op, st, &o, &start);
         ensure!(
@@ -296,18 +292,17 @@ impl Harness {
             bytes_of(&self.estimator) == bytes_of(&held),
             "wind_estimator_get changed the estimator"
         );
-        ensure!(
-            op,
-            [
+        Statuses(
+            "wind_estimator_get",
+            &[
                 GVF_DCF_STATUS_OK,
                 GVF_DCF_STATUS_NULL_POINTER,
                 GVF_DCF_STATUS_STRUCT_SIZE,
                 GVF_DCF_STATUS_NOT_READY,
                 GVF_DCF_STATUS_OUT_OF_RANGE,
-            ]
-            .contains(&st),
-            "wind_estimator_get gave {st}"
-        );
+            ],
+        )
+        .check(op, st);
         let model = self.estimator_model;
         if refusal(&checks).is_none() {
             let finite = estimator_floats(&held).iter().all(|x| x.is_finite());

@@ -4,9 +4,9 @@
 use crate::args::{Kind, Ptr};
 use crate::harness::Harness;
 use crate::harness::check::{
-    Check, DOCUMENTED, bytes_of, center_valid, check_gvf_output, check_out, config_valid,
-    gvf_params_valid, in_range, is_sentinel, out_value, refusal, sentinel, set_struct_size,
-    size_ok, tol, written,
+    Check, DOCUMENTED, bytes_of, center_valid, check_gvf_output, check_out, check_unwritten,
+    config_valid, gvf_params_valid, in_range, is_sentinel, out_value, refusal, sentinel,
+    set_struct_size, tol, written,
 };
 use crate::op::{Call, Op, call, not_this};
 use gvf_dcf::ffi::{
@@ -61,25 +61,16 @@ impl Harness {
         // SAFETY: valid, NULL or misaligned pointers: the library checks them.
         let st = unsafe { gvf_dcf_gvf_circle(pp, cx.0, cy.0, radius.0, vp, op_) };
         let checks = [
-            Check::Ptr(out.ptr()),
-            Check::Size(size_ok::<GvfOutput>(out)),
-            Check::Ptr(params_ptr.ptr()),
-            Check::Size(size_ok::<GvfParams>(params_ptr)),
+            Check::versioned::<GvfOutput>(out),
+            Check::versioned::<GvfParams>(params_ptr),
             Check::Ptr(vehicle_ptr),
         ];
         self.common(op, st, &checks, before, false);
-        check_out(op, st, &o, &start);
-        let valid_ptrs = refusal(&checks).is_none();
         let valid = gvf_params_valid(&p)
             && center_valid(cx.0, cy.0)
             && in_range(radius.0, 1.0, 10_000.0)
             && vehicle.in_range();
-        if valid_ptrs {
-            ensure!(op, valid == written(st), "valid {valid} but status {st}");
-        }
-        if written(st) {
-            check_gvf_output(op, st, &o, p.roll_max_rad);
-        }
+        check_tracker(op, st, &checks, valid, &o, &start, p.roll_max_rad);
     }
 }
 
@@ -131,28 +122,40 @@ impl Harness {
         // SAFETY: valid, NULL or misaligned pointers: the library checks them.
         let st = unsafe { gvf_dcf_gvf_ellipse(pp, ep, vp, op_) };
         let checks = [
-            Check::Ptr(out.ptr()),
-            Check::Size(size_ok::<GvfOutput>(out)),
-            Check::Ptr(params_ptr.ptr()),
-            Check::Size(size_ok::<GvfParams>(params_ptr)),
-            Check::Ptr(ellipse_ptr.ptr()),
-            Check::Size(size_ok::<EllipseParams>(ellipse_ptr)),
+            Check::versioned::<GvfOutput>(out),
+            Check::versioned::<GvfParams>(params_ptr),
+            Check::versioned::<EllipseParams>(ellipse_ptr),
             Check::Ptr(vehicle_ptr),
         ];
         self.common(op, st, &checks, before, false);
-        check_out(op, st, &o, &start);
         let valid = gvf_params_valid(&p)
             && center_valid(e.center_east_m, e.center_north_m)
             && in_range(e.a_m, 1.0, 10_000.0)
             && in_range(e.b_m, 1.0, 10_000.0)
             && e.alpha_rad.is_finite()
             && vehicle.in_range();
-        if refusal(&checks).is_none() {
-            ensure!(op, valid == written(st), "valid {valid} but status {st}");
-        }
-        if written(st) {
-            check_gvf_output(op, st, &o, p.roll_max_rad);
-        }
+        check_tracker(op, st, &checks, valid, &o, &start, p.roll_max_rad);
+    }
+}
+
+/// The plain trackers' own contract, after [`Harness::common`]: the output `out` as the caller
+/// left it (`start`) unless written; with valid pointers and sizes, written exactly when the
+/// inputs are `valid`; once written, finite and within the roll limit `roll_max`.
+fn check_tracker(
+    op: &Op,
+    st: i32,
+    checks: &[Check],
+    valid: bool,
+    out: &GvfOutput,
+    start: &GvfOutput,
+    roll_max: f32,
+) {
+    check_out(op, st, out, start);
+    if refusal(checks).is_none() {
+        ensure!(op, valid == written(st), "valid {valid} but status {st}");
+    }
+    if written(st) {
+        check_gvf_output(op, st, out, roll_max);
     }
 }
 
@@ -185,11 +188,7 @@ impl Harness {
         let op_ = self.arg(out, &mut o);
         // SAFETY: valid, NULL or misaligned pointers: the library checks them.
         let st = unsafe { gvf_dcf_confinement_radius(cp, neighbors.0, op_) };
-        let checks = [
-            Check::Ptr(out),
-            Check::Ptr(config_ptr.ptr()),
-            Check::Size(size_ok::<Config>(config_ptr)),
-        ];
+        let checks = [Check::Ptr(out), Check::versioned::<Config>(config_ptr)];
         self.common(op, st, &checks, before, false);
         if !written(st) {
             ensure!(op, is_sentinel(&o), "output written on {st}");
@@ -254,13 +253,7 @@ impl Harness {
             before,
             false,
         );
-        if st != GVF_DCF_STATUS_OK {
-            ensure!(
-                op,
-                is_sentinel(&e) && is_sentinel(&n),
-                "output written on {st}"
-            );
-        }
+        check_unwritten(op, st, is_sentinel(&e) && is_sentinel(&n));
         if east_out == Ptr::Valid && north_out == Ptr::Valid {
             let finite = speed.0.is_finite() && course.0.is_finite();
             let expected = if finite {

@@ -6,7 +6,8 @@ use crate::abi::{GATE_MAX_REJECTS, MAX_LATENCY_MS, Neighbor, Wind};
 use crate::args::{Buf, Latency, Ptr, U};
 use crate::harness::Harness;
 use crate::harness::check::{
-    Check, angle_between, bytes_of, in_range, is_sentinel, out_value, outcomes, refusal, sentinel,
+    Check, Statuses, angle_between, bytes_of, check_unwritten, in_range, is_sentinel, out_value,
+    outcomes, refusal, sentinel,
 };
 use crate::harness::model::{Model, ShapeModel};
 use crate::op::{Call, Op, call, not_this};
@@ -136,24 +137,17 @@ impl Harness {
             Check::Ptr(state),
         ];
         self.common(op, st, &checks, before, false);
-        if st != GVF_DCF_STATUS_OK {
-            ensure!(
-                op,
-                is_sentinel(&l) && is_sentinel(&g),
-                "output written on {st}"
-            );
-        }
-        ensure!(
-            op,
-            [
+        check_unwritten(op, st, is_sentinel(&l) && is_sentinel(&g));
+        Statuses(
+            "get_link",
+            &[
                 GVF_DCF_STATUS_OK,
                 GVF_DCF_STATUS_NULL_POINTER,
                 GVF_DCF_STATUS_NOT_INITIALIZED,
                 GVF_DCF_STATUS_OUT_OF_RANGE,
-            ]
-            .contains(&st),
-            "get_link gave {st}"
-        );
+            ],
+        )
+        .check(op, st);
         if self.check_init_status(op, st, refusal(&checks).is_none()) {
             let m = self.model.as_ref().expect("model mode");
             ensure!(
@@ -218,9 +212,9 @@ impl Harness {
         // (checked above): the common checks see the state after it.
         let unchanged = if gated { self.state } else { *before };
         self.common(op, st, &[Check::Ptr(state)], &unchanged, true);
-        ensure!(
-            op,
-            [
+        Statuses(
+            "receive_phase_gated",
+            &[
                 GVF_DCF_STATUS_OK,
                 GVF_DCF_STATUS_NULL_POINTER,
                 GVF_DCF_STATUS_NOT_INITIALIZED,
@@ -228,10 +222,9 @@ impl Harness {
                 GVF_DCF_STATUS_UNKNOWN_NEIGHBOR,
                 GVF_DCF_STATUS_PHASE_GATED,
                 GVF_DCF_STATUS_OUT_OF_RANGE,
-            ]
-            .contains(&st),
-            "receive_phase_gated gave {st}"
-        );
+            ],
+        )
+        .check(op, st);
         if st == GVF_DCF_STATUS_OUT_OF_RANGE {
             // only a state overwritten with a wind tag no setter writes: the prediction's speed
             // reads the wind, and gvf_dcf_get_wind refuses that state the same way

@@ -5,8 +5,8 @@ use crate::abi::{SHAPE_CIRCLE, SHAPE_ELLIPSE};
 use crate::args::{Buf, Ptr};
 use crate::harness::Harness;
 use crate::harness::check::{
-    Check, aspect_ok, config_valid, confinement, in_range, is_sentinel, nominal_flyable, out_value,
-    outcomes, refusal, sentinel, tol,
+    Check, Statuses, aspect_ok, config_valid, confinement, in_range, is_sentinel, nominal_flyable,
+    out_value, outcomes, sentinel, tol,
 };
 use crate::harness::model::{EllipseModel, ShapeModel};
 use crate::op::{Call, Op, call, not_this};
@@ -135,27 +135,19 @@ impl Harness {
         let Op::GetShape { state, out } = *op else {
             not_this(op);
         };
-        let mut o: u32 = sentinel();
-        let sp = self.state_ptr(state);
-        let op_ = self.arg(out, &mut o);
-        // SAFETY: valid, NULL or misaligned pointers: the library checks them.
-        let st = unsafe { gvf_dcf_get_shape(sp, op_) };
-        let checks = [Check::Ptr(out), Check::Ptr(state)];
-        self.common(op, st, &checks, before, false);
-        if st != GVF_DCF_STATUS_OK {
-            ensure!(op, is_sentinel(&o), "output written on {st}");
-        }
-        ensure!(
-            op,
-            [
+        let statuses = Statuses(
+            "get_shape",
+            &[
                 GVF_DCF_STATUS_OK,
                 GVF_DCF_STATUS_NULL_POINTER,
-                GVF_DCF_STATUS_NOT_INITIALIZED
-            ]
-            .contains(&st),
-            "get_shape gave {st}"
+                GVF_DCF_STATUS_NOT_INITIALIZED,
+            ],
         );
-        if self.check_init_status(op, st, refusal(&checks).is_none()) {
+        let (st, o, model) = self.get_one(op, before, [state, out], statuses, |sp, o| {
+            // SAFETY: valid, NULL or misaligned pointers: the library checks them.
+            unsafe { gvf_dcf_get_shape(sp, o) }
+        });
+        if model {
             let kind = self.model.as_ref().expect("model mode").shape.kind();
             ensure!(
                 op,
@@ -199,28 +191,20 @@ impl Harness {
         else {
             not_this(op);
         };
-        let mut o: f32 = sentinel();
-        let sp = self.state_ptr(state);
-        let op_ = self.arg(out, &mut o);
-        // SAFETY: valid, NULL or misaligned pointers: the library checks them.
-        let st = unsafe { gvf_dcf_get_confinement_radius(sp, neighbors.0, op_) };
-        let checks = [Check::Ptr(out), Check::Ptr(state)];
-        self.common(op, st, &checks, before, false);
-        if st != GVF_DCF_STATUS_OK {
-            ensure!(op, is_sentinel(&o), "output written on {st}");
-        }
-        ensure!(
-            op,
-            [
+        let statuses = Statuses(
+            "get_confinement_radius",
+            &[
                 GVF_DCF_STATUS_OK,
                 GVF_DCF_STATUS_NULL_POINTER,
                 GVF_DCF_STATUS_NOT_INITIALIZED,
                 GVF_DCF_STATUS_OUT_OF_RANGE,
-                GVF_DCF_STATUS_SHAPE_MISMATCH
-            ]
-            .contains(&st),
-            "get_confinement_radius gave {st}"
+                GVF_DCF_STATUS_SHAPE_MISMATCH,
+            ],
         );
+        let (st, o, model) = self.get_one(op, before, [state, out], statuses, |sp, o| {
+            // SAFETY: valid, NULL or misaligned pointers: the library checks them.
+            unsafe { gvf_dcf_get_confinement_radius(sp, neighbors.0, o) }
+        });
         if st == GVF_DCF_STATUS_SHAPE_MISMATCH {
             // only a state overwritten with a shape no setter writes has no disc
             let mut kind: u32 = sentinel();
@@ -236,7 +220,7 @@ impl Harness {
         if st == GVF_DCF_STATUS_OK {
             ensure!(op, n <= MAX_NEIGHBORS, "{n} neighbours accepted");
         }
-        let model = if self.check_init_status(op, st, refusal(&checks).is_none()) {
+        let model = if model {
             let m = self.model.as_ref().expect("model mode");
             let expected = if n > MAX_NEIGHBORS {
                 GVF_DCF_STATUS_OUT_OF_RANGE

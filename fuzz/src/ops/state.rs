@@ -6,7 +6,7 @@ use crate::args::Ptr;
 use crate::harness::Harness;
 use crate::harness::check::{
     Check, angle_ok, check_out, config_finite, config_valid, confinement, nominal_flyable,
-    out_value, outcomes, refusal, size_ok, written,
+    out_value, outcomes, refusal, written,
 };
 use crate::harness::model::{Model, Nbr};
 use crate::op::{Call, Op, call, not_this};
@@ -50,11 +50,7 @@ impl Harness {
         let cp = self.buf_arg(config_ptr, &mut c);
         // SAFETY: valid, NULL or misaligned pointers: the library checks them.
         let st = unsafe { gvf_dcf_init(sp, own, cp) };
-        let checks = [
-            Check::Ptr(state),
-            Check::Ptr(config_ptr.ptr()),
-            Check::Size(size_ok::<Config>(config_ptr)),
-        ];
+        let checks = [Check::Ptr(state), Check::versioned::<Config>(config_ptr)];
         self.common(op, st, &checks, before, true);
         if refusal(&checks).is_some() {
             return;
@@ -110,11 +106,7 @@ impl Harness {
         let cp = self.buf_arg(config_ptr, &mut c);
         // SAFETY: valid, NULL or misaligned pointers: the library checks them.
         let st = unsafe { gvf_dcf_set_config(sp, cp) };
-        let checks = [
-            Check::Ptr(state),
-            Check::Ptr(config_ptr.ptr()),
-            Check::Size(size_ok::<Config>(config_ptr)),
-        ];
+        let checks = [Check::Ptr(state), Check::versioned::<Config>(config_ptr)];
         self.common(op, st, &checks, before, true);
         if !self.check_init_status(op, st, refusal(&checks).is_none()) {
             return;
@@ -182,11 +174,7 @@ impl Harness {
         let op_ = self.arg(out.ptr(), &mut o);
         // SAFETY: valid, NULL or misaligned pointers: the library checks them.
         let st = unsafe { gvf_dcf_get_config(sp, op_) };
-        let checks = [
-            Check::Ptr(out.ptr()),
-            Check::Size(size_ok::<Config>(out)),
-            Check::Ptr(state),
-        ];
+        let checks = [Check::versioned::<Config>(out), Check::Ptr(state)];
         self.common(op, st, &checks, before, false);
         check_out(op, st, &o, &start);
         if self.check_init_status(op, st, refusal(&checks).is_none()) {
@@ -400,11 +388,7 @@ impl Harness {
         let op_ = self.arg(out.ptr(), &mut o);
         // SAFETY: valid, NULL or misaligned pointers: the library checks them.
         let st = unsafe { gvf_dcf_get_neighbor(sp, index.0, now, op_) };
-        let checks = [
-            Check::Ptr(out.ptr()),
-            Check::Size(size_ok::<NeighborInfo>(out)),
-            Check::Ptr(state),
-        ];
+        let checks = [Check::versioned::<NeighborInfo>(out), Check::Ptr(state)];
         self.common(op, st, &checks, before, false);
         check_out(op, st, &o, &start);
         if self.check_init_status(op, st, refusal(&checks).is_none()) {

@@ -5,8 +5,8 @@
 use crate::abi::{EPSILON, MAX_WIND_RATIO, Wind, atan2};
 use crate::args::{Buf, Ptr};
 use crate::harness::check::{
-    Check, bytes_of, check_out, in_range, is_sentinel, out_value, outcomes, refusal, sentinel,
-    size_ok, within,
+    Check, Statuses, bytes_of, check_out, check_unwritten, in_range, is_sentinel, out_value,
+    outcomes, refusal, sentinel, size_ok, within,
 };
 use crate::harness::model::Model;
 use crate::harness::{Harness, fail};
@@ -99,19 +99,18 @@ impl Harness {
             checks.push(Check::Size(size_ok::<Wind>(wind_ptr)));
         }
         self.common(op, st, &checks, before, true);
-        ensure!(
-            op,
-            [
+        Statuses(
+            "set_wind",
+            &[
                 GVF_DCF_STATUS_OK,
                 GVF_DCF_STATUS_NULL_POINTER,
                 GVF_DCF_STATUS_NOT_INITIALIZED,
                 GVF_DCF_STATUS_STRUCT_SIZE,
                 GVF_DCF_STATUS_NOT_FINITE,
                 GVF_DCF_STATUS_OUT_OF_RANGE,
-            ]
-            .contains(&st),
-            "set_wind gave {st}"
-        );
+            ],
+        )
+        .check(op, st);
         let valid = refusal(&checks).is_none();
         let expected = outcomes(&[
             (
@@ -193,28 +192,24 @@ impl Harness {
         // SAFETY: valid, NULL or misaligned pointers: the library checks them.
         let st = unsafe { gvf_dcf_get_wind(sp, op_, ap) };
         let checks = [
-            Check::Ptr(out.ptr()),
-            Check::Size(size_ok::<Wind>(out)),
+            Check::versioned::<Wind>(out),
             Check::Ptr(active_out),
             Check::Ptr(state),
         ];
         self.common(op, st, &checks, before, false);
         check_out(op, st, &o, &start);
-        if st != GVF_DCF_STATUS_OK {
-            ensure!(op, is_sentinel(&a), "active_out written on {st}");
-        }
-        ensure!(
-            op,
-            [
+        check_unwritten(op, st, is_sentinel(&a));
+        Statuses(
+            "get_wind",
+            &[
                 GVF_DCF_STATUS_OK,
                 GVF_DCF_STATUS_NULL_POINTER,
                 GVF_DCF_STATUS_STRUCT_SIZE,
                 GVF_DCF_STATUS_NOT_INITIALIZED,
                 GVF_DCF_STATUS_OUT_OF_RANGE,
-            ]
-            .contains(&st),
-            "get_wind gave {st}"
-        );
+            ],
+        )
+        .check(op, st);
         if self.check_init_status(op, st, refusal(&checks).is_none()) {
             ensure!(op, st == GVF_DCF_STATUS_OK, "get_wind gave {st}");
         }
@@ -299,28 +294,20 @@ impl Harness {
         let Op::GetWindBound { state, out } = *op else {
             not_this(op);
         };
-        let mut o: f32 = sentinel();
-        let sp = self.state_ptr(state);
-        let op_ = self.arg(out, &mut o);
-        // SAFETY: valid, NULL or misaligned pointers: the library checks them.
-        let st = unsafe { gvf_dcf_get_wind_bound(sp, op_) };
-        let checks = [Check::Ptr(out), Check::Ptr(state)];
-        self.common(op, st, &checks, before, false);
-        if st != GVF_DCF_STATUS_OK {
-            ensure!(op, is_sentinel(&o), "output written on {st}");
-        }
-        ensure!(
-            op,
-            [
+        let statuses = Statuses(
+            "get_wind_bound",
+            &[
                 GVF_DCF_STATUS_OK,
                 GVF_DCF_STATUS_NULL_POINTER,
                 GVF_DCF_STATUS_NOT_INITIALIZED,
                 GVF_DCF_STATUS_OUT_OF_RANGE,
-            ]
-            .contains(&st),
-            "get_wind_bound gave {st}"
+            ],
         );
-        if self.check_init_status(op, st, refusal(&checks).is_none()) {
+        let (st, o, model) = self.get_one(op, before, [state, out], statuses, |sp, o| {
+            // SAFETY: valid, NULL or misaligned pointers: the library checks them.
+            unsafe { gvf_dcf_get_wind_bound(sp, o) }
+        });
+        if model {
             let m = self.model.as_ref().expect("model mode");
             ensure!(
                 op,
@@ -496,25 +483,18 @@ impl Harness {
         let st = unsafe { gvf_dcf_get_wind_center(sp, radius, ep, np) };
         let checks = [Check::Ptr(outs[0]), Check::Ptr(outs[1]), Check::Ptr(state)];
         self.common(op, st, &checks, before, false);
-        ensure!(
-            op,
-            [
+        Statuses(
+            "get_wind_center",
+            &[
                 GVF_DCF_STATUS_OK,
                 GVF_DCF_STATUS_NULL_POINTER,
                 GVF_DCF_STATUS_NOT_FINITE,
                 GVF_DCF_STATUS_NOT_INITIALIZED,
                 GVF_DCF_STATUS_OUT_OF_RANGE,
-            ]
-            .contains(&st),
-            "get_wind_center gave {st}"
-        );
-        if st != GVF_DCF_STATUS_OK {
-            ensure!(
-                op,
-                is_sentinel(&east) && is_sentinel(&north),
-                "get_wind_center wrote ({east}, {north}) on {st}"
-            );
-        }
+            ],
+        )
+        .check(op, st);
+        check_unwritten(op, st, is_sentinel(&east) && is_sentinel(&north));
         let valid = refusal(&checks).is_none();
         if valid && self.initialised() {
             // OUT_OF_RANGE only for a state overwritten by hand (checked just below otherwise).
