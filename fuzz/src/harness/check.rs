@@ -6,8 +6,9 @@ use crate::args::{Buf, Ptr};
 use crate::op::Op;
 use crate::{MIN_AXIS_M, PI, SENTINEL};
 use gvf_dcf::ffi::{
-    GVF_DCF_STATUS_DEGENERATE, GVF_DCF_STATUS_NULL_POINTER, GVF_DCF_STATUS_OK,
-    GVF_DCF_STATUS_PHASE_GATED, GVF_DCF_STATUS_STRUCT_SIZE,
+    GVF_DCF_STATUS_DEGENERATE, GVF_DCF_STATUS_INVALID_CONFIG, GVF_DCF_STATUS_NOT_FINITE,
+    GVF_DCF_STATUS_NULL_POINTER, GVF_DCF_STATUS_OK, GVF_DCF_STATUS_PHASE_GATED,
+    GVF_DCF_STATUS_STRUCT_SIZE,
 };
 use gvf_dcf::{Config, GvfOutput, GvfParams, MAX_NEIGHBORS, State, Versioned};
 use std::mem::{MaybeUninit, size_of};
@@ -138,10 +139,17 @@ pub(crate) fn config_valid(c: &Config) -> bool {
         && c.predict_phase <= 1
 }
 
-pub(crate) fn config_finite(c: &Config) -> bool {
-    [c.radius_m, c.gain_k, c.gain_ke, c.gain_kn, c.roll_max_rad]
+/// The status that refuses an invalid configuration (`init`, `set_config`): NOT_FINITE for a
+/// non-finite field, else INVALID_CONFIG.
+pub(crate) fn config_refusal(c: &Config) -> i32 {
+    let finite = [c.radius_m, c.gain_k, c.gain_ke, c.gain_kn, c.roll_max_rad]
         .iter()
-        .all(|x| x.is_finite())
+        .all(|x| x.is_finite());
+    if finite {
+        GVF_DCF_STATUS_INVALID_CONFIG
+    } else {
+        GVF_DCF_STATUS_NOT_FINITE
+    }
 }
 
 pub(crate) fn config_bits(c: &Config) -> [u32; 9] {

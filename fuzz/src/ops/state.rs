@@ -5,7 +5,7 @@
 use crate::args::Ptr;
 use crate::harness::Harness;
 use crate::harness::check::{
-    Check, angle_ok, check_out, config_finite, config_valid, confinement, nominal_flyable,
+    Check, angle_ok, check_out, config_refusal, config_valid, confinement, nominal_flyable,
     out_value, outcomes, refusal, written,
 };
 use crate::harness::model::{Model, Nbr};
@@ -61,11 +61,7 @@ impl Harness {
         } else {
             ensure!(op, st != GVF_DCF_STATUS_OK, "invalid init accepted");
             if own != 0 {
-                let expected = if config_finite(&c) {
-                    GVF_DCF_STATUS_INVALID_CONFIG
-                } else {
-                    GVF_DCF_STATUS_NOT_FINITE
-                };
+                let expected = config_refusal(&c);
                 ensure!(op, st == expected, "init gave {st}, expected {expected}");
             } else if valid {
                 ensure!(op, st == GVF_DCF_STATUS_INVALID_ID, "own id 0 gave {st}");
@@ -116,11 +112,7 @@ impl Harness {
         };
         let n = model.neighbors.len();
         if !config_valid(&c) {
-            let expected = if config_finite(&c) {
-                GVF_DCF_STATUS_INVALID_CONFIG
-            } else {
-                GVF_DCF_STATUS_NOT_FINITE
-            };
+            let expected = config_refusal(&c);
             ensure!(
                 op,
                 st == expected,
