@@ -59,38 +59,27 @@ impl Harness {
         // SAFETY: valid, NULL or misaligned pointers: the library checks them.
         let st = unsafe { gvf_dcf_set_link(sp, latency, g) };
         self.common(op, st, &[Check::Ptr(state)], before, true);
-        let expected = |timeout: u32| {
-            outcomes(&[
+        let ptr_ok = state == Ptr::Valid;
+        let model = self.check_init_status(op, st, ptr_ok);
+        // The latency's bound is the timeout: the model's, or that of a raw state whose
+        // configuration reads.
+        let timeout = if model {
+            self.model.as_ref().map(|m| m.config.timeout_ms)
+        } else {
+            timeout.filter(|_| ptr_ok)
+        };
+        if let Some(timeout) = timeout {
+            let expected = outcomes(&[
                 (Some(g.is_finite()), GVF_DCF_STATUS_NOT_FINITE),
                 (
                     Some(latency <= MAX_LATENCY_MS.min(timeout) && in_range(g, 0.0, PI)),
                     GVF_DCF_STATUS_INVALID_CONFIG,
                 ),
-            ])
-        };
-        let ptr_ok = state == Ptr::Valid;
-        if self.check_init_status(op, st, ptr_ok) {
-            let m = self.model.as_mut().expect("model mode");
-            let expected = expected(m.config.timeout_ms);
-            ensure!(
-                op,
-                expected.contains(&st),
-                "set_link({latency}, {g}) with timeout {} gave {st}, expected {expected:?}",
-                m.config.timeout_ms
-            );
-            if st == GVF_DCF_STATUS_OK {
+            ]);
+            self.check_setter(op, st, [model, true], &expected, |m| {
                 m.latency_ms = latency;
                 m.gate_rad = g;
-            }
-        } else if let (true, Some(timeout)) = (ptr_ok, timeout) {
-            // A raw state whose configuration reads: the bound is its timeout.
-            let expected = expected(timeout);
-            ensure!(
-                op,
-                expected.contains(&st),
-                "set_link({latency}, {g}) on a raw state with timeout {timeout} gave {st}, \
-                 expected {expected:?}"
-            );
+            });
         }
         if st == GVF_DCF_STATUS_OK {
             let read = self.read_link();

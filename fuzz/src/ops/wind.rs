@@ -134,23 +134,9 @@ impl Harness {
             struct_size: Wind::STRUCT_SIZE,
             ..w
         };
-        if self.check_init_status(op, st, valid) {
-            ensure!(
-                op,
-                expected.contains(&st),
-                "set_wind({w:?}) gave {st}, expected {expected:?}"
-            );
-            if st == GVF_DCF_STATUS_OK {
-                self.model.as_mut().expect("model mode").wind = stored;
-            }
-        } else if valid && init {
-            // A raw state: the wind's own checks do not depend on the state.
-            ensure!(
-                op,
-                expected.contains(&st),
-                "set_wind({w:?}) on a raw state gave {st}, expected {expected:?}"
-            );
-        }
+        // A raw state too: the wind's own checks do not depend on the state.
+        let applies = [self.check_init_status(op, st, valid), valid && init];
+        self.check_setter(op, st, applies, &expected, |m| m.wind = stored);
         if st == GVF_DCF_STATUS_OK {
             let read = self.read_wind();
             ensure!(
@@ -257,22 +243,11 @@ impl Harness {
             ),
         ]);
         let ptr_ok = state == Ptr::Valid;
-        if self.check_init_status(op, st, ptr_ok) {
-            ensure!(
-                op,
-                expected.contains(&st),
-                "set_wind_bound({r}) gave {st}, expected {expected:?}"
-            );
-            if st == GVF_DCF_STATUS_OK {
-                self.model.as_mut().expect("model mode").wind_bound = r;
-            }
-        } else if ptr_ok && self.initialised() {
-            ensure!(
-                op,
-                expected.contains(&st),
-                "set_wind_bound({r}) on a raw state gave {st}, expected {expected:?}"
-            );
-        }
+        let applies = [
+            self.check_init_status(op, st, ptr_ok),
+            ptr_ok && self.initialised(),
+        ];
+        self.check_setter(op, st, applies, &expected, |m| m.wind_bound = r);
         if st == GVF_DCF_STATUS_OK {
             let read = self.read_wind_bound();
             ensure!(
@@ -354,6 +329,30 @@ impl Harness {
 }
 
 impl Harness {
+    /// The status of a setter whose own checks do not depend on the state: one of `expected` on
+    /// the model's state and on a raw state the library takes for initialised (`[model, raw]`
+    /// say which applies); with the model, an OK is applied to it by `update`.
+    pub(crate) fn check_setter(
+        &mut self,
+        op: &Op,
+        st: i32,
+        [model, raw]: [bool; 2],
+        expected: &[i32],
+        update: impl FnOnce(&mut Model),
+    ) {
+        if model || raw {
+            ensure!(
+                op,
+                expected.contains(&st),
+                "gave {st} on {} state, expected {expected:?}",
+                if model { "the model's" } else { "a raw" }
+            );
+        }
+        if model && st == GVF_DCF_STATUS_OK {
+            update(self.model.as_mut().expect("model mode"));
+        }
+    }
+
     /// The wind, its activity flag, as `gvf_dcf_get_wind` reads them (`None` if it refuses).
     pub(crate) fn read_wind(&self) -> Option<(Wind, u32)> {
         let mut wind: Wind = out_value(Buf::OK);
