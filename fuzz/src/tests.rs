@@ -3,12 +3,13 @@
 
 use crate::abi::{ELLIPSE_TABLE_LEN, Wind, WindCircleFamily};
 use crate::args::{
-    Axis, Buf, ConfigIn, Dt, F, Id, LapIn, Ptr, Ratio, TickArgs, Time, VehicleIn, WindIn,
+    Axis, Buf, ConfigIn, Dt, F, LapIn, Ptr, Ratio, TickArgs, Time, VehicleIn, WindIn,
 };
 use crate::harness::check::{bytes_of, zeroed_state};
 use crate::harness::{Harness, state_after};
 use crate::op::{OP_KINDS, Op, decode_ops, encode_ops};
 use crate::ops::link::{GATED_FIELD, SLOT_SIZE, TABLE_OFFSET};
+use crate::seeds::init;
 use gvf_dcf::ffi::{
     GVF_DCF_STATUS_OK, GVF_DCF_STATUS_PHASE_GATED, gvf_dcf_init, gvf_dcf_receive_phase,
     gvf_dcf_receive_phase_gated, gvf_dcf_register_neighbor, gvf_dcf_set_link, gvf_dcf_set_wind,
@@ -195,12 +196,7 @@ fn tick_at(east: f32, north: f32) -> Op {
 fn finding_accepted_ellipse_tick_refused() {
     let mut h = Harness::new();
     for op in [
-        Op::Init {
-            state: Ptr::Valid,
-            own: Id::Small(1),
-            config: ConfigIn::default_config(),
-            config_ptr: Buf::OK,
-        },
+        init(1, ConfigIn::default_config()),
         Op::SetEllipse {
             state: Ptr::Valid,
             a: F(f32::from_bits(0x3FC0_0020)),
@@ -219,12 +215,7 @@ fn finding_accepted_ellipse_tick_refused() {
 #[test]
 fn finding_corrupted_ellipse_table_nan_phase() {
     let made = [
-        Op::Init {
-            state: Ptr::Valid,
-            own: Id::Small(1),
-            config: ConfigIn::default_config(),
-            config_ptr: Buf::OK,
-        },
+        init(1, ConfigIn::default_config()),
         Op::SetEllipse {
             state: Ptr::Valid,
             a: F(160.0),
@@ -281,12 +272,7 @@ fn finding_set_shape_struct_size_from_the_state() {
 fn finding_wind_at_the_largest_bound_turned_off() {
     let mut h = Harness::new();
     for op in [
-        Op::Init {
-            state: Ptr::Valid,
-            own: Id::Small(1),
-            config: ConfigIn::default_config(),
-            config_ptr: Buf::OK,
-        },
+        init(1, ConfigIn::default_config()),
         Op::SetWindBound {
             state: Ptr::Valid,
             ratio: Ratio(F(0.8)),

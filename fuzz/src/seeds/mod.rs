@@ -19,7 +19,8 @@ const V: Ptr = Ptr::Valid;
 const B: Buf = Buf::OK;
 const TAU: f32 = std::f32::consts::TAU;
 
-fn init(own: u8, config: ConfigIn) -> Op {
+/// `gvf_dcf_init` of aircraft `own` with `config` (valid pointers and sizes).
+pub(crate) fn init(own: u8, config: ConfigIn) -> Op {
     Op::Init {
         state: V,
         own: Id::Small(own),
