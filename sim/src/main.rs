@@ -332,12 +332,7 @@ fn run_one(mut scenario: Scenario, options: &RunOptions) -> Result<u8> {
         scenario.spec.seed = seed;
     }
     let spec = &scenario.spec;
-    let analysis = scenario.formation.analyse(
-        &scenario.track(),
-        spec.circle.radius_m,
-        spec.gains.k,
-        scenario.speed_mps(),
-    );
+    let analysis = scenario.analyse_formation();
     out!("formation of {}:", scenario.name);
     out!("  {}", angles_line(&scenario.formation));
     for line in analysis

@@ -209,12 +209,7 @@ pub fn sweep(
     let mut slow_ratios: Vec<f64> = per_run.iter().filter_map(|r| r.slow_rate_ratio).collect();
     let mut judged_ratios: Vec<f64> = per_run.iter().filter_map(|r| r.judged_rate_ratio).collect();
     let spec = &scenario.spec;
-    let analysis = scenario.formation.analyse(
-        &scenario.track(),
-        spec.circle.radius_m,
-        spec.gains.k,
-        scenario.speed_mps(),
-    );
+    let analysis = scenario.analyse_formation();
     Ok(SweepSummary {
         scenario: scenario.name.clone(),
         runs,

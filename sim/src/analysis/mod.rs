@@ -203,9 +203,7 @@ pub fn summarize(scenario: &Scenario, result: &RunResult) -> Summary {
     let r = spec.circle.radius_m;
     let k = spec.gains.k;
     let track = scenario.track();
-    let formation = scenario
-        .formation
-        .analyse(&track, r, k, scenario.speed_mps());
+    let formation = scenario.analyse_formation();
     let band = spec.analysis.band_deg;
     let final_errors_deg = if trace.is_empty() {
         Vec::new()

@@ -11,7 +11,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result, bail};
 
-use crate::graph::Formation;
+use crate::graph::{Analysis, Formation};
 use crate::shape::Track;
 use crate::windfield::WindField;
 
@@ -82,6 +82,17 @@ impl Scenario {
             Some(rover) => rover.speed_mps,
             None => self.spec.aircraft.airspeed_mps,
         }
+    }
+
+    /// The formation's analysis on this scenario's track, radius, gain `k` and speed (the incidence
+    /// matrix, eigenvalues of `B^T B`, predicted rate, confinement disc).
+    pub fn analyse_formation(&self) -> Analysis {
+        self.formation.analyse(
+            &self.track(),
+            self.spec.circle.radius_m,
+            self.spec.gains.k,
+            self.speed_mps(),
+        )
     }
 
     /// The rover's parameters; `None` for fixed-wing aircraft.
