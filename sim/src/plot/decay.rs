@@ -4,9 +4,7 @@ use anyhow::Result;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::draw::{
-    DISC, FAMILY, Figure, LEGEND_W, dashed, entry, err, legend, mesh_style, solid, two_panels,
-};
+use super::draw::{CHART, DISC, Entry, Figure, chart, dashed, entry, err, mesh_style, solid};
 use super::{Run, colour};
 
 /// The error norm on a log scale, with the fitted decay and the predicted slope (above), and the
@@ -47,13 +45,7 @@ impl Decay<'_> {
         let all = || series.iter().flat_map(|s| s.values.iter().copied());
         let top = all().fold(1.0, f64::max) * 1.5;
         let bottom = all().fold(top, f64::min).max(1e-3) * 0.7;
-        let mut chart = ChartBuilder::on(area)
-            .caption(caption, (FAMILY, 22))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d(0.0..t_end, (bottom..top).log_scale())
-            .map_err(err)?;
+        let mut chart = chart(area, caption, CHART, 0.0..t_end, (bottom..top).log_scale())?;
         mesh_style(&mut chart, "time [s]", y_desc)
             .draw()
             .map_err(err)?;
@@ -108,17 +100,11 @@ impl Decay<'_> {
 }
 
 impl Figure for Decay<'_> {
-    fn size(&self) -> (u32, u32) {
-        (1150 + LEGEND_W, 2 * DECAY_PANEL_H)
-    }
+    const DATA_SIZE: (u32, u32) = (1150, 2 * DECAY_PANEL_H);
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
-        let Run {
-            scenario,
-            trace,
-            summary,
-        } = self.0;
-        let (upper, lower, side) = two_panels(root, DECAY_PANEL_H);
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<Vec<Entry>> {
+        let (scenario, trace, summary) = self.0.parts();
+        let (upper, lower) = area.split_vertically(DECAY_PANEL_H);
         let track = scenario.track();
         let (formula, mode_formula) = if track.is_circle() {
             ("k v lambda_min / r^2", "k v lambda / r^2")
@@ -251,6 +237,6 @@ impl Figure for Decay<'_> {
             },
             &[],
         ));
-        legend(&side, "legend", &entries)
+        Ok(entries)
     }
 }

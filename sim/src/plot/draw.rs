@@ -1,11 +1,12 @@
-//! What every figure is drawn with: the font, the SVG and PNG pair, legends in their own panel,
-//! clipping, meshes, the blackout shading and the band.
+//! What every figure is drawn with: the font, the SVG and PNG pair, legends in their own panel, the
+//! charts' frames, clipping, meshes, the blackout shading and the band.
 
 use std::path::{Path, PathBuf};
 use std::sync::Once;
 
 use anyhow::{Result, anyhow};
 use plotters::coord::Shift;
+use plotters::coord::ranged1d::AsRangedCoord;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
@@ -40,31 +41,81 @@ fn register_font() -> Result<()> {
     result
 }
 
-/// A figure that can be drawn on any backend.
+/// A figure that can be drawn on any backend: its data, and beside it on the right the legend's
+/// panel, `LEGEND_W` wide, headed "legend".
 pub(super) trait Figure {
-    /// Size `[px]`.
-    fn size(&self) -> (u32, u32);
-    /// Draws everything on `root`.
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>;
+    /// The data's area (the figure is `LEGEND_W` wider) `[px]`.
+    const DATA_SIZE: (u32, u32);
+    /// Draws the data on `area`; returns the legend's entries.
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<Vec<Entry>>;
+}
+
+/// Draws `fig` on a white `root`: its data, then its legend beside it.
+fn render<F: Figure, DB: DrawingBackend>(fig: &F, root: DrawingArea<DB, Shift>) -> Result<()> {
+    root.fill(&WHITE).map_err(err)?;
+    let (area, side) = root.split_horizontally(F::DATA_SIZE.0);
+    let entries = fig.draw(&area)?;
+    legend(&side, "legend", &entries)?;
+    root.present().map_err(err)
 }
 
 /// Writes `fig` to `svg` and to the same path with `.png`; returns both paths.
-pub(super) fn save(fig: &impl Figure, svg: &Path) -> Result<Vec<PathBuf>> {
+pub(super) fn save<F: Figure>(fig: &F, svg: &Path) -> Result<Vec<PathBuf>> {
     register_font()?;
-    {
-        let root = SVGBackend::new(svg, fig.size()).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        fig.draw(&root)?;
-        root.present().map_err(err)?;
-    }
+    let (w, h) = F::DATA_SIZE;
+    let size = (w + LEGEND_W, h);
+    render(fig, SVGBackend::new(svg, size).into_drawing_area())?;
     let png = svg.with_extension("png");
-    {
-        let root = BitMapBackend::new(&png, fig.size()).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        fig.draw(&root)?;
-        root.present().map_err(err)?;
-    }
+    render(fig, BitMapBackend::new(&png, size).into_drawing_area())?;
     Ok(vec![svg.to_path_buf(), png])
+}
+
+/// How a chart sits in its area: the caption's font size, the margin all round, and the heights of
+/// the x axis's and widths of the y axis's label areas `[px]`.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Frame {
+    pub(super) caption: i32,
+    pub(super) margin: i32,
+    pub(super) x_labels: i32,
+    pub(super) y_labels: i32,
+}
+
+/// A figure's one chart, or one of the decay figure's two panels.
+pub(super) const CHART: Frame = Frame {
+    caption: 22,
+    margin: 15,
+    x_labels: 45,
+    y_labels: 60,
+};
+
+/// One of the time panels stacked in the errors' and the steering's figures.
+pub(super) const TIME_PANEL: Frame = Frame {
+    caption: 20,
+    margin: 12,
+    x_labels: 42,
+    y_labels: 60,
+};
+
+/// A chart on `area` over `x` by `y` (ranges, or log-scaled ranges), laid out as `frame` says.
+pub(super) fn chart<'a, DB, X, Y>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    frame: Frame,
+    x: X,
+    y: Y,
+) -> Result<Chart2d<'a, DB, X::CoordDescType, Y::CoordDescType>>
+where
+    DB: DrawingBackend,
+    X: AsRangedCoord,
+    Y: AsRangedCoord,
+{
+    ChartBuilder::on(area)
+        .caption(caption, (FAMILY, frame.caption))
+        .margin(frame.margin)
+        .x_label_area_size(frame.x_labels)
+        .y_label_area_size(frame.y_labels)
+        .build_cartesian_2d(x, y)
+        .map_err(err)
 }
 
 /// How a legend entry shows its series.
@@ -234,7 +285,11 @@ pub(super) fn clip(points: &[(f64, f64)], lo: f64, hi: f64, jump: f64) -> Vec<Ve
     out
 }
 
-pub(super) type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+/// A chart over `X` by `Y`.
+pub(super) type Chart2d<'a, DB, X, Y> = ChartContext<'a, DB, Cartesian2d<X, Y>>;
+
+/// A chart over linear `f64` axes.
+pub(super) type Chart<'a, DB> = Chart2d<'a, DB, RangedCoordf64, RangedCoordf64>;
 
 /// The mesh every chart draws (axis titles, fonts, light grid), left open for a chart's own
 /// additions (label counts) before `draw`.
@@ -293,21 +348,6 @@ pub(super) fn fill_band<DB: DrawingBackend>(
         )))
         .map_err(err)?;
     Ok(())
-}
-
-/// A figure's data area (`1150` px wide) split at `top_h` into a panel above and one below, and
-/// the legend's panel beside them.
-pub(super) fn two_panels<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    top_h: u32,
-) -> (
-    DrawingArea<DB, Shift>,
-    DrawingArea<DB, Shift>,
-    DrawingArea<DB, Shift>,
-) {
-    let (area, side) = root.split_horizontally(1150);
-    let (top, bottom) = area.split_vertically(top_h);
-    (top, bottom, side)
 }
 
 /// A dashed level at `y` across `0..t_end` (`dash` on, `gap` off `[px]`).

@@ -5,8 +5,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::draw::{
-    BAND, Figure, LEGEND_W, Mark, blackout_entry, dashed, draw_clipped, entry, err, fill_band,
-    legend, mesh_style, shade_blackouts, solid, two_panels,
+    BAND, Chart, Entry, Figure, Mark, blackout_entry, dashed, draw_clipped, entry, err, fill_band,
+    mesh_style, shade_blackouts, solid,
 };
 use super::{Run, colour};
 
@@ -17,25 +17,16 @@ pub(super) struct Errors<'a>(pub(super) &'a Run<'a>);
 const ZOOM_DEG: f64 = 20.0;
 
 impl Errors<'_> {
-    pub(super) fn panel<DB: DrawingBackend>(
-        &self,
-        area: &DrawingArea<DB, Shift>,
-        caption: &str,
-        lim: f64,
-    ) -> Result<()> {
-        let Run {
-            scenario,
-            trace,
-            summary,
-        } = self.0;
+    /// One panel's series, within `-lim..lim`.
+    fn panel<DB: DrawingBackend>(&self, chart: &mut Chart<'_, DB>, lim: f64) -> Result<()> {
+        let (scenario, trace, summary) = self.0.parts();
         let t_end = self.0.t_end();
         let band = summary.band_deg;
-        let mut chart = self.0.time_chart(area, caption, lim)?;
-        mesh_style(&mut chart, "time [s]", "error [deg]")
+        mesh_style(chart, "time [s]", "error [deg]")
             .y_labels(if lim > 100.0 { 13 } else { 9 })
             .draw()
             .map_err(err)?;
-        fill_band(&mut chart, t_end, band, 0.15)?;
+        fill_band(chart, t_end, band, 0.15)?;
         for y in [-band, band] {
             chart
                 .draw_series(LineSeries::new(
@@ -44,13 +35,13 @@ impl Errors<'_> {
                 ))
                 .map_err(err)?;
         }
-        shade_blackouts(&mut chart, scenario, -lim, lim)?;
+        shade_blackouts(chart, scenario, -lim, lim)?;
         for k in 0..trace.edges {
             let truth: Vec<(f64, f64)> = (0..trace.len())
                 .map(|i| (trace.t[i], trace.errors(i)[k]))
                 .collect();
             draw_clipped(
-                &mut chart,
+                chart,
                 &truth,
                 lim,
                 180.0,
@@ -62,33 +53,28 @@ impl Errors<'_> {
             let onboard: Vec<(f64, f64)> = (0..trace.len())
                 .map(|i| (trace.t[i], trace.onboard_errors(i)[k]))
                 .collect();
-            draw_clipped(&mut chart, &onboard, lim, 180.0, colour(k).stroke_width(1))?;
+            draw_clipped(chart, &onboard, lim, 180.0, colour(k).stroke_width(1))?;
         }
-        self.0.settle_line(&mut chart, lim)
+        Ok(())
     }
 }
 
 impl Figure for Errors<'_> {
-    fn size(&self) -> (u32, u32) {
-        (1150 + LEGEND_W, 900)
-    }
+    const DATA_SIZE: (u32, u32) = (1150, 900);
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
-        let Run {
-            scenario,
-            trace,
-            summary,
-        } = self.0;
-        let (top, bottom, side) = two_panels(root, 380);
-        self.panel(
-            &top,
-            &format!(
-                "{}: inter-vehicle errors e = z - z*, true and as computed on board",
-                scenario.name
-            ),
-            180.0,
-        )?;
-        self.panel(&bottom, &format!("zoomed to +-{ZOOM_DEG} deg"), ZOOM_DEG)?;
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<Vec<Entry>> {
+        let (scenario, trace, summary) = self.0.parts();
+        let (top, bottom) = area.split_vertically(380);
+        let caption = format!(
+            "{}: inter-vehicle errors e = z - z*, true and as computed on board",
+            scenario.name
+        );
+        self.0
+            .time_panel(&top, &caption, 180.0, |chart| self.panel(chart, 180.0))?;
+        let caption = format!("zoomed to +-{ZOOM_DEG} deg");
+        self.0.time_panel(&bottom, &caption, ZOOM_DEG, |chart| {
+            self.panel(chart, ZOOM_DEG)
+        })?;
         let band = summary.band_deg;
         let mut entries = vec![entry(
             format!("+-{band} deg settling band"),
@@ -131,6 +117,6 @@ impl Figure for Errors<'_> {
             },
         ));
         entries.extend(blackout_entry(scenario));
-        legend(&side, "legend", &entries)
+        Ok(entries)
     }
 }

@@ -7,7 +7,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::colour;
-use super::draw::{FAMILY, Figure, LEGEND_W, Mark, dashed, entry, err, legend, mesh, save};
+use super::draw::{CHART, Entry, Figure, Frame, Mark, chart, dashed, entry, err, mesh, save};
 
 /// Histogram of the settle times of the runs that settled, with their percentiles; the runs that
 /// did not settle (and those in the band from the start) are counted in the legend.
@@ -19,12 +19,9 @@ struct Histogram<'a> {
 }
 
 impl Figure for Histogram<'_> {
-    fn size(&self) -> (u32, u32) {
-        (900 + LEGEND_W, 500)
-    }
+    const DATA_SIZE: (u32, u32) = (900, 500);
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
-        let (area, side) = root.split_horizontally(900);
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<Vec<Entry>> {
         let times = self.settle_times;
         let max_t = times.iter().copied().fold(1.0, f64::max);
         let bins = 30usize;
@@ -34,14 +31,17 @@ impl Figure for Histogram<'_> {
             counts[((t / width) as usize).min(bins - 1)] += 1;
         }
         let top = f64::from(counts.iter().copied().max().unwrap_or(1).max(1));
-        let mut chart = ChartBuilder::on(&area)
-            .caption(format!("{}: settle times", self.title), (FAMILY, 22))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(55)
-            // One empty bin of room at the right: the last bar ends inside the frame.
-            .build_cartesian_2d(0.0..width * (bins + 1) as f64, 0.0..top * 1.1)
-            .map_err(err)?;
+        // One empty bin of room at the right: the last bar ends inside the frame.
+        let mut chart = chart(
+            area,
+            &format!("{}: settle times", self.title),
+            Frame {
+                y_labels: 55,
+                ..CHART
+            },
+            0.0..width * (bins + 1) as f64,
+            0.0..top * 1.1,
+        )?;
         mesh(&mut chart, "settle time [s]", "runs")?;
         let bar = colour(0);
         chart
@@ -86,7 +86,7 @@ impl Figure for Histogram<'_> {
             ),
             &[],
         ));
-        legend(&side, "legend", &entries)
+        Ok(entries)
     }
 }
 

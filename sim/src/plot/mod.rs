@@ -18,17 +18,19 @@ use crate::analysis::Summary;
 use crate::scenario::Scenario;
 use crate::sim::Trace;
 
-mod commands;
 mod decay;
 mod draw;
 mod errors;
 mod histogram;
+mod radius;
+mod steering;
 mod trajectories;
-use commands::{Radius, Steering};
 use decay::Decay;
-use draw::{Chart, FAMILY, err, save};
+use draw::{Chart, TIME_PANEL, chart, err, save};
 use errors::Errors;
 pub use histogram::settle_histogram;
+use radius::Radius;
+use steering::Steering;
 use trajectories::Trajectories;
 
 /// The Okabe-Ito colours, in the order the aircraft (and edges) take them: blue, vermillion, bluish
@@ -67,8 +69,8 @@ pub fn write_run_plots(
     files.extend(save(&Errors(&run), &dir.join("errors.svg"))?);
     files.extend(save(&Decay(&run), &dir.join("decay.svg"))?);
     files.extend(save(&Radius(&run), &dir.join("radius.svg"))?);
-    if !trace.steering.is_empty() && summary.steering.is_some() {
-        files.extend(save(&Steering(&run), &dir.join("steering.svg"))?);
+    if let (false, Some(steering)) = (trace.steering.is_empty(), &summary.steering) {
+        files.extend(save(&Steering(&run, steering), &dir.join("steering.svg"))?);
     }
     Ok(files)
 }
@@ -80,6 +82,11 @@ struct Run<'a> {
 }
 
 impl Run<'_> {
+    /// The scenario, the trace and the summary, for a figure to take apart in one line.
+    fn parts(&self) -> (&Scenario, &Trace, &Summary) {
+        (self.scenario, self.trace, self.summary)
+    }
+
     fn t_end(&self) -> f64 {
         self.trace.t.last().copied().unwrap_or(1.0).max(1.0)
     }
@@ -108,24 +115,18 @@ impl Run<'_> {
         )
     }
 
-    /// A panel over the run's time by `-lim..lim` (the errors' and the steering's).
-    fn time_chart<'b, DB: DrawingBackend>(
+    /// A panel over the run's time by `-lim..lim` (the errors' and the steering's, full range and
+    /// zoomed): `series` draws its mesh and data, then the settle time is dashed across it when the
+    /// run settled.
+    fn time_panel<DB: DrawingBackend>(
         &self,
-        area: &'b DrawingArea<DB, Shift>,
+        area: &DrawingArea<DB, Shift>,
         caption: &str,
         lim: f64,
-    ) -> Result<Chart<'b, DB>> {
-        ChartBuilder::on(area)
-            .caption(caption, (FAMILY, 20))
-            .margin(12)
-            .x_label_area_size(42)
-            .y_label_area_size(60)
-            .build_cartesian_2d(0.0..self.t_end(), -lim..lim)
-            .map_err(err)
-    }
-
-    /// The settle time, dashed across a `-lim..lim` panel, when the run settled.
-    fn settle_line<DB: DrawingBackend>(&self, chart: &mut Chart<'_, DB>, lim: f64) -> Result<()> {
+        series: impl FnOnce(&mut Chart<'_, DB>) -> Result<()>,
+    ) -> Result<()> {
+        let mut chart = chart(area, caption, TIME_PANEL, 0.0..self.t_end(), -lim..lim)?;
+        series(&mut chart)?;
         if let Some(ts) = self.summary.settle_time_s {
             chart
                 .draw_series(DashedLineSeries::new(

@@ -5,7 +5,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::draw::{
-    DISC, Entry, FAMILY, Figure, LEGEND_W, Mark, dashed, entry, err, legend, mesh, solid,
+    CHART, DISC, Entry, FAMILY, Figure, Mark, chart, dashed, entry, err, mesh, solid,
 };
 use super::{Run, colour};
 use crate::shape::Track;
@@ -16,11 +16,7 @@ pub(super) struct Trajectories<'a>(pub(super) &'a Run<'a>);
 impl Trajectories<'_> {
     /// The legend: the target curve, the disc, the wind, each aircraft's distances, the marks.
     fn entries(&self, track: &Track, r: f64, disc: f64) -> Vec<Entry> {
-        let Run {
-            scenario,
-            trace,
-            summary,
-        } = self.0;
+        let (scenario, trace, summary) = self.0.parts();
         let n = trace.aircraft;
         let mut entries = vec![
             entry(track.describe_m(r), &[dashed(BLACK, 3, 10, 6)]),
@@ -100,17 +96,10 @@ impl Trajectories<'_> {
 }
 
 impl Figure for Trajectories<'_> {
-    fn size(&self) -> (u32, u32) {
-        (900 + LEGEND_W, 900)
-    }
+    const DATA_SIZE: (u32, u32) = (900, 900);
 
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()> {
-        let Run {
-            scenario,
-            trace,
-            summary,
-        } = self.0;
-        let (area, side) = root.split_horizontally(900);
+    fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<Vec<Entry>> {
+        let (scenario, trace, summary) = self.0.parts();
         let track = scenario.track();
         let c = track.center_m;
         let n = trace.aircraft;
@@ -124,16 +113,13 @@ impl Figure for Trajectories<'_> {
                 .max((trace.east[i] - c[0]).abs() * 1.04)
                 .max((trace.north[i] - c[1]).abs() * 1.04);
         }
-        let mut chart = ChartBuilder::on(&area)
-            .caption(
-                format!("{}: trajectories seen from above (north up)", scenario.name),
-                (FAMILY, 22),
-            )
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(60)
-            .build_cartesian_2d(c[0] - half..c[0] + half, c[1] - half..c[1] + half)
-            .map_err(err)?;
+        let mut chart = chart(
+            area,
+            &format!("{}: trajectories seen from above (north up)", scenario.name),
+            CHART,
+            c[0] - half..c[0] + half,
+            c[1] - half..c[1] + half,
+        )?;
         mesh(&mut chart, "east [m]", "north [m]")?;
         // Below the tracks: the disc, filled, with its edge.
         chart
@@ -199,7 +185,6 @@ impl Figure for Trajectories<'_> {
                 ])
                 .map_err(err)?;
         }
-        let entries = self.entries(&track, r, disc);
-        legend(&side, "legend", &entries)
+        Ok(self.entries(&track, r, disc))
     }
 }
