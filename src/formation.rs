@@ -171,26 +171,6 @@ impl NeighborTable {
         self.insert(id, sigma_rad, max_neighbors, *curve, size_m, gain_k)
     }
 
-    /// [`NeighborTable::register`] for a desired angle finite by construction (one converted from
-    /// an integer), which it does not test again: refused only with [`Error::InvalidId`],
-    /// [`Error::TableFull`] and [`Error::Confinement`].
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn register_finite<C: ClosedCurve>(
-        &mut self,
-        own_id: u8,
-        id: u8,
-        sigma_rad: f32,
-        max_neighbors: usize,
-        curve: C,
-        size_m: f32,
-        gain_k: f32,
-    ) -> Result<(), Error> {
-        if id == 0 || id == own_id {
-            return Err(Error::InvalidId);
-        }
-        self.insert(id, sigma_rad, max_neighbors, curve, size_m, gain_k)
-    }
-
     /// [`NeighborTable::register`] once its arguments are checked. Out of line, and given the
     /// curve by value: the checks before it return with no registers saved, and the call is a
     /// jump with every argument in a register.

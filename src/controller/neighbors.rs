@@ -88,18 +88,7 @@ impl State {
             return self.clear_neighbors();
         }
         let sigma_rad = f32::from(desired_sigma_decideg) * (crate::math::PI / 1800.0);
-        // Tenths of a degree from an `i16` give a finite angle: no finiteness test.
-        let shape = self.track.shape()?;
-        let c = &self.config;
-        self.table.register_finite(
-            self.own_id,
-            nei_id,
-            sigma_rad,
-            c.max_neighbors as usize,
-            shape,
-            c.radius_m,
-            c.gain_k,
-        )
+        self.register_neighbor(nei_id, sigma_rad)
     }
 
     /// Stores a neighbour's phase (a `DCF_THETA` message from `sender_id`) received at `now_ms`.
